@@ -25,7 +25,8 @@ CODES = {
     "member": "a concatenated stream does not match the first one",
     "expression": "an expression cannot be parsed or evaluated",
     "mismatch": "two paintings cannot be combined",
-    "usage": "a library function was called with invalid arguments",
+    "io": "a file cannot be opened, read or written",
+    "usage": "a request is invalid (bad option value, bad argument)",
 }
 
 

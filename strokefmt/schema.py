@@ -85,6 +85,12 @@ STANDARD_BRUSHES = (
 )
 
 COLORSPACES = ("srgb", "linear-srgb", "lab")
+#: Allowed ranges of the colour columns in each colour space (None: open).
+COLOUR_BOUNDS = {
+    "srgb": {"r": (0.0, 1.0), "g": (0.0, 1.0), "b": (0.0, 1.0)},
+    "linear-srgb": {"r": (0.0, None), "g": (0.0, None), "b": (0.0, None)},
+    "lab": {"r": (0.0, 100.0)},
+}
 UNITS = ("px", "mm", "cm", "in", "pt", "1")
 
 NAME_RE = re.compile(r"^[a-z_][a-z0-9_]{0,31}$")
@@ -339,6 +345,13 @@ def validate_columns(columns) -> None:
             raise StrokeError("column", f"column 'shape' must have an unsigned type, not {typ}")
 
 
+def tidy_number(value):
+    """``value`` as an int if it is a whole number (so 640.0 is written 640)."""
+    if isinstance(value, float) and value.is_integer() and abs(value) < 2 ** 53:
+        return int(value)
+    return value
+
+
 def canonical_json(obj) -> str:
     """JSON as the spec's canonical form: no spaces, UTF-8, shortest floats."""
     return json.dumps(obj, separators=(",", ":"), ensure_ascii=False, allow_nan=False)
@@ -363,6 +376,7 @@ def check_values(records: np.ndarray, header: Header, offset: int = 0) -> None:
     """
     if len(records) == 0:
         return
+    colour_bounds = COLOUR_BOUNDS[header.colorspace]
     for name, typ in header.columns:
         col = records[name]
         if typ in FLOAT_TYPES:
@@ -372,6 +386,8 @@ def check_values(records: np.ndarray, header: Header, offset: int = 0) -> None:
                 k = offset + i
                 raise StrokeError("value", f"stroke {k}: {name} is {col[i]!r}; values must be finite")
         spec = STANDARD_COLUMNS.get(name)
+        if name in colour_bounds:
+            spec = ColumnSpec("f32", "colour", "", *colour_bounds[name])
         if name == "shape":
             bad = col >= len(header.brushes)
             if bad.any():
@@ -386,5 +402,6 @@ def check_values(records: np.ndarray, header: Header, offset: int = 0) -> None:
                 bad |= col > spec.high
             if bad.any():
                 i = int(np.argmax(bad))
-                rng = f"[{spec.low}, {spec.high}]" if spec.high is not None else f">= {spec.low}"
+                rng = (f"[{spec.low:g}, {spec.high:g}]" if spec.high is not None and spec.low is not None
+                       else f">= {spec.low:g}" if spec.low is not None else f"<= {spec.high:g}")
                 raise StrokeError("value", f"stroke {offset + i}: {name} is {col[i].item()!r}; it must be {rng}")

@@ -194,11 +194,11 @@ def open_input(path: str | None):
     try:
         return open(path, "rb"), path
     except FileNotFoundError:
-        raise StrokeError("usage", "no such file", path) from None
+        raise StrokeError("io", "no such file", path) from None
     except IsADirectoryError:
-        raise StrokeError("usage", "is a directory, not a stroke file", path) from None
+        raise StrokeError("io", "is a directory, not a stroke file", path) from None
     except PermissionError:
-        raise StrokeError("usage", "permission denied", path) from None
+        raise StrokeError("io", "permission denied", path) from None
 
 
 def encode(header: Header, records: np.ndarray, *, text: bool = False) -> bytes:

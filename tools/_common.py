@@ -1,0 +1,191 @@
+"""What every strokes-* tool shares: options, input and output, errors.
+
+Each option is defined once here and documented once (README, "Common
+options").  Nothing here imports numpy at module level: a tool's start-up
+is paid at every step of a pipeline.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+import shlex
+import sys
+import traceback
+
+import click
+
+from strokefmt._version import __version__
+from strokefmt.errors import StrokeError
+
+#: Exit statuses (README, "Exit status").
+EXIT_OK, EXIT_DATA, EXIT_USAGE, EXIT_PIPE, EXIT_INTERRUPT = 0, 1, 2, 141, 130
+
+CONTEXT = {"help_option_names": ["-h", "--help"], "max_content_width": 100}
+
+
+def tool(name: str, *, examples: str):
+    """Make ``func`` a strokes-* command with --version, -v and error handling.
+
+    Parameters
+    ----------
+    name : str
+        The executable's name, used in messages (``NAME: error: ...``).
+    examples : str
+        Lines of example invocations shown under "Examples" in ``--help``.
+    """
+    def decorate(func):
+        @functools.wraps(func)
+        def run(*args, verbose: bool = False, **kwargs):
+            try:
+                return func(*args, **kwargs)
+            except StrokeError as exc:
+                _fail(name, str(exc), EXIT_USAGE if exc.code == "usage" else EXIT_DATA, verbose)
+            except BrokenPipeError:
+                _quiet_pipe_exit()
+            except KeyboardInterrupt:
+                _fail(name, "interrupted", EXIT_INTERRUPT, verbose)
+            except MemoryError:
+                _fail(name, "out of memory", EXIT_DATA, verbose)
+            except OSError as exc:
+                where = f"{exc.filename}: " if exc.filename else ""
+                _fail(name, f"{where}{exc.strerror or exc}", EXIT_DATA, verbose)
+
+        epilog = "\b\nExamples:\n" + "\n".join("  " + line for line in examples.strip().splitlines())
+        command = click.command(name, context_settings=CONTEXT, epilog=epilog)(run)
+        command = click.option("-v", "--verbose", is_flag=True, help="Show a traceback on errors.")(command)
+        command = click.version_option(__version__, "--version", prog_name=name,
+                                       message="%(prog)s (strokefmt) %(version)s")(command)
+        return command
+    return decorate
+
+
+def _fail(name: str, message: str, status: int, verbose: bool):
+    if verbose:
+        traceback.print_exc()
+    click.echo(f"{name}: error: {message}", err=True)
+    sys.exit(status)
+
+
+def _quiet_pipe_exit():
+    # The reader went away (`| head`): stop quietly, and keep Python's final
+    # flush of stdout from complaining about the closed pipe.
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
+    sys.exit(EXIT_PIPE)
+
+
+# -- shared options ------------------------------------------------------------
+def input_argument(func):
+    """``[FILE]``: a stroke stream; none or ``-`` reads stdin."""
+    return click.argument("input", metavar="[FILE]", required=False, default="-")(func)
+
+
+def output_option(func):
+    """``-o FILE``: where to write; default stdout."""
+    return click.option("-o", "--output", metavar="FILE", default="-", show_default=True,
+                        help="Write here instead of stdout ('-'); written to a temporary file, then renamed.")(func)
+
+
+def text_option(func):
+    """``--text``: write the text encoding."""
+    return click.option("--text", "as_text", is_flag=True,
+                        help="Write the text encoding instead of binary (binary never goes to a terminal).")(func)
+
+
+def seed_option(func):
+    """``--seed N``: seed of the random generator."""
+    return click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True,
+                        help="Random seed: the same input and seed give the same bytes.")(func)
+
+
+# -- input and output ------------------------------------------------------------
+def open_reader(path: str):
+    """A :class:`strokefmt.StrokeReader` on ``path`` (``-``: stdin)."""
+    from strokefmt.stream import StrokeReader, open_input
+
+    if path in (None, "-") and sys.stdin.isatty():
+        raise StrokeError("usage", "no input: give a FILE or pipe a stroke stream in")
+    f, label = open_input(path)
+    return StrokeReader(f, label)
+
+
+def read_whole(path: str):
+    """Read a whole painting from ``path`` (``-``: stdin)."""
+    from strokefmt.painting import Painting
+
+    reader = open_reader(path)
+    return Painting(reader.header, reader.read_all())
+
+
+def history_line(name: str) -> str:
+    """The command line that is running, for the header's history."""
+    return " ".join([name, *(shlex.quote(a) for a in sys.argv[1:])])
+
+
+class Output:
+    """Where a tool writes: stdout, or a file replaced atomically on success.
+
+    Use as a context manager; on an exception a file output is discarded and
+    the target left as it was.
+    """
+
+    def __init__(self, path: str, *, binary: bool = True):
+        from strokefmt.atomic import AtomicOutput
+
+        self.path = path
+        if path in (None, "-"):
+            if binary and sys.stdout.isatty():
+                raise StrokeError("usage", "refusing to write binary strokes to a terminal: "
+                                           "use --text, -o FILE, or a pipe")
+            self.file = sys.stdout.buffer
+            self.atomic = None
+        else:
+            try:
+                self.atomic = AtomicOutput(path)
+            except OSError as exc:
+                raise StrokeError("io", f"cannot write here: {exc.strerror}", path) from None
+            self.file = self.atomic
+
+    def __enter__(self):
+        return self.file
+
+    def __exit__(self, exc_type, exc, tb):
+        if self.atomic is None:
+            if exc_type is None:
+                self.file.flush()
+            return False
+        if exc_type is None:
+            try:
+                self.atomic.commit()
+            except OSError as err:
+                self.atomic.discard()
+                raise StrokeError("io", f"cannot write: {err.strerror}", self.path) from None
+        else:
+            self.atomic.discard()
+        return False
+
+
+def write_painting(painting, output: str, as_text: bool) -> None:
+    """Write a whole painting to ``output`` (``-``: stdout)."""
+    from strokefmt.stream import StrokeWriter
+
+    with Output(output, binary=not as_text) as f:
+        with StrokeWriter(f, painting.header, text=as_text) as writer:
+            writer.write(painting.strokes)
+
+
+def parse_pair(text: str, what: str, sep: str = ",", count: int = 2):
+    """Parse ``'A,B'`` (or ``'AxB'``) into floats, as a click error if bad."""
+    parts = text.replace("x", ",").split(",") if sep == "x" else text.split(sep)
+    try:
+        values = [float(p) for p in parts]
+    except ValueError:
+        values = []
+    if len(values) != count:
+        raise click.BadParameter(f"{text!r}: expected {count} numbers separated by '{'x' if sep == 'x' else sep}'",
+                                 param_hint=what)
+    return values
