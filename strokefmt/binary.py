@@ -66,7 +66,10 @@ def iter_chunks(src, header: Header, *, validate: bool = True):
     dtype = header.dtype
     total = 0
     while True:
-        tag = src.read_exact(4, "a chunk tag (no end marker: the stream was cut)")
+        if src.at_eof():
+            raise StrokeError("truncated", f"stream ends at byte {src.offset} after {total} strokes, without "
+                                           "its end marker: was it cut, or its writer killed?", src.name)
+        tag = src.read_exact(4, "a chunk tag")
         if tag == DATA:
             (n,) = COUNT.unpack(src.read_exact(4, "a chunk header"))
             if n == 0:

@@ -41,15 +41,18 @@ class StrokeError(Exception):
         What is wrong, for a person; it should say what to do where possible.
     source : str, optional
         The file (or ``"<stdin>"``) the error was found in, if known.
+    stroke : int, optional
+        Index (from 0) of the offending stroke in the stream, if one.
     """
 
-    def __init__(self, code: str, message: str, source: str | None = None):
+    def __init__(self, code: str, message: str, source: str | None = None, *, stroke: int | None = None):
         if code not in CODES:
             raise ValueError(f"unknown strokefmt error code {code!r}")
         super().__init__(message)
         self.code = code
         self.message = message
         self.source = source
+        self.stroke = stroke  # index in the stream of the offending stroke, if one
 
     def __str__(self) -> str:
         if self.source:

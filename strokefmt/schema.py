@@ -384,7 +384,8 @@ def check_values(records: np.ndarray, header: Header, offset: int = 0) -> None:
             if not finite.all():
                 i = int(np.argmin(finite))
                 k = offset + i
-                raise StrokeError("value", f"stroke {k}: {name} is {col[i]!r}; values must be finite")
+                raise StrokeError("value", f"stroke {k}: {name} is {col[i].item()!r}; values must be finite",
+                                  stroke=k)
         spec = STANDARD_COLUMNS.get(name)
         if name in colour_bounds:
             spec = ColumnSpec("f32", "colour", "", *colour_bounds[name])
@@ -392,8 +393,8 @@ def check_values(records: np.ndarray, header: Header, offset: int = 0) -> None:
             bad = col >= len(header.brushes)
             if bad.any():
                 i = int(np.argmax(bad))
-                raise StrokeError("shape", f"stroke {offset + i}: shape index {int(col[i])} is outside the brush table "
-                                           f"({len(header.brushes)} brushes)")
+                raise StrokeError("shape", f"stroke {offset + i}: shape index {int(col[i])} is outside the brush "
+                                           f"table ({len(header.brushes)} brushes)", stroke=offset + i)
         elif spec is not None and (spec.low is not None or spec.high is not None):
             bad = np.zeros(len(col), bool)
             if spec.low is not None:
@@ -404,4 +405,5 @@ def check_values(records: np.ndarray, header: Header, offset: int = 0) -> None:
                 i = int(np.argmax(bad))
                 rng = (f"[{spec.low:g}, {spec.high:g}]" if spec.high is not None and spec.low is not None
                        else f">= {spec.low:g}" if spec.low is not None else f"<= {spec.high:g}")
-                raise StrokeError("value", f"stroke {offset + i}: {name} is {col[i].item()!r}; it must be {rng}")
+                raise StrokeError("value", f"stroke {offset + i}: {name} is {col[i].item()!r}; it must be {rng}",
+                                  stroke=offset + i)

@@ -45,6 +45,16 @@ class Source:
     def at_eof(self) -> bool:
         return not self.peek(1)
 
+    def skip_whitespace(self) -> None:
+        """Consume spaces, tabs, CR and LF."""
+        while True:
+            head = self.peek(1)
+            if not head or head not in b" \t\r\n":
+                return
+            stripped = self._pending.lstrip(b" \t\r\n")
+            self.offset += len(self._pending) - len(stripped)
+            self._pending = stripped
+
     def read(self, n: int) -> bytes:
         """Read up to ``n`` bytes (fewer only at end of input)."""
         parts = []

@@ -114,6 +114,7 @@ class StrokeReader:
             yield header, self._counted(chunks)
             for _ in chunks:  # drain what the caller left unread
                 pass
+            self.src.skip_whitespace()
             if self.src.at_eof():
                 return
             header, _, chunks = self._open_member()

@@ -281,6 +281,9 @@ def read_header(src) -> Header:
     total = len(first)
     while True:
         peek = src.peek(1)
+        if not peek:
+            raise StrokeError("truncated", f"line {lineno + 1}: stream ends inside the header (no '#end'): was "
+                                           "it cut or its writer killed?", src.name)
         if peek != b"#":
             break
         line = src.readline(MAX_LINE)
@@ -488,7 +491,9 @@ def iter_chunks(src, header: Header, first_line: int, *, validate: bool = True):
                 try:
                     check_values(records, header, total)
                 except StrokeError as exc:
-                    raise exc.with_source(src.name)
+                    line = parser._line_of(data, lineno, exc.stroke - total)
+                    raise StrokeError(exc.code, f"line {line}: {exc.message.split(': ', 1)[1]}", src.name,
+                                      stroke=exc.stroke) from None
             total += len(records)
             lineno += data.count(b"\n")
             if len(records):

@@ -1,0 +1,303 @@
+"""Write the conformance files of spec/conformance/valid and invalid, and expected.json.
+
+Run ``make conformance`` (or ``python spec/conformance/make_suite.py``).  The
+files of ``gold/`` are written once per format version with ``--gold`` and
+never regenerated: the script refuses to overwrite them.
+
+Invalid files are built byte by byte here, not with the library's writer
+(which refuses to write them); each one's expected error code is declared
+below, independently of what the reader does, and tests/test_conformance.py
+checks the reader against it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+import struct
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parents[1]))
+
+from strokefmt.binary import MAGIC  # noqa: E402
+from strokefmt.schema import STANDARD_COLUMNS, Brush, Header, default_columns  # noqa: E402
+from strokefmt.stream import encode  # noqa: E402
+
+
+def strokes(header: Header, n: int, seed: int = 0) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    rec = np.zeros(n, header.dtype)
+    for name, typ in header.columns:
+        if name in ("x", "xa", "xb", "xc"):
+            rec[name] = np.round(rng.uniform(0, header.width, n), 3)
+        elif name in ("y", "ya", "yb", "yc"):
+            rec[name] = np.round(rng.uniform(0, header.height, n), 3)
+        elif name in ("r", "g", "b"):
+            rec[name] = (rng.uniform(0, 100, n) if header.colorspace == "lab" and name == "r"
+                         else rng.uniform(-80, 80, n) if header.colorspace == "lab" else rng.random(n))
+        elif name == "a":
+            rec[name] = np.round(rng.uniform(0.5, 1, n), 2)
+        elif name in ("size", "lambda1", "lambda2", "bend"):
+            rec[name] = rng.uniform(0.5, 40, n)
+        elif name == "thinness":
+            rec[name] = rng.random(n)
+        elif name == "direction":
+            rec[name] = rng.uniform(-180, 540, n)
+        elif name == "shape":
+            rec[name] = rng.integers(0, len(header.brushes), n)
+        elif name == "class":
+            rec[name] = rng.integers(0, 4, n)
+        elif typ.startswith("f"):
+            rec[name] = rng.normal(0, 1000, n)
+        else:
+            info = np.iinfo(rec.dtype[name])
+            rec[name] = rng.integers(max(info.min, -(2 ** 40)), min(info.max, 2 ** 40), n, endpoint=True)
+    return rec
+
+
+def header(**kw) -> Header:
+    h = Header(columns=kw.pop("columns", default_columns()), width=kw.pop("width", 640),
+               height=kw.pop("height", 400), **kw)
+    h.validate()
+    return h
+
+
+def binary_prefix(major: int, minor: int, body: bytes, hlen: int | None = None) -> bytes:
+    return MAGIC + struct.pack("<BBI", major, minor, len(body) if hlen is None else hlen) + body
+
+
+def chunk(records: np.ndarray, n: int | None = None) -> bytes:
+    return b"DATA" + struct.pack("<I", len(records) if n is None else n) + records.tobytes()
+
+
+def done(total: int) -> bytes:
+    return b"DONE" + struct.pack("<Q", total)
+
+
+def _core(rows):
+    rec = np.zeros(len(rows), Header(columns=default_columns()).dtype)
+    for i, row in enumerate(rows):
+        rec[i] = row
+    return rec
+
+
+#: What the hand-written files must decode to (shape indices of the default table).
+HANDWRITTEN = _core([(10, 10, 1, 0, 0, 1, 20, 0, 0), (50, 50, 0, 1, 0, 0.5, 30.5, 45, 2),
+                     (90, 90, 0, 0, 1, 1, 10, -30, 7)])
+CRLF = _core([(1, 2, 0.5, 0.5, 0.5, 1, 3, 4, 1)])
+
+
+def valid_cases():
+    """Yield (name, bytes, records the stream must decode to) of valid streams."""
+    h = header()
+    rec = strokes(h, 5)
+    for enc, text in (("strokes", False), ("txt", True)):
+        yield f"v-minimal.{enc}", encode(h, rec, text=text), rec
+        yield f"v-empty.{enc}", encode(h, rec[:0], text=text), rec[:0]
+    ha = header(columns=default_columns([c for c in STANDARD_COLUMNS if c not in default_columns()[0]
+                                         and c not in dict(default_columns())]))
+    ra = strokes(ha, 20, 1)
+    yield "v-standard-columns.strokes", encode(ha, ra), ra
+    yield "v-standard-columns.txt", encode(ha, ra, text=True), ra
+    hc = header(columns=default_columns() + [("x_weight", "f64"), ("x_tag", "i8"), ("x_big", "u64"),
+                                             ("x_count", "i64"), ("x_small", "u16")])
+    rc = strokes(hc, 12, 2)
+    yield "v-custom-columns.strokes", encode(hc, rc), rc
+    yield "v-custom-columns.txt", encode(hc, rc, text=True), rc
+    hb = header(brushes=[Brush("circle"), Brush("polygon", {"sides": 6}),
+                         Brush("texture:bristle-3", {"path": "brushes/bristle-3.png"}), Brush("cone")])
+    rb = strokes(hb, 8, 3)
+    yield "v-brushes.strokes", encode(hb, rb), rb
+    yield "v-brushes.txt", encode(hb, rb, text=True), rb
+    hl = header(colorspace="lab", background=[50, 0, 0, 1])
+    rl = strokes(hl, 6, 4)
+    yield "v-lab.strokes", encode(hl, rl), rl
+    yield "v-lab.txt", encode(hl, rl, text=True), rl
+    hm = header(width=210, height=297, units="mm", background=[0.9, 0.85, 0.7, 1],
+                meta={"title": "La nuit étoilée", "made-by": {"tool": "strokes-grid", "n": [1, 2.5, None, True]},
+                      "note": "quotes \" and \\ backslashes"},
+                history=["strokes-grid --canvas 210x297 --units mm --spacing 5", "strokes-noise --position 1"])
+    rm = strokes(hm, 4, 5)
+    yield "v-meta-history.strokes", encode(hm, rm), rm
+    yield "v-meta-history.txt", encode(hm, rm, text=True), rm
+    # several chunks of uneven sizes, as a streaming writer produces them
+    rr = strokes(h, 10, 6)
+    yield "v-multichunk.strokes", (binary_prefix(1, 0, h.to_json_bytes()) + chunk(rr[:1]) + chunk(rr[1:7])
+                                   + chunk(rr[7:]) + done(10)), rr
+    yield "v-concatenated.strokes", encode(h, rr[:4]) + encode(h, rr[4:]), rr
+    yield "v-concatenated.txt", encode(h, rr[:4], text=True) + encode(h, rr[4:], text=True), rr
+    yield "v-mixed-members.strokes", encode(h, rr[:4]) + encode(h, rr[4:], text=True) + b"\n", rr
+    # a newer minor version with a field this reader does not know
+    hf = header()
+    hf.minor = 7
+    hf.extra = {"future-field": {"anything": [1, 2, 3]}}
+    yield "v-future-minor.strokes", encode(hf, rec), rec
+    yield "v-future-minor.txt", encode(hf, rec, text=True), rec
+    # extreme but valid numbers
+    he = header()
+    re_ = strokes(he, 6, 7)
+    re_["x"] = [0.0, -0.0, np.finfo(np.float32).max, -np.finfo(np.float32).max, np.float32(1e-45), 1e-38]
+    re_["direction"] = [0, 360, -720, 1e9, 45.5, -0.0]
+    re_["size"] = [0, 1e-30, 3.4e38, 1, 2, 3]
+    yield "v-extreme-values.strokes", encode(he, re_), re_
+    yield "v-extreme-values.txt", encode(he, re_, text=True), re_
+    # core columns in another order, and narrower/wider core types
+    ho = header(columns=[("shape", "u8"), ("direction", "f32"), ("size", "f32"), ("a", "f32"), ("b", "f32"),
+                         ("g", "f32"), ("r", "f32"), ("y", "f64"), ("x", "f64")])
+    ro = strokes(ho, 5, 8)
+    yield "v-column-order.strokes", encode(ho, ro), ro
+    yield "v-column-order.txt", encode(ho, ro, text=True), ro
+    # hand-written text: no #types, no #brush, comments, blank lines, tabs, CRLF, bare #end
+    yield "v-handwritten.txt", (b"#strokes 1.0\n# a painting written by hand\n#canvas 100 100\n#\n"
+                                b"# x y r g b a size direction shape\n"
+                                b"10 10 1 0 0 1 20 0 circle\n\n"
+                                b"50\t50\t0 1 0 0.5 30.5 45 rect\n"
+                                b"  90 90 0 0 1 1 10 -30 cone  \n"
+                                b"#end\n"), HANDWRITTEN
+    yield "v-crlf.txt", (b"#strokes 1.0\r\n#canvas 100 100 px\r\n# x y r g b a size direction shape\r\n"
+                         b"1 2 0.5 0.5 0.5 1 3 4 ellipse\r\n#end 1\r\n"), CRLF
+
+
+def invalid_cases():
+    """Yield (name, bytes) of invalid streams; the code is in the name."""
+    h = header()
+    body = h.to_json_bytes()
+    rec = strokes(h, 5)
+    good = encode(h, rec)
+    text = encode(h, rec, text=True)
+    hdr_end = 14 + len(body)
+    yield "x-empty-file.strokes", b""
+    yield "x-bad-magic-binary.strokes", b"\x89STX\r\n\x1a\n" + good[8:]
+    yield "x-bad-magic-png.strokes", b"\x89PNG\r\n\x1a\n" + b"\0" * 32
+    yield "x-bad-magic-gzip.strokes", b"\x1f\x8b\x08\x00" + b"\0" * 20
+    yield "x-bad-magic-text.txt", b"strokes 1.0\n#canvas 1 1\n# x y r g b a size direction shape\n#end\n"
+    yield "x-bad-magic-trailing-garbage.strokes", good + b"garbage"
+    yield "x-truncated-magic.strokes", good[:5]
+    yield "x-truncated-header.strokes", good[:hdr_end - 10]
+    yield "x-truncated-record.strokes", good[:hdr_end + 8 + 2 * h.dtype.itemsize + 7]
+    yield "x-truncated-no-end.strokes", good[:-12]
+    yield "x-truncated-end-marker.strokes", good[:-3]
+    yield "x-truncated-header.txt", text[:text.index(b"#types")]
+    yield "x-truncated-no-end.txt", text[:text.index(b"#end")]
+    yield "x-truncated-line.txt", text[:text.index(b"#end") - 5]
+    yield "x-version-newer-major.strokes", binary_prefix(2, 0, body) + chunk(rec) + done(5)
+    yield "x-version-newer-major.txt", text.replace(b"#strokes 1.0", b"#strokes 2.0", 1)
+    yield "x-version-zero-major.strokes", binary_prefix(0, 9, body) + chunk(rec) + done(5)
+    yield "x-limit-absurd-header.strokes", binary_prefix(1, 0, body, hlen=0xFFFFFFF0)
+    yield "x-truncated-lying-header-length.strokes", binary_prefix(1, 0, body, hlen=len(body) + 1000) + b"x" * 50
+    yield "x-limit-absurd-chunk.strokes", binary_prefix(1, 0, body) + chunk(rec[:1], n=0xFFFFFFFF)
+    # the records hold one more f32 column than the header declares; the (valid, zero) values are read,
+    # then the next chunk tag is not where the header's record size puts it
+    wider = np.zeros(5, header(columns=default_columns() + [("x_extra", "f32")]).dtype)
+    yield "x-corrupt-record-size.strokes", (binary_prefix(1, 0, body) + chunk(wider[:2]) + chunk(wider[2:])
+                                            + done(5))
+    yield "x-corrupt-empty-chunk.strokes", binary_prefix(1, 0, body) + chunk(rec[:0]) + done(0)
+    yield "x-count-mismatch.strokes", binary_prefix(1, 0, body) + chunk(rec) + done(6)
+    yield "x-count-mismatch.txt", text.replace(b"#end 5", b"#end 4")
+    for code_case, col, value in (("nan", "x", np.nan), ("inf", "size", np.inf),
+                                  ("negative-size", "size", -1.0), ("alpha", "a", 1.5),
+                                  ("colour-range", "g", -0.25)):
+        bad = rec.copy()
+        bad[col][3] = value
+        yield f"x-value-{code_case}.strokes", binary_prefix(1, 0, body) + chunk(bad) + done(5)
+    yield "x-value-nan.txt", text.replace(b"\n" + text.split(b"\n")[-3].split(b" ")[0] + b" ",
+                                          b"\nnan ", 1)
+    yield "x-value-thinness.strokes", _with_column(rec, "thinness", 1.5)
+    bad = rec.copy()
+    bad["shape"][2] = len(h.brushes)
+    yield "x-shape-index.strokes", binary_prefix(1, 0, body) + chunk(bad) + done(5)
+    yield "x-shape-unknown-name.txt", text.replace(b" " + h.brush_names[int(rec["shape"][0])].encode() + b"\n",
+                                                   b" watercolour\n", 1)
+    dup = body.replace(b'["y","f32"]', b'["x","f32"]')
+    yield "x-column-duplicate.strokes", binary_prefix(1, 0, dup) + chunk(rec) + done(5)
+    yield "x-column-duplicate.txt", text.replace(b"# x y r", b"# x x r", 1)
+    missing = body.replace(b',["direction","f32"]', b"")
+    yield "x-column-missing-core.strokes", binary_prefix(1, 0, missing) + done(0)
+    yield "x-column-missing-core.txt", (b"#strokes 1.0\n#canvas 10 10\n# x y r g b a size shape\n#end\n")
+    yield "x-column-bad-type.strokes", binary_prefix(1, 0, body.replace(b'["a","f32"]', b'["a","f16"]')) + done(0)
+    yield "x-column-signed-shape.strokes", binary_prefix(1, 0, body.replace(b'["shape","u16"]', b'["shape","i16"]')) + done(0)
+    yield "x-column-bad-name.txt", b"#strokes 1.0\n#canvas 10 10\n# x y r g b a size direction shape Weight\n#end\n"
+    yield "x-header-bad-json.strokes", binary_prefix(1, 0, body[:-1] + b",}") + done(0)
+    yield "x-header-not-object.strokes", binary_prefix(1, 0, b"[1,2]") + done(0)
+    yield "x-header-nan-canvas.strokes", binary_prefix(1, 0, body.replace(b'"width":640', b'"width":NaN')) + done(0)
+    yield "x-header-negative-canvas.txt", text.replace(b"#canvas 640 400", b"#canvas -640 400", 1)
+    yield "x-header-no-canvas.txt", b"#strokes 1.0\n# x y r g b a size direction shape\n#end\n"
+    yield "x-header-no-column-line.txt", b"#strokes 1.0\n#canvas 10 10\n#end\n"
+    yield "x-header-texture-without-path.strokes", binary_prefix(
+        1, 0, body.replace(b'{"name":"cone"}', b'{"name":"texture:oil"}')) + done(0)
+    yield "x-header-unknown-colorspace.txt", text.replace(b"#colorspace srgb", b"#colorspace cmyk", 1)
+    yield "x-syntax-bad-number.txt", text.replace(b"\n" + text.split(b"\n")[-3].split(b" ")[0] + b" ",
+                                                  b"\n1.2.3 ", 1)
+    yield "x-syntax-field-count.txt", text.replace(b"#end 5", b"1 2 3\n#end 6")
+    yield "x-syntax-header-in-data.txt", text.replace(b"#end 5", b"#meta late 1\n#end 5")
+    other = header(width=320)
+    yield "x-member-mismatch.strokes", good + encode(other, strokes(other, 2))
+
+
+def _with_column(rec, name, value):
+    h = header(columns=default_columns([name]))
+    r = np.zeros(len(rec), h.dtype)
+    for n in rec.dtype.names:
+        r[n] = rec[n]
+    r[name] = 0.5
+    r[name][1] = value
+    return binary_prefix(1, 0, h.to_json_bytes()) + chunk(r) + done(len(r))
+
+
+def describe(records: np.ndarray) -> dict:
+    """Expected outcome of a valid file: its count, columns and the SHA-256 of its records."""
+    return {"outcome": "ok", "count": int(len(records)),
+            "columns": [[n, records.dtype[n].str] for n in records.dtype.names],
+            "records_sha256": hashlib.sha256(records.tobytes()).hexdigest()}
+
+
+def main(argv):
+    write_gold = "--gold" in argv
+    valid = {name: (data, rec) for name, data, rec in valid_cases()}
+    invalid = dict(invalid_cases())
+    expected = {}
+    for folder, cases in (("valid", valid), ("invalid", invalid)):
+        out = HERE / folder
+        if out.exists():
+            shutil.rmtree(out)
+        out.mkdir()
+        for name, data in sorted(cases.items()):
+            if folder == "valid":
+                data, rec = data
+                expected[f"{folder}/{name}"] = describe(rec)
+            (out / name).write_bytes(data)
+            if folder == "invalid":
+                code = name[2:].rsplit(".", 1)[0]
+                code = next(c for c in ("bad-magic", "empty", "truncated", "version", "header", "column", "limit",
+                                        "corrupt", "shape", "value", "syntax", "count", "member")
+                            if code.startswith(c))
+                expected[f"{folder}/{name}"] = {"outcome": "error", "code": code}
+    gold = HERE / "gold"
+    if write_gold:
+        target = gold / "v1.0"
+        if target.exists():
+            sys.exit(f"{target} exists: gold files are never regenerated")
+        target.mkdir(parents=True)
+        gold_expected = {}
+        for name, (data, rec) in sorted(valid.items()):
+            (target / name).write_bytes(data)
+            gold_expected[name] = describe(rec)
+        (target / "expected.json").write_text(json.dumps(gold_expected, indent=1, sort_keys=True) + "\n")
+    (HERE / "expected.json").write_text(json.dumps(expected, indent=1, sort_keys=True) + "\n")
+    lines = ["# Expected outcomes of the conformance files", "",
+             "Generated by `make_suite.py` with `expected.json`; `gold/` files have their own `expected.json`.",
+             "", "| file | outcome |", "|---|---|"]
+    for name, exp in sorted(expected.items()):
+        outcome = f"ok, {exp['count']} strokes" if exp["outcome"] == "ok" else f"error `{exp['code']}`"
+        lines.append(f"| `{name}` | {outcome} |")
+    (HERE / "EXPECTED.md").write_text("\n".join(lines) + "\n")
+    print(f"wrote {len(valid)} valid and {len(invalid)} invalid files")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
