@@ -113,6 +113,6 @@ class Mapper:
         bad = ~np.isfinite(rounded) | (rounded < info.min) | (rounded > info.max)
         if bad.any():
             i = int(np.argmax(bad))
-            raise StrokeError("value", f"stroke {self.offset + i}: {name} = {value[i]!r} does not fit the "
+            raise StrokeError("value", f"stroke {self.offset + i}: {name} = {float(value[i])!r} does not fit the "
                                        f"column's type {typ}")
         return rounded.astype(TYPES[typ])

@@ -266,6 +266,8 @@ class TextWriter:
 def read_header(src) -> Header:
     """Parse the header lines of a text member from ``src``."""
     first = src.readline(MAX_LINE)
+    if not first.endswith(b"\n"):
+        raise StrokeError("truncated", "stream ends inside its first line", src.name)
     m = _VERSION_RE.match(first.rstrip(b"\n"))
     if not m:
         raise StrokeError("header", f"first line {first[:40]!r} is not '#strokes MAJOR.MINOR'", src.name)
@@ -501,12 +503,13 @@ def iter_chunks(src, header: Header, first_line: int, *, validate: bool = True):
         src.unread(rest)
         if end is not None:
             line = src.readline(MAX_LINE)
+            if not line.endswith(b"\n"):
+                raise StrokeError("truncated", f"line {lineno}: stream ends inside the line after the data "
+                                               "(no complete '#end')", src.name)
             m = _END_RE.match(line.rstrip(b"\n"))
             if not m:
                 raise StrokeError("syntax", f"line {lineno}: {line[:40].decode(errors='replace').rstrip()!r}: "
                                             "only '#end' may follow the data", src.name)
-            if not line.endswith(b"\n"):
-                raise StrokeError("truncated", f"line {lineno}: stream ends inside the '#end' line", src.name)
             if m.group(1) is not None and int(m.group(1)) != total:
                 raise StrokeError("count", f"line {lineno}: '#end {int(m.group(1))}' but the stream holds "
                                            f"{total} strokes (write a bare '#end' after filtering lines by hand)",

@@ -24,6 +24,16 @@ EXIT_OK, EXIT_DATA, EXIT_USAGE, EXIT_PIPE, EXIT_INTERRUPT = 0, 1, 2, 141, 130
 CONTEXT = {"help_option_names": ["-h", "--help"], "max_content_width": 100}
 
 
+class StrokesCommand(click.Command):
+    """A click command that remembers its arguments, for the header's history."""
+
+    def make_context(self, info_name, args, parent=None, **extra):
+        argv = list(args)
+        ctx = super().make_context(info_name, args, parent=parent, **extra)
+        ctx.meta["strokefmt.argv"] = argv
+        return ctx
+
+
 def tool(name: str, *, examples: str):
     """Make ``func`` a strokes-* command with --version, -v and error handling.
 
@@ -52,7 +62,7 @@ def tool(name: str, *, examples: str):
                 _fail(name, f"{where}{exc.strerror or exc}", EXIT_DATA, verbose)
 
         epilog = "\b\nExamples:\n" + "\n".join("  " + line for line in examples.strip().splitlines())
-        command = click.command(name, context_settings=CONTEXT, epilog=epilog)(run)
+        command = click.command(name, cls=StrokesCommand, context_settings=CONTEXT, epilog=epilog)(run)
         command = click.option("-v", "--verbose", is_flag=True, help="Show a traceback on errors.")(command)
         command = click.version_option(__version__, "--version", prog_name=name,
                                        message="%(prog)s (strokefmt) %(version)s")(command)
@@ -123,7 +133,9 @@ def read_whole(path: str):
 
 def history_line(name: str) -> str:
     """The command line that is running, for the header's history."""
-    return " ".join([name, *(shlex.quote(a) for a in sys.argv[1:])])
+    ctx = click.get_current_context(silent=True)
+    argv = ctx.meta.get("strokefmt.argv", sys.argv[1:]) if ctx is not None else sys.argv[1:]
+    return " ".join([name, *(shlex.quote(a) for a in argv)])
 
 
 class Output:

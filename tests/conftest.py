@@ -1,0 +1,50 @@
+"""Shared helpers: small paintings built with numpy and a fixed seed."""
+
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from strokefmt import Header, Painting
+from strokefmt.schema import default_columns
+
+ROOT = Path(__file__).resolve().parents[1]
+BIN = Path(sys.executable).parent
+
+
+def make_painting(n=50, seed=0, width=640, height=400, extra=(), **header_fields):
+    """A painting of ``n`` random, valid strokes."""
+    header = Header(columns=default_columns(extra), width=width, height=height, **header_fields)
+    header.validate()
+    rng = np.random.default_rng(seed)
+    s = np.zeros(n, header.dtype)
+    s["x"] = rng.uniform(0, width, n)
+    s["y"] = rng.uniform(0, height, n)
+    for c in "rgb":
+        s[c] = rng.random(n)
+    s["a"] = rng.uniform(0.5, 1, n)
+    s["size"] = rng.uniform(1, 30, n)
+    s["direction"] = rng.uniform(0, 360, n)
+    s["shape"] = rng.integers(0, 4, n)
+    for name in extra:
+        s[name] = rng.integers(0, 3, n) if s.dtype[name].kind in "iu" else rng.random(n)
+    return Painting(header, s)
+
+
+@pytest.fixture
+def painting():
+    return make_painting()
+
+
+def tool_path(name):
+    return str(BIN / name)
+
+
+@pytest.fixture
+def env():
+    """Environment for subprocesses: the venv's tools first on PATH."""
+    e = dict(os.environ)
+    e["PATH"] = f"{BIN}{os.pathsep}{e.get('PATH', '')}"
+    return e
