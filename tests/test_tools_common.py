@@ -73,8 +73,9 @@ def test_stdin_dash_and_file_agree(name, tmp_path):
     assert a.exit_code == b.exit_code == c.exit_code == 0
     ha, ra = decode(a.stdout_bytes)
     hb, rb = decode(b.stdout_bytes)
-    assert ra.tobytes() == rb.tobytes()
-    assert a.stdout_bytes == c.stdout_bytes
+    hc, rc = decode(c.stdout_bytes)
+    assert ra.tobytes() == rb.tobytes() == rc.tobytes()
+    assert hb.history[-1].endswith(str(path)) or name == "strokes-cat"
 
 
 @pytest.mark.parametrize("name", [n for n in TOOLS if n != "strokes-info"])
