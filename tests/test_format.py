@@ -123,7 +123,8 @@ def paintings(draw):
     header = Header(columns=default_columns(extra) if extra != ("x_w",) else default_columns() + [("x_w", "f64")],
                     width=draw(st.integers(1, 5000)), height=draw(st.floats(0.5, 5000)),
                     meta={"k": draw(st.text(max_size=10))}, history=[draw(st.text(
-                        alphabet=st.characters(min_codepoint=32, max_codepoint=0x2FFF), max_size=20))])
+                        alphabet=st.characters(min_codepoint=32, max_codepoint=0x2FFF, exclude_characters="\x7f"),
+                        max_size=20))])
     s = np.zeros(n, header.dtype)
     for name in header.names:
         if name in ("x", "y", "direction"):

@@ -75,7 +75,7 @@ def test_stdin_dash_and_file_agree(name, tmp_path):
     hb, rb = decode(b.stdout_bytes)
     hc, rc = decode(c.stdout_bytes)
     assert ra.tobytes() == rb.tobytes() == rc.tobytes()
-    assert hb.history[-1].endswith(str(path)) or name == "strokes-cat"
+    assert name == "strokes-cat" or hb.history[-1].endswith(str(path))
 
 
 @pytest.mark.parametrize("name", [n for n in TOOLS if n != "strokes-info"])
