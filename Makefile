@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
 OUT    ?= out
 
-.PHONY: all test demo bench conformance clean
+.PHONY: all test demo bench fuzz conformance clean
 
 all: test
 
@@ -32,6 +32,13 @@ demo: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) bench/run.py
+
+# Fuzz the readers for FUZZ_SECONDS (atheris is installed here, not as a test extra).
+FUZZ_SECONDS ?= 60
+fuzz: $(STAMP)
+	$(PY) -m pip install --quiet atheris
+	mkdir -p $(OUT)/fuzz-corpus
+	$(PY) tests/fuzz/fuzz_reader.py $(OUT)/fuzz-corpus -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=1024
 
 # Regenerate the conformance files that are not gold (gold/ is never regenerated).
 conformance: $(STAMP)

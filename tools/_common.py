@@ -10,6 +10,7 @@ from __future__ import annotations
 import functools
 import os
 import shlex
+import signal
 import sys
 import traceback
 
@@ -47,6 +48,7 @@ def tool(name: str, *, examples: str):
     def decorate(func):
         @functools.wraps(func)
         def run(*args, verbose: bool = False, **kwargs):
+            signal.signal(signal.SIGTERM, _terminated)
             try:
                 return func(*args, **kwargs)
             except StrokeError as exc:
@@ -68,6 +70,11 @@ def tool(name: str, *, examples: str):
                                        message="%(prog)s (strokefmt) %(version)s")(command)
         return command
     return decorate
+
+
+def _terminated(signum, frame):
+    # Unwind (so a partial -o file is removed), then exit as a killed process would.
+    raise SystemExit(128 + signum)
 
 
 def _fail(name: str, message: str, status: int, verbose: bool):
