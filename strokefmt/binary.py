@@ -98,6 +98,22 @@ def iter_chunks(src, header: Header, *, validate: bool = True):
                                          "the data do not match the header's record size", src.name)
 
 
+class WriteAll:
+    """Write everything given, also to unbuffered files that may write less
+    (``python -u`` makes stdout a raw file)."""
+
+    def __init__(self, out):
+        self.out = out
+
+    def write(self, data) -> None:
+        view = memoryview(data).cast("B")
+        while view:
+            n = self.out.write(view)
+            if n is None or n >= len(view):
+                return
+            view = view[n:]
+
+
 class BinaryWriter:
     """Write one binary member: header first, chunks as they come, end marker.
 
@@ -109,7 +125,7 @@ class BinaryWriter:
 
     def __init__(self, out, header: Header):
         header.validate()
-        self.out = out
+        self.out = WriteAll(out)
         self.header = header
         self.dtype = header.dtype
         self.count = 0
@@ -117,7 +133,7 @@ class BinaryWriter:
         body = header.to_json_bytes()
         if len(body) > MAX_HEADER_BYTES:
             raise StrokeError("limit", f"header of {len(body)} bytes exceeds the limit of {MAX_HEADER_BYTES}")
-        out.write(PREFIX.pack(MAGIC, FORMAT_MAJOR, header.minor, len(body)) + body)
+        self.out.write(PREFIX.pack(MAGIC, FORMAT_MAJOR, header.minor, len(body)) + body)
 
     def write(self, records: np.ndarray) -> None:
         """Append strokes; ``records`` must have the header's dtype."""

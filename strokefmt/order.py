@@ -6,6 +6,7 @@ import numpy as np
 
 from .colour import hue, luminance
 from .errors import StrokeError
+from .rows import take
 
 #: Named keys beyond plain column names (README, strokes-sort).
 KEYS = ("position", "color", "colour", "luminance", "hue")
@@ -79,8 +80,42 @@ def sort_strokes(painting, keys, *, reverse: bool = False):
         arrays.extend(k if isinstance(k, tuple) else (k,))
     if len(painting.strokes) == 0:
         return painting
+    if len(arrays) == 1:
+        order = stable_argsort(np.asarray(arrays[0]), reverse=reverse)
+    else:
+        if reverse:
+            arrays = [-np.asarray(a, np.float64) for a in arrays]
+        order = np.lexsort(arrays)
+    return Painting(painting.header, take(painting.strokes, order))
+
+
+def _sortable_u32(key: np.ndarray) -> np.ndarray | None:
+    """Map a 32-bit key to uint32 preserving order, or None for wider keys."""
+    if key.dtype == np.float32:
+        u = (key + np.float32(0.0)).view(np.uint32)  # -0.0 + 0.0 is +0.0: the two zeros sort as equal
+        # negative floats: flip all bits; positive: flip the sign bit
+        return np.where(u >> 31, ~u, u | np.uint32(0x80000000))
+    if key.dtype.kind == "u" and key.dtype.itemsize <= 4:
+        return key.astype(np.uint32)
+    if key.dtype.kind == "i" and key.dtype.itemsize <= 4:
+        return (key.astype(np.int64) + 2 ** 31).astype(np.uint32)
+    return None
+
+
+def stable_argsort(key: np.ndarray, *, reverse: bool = False) -> np.ndarray:
+    """Indices that sort ``key`` stably (equal keys keep their order).
+
+    32-bit keys are packed with their index into one uint64 and sorted with
+    numpy's unstable (and faster) sort: all packed keys differ, so the result
+    is the stable order.  Wider keys use numpy's stable sort.
+    """
+    u = _sortable_u32(key)
+    n = len(key)
+    if u is None or n >= 2 ** 32:
+        k = -key.astype(np.float64) if reverse else key
+        return np.argsort(k, kind="stable")
     if reverse:
-        arrays = [-np.asarray(a, np.float64) if np.asarray(a).dtype.kind != "u" else
-                  -np.asarray(a).astype(np.float64) for a in arrays]
-    order = np.lexsort(arrays) if len(arrays) > 1 else np.argsort(arrays[0], kind="stable")
-    return Painting(painting.header, painting.strokes[order])
+        u = ~u
+    packed = (u.astype(np.uint64) << np.uint64(32)) | np.arange(n, dtype=np.uint64)
+    packed.sort()
+    return (packed & np.uint64(0xFFFFFFFF)).astype(np.intp)

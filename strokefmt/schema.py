@@ -379,31 +379,33 @@ def check_values(records: np.ndarray, header: Header, offset: int = 0) -> None:
     colour_bounds = COLOUR_BOUNDS[header.colorspace]
     for name, typ in header.columns:
         col = records[name]
-        if typ in FLOAT_TYPES:
-            finite = np.isfinite(col)
-            if not finite.all():
-                i = int(np.argmin(finite))
-                k = offset + i
-                raise StrokeError("value", f"stroke {k}: {name} is {col[i].item()!r}; values must be finite",
-                                  stroke=k)
-        spec = STANDARD_COLUMNS.get(name)
-        if name in colour_bounds:
-            spec = ColumnSpec("f32", "colour", "", *colour_bounds[name])
         if name == "shape":
-            bad = col >= len(header.brushes)
-            if bad.any():
-                i = int(np.argmax(bad))
+            if int(col.max()) >= len(header.brushes):
+                i = int(np.argmax(col >= len(header.brushes)))
                 raise StrokeError("shape", f"stroke {offset + i}: shape index {int(col[i])} is outside the brush "
                                            f"table ({len(header.brushes)} brushes)", stroke=offset + i)
-        elif spec is not None and (spec.low is not None or spec.high is not None):
+            continue
+        spec = STANDARD_COLUMNS.get(name)
+        low, high = (spec.low, spec.high) if spec is not None else (None, None)
+        if name in colour_bounds:
+            low, high = colour_bounds[name]
+        is_float = typ in FLOAT_TYPES
+        if not is_float and low is None and high is None:
+            continue
+        # min and max propagate NaN, so two reductions check finiteness and range at once
+        lo, hi = col.min(), col.max()
+        if is_float and not (np.isfinite(lo) and np.isfinite(hi)):
+            i = int(np.argmin(np.isfinite(col)))
+            raise StrokeError("value", f"stroke {offset + i}: {name} is {col[i].item()!r}; values must be finite",
+                              stroke=offset + i)
+        if (low is not None and lo < low) or (high is not None and hi > high):
             bad = np.zeros(len(col), bool)
-            if spec.low is not None:
-                bad |= col < spec.low
-            if spec.high is not None:
-                bad |= col > spec.high
-            if bad.any():
-                i = int(np.argmax(bad))
-                rng = (f"[{spec.low:g}, {spec.high:g}]" if spec.high is not None and spec.low is not None
-                       else f">= {spec.low:g}" if spec.low is not None else f"<= {spec.high:g}")
-                raise StrokeError("value", f"stroke {offset + i}: {name} is {col[i].item()!r}; it must be {rng}",
-                                  stroke=offset + i)
+            if low is not None:
+                bad |= col < low
+            if high is not None:
+                bad |= col > high
+            i = int(np.argmax(bad))
+            rng = (f"[{low:g}, {high:g}]" if high is not None and low is not None
+                   else f">= {low:g}" if low is not None else f"<= {high:g}")
+            raise StrokeError("value", f"stroke {offset + i}: {name} is {col[i].item()!r}; it must be {rng}",
+                              stroke=offset + i)

@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from .errors import StrokeError
+from .rows import compress
 from .expr import Environment, Expression, Generators, broadcast, parse_assignment
 from .schema import FLOAT_TYPES, TYPES, check_values, default_type
 
@@ -35,7 +36,7 @@ class Selector:
         self.offset += len(records)
         value = broadcast(self.expression.evaluate(env), len(records))
         mask = value if value.dtype == bool else value != 0
-        return records[mask]
+        return compress(records, mask)
 
 
 class Mapper:

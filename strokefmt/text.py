@@ -25,6 +25,7 @@ import re
 
 import numpy as np
 
+from .binary import WriteAll
 from .errors import StrokeError
 from .schema import (FLOAT_TYPES, FORMAT_MAJOR, FORMAT_MINOR, STANDARD_BRUSHES, TYPES, Brush, Header,
                      canonical_json, check_values, default_type)
@@ -244,11 +245,11 @@ class TextWriter:
 
     def __init__(self, out, header: Header):
         header.validate()
-        self.out = out
+        self.out = WriteAll(out)
         self.header = header
         self.dtype = header.dtype
         self.count = 0
-        out.write(format_header(header).encode("utf-8"))
+        self.out.write(format_header(header).encode("utf-8"))
 
     def write(self, records: np.ndarray) -> None:
         if records.dtype != self.dtype:

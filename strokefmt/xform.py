@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import StrokeError
+from .rows import compress
 from .schema import tidy_number
 
 _XS = ("x", "xa", "xb", "xc")
@@ -133,7 +134,7 @@ def transform(painting, t: Transform):
         half = s["size"].astype(np.float64) / 2.0
         keep = ((s["x"] + half >= x0) & (s["x"] - half <= x0 + w)
                 & (s["y"] + half >= y0) & (s["y"] - half <= y0 + h))
-        s = s[keep]
+        s = compress(s, keep)
         for n in xs:
             s[n] = s[n] - x0
         for n in ys:

@@ -75,3 +75,19 @@ def test_unknown_key():
     result = CliRunner().invoke(main, ["--by", "weight"], input=encode(p.header, p.strokes))
     assert result.exit_code == 2
     assert "cannot sort by 'weight'" in result.stderr
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64, np.uint8, np.uint16, np.int32, np.int64])
+@pytest.mark.parametrize("reverse", [False, True])
+def test_stable_argsort_matches_numpy(dtype, reverse):
+    from strokefmt.order import stable_argsort
+    rng = np.random.default_rng(2)
+    if np.dtype(dtype).kind == "f":
+        key = np.round(rng.normal(0, 10, 5000), 1).astype(dtype)
+        key[:3] = [-0.0, 0.0, -0.0]
+    else:
+        info = np.iinfo(dtype)
+        key = rng.integers(max(info.min, -50), min(info.max, 50), 5000).astype(dtype)
+    expected = np.argsort(-key.astype(np.float64) if reverse else key, kind="stable")
+    got = stable_argsort(key, reverse=reverse)
+    assert np.array_equal(got, expected)
