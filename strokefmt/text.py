@@ -19,9 +19,12 @@ byte-identical.
 
 from __future__ import annotations
 
+import collections
 import json
 import math
+import os
 import re
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -119,56 +122,115 @@ def _roundtrips(x, e, p, target):
     return (m / scale).astype(np.float32) == target
 
 
-def parse_numbers(tokens: np.ndarray, dtype) -> np.ndarray:
-    """Parse a column of byte-string tokens into ``dtype``, exactly.
+_SPACE = np.zeros(256, bool)
+_SPACE[[9, 10, 13, 32]] = True
+_POW10 = 10.0 ** np.arange(23)
 
-    Plain decimals (``-?digits[.digits]``, at most 15 digits) are parsed
-    vectorized: the digits make an exact integer ``m`` and the value is
-    ``m / 10**f``, one correctly rounded division, which is the float64 a
-    correctly rounding ``strtod`` gives; the cast to float32 then matches
-    what the writer checked (:func:`float32_precisions`).  Anything else
-    (exponents, ``inf``) goes to numpy's own parser.
+
+def tokenize(buf: np.ndarray):
+    """Start and end offsets of the white-space separated tokens of ``buf`` (uint8)."""
+    space = _SPACE[buf]
+    edge = np.diff(np.concatenate(([True], space, [True])).view(np.int8))
+    return np.flatnonzero(edge == -1), np.flatnonzero(edge == 1)
+
+
+def parse_decimals(buf: np.ndarray, starts: np.ndarray, ends: np.ndarray):
+    """Values of plain decimal tokens, computed exactly without Python floats.
+
+    A token ``-?digits[.digits]`` with at most 15 digits is the integer ``m``
+    of its digits over ``10**f`` (``f`` digits after the point).  ``m`` is
+    summed from exact terms ``d * 10**k`` in float64 (every partial sum is an
+    integer below 2**53), and ``m / 10**f`` is one correctly rounded
+    division: the float64 a correctly rounding ``strtod`` gives, which the
+    writer's precision check (:func:`float32_precisions`) relies on.
+
+    Returns
+    -------
+    values : float64 array, one per token
+    plain : bool array, which tokens were of that form (the others need
+        another parser: exponents, ``inf``, names, long integers)
+    fraction : bool array, which plain tokens had a decimal point
+    """
+    n = len(starts)
+    if n == 0:
+        return np.zeros(0), np.zeros(0, bool), np.zeros(0, bool)
+    # Work on the whole buffer: white space holds no digits, so sums from one token's start to the
+    # next token's start are sums over the token.
+    lo, hi = int(starts[0]), int(ends[-1])
+    chars = buf[lo:hi]
+    starts, ends = starts - lo, ends - lo
+    d = chars - np.uint8(48)
+    digit = d < 10
+    digits_so_far = np.cumsum(digit, dtype=np.int32)
+    total = digits_so_far[ends - 1]
+    before = np.zeros(n, np.int32)
+    before[1:] = total[:-1]
+    first = starts > 0
+    before[first] = digits_so_far[starts[first] - 1]
+    ndigits = total - before
+    # per char: digits of its token to its right (forward fill of the token's total)
+    step = np.zeros(len(chars), np.int32)
+    step[starts[1:]] = np.diff(total)
+    step[0] = total[0]
+    after = np.cumsum(step, dtype=np.int32)
+    after -= digits_so_far
+    np.minimum(after, 22, out=after)
+    np.maximum(after, 0, out=after)
+    terms = _POW10[after]
+    terms *= d
+    terms[~digit] = 0.0
+    m = np.add.reduceat(terms, starts)
+    # the points: few, so find their tokens by search rather than by a pass over every char
+    dots = np.flatnonzero(chars == 46)
+    token_of_dot = np.searchsorted(starts, dots, side="right") - 1
+    ndots = np.bincount(token_of_dot, minlength=n)
+    frac = np.zeros(n, np.int32)
+    frac[token_of_dot] = after[dots]
+    negative = chars[starts] == 45
+    lengths = ends - starts
+    plain = (ndigits + ndots + negative == lengths) & (ndots <= 1) & (ndigits >= 1) & (ndigits <= 15)
+    values = m / _POW10[frac]
+    np.negative(values, out=values, where=negative)
+    return values, plain, ndots == 1
+
+
+def parse_numbers(tokens: np.ndarray, dtype) -> np.ndarray:
+    """Parse an array of byte-string tokens into ``dtype``, exactly.
 
     Raises
     ------
     ValueError
-        If a token is not a number.
+        If a token is not a number (or, for an integer dtype, not an integer).
     """
     dtype = np.dtype(dtype)
-    n = len(tokens)
-    width = tokens.dtype.itemsize
-    if n == 0 or width > 17:
-        return tokens.astype(dtype)
-    b = np.ascontiguousarray(tokens).view(np.uint8).reshape(n, width)
-    digit = (b >= 48) & (b <= 57)
-    dot = b == 46
-    nul = b == 0
-    minus = b[:, 0] == 45
-    other = ~(digit | dot | nul)
-    other[:, 0] &= ~minus
-    after_dot = np.cumsum(dot, axis=1, dtype=np.int8)
-    ndigits = digit.sum(axis=1)
-    simple = (~other.any(axis=1) & (after_dot[:, -1] <= 1) & (ndigits >= 1) & (ndigits <= 15)
-              & ~(dot[:, 0] | (minus & dot[:, min(1, width - 1)])))
+    items = [bytes(t) for t in tokens]
+    buf = np.frombuffer(b" ".join(items) + b" ", np.uint8)
+    starts, ends = tokenize(buf)
+    if len(starts) != len(items):
+        raise ValueError("empty or blank token")
+    values, plain, fraction = parse_decimals(buf, starts, ends)
+    return _finish(values, plain, fraction, items, dtype)
+
+
+def _finish(values, plain, fraction, items, dtype: np.dtype) -> np.ndarray:
+    """Cast parsed values to ``dtype``, parsing the tokens that were not plain.
+
+    ``items`` gives the token bytes by index (a list, or a callable).
+    """
+    get = items if callable(items) else items.__getitem__
     if dtype.kind in "iu":
-        simple &= after_dot[:, -1] == 0
-    m = np.zeros(n, np.int64)
-    values = (b - 48).astype(np.int64)
-    for j in range(width):
-        d = digit[:, j]
-        m = np.where(d, m * 10 + values[:, j], m)
-    if dtype.kind in "iu":
-        out = np.where(minus, -m, m)
-    else:
-        frac = (digit & (after_dot > 0)).sum(axis=1)
-        out = m / 10.0 ** frac
-        out = np.where(minus, -out, out)
-    out = out.astype(dtype) if dtype.kind == "f" else out
-    if not simple.all():
-        rest = ~simple
-        if dtype.kind in "iu":
-            out = out.astype(np.int64) if dtype != np.uint64 else out.astype(np.uint64)
-        out[rest] = tokens[rest].astype(out.dtype)
+        bad = fraction & plain
+        if bad.any():
+            raise ValueError(f"{get(int(np.argmax(bad)))!r} is not an integer")
+        safe = np.where(plain, values, 0.0)
+        out = safe.astype(np.int64) if dtype != np.uint64 else safe.astype(np.uint64)
+        for i in np.flatnonzero(~plain):
+            out[i] = int(get(i))
+        return out
+    out = values.astype(dtype)
+    rest = np.flatnonzero(~plain)
+    if len(rest):
+        out[rest] = np.array([float(get(i)) for i in rest], np.float64).astype(dtype)
     return out
 
 
@@ -390,31 +452,42 @@ class _DataParser:
         self.sorted_names = names[self.order]
 
     def parse(self, block: bytes, first_line: int) -> np.ndarray:
-        tokens = block.split()
-        nlines = block.count(b"\n")
-        if len(tokens) != nlines * self.ncols:
-            self._check_lines(block, first_line)
-        n = len(tokens) // self.ncols
-        table = np.array(tokens, dtype="S").reshape(n, self.ncols) if n else np.empty((0, self.ncols), "S1")
+        buf = np.frombuffer(block, np.uint8)
+        starts, ends = tokenize(buf)
+        newlines = np.flatnonzero(buf == 10)
+        per_line = np.bincount(np.searchsorted(newlines, starts), minlength=len(newlines) + 1)
+        if ((per_line != 0) & (per_line != self.ncols)).any():
+            i = int(np.argmax((per_line != 0) & (per_line != self.ncols)))
+            raise StrokeError("syntax", f"line {first_line + i}: {per_line[i]} values, the header names "
+                                        f"{self.ncols} columns", self.name)
+        n = len(starts) // self.ncols
+        values, plain, fraction = parse_decimals(buf, starts, ends)
         records = np.empty(n, self.dtype)
         for j, (name, typ) in enumerate(self.header.columns):
-            col = table[:, j]
+            sl = slice(j, None, self.ncols)
+            cs, ce = starts[sl], ends[sl]
+
+            def token(i, cs=cs, ce=ce):
+                return block[cs[i]:ce[i]]
+            if name == "shape":
+                col = np.array([block[a:b] for a, b in zip(cs.tolist(), ce.tolist())], dtype="S")
+                records[name] = self._shapes(col, block, first_line)
+                continue
             try:
-                if name == "shape":
-                    records[name] = self._shapes(col, block, first_line)
-                elif typ in FLOAT_TYPES:
-                    records[name] = parse_numbers(col, TYPES[typ])
+                if typ in FLOAT_TYPES:
+                    records[name] = _finish(values[sl], plain[sl], fraction[sl], token, np.dtype(TYPES[typ]))
                 else:
-                    wide = parse_numbers(col, np.int64 if typ != "u64" else np.uint64)
+                    wide = _finish(values[sl], plain[sl], fraction[sl], token,
+                                   np.dtype(np.int64 if typ != "u64" else np.uint64))
                     info = np.iinfo(TYPES[typ])
                     bad = (wide < info.min) | (wide > info.max)
                     if bad.any():
                         i = int(np.argmax(bad))
                         raise StrokeError("value", f"line {self._line_of(block, first_line, i)}: {name} = "
-                                                   f"{col[i].decode()} does not fit {typ}", self.name)
+                                                   f"{token(i).decode()} does not fit {typ}", self.name)
                     records[name] = wide
-            except ValueError:
-                self._bad_token(table, j, typ, block, first_line)
+            except (ValueError, OverflowError):
+                self._bad_token([token(i) for i in range(n)], j, typ, block, first_line)
         return records
 
     def _shapes(self, col, block, first_line):
@@ -428,10 +501,10 @@ class _DataParser:
                                        f"({', '.join(self.header.brush_names)})", self.name)
         return self.order[pos]
 
-    def _bad_token(self, table, j, typ, block, first_line):
+    def _bad_token(self, tokens, j, typ, block, first_line):
         name = self.header.columns[j][0]
         conv = float if typ in FLOAT_TYPES else int
-        for i, token in enumerate(table[:, j]):
+        for i, token in enumerate(tokens):
             try:
                 conv(token)
             except ValueError:
@@ -450,19 +523,11 @@ class _DataParser:
                     return lineno
         return first_line
 
-    def _check_lines(self, block, first_line):
-        for lineno, line in enumerate(block.split(b"\n")[:-1], first_line):
-            words = len(line.split())
-            if words and words != self.ncols:
-                raise StrokeError("syntax", f"line {lineno}: {words} values, the header names {self.ncols} "
-                                            "columns", self.name)
 
-
-def iter_chunks(src, header: Header, first_line: int, *, validate: bool = True):
-    """Yield record arrays of one text member, then check its ``#end`` line."""
-    parser = _DataParser(header, src.name)
+def _frames(src, first_line: int):
+    """Yield ``(data, lineno)``: blocks of whole data lines and the number of
+    their first line; return ``(declared count or None, lineno)`` at ``#end``."""
     lineno = first_line + 1
-    total = 0
     while True:
         block = src.read_block(BLOCK)
         if not block:
@@ -489,18 +554,8 @@ def iter_chunks(src, header: Header, first_line: int, *, validate: bool = True):
                 continue
             data, rest = block[:cut], block[cut:]
         if data:
-            records = parser.parse(data, lineno)
-            if validate:
-                try:
-                    check_values(records, header, total)
-                except StrokeError as exc:
-                    line = parser._line_of(data, lineno, exc.stroke - total)
-                    raise StrokeError(exc.code, f"line {line}: {exc.message.split(': ', 1)[1]}", src.name,
-                                      stroke=exc.stroke) from None
-            total += len(records)
+            yield data, lineno
             lineno += data.count(b"\n")
-            if len(records):
-                yield records
         src.unread(rest)
         if end is not None:
             line = src.readline(MAX_LINE)
@@ -511,8 +566,70 @@ def iter_chunks(src, header: Header, first_line: int, *, validate: bool = True):
             if not m:
                 raise StrokeError("syntax", f"line {lineno}: {line[:40].decode(errors='replace').rstrip()!r}: "
                                             "only '#end' may follow the data", src.name)
-            if m.group(1) is not None and int(m.group(1)) != total:
-                raise StrokeError("count", f"line {lineno}: '#end {int(m.group(1))}' but the stream holds "
-                                           f"{total} strokes (write a bare '#end' after filtering lines by hand)",
-                                  src.name)
-            return
+            return (None if m.group(1) is None else int(m.group(1))), lineno
+
+
+#: Blocks parsed at once: numpy releases the GIL in its loops, so two threads
+#: use both cores of a small machine.
+PARSE_THREADS = max(1, min(2, os.cpu_count() or 1))
+
+
+def _result(future, offset: int):
+    try:
+        return future.result()
+    except StrokeError as exc:
+        if exc.stroke is not None:
+            exc.stroke += offset  # the worker counted from its block's first stroke
+        raise
+
+
+def iter_chunks(src, header: Header, first_line: int, *, validate: bool = True):
+    """Yield record arrays of one text member, then check its ``#end`` line.
+
+    Blocks are framed in order by this thread and parsed by a small pool;
+    results and errors come back in stream order.
+    """
+    parser = _DataParser(header, src.name)
+
+    def parse(data, lineno):
+        records = parser.parse(data, lineno)
+        if validate:
+            try:
+                check_values(records, header, 0)
+            except StrokeError as exc:
+                line = parser._line_of(data, lineno, exc.stroke)
+                raise StrokeError(exc.code, f"line {line}: {exc.message.split(': ', 1)[1]}", src.name,
+                                  stroke=exc.stroke) from None
+        return records
+
+    frames = _frames(src, first_line)
+    total = 0
+    pending = collections.deque()
+    ending = framing_error = None
+    with ThreadPoolExecutor(max_workers=PARSE_THREADS) as pool:
+        while True:
+            try:
+                data, lineno = next(frames)
+            except StopIteration as stop:
+                ending = stop.value
+                break
+            except StrokeError as exc:
+                framing_error = exc  # reported after the blocks before it, in stream order
+                break
+            pending.append(pool.submit(parse, data, lineno))
+            while len(pending) > PARSE_THREADS:
+                records = _result(pending.popleft(), total)
+                total += len(records)
+                if len(records):
+                    yield records
+        while pending:
+            records = _result(pending.popleft(), total)
+            total += len(records)
+            if len(records):
+                yield records
+    if framing_error is not None:
+        raise framing_error
+    declared, lineno = ending
+    if declared is not None and declared != total:
+        raise StrokeError("count", f"line {lineno}: '#end {declared}' but the stream holds {total} strokes "
+                                   "(write a bare '#end' after filtering lines by hand)", src.name)
