@@ -70,9 +70,10 @@ class Noiser:
             return rng.normal(0.0, amount, n)
         return rng.uniform(-amount, amount, n)
 
-    def __call__(self, records: np.ndarray) -> np.ndarray:
+    def __call__(self, records: np.ndarray, *, in_place: bool = False) -> np.ndarray:
+        """Noisy strokes; with ``in_place`` the given array is changed and returned."""
         a, n = self.amounts, len(records)
-        out = records.copy()
+        out = records if in_place else records.copy()
         if a.position:
             out["x"] = records["x"] + self._draw("x", n, a.position)
             out["y"] = records["y"] + self._draw("y", n, a.position)

@@ -409,3 +409,4 @@ def check_values(records: np.ndarray, header: Header, offset: int = 0) -> None:
                    else f">= {low:g}" if low is not None else f"<= {high:g}")
             raise StrokeError("value", f"stroke {offset + i}: {name} is {col[i].item()!r}; it must be {rng}",
                               stroke=offset + i)
+

@@ -42,4 +42,4 @@ def main(input, position, color, alpha, size, direction, distribution, seed, out
     with Output(output, binary=not as_text) as f:
         with StrokeWriter(f, header, text=as_text) as writer:
             for chunk in reader:
-                writer.write(noiser(chunk))
+                writer.write(noiser(chunk, in_place=True))
