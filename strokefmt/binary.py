@@ -114,7 +114,23 @@ class WriteAll:
             view = view[n:]
 
 
-class BinaryWriter:
+class MemberWriter:
+    """What both encodings' writers share: the validated header, the record
+    dtype every write must have, and the count of strokes written."""
+
+    def __init__(self, out, header: Header):
+        header.validate()
+        self.out = WriteAll(out)
+        self.header = header
+        self.dtype = header.dtype
+        self.count = 0
+
+    def check(self, records: np.ndarray) -> None:
+        if records.dtype != self.dtype:
+            raise StrokeError("usage", f"records have dtype {records.dtype}, the header says {self.dtype}")
+
+
+class BinaryWriter(MemberWriter):
     """Write one binary member: header first, chunks as they come, end marker.
 
     Parameters
@@ -124,11 +140,7 @@ class BinaryWriter:
     """
 
     def __init__(self, out, header: Header):
-        header.validate()
-        self.out = WriteAll(out)
-        self.header = header
-        self.dtype = header.dtype
-        self.count = 0
+        super().__init__(out, header)
         self.chunk = max(1, min(65536 * 4, TARGET_CHUNK_BYTES // self.dtype.itemsize))
         body = header.to_json_bytes()
         if len(body) > MAX_HEADER_BYTES:
@@ -137,8 +149,7 @@ class BinaryWriter:
 
     def write(self, records: np.ndarray) -> None:
         """Append strokes; ``records`` must have the header's dtype."""
-        if records.dtype != self.dtype:
-            raise StrokeError("usage", f"records have dtype {records.dtype}, the header says {self.dtype}")
+        self.check(records)
         for start in range(0, len(records), self.chunk):
             part = np.ascontiguousarray(records[start:start + self.chunk])
             self.out.write(DATA + COUNT.pack(len(part)))

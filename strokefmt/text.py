@@ -28,7 +28,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-from .binary import WriteAll
+from .binary import MemberWriter
 from .errors import StrokeError
 from .schema import (FLOAT_TYPES, FORMAT_MAJOR, FORMAT_MINOR, STANDARD_BRUSHES, TYPES, Brush, Header,
                      canonical_json, check_values, default_type)
@@ -302,20 +302,15 @@ def _num(value) -> str:
     return canonical_json(value)
 
 
-class TextWriter:
+class TextWriter(MemberWriter):
     """Write one text member: header, data lines, ``#end N``."""
 
     def __init__(self, out, header: Header):
-        header.validate()
-        self.out = WriteAll(out)
-        self.header = header
-        self.dtype = header.dtype
-        self.count = 0
+        super().__init__(out, header)
         self.out.write(format_header(header).encode("utf-8"))
 
     def write(self, records: np.ndarray) -> None:
-        if records.dtype != self.dtype:
-            raise StrokeError("usage", f"records have dtype {records.dtype}, the header says {self.dtype}")
+        self.check(records)
         for start in range(0, len(records), 65536):
             part = records[start:start + 65536]
             self.out.write(format_records(part, self.header).encode("ascii"))

@@ -197,6 +197,19 @@ def write_painting(painting, output: str, as_text: bool) -> None:
             writer.write(painting.strokes)
 
 
+def stream_through(name: str, reader, header, transform, output: str, as_text: bool) -> None:
+    """Write ``transform(chunk)`` for every chunk of ``reader`` under ``header``
+    (with this command appended to its history): the body of a streaming tool."""
+    from strokefmt.stream import StrokeWriter
+
+    header = header.copy()
+    header.add_history(history_line(name))
+    with Output(output, binary=not as_text) as f:
+        with StrokeWriter(f, header, text=as_text) as writer:
+            for chunk in reader:
+                writer.write(transform(chunk))
+
+
 def parse_pair(text: str, what: str, sep: str = ",", count: int = 2):
     """Parse ``'A,B'`` (or ``'AxB'``) into floats, as a click error if bad."""
     parts = text.replace("x", ",").split(",") if sep == "x" else text.split(sep)

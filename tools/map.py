@@ -4,7 +4,7 @@ import re
 
 import click
 
-from ._common import Output, history_line, open_reader, output_option, seed_option, text_option, tool
+from ._common import open_reader, output_option, seed_option, stream_through, text_option, tool
 
 NAME = "strokes-map"
 _ASSIGNMENT = re.compile(r"^\s*[A-Za-z_][A-Za-z0-9_]*\s*=(?!=)")
@@ -31,7 +31,6 @@ def main(args, where, seed, output, as_text):
     language is strokes-select's.
     """
     from strokefmt.select import Mapper
-    from strokefmt.stream import StrokeWriter
 
     args = list(args)
     path = "-"
@@ -45,9 +44,4 @@ def main(args, where, seed, output, as_text):
         raise click.UsageError("give at least one assignment, e.g. 'size = size * 2'")
     reader = open_reader(path)
     mapper = Mapper(reader.header, args, where=where, seed=seed)
-    header = mapper.header.copy()
-    header.add_history(history_line(NAME))
-    with Output(output, binary=not as_text) as f:
-        with StrokeWriter(f, header, text=as_text) as writer:
-            for chunk in reader:
-                writer.write(mapper(chunk))
+    stream_through(NAME, reader, mapper.header, mapper, output, as_text)

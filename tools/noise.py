@@ -2,8 +2,7 @@
 
 import click
 
-from ._common import (Output, history_line, input_argument, open_reader, output_option, seed_option, text_option,
-                      tool)
+from ._common import input_argument, open_reader, output_option, seed_option, stream_through, text_option, tool
 
 NAME = "strokes-noise"
 
@@ -32,14 +31,8 @@ def main(input, position, color, alpha, size, direction, distribution, seed, out
     only on the seed and the stroke's place in the stream.
     """
     from strokefmt.noise import NoiseAmounts, Noiser
-    from strokefmt.stream import StrokeWriter
 
     reader = open_reader(input)
     noiser = Noiser(reader.header, NoiseAmounts(position, color, alpha, size, direction), seed=seed,
                     distribution=distribution)
-    header = reader.header.copy()
-    header.add_history(history_line(NAME))
-    with Output(output, binary=not as_text) as f:
-        with StrokeWriter(f, header, text=as_text) as writer:
-            for chunk in reader:
-                writer.write(noiser(chunk, in_place=True))
+    stream_through(NAME, reader, reader.header, lambda chunk: noiser(chunk, in_place=True), output, as_text)

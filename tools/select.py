@@ -2,8 +2,7 @@
 
 import click
 
-from ._common import (Output, history_line, input_argument, open_reader, output_option, seed_option, text_option,
-                      tool)
+from ._common import input_argument, open_reader, output_option, seed_option, stream_through, text_option, tool
 
 NAME = "strokes-select"
 
@@ -28,13 +27,7 @@ def main(expression, input, seed, output, as_text):
     and index name the canvas size and the stroke's place in the stream.
     """
     from strokefmt.select import Selector
-    from strokefmt.stream import StrokeWriter
 
     reader = open_reader(input)
     select = Selector(reader.header, expression, seed=seed)
-    header = reader.header.copy()
-    header.add_history(history_line(NAME))
-    with Output(output, binary=not as_text) as f:
-        with StrokeWriter(f, header, text=as_text) as writer:
-            for chunk in reader:
-                writer.write(select(chunk))
+    stream_through(NAME, reader, reader.header, select, output, as_text)
