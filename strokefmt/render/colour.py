@@ -1,0 +1,63 @@
+"""sRGB transfer functions (IEC 61966-2-1)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def srgb_to_linear(v):
+    """Decode sRGB values in [0, 1] to linear light."""
+    v = np.asarray(v, np.float32)
+    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4).astype(np.float32)
+
+
+def linear_to_srgb(v):
+    """Encode linear light in [0, 1] as sRGB."""
+    v = np.clip(np.asarray(v, np.float32), 0.0, 1.0)
+    return np.where(v <= 0.0031308, v * 12.92, 1.055 * v ** (1 / 2.4) - 0.055).astype(np.float32)
+
+
+def stroke_colours(header, strokes, *, blend: str = "linear") -> np.ndarray:
+    """(n, 4) straight-alpha colours in the blending space.
+
+    ``blend='linear'`` blends in linear light (physically right: a 50 %
+    black stroke over white looks mid-grey); ``'srgb'`` blends the encoded
+    values, as ordinary paint programs do.
+    """
+    rgb = np.stack([strokes["r"], strokes["g"], strokes["b"]], axis=1).astype(np.float32)
+    if header.colorspace == "lab":
+        rgb = lab_to_srgb(rgb)
+    elif header.colorspace == "linear-srgb":
+        rgb = linear_to_srgb(np.clip(rgb, 0, 1)) if blend == "srgb" else rgb
+        return np.concatenate([rgb, strokes["a"].astype(np.float32)[:, None]], axis=1)
+    if blend == "linear":
+        rgb = srgb_to_linear(np.clip(rgb, 0, 1))
+    return np.concatenate([rgb, strokes["a"].astype(np.float32)[:, None]], axis=1)
+
+
+def background_colour(header, override=None, *, blend: str = "linear") -> np.ndarray:
+    """The background wash as a premultiplied RGBA in the blending space."""
+    bg = np.array(override if override is not None else header.background, np.float32)
+    rgb = bg[:3]
+    if header.colorspace == "lab" and override is None:
+        rgb = lab_to_srgb(rgb[None])[0]
+    elif header.colorspace == "linear-srgb" and override is None:
+        rgb = linear_to_srgb(rgb) if blend == "srgb" else rgb
+        return np.concatenate([rgb * bg[3], bg[3:]]).astype(np.float32)
+    if blend == "linear":
+        rgb = srgb_to_linear(np.clip(rgb, 0, 1))
+    return np.concatenate([rgb * bg[3], bg[3:]]).astype(np.float32)
+
+
+def lab_to_srgb(lab: np.ndarray) -> np.ndarray:
+    """CIE L*a*b* (D65) to sRGB-encoded values, clipped to [0, 1]."""
+    lab = np.asarray(lab, np.float64)
+    fy = (lab[:, 0] + 16.0) / 116.0
+    fx = fy + lab[:, 1] / 500.0
+    fz = fy - lab[:, 2] / 200.0
+    def finv(t):
+        return np.where(t > 6 / 29, t ** 3, 3 * (6 / 29) ** 2 * (t - 4 / 29))
+    xyz = np.stack([0.95047 * finv(fx), finv(fy), 1.08883 * finv(fz)], axis=1)
+    m = np.array([[3.2404542, -1.5371385, -0.4985314], [-0.9692660, 1.8760108, 0.0415560],
+                  [0.0556434, -0.2040259, 1.0572252]])
+    return linear_to_srgb(np.clip(xyz @ m.T, 0, 1))

@@ -1,0 +1,132 @@
+"""Strokes in pixel space: where each one is, how big, which way, which brush.
+
+Conventions (spec/FORMAT.md, 1.1): ``size`` is the length along the
+direction; a stroke's width is ``size * sqrt((1 - F) / (1 + F))`` with
+``F`` the ``thinness`` column (Kasao Equation 1 gives F from the variances
+l1, l2 of a segment, whose axis ratio is sqrt(l2 / l1)); without that
+column the elongated brushes take ``F = DEFAULT_THINNESS`` (a 1:3 stroke).
+Direction theta runs along the pixel vector (cos theta, -sin theta).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import StrokeError
+
+CIRCLE, ELLIPSE, RECT, LINE, POINTS, POLYGON, CURVE, CONE, LEGACY, CURVED, TEXTURE = range(11)
+KINDS = {"circle": CIRCLE, "ellipse": ELLIPSE, "rect": RECT, "line": LINE, "points": POINTS,
+         "polygon": POLYGON, "curve": CURVE, "cone": CONE, "legacy": LEGACY, "curved": CURVED}
+PARTITION_KINDS = (CONE, LEGACY, CURVED)
+#: F giving a width of a third of the length: sqrt((1 - 0.8) / 1.8) = 1/3.
+DEFAULT_THINNESS = 0.8
+#: Width of the ``line`` brush, as a fraction of its length (at least one pixel).
+LINE_WIDTH = 1 / 12
+POLYGON_SIDES = 6
+POINTS_PER_STROKE = 9
+
+
+def brush_kinds(header, override: str | None = None):
+    """Per brush-table entry: (kind, parameter); parameter is sides or texture name.
+
+    Raises
+    ------
+    StrokeError
+        'shape' for a brush name the renderer does not know.
+    """
+    names = [override] * len(header.brushes) if override else header.brush_names
+    params = [{} if override else b.params for b in header.brushes]
+    out = []
+    for name, p in zip(names, params):
+        if name.startswith("texture:"):
+            out.append((TEXTURE, name[len("texture:"):], p.get("path")))
+        elif name in KINDS:
+            out.append((KINDS[name], int(p.get("sides", POLYGON_SIDES)), None))
+        else:
+            raise StrokeError("shape", f"unknown brush {name!r}: strokes-render draws "
+                                       f"{', '.join(KINDS)} and texture:NAME")
+    return out
+
+
+@dataclass
+class PixelStrokes:
+    """Stroke parameters in output pixels (arrays of one value per stroke)."""
+
+    cx: np.ndarray
+    cy: np.ndarray
+    length: np.ndarray
+    width: np.ndarray
+    ux: np.ndarray
+    uy: np.ndarray
+    colour: np.ndarray   # (n, 4) straight alpha, blending space
+    kind: np.ndarray
+    param: np.ndarray    # polygon sides, texture index
+    thinness: np.ndarray
+    bend: np.ndarray
+    parts: np.ndarray | None   # (n, 6) centroids of parts A, B, C in pixels, or None
+    index: np.ndarray    # stroke index in the painting (seeds the points brush)
+
+    def __len__(self):
+        return len(self.cx)
+
+    def select(self, mask):
+        sel = {k: (v[mask] if isinstance(v, np.ndarray) else v) for k, v in self.__dict__.items()}
+        return PixelStrokes(**sel)
+
+
+def to_pixels(strokes, sx: float, sy: float, colour, kinds, offset=(0.0, 0.0)) -> PixelStrokes:
+    """Map canvas strokes to pixel strokes: ``sx``, ``sy`` pixels per canvas unit.
+
+    ``offset`` is the canvas position of the image's top-left corner (for
+    rendering a region).
+    """
+    s = np.sqrt(sx * sy)
+    names = set(strokes.dtype.names)
+    theta = np.radians(strokes["direction"].astype(np.float64))
+    kind_table = np.array([k[0] for k in kinds], np.int32)
+    # polygons carry their number of sides, textures their brush-table index
+    param_table = np.array([k[1] if k[0] != TEXTURE else i for i, k in enumerate(kinds)], np.int32)
+    kind = kind_table[strokes["shape"]]
+    param = param_table[strokes["shape"]]
+    thin = (strokes["thinness"].astype(np.float64) if "thinness" in names
+            else np.full(len(strokes), DEFAULT_THINNESS))
+    thin = np.clip(thin, 0.0, 0.999)
+    length = strokes["size"].astype(np.float64) * s
+    width = length * np.sqrt((1 - thin) / (1 + thin))
+    width = np.where(kind == CIRCLE, length, width)
+    width = np.where(kind == LINE, np.maximum(length * LINE_WIDTH, 1.0), width)
+    parts = None
+    if {"xa", "ya", "xb", "yb", "xc", "yc"} <= names:
+        parts = np.stack([(strokes["xa"] - offset[0]) * sx, (strokes["ya"] - offset[1]) * sy,
+                          (strokes["xb"] - offset[0]) * sx, (strokes["yb"] - offset[1]) * sy,
+                          (strokes["xc"] - offset[0]) * sx, (strokes["yc"] - offset[1]) * sy], axis=1)
+    return PixelStrokes(
+        cx=(strokes["x"].astype(np.float64) - offset[0]) * sx,
+        cy=(strokes["y"].astype(np.float64) - offset[1]) * sy,
+        length=length, width=width, ux=np.cos(theta), uy=-np.sin(theta), colour=colour,
+        kind=kind, param=param, thinness=thin,
+        bend=strokes["bend"].astype(np.float64) if "bend" in names else np.ones(len(strokes)),
+        parts=parts, index=np.arange(len(strokes)),
+    )
+
+
+def extent(ps: PixelStrokes) -> np.ndarray:
+    """Radius around the centre that holds each stamp's footprint (pixels)."""
+    r = 0.5 * np.hypot(ps.length, ps.width)
+    r = np.where(ps.kind == CURVE, 0.5 * ps.length + 0.5 * ps.width + 0.25 * ps.length * np.abs(ps.bend), r)
+    return r + 1.0
+
+
+def points_offsets(index: np.ndarray, radius: np.ndarray):
+    """Offsets (n, k, 2) of the dots of the ``points`` brush: a fixed scatter
+    in the stroke's disc, the same for a stroke at every resolution."""
+    k = POINTS_PER_STROKE
+    golden = np.pi * (3 - np.sqrt(5))
+    i = np.arange(k)
+    rho = np.sqrt((i + 0.5) / k)
+    phase = (index.astype(np.float64) * 2.399963)[:, None]
+    ang = i * golden + phase
+    off = np.stack([np.cos(ang) * rho, np.sin(ang) * rho], axis=-1) * radius[:, None, None] * 0.85
+    return off
