@@ -18,17 +18,16 @@ $(STAMP): pyproject.toml
 test: $(STAMP)
 	$(PY) -m pytest -q -n 2 tests
 
-# Until strokes-render and img2strokes land (issues 3 and 4) the demo shows the
-# plumbing: a painting made, transformed and described, in both encodings.
+# Paints the built-in sample (scikit-image's astronaut) to out/demo.png, and shows the
+# same painting as Dirichlet domains (cones) and at twice the size.
 demo: $(STAMP)
 	mkdir -p $(OUT)
-	$(VENV)/bin/strokes-grid --canvas 640x400 --spacing 10 --shape rect --direction 45 --seed 1 \
-	  | $(VENV)/bin/strokes-noise --position 3 --direction 15 --seed 2 \
-	  | $(VENV)/bin/strokes-map 'r = clip(x / width, 0, 1)' 'g = clip(y / height, 0, 1)' 'b = 0.6' \
-	  | $(VENV)/bin/strokes-sort --by size -o $(OUT)/demo.strokes
-	$(VENV)/bin/strokes-cat --text $(OUT)/demo.strokes -o $(OUT)/demo.txt
-	$(VENV)/bin/strokes-info $(OUT)/demo.strokes
-	@echo "wrote $(OUT)/demo.strokes and $(OUT)/demo.txt (rendering to PNG arrives with strokes-render)"
+	$(VENV)/bin/img2strokes -o $(OUT)/demo.strokes
+	$(VENV)/bin/strokes-render $(OUT)/demo.strokes -o $(OUT)/demo.png
+	$(VENV)/bin/strokes-render $(OUT)/demo.strokes -o $(OUT)/demo-cones.png --brush cone
+	$(VENV)/bin/strokes-render $(OUT)/demo.strokes -o $(OUT)/demo-2x.png --scale 2
+	$(VENV)/bin/strokes-info $(OUT)/demo.strokes | head -3
+	@echo "wrote $(OUT)/demo.png, $(OUT)/demo-cones.png and $(OUT)/demo-2x.png"
 
 bench: $(STAMP)
 	$(PY) bench/run.py

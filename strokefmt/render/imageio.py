@@ -26,20 +26,43 @@ FORMATS = {
 DEPTHS = {"8": "uint8", "16": "uint16", "half": "half", "float": "float"}
 
 
+def image_size(path: str):
+    """(width, height) of an image file, without reading its pixels."""
+    import OpenImageIO as oiio
+
+    if not os.path.exists(path):
+        raise StrokeError("io", "no such file", path)
+    inp = oiio.ImageInput.open(path)
+    if inp is None:
+        raise StrokeError("io", f"cannot read image: {_oiio_error(oiio)}", path)
+    spec = inp.spec()
+    inp.close()
+    if spec.width < 1 or spec.height < 1:
+        raise StrokeError("io", "image is empty", path)
+    return spec.width, spec.height
+
+
+def _oiio_error(oiio) -> str:
+    message = (oiio.geterror() or "unknown or damaged format").strip().splitlines()
+    return message[0] if message else "unknown or damaged format"
+
+
 def read_image(path: str) -> np.ndarray:
     """(h, w, channels) float32 in [0, 1] for integer files, as stored for float files."""
     import OpenImageIO as oiio
 
+    if not os.path.exists(path):
+        raise StrokeError("io", "no such file", path)
     inp = oiio.ImageInput.open(path)
     if inp is None:
-        raise StrokeError("io", f"cannot read image: {oiio.geterror() or 'unknown format'}", path)
+        raise StrokeError("io", f"cannot read image: {_oiio_error(oiio)}", path)
     try:
         spec = inp.spec()
         data = inp.read_image(0, 0, 0, spec.nchannels, "float")
     finally:
         inp.close()
     if data is None:
-        raise StrokeError("io", f"cannot read image: {oiio.geterror()}", path)
+        raise StrokeError("io", f"cannot read image: {_oiio_error(oiio)}", path)
     data = np.asarray(data, np.float32)
     if data.ndim == 2:
         data = data[..., None]

@@ -1,0 +1,65 @@
+"""Spice for images (Haeberli's "Video-Sodium Glutamate"), applied before painting.
+
+All functions take and return float RGB images in [0, 1] (h, w, 3).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+
+#: Haeberli's luminance weights: lum = 0.3 r + 0.59 g + 0.11 b.
+LUMA = np.array([0.3, 0.59, 0.11], np.float32)
+
+
+def luminance(img: np.ndarray) -> np.ndarray:
+    return img @ LUMA
+
+
+def push_edges(img: np.ndarray, radius: float, amount: float) -> np.ndarray:
+    """Unsharp extrapolation: ``img + amount * (img - blur(img))``.
+
+    Haeberli's parameter is ``-amount``: 0 gives the original, 1 the blurred
+    image, negative values push edges.  A flat field is unchanged; a 3x3
+    kernel (radius 1) with amount 0.5 touches only the finest detail, and a
+    kernel wider than 20 pixels shades within 10 pixels of edges.
+    """
+    if amount == 0 or radius <= 0:
+        return img
+    blurred = ndimage.gaussian_filter(img, sigma=(radius / 2, radius / 2, 0), mode="nearest")
+    return np.clip(img + amount * (img - blurred), 0, 1)
+
+
+def saturate(img: np.ndarray, factor: float) -> np.ndarray:
+    """Extrapolate away from luminance: ``lum + factor * (img - lum)``.
+
+    Achromatic pixels stay as they are; colours grow more colourful at the
+    same luminance (before clipping).  1 leaves the image unchanged.
+    """
+    if factor == 1:
+        return img
+    lum = luminance(img)[..., None]
+    return np.clip(lum + factor * (img - lum), 0, 1)
+
+
+def add_noise(img: np.ndarray, amount: float, rng) -> np.ndarray:
+    """Gaussian noise of standard deviation ``amount`` on every channel."""
+    if amount <= 0:
+        return img
+    return np.clip(img + rng.normal(0, amount, img.shape).astype(np.float32), 0, 1)
+
+
+def quantize(img: np.ndarray, colours: int, rng) -> np.ndarray:
+    """Restrict the image to ``colours`` colours (k-means on a sample of pixels).
+
+    Impressionists' palettes held fewer than twelve colours; noise added
+    before quantizing hides the contours between them.
+    """
+    from scipy.cluster.vq import kmeans2, vq
+
+    pixels = img.reshape(-1, 3).astype(np.float64)
+    sample = pixels[rng.choice(len(pixels), size=min(len(pixels), 20000), replace=False)]
+    k = min(colours, len(np.unique(sample, axis=0)))
+    centroids, _ = kmeans2(sample, k, minit="++", seed=rng)
+    codes, _ = vq(pixels, centroids)
+    return centroids[codes].reshape(img.shape).astype(np.float32)

@@ -1,0 +1,121 @@
+"""img2strokes: paint an image into a stroke stream."""
+
+import click
+
+from ._common import history_line, output_option, parse_pair, text_option, tool, write_painting
+
+NAME = "img2strokes"
+
+
+def _colour(ctx, param, value):
+    if value is None:
+        return None
+    parts = value.split(",")
+    if len(parts) == 3:
+        parts.append("1")
+    return tuple(parse_pair(",".join(parts), "--background", count=4))
+
+
+def _push(ctx, param, value):
+    if value is None:
+        return None
+    if "," in value:
+        return tuple(parse_pair(value, "--push"))
+    return (9.0, parse_pair(value, "--push", count=1)[0])
+
+
+@tool(NAME, examples="""
+img2strokes | strokes-render -o astronaut.png                 # the built-in sample (scikit-image's astronaut)
+img2strokes photo.jpg -o photo.strokes
+img2strokes photo.jpg --spacing 6 --shape ellipse --detail 1 | strokes-render -o p.png --width 4000
+img2strokes photo.jpg --push 15,0.8 --saturate 1.4 --image-noise 0.04 --palette 10 | strokes-render -o p.png
+img2strokes photo.jpg --direction constant --angle 45 --shape rect   # Haeberli's diagonal strokes
+img2strokes photo.jpg --direction normal --direction-image normals.png  # ray-painting
+""")
+@click.argument("image", metavar="[IMAGE]", required=False)
+@click.option("--method", type=click.Choice(["sample"]), default="sample", show_default=True,
+              help="Painting method: Haeberli's sampling painter.")
+@click.option("--spacing", type=float, default=None, help="Grid spacing, image pixels [default: diagonal / 180].")
+@click.option("--count", type=click.IntRange(min=1), default=None, help="About this many coarse strokes instead.")
+@click.option("--jitter", type=float, default=1.0, show_default=True, help="Random offset, fraction of the spacing.")
+@click.option("--size", type=float, default=None, help="Stroke length, pixels [default: 3.5 x spacing].")
+@click.option("--size-by-detail", type=float, default=0.5, show_default=True,
+              help="Shorten strokes near edges: 0 constant size, 1 up to 60 % shorter.")
+@click.option("--detail", type=float, default=0.6, show_default=True,
+              help="Density of the fine second pass where detail is high (0 off).")
+@click.option("--focus", "focus_path", default=None, metavar="IMAGE",
+              help="Grey image: put the fine strokes where it is bright instead of on edges.")
+@click.option("--direction", type=click.Choice(["gradient", "constant", "hue", "normal"]), default="gradient",
+              show_default=True, help="Along edges of the blurred luminance, one angle, or from --direction-image.")
+@click.option("--angle", type=float, default=45.0, show_default=True,
+              help="Degrees: the constant direction, and the one used where edges are too weak.")
+@click.option("--direction-image", default=None, metavar="IMAGE", help="Image whose hue or normals give directions.")
+@click.option("--blur", type=float, default=None, help="Blur (pixels) before the gradient [default: the spacing].")
+@click.option("--shape", default="rect", show_default=True, help="Brush name of every stroke.")
+@click.option("--area-colour", is_flag=True, help="Average colours over each stroke instead of point sampling.")
+@click.option("--push", callback=_push, default=None, metavar="[RADIUS,]AMOUNT",
+              help="Push edges by unsharp extrapolation (radius default 9 px; amount 0.5 is Haeberli's -0.5).")
+@click.option("--saturate", type=float, default=1.0, show_default=True,
+              help="Extrapolate colours away from luminance (1: unchanged).")
+@click.option("--image-noise", type=float, default=0.0, show_default=True,
+              help="Gaussian noise added to the image before sampling (0..1 units).")
+@click.option("--palette", type=click.IntRange(min=0), default=0, show_default=True,
+              help="Quantize to N colours (0: off).")
+@click.option("--background", callback=_colour, default=None, metavar="R,G,B[,A]",
+              help="Wash colour of the canvas [default: from the image].")
+@click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True, help="Random seed.")
+@click.option("--max-pixels", type=click.IntRange(min=1), default=200_000_000, show_default=True,
+              help="Refuse larger images.")
+@output_option
+@text_option
+def main(image, method, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
+         direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, background, seed,
+         max_pixels, output, as_text):
+    """Paint IMAGE (any format OpenImageIO reads; default: scikit-image's
+    astronaut) into strokes, by point sampling at jittered grid locations.
+
+    The canvas is the image's size in pixels, so strokes-render gives back
+    the image's size by default and any other size on request.
+    """
+    from strokefmt.paint.sample import SampleOptions, paint
+
+    pixels = _load(image, max_pixels)
+    focus = _load(focus_path, max_pixels)[..., :3].mean(axis=2) if focus_path else None
+    if focus is not None and focus.shape != pixels.shape[:2]:
+        from scipy import ndimage
+        focus = ndimage.zoom(focus, (pixels.shape[0] / focus.shape[0], pixels.shape[1] / focus.shape[1]), order=1)
+    dimage = _load(direction_image, max_pixels) if direction_image else None
+    radius, amount = push if push else (9.0, 0.0)
+    options = SampleOptions(spacing=spacing, count=count, jitter=jitter, size=size, size_by_detail=size_by_detail,
+                            detail=detail, direction=direction, angle=angle, blur=blur, shape=shape,
+                            area_colour=area_colour, push=amount, push_radius=radius, saturation=saturate,
+                            noise=image_noise, palette=palette, background=background, seed=seed)
+    painting = paint(pixels, options, focus=focus, direction_image=dimage)
+    painting.header.meta["source"] = image or "skimage.data.astronaut"
+    painting.header.add_history(history_line(NAME))
+    write_painting(painting, output, as_text)
+
+
+def _load(path, max_pixels):
+    """An image as float RGB(A) in [0, 1]; the built-in sample when ``path`` is None."""
+    import numpy as np
+
+    from strokefmt.errors import StrokeError
+    from strokefmt.render.imageio import read_image, image_size
+
+    if path is None:
+        from skimage import data
+        return data.astronaut().astype(np.float32) / 255.0
+    w, h = image_size(path)
+    if w * h > max_pixels:
+        raise StrokeError("usage", f"image is {w} x {h} = {w * h} pixels, more than the limit of {max_pixels}; "
+                                   "raise it with --max-pixels", path)
+    img = read_image(path)
+    if img.shape[2] == 1:
+        img = np.repeat(img, 3, axis=2)
+    elif img.shape[2] == 2:
+        img = np.dstack([np.repeat(img[..., :1], 3, axis=2), img[..., 1:]])
+    img = img[..., :4]
+    if not np.isfinite(img).all():
+        raise StrokeError("value", "image holds NaN or infinite values", path)
+    return np.clip(img, 0, 1)
