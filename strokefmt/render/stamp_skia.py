@@ -72,7 +72,7 @@ def draw_layer(ps, h: int, w: int) -> np.ndarray:
             ctrl = bend * a  # across offset of the control point: bend * length / 2
             path.quadTo(x + ctrl * uy[i], y - ctrl * ux[i], x + a * ux[i], y + a * uy[i])
             canvas.drawPath(path, paint)
-    return surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_F32_ColorType)
+    return surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_F32_ColorType, alphaType=skia.kPremul_AlphaType)
 
 
 def available() -> bool:

@@ -1,0 +1,187 @@
+"""strokes-render: brushes, backends, resolution independence, outputs, errors."""
+
+import io
+import subprocess
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from conftest import make_painting, tool_path
+from strokefmt import Brush, Painting, encode
+from strokefmt.render import output_size, render
+from strokefmt.render.imageio import read_image
+from strokefmt.render.partition import partition
+from strokefmt.render.geometry import to_pixels, brush_kinds
+from strokefmt.render.colour import stroke_colours
+from strokefmt_tools.render import main
+
+STAMPS = ["circle", "ellipse", "rect", "line", "points", "polygon", "curve"]
+
+
+def one_stroke(brush, size=20.0, direction=0.0, w=64, h=64, colour=(0, 0, 0, 1), extra=()):
+    p = Painting.empty(w, h, n=1, extra_columns=extra)
+    s = p.strokes
+    s["x"], s["y"], s["size"], s["direction"] = w / 2, h / 2, size, direction
+    s["r"], s["g"], s["b"], s["a"] = colour
+    s["shape"] = p.header.brush_index(brush, add=True) if not brush.startswith("texture:") else 0
+    return p
+
+
+def ink(image):
+    """How much of the white background each pixel lost (1: fully black)."""
+    return 1.0 - image[..., 0]
+
+
+@pytest.mark.parametrize("backend", ["skia", "numpy"])
+def test_circle_area_is_exact(backend):
+    img = render(one_stroke("circle", size=20), 64, 64, backend=backend, blend="srgb")
+    # skia's anti-aliasing loses a little at the rim (measured 3.0 % of a 10 px circle)
+    assert ink(img).sum() == pytest.approx(np.pi * 10 ** 2, rel=0.01 if backend == "numpy" else 0.04)
+
+
+@pytest.mark.parametrize("backend", ["skia", "numpy"])
+def test_rect_area_and_direction(backend):
+    # default thinness: width is a third of the length
+    img = render(one_stroke("rect", size=30, direction=90), 64, 64, backend=backend, blend="srgb")
+    assert ink(img).sum() == pytest.approx(30 * 10, rel=0.02 if backend == "numpy" else 0.05)
+    cov = ink(img) > 0.5
+    ys, xs = np.nonzero(cov)
+    assert np.ptp(ys) > 2.5 * np.ptp(xs)  # 90 degrees points up: the stroke is vertical
+
+
+def test_direction_turns_counter_clockwise():
+    img = render(one_stroke("line", size=40, direction=45), 64, 64, backend="numpy", blend="srgb")
+    ys, xs = np.nonzero(ink(img) > 0.5)
+    # towards the upper right as displayed: x grows as y shrinks
+    assert np.corrcoef(xs, ys)[0, 1] < -0.95
+
+
+def test_backends_agree():
+    p = make_painting(300, seed=4, width=200, height=150)
+    p.strokes["shape"] = np.arange(300) % 7
+    a = render(p, 200, 150, backend="skia")
+    b = render(p, 200, 150, backend="numpy")
+    diff = np.abs(a - b)
+    # Measured here: mean 0.0054, 1.4 % of pixels off by more than 0.1 (skia's anti-aliasing
+    # covers about 3 % less at shape rims; interiors agree to float precision).
+    assert diff.mean() < 0.01
+    assert (diff.max(axis=2) > 0.1).mean() < 0.03
+    interior = (a[..., 3] == 1) & (np.abs(a - b).max(axis=2) < 0.1)
+    assert interior.mean() > 0.95
+
+
+def test_resolution_independence():
+    from skimage.metrics import structural_similarity
+    p = make_painting(400, seed=5, width=160, height=120)
+    p.strokes["shape"] = np.arange(400) % 7
+    small = render(p, 160, 120)
+    big = render(p, 640, 480)
+    down = big.reshape(120, 4, 160, 4, 4).mean(axis=(1, 3))
+    score = structural_similarity(small, down, channel_axis=2, data_range=1)
+    assert score > 0.97  # measured 0.985
+
+
+@pytest.mark.parametrize("brush", ["cone", "legacy", "curved"])
+@pytest.mark.parametrize("size", [(90, 70), (333, 251)])
+def test_partition_brushes_cover_every_pixel(brush, size):
+    p = make_painting(60, seed=6, width=90, height=70)
+    p.strokes["a"] = 1
+    p.strokes["size"] = 3  # far smaller than the gaps: coverage must still be total
+    img = render(p, *size, brush=brush, background=(1, 0, 1, 1), blend="srgb")
+    colours = {tuple(np.round(c, 4)) for c in np.stack([p.strokes["r"], p.strokes["g"], p.strokes["b"]], 1)}
+    pixels = {tuple(np.round(c, 4)) for c in img[..., :3].reshape(-1, 3)}
+    assert pixels <= colours
+    assert (img[..., 3] == 1).all()
+
+
+def test_equal_cones_are_dirichlet_domains():
+    p = make_painting(40, seed=7, width=50, height=40)
+    p.strokes["size"] = 8
+    header = p.header
+    kinds = brush_kinds(header, "cone")
+    ps = to_pixels(p.strokes, 1, 1, stroke_colours(header, p.strokes), kinds)
+    owner = partition(ps, 40, 50)
+    yy, xx = np.mgrid[0:40, 0:50] + 0.5
+    d = np.hypot(xx[..., None] - p.strokes["x"], yy[..., None] - p.strokes["y"])
+    nearest = d.argmin(axis=2)
+    assert (owner == nearest).mean() > 0.999
+
+
+def test_linear_and_srgb_blending():
+    p = one_stroke("rect", size=64, w=16, h=16, colour=(0, 0, 0, 0.5))
+    p.strokes["size"] = 100
+    from strokefmt.render.imageio import encode_pixels
+    lin = encode_pixels(render(p, 16, 16, blend="linear"), "linear", "uint8")
+    srgb = encode_pixels(render(p, 16, 16, blend="srgb"), "srgb", "uint8")
+    assert round(lin[8, 8, 0] * 255) == 188  # half the light of white, encoded as sRGB
+    assert round(srgb[8, 8, 0] * 255) == 128
+
+
+def test_texture_brush_builtin_and_missing(tmp_path):
+    p = one_stroke("circle", size=40)
+    p.header.brushes = [Brush("texture:bristle", {"path": "brushes/bristle.png"})]
+    img = render(p, 64, 64, blend="srgb")
+    covered = ink(img)
+    assert 100 < covered.sum() < 40 * 14
+    assert covered.max() > 0.5
+    p.header.brushes = [Brush("texture:nothing", {"path": "brushes/nothing.png"})]
+    from strokefmt import StrokeError
+    with pytest.raises(StrokeError, match="texture brush 'nothing' not found"):
+        render(p, 64, 64)
+
+
+def test_output_size():
+    p = make_painting(1, width=640, height=400)
+    assert output_size(p.header) == (640, 400)
+    assert output_size(p.header, width=1280) == (1280, 800)
+    assert output_size(p.header, scale=0.5) == (320, 200)
+    q = make_painting(1, width=210, height=297, units="mm")
+    assert output_size(q.header, dpi=300) == (2480, 3508)
+
+
+@pytest.mark.parametrize("ext, depth, kind", [(".png", None, np.uint8), (".png", "16", np.uint16),
+                                              (".tif", "float", np.float32), (".exr", None, np.float16),
+                                              (".jpg", None, np.uint8)])
+def test_formats(tmp_path, ext, depth, kind):
+    import OpenImageIO as oiio
+    p = one_stroke("circle", size=30, colour=(1, 0, 0, 1))
+    src = tmp_path / "p.strokes"
+    src.write_bytes(encode(p.header, p.strokes))
+    out = tmp_path / f"out{ext}"
+    args = [str(src), "-o", str(out)] + (["--depth", depth] if depth else [])
+    result = CliRunner().invoke(main, args)
+    assert result.exit_code == 0, result.stderr
+    spec = oiio.ImageInput.open(str(out)).spec()
+    assert (spec.width, spec.height) == (64, 64)
+    assert str(spec.format) == {np.uint8: "uint8", np.uint16: "uint16", np.float32: "float", np.float16: "half"}[kind]
+    img = read_image(str(out))
+    assert img[32, 32, 0] == pytest.approx(1, abs=0.02) and img[32, 32, 1] == pytest.approx(0, abs=0.02)
+    assert img[2, 2, :3] == pytest.approx([1, 1, 1], abs=0.02)
+
+
+def test_png_to_stdout_and_same_bytes(env):
+    p = make_painting(50)
+    data = encode(p.header, p.strokes)
+    a = subprocess.run([tool_path("strokes-render"), "-o", "-"], input=data, capture_output=True, env=env)
+    b = subprocess.run([tool_path("strokes-render"), "-o", "-"], input=data, capture_output=True, env=env)
+    assert a.returncode == 0, a.stderr
+    assert a.stdout[:8] == b"\x89PNG\r\n\x1a\n" and a.stdout == b.stdout
+
+
+def test_errors_leave_no_file(tmp_path):
+    p = make_painting(5)
+    src = tmp_path / "p.strokes"
+    src.write_bytes(encode(p.header, p.strokes))
+    out = tmp_path / "out.png"
+    result = CliRunner().invoke(main, [str(src), "-o", str(out), "--brush", "watercolour"])
+    assert result.exit_code == 1
+    assert result.stderr == "strokes-render: error: unknown brush 'watercolour': strokes-render draws circle, " \
+                            "ellipse, rect, line, points, polygon, curve, cone, legacy, curved and texture:NAME\n"
+    result = CliRunner().invoke(main, [str(src), "-o", str(out), "--width", "100000", "--max-pixels", "1000000"])
+    assert result.exit_code == 2 and "more than the limit of 1000000" in result.stderr
+    result = CliRunner().invoke(main, [str(src), "-o", str(tmp_path / "out.bmpx")])
+    assert result.exit_code == 2 and "cannot tell the image format" in result.stderr
+    result = CliRunner().invoke(main, [str(src), "-o", str(tmp_path / "no" / "such" / "dir.png")])
+    assert result.exit_code == 1
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["p.strokes"]
