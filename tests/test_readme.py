@@ -23,7 +23,8 @@ def test_readme_example(index, tmp_path, env):
     expected = {
         0: ["coloured.strokes: strokefmt 1.0 binary, 4000 strokes", "4000"],
         1: ["100", "<stdin>: ok (200 strokes, format 1.0 binary)"],
-        2: ["200", "#strokes 1.0", "#canvas 200 200 px", "#colorspace srgb"],
-        3: ["<stdin>: ok (4 strokes, format 1.0 text)"],
+        2: ["256 256"],
+        3: ["200", "#strokes 1.0", "#canvas 200 200 px", "#colorspace srgb"],
+        4: ["<stdin>: ok (4 strokes, format 1.0 text)"],
     }[index]
     assert proc.stdout.splitlines() == expected

@@ -15,12 +15,12 @@ TOOLS = {
     "strokes-xform": ["--direction", "5"], "strokes-info": [], "strokes-select": ["size > 1"],
     "strokes-map": ["size = size * 2"],
 }
-ALL = [*TOOLS, "strokes-lerp", "strokes-grid"]
+ALL = [*TOOLS, "strokes-lerp", "strokes-grid", "strokes-render", "img2strokes"]
 
 
 def module(name):
     import importlib
-    return importlib.import_module(f"strokefmt_tools.{name.split('-')[1]}").main
+    return importlib.import_module(f"strokefmt_tools.{name.split('-')[-1]}").main
 
 
 @pytest.mark.parametrize("name", ALL)
