@@ -10,7 +10,9 @@
   the stroke's axis, folded to D in [0, 1/2] half-turns, so strokes stretch
   along their long axis.  Here L = r * w(D) / b with w = b/a + (1 - b/a) 2D,
   a and b the half length and half width: L = r/a along the axis, r/b
-  across it.
+  across it.  The angle is measured by the pseudo-angle
+  2D = |y'| / (|x'| + |y'|) (equal to the angle's at 0, 45 and 90 degrees,
+  monotone between): the kernel's cost is a third of arctan's.
 * ``curved``: Equations 5-9.  Coordinates centred on the centroid of part
   B (the stroke's centre without part columns), rotated by the direction
   (Eq. 5-6); the across coordinate bent by a quadratic of the along one,
@@ -23,25 +25,32 @@
   ends lift bend * length / 4).
 
 A compiled kernel (numba) visits each stroke's neighbourhood, row band by
-row band on every core; pixels no neighbourhood reached go to the nearest
-stroke centre (a Euclidean distance transform), so coverage is total.
+row band on every core; a pixel no neighbourhood reached goes to the least
+distant of the eight strokes whose centres are nearest it (a k-d tree), so
+coverage is total.
 """
 
 from __future__ import annotations
 
 import numba
 import numpy as np
-from scipy import ndimage
 
 from .geometry import CONE, CURVED, LEGACY
 
-#: Neighbourhood of a stroke, in multiples of its half length.
-REACH = 2.0
-BAND = 64
+#: The z-buffer's depth: a stroke is considered for the pixels where its distance
+#: is at most this (1 is its outline).  All strokes share it, so where any stroke
+#: is within it the kernel's choice is exact; beyond it the k-d tree decides.
+MAX_DISTANCE = 1.5
+DEEP_DISTANCE = 2.5
 
 
-@numba.njit(cache=True, fastmath=False, parallel=True)
-def _kernel(h, w, ox, oy, ux, uy, a, b, curv, kind, x0, x1, y0, y1, zbuf, owner):
+@numba.njit(cache=True, fastmath=True, parallel=True)
+def _kernel(h, ox, oy, ux, uy, a, b, curv, kind, order, x0, x1, y0, y1, zbuf, owner, max_distance, fixed):
+    """Give each pixel to the stroke of least distance (ties: the earlier stroke).
+
+    Strokes come sorted by tile for memory locality; ``order`` is each one's
+    index in painting order.  Row bands of 64 pixels run in parallel.
+    """
     nbands = (h + 63) // 64
     n = ox.shape[0]
     for band in numba.prange(nbands):
@@ -50,30 +59,31 @@ def _kernel(h, w, ox, oy, ux, uy, a, b, curv, kind, x0, x1, y0, y1, zbuf, owner)
         for j in range(n):
             if y1[j] <= by0 or y0[j] >= by1:
                 continue
-            ya = max(y0[j], by0)
-            yb = min(y1[j], by1)
-            for py in range(ya, yb):
-                dy = py + 0.5 - oy[j]
+            oxj, oyj, uxj, uyj = ox[j], oy[j], ux[j], uy[j]
+            inv_a, inv_b = 1.0 / a[j], 1.0 / b[j]
+            ratio = b[j] * inv_a
+            cj, kj, idx = curv[j], kind[j], order[j]
+            for py in range(max(y0[j], by0), min(y1[j], by1)):
+                dy = py + 0.5 - oyj
                 for px in range(x0[j], x1[j]):
-                    dx = px + 0.5 - ox[j]
-                    along = dx * ux[j] + dy * uy[j]
-                    across = dx * uy[j] - dy * ux[j]
-                    k = kind[j]
-                    if k == 7:  # cone
-                        dist = np.sqrt(dx * dx + dy * dy) / a[j]
-                    elif k == 8:  # legacy
-                        r = np.sqrt(dx * dx + dy * dy)
-                        d = abs(np.arctan2(across, along)) / np.pi
-                        if d > 0.5:
-                            d = 1.0 - d
-                        ratio = b[j] / a[j]
-                        dist = r * (ratio + (1.0 - ratio) * 2.0 * d) / b[j]
+                    if fixed[py, px]:
+                        continue
+                    dx = px + 0.5 - oxj
+                    along = dx * uxj + dy * uyj
+                    across = dx * uyj - dy * uxj
+                    if kj == 7:  # cone
+                        dist = np.sqrt(dx * dx + dy * dy) * inv_a
+                    elif kj == 8:  # legacy: the angle to the axis as the pseudo-angle |y|/(|x|+|y|)
+                        aa, cc = abs(along), abs(across)
+                        dist = np.sqrt(dx * dx + dy * dy) * (ratio + (1.0 - ratio) * cc / (aa + cc + 1e-12)) * inv_b
                     else:  # curved
-                        bent = across - curv[j] * along * along
-                        dist = np.sqrt((along / a[j]) ** 2 + (bent / b[j]) ** 2)
-                    if dist < zbuf[py, px]:
-                        zbuf[py, px] = dist
-                        owner[py, px] = j
+                        bent = across - cj * along * along
+                        dist = np.sqrt((along * inv_a) ** 2 + (bent * inv_b) ** 2)
+                    if dist <= max_distance:
+                        z = zbuf[py, px]
+                        if dist < z or (dist == z and idx < owner[py, px]):
+                            zbuf[py, px] = dist
+                            owner[py, px] = idx
 
 
 def curvature(ps) -> np.ndarray:
@@ -110,30 +120,79 @@ def partition(ps, h: int, w: int):
         ox[curved] = ps.parts[curved, 2]
         oy[curved] = ps.parts[curved, 3]
     curv = np.where(curved, ps.bend * curvature(ps), 0.0)
-    reach = REACH * np.maximum(a, b) + 1
-    x0 = np.clip(np.floor(ox - reach), 0, w).astype(np.int64)
-    x1 = np.clip(np.ceil(ox + reach), 0, w).astype(np.int64)
-    y0 = np.clip(np.floor(oy - reach), 0, h).astype(np.int64)
-    y1 = np.clip(np.ceil(oy + reach), 0, h).astype(np.int64)
-    zbuf = np.full((h, w), np.inf, np.float64)
+    zbuf = np.full((h, w), 1e30, np.float64)  # finite: the kernel is compiled with fastmath
     kind = ps.kind.astype(np.int64)
-    _kernel(h, w, ox, oy, ps.ux, ps.uy, a, b, curv, kind, x0, x1, y0, y1, zbuf, owner)
-    missing = owner < 0
-    if missing.any():
-        seeds = np.full((h, w), -1, np.int32)
-        sx = np.clip(ox.astype(np.int64), 0, w - 1)
-        sy = np.clip(oy.astype(np.int64), 0, h - 1)
-        seeds[sy, sx] = np.arange(n, dtype=np.int32)
-        _, (iy, ix) = ndimage.distance_transform_edt(seeds < 0, return_indices=True)
-        owner[missing] = seeds[iy[missing], ix[missing]]
+    fixed = np.zeros((h, w), np.bool_)
+    # locality: visit strokes tile by tile
+    tiles = np.lexsort([np.clip(ox // 32, -1, w // 32 + 1), np.clip(oy // 32, -1, h // 32 + 1)])
+    # Pass 1 at the shared depth; pass 2, deeper, only for the pixels pass 1 left.
+    for depth in (MAX_DISTANCE, DEEP_DISTANCE):
+        # bounding box of the region within ``depth``: the rotated ellipse's, plus the bend
+        ex = depth * np.hypot(a * ps.ux, b * ps.uy) + np.abs(curv) * (depth * a) ** 2 * np.abs(ps.uy) + 1
+        ey = depth * np.hypot(a * ps.uy, b * ps.ux) + np.abs(curv) * (depth * a) ** 2 * np.abs(ps.ux) + 1
+        x0 = np.clip(np.floor(ox - ex), 0, w).astype(np.int64)
+        x1 = np.clip(np.ceil(ox + ex), 0, w).astype(np.int64)
+        y0 = np.clip(np.floor(oy - ey), 0, h).astype(np.int64)
+        y1 = np.clip(np.ceil(oy + ey), 0, h).astype(np.int64)
+        todo = tiles
+        if depth != MAX_DISTANCE:
+            # only the strokes whose neighbourhood holds a pixel still without owner
+            table = np.zeros((h + 1, w + 1), np.int64)
+            table[1:, 1:] = np.cumsum(np.cumsum(~fixed, axis=0), axis=1)
+            open_pixels = table[y1, x1] - table[y0, x1] - table[y1, x0] + table[y0, x0]
+            todo = tiles[open_pixels[tiles] > 0]
+        _kernel(h, ox[todo], oy[todo], ps.ux[todo], ps.uy[todo], a[todo], b[todo], curv[todo], kind[todo],
+                todo.astype(np.int64), x0[todo], x1[todo], y0[todo], y1[todo], zbuf, owner, depth, fixed)
+        fixed = owner >= 0
+        if fixed.mean() > 0.999:
+            break
+    missing = np.flatnonzero(owner.ravel() < 0)
+    if len(missing):
+        # Pixels no neighbourhood reached: the least distance among the strokes whose
+        # centres are nearest (a k-d tree), by the same distance as the kernel's.
+        from scipy.spatial import cKDTree
+        py, px = np.divmod(missing, w)
+        k = min(n, 8)
+        _, cand = cKDTree(np.column_stack([ox, oy])).query(np.column_stack([px + 0.5, py + 0.5]), k=k)
+        cand = cand.reshape(len(missing), k)
+        dist = _distances(px[:, None] + 0.5, py[:, None] + 0.5, cand, ox, oy, ps.ux, ps.uy, a, b, curv, kind)
+        owner.ravel()[missing] = cand[np.arange(len(missing)), dist.argmin(axis=1)]
     return owner
+
+
+def _distances(px, py, j, ox, oy, ux, uy, a, b, curv, kind):
+    """The kernel's distance from pixels (px, py) to strokes j (broadcast), in numpy."""
+    dx, dy = px - ox[j], py - oy[j]
+    along = dx * ux[j] + dy * uy[j]
+    across = dx * uy[j] - dy * ux[j]
+    r = np.hypot(dx, dy)
+    ratio = b[j] / a[j]
+    aa, cc = np.abs(along), np.abs(across)
+    legacy = r * (ratio + (1 - ratio) * cc / (aa + cc + 1e-12)) / b[j]
+    bent = across - curv[j] * along * along
+    curved = np.sqrt((along / a[j]) ** 2 + (bent / b[j]) ** 2)
+    return np.where(kind[j] == CONE, r / a[j], np.where(kind[j] == LEGACY, legacy, curved))
 
 
 def draw_partition(canvas: np.ndarray, ps) -> None:
     """Composite a partition of ``ps`` over ``canvas`` (every pixel painted)."""
     h, w = canvas.shape[:2]
     owner = partition(ps, h, w)
-    colour = ps.colour[owner]
-    alpha = colour[..., 3:4]
-    canvas[..., :3] = colour[..., :3] * alpha + canvas[..., :3] * (1 - alpha)
-    canvas[..., 3:4] = alpha + canvas[..., 3:4] * (1 - alpha)
+    if (ps.colour[:, 3] == 1).all():
+        canvas[..., :3] = ps.colour[:, :3][owner]
+        canvas[..., 3] = 1
+        return
+    _composite(canvas, owner, ps.colour.astype(np.float32))
+
+
+@numba.njit(cache=True, parallel=True)
+def _composite(canvas, owner, colour):
+    """Paint each pixel's owner over it: premultiplied "over"."""
+    h, w = owner.shape
+    for y in numba.prange(h):
+        for x in range(w):
+            c = colour[owner[y, x]]
+            a = c[3]
+            for k in range(3):
+                canvas[y, x, k] = c[k] * a + canvas[y, x, k] * (1 - a)
+            canvas[y, x, 3] = a + canvas[y, x, 3] * (1 - a)
