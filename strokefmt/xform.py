@@ -43,7 +43,8 @@ class Transform:
         Canvas units added to positions.
     crop : (x, y, w, h) or None
         Keep this rectangle as the new canvas; strokes whose extent misses
-        it are dropped.
+        it are dropped (unless ``keep_all``: a partition brush's stroke
+        outside a region can still own pixels inside it).
     resize : (w, h) or None
         New canvas size; positions and sizes scale to fit it.
     """
@@ -56,6 +57,7 @@ class Transform:
     translate: tuple = (0.0, 0.0)
     crop: tuple | None = None
     resize: tuple | None = None
+    keep_all: bool = False
 
     def validate(self):
         values = [self.stroke_scale, self.direction, self.rotate, *self.scale, *self.translate,
@@ -132,9 +134,10 @@ def transform(painting, t: Transform):
     if t.crop is not None:
         x0, y0, w, h = t.crop
         half = s["size"].astype(np.float64) / 2.0
-        keep = ((s["x"] + half >= x0) & (s["x"] - half <= x0 + w)
-                & (s["y"] + half >= y0) & (s["y"] - half <= y0 + h))
-        s = compress(s, keep)
+        if not t.keep_all:
+            keep = ((s["x"] + half >= x0) & (s["x"] - half <= x0 + w)
+                    & (s["y"] + half >= y0) & (s["y"] - half <= y0 + h))
+            s = compress(s, keep)
         for n in xs:
             s[n] = s[n] - x0
         for n in ys:

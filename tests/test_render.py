@@ -185,3 +185,43 @@ def test_errors_leave_no_file(tmp_path):
     result = CliRunner().invoke(main, [str(src), "-o", str(tmp_path / "no" / "such" / "dir.png")])
     assert result.exit_code == 1
     assert sorted(x.name for x in tmp_path.iterdir()) == ["p.strokes"]
+
+
+def _render_file(tmp_path, painting, name, *args):
+    src = tmp_path / "p.strokes"
+    src.write_bytes(encode(painting.header, painting.strokes))
+    out = tmp_path / name
+    result = CliRunner().invoke(main, [str(src), "-o", str(out), *args])
+    assert result.exit_code == 0, result.stderr
+    return read_image(str(out))
+
+
+def mixed_painting():
+    p = make_painting(400, seed=9, width=120, height=90, extra=("layer",))
+    p.strokes["shape"] = np.arange(400) % 10  # every standard brush, partitions included
+    p.strokes["layer"] = np.arange(400) % 2
+    return p
+
+
+def test_bands_give_the_same_pixels_as_one_pass(tmp_path):
+    p = mixed_painting()
+    whole = _render_file(tmp_path, p, "whole.png", "--width", "240", "--backend", "numpy")
+    banded = _render_file(tmp_path, p, "banded.png", "--width", "240", "--band-rows", "7", "--backend", "numpy")
+    assert np.array_equal(whole, banded)
+    # skia rasterizes a shape a little differently where it sits in another surface: measured here,
+    # 214 of 43200 pixels differ, by at most 9 levels of 255
+    whole = _render_file(tmp_path, p, "whole.png", "--width", "240")
+    banded = _render_file(tmp_path, p, "banded.png", "--width", "240", "--band-rows", "7")
+    diff = np.abs(whole - banded).max(axis=2)
+    assert (diff > 0).mean() < 0.01 and diff.max() <= 12 / 255
+    whole = _render_file(tmp_path, p, "whole.exr", "--width", "240", "--depth", "float")
+    banded = _render_file(tmp_path, p, "banded.exr", "--width", "240", "--depth", "float", "--band-rows", "16")
+    assert np.abs(whole - banded).max() < 1e-5
+
+
+def test_region_is_a_tile_of_the_whole(tmp_path):
+    p = mixed_painting()
+    whole = _render_file(tmp_path, p, "whole.png", "--width", "240")
+    tile = _render_file(tmp_path, p, "tile.png", "--width", "240", "--region", "30,20,40,30")
+    assert tile.shape[:2] == (60, 80)
+    assert np.array_equal(tile, whole[40:100, 60:140])

@@ -78,8 +78,23 @@ def render(painting, width: int, height: int, *, backend: str = "auto", brush: s
     kinds = brush_kinds(header, brush)
     colours = stroke_colours(header, strokes, blend=blend)
     ps = to_pixels(strokes, width / rw, height / rh, colours, kinds, offset=(x0, y0))
-    textures = None
-    if any(k[0] == TEXTURE for k in kinds):
+    return render_pixels(header, ps, kinds, strokes, width, height, backend=backend, background=background,
+                         blend=blend, brush_folders=brush_folders)
+
+
+def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", background=None,
+                  blend="linear", brush_folders=(), row0: int = 0, col0: int = 0, textures=None):
+    """Render strokes already in pixel space over the pixel window starting at
+    (``col0``, ``row0``) (band and tile rendering)."""
+    if row0 or col0:
+        ps = ps.select(slice(None))
+        ps.cy = ps.cy - row0
+        ps.cx = ps.cx - col0
+        if ps.parts is not None:
+            ps.parts = ps.parts.copy()
+            ps.parts[:, 1::2] -= row0
+            ps.parts[:, 0::2] -= col0
+    if textures is None and any(k[0] == TEXTURE for k in kinds):
         from .textures import Textures
         textures = Textures(kinds, folders=brush_folders, blend=blend)
     draw_layer = _stamp_backend(backend)
@@ -87,8 +102,9 @@ def render(painting, width: int, height: int, *, backend: str = "auto", brush: s
     canvas[:] = background_colour(header, background, blend=blend)
     layers = strokes["layer"] if "layer" in strokes.dtype.names else np.zeros(len(strokes), np.int64)
     is_partition = np.isin(ps.kind, PARTITION_KINDS)
+    on_band = _touches_rows(ps, height, width) | is_partition
     for layer in np.unique(layers):
-        in_layer = layers == layer
+        in_layer = (layers == layer) & on_band
         if (in_layer & is_partition).any():
             from .partition import draw_partition
             draw_partition(canvas, ps.select(in_layer & is_partition))
@@ -130,3 +146,61 @@ def _draw_stamps(canvas, ps, draw_layer, textures):
             alpha = layer[..., 3:4]
             canvas *= 1 - alpha
             canvas += layer
+
+
+def _touches_rows(ps, height, width=None):
+    """Stamps whose footprint reaches the window (the others cannot paint in it)."""
+    from .geometry import extent
+    r = extent(ps)
+    inside = (ps.cy + r > 0) & (ps.cy - r < height)
+    if width is not None:
+        inside &= (ps.cx + r > 0) & (ps.cx - r < width)
+    return inside
+
+
+#: Rows (and columns) drawn beyond a band's or tile's edge, so that a stamp
+#: crossing it is rasterized whole, as in a single pass (skia's anti-aliasing
+#: depends on where a shape is clipped).
+MARGIN = 256
+
+
+def render_bands(painting, width: int, height: int, write_rows, *, band_rows: int = 256, progress=None,
+                 window=None, **options):
+    """Render in bands of ``band_rows`` rows, calling ``write_rows(y, rows)`` for each.
+
+    Parameters
+    ----------
+    painting : Painting
+    width, height : int
+        Size of the whole image the canvas maps onto.
+    write_rows : callable
+        Gets the first row (relative to the window) and the band's pixels.
+    window : (x0, y0, w, h), optional
+        Only this pixel rectangle of the whole image (a tile).
+
+    Memory holds the strokes and one band; each band (and tile) is drawn with
+    margins inside the whole image, so its pixels equal a single pass's.
+    """
+    header, strokes = painting.header, painting.strokes
+    kinds = brush_kinds(header, options.get("brush"))
+    blend = options.get("blend", "linear")
+    colours = stroke_colours(header, strokes, blend=blend)
+    ps = to_pixels(strokes, width / header.width, height / header.height, colours, kinds)
+    textures = None
+    if any(k[0] == TEXTURE for k in kinds):
+        from .textures import Textures
+        textures = Textures(kinds, folders=options.get("brush_folders", ()), blend=blend)
+    wx, wy, ww, wh = window if window is not None else (0, 0, width, height)
+    from .geometry import extent
+    stamps = ~np.isin(ps.kind, PARTITION_KINDS)
+    reach = int(min(MARGIN, np.ceil(extent(ps)[stamps].max()) + 1)) if stamps.any() else 0
+    left, right = min(reach, wx), min(reach, width - wx - ww)
+    bands = range(0, wh, band_rows)
+    for y in (progress(bands) if progress else bands):
+        rows = min(band_rows, wh - y)
+        top, bottom = min(reach, wy + y), min(reach, height - (wy + y + rows))
+        band = render_pixels(header, ps, kinds, strokes, ww + left + right, rows + top + bottom,
+                             row0=wy + y - top, col0=wx - left, textures=textures,
+                             backend=options.get("backend", "auto"), background=options.get("background"),
+                             blend=blend)
+        write_rows(y, band[top:top + rows, left:left + ww])

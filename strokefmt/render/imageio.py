@@ -88,53 +88,108 @@ def encode_pixels(premultiplied: np.ndarray, blend: str, sample: str) -> np.ndar
     return np.concatenate([np.clip(straight, 0, 1), np.clip(alpha, 0, 1)], axis=-1)
 
 
-def write_image(path: str, premultiplied: np.ndarray, *, blend: str = "linear", depth: str | None = None,
-                alpha: bool = True) -> None:
-    """Write a render to ``path`` (``'-'``: PNG on stdout), atomically."""
-    import OpenImageIO as oiio
-
-    ext = ".png" if path == "-" else os.path.splitext(path)[1].lower()
-    if ext not in FORMATS:
-        raise StrokeError("usage", f"cannot tell the image format from {path!r}: use one of "
-                                   f"{', '.join(sorted(FORMATS))}")
-    default, allowed = FORMATS[ext]
-    sample = DEPTHS.get(depth, default) if depth else default
-    if sample not in allowed:
-        raise StrokeError("usage", f"{ext} files cannot hold {depth}-bit samples (use {', '.join(allowed)})")
-    pixels = encode_pixels(premultiplied, blend, sample)
-    if not alpha or ext in (".jpg", ".jpeg"):
-        pixels = pixels[..., :3]
+def _quantize(pixels: np.ndarray, sample: str) -> np.ndarray:
     if sample == "uint8":
-        pixels = np.round(pixels * 255).astype(np.uint8)
-    elif sample == "uint16":
-        pixels = np.round(pixels * 65535).astype(np.uint16)
-    else:
-        pixels = pixels.astype(np.float32)
-    h, w, c = pixels.shape
-    folder = os.path.dirname(os.path.abspath(path)) if path != "-" else None
-    fd, tmp = tempfile.mkstemp(suffix=ext, prefix=".strokes-render.", dir=folder)
-    os.close(fd)
-    try:
-        spec = oiio.ImageSpec(w, h, c, sample)
-        if sample in ("half", "float") and c == 4:
+        return np.round(pixels * 255).astype(np.uint8)
+    if sample == "uint16":
+        return np.round(pixels * 65535).astype(np.uint16)
+    return pixels.astype(np.float32)
+
+
+class ImageWriter:
+    """Write an image row band by row band through OpenImageIO, atomically.
+
+    Parameters
+    ----------
+    path : str
+        Target (``'-'``: PNG on stdout); the format follows the extension.
+    width, height : int
+    blend : str
+        How the pixels were blended (decides their encoding, see encode_pixels).
+    depth : str, optional
+        '8', '16', 'half' or 'float'; default per format.
+    """
+
+    def __init__(self, path: str, width: int, height: int, *, blend: str = "linear", depth: str | None = None,
+                 alpha: bool = True):
+        import OpenImageIO as oiio
+
+        self.path = path
+        ext = ".png" if path == "-" else os.path.splitext(path)[1].lower()
+        if ext not in FORMATS:
+            raise StrokeError("usage", f"cannot tell the image format from {path!r}: use one of "
+                                       f"{', '.join(sorted(FORMATS))}")
+        default, allowed = FORMATS[ext]
+        self.sample = DEPTHS.get(depth, default) if depth else default
+        if self.sample not in allowed:
+            raise StrokeError("usage", f"{ext} files cannot hold {depth}-bit samples (use {', '.join(allowed)})")
+        self.blend = blend
+        self.channels = 3 if (not alpha or ext in (".jpg", ".jpeg")) else 4
+        folder = os.path.dirname(os.path.abspath(path)) if path != "-" else None
+        if folder is not None and not os.path.isdir(folder):
+            raise StrokeError("io", "cannot write here: no such folder", path)
+        fd, self.tmp = tempfile.mkstemp(suffix=ext, prefix=".strokes-render.", dir=folder)
+        os.close(fd)
+        spec = oiio.ImageSpec(width, height, self.channels, self.sample)
+        if self.sample in ("half", "float") and self.channels == 4:
             spec.attribute("oiio:UnassociatedAlpha", 0)
         if ext in (".jpg", ".jpeg"):
             spec.attribute("Compression", "jpeg:92")
-        out = oiio.ImageOutput.create(tmp)
-        if out is None or not out.open(tmp, spec):
-            raise StrokeError("io", f"cannot write image: {oiio.geterror()}", path)
-        ok = out.write_image(pixels)
-        out.close()
-        if not ok:
-            raise StrokeError("io", f"cannot write image: {oiio.geterror()}", path)
-        if path == "-":
-            with open(tmp, "rb") as f:
-                data = f.read()
-            sys.stdout.buffer.write(data)
+        self.out = oiio.ImageOutput.create(self.tmp)
+        if self.out is None or not self.out.open(self.tmp, spec):
+            self.discard()
+            raise StrokeError("io", f"cannot write image: {_oiio_error(oiio)}", path)
+        self.oiio = oiio
+
+    def write_rows(self, y0: int, premultiplied: np.ndarray) -> None:
+        pixels = _quantize(encode_pixels(premultiplied, self.blend, self.sample)[..., :self.channels], self.sample)
+        if not self.out.write_scanlines(y0, y0 + pixels.shape[0], 0, pixels):
+            raise StrokeError("io", f"cannot write image: {_oiio_error(self.oiio)}", self.path)
+
+    def commit(self) -> None:
+        if not self.out.close():
+            raise StrokeError("io", f"cannot write image: {_oiio_error(self.oiio)}", self.path)
+        if self.path == "-":
+            with open(self.tmp, "rb") as f:
+                while True:
+                    block = f.read(1 << 20)
+                    if not block:
+                        break
+                    sys.stdout.buffer.write(block)
             sys.stdout.buffer.flush()
+            os.unlink(self.tmp)
         else:
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+            os.chmod(self.tmp, 0o666 & ~_umask())
+            os.replace(self.tmp, self.path)
+
+    def discard(self) -> None:
+        try:
+            self.out.close()
+        except Exception:  # noqa: BLE001 - the file is being thrown away
+            pass
+        if os.path.exists(self.tmp):
+            os.unlink(self.tmp)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, exc_type, exc, tb):
+        if exc_type is None:
+            self.commit()
+        else:
+            self.discard()
+        return False
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def write_image(path: str, premultiplied: np.ndarray, *, blend: str = "linear", depth: str | None = None,
+                alpha: bool = True) -> None:
+    """Write a whole render to ``path`` (``'-'``: PNG on stdout), atomically."""
+    h, w = premultiplied.shape[:2]
+    with ImageWriter(path, w, h, blend=blend, depth=depth, alpha=alpha) as writer:
+        writer.write_rows(0, premultiplied)

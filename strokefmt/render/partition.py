@@ -144,8 +144,8 @@ def partition(ps, h: int, w: int):
         _kernel(h, ox[todo], oy[todo], ps.ux[todo], ps.uy[todo], a[todo], b[todo], curv[todo], kind[todo],
                 todo.astype(np.int64), x0[todo], x1[todo], y0[todo], y1[todo], zbuf, owner, depth, fixed)
         fixed = owner >= 0
-        if fixed.mean() > 0.999:
-            break
+        if fixed.all():
+            break  # (a rule that depends on each pixel alone, so bands match a single pass)
     missing = np.flatnonzero(owner.ravel() < 0)
     if len(missing):
         # Pixels no neighbourhood reached: the least distance among the strokes whose
