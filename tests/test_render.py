@@ -214,9 +214,10 @@ def test_bands_give_the_same_pixels_as_one_pass(tmp_path):
     banded = _render_file(tmp_path, p, "banded.png", "--width", "240", "--band-rows", "7")
     diff = np.abs(whole - banded).max(axis=2)
     assert (diff > 0).mean() < 0.01 and diff.max() <= 12 / 255
-    whole = _render_file(tmp_path, p, "whole.exr", "--width", "240", "--depth", "float")
-    banded = _render_file(tmp_path, p, "banded.exr", "--width", "240", "--depth", "float", "--band-rows", "16")
-    assert np.abs(whole - banded).max() < 1e-5
+    whole = _render_file(tmp_path, p, "whole.exr", "--width", "240", "--depth", "float", "--backend", "numpy")
+    banded = _render_file(tmp_path, p, "banded.exr", "--width", "240", "--depth", "float", "--band-rows", "16",
+                          "--backend", "numpy")
+    assert np.array_equal(whole, banded)
 
 
 def test_region_is_a_tile_of_the_whole(tmp_path):
