@@ -148,7 +148,8 @@ def paint(image: np.ndarray, options: SampleOptions = SampleOptions(), *, focus=
     strokes["r"], strokes["g"], strokes["b"] = colour.T
     strokes["a"] = 1.0
     strokes["size"] = sizes
-    strokes["direction"] = _directions(lum, xs, ys, o, blur, direction_image)
+    strokes["direction"] = directions_at(lum, xs, ys, o.direction, angle=o.angle, blur=blur,
+                                         direction_image=direction_image)
     strokes["shape"] = header.brush_index(o.shape)
     order = np.argsort(-sizes, kind="stable")  # big strokes first, details over them
     strokes = strokes[order]
@@ -197,11 +198,23 @@ def _detail_map(lum, blur):
     return np.clip(mag / top, 0, 1) if top > 0 else np.zeros_like(mag)
 
 
-def _directions(lum, xs, ys, o, blur, direction_image):
-    """Stroke directions, degrees counter-clockwise as displayed."""
-    if o.direction == "constant":
-        return np.full(len(xs), o.angle)
-    if o.direction == "gradient":
+def directions_at(lum, xs, ys, mode: str, *, angle: float = 45.0, blur: float = 2.0, direction_image=None):
+    """Stroke directions at pixel positions, degrees counter-clockwise as displayed.
+
+    Parameters
+    ----------
+    lum : (h, w) array
+        Luminance of the image.
+    xs, ys : arrays
+        Positions in pixels.
+    mode : {'gradient', 'constant', 'hue', 'normal'}
+        Along the edges of the blurred luminance; ``angle``; from the hue of
+        ``direction_image`` (0..360 degrees); or across the slope of the
+        normal map ``direction_image`` (x, y of the normal in red, green).
+    """
+    if mode == "constant":
+        return np.full(len(xs), angle)
+    if mode == "gradient":
         # Structure tensor of the blurred luminance: its dominant orientation is the
         # gradient's (as Haeberli's Figure 7, after Kass and Witkin), stable where a
         # plain gradient flips sign; strokes run across it, along the edges.
@@ -219,16 +232,16 @@ def _directions(lum, xs, ys, o, blur, direction_image):
         strength = np.sqrt((sxx - syy) ** 2 + 4 * sxy ** 2)
         top = np.percentile(strength, 90) if len(strength) else 0
         weak = strength < 0.05 * top if top > 0 else np.ones(len(xs), bool)
-        theta = np.where(weak, o.angle, theta)
+        theta = np.where(weak, angle, theta)
         return np.mod(theta, 180.0)
     if direction_image is None:
-        raise StrokeError("usage", f"--direction {o.direction} needs --direction-image")
+        raise StrokeError("usage", f"--direction {mode} needs a direction image")
     d = np.asarray(direction_image, np.float32)
     if d.ndim == 2:
         d = np.repeat(d[..., None], 3, axis=2)
     if d.shape[:2] != lum.shape:
         d = _resize(d[..., :3], lum.shape)
-    if o.direction == "hue":
+    if mode == "hue":
         from ..colour import hue
         r, g, b = (_sample(d[..., c], xs, ys) for c in range(3))
         return hue(r, g, b)
