@@ -31,6 +31,8 @@ demo: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) bench/run.py
+	$(PY) bench/render.py
+	$(PY) bench/img2strokes.py
 
 # Fuzz the readers for FUZZ_SECONDS (atheris is installed here, not as a test extra).
 FUZZ_SECONDS ?= 60

@@ -118,4 +118,4 @@ def _load(path, max_pixels):
     img = img[..., :4]
     if not np.isfinite(img).all():
         raise StrokeError("value", "image holds NaN or infinite values", path)
-    return np.clip(img, 0, 1)
+    return np.clip(img, 0, 1, out=img)

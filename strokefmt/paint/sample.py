@@ -121,17 +121,23 @@ def paint(image: np.ndarray, options: SampleOptions = SampleOptions(), *, focus=
     blur = o.blur if o.blur is not None else max(1.0, spacing)
 
     lum = spice.luminance(img)
-    detail = _detail_map(lum, blur) if focus is None else np.clip(np.asarray(focus, np.float32), 0, 1)
+    if focus is None:
+        small, factor = working_scale(lum, blur)
+        detail_small = _detail_map(small, blur / factor)
+        detail = lambda xs, ys: _sample(detail_small, xs / factor, ys / factor)  # noqa: E731
+    else:
+        focus_map = np.clip(np.asarray(focus, np.float32), 0, 1)
+        detail = lambda xs, ys: _sample(focus_map, xs, ys)  # noqa: E731
 
     # coarse pass: everywhere
     xs, ys = _jittered_grid(w, h, spacing, o.jitter, rng)
     sizes = np.full(len(xs), size, np.float64)
-    d_here = _sample(detail, xs, ys)
+    d_here = detail(xs, ys)
     sizes *= 1 - 0.6 * o.size_by_detail * d_here
     # fine pass: where detail (or focus) is high
     if o.detail > 0:
         fx, fy = _jittered_grid(w, h, spacing / 2, o.jitter, rng)
-        keep = rng.random(len(fx)) < o.detail * _sample(detail, fx, fy) ** 1.5
+        keep = rng.random(len(fx)) < o.detail * detail(fx, fy) ** 1.5
         fx, fy = fx[keep], fy[keep]
         xs = np.concatenate([xs, fx])
         ys = np.concatenate([ys, fy])
@@ -189,6 +195,23 @@ def _area_colour(img, xs, ys, sizes):
     return out
 
 
+def working_scale(lum, blur: float):
+    """The luminance at a reduced scale for analysis, and the reduction factor.
+
+    Detail finer than the blur is removed anyway, so edge strength and
+    direction are measured where the blur is about two pixels: on a
+    12-megapixel photo this makes the filters a few hundred times cheaper.
+    """
+    factor = max(1, int(blur // 2))
+    if factor == 1:
+        return lum, 1
+    h, w = lum.shape
+    ph, pw = -h % factor, -w % factor
+    padded = np.pad(lum, ((0, ph), (0, pw)), mode="edge")
+    small = padded.reshape(padded.shape[0] // factor, factor, padded.shape[1] // factor, factor).mean(axis=(1, 3))
+    return small, factor
+
+
 def _detail_map(lum, blur):
     """Edge strength in [0, 1]: gradient magnitude of the blurred luminance,
     normalised by its 98th percentile."""
@@ -215,6 +238,8 @@ def directions_at(lum, xs, ys, mode: str, *, angle: float = 45.0, blur: float = 
     if mode == "constant":
         return np.full(len(xs), angle)
     if mode == "gradient":
+        lum, factor = working_scale(lum, blur)
+        xs, ys, blur = xs / factor, ys / factor, blur / factor
         # Structure tensor of the blurred luminance: its dominant orientation is the
         # gradient's (as Haeberli's Figure 7, after Kass and Witkin), stable where a
         # plain gradient flips sign; strokes run across it, along the edges.

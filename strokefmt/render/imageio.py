@@ -58,14 +58,16 @@ def read_image(path: str) -> np.ndarray:
         raise StrokeError("io", f"cannot read image: {_oiio_error(oiio)}", path)
     try:
         spec = inp.spec()
-        data = inp.read_image(0, 0, 0, spec.nchannels, "float")
+        data = np.empty((spec.height, spec.width, spec.nchannels), np.float32)
+        # in bands, so memory holds the image once, not also a decoder's copy of it
+        for y0 in range(0, spec.height, 256):
+            y1 = min(spec.height, y0 + 256)
+            rows = inp.read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, spec.nchannels, "float")
+            if rows is None:
+                raise StrokeError("io", f"cannot read image: {_oiio_error(oiio)}", path)
+            data[y0:y1] = np.asarray(rows, np.float32).reshape(y1 - y0, spec.width, spec.nchannels)
     finally:
         inp.close()
-    if data is None:
-        raise StrokeError("io", f"cannot read image: {_oiio_error(oiio)}", path)
-    data = np.asarray(data, np.float32)
-    if data.ndim == 2:
-        data = data[..., None]
     return data
 
 
