@@ -33,6 +33,7 @@ bench: $(STAMP)
 	$(PY) bench/run.py
 	$(PY) bench/render.py
 	$(PY) bench/img2strokes.py
+	$(PY) bench/relax.py
 
 # Fuzz the readers for FUZZ_SECONDS (atheris is installed here, not as a test extra).
 FUZZ_SECONDS ?= 60
