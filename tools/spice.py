@@ -1,0 +1,47 @@
+"""img-spice: Haeberli's "spice" for images, before painting."""
+
+import click
+
+from ._common import tool
+
+NAME = "img-spice"
+
+
+@tool(NAME, examples="""
+img-spice photo.jpg spiced.png --push 15,0.8 --saturate 1.4
+img-spice photo.jpg flat.png --image-noise 0.04 --palette 10 --seed 2
+img-spice photo.jpg spiced.png --saturate 1.5 && img2strokes spiced.png | strokes-render -o p.png
+""")
+@click.argument("source", metavar="IN")
+@click.argument("target", metavar="OUT")
+@click.option("--push", default=None, metavar="[RADIUS,]AMOUNT",
+              help="Push edges by unsharp extrapolation (radius default 9 px; 0.5 is Haeberli's -0.5).")
+@click.option("--saturate", type=float, default=1.0, show_default=True,
+              help="Extrapolate colours away from luminance 0.3r + 0.59g + 0.11b (1: unchanged).")
+@click.option("--image-noise", type=float, default=0.0, show_default=True, help="Gaussian noise (0..1 units).")
+@click.option("--palette", type=click.IntRange(min=0), default=0, show_default=True,
+              help="Quantize to N colours (0: off); noise first hides the contours.")
+@click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True, help="Random seed.")
+def main(source, target, push, saturate, image_noise, palette, seed):
+    """Spice an image (Video-Sodium Glutamate): push edges, saturate, add
+    noise, restrict the palette, in that order; write OUT (the format
+    follows its extension), atomically.
+    """
+    import numpy as np
+
+    from strokefmt.paint import spice
+    from strokefmt.render.imageio import write_image
+    from strokefmt_tools.img2strokes import _load, _push
+
+    radius, amount = _push(None, None, push) if push else (9.0, 0.0)
+    pixels = _load(source, 400_000_000)
+    rgb, alpha = pixels[..., :3], (pixels[..., 3:4] if pixels.shape[2] == 4 else np.ones(pixels.shape[:2] + (1,),
+                                                                                         np.float32))
+    rng = np.random.default_rng(seed)
+    rgb = spice.push_edges(rgb, radius, amount)
+    rgb = spice.saturate(rgb, saturate)
+    rgb = spice.add_noise(rgb, image_noise, rng)
+    if palette:
+        rgb = spice.quantize(rgb, palette, rng)
+    # sRGB values as they are: "blended in sRGB" tells the writer not to re-encode them
+    write_image(target, np.concatenate([rgb * alpha, alpha], axis=2).astype(np.float32), blend="srgb")
