@@ -226,3 +226,58 @@ def test_region_is_a_tile_of_the_whole(tmp_path):
     tile = _render_file(tmp_path, p, "tile.png", "--width", "240", "--region", "30,20,40,30")
     assert tile.shape[:2] == (60, 80)
     assert np.array_equal(tile, whole[40:100, 60:140])
+
+
+def _svg(tmp_path, p, *args):
+    svg_path = tmp_path / "p.svg"
+    src = tmp_path / "p.strokes"
+    src.write_bytes(encode(p.header, p.strokes))
+    result = CliRunner().invoke(main, [str(src), "-o", str(svg_path), *args])
+    assert result.exit_code == 0, result.stderr
+    return svg_path
+
+
+def test_svg_of_stamps_matches_the_png(tmp_path):
+    import xml.etree.ElementTree as ET
+
+    import skia
+    p = make_painting(150, seed=12, width=120, height=90)
+    p.strokes["shape"] = np.arange(150) % 7  # the stamp brushes
+    svg_path = _svg(tmp_path, p, "--width", "240")
+    root = ET.parse(svg_path).getroot()
+    assert root.tag == "{http://www.w3.org/2000/svg}svg" and root.get("width") == "240"
+    assert root.get("viewBox") == "0 0 120 90"
+    tags = [el.tag.split("}")[1] for el in root.iter()]
+    assert {"circle", "ellipse", "rect", "polygon", "path", "g"} <= set(tags)
+    dom = skia.SVGDOM.MakeFromStream(skia.MemoryStream(svg_path.read_bytes()))
+    surface = skia.Surface(240, 180)
+    dom.setContainerSize(skia.Size(240, 180))
+    dom.render(surface.getCanvas())
+    svg_pixels = surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)[..., :3] / 255
+    png = _render_file(tmp_path, p, "p.png", "--width", "240", "--blend", "srgb")[..., :3]
+    diff = np.abs(svg_pixels - png)
+    # measured here: mean 0.001, 99.6 % of pixels within 0.05 (8-bit colours in the SVG, anti-aliasing)
+    assert diff.mean() < 0.005
+    assert (diff.max(axis=2) < 0.05).mean() > 0.98
+
+
+def test_svg_embeds_textures_and_partitions(tmp_path):
+    import xml.etree.ElementTree as ET
+    p = make_painting(60, seed=13, width=120, height=90, extra=("layer",))
+    p.strokes["shape"] = np.arange(60) % 10
+    p.strokes["layer"] = (np.arange(60) >= 40).astype(np.int32)
+    p.header.brushes[9] = Brush("texture:bristle", {"path": "bristle.png"})
+    root = ET.parse(_svg(tmp_path, p, "--width", "240")).getroot()
+    ns = "{http://www.w3.org/2000/svg}"
+    images = root.findall(f"{ns}image")
+    assert len(images) == 2  # the partition strokes of each of the two layers
+    masks = root.findall(f"{ns}defs/{ns}mask")
+    assert [m.get("id") for m in masks] == ["brush9"]
+    masked = [el for el in root.iter(f"{ns}rect") if el.get("mask") == "url(#brush9)"]
+    assert len(masked) == (p.strokes["shape"] == 9).sum()
+    import base64
+    import OpenImageIO as oiio
+    data = base64.b64decode(images[0].get("href").split(",", 1)[1])
+    (tmp_path / "embedded.png").write_bytes(data)
+    spec = oiio.ImageInput.open(str(tmp_path / "embedded.png")).spec()
+    assert (spec.width, spec.height) == (240, 180)

@@ -32,12 +32,13 @@ strokes-render painting.strokes -o painting.png
 strokes-render painting.strokes -o print.tif --width 8000 --depth 16
 strokes-render painting.strokes -o cells.png --brush cone        # the same painting as Dirichlet domains
 strokes-render painting.strokes -o linear.exr --depth float
+strokes-render painting.strokes -o painting.svg                # vector shapes, for Inkscape
 img2strokes photo.jpg | strokes-render -o - > painting.png
 strokes-render huge.strokes -o tile.png --width 40000 --region 0,0,512,512   # one tile of a print
 """)
 @input_argument
 @click.option("-o", "--output", metavar="IMAGE", required=True,
-              help="Image to write; the format follows the extension (.png .tif .exr .jpg); '-' is PNG on stdout.")
+              help="Image to write; the format follows the extension (.png .tif .exr .jpg .svg); '-' is PNG on stdout.")
 @click.option("--width", type=click.IntRange(min=1), default=None, help="Output width in pixels (height follows).")
 @click.option("--height", type=click.IntRange(min=1), default=None, help="Output height in pixels (width follows).")
 @click.option("--scale", type=float, default=None, help="Pixels per canvas pixel (px canvases) or per dot at --dpi.")
@@ -99,6 +100,15 @@ def main(input, output, width, height, scale, dpi, brush, background, blend, bac
     folders = list(brush_folders)
     if input not in (None, "-"):
         folders.append(os.path.dirname(os.path.abspath(input)))
+    if output.lower().endswith(".svg"):
+        from strokefmt.render.svg import painting_to_svg
+        from ._common import Output
+        if region is not None:
+            raise StrokeError("usage", "--region is for raster images, not SVG")
+        data = painting_to_svg(painting, w, h, brush=brush, background=background, brush_folders=folders)
+        with Output(output, binary=False) as f:
+            f.write(data)
+        return
     rows = band_rows or (h if w * h <= 16_000_000 else 256)
     progress = None
     if sys.stderr.isatty() and h > rows:
