@@ -145,7 +145,7 @@ class BinaryWriter(MemberWriter):
         body = header.to_json_bytes()
         if len(body) > MAX_HEADER_BYTES:
             raise StrokeError("limit", f"header of {len(body)} bytes exceeds the limit of {MAX_HEADER_BYTES}")
-        self.out.write(PREFIX.pack(MAGIC, FORMAT_MAJOR, header.minor, len(body)) + body)
+        self.out.write(PREFIX.pack(MAGIC, FORMAT_MAJOR, header.write_minor(), len(body)) + body)
 
     def write(self, records: np.ndarray) -> None:
         """Append strokes; ``records`` must have the header's dtype."""

@@ -16,9 +16,10 @@ import numpy as np
 
 from .errors import StrokeError
 
-#: Format version this library writes, and the newest it reads.
+#: Format version: the newest this library reads and writes.  Writers write
+#: the oldest minor version that holds what they write (see Header.write_minor).
 FORMAT_MAJOR = 1
-FORMAT_MINOR = 0
+FORMAT_MINOR = 1
 
 #: Column type name -> little-endian numpy dtype string.
 TYPES = {
@@ -75,7 +76,11 @@ STANDARD_COLUMNS: dict[str, ColumnSpec] = {
     "layer": ColumnSpec("i32", "index", "layer the stroke is painted in; lower layers first"),
     "id": ColumnSpec("i64", "id", "identity of the stroke across paintings (animation)"),
     "bend": ColumnSpec("f32", "1", "A_user, curvature control of curved strokes (Kasao Eq. 7-8); 1 follows the segment", 0.0),
+    "shade": ColumnSpec("u8", "enum", "shading of the stroke: 0 flat, 1 rim, 2 relief, 3 fade, 4 centre line", 0, 4),
 }
+
+#: The minor version that defined each standard column (1.0 unless listed).
+COLUMN_SINCE = {"shade": 1}
 
 #: Brush names this version defines (the renderer's brushes).  ``texture:NAME``
 #: brushes are named in the brush table with a ``path``.
@@ -156,7 +161,8 @@ class Header:
     extra : dict
         Header fields of a newer minor version, kept so editors pass them on.
     minor : int
-        Minor version the stream was written with.
+        Minor version the stream was read with (0 for a new header); see
+        :meth:`write_minor`.
     """
 
     columns: list
@@ -169,7 +175,7 @@ class Header:
     meta: dict = field(default_factory=dict)
     history: list = field(default_factory=list)
     extra: dict = field(default_factory=dict)
-    minor: int = FORMAT_MINOR
+    minor: int = 0
 
     # -- derived -----------------------------------------------------------
     @property
@@ -199,6 +205,10 @@ class Header:
             meta=json.loads(json.dumps(self.meta)), history=list(self.history),
             extra=json.loads(json.dumps(self.extra)), minor=self.minor,
         )
+
+    def write_minor(self) -> int:
+        """The minor version to write: what was read, or more if a column needs it."""
+        return max([self.minor] + [COLUMN_SINCE.get(name, 0) for name in self.names])
 
     def same_layout(self, other: "Header") -> bool:
         """True if strokes of ``other`` can follow this header's unchanged."""

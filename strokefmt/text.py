@@ -281,7 +281,7 @@ def format_records(records: np.ndarray, header: Header) -> str:
 
 def format_header(header: Header) -> str:
     """The header lines of ``header`` in the text encoding."""
-    lines = [f"#strokes {FORMAT_MAJOR}.{header.minor}",
+    lines = [f"#strokes {FORMAT_MAJOR}.{header.write_minor()}",
              f"#canvas {_num(header.width)} {_num(header.height)} {header.units}",
              f"#colorspace {header.colorspace}",
              "#background " + " ".join(_num(v) for v in header.background)]

@@ -281,3 +281,36 @@ def test_svg_embeds_textures_and_partitions(tmp_path):
     (tmp_path / "embedded.png").write_bytes(data)
     spec = oiio.ImageInput.open(str(tmp_path / "embedded.png")).spec()
     assert (spec.width, spec.height) == (240, 180)
+
+
+@pytest.mark.parametrize("brush", ["rect", "cone"])
+def test_shading_modes(brush):
+    from strokefmt.render.shading import FADE, FLAT, LINE, RELIEF, RIM
+
+    def shaded(mode, direction=0.0):
+        p = one_stroke(brush, size=40, direction=direction, colour=(0.2, 0.4, 0.6, 1), extra=("shade", "thinness"))
+        p.strokes["shade"] = mode
+        p.strokes["thinness"] = 0.5  # width = length / sqrt(3)
+        return render(p, 64, 64, blend="srgb")
+    flat = shaded(FLAT)
+    assert np.allclose(flat[32, 32, :3], [0.2, 0.4, 0.6], atol=1e-4)
+    rim = shaded(RIM)
+    assert rim[32, 32, 0] == pytest.approx(0.2, abs=0.01) and rim[32, 48, 0] > 0.4  # lighter towards the rim
+    relief = shaded(RELIEF, direction=0)
+    assert relief[26, 32, 0] > 0.2 > relief[38, 32, 0]  # lit above, shaded below
+    fade = shaded(FADE, direction=0)
+    assert fade[32, 16, 0] < fade[32, 32, 0] < fade[32, 48, 0]  # towards white along the stroke
+    line = shaded(LINE, direction=0)
+    assert line[32, 32, 0] == pytest.approx(0.12, abs=0.02) and line[24, 32, 0] > 0.2  # deep on the axis
+
+
+def test_shade_column_writes_format_1_1():
+    from strokefmt import decode
+    p = one_stroke("rect", extra=("shade",))
+    data = encode(p.header, p.strokes)
+    assert data[8:10] == b"\x01\x01"
+    q = one_stroke("rect")
+    assert encode(q.header, q.strokes)[8:10] == b"\x01\x00"
+    assert encode(p.header, p.strokes, text=True).startswith(b"#strokes 1.1\n")
+    h, r = decode(data)
+    assert h.minor == 1 and h.column_type("shade") == "u8"

@@ -52,6 +52,8 @@ def strokes(header: Header, n: int, seed: int = 0) -> np.ndarray:
             rec[name] = rng.integers(0, len(header.brushes), n)
         elif name == "class":
             rec[name] = rng.integers(0, 4, n)
+        elif name == "shade":
+            rec[name] = rng.integers(0, 5, n)
         elif typ.startswith("f"):
             rec[name] = rng.normal(0, 1000, n)
         else:
@@ -152,6 +154,12 @@ def valid_cases():
     ro = strokes(ho, 5, 8)
     yield "v-column-order.strokes", encode(ho, ro), ro
     yield "v-column-order.txt", encode(ho, ro, text=True), ro
+    # format 1.1: the shade column
+    hs = header(columns=default_columns(["shade"]))
+    rs = strokes(hs, 6, 9)
+    rs["shade"] = [0, 1, 2, 3, 4, 0]
+    yield "v-shade.strokes", encode(hs, rs), rs
+    yield "v-shade.txt", encode(hs, rs, text=True), rs
     # hand-written text: no #types, no #brush, comments, blank lines, tabs, CRLF, bare #end
     yield "v-handwritten.txt", (b"#strokes 1.0\n# a painting written by hand\n#canvas 100 100\n#\n"
                                 b"# x y r g b a size direction shape\n"
@@ -279,14 +287,18 @@ def main(argv):
                 expected[f"{folder}/{name}"] = {"outcome": "error", "code": code}
     gold = HERE / "gold"
     if write_gold:
-        target = gold / "v1.0"
+        # the files of the newest minor version: those that need it (older ones have gold of their own)
+        from strokefmt.schema import FORMAT_MINOR
+        target = gold / f"v1.{FORMAT_MINOR}"
         if target.exists():
             sys.exit(f"{target} exists: gold files are never regenerated")
         target.mkdir(parents=True)
         gold_expected = {}
         for name, (data, rec) in sorted(valid.items()):
-            (target / name).write_bytes(data)
-            gold_expected[name] = describe(rec)
+            minor = data[9] if data[:1] == b"\x89" else int(data.split(b"\n", 1)[0].split(b".")[1])
+            if FORMAT_MINOR == 0 or minor == FORMAT_MINOR:
+                (target / name).write_bytes(data)
+                gold_expected[name] = describe(rec)
         (target / "expected.json").write_text(json.dumps(gold_expected, indent=1, sort_keys=True) + "\n")
     (HERE / "expected.json").write_text(json.dumps(expected, indent=1, sort_keys=True) + "\n")
     lines = ["# Expected outcomes of the conformance files", "",

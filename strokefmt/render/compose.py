@@ -132,8 +132,8 @@ def _draw_stamps(canvas, ps, draw_layer, textures):
     if draw_layer is None:
         draw_stamps(canvas, ps, textures)
         return
-    textured = ps.kind == TEXTURE
-    # split into runs of textured / untextured strokes, keeping painter's order
+    textured = (ps.kind == TEXTURE) | (ps.shade != 0)  # per-pixel colour: drawn by numpy
+    # split into runs of numpy-drawn / skia-drawn strokes, keeping painter's order
     edges = np.flatnonzero(np.diff(textured.astype(np.int8))) + 1
     for run in np.split(np.arange(len(ps)), edges):
         if not len(run):

@@ -67,6 +67,7 @@ class PixelStrokes:
     bend: np.ndarray
     parts: np.ndarray | None   # (n, 6) centroids of parts A, B, C in pixels, or None
     index: np.ndarray    # stroke index in the painting (seeds the points brush)
+    shade: np.ndarray    # shading mode (render/shading.py)
 
     def __len__(self):
         return len(self.cx)
@@ -109,6 +110,7 @@ def to_pixels(strokes, sx: float, sy: float, colour, kinds, offset=(0.0, 0.0)) -
         kind=kind, param=param, thinness=thin,
         bend=strokes["bend"].astype(np.float64) if "bend" in names else np.ones(len(strokes)),
         parts=parts, index=np.arange(len(strokes)),
+        shade=(strokes["shade"].astype(np.int64) if "shade" in names else np.zeros(len(strokes), np.int64)),
     )
 
 

@@ -178,6 +178,9 @@ def draw_partition(canvas: np.ndarray, ps) -> None:
     """Composite a partition of ``ps`` over ``canvas`` (every pixel painted)."""
     h, w = canvas.shape[:2]
     owner = partition(ps, h, w)
+    if ps.shade.any():
+        _composite_shaded(canvas, owner, ps)
+        return
     if (ps.colour[:, 3] == 1).all():
         canvas[..., :3] = ps.colour[:, :3][owner]
         canvas[..., 3] = 1
@@ -196,3 +199,20 @@ def _composite(canvas, owner, colour):
             for k in range(3):
                 canvas[y, x, k] = c[k] * a + canvas[y, x, k] * (1 - a)
             canvas[y, x, 3] = a + canvas[y, x, 3] * (1 - a)
+
+
+def _composite_shaded(canvas, owner, ps):
+    """Composite a partition whose strokes have shading modes, pixel by pixel in numpy."""
+    from .shading import shade
+    h, w = owner.shape
+    yy, xx = np.mgrid[0:h, 0:w]
+    dx = xx + 0.5 - ps.cx[owner]
+    dy = yy + 0.5 - ps.cy[owner]
+    ux, uy = ps.ux[owner], ps.uy[owner]
+    along, across = dx * ux + dy * uy, dx * uy - dy * ux
+    a = np.maximum(ps.length[owner] / 2, 0.5)
+    b = np.maximum(ps.width[owner] / 2, 0.5)
+    rgb = shade(ps.colour[owner, :3], ps.shade[owner], along / a, across / b, -dy / np.maximum(a, b))
+    alpha = ps.colour[owner, 3][..., None]
+    canvas[..., :3] = rgb * alpha + canvas[..., :3] * (1 - alpha)
+    canvas[..., 3:4] = alpha + canvas[..., 3:4] * (1 - alpha)

@@ -105,5 +105,19 @@ def draw_stamps(canvas: np.ndarray, ps, textures=None) -> None:
         alpha = cov * ps.colour[i, 3]
         region = canvas[y0:y1, x0:x1]
         rgb = ps.colour[i, :3] if tint is None else tint
+        if ps.shade[i]:
+            rgb = _shaded(ps, i, x0, y0, x1, y1, rgb)
         region[..., :3] = rgb * alpha[..., None] + region[..., :3] * (1 - alpha[..., None])
         region[..., 3] = alpha + region[..., 3] * (1 - alpha)
+
+
+def _shaded(ps, i, x0, y0, x1, y1, rgb):
+    """Per-pixel colours of stamp ``i`` under its shading mode."""
+    from .shading import shade
+    xs = np.arange(x0, x1) + 0.5 - ps.cx[i]
+    ys = np.arange(y0, y1) + 0.5 - ps.cy[i]
+    dx, dy = np.meshgrid(xs, ys)
+    along, across = local_coordinates(dx, dy, ps.ux[i], ps.uy[i])
+    a, b = max(ps.length[i] / 2, 1e-9), max(ps.width[i] / 2, 1e-9)
+    rgb = np.broadcast_to(np.asarray(rgb, np.float32), dx.shape + (3,))
+    return shade(rgb, np.int64(ps.shade[i]), along / a, across / b, -dy / max(a, b))
