@@ -314,3 +314,16 @@ def test_shade_column_writes_format_1_1():
     assert encode(p.header, p.strokes, text=True).startswith(b"#strokes 1.1\n")
     h, r = decode(data)
     assert h.minor == 1 and h.column_type("shade") == "u8"
+
+
+def test_ground_image_under_the_strokes(tmp_path):
+    from strokefmt.render.imageio import write_image
+    ground = np.zeros((10, 20, 4), np.float32)
+    ground[:, :10] = (1, 0, 0, 1)  # left half red, right half transparent
+    write_image(str(tmp_path / "ground.png"), ground, blend="srgb")
+    p = one_stroke("circle", size=10, w=40, h=20, colour=(0, 0, 1, 1))
+    p.strokes["x"] = 30
+    img = _render_file(tmp_path, p, "g.png", "--ground", str(tmp_path / "ground.png"), "--band-rows", "7")
+    assert np.allclose(img[10, 5, :3], [1, 0, 0], atol=0.01)   # the ground
+    assert np.allclose(img[10, 22, :3], [1, 1, 1], atol=0.01)  # the wash where the ground is clear
+    assert np.allclose(img[10, 30, :3], [0, 0, 1], atol=0.01)  # the stroke over both

@@ -46,6 +46,8 @@ strokes-render huge.strokes -o tile.png --width 40000 --region 0,0,512,512   # o
 @click.option("--brush", default=None, metavar="NAME", help="Draw every stroke with this brush.")
 @click.option("--background", callback=_colour, default=None, metavar="R,G,B[,A]",
               help="Background wash, sRGB 0..1 [default: the painting's].")
+@click.option("--ground", "ground_path", default=None, metavar="IMAGE",
+              help="An image under the strokes (over the background wash), stretched over the canvas.")
 @click.option("--blend", type=click.Choice(["linear", "srgb"]), default="linear", show_default=True,
               help="Blend in linear light, or on sRGB values as paint programs do.")
 @click.option("--backend", type=click.Choice(["auto", "skia", "numpy"]), default="auto", show_default=True,
@@ -61,8 +63,8 @@ strokes-render huge.strokes -o tile.png --width 40000 --region 0,0,512,512   # o
               help="Render and write this many rows at a time [default: bands of 256 rows above 16 Mpixel].")
 @click.option("--max-pixels", type=click.IntRange(min=1), default=4_000_000_000, show_default=True,
               help="Refuse larger images.")
-def main(input, output, width, height, scale, dpi, brush, background, blend, backend, brush_folders, depth,
-         region, band_rows, max_pixels):
+def main(input, output, width, height, scale, dpi, brush, background, ground_path, blend, backend, brush_folders,
+         depth, region, band_rows, max_pixels):
     """Render the painting in FILE (stdin by default) to an image.
 
     The canvas is resolution independent: --width 8000 paints the same
@@ -100,11 +102,15 @@ def main(input, output, width, height, scale, dpi, brush, background, blend, bac
     folders = list(brush_folders)
     if input not in (None, "-"):
         folders.append(os.path.dirname(os.path.abspath(input)))
+    ground = None
+    if ground_path is not None:
+        from strokefmt_tools.img2strokes import _load
+        ground = _load(ground_path, 1_000_000_000)
     if output.lower().endswith(".svg"):
         from strokefmt.render.svg import painting_to_svg
         from ._common import Output
-        if region is not None:
-            raise StrokeError("usage", "--region is for raster images, not SVG")
+        if region is not None or ground is not None:
+            raise StrokeError("usage", "--region and --ground are for raster images, not SVG")
         data = painting_to_svg(painting, w, h, brush=brush, background=background, brush_folders=folders)
         with Output(output, binary=False) as f:
             f.write(data)
@@ -118,4 +124,4 @@ def main(input, output, width, height, scale, dpi, brush, background, blend, bac
     with ImageWriter(output, w, h, blend=blend, depth=depth) as writer:
         render_bands(painting, full_w, full_h, writer.write_rows, band_rows=rows, progress=progress,
                      window=window, backend=backend, brush=brush, background=background, blend=blend,
-                     brush_folders=folders)
+                     brush_folders=folders, ground=ground)

@@ -83,7 +83,7 @@ def render(painting, width: int, height: int, *, backend: str = "auto", brush: s
 
 
 def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", background=None,
-                  blend="linear", brush_folders=(), row0: int = 0, col0: int = 0, textures=None):
+                  blend="linear", brush_folders=(), row0: int = 0, col0: int = 0, textures=None, ground=None):
     """Render strokes already in pixel space over the pixel window starting at
     (``col0``, ``row0``) (band and tile rendering)."""
     if row0 or col0:
@@ -100,6 +100,12 @@ def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", 
     draw_layer = _stamp_backend(backend)
     canvas = np.empty((height, width, 4), np.float32)
     canvas[:] = background_colour(header, background, blend=blend)
+    if ground is not None:
+        # the ground image over the wash: its window of rows and columns
+        g = ground(row0, col0, height, width)
+        alpha = g[..., 3:4]
+        canvas *= 1 - alpha
+        canvas += g
     layers = strokes["layer"] if "layer" in strokes.dtype.names else np.zeros(len(strokes), np.int64)
     is_partition = np.isin(ps.kind, PARTITION_KINDS)
     on_band = _touches_rows(ps, height, width) | is_partition
@@ -191,6 +197,10 @@ def render_bands(painting, width: int, height: int, write_rows, *, band_rows: in
         from .textures import Textures
         textures = Textures(kinds, folders=options.get("brush_folders", ()), blend=blend)
     wx, wy, ww, wh = window if window is not None else (0, 0, width, height)
+    ground = options.get("ground")
+    ground_at = None
+    if ground is not None:
+        ground_at = _ground_sampler(ground, width, height, blend)
     from .geometry import extent
     stamps = ~np.isin(ps.kind, PARTITION_KINDS)
     reach = int(min(MARGIN, np.ceil(extent(ps)[stamps].max()) + 1)) if stamps.any() else 0
@@ -202,5 +212,27 @@ def render_bands(painting, width: int, height: int, write_rows, *, band_rows: in
         band = render_pixels(header, ps, kinds, strokes, ww + left + right, rows + top + bottom,
                              row0=wy + y - top, col0=wx - left, textures=textures,
                              backend=options.get("backend", "auto"), background=options.get("background"),
-                             blend=blend)
+                             blend=blend, ground=ground_at)
         write_rows(y, band[top:top + rows, left:left + ww])
+
+
+def _ground_sampler(image: np.ndarray, width: int, height: int, blend: str):
+    """A function giving the ground image, stretched over the whole output, for a window
+    (premultiplied, in the blending space)."""
+    from scipy import ndimage
+
+    from .colour import srgb_to_linear
+    img = np.asarray(image, np.float32)
+    if img.shape[2] == 3:
+        img = np.dstack([img, np.ones(img.shape[:2], np.float32)])
+    gh, gw = img.shape[:2]
+
+    def window(row0, col0, rows, cols):
+        ys = (np.arange(row0, row0 + rows) + 0.5) * gh / height - 0.5
+        xs = (np.arange(col0, col0 + cols) + 0.5) * gw / width - 0.5
+        yy, xx = np.meshgrid(np.clip(ys, 0, gh - 1), np.clip(xs, 0, gw - 1), indexing="ij")
+        out = np.stack([ndimage.map_coordinates(img[..., c], [yy, xx], order=1) for c in range(4)], axis=-1)
+        rgb = srgb_to_linear(np.clip(out[..., :3], 0, 1)) if blend == "linear" else out[..., :3]
+        alpha = np.clip(out[..., 3:4], 0, 1)
+        return np.concatenate([rgb * alpha, alpha], axis=-1).astype(np.float32)
+    return window
