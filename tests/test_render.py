@@ -33,18 +33,18 @@ def ink(image):
     return 1.0 - image[..., 0]
 
 
-@pytest.mark.parametrize("backend", ["skia", "numpy"])
+@pytest.mark.parametrize("backend", ["compiled", "skia", "numpy"])
 def test_circle_area_is_exact(backend):
     img = render(one_stroke("circle", size=20), 64, 64, backend=backend, blend="srgb")
     # skia's anti-aliasing loses a little at the rim (measured 3.0 % of a 10 px circle)
-    assert ink(img).sum() == pytest.approx(np.pi * 10 ** 2, rel=0.01 if backend == "numpy" else 0.04)
+    assert ink(img).sum() == pytest.approx(np.pi * 10 ** 2, rel=0.04 if backend == "skia" else 0.01)
 
 
-@pytest.mark.parametrize("backend", ["skia", "numpy"])
+@pytest.mark.parametrize("backend", ["compiled", "skia", "numpy"])
 def test_rect_area_and_direction(backend):
     # default thinness: width is a third of the length
     img = render(one_stroke("rect", size=30, direction=90), 64, 64, backend=backend, blend="srgb")
-    assert ink(img).sum() == pytest.approx(30 * 10, rel=0.02 if backend == "numpy" else 0.05)
+    assert ink(img).sum() == pytest.approx(30 * 10, rel=0.05 if backend == "skia" else 0.02)
     cov = ink(img) > 0.5
     ys, xs = np.nonzero(cov)
     assert np.ptp(ys) > 2.5 * np.ptp(xs)  # 90 degrees points up: the stroke is vertical
@@ -60,8 +60,10 @@ def test_direction_turns_counter_clockwise():
 def test_backends_agree():
     p = make_painting(300, seed=4, width=200, height=150)
     p.strokes["shape"] = np.arange(300) % 7
-    a = render(p, 200, 150, backend="skia")
+    c = render(p, 200, 150, backend="compiled")
     b = render(p, 200, 150, backend="numpy")
+    assert np.abs(c - b).max() < 1e-5  # the same signed distances, compiled
+    a = render(p, 200, 150, backend="skia")
     diff = np.abs(a - b)
     # Measured here: mean 0.0054, 1.4 % of pixels off by more than 0.1 (skia's anti-aliasing
     # covers about 3 % less at shape rims; interiors agree to float precision).
@@ -156,7 +158,8 @@ def test_formats(tmp_path, ext, depth, kind):
     assert (spec.width, spec.height) == (64, 64)
     assert str(spec.format) == {np.uint8: "uint8", np.uint16: "uint16", np.float32: "float", np.float16: "half"}[kind]
     img = read_image(str(out))
-    assert img[32, 32, 0] == pytest.approx(1, abs=0.02) and img[32, 32, 1] == pytest.approx(0, abs=0.02)
+    tol = 0.05 if ext == ".jpg" else 0.02  # JPEG is lossy: measured 0.965 for pure red at the centre
+    assert img[32, 32, 0] == pytest.approx(1, abs=tol) and img[32, 32, 1] == pytest.approx(0, abs=tol)
     assert img[2, 2, :3] == pytest.approx([1, 1, 1], abs=0.02)
 
 
@@ -205,13 +208,14 @@ def mixed_painting():
 
 def test_bands_give_the_same_pixels_as_one_pass(tmp_path):
     p = mixed_painting()
-    whole = _render_file(tmp_path, p, "whole.png", "--width", "240", "--backend", "numpy")
-    banded = _render_file(tmp_path, p, "banded.png", "--width", "240", "--band-rows", "7", "--backend", "numpy")
-    assert np.array_equal(whole, banded)
+    for backend in ("compiled", "numpy"):
+        whole = _render_file(tmp_path, p, "whole.png", "--width", "240", "--backend", backend)
+        banded = _render_file(tmp_path, p, "banded.png", "--width", "240", "--band-rows", "7", "--backend", backend)
+        assert np.array_equal(whole, banded)
     # skia rasterizes a shape a little differently where it sits in another surface: measured here,
     # 214 of 43200 pixels differ, by at most 9 levels of 255
-    whole = _render_file(tmp_path, p, "whole.png", "--width", "240")
-    banded = _render_file(tmp_path, p, "banded.png", "--width", "240", "--band-rows", "7")
+    whole = _render_file(tmp_path, p, "whole.png", "--width", "240", "--backend", "skia")
+    banded = _render_file(tmp_path, p, "banded.png", "--width", "240", "--band-rows", "7", "--backend", "skia")
     diff = np.abs(whole - banded).max(axis=2)
     assert (diff > 0).mean() < 0.01 and diff.max() <= 12 / 255
     whole = _render_file(tmp_path, p, "whole.exr", "--width", "240", "--depth", "float", "--backend", "numpy")
@@ -254,9 +258,10 @@ def test_svg_of_stamps_matches_the_png(tmp_path):
     dom.setContainerSize(skia.Size(240, 180))
     dom.render(surface.getCanvas())
     svg_pixels = surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)[..., :3] / 255
-    png = _render_file(tmp_path, p, "p.png", "--width", "240", "--blend", "srgb")[..., :3]
+    # against skia's own rendering of the strokes: the SVG's geometry and colours, not two anti-aliasers
+    png = _render_file(tmp_path, p, "p.png", "--width", "240", "--blend", "srgb", "--backend", "skia")[..., :3]
     diff = np.abs(svg_pixels - png)
-    # measured here: mean 0.001, 99.6 % of pixels within 0.05 (8-bit colours in the SVG, anti-aliasing)
+    # measured here: mean 0.001, 99.6 % of pixels within 0.05 (8-bit colours in the SVG)
     assert diff.mean() < 0.005
     assert (diff.max(axis=2) < 0.05).mean() > 0.98
 

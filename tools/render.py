@@ -50,8 +50,8 @@ strokes-render huge.strokes -o tile.png --width 40000 --region 0,0,512,512   # o
               help="An image under the strokes (over the background wash), stretched over the canvas.")
 @click.option("--blend", type=click.Choice(["linear", "srgb"]), default="linear", show_default=True,
               help="Blend in linear light, or on sRGB values as paint programs do.")
-@click.option("--backend", type=click.Choice(["auto", "skia", "numpy"]), default="auto", show_default=True,
-              help="Rasterizer of the stamp brushes.")
+@click.option("--backend", type=click.Choice(["auto", "compiled", "skia", "numpy"]), default="auto",
+              show_default=True, help="Rasterizer of the stamp brushes: a compiled (numba) kernel, skia, numpy.")
 @click.option("--brushes", "brush_folders", multiple=True, metavar="DIR",
               help="Folder of texture brushes (repeatable); the stroke file's folder is searched too.")
 @click.option("--depth", type=click.Choice(["8", "16", "half", "float"]), default=None,

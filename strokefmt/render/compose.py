@@ -12,7 +12,7 @@ from .geometry import PARTITION_KINDS, TEXTURE, brush_kinds, to_pixels
 
 #: Largest image rendered without --max-pixels (16 bytes a pixel while rendering).
 MAX_PIXELS = 100_000_000
-BACKENDS = ("auto", "skia", "numpy")
+BACKENDS = ("auto", "compiled", "skia", "numpy")
 
 
 def output_size(header, *, width=None, height=None, scale=None, dpi: float = 150.0):
@@ -48,8 +48,9 @@ def render(painting, width: int, height: int, *, backend: str = "auto", brush: s
     painting : Painting
     width, height : int
         Output size in pixels; the canvas (or ``region``) is mapped onto it.
-    backend : {'auto', 'skia', 'numpy'}
-        Who draws the stamp brushes; 'auto' is skia when it imports.
+    backend : {'auto', 'compiled', 'skia', 'numpy'}
+        Who draws the stamp brushes: a numba kernel, skia, or numpy; 'auto'
+        is the compiled kernel, or skia, or numpy, whichever imports first.
     brush : str, optional
         Draw every stroke with this brush, whatever the file says.
     background : 4 floats, optional
@@ -97,7 +98,7 @@ def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", 
     if textures is None and any(k[0] == TEXTURE for k in kinds):
         from .textures import Textures
         textures = Textures(kinds, folders=brush_folders, blend=blend)
-    draw_layer = _stamp_backend(backend)
+    draw = _stamp_backend(backend)
     canvas = np.empty((height, width, 4), np.float32)
     canvas[:] = background_colour(header, background, blend=blend)
     if ground is not None:
@@ -116,42 +117,51 @@ def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", 
             draw_partition(canvas, ps.select(in_layer & is_partition))
         stamps = ps.select(in_layer & ~is_partition)
         if len(stamps):
-            _draw_stamps(canvas, stamps, draw_layer, textures)
+            _draw_stamps(canvas, stamps, draw, textures)
     return canvas
 
 
 def _stamp_backend(backend: str):
+    """A function ``draw(canvas, ps)`` compositing stamps in order, or None for numpy."""
+    if backend in ("auto", "compiled"):
+        try:
+            from .stamp_compiled import draw
+            return draw
+        except ImportError:
+            if backend == "compiled":
+                raise StrokeError("usage", "the compiled backend needs numba, which cannot be imported") from None
     if backend in ("auto", "skia"):
         try:
             from .stamp_skia import draw_layer
-            return draw_layer
         except ImportError:
             if backend == "skia":
                 raise StrokeError("usage", "the skia backend needs skia-python, which cannot be imported") from None
+        else:
+            def draw(canvas, ps):
+                layer = draw_layer(ps, canvas.shape[0], canvas.shape[1])
+                canvas *= 1 - layer[..., 3:4]
+                canvas += layer
+            return draw
     return None
 
 
-def _draw_stamps(canvas, ps, draw_layer, textures):
-    """Draw stamps in order: runs of shapes by the backend, textures by numpy."""
+def _draw_stamps(canvas, ps, draw, textures):
+    """Draw stamps in order: runs of plain shapes by the backend, per-pixel ones by numpy."""
     from .stamp_numpy import draw_stamps
 
-    if draw_layer is None:
+    if draw is None:
         draw_stamps(canvas, ps, textures)
         return
-    textured = (ps.kind == TEXTURE) | (ps.shade != 0)  # per-pixel colour: drawn by numpy
-    # split into runs of numpy-drawn / skia-drawn strokes, keeping painter's order
-    edges = np.flatnonzero(np.diff(textured.astype(np.int8))) + 1
+    per_pixel = (ps.kind == TEXTURE) | (ps.shade != 0)  # textures and shading: drawn by numpy
+    edges = np.flatnonzero(np.diff(per_pixel.astype(np.int8))) + 1
     for run in np.split(np.arange(len(ps)), edges):
         if not len(run):
             continue
         part = ps.select(run)
-        if textured[run[0]]:
+        if per_pixel[run[0]]:
             draw_stamps(canvas, part, textures)
         else:
-            layer = draw_layer(part, canvas.shape[0], canvas.shape[1])
-            alpha = layer[..., 3:4]
-            canvas *= 1 - alpha
-            canvas += layer
+            draw(canvas, part)
 
 
 def _touches_rows(ps, height, width=None):
