@@ -84,9 +84,11 @@ def main():
     p = rect_painting(100_000, 1920, 1080)
     render(rect_painting(10, 64, 64), 64, 64)  # warm up imports
     t_ours = min(timed(lambda: render(p, 1920, 1080)) for _ in range(2))
+    t_skia = min(timed(lambda: render(p, 1920, 1080, backend="skia")) for _ in range(2))
     t_bare = min(bare_skia(p, 1920, 1080) for _ in range(2))
-    print(f"stamps: 100k rotated rects at 1920x1080: {t_ours:.2f} s ({t_ours / 1e5 * 1e6:.1f} us/stroke); "
-          f"bare skia-python loop: {t_bare:.2f} s ({t_bare / 1e5 * 1e6:.1f} us/stroke); ratio {t_ours / t_bare:.2f}x")
+    print(f"stamps: 100k rotated rects at 1920x1080: compiled backend {t_ours:.2f} s "
+          f"({t_ours / 1e5 * 1e6:.1f} us/stroke), skia backend {t_skia:.2f} s; bare skia-python loop: {t_bare:.2f} s "
+          f"({t_bare / 1e5 * 1e6:.1f} us/stroke); ratios {t_ours / t_bare:.2f}x and {t_skia / t_bare:.2f}x")
     t_numpy = timed(lambda: render(rect_painting(10_000, 1920, 1080), 1920, 1080, backend="numpy"))
     print(f"  numpy backend, 10k of them: {t_numpy:.2f} s ({t_numpy / 1e4 * 1e6:.0f} us/stroke)")
     big = rect_painting(1_000_000, 3840, 2160)
