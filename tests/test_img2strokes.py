@@ -24,10 +24,10 @@ def write_image(path, pixels, sample="uint8"):
 
 
 @pytest.mark.parametrize("name, psnr_floor, ssim_floor", [
-    ("astronaut", 21.0, 0.64), ("chelsea", 26.5, 0.66), ("coffee", 22.3, 0.58),
+    ("astronaut", 22.0, 0.68), ("chelsea", 27.7, 0.71), ("coffee", 23.3, 0.62),
 ])
 def test_default_painting_still_reads_as_the_photo(name, psnr_floor, ssim_floor):
-    # measured here: astronaut 22.15 dB / 0.688, chelsea 27.58 / 0.701, coffee 23.38 / 0.620
+    # measured here: astronaut 23.11 dB / 0.726, chelsea 28.74 / 0.756, coffee 24.32 / 0.665
     from skimage import data
     from skimage.metrics import peak_signal_noise_ratio, structural_similarity
     img = getattr(data, name)().astype(np.float32) / 255
@@ -35,8 +35,9 @@ def test_default_painting_still_reads_as_the_photo(name, psnr_floor, ssim_floor)
     rgb = encode_pixels(render(p, img.shape[1], img.shape[0]), "linear", "uint8")[..., :3]
     assert peak_signal_noise_ratio(img, rgb, data_range=1) > psnr_floor
     assert structural_similarity(img, rgb, channel_axis=2, data_range=1) > ssim_floor
-    # and it is a painting, not the photo: far fewer strokes than pixels, visible strokes
-    assert len(p) < img.shape[0] * img.shape[1] / 5
+    # and it is a painting, not the photo: far fewer strokes than pixels, and strokes long enough to see
+    assert len(p) < img.shape[0] * img.shape[1] / 3
+    assert p.strokes["size"].mean() > 6
 
 
 def test_strokes_run_along_a_straight_edge():

@@ -41,7 +41,7 @@ img2strokes photo.jpg --direction normal --direction-image normals.png  # ray-pa
 @click.option("--size", type=float, default=None, help="Stroke length, pixels [default: 3.5 x spacing].")
 @click.option("--size-by-detail", type=float, default=0.5, show_default=True,
               help="Shorten strokes near edges: 0 constant size, 1 up to 60 % shorter.")
-@click.option("--detail", type=float, default=0.6, show_default=True,
+@click.option("--detail", type=float, default=0.8, show_default=True,
               help="Density of the fine second pass where detail is high (0 off).")
 @click.option("--focus", "focus_path", default=None, metavar="IMAGE",
               help="Grey image: put the fine strokes where it is bright instead of on edges.")

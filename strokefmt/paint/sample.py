@@ -67,7 +67,7 @@ class SampleOptions:
     jitter: float = 1.0
     size: float | None = None
     size_by_detail: float = 0.5
-    detail: float = 0.6
+    detail: float = 0.8
     direction: str = "gradient"
     angle: float = 45.0
     blur: float | None = None
@@ -213,11 +213,12 @@ def working_scale(lum, blur: float):
 
 
 def _detail_map(lum, blur):
-    """Edge strength in [0, 1]: gradient magnitude of the blurred luminance,
-    normalised by its 98th percentile."""
-    smooth = ndimage.gaussian_filter(lum, blur)
+    """Edge strength in [0, 1]: gradient magnitude of the luminance blurred by
+    half the direction blur (so features of a face count), normalised by its
+    90th percentile (so the strongest edges do not dwarf them)."""
+    smooth = ndimage.gaussian_filter(lum, blur / 2)
     mag = np.hypot(ndimage.sobel(smooth, axis=1), ndimage.sobel(smooth, axis=0))
-    top = np.percentile(mag, 98)
+    top = np.percentile(mag, 90)
     return np.clip(mag / top, 0, 1) if top > 0 else np.zeros_like(mag)
 
 
