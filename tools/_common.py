@@ -210,6 +210,16 @@ def stream_through(name: str, reader, header, transform, output: str, as_text: b
                 writer.write(transform(chunk))
 
 
+def colour_callback(ctx, param, value):
+    """Click callback: ``R,G,B[,A]`` (0..1) to a 4-tuple; alpha defaults to 1."""
+    if value is None:
+        return None
+    parts = value.split(",")
+    if len(parts) == 3:
+        parts.append("1")
+    return tuple(parse_pair(",".join(parts), "/".join(param.opts), count=4))
+
+
 def parse_pair(text: str, what: str, sep: str = ",", count: int = 2):
     """Parse ``'A,B'`` (or ``'AxB'``) into floats, as a click error if bad."""
     parts = text.replace("x", ",").split(",") if sep == "x" else text.split(sep)

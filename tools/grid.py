@@ -2,7 +2,8 @@
 
 import click
 
-from ._common import history_line, output_option, parse_pair, seed_option, text_option, tool, write_painting
+from ._common import (colour_callback, history_line, output_option, parse_pair, seed_option, text_option, tool,
+                      write_painting)
 
 NAME = "strokes-grid"
 
@@ -11,11 +12,6 @@ def _canvas(ctx, param, value):
     return tuple(parse_pair(value, "--canvas", sep="x"))
 
 
-def _color(ctx, param, value):
-    parts = value.split(",")
-    if len(parts) == 3:
-        parts.append("1")
-    return tuple(parse_pair(",".join(parts), "--color", count=4))
 
 
 @tool(NAME, examples="""
@@ -30,7 +26,7 @@ strokes-grid --canvas 1920x1080 --spacing 12 | strokes-noise --position 4 | stro
 @click.option("--jitter", type=float, default=0.0, show_default=True, metavar="J",
               help="Random offset, as a fraction of the spacing (1: anywhere in the cell).")
 @click.option("--size", type=float, default=None, metavar="S", help="Stroke size [default: 1.5 x spacing].")
-@click.option("--color", "--colour", "color", callback=_color, default="0.5,0.5,0.5,1", show_default=True,
+@click.option("--color", "--colour", "color", callback=colour_callback, default="0.5,0.5,0.5,1", show_default=True,
               metavar="R,G,B[,A]", help="Colour of every stroke, 0..1.")
 @click.option("--direction", type=float, default=0.0, show_default=True, metavar="DEG", help="Stroke direction.")
 @click.option("--shape", default="circle", show_default=True, help="Brush name.")

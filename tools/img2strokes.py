@@ -2,18 +2,11 @@
 
 import click
 
-from ._common import history_line, output_option, parse_pair, text_option, tool, write_painting
+from ._common import colour_callback, history_line, output_option, parse_pair, text_option, tool, write_painting
 
 NAME = "img2strokes"
 
 
-def _colour(ctx, param, value):
-    if value is None:
-        return None
-    parts = value.split(",")
-    if len(parts) == 3:
-        parts.append("1")
-    return tuple(parse_pair(",".join(parts), "--background", count=4))
 
 
 def _push(ctx, param, value):
@@ -61,7 +54,7 @@ img2strokes photo.jpg --direction normal --direction-image normals.png  # ray-pa
               help="Gaussian noise added to the image before sampling (0..1 units).")
 @click.option("--palette", type=click.IntRange(min=0), default=0, show_default=True,
               help="Quantize to N colours (0: off).")
-@click.option("--background", callback=_colour, default=None, metavar="R,G,B[,A]",
+@click.option("--background", callback=colour_callback, default=None, metavar="R,G,B[,A]",
               help="Wash colour of the canvas [default: from the image].")
 @click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True, help="Random seed.")
 @click.option("--max-pixels", type=click.IntRange(min=1), default=200_000_000, show_default=True,

@@ -4,18 +4,11 @@ import os
 
 import click
 
-from ._common import input_argument, parse_pair, read_whole, tool
+from ._common import colour_callback, input_argument, parse_pair, read_whole, tool
 
 NAME = "strokes-render"
 
 
-def _colour(ctx, param, value):
-    if value is None:
-        return None
-    parts = value.split(",")
-    if len(parts) == 3:
-        parts.append("1")
-    return tuple(parse_pair(",".join(parts), "--background", count=4))
 
 
 def _region(ctx, param, value):
@@ -44,7 +37,7 @@ strokes-render huge.strokes -o tile.png --width 40000 --region 0,0,512,512   # o
 @click.option("--scale", type=float, default=None, help="Pixels per canvas pixel (px canvases) or per dot at --dpi.")
 @click.option("--dpi", type=float, default=150.0, show_default=True, help="Resolution for canvases in mm, cm, in, pt.")
 @click.option("--brush", default=None, metavar="NAME", help="Draw every stroke with this brush.")
-@click.option("--background", callback=_colour, default=None, metavar="R,G,B[,A]",
+@click.option("--background", callback=colour_callback, default=None, metavar="R,G,B[,A]",
               help="Background wash, sRGB 0..1 [default: the painting's].")
 @click.option("--ground", "ground_path", default=None, metavar="IMAGE",
               help="An image under the strokes (over the background wash), stretched over the canvas.")

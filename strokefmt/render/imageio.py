@@ -12,6 +12,7 @@ import tempfile
 
 import numpy as np
 
+from ..atomic import _umask
 from ..errors import StrokeError
 
 #: Default sample type per extension, and the ones allowed.
@@ -181,12 +182,6 @@ class ImageWriter:
         else:
             self.discard()
         return False
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 def write_image(path: str, premultiplied: np.ndarray, *, blend: str = "linear", depth: str | None = None,
