@@ -26,8 +26,8 @@
 
 A compiled kernel (numba) visits each stroke's neighbourhood, row band by
 row band on every core; a pixel no neighbourhood reached goes to the least
-distant of the eight strokes whose centres are nearest it (a k-d tree), so
-coverage is total.
+distant of the strokes whose centres are nearest it (at least eight, found
+ring by ring in a grid of cells), so coverage is total.
 """
 
 from __future__ import annotations
@@ -39,7 +39,7 @@ from .geometry import CONE, CURVED, LEGACY
 
 #: The z-buffer's depth: a stroke is considered for the pixels where its distance
 #: is at most this (1 is its outline).  All strokes share it, so where any stroke
-#: is within it the kernel's choice is exact; beyond it the k-d tree decides.
+#: is within it the kernel's choice is exact; beyond it the nearest centres decide.
 MAX_DISTANCE = 1.5
 DEEP_DISTANCE = 2.5
 
@@ -148,30 +148,84 @@ def partition(ps, h: int, w: int):
             break  # (a rule that depends on each pixel alone, so bands match a single pass)
     missing = np.flatnonzero(owner.ravel() < 0)
     if len(missing):
-        # Pixels no neighbourhood reached: the least distance among the strokes whose
-        # centres are nearest (a k-d tree), by the same distance as the kernel's.
-        from scipy.spatial import cKDTree
+        # Pixels no neighbourhood reached: the least distant of the eight strokes whose centres
+        # are nearest (a compiled search in a grid of cells; few such pixels).
+        cell = max(8.0, float(np.sqrt(h * w / max(n, 1))) * 2)
+        gx = np.clip((ox // cell).astype(np.int64), 0, int(w // cell) + 1)
+        gy = np.clip((oy // cell).astype(np.int64), 0, int(h // cell) + 1)
+        ncx, ncy = int(gx.max()) + 1, int(gy.max()) + 1
+        key = gy * ncx + gx
+        order = np.argsort(key, kind="stable")
+        starts = np.searchsorted(key[order], np.arange(ncx * ncy + 1))
         py, px = np.divmod(missing, w)
-        k = min(n, 8)
-        _, cand = cKDTree(np.column_stack([ox, oy])).query(np.column_stack([px + 0.5, py + 0.5]), k=k)
-        cand = cand.reshape(len(missing), k)
-        dist = _distances(px[:, None] + 0.5, py[:, None] + 0.5, cand, ox, oy, ps.ux, ps.uy, a, b, curv, kind)
-        owner.ravel()[missing] = cand[np.arange(len(missing)), dist.argmin(axis=1)]
+        owner.ravel()[missing] = _nearest(px.astype(np.float64) + 0.5, py.astype(np.float64) + 0.5, order, starts,
+                                          ncx, ncy, cell, ox, oy, ps.ux, ps.uy, a, b, curv, kind)
     return owner
 
 
-def _distances(px, py, j, ox, oy, ux, uy, a, b, curv, kind):
-    """The kernel's distance from pixels (px, py) to strokes j (broadcast), in numpy."""
-    dx, dy = px - ox[j], py - oy[j]
-    along = dx * ux[j] + dy * uy[j]
-    across = dx * uy[j] - dy * ux[j]
-    r = np.hypot(dx, dy)
-    ratio = b[j] / a[j]
-    aa, cc = np.abs(along), np.abs(across)
-    legacy = r * (ratio + (1 - ratio) * cc / (aa + cc + 1e-12)) / b[j]
-    bent = across - curv[j] * along * along
-    curved = np.sqrt((along / a[j]) ** 2 + (bent / b[j]) ** 2)
-    return np.where(kind[j] == CONE, r / a[j], np.where(kind[j] == LEGACY, legacy, curved))
+@numba.njit(cache=True)
+def _nearest(px, py, order, starts, ncx, ncy, cell, ox, oy, ux, uy, a, b, curv, kind):
+    """For each pixel, the least distant (by the brush's distance; ties: the earlier
+    stroke) of the eight strokes whose centres are nearest it.  The eight are found
+    ring by ring in a grid of cells until no farther ring can hold a nearer centre,
+    so the answer depends on the geometry alone (bands and tiles agree)."""
+    k = 8
+    out = np.empty(px.shape[0], np.int32)
+    near_d = np.empty(k)
+    near_j = np.empty(k, np.int64)
+    for i in range(px.shape[0]):
+        cx = min(max(int(px[i] // cell), 0), ncx - 1)
+        cy = min(max(int(py[i] // cell), 0), ncy - 1)
+        count = 0
+        ring = 0
+        while True:
+            for yy in range(cy - ring, cy + ring + 1):
+                for xx in range(cx - ring, cx + ring + 1):
+                    if max(abs(yy - cy), abs(xx - cx)) != ring or yy < 0 or xx < 0 or yy >= ncy or xx >= ncx:
+                        continue
+                    c = yy * ncx + xx
+                    for m in range(starts[c], starts[c + 1]):
+                        j = order[m]
+                        d = (px[i] - ox[j]) ** 2 + (py[i] - oy[j]) ** 2
+                        # keep the k nearest, ordered by (distance, index)
+                        if count < k:
+                            pos = count
+                            count += 1
+                        elif d < near_d[k - 1] or (d == near_d[k - 1] and j < near_j[k - 1]):
+                            pos = k - 1
+                        else:
+                            continue
+                        while pos > 0 and (near_d[pos - 1] > d or (near_d[pos - 1] == d and near_j[pos - 1] > j)):
+                            near_d[pos] = near_d[pos - 1]
+                            near_j[pos] = near_j[pos - 1]
+                            pos -= 1
+                        near_d[pos] = d
+                        near_j[pos] = j
+            reach = max(ring - 1, 0) * cell  # no centre beyond this ring is nearer than this
+            if (count == k and reach * reach > near_d[k - 1]) or ring > ncx + ncy:
+                break
+            ring += 1
+        best, best_j = 1e300, -1
+        for m in range(count):
+            j = near_j[m]
+            dx = px[i] - ox[j]
+            dy = py[i] - oy[j]
+            along = dx * ux[j] + dy * uy[j]
+            across = dx * uy[j] - dy * ux[j]
+            r = np.sqrt(dx * dx + dy * dy)
+            if kind[j] == 7:
+                d = r / a[j]
+            elif kind[j] == 8:
+                ratio = b[j] / a[j]
+                aa, cc = abs(along), abs(across)
+                d = r * (ratio + (1.0 - ratio) * cc / (aa + cc + 1e-12)) / b[j]
+            else:
+                bent = across - curv[j] * along * along
+                d = np.sqrt((along / a[j]) ** 2 + (bent / b[j]) ** 2)
+            if d < best or (d == best and j < best_j):
+                best, best_j = d, j
+        out[i] = best_j
+    return out
 
 
 def draw_partition(canvas: np.ndarray, ps) -> None:
