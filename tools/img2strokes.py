@@ -24,10 +24,16 @@ img2strokes photo.jpg --spacing 6 --shape ellipse --detail 1 | strokes-render -o
 img2strokes photo.jpg --push 15,0.8 --saturate 1.4 --image-noise 0.04 --palette 10 | strokes-render -o p.png
 img2strokes photo.jpg --direction constant --angle 45 --shape rect   # Haeberli's diagonal strokes
 img2strokes photo.jpg --direction normal --direction-image normals.png  # ray-painting
+img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --brush curved
 """)
 @click.argument("image", metavar="[IMAGE]", required=False)
-@click.option("--method", type=click.Choice(["sample"]), default="sample", show_default=True,
-              help="Painting method: Haeberli's sampling painter.")
+@click.option("--method", type=click.Choice(["sample", "algorithmic"]), default="sample", show_default=True,
+              help="Haeberli's sampling painter, or the Algorithmic Painter's segments (Kasao and Miyata; so far "
+                   "the unconnected segments with their Table 1 fields).")
+@click.option("--segments", type=click.IntRange(min=1), default=None,
+              help="algorithmic: number of segments [default: one per 60 pixels].")
+@click.option("--compactness", type=float, default=10.0, show_default=True,
+              help="algorithmic: weight of position against colour in the segmentation.")
 @click.option("--spacing", type=float, default=None, help="Grid spacing, image pixels [default: diagonal / 180].")
 @click.option("--count", type=click.IntRange(min=1), default=None, help="About this many coarse strokes instead.")
 @click.option("--jitter", type=float, default=1.0, show_default=True, help="Random offset, fraction of the spacing.")
@@ -61,7 +67,7 @@ img2strokes photo.jpg --direction normal --direction-image normals.png  # ray-pa
               help="Refuse larger images.")
 @output_option
 @text_option
-def main(image, method, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
+def main(image, method, segments, compactness, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
          direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, background, seed,
          max_pixels, output, as_text):
     """Paint IMAGE (any format OpenImageIO reads; default: scikit-image's
@@ -73,6 +79,19 @@ def main(image, method, spacing, count, jitter, size, size_by_detail, detail, fo
     from strokefmt.paint.sample import SampleOptions, paint
 
     pixels = _load(image, max_pixels)
+    if method == "algorithmic":
+        from strokefmt.analysis.segment import segment
+        from strokefmt.analysis.vectorize import vectorize
+        from strokefmt.painting import Painting
+        labels, lab = segment(pixels[..., :3], n_segments=segments, compactness=compactness)
+        header, strokes = vectorize(labels, lab)
+        if shape != "rect":  # rect is the sampling painter's default; segments default to legacy
+            strokes["shape"] = header.brush_index(shape, add=True)
+        painting = Painting(header, strokes)
+        painting.header.meta["source"] = image or "skimage.data.astronaut"
+        painting.header.add_history(history_line(NAME))
+        write_painting(painting, output, as_text)
+        return
     focus = _load(focus_path, max_pixels)[..., :3].mean(axis=2) if focus_path else None
     if focus is not None and focus.shape != pixels.shape[:2]:
         from scipy import ndimage

@@ -1,0 +1,101 @@
+"""Kasao and Miyata's segment vectorization (Table 1) on synthetic shapes."""
+
+import numpy as np
+import pytest
+
+from strokefmt.analysis.segment import segment
+from strokefmt.analysis.vectorize import vectorize
+from strokefmt.render.partition import curvature
+from strokefmt.render.geometry import brush_kinds, to_pixels
+from strokefmt.render.colour import stroke_colours
+
+
+def labelled(mask):
+    labels = np.where(mask, 1, 0)
+    lab = np.zeros(mask.shape + (3,))
+    lab[mask] = (60, 20, -10)
+    lab[~mask] = (90, 0, 0)
+    return labels, lab
+
+
+@pytest.mark.parametrize("angle", [0, 30, 90, 135])
+def test_ellipse_gives_its_axes(angle):
+    yy, xx = np.mgrid[0:200, 0:200] + 0.5
+    t = np.radians(angle)
+    dx, dy = xx - 100, yy - 100
+    along = dx * np.cos(t) - dy * np.sin(t)  # angle counter-clockwise as displayed
+    across = dx * np.sin(t) + dy * np.cos(t)
+    mask = (along / 60) ** 2 + (across / 15) ** 2 <= 1
+    header, rec = vectorize(*labelled(mask))
+    s = rec[1]
+    assert s["area"] == mask.sum()
+    assert (s["x"], s["y"]) == pytest.approx((100, 100), abs=0.05)
+    # a uniform ellipse has variances a^2/4 and b^2/4 along its axes
+    assert s["lambda1"] == pytest.approx(60 ** 2 / 4, rel=0.02)
+    assert s["lambda2"] == pytest.approx(15 ** 2 / 4, rel=0.03)
+    assert s["thinness"] == pytest.approx((16 - 1) / (16 + 1), abs=0.01)  # Equation 1
+    assert (s["direction"] - angle + 90) % 180 - 90 == pytest.approx(0, abs=0.5)  # Equation 2
+    assert s["size"] == pytest.approx(120, rel=0.02)
+    assert (s["r"], s["g"], s["b"]) == pytest.approx((60, 20, -10))
+    assert header.colorspace == "lab"
+    # the parts: B in the middle, A and C at the ends, cut at 0.8 sqrt(l1) = 24 px from the centre
+    assert s["na"] + s["nb"] + s["nc"] == s["area"]
+    assert np.hypot(s["xb"] - 100, s["yb"] - 100) < 0.5
+    ends = [np.hypot(s["xa"] - 100, s["ya"] - 100), np.hypot(s["xc"] - 100, s["yc"] - 100)]
+    assert min(ends) > 24
+
+
+def test_banana_parts_and_bend():
+    # an arc of a ring, bulging upwards (towards -y) at its middle
+    yy, xx = np.mgrid[0:240, 0:300] + 0.5
+    r = np.hypot(xx - 150, yy - 260)
+    ang = np.degrees(np.arctan2(-(yy - 260), xx - 150))
+    mask = (r > 150) & (r < 175) & (ang > 55) & (ang < 125)
+    header, rec = vectorize(*labelled(mask))
+    s = rec[1]
+    assert (s["direction"] + 90) % 180 - 90 == pytest.approx(0, abs=2)  # horizontal
+    # the ends lie below the middle (the banana bulges up)
+    assert s["ya"] > s["yb"] + 5 and s["yc"] > s["yb"] + 5
+    assert s["xa"] < s["xb"] < s["xc"] or s["xc"] < s["xb"] < s["xa"]
+    assert s["na"] >= 1 and s["nc"] >= 1
+    # the curved brush bends the same way: its parabola through A and C opens downwards
+    ps = to_pixels(rec[1:2], 1, 1, stroke_colours(header, rec[1:2]), brush_kinds(header, "curved"))
+    k = curvature(ps)[0]
+    along = -150.0  # one end, in the stroke's frame: is it below B (y larger)?
+    across = k * along * along
+    y_of_end = ps.parts[0, 3] - across * ps.ux[0]  # pixel y of the point `across` to the left of the axis
+    assert y_of_end > ps.parts[0, 3]
+
+
+def test_segmentation_and_faithful_rendering():
+    from skimage import data
+    from skimage.metrics import peak_signal_noise_ratio
+    from strokefmt.painting import Painting
+    from strokefmt.render import render
+    from strokefmt.render.imageio import encode_pixels
+    img = data.astronaut()[::2, ::2].astype(np.float32) / 255
+    labels, lab = segment(img)
+    assert labels.min() == 0 and len(np.unique(labels)) == labels.max() + 1
+    header, rec = vectorize(labels, lab)
+    assert len(rec) > 600
+    from strokefmt.render.colour import lab_to_srgb
+    ideal = lab_to_srgb(np.stack([rec["r"], rec["g"], rec["b"]], 1))[labels].astype(np.float32)
+    for brush in ("legacy", "curved"):
+        out = encode_pixels(render(Painting(header, rec), 256, 256, brush=brush), "linear", "uint8")[..., :3]
+        # unconnected segments, A_user = 1: nearly as faithful as the segments' mean colours themselves
+        # (measured here: 18.8 dB for legacy, 19.0 for curved, the segments' mean colours 20.0 dB)
+        assert peak_signal_noise_ratio(img, out, data_range=1) > 18.0
+        assert peak_signal_noise_ratio(img, out, data_range=1) > peak_signal_noise_ratio(img, ideal, data_range=1) - 1.5
+
+
+def test_cli_algorithmic_method():
+    from click.testing import CliRunner
+    from strokefmt import decode
+    from strokefmt_tools.img2strokes import main
+    result = CliRunner().invoke(main, ["--method", "algorithmic", "--segments", "300"])
+    assert result.exit_code == 0, result.stderr
+    h, r = decode(result.stdout_bytes)
+    assert h.colorspace == "lab" and 200 < len(r) < 400
+    assert {"thinness", "lambda1", "lambda2", "xa", "yc", "na", "area"} <= set(h.names)
+    assert {h.brush_names[s] for s in r["shape"]} == {"legacy"}
+    assert r["area"].sum() == 512 * 512
