@@ -96,6 +96,47 @@ def test_cli_algorithmic_method():
     assert result.exit_code == 0, result.stderr
     h, r = decode(result.stdout_bytes)
     assert h.colorspace == "lab" and 200 < len(r) < 400
-    assert {"thinness", "lambda1", "lambda2", "xa", "yc", "na", "area"} <= set(h.names)
+    assert {"thinness", "lambda1", "lambda2", "xa", "yc", "na", "area", "class", "level", "group"} <= set(h.names)
+    assert set(np.unique(r["class"])) <= {0, 1, 2, 3} and (r["class"] == 2).sum() > 100
     assert {h.brush_names[s] for s in r["shape"]} == {"legacy"}
     assert r["area"].sum() == 512 * 512
+
+
+def synthetic_scene():
+    h, w = 160, 240
+    img = np.zeros((h, w, 3), np.float32)
+    xx = np.mgrid[0:h, 0:w][1]
+    img[:80] = (0.45, 0.65, 0.95)  # a flat sky
+    img[80:] = np.stack([0.2 + 0.5 * xx[80:] / w, 0.6 - 0.2 * xx[80:] / w, 0.2 + 0 * xx[80:]], -1)  # a gradient
+    img[118:124, 118:124] = (1.0, 1.0, 0.0)  # a small high-contrast spot
+    return img
+
+
+def test_classification_by_merging():
+    from strokefmt.analysis.classify import CONTRAST, HOMOGENEOUS, ClassifyOptions, classify
+    img = synthetic_scene()
+    labels, lab = segment(img, n_segments=400)
+    header, rec = vectorize(labels, lab)
+    k, level, group = classify(labels, lab, rec)
+    cls = k[labels]
+    assert (cls[:70] == HOMOGENEOUS).all()  # the sky
+    assert cls[121, 121] == CONTRAST  # the spot
+    assert (level[k == HOMOGENEOUS] >= 1).all() and (group[k != 0] >= 0).all()
+    assert len(np.unique(group[labels[5:35]])) == 1  # the flat sky above is one merged area
+    # without the adaptive condition (c1) areas are fixed by size alone, at an earlier merging
+    k_off, level_off, _ = classify(labels, lab, rec, ClassifyOptions(adaptive=False))
+    assert level_off[k_off == HOMOGENEOUS].mean() <= level[k == HOMOGENEOUS].mean()
+
+
+def test_thin_segments_are_edges():
+    from strokefmt.analysis.classify import EDGE, classify
+    labels = np.zeros((60, 80), np.int64)
+    labels[:, 40:] = 1
+    labels[29:31, 5:75] = 2  # a thin segment: F > 0.95
+    lab = np.zeros((60, 80, 3))
+    lab[..., 0] = 50
+    lab[labels == 2, 0] = 10
+    header, rec = vectorize(labels, lab)
+    assert rec["thinness"][2] > 0.95
+    k, level, group = classify(labels, lab, rec)
+    assert k[2] == EDGE and level[2] == 0 and group[2] == -1

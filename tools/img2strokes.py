@@ -34,6 +34,10 @@ img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --br
               help="algorithmic: number of segments [default: one per 60 pixels].")
 @click.option("--compactness", type=float, default=10.0, show_default=True,
               help="algorithmic: weight of position against colour in the segmentation.")
+@click.option("--ta", type=click.FloatRange(min=0, min_open=True), default=80.0, show_default=True,
+              help="algorithmic: Ta of Equation 3 (merging threshold Tc = (Cmax - Cmin) / Ta); the paper's best is 150.")
+@click.option("--adaptive/--no-adaptive", default=True, show_default=True,
+              help="algorithmic: the adaptive condition (c1) of the merging.")
 @click.option("--spacing", type=float, default=None, help="Grid spacing, image pixels [default: diagonal / 180].")
 @click.option("--count", type=click.IntRange(min=1), default=None, help="About this many coarse strokes instead.")
 @click.option("--jitter", type=float, default=1.0, show_default=True, help="Random offset, fraction of the spacing.")
@@ -67,7 +71,7 @@ img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --br
               help="Refuse larger images.")
 @output_option
 @text_option
-def main(image, method, segments, compactness, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
+def main(image, method, segments, compactness, ta, adaptive, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
          direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, background, seed,
          max_pixels, output, as_text):
     """Paint IMAGE (any format OpenImageIO reads; default: scikit-image's
@@ -80,11 +84,16 @@ def main(image, method, segments, compactness, spacing, count, jitter, size, siz
 
     pixels = _load(image, max_pixels)
     if method == "algorithmic":
+        from strokefmt.analysis.classify import ClassifyOptions, classify
         from strokefmt.analysis.segment import segment
         from strokefmt.analysis.vectorize import vectorize
         from strokefmt.painting import Painting
         labels, lab = segment(pixels[..., :3], n_segments=segments, compactness=compactness)
         header, strokes = vectorize(labels, lab)
+        klass, level, group = classify(labels, lab, strokes, ClassifyOptions(ta=ta, adaptive=adaptive))
+        painting = Painting(header, strokes).with_column("class", klass).with_column("level", level) \
+            .with_column("group", group)
+        header, strokes = painting.header, painting.strokes
         if shape != "rect":  # rect is the sampling painter's default; segments default to legacy
             strokes["shape"] = header.brush_index(shape, add=True)
         painting = Painting(header, strokes)

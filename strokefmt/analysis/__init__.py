@@ -1,3 +1,3 @@
 """Image analysis for the Algorithmic Painter (Kasao and Miyata 2006):
-segmentation and segment vectorization (Table 1).  Classification by
-merging and the connection of segments are still to come (issue 5)."""
+segmentation, segment vectorization (Table 1) and classification by merging
+(section 3.4).  The connection of segments (3.5) is still to come (issue 5)."""
