@@ -15,7 +15,6 @@ import numpy as np
 from .geometry import (CIRCLE, CURVE, ELLIPSE, LINE, POINTS, POLYGON, POINTS_PER_STROKE, RECT, extent,
                        points_offsets)
 
-BAND = 16
 CURVE_SEGMENTS = 16
 
 

@@ -73,7 +73,3 @@ def draw_layer(ps, h: int, w: int) -> np.ndarray:
             path.quadTo(x + ctrl * uy[i], y - ctrl * ux[i], x + a * ux[i], y + a * uy[i])
             canvas.drawPath(path, paint)
     return surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_F32_ColorType, alphaType=skia.kPremul_AlphaType)
-
-
-def available() -> bool:
-    return True

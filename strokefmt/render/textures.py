@@ -85,10 +85,7 @@ class Textures:
         raise StrokeError("io", f"texture brush {name!r} not found{where}; built-in brushes are "
                                 f"{', '.join(BUILTIN)}; give a folder with --brushes")
 
-    def image_of(self, brush_index: int):
-        return self.images[self.index[brush_index]]
-
-    def coverage(self, ps, i, x0, y0, x1, y1, shape_of=None):
+    def coverage(self, ps, i, x0, y0, x1, y1):
         """(coverage, tint or None) of textured stroke ``i`` over a pixel box."""
         img = self.images[self.index[ps.param[i]]]
         alpha = img if img.ndim == 2 else img[..., 3]
