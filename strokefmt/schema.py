@@ -77,10 +77,11 @@ STANDARD_COLUMNS: dict[str, ColumnSpec] = {
     "id": ColumnSpec("i64", "id", "identity of the stroke across paintings (animation)"),
     "bend": ColumnSpec("f32", "1", "A_user, curvature control of curved strokes (Kasao Eq. 7-8); 1 follows the segment", 0.0),
     "shade": ColumnSpec("u8", "enum", "shading of the stroke: 0 flat, 1 rim, 2 relief, 3 fade, 4 centre line", 0, 4),
+    "unit": ColumnSpec("u8", "enum", "Algorithmic Painter unit: 0 unconnected segment, 1 merged, 2 connected", 0, 2),
 }
 
 #: The minor version that defined each standard column (1.0 unless listed).
-COLUMN_SINCE = {"shade": 1}
+COLUMN_SINCE = {"shade": 1, "unit": 1}
 
 #: Brush names this version defines (the renderer's brushes).  ``texture:NAME``
 #: brushes are named in the brush table with a ``path``.

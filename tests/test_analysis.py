@@ -92,7 +92,7 @@ def test_cli_algorithmic_method():
     from click.testing import CliRunner
     from strokefmt import decode
     from strokefmt_tools.img2strokes import main
-    result = CliRunner().invoke(main, ["--method", "algorithmic", "--segments", "300"])
+    result = CliRunner().invoke(main, ["--method", "algorithmic", "--segments", "300", "--units", "unconnected"])
     assert result.exit_code == 0, result.stderr
     h, r = decode(result.stdout_bytes)
     assert h.colorspace == "lab" and 200 < len(r) < 400
@@ -140,3 +140,45 @@ def test_thin_segments_are_edges():
     assert rec["thinness"][2] > 0.95
     k, level, group = classify(labels, lab, rec)
     assert k[2] == EDGE and level[2] == 0 and group[2] == -1
+
+
+def test_connection_conditions():
+    from strokefmt.analysis.classify import HOMOGENEOUS
+    from strokefmt.analysis.connect import connect
+    # three horizontal bars side by side: 0 | 1 | 2, segment 1 turned a little counter-clockwise
+    labels = np.zeros((20, 90), np.int64)
+    labels[:, 30:60] = 1
+    labels[:, 60:] = 2
+    lab = np.zeros((20, 90, 3))
+    header, rec = vectorize(labels, lab)
+    klass = np.full(3, HOMOGENEOUS)
+    rec["direction"] = [0.0, 10.0, 0.0]
+    # from 0 (axis pointing right) segment 1 lies straight ahead (neither side: the right, strictly) with
+    # phi = +10 > 0: condition (ii) needs phi < 0, (i) needs it on the left: not a candidate from 0;
+    # from 1 (axis at 10 degrees) segment 0 lies behind it, to the left of its axis, with phi = -10 from 1:
+    # not a candidate; segment 2 lies ahead and to the right with phi = -10: a candidate, (ii)
+    pair = connect(labels, rec, klass)
+    assert pair[1] == pair[2] >= 0 and pair[0] == -1
+
+
+def test_units_and_default_painting():
+    from skimage import data
+    from strokefmt.analysis.painter import AlgorithmicOptions, paint as analyse
+    from strokefmt.render import render
+    img = data.astronaut()[::2, ::2].astype(np.float32) / 255
+    p = analyse(img, AlgorithmicOptions(units="all"))
+    s = p.strokes
+    unit0, unit1, unit2 = (s[s["unit"] == k] for k in range(3))
+    assert unit0["area"].sum() == 256 * 256
+    homogeneous = unit0["class"] == 2
+    assert len(unit1) == len(np.unique(unit0["group"][homogeneous]))
+    assert unit1["area"].sum() == unit0["area"][homogeneous].sum() == unit2["area"].sum()
+    # connected strokes: pairs of two segments, each segment in at most one pair
+    paired = unit0["pair"][unit0["pair"] >= 0]
+    assert (np.bincount(paired) == 2).all()
+    assert (unit2["pair"] >= 0).sum() == len(np.unique(paired))
+    # the default painting (Figure 10's units) covers every pixel with the legacy brush
+    q = analyse(img)
+    assert set(np.unique(q.strokes["unit"])) == {0, 1}
+    out = render(q, 256, 256, background=(1, 0, 1, 1), blend="srgb")
+    assert not np.all(out[..., :3] == (1, 0, 1), axis=-1).any()

@@ -38,6 +38,11 @@ img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --br
               help="algorithmic: Ta of Equation 3 (merging threshold Tc = (Cmax - Cmin) / Ta); the paper's best is 150.")
 @click.option("--adaptive/--no-adaptive", default=True, show_default=True,
               help="algorithmic: the adaptive condition (c1) of the merging.")
+@click.option("--units", type=click.Choice(["figure10", "figure11", "unconnected", "merged", "connected", "all"]),
+              default="figure10", show_default=True,
+              help="algorithmic: which units to write: Figure 10's combination (fine segments for edges and "
+                   "contrast, merged areas elsewhere), Figure 11's (connected segments elsewhere), one unit, or all "
+                   "(choose later with strokes-select on unit, class, level).")
 @click.option("--spacing", type=float, default=None, help="Grid spacing, image pixels [default: diagonal / 180].")
 @click.option("--count", type=click.IntRange(min=1), default=None, help="About this many coarse strokes instead.")
 @click.option("--jitter", type=float, default=1.0, show_default=True, help="Random offset, fraction of the spacing.")
@@ -71,7 +76,7 @@ img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --br
               help="Refuse larger images.")
 @output_option
 @text_option
-def main(image, method, segments, compactness, ta, adaptive, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
+def main(image, method, segments, compactness, ta, adaptive, units, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
          direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, background, seed,
          max_pixels, output, as_text):
     """Paint IMAGE (any format OpenImageIO reads; default: scikit-image's
@@ -84,19 +89,12 @@ def main(image, method, segments, compactness, ta, adaptive, spacing, count, jit
 
     pixels = _load(image, max_pixels)
     if method == "algorithmic":
-        from strokefmt.analysis.classify import ClassifyOptions, classify
-        from strokefmt.analysis.segment import segment
-        from strokefmt.analysis.vectorize import vectorize
-        from strokefmt.painting import Painting
-        labels, lab = segment(pixels[..., :3], n_segments=segments, compactness=compactness)
-        header, strokes = vectorize(labels, lab)
-        klass, level, group = classify(labels, lab, strokes, ClassifyOptions(ta=ta, adaptive=adaptive))
-        painting = Painting(header, strokes).with_column("class", klass).with_column("level", level) \
-            .with_column("group", group)
-        header, strokes = painting.header, painting.strokes
+        from strokefmt.analysis.painter import AlgorithmicOptions
+        from strokefmt.analysis.painter import paint as analyse
+        painting = analyse(pixels[..., :3], AlgorithmicOptions(segments=segments, compactness=compactness, ta=ta,
+                                                               adaptive=adaptive, units=units))
         if shape != "rect":  # rect is the sampling painter's default; segments default to legacy
-            strokes["shape"] = header.brush_index(shape, add=True)
-        painting = Painting(header, strokes)
+            painting.strokes["shape"] = painting.header.brush_index(shape, add=True)
         painting.header.meta["source"] = image or "skimage.data.astronaut"
         painting.header.add_history(history_line(NAME))
         write_painting(painting, output, as_text)

@@ -54,6 +54,8 @@ def strokes(header: Header, n: int, seed: int = 0) -> np.ndarray:
             rec[name] = rng.integers(0, 4, n)
         elif name == "shade":
             rec[name] = rng.integers(0, 5, n)
+        elif name == "unit":
+            rec[name] = rng.integers(0, 3, n)
         elif typ.startswith("f"):
             rec[name] = rng.normal(0, 1000, n)
         else:
