@@ -31,12 +31,15 @@ class Selector:
         self.rngs = Generators(seed)
         self.offset = 0
 
-    def __call__(self, records: np.ndarray) -> np.ndarray:
+    def mask(self, records: np.ndarray) -> np.ndarray:
+        """Where the expression holds, for the next chunk of the stream."""
         env = Environment(self.header, records, self.offset, self.rngs)
         self.offset += len(records)
         value = broadcast(self.expression.evaluate(env), len(records))
-        mask = value if value.dtype == bool else value != 0
-        return compress(records, mask)
+        return value if value.dtype == bool else value != 0
+
+    def __call__(self, records: np.ndarray) -> np.ndarray:
+        return compress(records, self.mask(records))
 
 
 class Mapper:

@@ -182,3 +182,27 @@ def test_units_and_default_painting():
     assert set(np.unique(q.strokes["unit"])) == {0, 1}
     out = render(q, 256, 256, background=(1, 0, 1, 1), blend="srgb")
     assert not np.all(out[..., :3] == (1, 0, 1), axis=-1).any()
+
+
+def test_flow_and_duplicate():
+    from strokefmt.painting import Painting
+    from strokefmt.styles import duplicate, flow
+    p = Painting.empty(100, 100, n=3, extra_columns=("thinness",))
+    s = p.strokes
+    s["x"], s["y"] = [10, 20, 90], [10, 10, 90]
+    s["direction"] = [0, 60, 30]
+    s["thinness"] = [0.2, 0.95, 0.1]  # stroke 1 is the conspicuous one
+    s["size"] = 10
+    q = flow(p, np.ones(3, bool), iterations=1, neighbours=1)
+    assert q.strokes["direction"][0] == pytest.approx(30)  # half way towards its conspicuous neighbour
+    assert q.strokes["direction"][1] == 60  # thinner than 0.9: not processed
+    q = flow(p, np.ones(3, bool), iterations=100, neighbours=1)
+    # four half-way steps (30, 45, 52.5, 56.25) carry its thinness past 0.9 (0.575, 0.76, 0.86, 0.90): dropped
+    assert q.strokes["direction"][0] == pytest.approx(56.25)
+    assert q.strokes["thinness"].tolist() == pytest.approx([0.2, 0.95, 0.1])
+    d = duplicate(p, np.array([True, False, False]), copies=2, spacing=1.0)
+    assert len(d) == 5 and d.strokes["x"][[0, 3, 4]].tolist() == [10, 20, 90]
+    width = 10 * np.sqrt(0.8 / 1.2)
+    # the copies sit one width above and below stroke 0 (direction 0: across is vertical)
+    assert sorted(d.strokes["y"][1:3].tolist()) == pytest.approx([10 - width, 10 + width])
+    assert d.strokes["x"][1:3].tolist() == pytest.approx([10, 10])

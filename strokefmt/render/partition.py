@@ -99,7 +99,9 @@ def curvature(ps) -> np.ndarray:
         along = dx * ps.ux + dy * ps.uy
         across = dx * ps.uy - dy * ps.ux
         ks.append(np.where(np.abs(along) > 0.5, across / np.maximum(along * along, 1e-9), np.nan))
-    fitted = np.nanmean(np.stack(ks), axis=0) if len(ks) else np.full(len(k), np.nan)
+    stacked = np.stack(ks)
+    counted = np.isfinite(stacked).sum(axis=0)
+    fitted = np.where(counted > 0, np.nansum(stacked, axis=0) / np.maximum(counted, 1), np.nan)
     ok = np.isfinite(fitted)
     out[ok] = fitted[ok]
     return out

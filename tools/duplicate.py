@@ -1,0 +1,32 @@
+"""strokes-duplicate: Renoir's duplicated strokes (Kasao and Miyata 4.4.2)."""
+
+import click
+
+from ._common import history_line, input_argument, output_option, read_whole, text_option, tool, write_painting
+
+NAME = "strokes-duplicate"
+
+
+@tool(NAME, examples="""
+strokes-duplicate --where 'class == 2 and level > 1' --copies 2 analysed.strokes > renoir.strokes
+strokes-duplicate --copies 4 --spacing 0.8 --shrink 0.9 painting.strokes
+""")
+@input_argument
+@click.option("--where", default="class == 2", show_default=True, metavar="EXPR", help="The strokes to duplicate.")
+@click.option("--copies", type=click.IntRange(min=0), default=2, show_default=True, help="Copies of each stroke.")
+@click.option("--spacing", type=float, default=1.0, show_default=True,
+              help="Distance between copies, in stroke widths, across the stroke (its secondary axis).")
+@click.option("--shrink", type=float, default=0.85, show_default=True, help="Size factor of each farther copy.")
+@output_option
+@text_option
+def main(input, where, copies, spacing, shrink, output, as_text):
+    """Duplicate strokes side by side across their direction, the roughly
+    painted areas of Renoir's style (Kasao and Miyata 4.4.2)."""
+    from strokefmt.select import Selector
+    from strokefmt.styles import duplicate
+
+    painting = read_whole(input)
+    mask = Selector(painting.header, where).mask(painting.strokes)
+    painting = duplicate(painting, mask, copies=copies, spacing=spacing, shrink=shrink)
+    painting.header.add_history(history_line(NAME))
+    write_painting(painting, output, as_text)
