@@ -79,3 +79,15 @@ def test_colour_spaces_must_agree(tmp_path):
 def test_stdin_twice_is_refused():
     result = CliRunner().invoke(main, ["-", "-"], input=b"")
     assert result.exit_code == 2 and "stdin ('-') can be read only once" in result.stderr
+
+
+def test_library_concatenate_and_with_column():
+    from strokefmt.combine import concatenate
+    a, b = make_painting(3, seed=1), make_painting(2, seed=2, extra=("class",))
+    c = concatenate([a, b])
+    assert len(c) == 5 and c.header.names == [*a.header.names, "class"]
+    assert c.strokes["class"][:3].tolist() == [0, 0, 0]
+    d = a.with_column("bend", np.array([1.0, 2.0, 3.0]))
+    assert d.header.column_type("bend") == "f32" and d.strokes["bend"].tolist() == [1, 2, 3]
+    assert d.strokes[list(a.header.names)].tobytes() == a.strokes.tobytes()
+    assert a.with_column("x", np.zeros(3)) is a and (a.strokes["x"] == 0).all()

@@ -39,7 +39,7 @@ def output_size(header, *, width=None, height=None, scale=None, dpi: float = 150
 
 
 def render(painting, width: int, height: int, *, backend: str = "auto", brush: str | None = None,
-           background=None, blend: str = "linear", brush_folders=(), region=None,
+           background=None, blend: str = "linear", brush_folders=(), ground=None,
            max_pixels: int = MAX_PIXELS) -> np.ndarray:
     """Render ``painting`` to a premultiplied RGBA float32 image (height, width, 4).
 
@@ -47,7 +47,7 @@ def render(painting, width: int, height: int, *, backend: str = "auto", brush: s
     ----------
     painting : Painting
     width, height : int
-        Output size in pixels; the canvas (or ``region``) is mapped onto it.
+        Output size in pixels; the canvas is mapped onto it.
     backend : {'auto', 'compiled', 'skia', 'numpy'}
         Who draws the stamp brushes: a numba kernel, skia, or numpy; 'auto'
         is the compiled kernel, or skia, or numpy, whichever imports first.
@@ -59,8 +59,8 @@ def render(painting, width: int, height: int, *, backend: str = "auto", brush: s
         Blend in linear light, or on sRGB-encoded values like paint programs.
     brush_folders : sequence of str
         Where texture brushes are looked for.
-    region : (x, y, w, h), optional
-        The part of the canvas to render (canvas units).
+    ground : (h, w, 3 or 4) array, optional
+        An image under the strokes, stretched over the canvas.
 
     Returns
     -------
@@ -70,17 +70,17 @@ def render(painting, width: int, height: int, *, backend: str = "auto", brush: s
     if width * height > max_pixels:
         raise StrokeError("usage", f"{width} x {height} is {width * height} pixels, more than the limit of "
                                    f"{max_pixels}; raise it with --max-pixels")
+    out = []
+    render_bands(painting, width, height, lambda y, rows: out.append(rows), band_rows=height, backend=backend,
+                 brush=brush, background=background, blend=blend, brush_folders=brush_folders, ground=ground)
+    return out[0]
+
+
+def _check_options(backend: str, blend: str) -> None:
     if backend not in BACKENDS:
         raise StrokeError("usage", f"backend {backend!r}: use one of {', '.join(BACKENDS)}")
     if blend not in ("linear", "srgb"):
         raise StrokeError("usage", f"blend {blend!r}: use linear or srgb")
-    header, strokes = painting.header, painting.strokes
-    x0, y0, rw, rh = region if region is not None else (0.0, 0.0, header.width, header.height)
-    kinds = brush_kinds(header, brush)
-    colours = stroke_colours(header, strokes, blend=blend)
-    ps = to_pixels(strokes, width / rw, height / rh, colours, kinds, offset=(x0, y0))
-    return render_pixels(header, ps, kinds, strokes, width, height, backend=backend, background=background,
-                         blend=blend, brush_folders=brush_folders)
 
 
 def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", background=None,
@@ -200,6 +200,7 @@ def render_bands(painting, width: int, height: int, write_rows, *, band_rows: in
     header, strokes = painting.header, painting.strokes
     kinds = brush_kinds(header, options.get("brush"))
     blend = options.get("blend", "linear")
+    _check_options(options.get("backend", "auto"), blend)
     colours = stroke_colours(header, strokes, blend=blend)
     ps = to_pixels(strokes, width / header.width, height / header.height, colours, kinds)
     textures = None
