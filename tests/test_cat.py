@@ -89,5 +89,5 @@ def test_library_concatenate_and_with_column():
     assert c.strokes["class"][:3].tolist() == [0, 0, 0]
     d = a.with_column("bend", np.array([1.0, 2.0, 3.0]))
     assert d.header.column_type("bend") == "f32" and d.strokes["bend"].tolist() == [1, 2, 3]
-    assert d.strokes[list(a.header.names)].tobytes() == a.strokes.tobytes()
+    assert all(np.array_equal(d.strokes[n], a.strokes[n]) for n in a.header.names)
     assert a.with_column("x", np.zeros(3)) is a and (a.strokes["x"] == 0).all()
