@@ -206,3 +206,33 @@ def test_flow_and_duplicate():
     # the copies sit one width above and below stroke 0 (direction 0: across is vertical)
     assert sorted(d.strokes["y"][1:3].tolist()) == pytest.approx([10 - width, 10 + width])
     assert d.strokes["x"][1:3].tolist() == pytest.approx([10, 10])
+
+
+def test_debug_rendering_by_class(tmp_path):
+    from click.testing import CliRunner
+    from strokefmt import encode
+    from strokefmt.analysis.painter import AlgorithmicOptions, paint as analyse
+    from strokefmt.render.imageio import read_image
+    from strokefmt_tools.render import main as render_main
+    img = synthetic_scene()
+    p = analyse(img, AlgorithmicOptions(units="unconnected", segments=400))
+    src = tmp_path / "p.strokes"
+    src.write_bytes(encode(p.header, p.strokes))
+    result = CliRunner().invoke(render_main, [str(src), "-o", str(tmp_path / "d.png"), "--debug", "class"])
+    assert result.exit_code == 0, result.stderr
+    out = read_image(str(tmp_path / "d.png"))
+    assert np.allclose(out[121, 121, :3], 1, atol=0.01)  # the spot: high contrast, white
+    sky = out[10:60, 10:230, :3].reshape(-1, 3)
+    assert len(np.unique(np.round(sky, 2), axis=0)) <= 3  # the sky: one or two merging levels
+    q = make_plain(tmp_path)
+    result = CliRunner().invoke(render_main, [str(q), "-o", str(tmp_path / "f.png"), "--debug", "class"])
+    assert result.exit_code == 2 and "no class column" in result.stderr
+
+
+def make_plain(tmp_path):
+    from conftest import make_painting
+    from strokefmt import encode
+    p = make_painting(5)
+    path = tmp_path / "plain.strokes"
+    path.write_bytes(encode(p.header, p.strokes))
+    return path

@@ -54,10 +54,12 @@ strokes-render huge.strokes -o tile.png --width 40000 --region 0,0,512,512   # o
                    "whole render (a tile, for rendering across machines).")
 @click.option("--band-rows", type=click.IntRange(min=1), default=None, metavar="ROWS",
               help="Render and write this many rows at a time [default: bands of 256 rows above 16 Mpixel].")
+@click.option("--debug", type=click.Choice(["class"]), default=None,
+              help="Colour strokes by their class and merging level (Kasao and Miyata's Figure 6) instead.")
 @click.option("--max-pixels", type=click.IntRange(min=1), default=4_000_000_000, show_default=True,
               help="Refuse larger images.")
 def main(input, output, width, height, scale, dpi, brush, background, ground_path, blend, backend, brush_folders,
-         depth, region, band_rows, max_pixels):
+         depth, region, band_rows, debug, max_pixels):
     """Render the painting in FILE (stdin by default) to an image.
 
     The canvas is resolution independent: --width 8000 paints the same
@@ -74,6 +76,9 @@ def main(input, output, width, height, scale, dpi, brush, background, ground_pat
     from strokefmt.render.imageio import ImageWriter
 
     painting = read_whole(input)
+    if debug == "class":
+        from strokefmt.analysis.debug import classes_as_colours
+        painting = classes_as_colours(painting)
     full_w, full_h = output_size(painting.header, width=width, height=height, scale=scale, dpi=dpi)
     window = None
     w, h = full_w, full_h
