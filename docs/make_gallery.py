@@ -1,0 +1,60 @@
+"""Make docs/gallery/*.png and docs/GALLERY.md from the tools, the way a user runs them.
+
+    python docs/make_gallery.py
+"""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+OUT = HERE / "gallery"
+BIN = Path(sys.executable).parent
+
+ITEMS = [
+    ("sample", "img2strokes | strokes-render -o {out}",
+     "Haeberli's sampling painter with its defaults: strokes along the edges of the blurred luminance, a fine pass "
+     "where there is detail."),
+    ("cones", "img2strokes | strokes-render -o {out} --brush cone",
+     "The same painting as z-buffered cones: Dirichlet domains (Haeberli, Figure 4 centre)."),
+    ("spice", "img2strokes --push 15,0.8 --saturate 1.5 --image-noise 0.03 --palette 10 --shape ellipse "
+              "| strokes-render -o {out}",
+     "Spice before painting: pushed edges, saturation, noise and a ten-colour palette, with ellipses."),
+    ("textures", "img2strokes --spacing 6 | strokes-render -o {out} --brush texture:bristle",
+     "Every stroke drawn with the built-in bristle texture brush (Haeberli, Figure 8)."),
+    ("relax", "strokes-relax {photo256} --count 100 --seconds 15 | strokes-render -o {out} --width 512",
+     "100 rotated rectangles found by relaxation (Haeberli, Figure 10)."),
+    ("segments", "img2strokes --method algorithmic --units unconnected | strokes-render -o {out} --brush curved",
+     "The Algorithmic Painter's unconnected segments drawn as curved strokes (Kasao and Miyata, Equations 5-9)."),
+    ("classes", "img2strokes --method algorithmic --units unconnected | strokes-render -o {out} --debug class",
+     "Its classification by merging, coloured like the paper's Figure 6: black edges, white high-contrast areas, "
+     "homogeneous areas by merging level."),
+    ("connected", "img2strokes --method algorithmic --ta 150 --units figure11 | strokes-map 'bend = 1.6' "
+                  "| strokes-render -o {out} --brush curved",
+     "Connected segments for the homogeneous areas, fine ones for edges and contrast (Figure 11c), A_user = 1.6."),
+]
+
+
+def main():
+    OUT.mkdir(exist_ok=True)
+    env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ['PATH']}")
+    photo256 = OUT / ".astronaut256.png"
+    subprocess.run([sys.executable, "-c", (
+        "import numpy as np; from skimage import data, transform; from strokefmt.render.imageio import write_image;"
+        "i = transform.resize(data.astronaut() / 255, (256, 256), anti_aliasing=True);"
+        f"write_image({str(photo256)!r}, np.dstack([i, np.ones((256, 256))]).astype(np.float32), blend='srgb')")],
+        check=True, env=env)
+    lines = ["# Gallery", "",
+             "Made by `python docs/make_gallery.py` from scikit-image's astronaut, with the commands shown.", ""]
+    for name, cmd, caption in ITEMS:
+        out = OUT / f"{name}.png"
+        subprocess.run(["bash", "-o", "pipefail", "-c", cmd.format(out=out, photo256=photo256)], check=True, env=env)
+        lines += [f"## {name}", "", caption, "", "```text", cmd.format(out=f"{name}.png", photo256="photo.png"), "```",
+                  "", f"![{name}](gallery/{name}.png)", ""]
+    photo256.unlink()
+    (HERE / "GALLERY.md").write_text("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
