@@ -34,6 +34,7 @@ bench: $(STAMP)
 	$(PY) bench/render.py
 	$(PY) bench/img2strokes.py
 	$(PY) bench/relax.py
+	$(PY) bench/algorithmic.py
 
 # Fuzz the readers for FUZZ_SECONDS (atheris is installed here, not as a test extra).
 FUZZ_SECONDS ?= 60
