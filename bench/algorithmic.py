@@ -18,7 +18,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from strokefmt.analysis.classify import classify  # noqa: E402
 from strokefmt.analysis.connect import connect  # noqa: E402
 from strokefmt.analysis.painter import paint  # noqa: E402
-from strokefmt.analysis.segment import PIXELS_PER_SEGMENT, segment  # noqa: E402
+from strokefmt.analysis.segment import MAX_SEGMENTS, PIXELS_PER_SEGMENT, segment  # noqa: E402
 from strokefmt.analysis.vectorize import vectorize  # noqa: E402
 from strokefmt.render import render  # noqa: E402
 
@@ -32,7 +32,8 @@ def timed(f):
 def stages(img, label):
     from skimage.segmentation import slic
     h, w = img.shape[:2]
-    _, t_slic = timed(lambda: slic(img, n_segments=h * w // PIXELS_PER_SEGMENT, compactness=10, sigma=0.5,
+    _, t_slic = timed(lambda: slic(img, n_segments=min(h * w // PIXELS_PER_SEGMENT, MAX_SEGMENTS), compactness=10,
+                                   sigma=0.5,
                                    convert2lab=True, start_label=0, channel_axis=-1))
     (labels, lab), t_seg = timed(lambda: segment(img))
     (header, rec), t_vec = timed(lambda: vectorize(labels, lab))

@@ -45,3 +45,24 @@ def test_rotoscope_makefile(tmp_path, env):
     after = {p.name: p.stat().st_mtime_ns for p in out.iterdir()}
     assert after["f001.png"] == before["f001.png"] and after["f002.png"] != before["f002.png"]
     assert not [p for p in os.listdir(out) if p.startswith(".")]
+
+
+def test_styles_makefile(tmp_path, env):
+    from skimage import data, transform
+    photo = tmp_path / "photo.png"
+    img = transform.resize(data.astronaut() / 255.0, (160, 160), anti_aliasing=True).astype(np.float32)
+    write_image(str(photo), np.dstack([img, np.ones((160, 160), np.float32)]), blend="srgb")
+    out = tmp_path / "out"
+    cmd = ["make", "-s", "-C", str(ROOT / "examples"), "vangogh", "renoir", "dufy", f"PHOTO={photo}", f"OUT={out}"]
+    proc = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    images = {name: read_image(str(out / f"{name}.png")) for name in ("vangogh", "renoir", "dufy")}
+    for name, image in images.items():
+        assert image.shape == (160, 160, 4), name
+    assert not np.array_equal(images["vangogh"], images["renoir"])
+    assert not np.array_equal(images["renoir"], images["dufy"])
+    # each still reads as the photo: closer to it than to a flat grey
+    for name, image in images.items():
+        err = np.sqrt(((image[..., :3] - img) ** 2).mean())
+        flat = np.sqrt(((img.mean(axis=(0, 1)) - img) ** 2).mean())
+        assert err < flat, name

@@ -15,8 +15,11 @@ import numpy as np
 
 from ..errors import StrokeError
 
-#: Default pixels per segment.
+#: Default pixels per segment, and the most segments by default: a bigger photo
+#: gets bigger segments, so it paints the same picture (the paper's 449 x 581
+#: portrait has about 4000 segments of 60 pixels).
 PIXELS_PER_SEGMENT = 60
+MAX_SEGMENTS = 4000
 
 
 def segment(rgb: np.ndarray, *, n_segments: int | None = None, compactness: float = 10.0, sigma: float = 0.5):
@@ -28,7 +31,7 @@ def segment(rgb: np.ndarray, *, n_segments: int | None = None, compactness: floa
     h, w = img.shape[:2]
     if h < 2 or w < 2:
         raise StrokeError("usage", f"image of {w} x {h} pixels is too small to segment (need 2 x 2)")
-    n = n_segments or max(1, h * w // PIXELS_PER_SEGMENT)
+    n = n_segments or max(1, min(h * w // PIXELS_PER_SEGMENT, MAX_SEGMENTS))
     lab = rgb2lab(img)
     # (slic converts to L*a*b* itself; given L*a*b* values it weighs colour far less, giving a square grid)
     labels = slic(img, n_segments=n, compactness=compactness, sigma=sigma, convert2lab=True, start_label=0,
