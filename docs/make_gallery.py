@@ -34,6 +34,14 @@ ITEMS = [
                   "| strokes-render -o {out} --brush curved",
      "Connected segments for the homogeneous areas, fine ones for edges and contrast (Figure 11c), A_user = 1.6."),
 ]
+STYLES = [
+    ("vangogh", "Van Gogh (Kasao and Miyata 4.4.1): connected segments, their directions carried from the most "
+                "conspicuous strokes, curled with A_user = 1.6, shaded by thinness."),
+    ("renoir", "Renoir (4.4.2): connected segments duplicated along their secondary axis, round strokes for the "
+               "first-level areas, colours faded toward white with stroke length."),
+    ("dufy", "Dufy (4.4.3): single large strokes from merged segments (Ta = 160, no adaptive condition), deep "
+             "centre lines with light surroundings."),
+]
 
 
 def main():
@@ -52,6 +60,22 @@ def main():
         subprocess.run(["bash", "-o", "pipefail", "-c", cmd.format(out=out, photo256=photo256)], check=True, env=env)
         lines += [f"## {name}", "", caption, "", "```text", cmd.format(out=f"{name}.png", photo256="photo.png"), "```",
                   "", f"![{name}](gallery/{name}.png)", ""]
+    # the styles of examples/Makefile, from the 512-pixel astronaut
+    photo = OUT / ".astronaut.png"
+    subprocess.run([sys.executable, "-c", (
+        "import numpy as np; from skimage import data; from strokefmt.render.imageio import write_image;"
+        "i = data.astronaut() / 255;"
+        f"write_image({str(photo)!r}, np.dstack([i, np.ones((512, 512))]).astype(np.float32), blend='srgb')")],
+        check=True, env=env)
+    work = OUT / ".styles"
+    subprocess.run(["make", "-s", "-C", str(HERE.parent / "examples"), *(n for n, _ in STYLES), f"PHOTO={photo}",
+                    f"OUT={work}"], check=True, env=env)
+    for name, caption in STYLES:
+        (work / f"{name}.png").replace(OUT / f"{name}.png")
+        lines += [f"## {name}", "", caption, "", "```text",
+                  f"make -C examples {name} PHOTO=photo.png OUT=out", "```", "", f"![{name}](gallery/{name}.png)", ""]
+    subprocess.run(["rm", "-rf", str(work)], check=True)
+    photo.unlink()
     photo256.unlink()
     (HERE / "GALLERY.md").write_text("\n".join(lines))
 
