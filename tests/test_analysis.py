@@ -177,9 +177,9 @@ def test_units_and_default_painting():
     paired = unit0["pair"][unit0["pair"] >= 0]
     assert (np.bincount(paired) == 2).all()
     assert (unit2["pair"] >= 0).sum() == len(np.unique(paired))
-    # the default painting (Figure 10's units) covers every pixel with the legacy brush
+    # the default painting (Figure 11's units) covers every pixel with the legacy brush
     q = analyse(img)
-    assert set(np.unique(q.strokes["unit"])) == {0, 1}
+    assert set(np.unique(q.strokes["unit"])) == {0, 2}
     out = render(q, 256, 256, background=(1, 0, 1, 1), blend="srgb")
     assert not np.all(out[..., :3] == (1, 0, 1), axis=-1).any()
 

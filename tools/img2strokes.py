@@ -39,9 +39,9 @@ img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --br
 @click.option("--adaptive/--no-adaptive", default=True, show_default=True,
               help="algorithmic: the adaptive condition (c1) of the merging.")
 @click.option("--units", type=click.Choice(["figure10", "figure11", "unconnected", "merged", "connected", "all"]),
-              default="figure10", show_default=True,
-              help="algorithmic: which units to write: Figure 10's combination (fine segments for edges and "
-                   "contrast, merged areas elsewhere), Figure 11's (connected segments elsewhere), one unit, or all "
+              default="figure11", show_default=True,
+              help="algorithmic: which units to write: Figure 11's combination (fine segments for edges and "
+                   "contrast, connected segments elsewhere), Figure 10's (merged areas elsewhere), one unit, or all "
                    "(choose later with strokes-select on unit, class, level).")
 @click.option("--spacing", type=float, default=None, help="Grid spacing, image pixels [default: diagonal / 180].")
 @click.option("--count", type=click.IntRange(min=1), default=None, help="About this many coarse strokes instead.")

@@ -15,7 +15,9 @@ from .connect import CONNECTED, MERGED, UNCONNECTED, connect, vectorize_units
 from .segment import segment
 from .vectorize import COLUMNS, vectorize
 
-#: Which units a painting holds (img2strokes --units); the default is Figure 10's.
+#: Which units a painting holds (img2strokes --units); the default is Figure 11's: with Figure 10's,
+#: a merged area that surrounds others (the background around a head) is drawn as one stroke and
+#: swallows them.
 SELECTIONS = {
     "figure10": "fine segments for edges and contrast, merged segments for the homogeneous areas (Figure 10)",
     "figure11": "fine segments for edges and contrast, connected segments for the homogeneous areas (Figure 11c)",
@@ -33,7 +35,7 @@ class AlgorithmicOptions:
     compactness: float = 10.0
     ta: float = 80.0
     adaptive: bool = True
-    units: str = "figure10"
+    units: str = "figure11"
     bend: float = 1.0
 
 
