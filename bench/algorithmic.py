@@ -32,7 +32,7 @@ def timed(f):
 def stages(img, label):
     from skimage.segmentation import slic
     h, w = img.shape[:2]
-    _, t_slic = timed(lambda: slic(img, n_segments=min(h * w // PIXELS_PER_SEGMENT, MAX_SEGMENTS), compactness=10,
+    _, t_slic = timed(lambda: slic(img, n_segments=min(h * w // PIXELS_PER_SEGMENT, MAX_SEGMENTS), compactness=5,
                                    sigma=0.5,
                                    convert2lab=True, start_label=0, channel_axis=-1))
     (labels, lab), t_seg = timed(lambda: segment(img))

@@ -31,15 +31,16 @@ ITEMS = [
      "Its classification by merging, coloured like the paper's Figure 6: black edges, white high-contrast areas, "
      "homogeneous areas by merging level."),
     ("figure7-adaptive", "img2strokes --method algorithmic --ta 80 --units figure10 | strokes-render -o {out}",
-     "Figure 7 (d): merged segments with the adaptive condition c1 and c2, Ta = 80. **Wrong, an open problem**: the "
-     "face has merged with the background, and that area, drawn as one stroke, swallows the head it surrounds."),
+     "Figure 7 (d): merged segments with the adaptive condition c1 and c2, Ta = 80. At this Ta the head merges "
+     "with the background, and that area, drawn as one stroke, swallows it (the paper's Figure 10 (a) loses the "
+     "eyes at Ta = 80; ours loses more: an open point)."),
     ("figure7-c2-only", "img2strokes --method algorithmic --ta 80 --no-adaptive --units figure10 "
                         "| strokes-render -o {out}",
      "Figure 7 (a): the same with condition c2 alone: areas are fixed as soon as they are big enough."),
     ("figure10-ta150", "img2strokes --method algorithmic --ta 150 --units figure10 | strokes-render -o {out}",
-     "Figure 10 (b): Ta = 150, the paper's best. The face is lost here too: see Figure 7 (d)."),
+     "Figure 10 (b): Ta = 150, the paper's best: the face is back, in large flat areas."),
     ("figure10-ta240", "img2strokes --method algorithmic --ta 240 --units figure10 | strokes-render -o {out}",
-     "Figure 10 (c): Ta = 240: more, smaller merged areas (and the same flaw)."),
+     "Figure 10 (c): Ta = 240: more, smaller merged areas, and the facial features."),
     ("connected", "img2strokes --method algorithmic --ta 150 --units figure11 | strokes-map 'bend = 1.6' "
                   "| strokes-render -o {out} --brush curved",
      "Connected segments for the homogeneous areas, fine ones for edges and contrast (Figure 11c), A_user = 1.6."),

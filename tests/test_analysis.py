@@ -95,7 +95,7 @@ def test_cli_algorithmic_method():
     result = CliRunner().invoke(main, ["--method", "algorithmic", "--segments", "300", "--units", "unconnected"])
     assert result.exit_code == 0, result.stderr
     h, r = decode(result.stdout_bytes)
-    assert h.colorspace == "lab" and 200 < len(r) < 400
+    assert h.colorspace == "lab" and 100 < len(r) < 400
     assert {"thinness", "lambda1", "lambda2", "xa", "yc", "na", "area", "class", "level", "group"} <= set(h.names)
     assert set(np.unique(r["class"])) <= {0, 1, 2, 3} and (r["class"] == 2).sum() > 100
     assert {h.brush_names[s] for s in r["shape"]} == {"legacy"}

@@ -32,7 +32,7 @@ img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --br
                    "the unconnected segments with their Table 1 fields).")
 @click.option("--segments", type=click.IntRange(min=1), default=None,
               help="algorithmic: number of segments [default: one per 60 pixels].")
-@click.option("--compactness", type=float, default=10.0, show_default=True,
+@click.option("--compactness", type=float, default=5.0, show_default=True,
               help="algorithmic: weight of position against colour in the segmentation.")
 @click.option("--ta", type=click.FloatRange(min=0, min_open=True), default=80.0, show_default=True,
               help="algorithmic: Ta of Equation 3 (merging threshold Tc = (Cmax - Cmin) / Ta); the paper's best is 150.")

@@ -32,7 +32,7 @@ EXTRA = (*COLUMNS, "class", "level", "group", "pair", "unit", "bend")
 @dataclass
 class AlgorithmicOptions:
     segments: int | None = None
-    compactness: float = 10.0
+    compactness: float = 5.0
     ta: float = 80.0
     adaptive: bool = True
     units: str = "figure11"

@@ -6,7 +6,10 @@ a divided K-means: the image is divided into a grid of cells, and each
 cluster centre competes only for the pixels of its neighbourhood, in a
 joint space of L*a*b* colour and position weighted by ``compactness``.  The
 texture directionality term of ref. 9 is not in SLIC; edges enter through
-the colour distance (and an optional pre-blur, ``sigma``).
+the colour distance (and an optional pre-blur, ``sigma``).  The default
+compactness, 5, is lower than scikit-image's 10: segments then follow edges
+closely enough that the merging keeps a face apart from the background around
+it (with 10, at Ta = 150, the two merged into one area).
 """
 
 from __future__ import annotations
@@ -22,7 +25,7 @@ PIXELS_PER_SEGMENT = 60
 MAX_SEGMENTS = 4000
 
 
-def segment(rgb: np.ndarray, *, n_segments: int | None = None, compactness: float = 10.0, sigma: float = 0.5):
+def segment(rgb: np.ndarray, *, n_segments: int | None = None, compactness: float = 5.0, sigma: float = 0.5):
     """Labels (h, w) 0..n-1 and the L*a*b* image of an sRGB image (h, w, 3 in [0, 1])."""
     from skimage.color import rgb2lab
     from skimage.segmentation import relabel_sequential, slic
