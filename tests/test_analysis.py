@@ -255,3 +255,25 @@ def test_adaptive_condition_merges_a_gradient_sky():
     # measured here: the largest area holds 50 % of the sky in 12 areas with c1, 32 % in 16 without
     assert shares[True][0] > shares[False][0] + 0.1
     assert shares[True][1] < shares[False][1]
+
+
+@pytest.mark.parametrize("kind", ["flat", "tiny", "noise", "grey", "alpha"])
+def test_algorithmic_bad_input(kind, tmp_path):
+    from click.testing import CliRunner
+    from strokefmt import decode
+    from strokefmt.render.imageio import write_image
+    from strokefmt_tools.img2strokes import main
+    rng = np.random.default_rng(0)
+    img = {"flat": np.full((40, 60, 4), 0.5), "tiny": np.full((2, 3, 4), 0.4),
+           "noise": np.dstack([rng.random((50, 50, 3)), np.ones((50, 50))]),
+           "grey": np.dstack([np.repeat(rng.random((30, 40, 1)), 3, axis=2), np.ones((30, 40))]),
+           "alpha": np.dstack([rng.random((30, 40, 3)), np.arange(40)[None, :].repeat(30, 0) > 20])}[kind]
+    path = tmp_path / f"{kind}.png"
+    write_image(str(path), img.astype(np.float32), blend="srgb")
+    result = CliRunner().invoke(main, [str(path), "--method", "algorithmic"])
+    assert result.exit_code == 0, result.stderr
+    h, r = decode(result.stdout_bytes)
+    assert len(r) >= 1 and (h.width, h.height) == img.shape[1::-1]
+    write_image(str(tmp_path / "one.png"), np.ones((1, 1, 4), np.float32), blend="srgb")
+    one_pixel = CliRunner().invoke(main, [str(tmp_path / "one.png"), "--method", "algorithmic"])
+    assert one_pixel.exit_code == 2 and "too small to segment" in one_pixel.stderr
