@@ -3,7 +3,6 @@ own size and the cost of the imports alone (measured in the same run)."""
 
 from __future__ import annotations
 
-import os
 import subprocess
 import sys
 import tempfile

@@ -55,15 +55,22 @@ STYLES = [
 ]
 
 
+def write_astronaut(path: Path, size: int) -> None:
+    """scikit-image's astronaut as a PNG of ``size`` pixels a side."""
+    import numpy as np
+    from skimage import data, transform
+
+    from strokefmt.render.imageio import write_image
+    img = transform.resize(data.astronaut() / 255, (size, size), anti_aliasing=True)
+    write_image(str(path), np.dstack([img, np.ones((size, size))]).astype(np.float32), blend="srgb")
+
+
 def main():
+    sys.path.insert(0, str(HERE.parent))
     OUT.mkdir(exist_ok=True)
     env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ['PATH']}")
     photo256 = OUT / ".astronaut256.png"
-    subprocess.run([sys.executable, "-c", (
-        "import numpy as np; from skimage import data, transform; from strokefmt.render.imageio import write_image;"
-        "i = transform.resize(data.astronaut() / 255, (256, 256), anti_aliasing=True);"
-        f"write_image({str(photo256)!r}, np.dstack([i, np.ones((256, 256))]).astype(np.float32), blend='srgb')")],
-        check=True, env=env)
+    write_astronaut(photo256, 256)
     lines = ["# Gallery", "",
              "Made by `python docs/make_gallery.py` from scikit-image's astronaut, with the commands shown.", ""]
     for name, cmd, caption in ITEMS:
@@ -73,11 +80,7 @@ def main():
                   "", f"![{name}](gallery/{name}.png)", ""]
     # the styles of examples/Makefile, from the 512-pixel astronaut
     photo = OUT / ".astronaut.png"
-    subprocess.run([sys.executable, "-c", (
-        "import numpy as np; from skimage import data; from strokefmt.render.imageio import write_image;"
-        "i = data.astronaut() / 255;"
-        f"write_image({str(photo)!r}, np.dstack([i, np.ones((512, 512))]).astype(np.float32), blend='srgb')")],
-        check=True, env=env)
+    write_astronaut(photo, 512)
     work = OUT / ".styles"
     subprocess.run(["make", "-s", "-C", str(HERE.parent / "examples"), *(n for n, _ in STYLES), f"PHOTO={photo}",
                     f"OUT={work}"], check=True, env=env)

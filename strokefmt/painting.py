@@ -75,7 +75,7 @@ def read_painting(path_or_file, name: str | None = None, *, validate: bool = Tru
             reader = StrokeReader(f, label, validate=validate)
             return Painting(reader.header, reader.read_all())
         finally:
-            if f is not getattr(__import__("sys").stdin, "buffer", None):
+            if path_or_file not in (None, "-"):
                 f.close()
     reader = StrokeReader(path_or_file, name or getattr(path_or_file, "name", "<input>"), validate=validate)
     return Painting(reader.header, reader.read_all())

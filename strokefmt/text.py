@@ -282,9 +282,9 @@ def format_records(records: np.ndarray, header: Header) -> str:
 def format_header(header: Header) -> str:
     """The header lines of ``header`` in the text encoding."""
     lines = [f"#strokes {FORMAT_MAJOR}.{header.write_minor()}",
-             f"#canvas {_num(header.width)} {_num(header.height)} {header.units}",
+             f"#canvas {canonical_json(header.width)} {canonical_json(header.height)} {header.units}",
              f"#colorspace {header.colorspace}",
-             "#background " + " ".join(_num(v) for v in header.background)]
+             "#background " + " ".join(canonical_json(v) for v in header.background)]
     for brush in header.brushes:
         lines.append(f"#brush {brush.name}" + (" " + canonical_json(brush.params) if brush.params else ""))
     for key, value in header.meta.items():
@@ -296,10 +296,6 @@ def format_header(header: Header) -> str:
     lines.append("#types " + " ".join(t for _, t in header.columns))
     lines.append("# " + " ".join(header.names))
     return "\n".join(lines) + "\n"
-
-
-def _num(value) -> str:
-    return canonical_json(value)
 
 
 class TextWriter(MemberWriter):

@@ -1,13 +1,11 @@
 """strokes-noise."""
 
-import io
 
 import numpy as np
-import pytest
 from click.testing import CliRunner
 
 from conftest import make_painting
-from strokefmt import StrokeReader, decode, encode
+from strokefmt import decode, encode
 from strokefmt.noise import NoiseAmounts, Noiser
 from strokefmt_tools.noise import main
 

@@ -5,7 +5,6 @@ import signal
 import subprocess
 import time
 
-import numpy as np
 
 from conftest import make_painting, tool_path
 from strokefmt import decode, encode

@@ -1,6 +1,5 @@
 """strokes-render: brushes, backends, resolution independence, outputs, errors."""
 
-import io
 import subprocess
 
 import numpy as np

@@ -220,6 +220,15 @@ def colour_callback(ctx, param, value):
     return tuple(parse_pair(",".join(parts), "/".join(param.opts), count=4))
 
 
+def push_callback(ctx, param, value):
+    """Click callback: ``[RADIUS,]AMOUNT`` of --push to ``(radius, amount)``; radius defaults to 9."""
+    if value is None:
+        return None
+    if "," in value:
+        return tuple(parse_pair(value, "--push"))
+    return (9.0, parse_pair(value, "--push", count=1)[0])
+
+
 def parse_pair(text: str, what: str, sep: str = ",", count: int = 2):
     """Parse ``'A,B'`` (or ``'AxB'``) into floats, as a click error if bad."""
     parts = text.replace("x", ",").split(",") if sep == "x" else text.split(sep)

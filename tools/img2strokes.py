@@ -2,19 +2,14 @@
 
 import click
 
-from ._common import colour_callback, history_line, output_option, parse_pair, text_option, tool, write_painting
+from ._common import (colour_callback, history_line, output_option, push_callback, text_option, tool,
+                      write_painting)
 
 NAME = "img2strokes"
 
 
 
 
-def _push(ctx, param, value):
-    if value is None:
-        return None
-    if "," in value:
-        return tuple(parse_pair(value, "--push"))
-    return (9.0, parse_pair(value, "--push", count=1)[0])
 
 
 @tool(NAME, examples="""
@@ -61,7 +56,7 @@ img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --br
 @click.option("--blur", type=float, default=None, help="Blur (pixels) before the gradient [default: the spacing].")
 @click.option("--shape", default="rect", show_default=True, help="Brush name of every stroke.")
 @click.option("--area-colour", is_flag=True, help="Average colours over each stroke instead of point sampling.")
-@click.option("--push", callback=_push, default=None, metavar="[RADIUS,]AMOUNT",
+@click.option("--push", callback=push_callback, default=None, metavar="[RADIUS,]AMOUNT",
               help="Push edges by unsharp extrapolation (radius default 9 px; amount 0.5 is Haeberli's -0.5).")
 @click.option("--saturate", type=float, default=1.0, show_default=True,
               help="Extrapolate colours away from luminance (1: unchanged).")
@@ -114,27 +109,11 @@ def main(image, method, segments, compactness, ta, adaptive, units, spacing, cou
     painting.header.add_history(history_line(NAME))
     write_painting(painting, output, as_text)
 
-
 def _load(path, max_pixels):
-    """An image as float RGB(A) in [0, 1]; the built-in sample when ``path`` is None."""
-    import numpy as np
-
-    from strokefmt.errors import StrokeError
-    from strokefmt.render.imageio import read_image, image_size
-
+    """The image to paint: the file, or the built-in sample when ``path`` is None."""
     if path is None:
+        import numpy as np
         from skimage import data
         return data.astronaut().astype(np.float32) / 255.0
-    w, h = image_size(path)
-    if w * h > max_pixels:
-        raise StrokeError("usage", f"image is {w} x {h} = {w * h} pixels, more than the limit of {max_pixels}; "
-                                   "raise it with --max-pixels", path)
-    img = read_image(path)
-    if img.shape[2] == 1:
-        img = np.repeat(img, 3, axis=2)
-    elif img.shape[2] == 2:
-        img = np.dstack([np.repeat(img[..., :1], 3, axis=2), img[..., 1:]])
-    img = img[..., :4]
-    if not np.isfinite(img).all():
-        raise StrokeError("value", "image holds NaN or infinite values", path)
-    return np.clip(img, 0, 1, out=img)
+    from strokefmt.render.imageio import load_image
+    return load_image(path, max_pixels)

@@ -37,11 +37,11 @@ def main(image, input, colour, alpha, size_channel, size_range, direction, blur,
     recoloured by every frame of a film.
     """
     from strokefmt.paint.recolor import Recolorer
-    from strokefmt_tools.img2strokes import _load
+    from strokefmt.render.imageio import load_image
 
     lo, hi = parse_pair(size_range, "--size-range")
     reader = open_reader(input)
-    pixels = _load(image, 400_000_000)
+    pixels = load_image(image, 400_000_000)
     recolor = Recolorer(reader.header, pixels, colour=colour, size_channel=size_channel, size_range=(lo, hi),
                         direction=direction, alpha=alpha, blur=blur)
     stream_through(NAME, reader, reader.header, recolor, output, as_text)

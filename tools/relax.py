@@ -41,11 +41,11 @@ def main(target, input, count, iterations, seconds, alpha, work_size, candidates
     """
     from strokefmt.errors import StrokeError
     from strokefmt.paint.relax import RelaxOptions, approximate
-    from strokefmt_tools.img2strokes import _load
+    from strokefmt.render.imageio import load_image
 
     if iterations is None and seconds is None:
         raise StrokeError("usage", "give --iterations N or --seconds S")
-    image = _load(target, 400_000_000)[..., :3]
+    image = load_image(target, 400_000_000)[..., :3]
     start = read_whole(input) if input else None
     options = RelaxOptions(count=count, iterations=iterations, seconds=seconds, alpha=alpha, work_size=work_size,
                            candidates=candidates, climbs=climbs, seed=seed)

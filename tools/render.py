@@ -102,8 +102,8 @@ def main(input, output, width, height, scale, dpi, brush, background, ground_pat
         folders.append(os.path.dirname(os.path.abspath(input)))
     ground = None
     if ground_path is not None:
-        from strokefmt_tools.img2strokes import _load
-        ground = _load(ground_path, 1_000_000_000)
+        from strokefmt.render.imageio import load_image
+        ground = load_image(ground_path, 1_000_000_000)
     if output.lower().endswith(".svg"):
         from strokefmt.render.svg import painting_to_svg
         from ._common import Output

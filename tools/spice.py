@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import tool
+from ._common import push_callback, tool
 
 NAME = "img-spice"
 
@@ -14,7 +14,7 @@ img-spice photo.jpg spiced.png --saturate 1.5 && img2strokes spiced.png | stroke
 """)
 @click.argument("source", metavar="IN")
 @click.argument("target", metavar="OUT")
-@click.option("--push", default=None, metavar="[RADIUS,]AMOUNT",
+@click.option("--push", callback=push_callback, default=None, metavar="[RADIUS,]AMOUNT",
               help="Push edges by unsharp extrapolation (radius default 9 px; 0.5 is Haeberli's -0.5).")
 @click.option("--saturate", type=float, default=1.0, show_default=True,
               help="Extrapolate colours away from luminance 0.3r + 0.59g + 0.11b (1: unchanged).")
@@ -31,10 +31,10 @@ def main(source, target, push, saturate, image_noise, palette, seed):
 
     from strokefmt.paint import spice
     from strokefmt.render.imageio import write_image
-    from strokefmt_tools.img2strokes import _load, _push
+    from strokefmt.render.imageio import load_image
 
-    radius, amount = _push(None, None, push) if push else (9.0, 0.0)
-    pixels = _load(source, 400_000_000)
+    radius, amount = push if push else (9.0, 0.0)
+    pixels = load_image(source, 400_000_000)
     rgb, alpha = pixels[..., :3], (pixels[..., 3:4] if pixels.shape[2] == 4 else np.ones(pixels.shape[:2] + (1,),
                                                                                          np.float32))
     rng = np.random.default_rng(seed)

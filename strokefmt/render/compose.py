@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
@@ -84,7 +83,7 @@ def _check_options(backend: str, blend: str) -> None:
 
 
 def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", background=None,
-                  blend="linear", brush_folders=(), row0: int = 0, col0: int = 0, textures=None, ground=None):
+                  blend="linear", row0: int = 0, col0: int = 0, textures=None, ground=None):
     """Render strokes already in pixel space over the pixel window starting at
     (``col0``, ``row0``) (band and tile rendering)."""
     if row0 or col0:
@@ -95,9 +94,6 @@ def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", 
             ps.parts = ps.parts.copy()
             ps.parts[:, 1::2] -= row0
             ps.parts[:, 0::2] -= col0
-    if textures is None and any(k[0] == TEXTURE for k in kinds):
-        from .textures import Textures
-        textures = Textures(kinds, folders=brush_folders, blend=blend)
     draw = _stamp_backend(backend)
     canvas = np.empty((height, width, 4), np.float32)
     canvas[:] = background_colour(header, background, blend=blend)

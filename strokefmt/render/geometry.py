@@ -77,12 +77,8 @@ class PixelStrokes:
         return PixelStrokes(**sel)
 
 
-def to_pixels(strokes, sx: float, sy: float, colour, kinds, offset=(0.0, 0.0)) -> PixelStrokes:
-    """Map canvas strokes to pixel strokes: ``sx``, ``sy`` pixels per canvas unit.
-
-    ``offset`` is the canvas position of the image's top-left corner (for
-    rendering a region).
-    """
+def to_pixels(strokes, sx: float, sy: float, colour, kinds) -> PixelStrokes:
+    """Map canvas strokes to pixel strokes: ``sx``, ``sy`` pixels per canvas unit."""
     s = np.sqrt(sx * sy)
     names = set(strokes.dtype.names)
     theta = np.radians(strokes["direction"].astype(np.float64))
@@ -100,12 +96,11 @@ def to_pixels(strokes, sx: float, sy: float, colour, kinds, offset=(0.0, 0.0)) -
     width = np.where(kind == LINE, np.maximum(length * LINE_WIDTH, 1.0), width)
     parts = None
     if {"xa", "ya", "xb", "yb", "xc", "yc"} <= names:
-        parts = np.stack([(strokes["xa"] - offset[0]) * sx, (strokes["ya"] - offset[1]) * sy,
-                          (strokes["xb"] - offset[0]) * sx, (strokes["yb"] - offset[1]) * sy,
-                          (strokes["xc"] - offset[0]) * sx, (strokes["yc"] - offset[1]) * sy], axis=1)
+        parts = np.stack([strokes["xa"] * sx, strokes["ya"] * sy, strokes["xb"] * sx, strokes["yb"] * sy,
+                          strokes["xc"] * sx, strokes["yc"] * sy], axis=1).astype(np.float64)
     return PixelStrokes(
-        cx=(strokes["x"].astype(np.float64) - offset[0]) * sx,
-        cy=(strokes["y"].astype(np.float64) - offset[1]) * sy,
+        cx=strokes["x"].astype(np.float64) * sx,
+        cy=strokes["y"].astype(np.float64) * sy,
         length=length, width=width, ux=np.cos(theta), uy=-np.sin(theta), colour=colour,
         kind=kind, param=param, thinness=thin,
         bend=strokes["bend"].astype(np.float64) if "bend" in names else np.ones(len(strokes)),

@@ -72,6 +72,30 @@ def read_image(path: str) -> np.ndarray:
     return data
 
 
+def load_image(path: str, max_pixels: int) -> np.ndarray:
+    """An image file as float RGB or RGBA in [0, 1] (grey made RGB), checked.
+
+    Raises
+    ------
+    StrokeError
+        'usage' above ``max_pixels`` (before reading the pixels), 'value'
+        for NaN or infinite samples, 'io' for a file that cannot be read.
+    """
+    w, h = image_size(path)
+    if w * h > max_pixels:
+        raise StrokeError("usage", f"image is {w} x {h} = {w * h} pixels, more than the limit of {max_pixels}; "
+                                   "raise it with --max-pixels", path)
+    img = read_image(path)
+    if img.shape[2] == 1:
+        img = np.repeat(img, 3, axis=2)
+    elif img.shape[2] == 2:
+        img = np.dstack([np.repeat(img[..., :1], 3, axis=2), img[..., 1:]])
+    img = img[..., :4]
+    if not np.isfinite(img).all():
+        raise StrokeError("value", "image holds NaN or infinite values", path)
+    return np.clip(img, 0, 1, out=img)
+
+
 def encode_pixels(premultiplied: np.ndarray, blend: str, sample: str) -> np.ndarray:
     """Pixels as written: straight alpha and sRGB-encoded for integer files;
     premultiplied linear light for float files (the EXR convention)."""

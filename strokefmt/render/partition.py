@@ -35,7 +35,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from .geometry import CONE, CURVED, LEGACY
+from .geometry import CONE, CURVED
 
 #: The z-buffer's depth: a stroke is considered for the pixels where its distance
 #: is at most this (1 is its outline).  All strokes share it, so where any stroke
