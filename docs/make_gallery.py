@@ -31,9 +31,13 @@ ITEMS = [
      "Its classification by merging, coloured like the paper's Figure 6: black edges, white high-contrast areas, "
      "homogeneous areas by merging level."),
     ("figure7-adaptive", "img2strokes --method algorithmic --ta 80 --units figure10 | strokes-render -o {out}",
-     "Figure 7 (d): merged segments with the adaptive condition c1 and c2, Ta = 80. At this Ta the head merges "
-     "with the background, and that area, drawn as one stroke, swallows it (the paper's Figure 10 (a) loses the "
-     "eyes at Ta = 80; ours loses more: an open point)."),
+     "Figure 7 (d) and Figure 10 (a): merged segments with the adaptive condition c1 and c2, Ta = 80: large flat "
+     "areas, the eyes lost as in the paper. An area that wraps around others (the wall around the head) is cut "
+     "in pieces that fill their strokes (`--min-fill`, our addition), so it does not paint over them."),
+    ("figure10-whole", "img2strokes --method algorithmic --ta 80 --units figure10 --min-fill 0 "
+                       "| strokes-render -o {out}",
+     "The same with every merged area drawn as one stroke, as the paper does: the wall's stroke, centred near "
+     "the head, swallows it. This is why `--min-fill` is on by default."),
     ("figure7-c2-only", "img2strokes --method algorithmic --ta 80 --no-adaptive --units figure10 "
                         "| strokes-render -o {out}",
      "Figure 7 (a): the same with condition c2 alone: areas are fixed as soon as they are big enough."),

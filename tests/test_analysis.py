@@ -171,7 +171,10 @@ def test_units_and_default_painting():
     unit0, unit1, unit2 = (s[s["unit"] == k] for k in range(3))
     assert unit0["area"].sum() == 256 * 256
     homogeneous = unit0["class"] == 2
-    assert len(unit1) == len(np.unique(unit0["group"][homogeneous]))
+    # one merged stroke per type-2 area, or per piece of one that fills its ellipse poorly
+    assert set(unit1["group"]) == set(unit0["group"][homogeneous])
+    whole = analyse(img, AlgorithmicOptions(units="merged", min_fill=0))
+    assert len(whole.strokes) == len(np.unique(unit0["group"][homogeneous])) < len(unit1)
     assert unit1["area"].sum() == unit0["area"][homogeneous].sum() == unit2["area"].sum()
     # connected strokes: pairs of two segments, each segment in at most one pair
     paired = unit0["pair"][unit0["pair"] >= 0]
@@ -239,22 +242,21 @@ def make_plain(tmp_path):
 
 
 def test_adaptive_condition_merges_a_gradient_sky():
-    # Figure 7: with condition c1 a gradational sky merges into larger areas; with c2 alone it is cut early
+    # Figure 7: with condition c1 a gradational sky merges into one area; with c2 alone it is cut early
     from strokefmt.analysis.classify import ClassifyOptions, classify
     h, w = 120, 240
-    t = (np.mgrid[0:h, 0:w][1] / w) ** 3  # blue deepening slowly, then fast
+    t = 0.3 * (np.mgrid[0:h, 0:w][1] / w) ** 2  # blue deepening slowly, then faster
     img = np.stack([0.75 - 0.6 * t, 0.85 - 0.5 * t, 1.0 - 0.2 * t], axis=-1).astype(np.float32)
     img[:, :12] = 0.1  # something dark, so that Tc (Equation 3) has a range
     labels, lab = segment(img, n_segments=300)
     header, rec = vectorize(labels, lab)
-    shares = {}
+    areas = {}
     for adaptive in (True, False):
         k, level, group = classify(labels, lab, rec, ClassifyOptions(adaptive=adaptive))
-        _, counts = np.unique(group[labels[:, 20:]], return_counts=True)
-        shares[adaptive] = (counts.max() / counts.sum(), len(counts))
-    # measured here: the largest area holds 50 % of the sky in 12 areas with c1, 32 % in 16 without
-    assert shares[True][0] > shares[False][0] + 0.1
-    assert shares[True][1] < shares[False][1]
+        areas[adaptive] = np.unique(group[labels[:, 20:]], return_counts=True)[1]
+    assert len(areas[True]) == 1  # the whole sky, one area
+    # measured here: 9 areas with c2 alone, the largest holding 64 % of the sky
+    assert len(areas[False]) >= 5 and areas[False].max() < 0.8 * areas[False].sum()
 
 
 @pytest.mark.parametrize("kind", ["flat", "tiny", "noise", "grey", "alpha"])
@@ -277,3 +279,32 @@ def test_algorithmic_bad_input(kind, tmp_path):
     write_image(str(tmp_path / "one.png"), np.ones((1, 1, 4), np.float32), blend="srgb")
     one_pixel = CliRunner().invoke(main, [str(tmp_path / "one.png"), "--method", "algorithmic"])
     assert one_pixel.exit_code == 2 and "too small to segment" in one_pixel.stderr
+
+
+def ring_scene():
+    h = w = 160
+    yy, xx = np.mgrid[0:h, 0:w]
+    r = np.hypot(yy - 80 + 0.5, xx - 80 + 0.5)
+    img = np.empty((h, w, 3), np.float32)
+    img[:] = (0.1, 0.1, 0.1)  # dark outside
+    img[r < 70] = (0.85, 0.85, 0.8)  # a pale ring, the wall around a head
+    img[r < 30] = (0.8, 0.3, 0.2)  # the head
+    return img, r
+
+
+@pytest.mark.parametrize("min_fill, head_kept", [(0.8, True), (0.0, False)])
+def test_area_around_another_is_cut_so_it_does_not_swallow_it(min_fill, head_kept):
+    from strokefmt.analysis.painter import AlgorithmicOptions, paint
+    from strokefmt.render import render
+    from strokefmt.render.imageio import encode_pixels
+    img, r = ring_scene()
+    painting = paint(img, AlgorithmicOptions(segments=300, units="merged", min_fill=min_fill))
+    out = encode_pixels(render(painting, 160, 160), "linear", "uint8")[..., :3]
+    head = r < 25
+    close = np.abs(out[head] - img[head]).max(axis=1) < 0.1
+    if head_kept:
+        assert close.mean() > 0.95
+        pieces = painting.strokes[painting.strokes["group"] == painting.strokes["group"][np.argmax(painting.strokes["area"])]]
+        assert len(pieces) >= 2
+    else:
+        assert close.mean() < 0.5  # the ring's one stroke, centred on the head, paints over it

@@ -23,8 +23,8 @@ img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --br
 """)
 @click.argument("image", metavar="[IMAGE]", required=False)
 @click.option("--method", type=click.Choice(["sample", "algorithmic"]), default="sample", show_default=True,
-              help="Haeberli's sampling painter, or the Algorithmic Painter's segments (Kasao and Miyata; so far "
-                   "the unconnected segments with their Table 1 fields).")
+              help="Haeberli's sampling painter, or the Algorithmic Painter (Kasao and Miyata: segments with "
+                   "their Table 1 fields, classes, merged and connected units).")
 @click.option("--segments", type=click.IntRange(min=1), default=None,
               help="algorithmic: number of segments [default: one per 60 pixels].")
 @click.option("--compactness", type=float, default=5.0, show_default=True,
@@ -38,6 +38,9 @@ img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --br
               help="algorithmic: which units to write: Figure 11's combination (fine segments for edges and "
                    "contrast, connected segments elsewhere), Figure 10's (merged areas elsewhere), one unit, or all "
                    "(choose later with strokes-select on unit, class, level).")
+@click.option("--min-fill", type=click.FloatRange(min=0, max=1), default=0.8, show_default=True,
+              help="algorithmic: cut a merged area that fills less than this of its stroke's ellipse (one that "
+                   "wraps around others) in pieces; 0 draws every merged area as one stroke, as the paper does.")
 @click.option("--spacing", type=float, default=None, help="Grid spacing, image pixels [default: diagonal / 180].")
 @click.option("--count", type=click.IntRange(min=1), default=None, help="About this many coarse strokes instead.")
 @click.option("--jitter", type=float, default=1.0, show_default=True, help="Random offset, fraction of the spacing.")
@@ -71,7 +74,7 @@ img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --br
               help="Refuse larger images.")
 @output_option
 @text_option
-def main(image, method, segments, compactness, ta, adaptive, units, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
+def main(image, method, segments, compactness, ta, adaptive, units, min_fill, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
          direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, background, seed,
          max_pixels, output, as_text):
     """Paint IMAGE (any format OpenImageIO reads; default: scikit-image's
@@ -87,7 +90,8 @@ def main(image, method, segments, compactness, ta, adaptive, units, spacing, cou
         from strokefmt.analysis.painter import AlgorithmicOptions
         from strokefmt.analysis.painter import paint as analyse
         painting = analyse(pixels[..., :3], AlgorithmicOptions(segments=segments, compactness=compactness, ta=ta,
-                                                               adaptive=adaptive, units=units))
+                                                               adaptive=adaptive, units=units,
+                                                               min_fill=min_fill))
         if shape != "rect":  # rect is the sampling painter's default; segments default to legacy
             painting.strokes["shape"] = painting.header.brush_index(shape, add=True)
         painting.header.meta["source"] = image or "skimage.data.astronaut"

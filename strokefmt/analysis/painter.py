@@ -13,6 +13,7 @@ from ..schema import Header, default_columns
 from .classify import HOMOGENEOUS, ClassifyOptions, classify
 from .connect import CONNECTED, MERGED, UNCONNECTED, connect, vectorize_units
 from .segment import segment
+from .split import MIN_FILL, split_areas
 from .vectorize import COLUMNS, vectorize
 
 #: Which units a painting holds (img2strokes --units); the default is Figure 11's: with Figure 10's,
@@ -37,6 +38,7 @@ class AlgorithmicOptions:
     adaptive: bool = True
     units: str = "figure11"
     bend: float = 1.0
+    min_fill: float = MIN_FILL
 
 
 def paint(rgb: np.ndarray, o: AlgorithmicOptions = AlgorithmicOptions()) -> Painting:
@@ -52,12 +54,14 @@ def paint(rgb: np.ndarray, o: AlgorithmicOptions = AlgorithmicOptions()) -> Pain
     header.validate()
     homogeneous = klass == HOMOGENEOUS
     parts = [_unit(header, base, UNCONNECTED, klass, level, group, pair)]
-    # merged: one stroke per type-2 area
+    # merged: one stroke per type-2 area, or per piece of an area that fills its stroke poorly
     mapping = np.where(homogeneous, group, -1)
     if homogeneous.any():
+        if o.min_fill > 0:
+            mapping = split_areas(labels, lab, mapping, base, o.min_fill)
         _, rec, ids = vectorize_units(labels, lab, mapping)
         first = _first_member(mapping, ids)
-        parts.append(_unit(header, rec, MERGED, klass[first], level[first], ids, np.full(len(ids), -1)))
+        parts.append(_unit(header, rec, MERGED, klass[first], level[first], group[first], np.full(len(ids), -1)))
     # connected: one stroke per pair, unpaired type-2 segments alone
     if homogeneous.any():
         single = homogeneous & (pair < 0)
