@@ -82,10 +82,78 @@ def lerp(a, b, t: float):
     return Painting(header, out)
 
 
-def frame_times(frames: int, t0: float = 0.0, t1: float = 1.0) -> np.ndarray:
-    """``frames`` evenly spaced values from ``t0`` to ``t1`` inclusive."""
+class Tween:
+    """Interpolation between any two paintings on one canvas.
+
+    Strokes are matched (strokefmt.match: by ``id``, or by an assignment on
+    position, colour, size and direction); a stroke of one painting with no
+    partner in the other fades: its alpha and size go to zero on the way.
+    The painting order moves from A's to B's: each stroke's rank is
+    interpolated too.
+
+    Parameters
+    ----------
+    a, b : Painting
+    method : str
+        The matching (see strokefmt.match.match).
+    """
+
+    def __init__(self, a, b, method: str = "auto"):
+        from .match import match
+        from .painting import Painting
+
+        ha, hb = a.header, b.header
+        if (ha.width, ha.height, ha.units) != (hb.width, hb.height, hb.units):
+            raise StrokeError("mismatch", f"canvases differ ({ha.width}x{ha.height} {ha.units} and "
+                                          f"{hb.width}x{hb.height} {hb.units}); bring them together with "
+                                          "strokes-xform")
+        self.a, self.b = a, b
+        self.matching = m = match(a, b, method)
+        header = merge_headers([ha, hb])
+        sa, sb = Converter(ha, header)(a.strokes), Converter(hb, header)(b.strokes)
+        fade_in, fade_out = sb[m.only_b].copy(), sa[m.only_a].copy()
+        for faded in (fade_in, fade_out):
+            faded["a"] = 0
+            faded["size"] = 0
+        self.start = Painting(header, np.concatenate([sa[m.ia], sa[m.only_a], fade_in]))
+        self.end = Painting(header, np.concatenate([sb[m.ib], fade_out, sb[m.only_b]]))
+        na, nb = max(len(a), 1), max(len(b), 1)
+        self.rank_a = np.concatenate([m.ia / na, m.only_a / na, m.only_b / nb])
+        self.rank_b = np.concatenate([m.ib / nb, m.only_a / na, m.only_b / nb])
+        self.header = header
+
+    def at(self, t: float):
+        """The painting at ``t``: A at 0 and B at 1 exactly, as paintings."""
+        from .painting import Painting
+
+        if t == 0:
+            return Painting(self.header, Converter(self.a.header, self.header)(self.a.strokes).copy())
+        if t == 1:
+            return Painting(self.header, Converter(self.b.header, self.header)(self.b.strokes).copy())
+        p = lerp(self.start, self.end, t)
+        order = np.argsort((1 - t) * self.rank_a + t * self.rank_b, kind="stable")
+        return Painting(p.header, p.strokes[order])
+
+
+#: Easing curves of an animation: u in [0, 1] to the fraction of the way.
+EASINGS = {
+    "linear": lambda u: u,
+    "smooth": lambda u: u * u * (3 - 2 * u),
+    "in": lambda u: u ** 3,
+    "out": lambda u: 1 - (1 - u) ** 3,
+    "in-out": lambda u: np.where(u < 0.5, 4 * u ** 3, 1 - (-2 * u + 2) ** 3 / 2),
+}
+
+
+def frame_times(frames: int, t0: float = 0.0, t1: float = 1.0, ease: str = "linear") -> np.ndarray:
+    """``frames`` values from ``t0`` to ``t1`` inclusive, spaced by the easing curve ``ease``."""
     if frames < 1:
         raise StrokeError("usage", f"--frames must be at least 1, not {frames}")
+    if ease not in EASINGS:
+        raise StrokeError("usage", f"easing {ease!r}: use one of {', '.join(EASINGS)}")
     if frames == 1:
         return np.array([t0])
-    return np.linspace(t0, t1, frames)
+    u = np.linspace(0.0, 1.0, frames)
+    eased = np.asarray(EASINGS[ease](u), np.float64)
+    eased[0], eased[-1] = 0.0, 1.0
+    return t0 + (t1 - t0) * eased

@@ -59,7 +59,7 @@ def test_integer_columns_switch_at_half(ab):
 def test_frames(ab, tmp_path):
     a, b, pa, pb = ab
     pattern = str(tmp_path / "f-%03d.strokes")
-    result = CliRunner().invoke(main, [pa, pb, "--frames", "5", "-o", pattern])
+    result = CliRunner().invoke(main, [pa, pb, "--frames", "5", "--match", "order", "-o", pattern])
     assert result.exit_code == 0, result.stderr
     frames = [decode((tmp_path / f"f-{i:03d}.strokes").read_bytes())[1] for i in range(5)]
     assert frames[0].tobytes() == a.strokes.tobytes() and frames[4].tobytes() == b.strokes.tobytes()
@@ -69,12 +69,95 @@ def test_frames(ab, tmp_path):
 
 def test_errors(ab, tmp_path):
     a, b, pa, pb = ab
-    c = make_painting(99)
+    c = make_painting(99, width=320)
     pc = tmp_path / "c.strokes"
     pc.write_bytes(encode(c.header, c.strokes))
     result = CliRunner().invoke(main, [pa, str(pc), "--t", "0.5"])
-    assert result.exit_code == 1 and "have 100 and 99 strokes" in result.stderr
+    assert result.exit_code == 1 and "canvases differ (640x400 px and 320x400 px)" in result.stderr
+    result = CliRunner().invoke(main, [pa, pb, "--t", "0.5", "--match", "id"])
+    assert result.exit_code == 2 and "matching by id needs an 'id' column in both paintings" in result.stderr
     result = CliRunner().invoke(main, [pa, pb, "--frames", "3", "-o", "frame.strokes"])
     assert result.exit_code == 2 and "is not a pattern with one %d" in result.stderr
     result = CliRunner().invoke(main, [pa, pb])
     assert result.exit_code == 2 and "give exactly one of --t T or --frames N" in result.stderr
+
+
+def shuffled_copy(a, seed=3, jitter=0.5):
+    """B: A's strokes in another order, each moved a little."""
+    from strokefmt.painting import Painting
+    rng = np.random.default_rng(seed)
+    perm = rng.permutation(len(a))
+    s = a.strokes[perm].copy()
+    s["x"] += rng.uniform(-jitter, jitter, len(s))
+    s["y"] += rng.uniform(-jitter, jitter, len(s))
+    return Painting(a.header, s), perm
+
+
+@pytest.mark.parametrize("n, method", [(500, "exact"), (20000, "bucket")])
+def test_assignment_finds_the_moved_strokes(n, method):
+    from strokefmt.match import match
+    a = make_painting(n, seed=5, width=2000, height=1500)
+    b, perm = shuffled_copy(a)
+    m = match(a, b)
+    assert m.method == method
+    assert len(m.ia) == n and not len(m.only_a) and not len(m.only_b)
+    right = perm[m.ib] == m.ia  # b[j] came from a[perm[j]]
+    assert right.mean() >= (1.0 if method == "exact" else 0.99)
+
+
+def test_match_by_id_and_fading():
+    from strokefmt.lerp import Tween
+    from strokefmt.painting import Painting
+    a = make_painting(50, seed=1, extra=("id",))
+    a.strokes["id"] = np.arange(50) * 10
+    keep = np.arange(50) % 5 != 0  # B loses every fifth stroke and gains two new ones
+    extra = make_painting(2, seed=9, extra=("id",)).strokes
+    extra["id"] = [1001, 1002]
+    bs = np.concatenate([a.strokes[keep][::-1], extra])
+    bs["x"] += 7
+    b = Painting(a.header, bs)
+    tween = Tween(a, b)
+    assert tween.matching.method == "id" and len(tween.matching.ia) == 40
+    assert (a.strokes["id"][tween.matching.ia] == b.strokes["id"][tween.matching.ib]).all()
+    assert tween.at(0).strokes.tobytes() == a.strokes.tobytes()
+    assert tween.at(1).strokes.tobytes() == b.strokes.tobytes()
+    half = tween.at(0.5).strokes
+    assert len(half) == 52
+    by_id = {int(i): k for k, i in enumerate(half["id"])}
+    gone = a.strokes[~keep][0]
+    faded = half[by_id[int(gone["id"])]]
+    assert faded["a"] == pytest.approx(gone["a"] / 2) and faded["size"] == pytest.approx(gone["size"] / 2)
+    assert faded["x"] == gone["x"]  # a stroke that fades stays where it is
+    new = half[by_id[1001]]
+    assert new["a"] == pytest.approx(extra[0]["a"] / 2) and new["x"] == pytest.approx(bs["x"][-2])
+    moved = half[by_id[10]]
+    assert moved["x"] == pytest.approx(a.strokes["x"][1] + 3.5, abs=1e-4)
+
+
+def test_different_counts_straight_paths_and_easing(tmp_path):
+    # ids only to follow strokes: the matching is the assignment (--match exact)
+    a = make_painting(100, seed=1, extra=("id",))
+    b = make_painting(80, seed=2, extra=("id",))
+    a.strokes["id"] = np.arange(100)
+    b.strokes["id"] = np.arange(1000, 1080)
+    pa, pb = tmp_path / "a.strokes", tmp_path / "b.strokes"
+    pa.write_bytes(encode(a.header, a.strokes))
+    pb.write_bytes(encode(b.header, b.strokes))
+    from strokefmt.match import match
+    follow = int(match(a, b, "exact").ia[0])
+    paths = {}
+    for ease in ("linear", "smooth"):
+        pattern = str(tmp_path / f"{ease}-%02d.strokes")
+        result = CliRunner().invoke(main, [str(pa), str(pb), "--frames", "9", "--ease", ease, "--match", "exact",
+                                           "-o", pattern])
+        assert result.exit_code == 0, result.stderr
+        frames = [decode((tmp_path / f"{ease}-{i:02d}.strokes").read_bytes())[1] for i in range(9)]
+        assert frames[0].tobytes() == a.strokes.tobytes() and frames[8].tobytes() == b.strokes.tobytes()
+        assert all(len(f) == 100 for f in frames[1:8])  # 80 matched, 20 fading out
+        # ids of matched strokes are A's until halfway, B's after (integer columns switch at t = 0.5)
+        paths[ease] = np.array([[f["x"][f["id"] == follow][0], f["y"][f["id"] == follow][0]] for f in frames[1:4]])
+    d = np.diff(paths["linear"], axis=0)
+    assert np.allclose(d, d[0], atol=1e-3)  # a straight path at constant speed
+    s = np.diff(paths["smooth"], axis=0)
+    assert np.abs(s[:, 0] * d[0, 1] - s[:, 1] * d[0, 0]).max() < 1e-2  # the same line
+    assert np.hypot(*s[0]) < np.hypot(*s[-1])  # slow in

@@ -11,6 +11,8 @@ NAME = "strokes-lerp"
 strokes-lerp a.strokes b.strokes --t 0.5 > halfway.strokes
 strokes-lerp a.strokes b.strokes --t 1.5 > beyond-b.strokes          # extrapolate
 strokes-lerp a.strokes b.strokes --frames 25 -o 'frame-%04d.strokes'  # t = 0 .. 1
+strokes-lerp a.strokes b.strokes --frames 50 --ease smooth -o 'f-%04d.strokes'
+strokes-lerp a.strokes b.strokes --match order --t 0.5     # i-th stroke to i-th (equal counts)
 """)
 @click.argument("a", metavar="A")
 @click.argument("b", metavar="B")
@@ -19,20 +21,30 @@ strokes-lerp a.strokes b.strokes --frames 25 -o 'frame-%04d.strokes'  # t = 0 ..
               help="Write N frames from --from to --to; -o is then a printf pattern ('frame-%04d.strokes').")
 @click.option("--from", "t0", type=float, default=0.0, show_default=True, help="t of the first frame.")
 @click.option("--to", "t1", type=float, default=1.0, show_default=True, help="t of the last frame.")
+@click.option("--ease", type=click.Choice(["linear", "smooth", "in", "out", "in-out"]), default="linear",
+              show_default=True, help="Easing curve of --frames: smooth is smoothstep, in/out/in-out cubic.")
+@click.option("--match", "method", type=click.Choice(["auto", "id", "exact", "bucket", "order"]), default="auto",
+              show_default=True,
+              help="How strokes find their partners: by id (auto when both carry ids), an optimal assignment "
+                   "on position, colour, size and direction (exact; auto up to 2000 strokes a side), the same "
+                   "in spatial cells (bucket; auto beyond), or the i-th to the i-th (order).")
 @click.option("-o", "--output", metavar="FILE|PATTERN", default="-", show_default=True,
               help="Output file, or with --frames a pattern with one %d (numbered from 0).")
 @text_option
-def main(a, b, t, frames, t0, t1, output, as_text):
+def main(a, b, t, frames, t0, t1, ease, method, output, as_text):
     """Move every stroke of painting A towards its counterpart in B.
 
-    The i-th stroke of A moves to the i-th stroke of B: positions, colours
-    and sizes linearly, directions along the shorter arc; colours and
-    alpha stay in range when extrapolating.  The two paintings must have
-    the same number of strokes and the same canvas.  '-' reads one of them
-    from stdin.
+    Strokes are matched by id, or by an optimal assignment on position,
+    colour, size and direction; each moves to its partner in a straight
+    line: positions, colours and sizes linearly, directions along the
+    shorter arc; colours and alpha stay in range when extrapolating.  A
+    stroke with no partner fades in or out (alpha and size to zero), and
+    the painting order moves from A's to B's.  t = 0 gives A and t = 1 B
+    exactly.  The paintings need the same canvas (see strokes-xform).  '-'
+    reads one of them from stdin.
     """
     from strokefmt.errors import StrokeError
-    from strokefmt.lerp import frame_times, lerp
+    from strokefmt.lerp import Tween, frame_times
     from strokefmt.stream import StrokeWriter
 
     if (t is None) == (frames is None):
@@ -53,9 +65,10 @@ def main(a, b, t, frames, t0, t1, output, as_text):
                                      param_hint="-o") from None
         if len(set(names)) != frames:
             raise click.BadParameter(f"{output!r} gives the same name to several frames", param_hint="-o")
-        targets = list(zip(frame_times(frames, t0, t1), names))
+        targets = list(zip(frame_times(frames, t0, t1, ease), names))
+    tween = Tween(pa, pb, method)
     for value, path in targets:
-        painting = lerp(pa, pb, float(value))
+        painting = tween.at(float(value))
         painting.header.add_history(line if frames is None else f"{line}  # frame t={float(value)!r}")
         with Output(path, binary=not as_text) as f:
             with StrokeWriter(f, painting.header, text=as_text) as writer:
