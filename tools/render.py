@@ -9,6 +9,11 @@ from ._common import colour_callback, input_argument, parse_pair, read_whole, to
 NAME = "strokes-render"
 
 
+def _ground(path):
+    if path is None:
+        return None
+    from strokefmt.render.imageio import load_image
+    return load_image(path, 1_000_000_000)
 
 
 def _region(ctx, param, value):
@@ -28,6 +33,10 @@ strokes-render painting.strokes -o linear.exr --depth float
 strokes-render painting.strokes -o painting.svg                # vector shapes, for Inkscape
 img2strokes photo.jpg | strokes-render -o - > painting.png
 strokes-render huge.strokes -o tile.png --width 40000 --region 0,0,512,512   # one tile of a print
+strokes-render 'frame-%04d.strokes' -o anim.mp4 --fps 25      # a sequence to H.264 (.webm: VP9, .gif)
+strokes-render 'frame-%04d.strokes' -o 'png/frame-%04d.png'  # a sequence to images
+strokes-render 'frame-%04d.strokes' -o anim.mp4 --width 3840 --workers 2     # on a local Dask cluster
+strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8786   # bands on a cluster
 """)
 @input_argument
 @click.option("-o", "--output", metavar="IMAGE", required=True,
@@ -56,10 +65,20 @@ strokes-render huge.strokes -o tile.png --width 40000 --region 0,0,512,512   # o
               help="Render and write this many rows at a time [default: bands of 256 rows above 16 Mpixel].")
 @click.option("--debug", type=click.Choice(["class"]), default=None,
               help="Colour strokes by their class and merging level (Kasao and Miyata's Figure 6) instead.")
+@click.option("--fps", type=click.FloatRange(min=0, min_open=True), default=25.0, show_default=True,
+              help="Frame rate of a video output.")
+@click.option("--start", type=click.IntRange(min=0), default=None,
+              help="First frame number of an input pattern [default: the lowest that exists].")
+@click.option("--workers", type=click.IntRange(min=1), default=None,
+              help="Render on a local Dask cluster of this many worker processes (frames, or bands of one image).")
+@click.option("--scheduler", default=None, metavar="ADDRESS",
+              help="Render on the dask.distributed cluster whose scheduler is at ADDRESS (tcp://host:8786).")
+@click.option("--retries", type=click.IntRange(min=0), default=2, show_default=True,
+              help="Farm: how often a failed task is tried again before the render fails.")
 @click.option("--max-pixels", type=click.IntRange(min=1), default=4_000_000_000, show_default=True,
               help="Refuse larger images.")
 def main(input, output, width, height, scale, dpi, brush, background, ground_path, blend, backend, brush_folders,
-         depth, region, band_rows, debug, max_pixels):
+         depth, region, band_rows, debug, fps, start, workers, scheduler, retries, max_pixels):
     """Render the painting in FILE (stdin by default) to an image.
 
     The canvas is resolution independent: --width 8000 paints the same
@@ -67,6 +86,13 @@ def main(input, output, width, height, scale, dpi, brush, background, ground_pat
     layer by layer (the layer column), anti-aliased, with premultiplied
     alpha; the partition brushes (cone, legacy, curved) give every pixel of
     their layer to the nearest stroke.
+
+    FILE may be a frame pattern ('frame-%04d.strokes': numbered without
+    gaps) and the output a video (.mp4 H.264, .webm VP9, .mkv, .mov, .gif)
+    or an image pattern; a video is written under a temporary name and
+    renamed when complete.  --workers N or --scheduler ADDRESS spread frames
+    (or the row bands of one image) over a Dask cluster; the bytes are those
+    of a local render.
     """
     import sys
 
@@ -75,6 +101,22 @@ def main(input, output, width, height, scale, dpi, brush, background, ground_pat
     from strokefmt.render.compose import render_bands
     from strokefmt.render.imageio import ImageWriter
 
+    from strokefmt.render.video import is_video
+    from strokefmt.sequence import is_pattern
+
+    if scheduler is not None and workers is not None:
+        raise StrokeError("usage", "give --workers N (a local cluster) or --scheduler ADDRESS, not both")
+    farm = (scheduler, workers, retries) if (scheduler is not None or workers is not None) else None
+    sequence = input not in (None, "-") and is_pattern(input)
+    if sequence or is_video(output) or is_pattern(output):
+        if region is not None:
+            raise StrokeError("usage", "--region is for one image, not a sequence or video")
+        from ._frames import render_frames
+        return render_frames(input, output, sequence=sequence, start=start, fps=fps, farm=farm, depth=depth,
+                             size=dict(width=width, height=height, scale=scale, dpi=dpi), debug=debug,
+                             options=dict(backend=backend, brush=brush, background=background, blend=blend,
+                                          brush_folders=list(brush_folders), ground=_ground(ground_path)),
+                             max_pixels=max_pixels)
     painting = read_whole(input)
     if debug == "class":
         from strokefmt.analysis.debug import classes_as_colours
@@ -100,10 +142,7 @@ def main(input, output, width, height, scale, dpi, brush, background, ground_pat
     folders = list(brush_folders)
     if input not in (None, "-"):
         folders.append(os.path.dirname(os.path.abspath(input)))
-    ground = None
-    if ground_path is not None:
-        from strokefmt.render.imageio import load_image
-        ground = load_image(ground_path, 1_000_000_000)
+    ground = _ground(ground_path)
     if output.lower().endswith(".svg"):
         from strokefmt.render.svg import painting_to_svg
         from ._common import Output
@@ -119,6 +158,12 @@ def main(input, output, width, height, scale, dpi, brush, background, ground_pat
         def progress(bands):
             with click.progressbar(bands, label=f"{NAME}: {w} x {h}", file=sys.stderr) as bar:
                 yield from bar
+    options = dict(backend=backend, brush=brush, background=background, blend=blend, brush_folders=folders,
+                   ground=ground)
+    if farm is not None:
+        from ._frames import render_bands_on_farm
+        return render_bands_on_farm(painting, output, full_w, full_h, window or (0, 0, w, h), farm,
+                                    band_rows=band_rows, depth=depth, options=options)
     with ImageWriter(output, w, h, blend=blend, depth=depth) as writer:
         render_bands(painting, full_w, full_h, writer.write_rows, band_rows=rows, progress=progress,
                      window=window, backend=backend, brush=brush, background=background, blend=blend,
