@@ -8,10 +8,6 @@ from ._common import (colour_callback, history_line, output_option, push_callbac
 NAME = "img2strokes"
 
 
-
-
-
-
 @tool(NAME, examples="""
 img2strokes | strokes-render -o astronaut.png                 # the built-in sample (scikit-image's astronaut)
 img2strokes photo.jpg -o photo.strokes

@@ -165,10 +165,10 @@ def read_frames(path: str):
     except FileNotFoundError:
         raise StrokeError("io", "no such file", path) from None
     except Exception as exc:
-        raise StrokeError("format", f"cannot decode video: {exc}", path) from None
+        raise StrokeError("io", f"cannot decode video: {exc}", path) from None
     with container:
         if not container.streams.video:
-            raise StrokeError("format", "no video stream in this file", path)
+            raise StrokeError("io", "no video stream in this file", path)
         stream = container.streams.video[0]
         stream.thread_type = "AUTO"
         yield float(stream.average_rate or stream.base_rate or 25)
@@ -176,4 +176,4 @@ def read_frames(path: str):
             for frame in container.decode(stream):
                 yield frame.to_ndarray(format="rgb24")
         except Exception as exc:
-            raise StrokeError("format", f"cannot decode video: {exc}", path) from None
+            raise StrokeError("io", f"cannot decode video: {exc}", path) from None
