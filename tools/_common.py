@@ -134,8 +134,17 @@ def read_whole(path: str):
     """Read a whole painting from ``path`` (``-``: stdin)."""
     from strokefmt.painting import Painting
 
-    reader = open_reader(path)
-    return Painting(reader.header, reader.read_all())
+    from strokefmt.stream import StrokeReader, open_input
+
+    if path in (None, "-") and sys.stdin.isatty():
+        raise StrokeError("usage", "no input: give a FILE or pipe a stroke stream in")
+    f, label = open_input(path)
+    try:
+        reader = StrokeReader(f, label)
+        return Painting(reader.header, reader.read_all())
+    finally:
+        if f is not sys.stdin.buffer:
+            f.close()
 
 
 def history_line(name: str) -> str:
