@@ -4,15 +4,21 @@
 #   make -C examples vangogh renoir dufy PHOTO=path/to/photo.jpg OUT=dir
 #
 # makes OUT/vangogh.png, OUT/renoir.png and OUT/dufy.png (and the .strokes they are rendered
-# from).  Every output is written to a temporary file and renamed: a failed step leaves no
-# target, and `make` redoes only what changed.  Rotoscoping is in rotoscope/.
+# from).  Production, for a folder of photos:
+#
+#   make -C examples -j2 batch PHOTOS=dir OUT=dir           # every photo in every style of STYLES
+#   make -C examples print PAINTING=dir/x-sample.strokes     # that painting at 300 dpi on A2
+#   make -C examples animation A=a.strokes B=b.strokes OUT=dir   # OUT/animation.mp4, A to B
+#
+# Every output is written to a temporary file and renamed: a failed step leaves no target,
+# and `make` redoes only what changed.  Rotoscoping is in rotoscope/.
 
 PHOTO ?= photo.jpg
 OUT   ?= out
 VENV  := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/../.venv/bin)
 BIN   := $(if $(wildcard $(VENV)/strokes-render),$(VENV)/,)
 
-.PHONY: all vangogh renoir dufy clean
+.PHONY: all vangogh renoir dufy batch print animation clean
 .DELETE_ON_ERROR:
 all: vangogh renoir dufy
 vangogh: $(OUT)/vangogh.png
@@ -58,5 +64,54 @@ $(OUT)/vangogh.png $(OUT)/dufy.png: $(OUT)/%.png: $(OUT)/%.strokes
 $(OUT)/renoir.png: $(OUT)/renoir.strokes
 	$(BIN)strokes-render $< -o $@ --brush legacy
 
+# -- production ------------------------------------------------------------------------------
+# STYLES: sample (Haeberli's strokes), ellipses (the same, as ellipses), segments (the
+# Algorithmic Painter, Figure 11's units, curved strokes).
+PHOTOS  ?= photos
+STYLES  ?= sample ellipses segments
+PAPER   ?= A2
+DPI     ?= 300
+FRAMES  ?= 50
+FPS     ?= 25
+photos  := $(sort $(wildcard $(PHOTOS)/*.jpg $(PHOTOS)/*.jpeg $(PHOTOS)/*.png $(PHOTOS)/*.tif $(PHOTOS)/*.tiff))
+name     = $(basename $(notdir $(1)))
+
+batch: $(foreach p,$(photos),$(foreach s,$(STYLES),$(OUT)/$(call name,$(p))-$(s).png))
+
+define photo_rules
+$(OUT)/$(call name,$(1))-sample.strokes: $(1) | $(OUT)
+	$$(BIN)img2strokes $$< -o $$@
+$(OUT)/$(call name,$(1))-ellipses.strokes: $(1) | $(OUT)
+	$$(BIN)img2strokes $$< --shape ellipse --detail 1 -o $$@
+$(OUT)/$(call name,$(1))-segments.strokes: $(1) | $(OUT)
+	$$(BIN)img2strokes $$< --method algorithmic --ta 150 -o $$@
+endef
+$(foreach p,$(photos),$(eval $(call photo_rules,$(p))))
+
+$(OUT)/%-segments.png: $(OUT)/%-segments.strokes
+	$(BIN)strokes-render $< -o $@ --brush curved
+
+$(OUT)/%.png: $(OUT)/%.strokes
+	$(BIN)strokes-render $< -o $@
+
+# Any painting again, at print resolution: PAINTING=dir/x.strokes makes dir/x-A2.tif.
+PAINTING ?=
+print: $(PAINTING:.strokes=-$(PAPER).tif)
+%-$(PAPER).tif: %.strokes
+	$(BIN)strokes-render $< -o $@ --paper $(PAPER) --dpi $(DPI)
+
+# An animation from painting A to painting B: matched strokes move, the others fade.
+A ?=
+B ?=
+animation: $(OUT)/animation.mp4
+$(OUT)/frames/.done: $(A) $(B) | $(OUT)
+	rm -rf $(OUT)/frames && mkdir -p $(OUT)/frames
+	$(BIN)strokes-lerp $(A) $(B) --frames $(FRAMES) --ease smooth -o '$(OUT)/frames/f-%04d.strokes'
+	touch $@
+$(OUT)/animation.mp4: $(OUT)/frames/.done
+	$(BIN)strokes-render '$(OUT)/frames/f-%04d.strokes' -o $@ --fps $(FPS)
+
 clean:
 	rm -f $(OUT)/analysis.strokes $(OUT)/vangogh.* $(OUT)/renoir.* $(OUT)/dufy.*
+	rm -f $(OUT)/*-sample.* $(OUT)/*-ellipses.* $(OUT)/*-segments.* $(OUT)/animation.mp4
+	rm -rf $(OUT)/frames

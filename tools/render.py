@@ -16,6 +16,19 @@ def _ground(path):
     return load_image(path, 1_000_000_000)
 
 
+def _fit(ctx, param, value):
+    if value is None:
+        return None
+    parts = value.lower().split("x")
+    try:
+        w, h = (int(p) for p in parts)
+    except ValueError:
+        raise click.BadParameter(f"{value!r} is not WxH (e.g. 4961x7016)") from None
+    if w <= 0 or h <= 0:
+        raise click.BadParameter("width and height must be > 0")
+    return w, h
+
+
 def _region(ctx, param, value):
     if value is None:
         return None
@@ -28,6 +41,7 @@ def _region(ctx, param, value):
 @tool(NAME, examples="""
 strokes-render painting.strokes -o painting.png
 strokes-render painting.strokes -o print.tif --width 8000 --depth 16
+strokes-render painting.strokes -o print.tif --paper A2 --dpi 300   # 4961 x 7016, turned to fit
 strokes-render painting.strokes -o cells.png --brush cone        # the same painting as Dirichlet domains
 strokes-render painting.strokes -o linear.exr --depth float
 strokes-render painting.strokes -o painting.svg                # vector shapes, for Inkscape
@@ -44,6 +58,10 @@ strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8
 @click.option("--width", type=click.IntRange(min=1), default=None, help="Output width in pixels (height follows).")
 @click.option("--height", type=click.IntRange(min=1), default=None, help="Output height in pixels (width follows).")
 @click.option("--scale", type=float, default=None, help="Pixels per canvas pixel (px canvases) or per dot at --dpi.")
+@click.option("--fit", callback=_fit, default=None, metavar="WxH",
+              help="As large as fits in W x H pixels, the box turned to the canvas's orientation.")
+@click.option("--paper", default=None, metavar="SIZE",
+              help="As large as fits on this sheet at --dpi: A0-A5, letter, legal, tabloid (a print).")
 @click.option("--dpi", type=float, default=150.0, show_default=True, help="Resolution for canvases in mm, cm, in, pt.")
 @click.option("--brush", default=None, metavar="NAME", help="Draw every stroke with this brush.")
 @click.option("--background", callback=colour_callback, default=None, metavar="R,G,B[,A]",
@@ -77,7 +95,7 @@ strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8
               help="Farm: how often a failed task is tried again before the render fails.")
 @click.option("--max-pixels", type=click.IntRange(min=1), default=4_000_000_000, show_default=True,
               help="Refuse larger images.")
-def main(input, output, width, height, scale, dpi, brush, background, ground_path, blend, backend, brush_folders,
+def main(input, output, width, height, scale, fit, paper, dpi, brush, background, ground_path, blend, backend, brush_folders,
          depth, region, band_rows, debug, fps, start, workers, scheduler, retries, max_pixels):
     """Render the painting in FILE (stdin by default) to an image.
 
@@ -106,6 +124,11 @@ def main(input, output, width, height, scale, dpi, brush, background, ground_pat
 
     if scheduler is not None and workers is not None:
         raise StrokeError("usage", "give --workers N (a local cluster) or --scheduler ADDRESS, not both")
+    if paper is not None:
+        from strokefmt.render.compose import paper_box
+        if fit is not None:
+            raise StrokeError("usage", "give --fit or --paper, not both")
+        fit = paper_box(paper, dpi)
     farm = (scheduler, workers, retries) if (scheduler is not None or workers is not None) else None
     sequence = input not in (None, "-") and is_pattern(input)
     if sequence or is_video(output) or is_pattern(output):
@@ -113,7 +136,7 @@ def main(input, output, width, height, scale, dpi, brush, background, ground_pat
             raise StrokeError("usage", "--region is for one image, not a sequence or video")
         from ._frames import render_frames
         return render_frames(input, output, sequence=sequence, start=start, fps=fps, farm=farm, depth=depth,
-                             size=dict(width=width, height=height, scale=scale, dpi=dpi), debug=debug,
+                             size=dict(width=width, height=height, scale=scale, dpi=dpi, fit=fit), debug=debug,
                              options=dict(backend=backend, brush=brush, background=background, blend=blend,
                                           brush_folders=list(brush_folders), ground=_ground(ground_path)),
                              max_pixels=max_pixels)
@@ -121,7 +144,7 @@ def main(input, output, width, height, scale, dpi, brush, background, ground_pat
     if debug == "class":
         from strokefmt.analysis.debug import classes_as_colours
         painting = classes_as_colours(painting)
-    full_w, full_h = output_size(painting.header, width=width, height=height, scale=scale, dpi=dpi)
+    full_w, full_h = output_size(painting.header, width=width, height=height, scale=scale, dpi=dpi, fit=fit)
     window = None
     w, h = full_w, full_h
     if region is not None:
