@@ -103,10 +103,8 @@ def _read(path, debug):
 
 
 def _video_rgb(premultiplied, blend):
-    """8-bit sRGB over black: a video has no alpha."""
-    from strokefmt.render.imageio import encode_pixels
-    straight = encode_pixels(premultiplied, blend, "uint8")
-    return np.round(straight[..., :3] * straight[..., 3:4] * 255).astype(np.uint8)
+    from strokefmt.render.video import frame_rgb8
+    return frame_rgb8(premultiplied, blend)
 
 
 def render_bands_on_farm(painting, output, full_w, full_h, window, farm, *, band_rows, depth, options):

@@ -130,6 +130,19 @@ class VideoWriter:
         return False
 
 
+def frame_rgb8(premultiplied: np.ndarray, blend: str) -> np.ndarray:
+    """A rendered frame (premultiplied RGBA float) as 8-bit sRGB over black: a video has no alpha.
+
+    The same values as strokefmt.render.imageio.encode_pixels with the alpha
+    multiplied back in, in one compiled pass (the numpy version took a third
+    of a 1080p frame's time).
+    """
+    from .video_kernels import to_rgb8
+    out = np.empty(premultiplied.shape[:2] + (3,), np.uint8)
+    to_rgb8(np.ascontiguousarray(premultiplied, np.float32), blend == "linear", out)
+    return out
+
+
 def rgb_to_yuv420p(rgb: np.ndarray) -> np.ndarray:
     """BT.709 limited-range Y'CbCr 4:2:0 of even-sized sRGB ``rgb``, planes stacked as FFmpeg's yuv420p.
 
