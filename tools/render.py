@@ -16,6 +16,44 @@ def _ground(path):
     return load_image(path, 1_000_000_000)
 
 
+def _fused_writer(write_rows, painting, photo_path, labels_path, k, chroma, options, full_w, full_h, window):
+    """``write_rows`` behind the YCbCr fusion with a photo (strokefmt.example.fusion)."""
+    import numpy as np
+
+    from strokefmt.errors import StrokeError
+    from strokefmt.example.fusion import Fusion
+    from strokefmt.render import render
+    from strokefmt.render.colour import srgb_to_linear
+    from strokefmt.render.imageio import encode_pixels, load_image
+
+    photo = load_image(photo_path, 200_000_000)[..., :3]
+    ph, pw = photo.shape[:2]
+    if labels_path is not None:
+        coded = load_image(labels_path, 200_000_000)[..., :3]
+        if coded.shape[:2] != (ph, pw):
+            raise StrokeError("usage", f"the label image is {coded.shape[1]} x {coded.shape[0]}, the photo "
+                                       f"{pw} x {ph}: they must match", labels_path)
+        # each distinct colour (or grey level) is one cluster
+        labels = np.unique(coded.reshape(-1, 3), axis=0, return_inverse=True)[1].reshape(ph, pw)
+    else:
+        from strokefmt.example.segment import mean_shift_clusters
+        labels, _ = mean_shift_clusters(photo)
+    blend = options["blend"]
+    small = encode_pixels(render(painting, pw, ph, **options), blend, "uint8")[..., :3]
+    fusion = Fusion(photo, labels, small, k, chroma)
+    x0, y0 = window[0], window[1]
+
+    def write(y, rows):
+        straight = encode_pixels(rows, blend, "uint8")
+        alpha = straight[..., 3:4]
+        fused = fusion.apply(straight[..., :3], y0 + y, x0, full_w, full_h).astype(np.float32)
+        if blend == "linear":
+            fused = srgb_to_linear(fused)
+        write_rows(y, np.concatenate([fused * alpha, alpha], axis=-1).astype(np.float32))
+
+    return write
+
+
 def _fit(ctx, param, value):
     if value is None:
         return None
@@ -68,6 +106,15 @@ strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8
               help="Background wash, sRGB 0..1 [default: the painting's].")
 @click.option("--ground", "ground_path", default=None, metavar="IMAGE",
               help="An image under the strokes (over the background wash), stretched over the canvas.")
+@click.option("--fuse", "fuse_path", default=None, metavar="PHOTO",
+              help="Fuse the painting with this photo's luminance in YCbCr (Guo et al.): brush texture, the "
+                   "photo's light and colour, cluster by cluster.")
+@click.option("--fuse-labels", default=None, metavar="IMAGE",
+              help="The photo's clusters as a label image (any integer image) [default: mean shift of PHOTO].")
+@click.option("--fuse-k", type=click.FloatRange(min=0, max=1), default=0.7, show_default=True,
+              help="k of the fusion: how strongly the brushes' own light shows.")
+@click.option("--fuse-chroma", type=click.FloatRange(min=0, max=1), default=0.2, show_default=True,
+              help="m_cb = m_cr: the share of the brushes' own hue.")
 @click.option("--blend", type=click.Choice(["linear", "srgb"]), default="linear", show_default=True,
               help="Blend in linear light, or on sRGB values as paint programs do.")
 @click.option("--backend", type=click.Choice(["auto", "compiled", "skia", "numpy"]), default="auto",
@@ -95,7 +142,8 @@ strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8
               help="Farm: how often a failed task is tried again before the render fails.")
 @click.option("--max-pixels", type=click.IntRange(min=1), default=4_000_000_000, show_default=True,
               help="Refuse larger images.")
-def main(input, output, width, height, scale, fit, paper, dpi, brush, background, ground_path, blend, backend, brush_folders,
+def main(input, output, width, height, scale, fit, paper, dpi, brush, background, ground_path, fuse_path,
+         fuse_labels, fuse_k, fuse_chroma, blend, backend, brush_folders,
          depth, region, band_rows, debug, fps, start, workers, scheduler, retries, max_pixels):
     """Render the painting in FILE (stdin by default) to an image.
 
@@ -169,8 +217,8 @@ def main(input, output, width, height, scale, fit, paper, dpi, brush, background
     if output.lower().endswith(".svg"):
         from strokefmt.render.svg import painting_to_svg
         from ._common import Output
-        if region is not None or ground is not None:
-            raise StrokeError("usage", "--region and --ground are for raster images, not SVG")
+        if region is not None or ground is not None or fuse_path is not None:
+            raise StrokeError("usage", "--region, --ground and --fuse are for raster images, not SVG")
         data = painting_to_svg(painting, w, h, brush=brush, background=background, brush_folders=folders)
         with Output(output, binary=False) as f:
             f.write(data)
@@ -183,11 +231,17 @@ def main(input, output, width, height, scale, fit, paper, dpi, brush, background
                 yield from bar
     options = dict(backend=backend, brush=brush, background=background, blend=blend, brush_folders=folders,
                    ground=ground)
+    if farm is not None and fuse_path is not None:
+        raise StrokeError("usage", "--fuse is not done on the farm yet: render locally")
     if farm is not None:
         from ._frames import render_bands_on_farm
         return render_bands_on_farm(painting, output, full_w, full_h, window or (0, 0, w, h), farm,
                                     band_rows=band_rows, depth=depth, options=options)
     with ImageWriter(output, w, h, blend=blend, depth=depth) as writer:
-        render_bands(painting, full_w, full_h, writer.write_rows, band_rows=rows, progress=progress,
+        write_rows = writer.write_rows
+        if fuse_path is not None:
+            write_rows = _fused_writer(writer.write_rows, painting, fuse_path, fuse_labels, fuse_k, fuse_chroma,
+                                       options, full_w, full_h, window or (0, 0, w, h))
+        render_bands(painting, full_w, full_h, write_rows, band_rows=rows, progress=progress,
                      window=window, backend=backend, brush=brush, background=background, blend=blend,
                      brush_folders=folders, ground=ground)

@@ -1,0 +1,118 @@
+"""Fusion of a painting with the photo's luminance, in YCbCr (Guo et al., "Fusion with image").
+
+For a pixel p of the result, with (Y_e, Cb_e, Cr_e) the painting's colour
+there and (Ybar_p, Cbbar_p, Crbar_p) the mean colour of the photo over the
+mean-shift cluster C_j that p belongs to:
+
+    Y  = m_e (Y_e - Ybar_e) + Ybar_p
+    Cb = m_cb Cb_e + (1 - m_cb) Cbbar_p
+    Cr = m_cr Cr_e + (1 - m_cr) Crbar_p
+    m_e = k sin(pi/2 min(Ybar_p, 255 - Ybar_p) / 255),   k = 0.7, m_cb = m_cr = 0.2
+
+Readings.  Ybar_e, "the average luminance of brushes in the same brush
+class", is the painting's mean Y over the same cluster (the strokes that
+paint it).  The paper says the formula keeps Y in [0, 255]; that holds only
+while |Y_e - Ybar_e| <= 255 / (k pi / 2) = 231.9: with k = 0.7, since
+sin x <= x, |m_e (Y_e - Ybar_e)| <= k (pi/2) u / 255 * 231.9 = u for
+u = min(Ybar_p, 255 - Ybar_p), so Y stays in [Ybar_p - u, Ybar_p + u], a
+subset of [0, 255].  Beyond that bound (a white stroke in a cluster painted
+black on average) Y could leave the range by up to 10 % of u, so the
+deviation is clipped to the bound first (tests/test_example.py checks every
+case).  Cb and Cr are convex combinations of values in [0, 255], so they stay
+in it.  YCbCr is the full-range BT.601 of JPEG; converting back to RGB can
+still leave the RGB cube for saturated colours, and is clipped there.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+K = 0.7
+CHROMA = 0.2
+
+
+def rgb_to_ycbcr(rgb):
+    """Full-range BT.601 (JPEG) Y'CbCr, 0..255, from sRGB in [0, 1]."""
+    r, g, b = (rgb[..., i] * 255.0 for i in range(3))
+    y = 0.299 * r + 0.587 * g + 0.114 * b
+    cb = 128 - 0.168736 * r - 0.331264 * g + 0.5 * b
+    cr = 128 + 0.5 * r - 0.418688 * g - 0.081312 * b
+    return np.stack([y, cb, cr], axis=-1)
+
+
+def ycbcr_to_rgb(ycc):
+    """sRGB in [0, 1] (clipped) from full-range Y'CbCr."""
+    y, cb, cr = ycc[..., 0], ycc[..., 1] - 128, ycc[..., 2] - 128
+    r = y + 1.402 * cr
+    g = y - 0.344136 * cb - 0.714136 * cr
+    b = y + 1.772 * cb
+    return np.clip(np.stack([r, g, b], axis=-1) / 255.0, 0, 1)
+
+
+def deviation_bound(k: float = K) -> float:
+    """Largest |Y_e - Ybar_e| for which the fusion provably keeps Y in [0, 255]."""
+    return 255.0 if k * np.pi / 2 <= 1 else 255.0 / (k * np.pi / 2)
+
+
+def fuse_ycbcr(painted, photo_mean, painted_mean, k: float = K, chroma: float = CHROMA):
+    """The fused Y'CbCr (..., 3) of painting values ``painted`` (Y'CbCr) given the cluster means.
+
+    Parameters
+    ----------
+    painted : (..., 3) Y_e, Cb_e, Cr_e
+    photo_mean : (..., 3) Ybar_p, Cbbar_p, Crbar_p of each pixel's cluster
+    painted_mean : (...,) Ybar_e of each pixel's cluster
+    """
+    yp = photo_mean[..., 0]
+    m_e = k * np.sin(np.pi / 2 * np.minimum(yp, 255 - yp) / 255)
+    bound = deviation_bound(k)
+    deviation = np.clip(painted[..., 0] - painted_mean, -bound, bound)
+    y = m_e * deviation + yp
+    cb = chroma * painted[..., 1] + (1 - chroma) * photo_mean[..., 1]
+    cr = chroma * painted[..., 2] + (1 - chroma) * photo_mean[..., 2]
+    return np.stack([y, cb, cr], axis=-1)
+
+
+def cluster_means(values, labels):
+    """Mean of ``values`` (h, w, c) over each label: (n, c)."""
+    n = int(labels.max()) + 1
+    flat = labels.ravel()
+    counts = np.maximum(np.bincount(flat, minlength=n), 1)
+    return np.stack([np.bincount(flat, values[..., c].ravel(), n) / counts for c in range(values.shape[-1])], 1)
+
+
+def fuse(painted_rgb, photo_rgb, labels, k: float = K, chroma: float = CHROMA):
+    """The painting (h, w, 3 sRGB in [0, 1]) fused with the photo (same size) over clusters ``labels``."""
+    pe = rgb_to_ycbcr(np.asarray(painted_rgb, np.float64))
+    pp = rgb_to_ycbcr(np.asarray(photo_rgb, np.float64))
+    photo_mean = cluster_means(pp, labels)[labels]
+    painted_mean = cluster_means(pe[..., :1], labels)[labels][..., 0]
+    return ycbcr_to_rgb(fuse_ycbcr(pe, photo_mean, painted_mean, k, chroma))
+
+
+class Fusion:
+    """Fusion of rendered rows of any size with a photo, cluster by cluster.
+
+    Parameters
+    ----------
+    photo : (ph, pw, 3) sRGB in [0, 1]
+    labels : (ph, pw) the photo's mean-shift clusters C_j
+    painted_small : (ph, pw, 3) sRGB, the painting rendered at the photo's size (for Ybar_e)
+    """
+
+    def __init__(self, photo, labels, painted_small, k: float = K, chroma: float = CHROMA):
+        self.labels = labels
+        self.k, self.chroma = k, chroma
+        self.photo_mean = cluster_means(rgb_to_ycbcr(np.asarray(photo, np.float64)), labels)
+        self.painted_mean = cluster_means(rgb_to_ycbcr(np.asarray(painted_small, np.float64))[..., :1], labels)[:, 0]
+
+    def apply(self, rgb, y0: int, x0: int, width: int, height: int):
+        """Fuse rows ``rgb`` (rows, cols, 3 sRGB) that start at (x0, y0) of a width x height image."""
+        ph, pw = self.labels.shape
+        rows, cols = rgb.shape[:2]
+        py = np.minimum(((np.arange(y0, y0 + rows) + 0.5) * ph / height).astype(np.int64), ph - 1)
+        px = np.minimum(((np.arange(x0, x0 + cols) + 0.5) * pw / width).astype(np.int64), pw - 1)
+        lab = self.labels[py[:, None], px[None, :]]
+        fused = fuse_ycbcr(rgb_to_ycbcr(np.asarray(rgb, np.float64)), self.photo_mean[lab], self.painted_mean[lab],
+                           self.k, self.chroma)
+        return ycbcr_to_rgb(fused)
