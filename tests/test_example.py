@@ -97,3 +97,70 @@ def test_render_fuse_option(tmp_path):
     result = CliRunner().invoke(main, [str(tmp_path / "p.strokes"), "-o", str(out), "--fuse", str(photo),
                                        "--fuse-labels", str(tmp_path / "p.strokes")])
     assert result.exit_code == 1 and "p.strokes" in result.stderr
+
+
+@pytest.mark.parametrize("phi", [0, 30, 60, 90, 135])
+def test_compass_finds_the_orientation_of_stripes(phi):
+    from skimage import color
+    from strokefmt.example.direction import compass
+    rows, xs = np.mgrid[0:96, 0:96]
+    t = np.radians(phi)
+    phase = (-np.sin(t) * xs - np.cos(t) * rows) / 12.0  # stripes along phi (degrees CCW as displayed)
+    img = np.where(np.sin(2 * np.pi * phase) > 0, 0.9, 0.2)[..., None] * np.array([1, 0.8, 0.5])
+    angles, responses = compass(color.rgb2lab(img), (0, 0, 96, 96), 16)
+    error = np.abs((angles - phi + 90) % 180 - 90)
+    # measured here: interior cells within 3.75 degrees, border cells (their windows clipped) within 11.3
+    assert error[1:-1, 1:-1].max() < 4 and np.median(error) < 4 and error.max() < 12
+    assert (responses > 0.5).all()
+
+
+def test_rbf_reproduces_the_key_tangents_and_is_smooth_between(tmp_path):
+    from strokefmt.example.curves import read_curves, sample_curves
+    from strokefmt.example.direction import rbf_field
+    path = tmp_path / "curves.txt"
+    path.write_text("# a horizontal line above, a rising diagonal below\n0,10 100,10\n\n0,90 100,40  # up\n")
+    points, angles = sample_curves(read_curves(str(path)), 5.0)
+    assert set(np.round(angles, 6)) == {0.0, round(float(np.degrees(np.arctan2(50, 100))), 6)}
+    at = rbf_field(points, angles, points)
+    assert np.abs((at - angles + 90) % 180 - 90).max() < 1e-6  # exact at the curves
+    # between them the direction turns smoothly from one to the other
+    column = np.column_stack([np.full(41, 50.0), np.linspace(10, 65, 41)])
+    between = rbf_field(points, angles, column)
+    assert np.all(np.diff(between) >= -1e-6) and between[0] == pytest.approx(0, abs=1e-6)
+    assert np.abs(np.diff(between)).max() < 3
+
+
+def test_curves_file_errors(tmp_path):
+    from strokefmt.errors import StrokeError
+    from strokefmt.example.curves import read_curves
+    bad = tmp_path / "bad.txt"
+    bad.write_text("0,0 10,10\n5,5 x,3\n")
+    with pytest.raises(StrokeError, match=r"line 2: 'x,3' is not a point x,y"):
+        read_curves(str(bad))
+    bad.write_text("3,3 3,3\n")
+    with pytest.raises(StrokeError, match="line 1: a curve needs two distinct points"):
+        read_curves(str(bad))
+    with pytest.raises(StrokeError, match="no such file"):
+        read_curves(str(tmp_path / "none.txt"))
+    svg = tmp_path / "c.svg"
+    svg.write_text('<svg xmlns="http://www.w3.org/2000/svg"><path d="M 10 10 C 40 0, 60 0, 90 10 l 0 30"/>'
+                   '<polyline points="0,50 50,60 100,50"/></svg>')
+    curves = read_curves(str(svg))
+    assert len(curves) == 2 and curves[0][0].tolist() == [10, 10] and curves[0][-1].tolist() == [90, 40]
+
+
+def test_direction_synthesis_copies_the_sample_structure():
+    from strokefmt.example.direction import idw, synthesize
+    # a sample of rows alternating 0 and 90 degrees: the synthesized field alternates by rows too
+    sample = np.zeros((6, 6))
+    sample[1::2] = 90
+    out = synthesize(sample, 10, 12, seed=1)
+    assert set(np.round(out.ravel()) % 180) <= {0, 90}
+    rows = np.round(out[:, 0]) % 180
+    assert (rows[1:] != rows[:-1]).all()  # alternating, as in the sample
+    assert (out == out[:, :1]).all()
+    assert (synthesize(sample, 10, 12, seed=1) == out).all()
+    # seeds between the grid centres: inverse-distance weights of the nearby centres
+    grid = np.array([[0.0, 20.0], [40.0, 60.0]])
+    at = idw(grid, (0, 0), 10.0, np.array([[5.0, 5.0], [10.0, 5.0]]))
+    assert at[0] == pytest.approx(0, abs=1e-6) and 0 < at[1] < 20
