@@ -16,11 +16,29 @@ img2strokes photo.jpg --push 15,0.8 --saturate 1.4 --image-noise 0.04 --palette 
 img2strokes photo.jpg --direction constant --angle 45 --shape rect   # Haeberli's diagonal strokes
 img2strokes photo.jpg --direction normal --direction-image normals.png  # ray-painting
 img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --brush curved
+strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method example --example starry_night.jpg \
+  --library starry/ --ground-out ground.png | strokes-render -o p.png --brushes starry/ --ground ground.png --fuse photo.jpg
 """)
 @click.argument("image", metavar="[IMAGE]", required=False)
-@click.option("--method", type=click.Choice(["sample", "algorithmic"]), default="sample", show_default=True,
-              help="Haeberli's sampling painter, or the Algorithmic Painter (Kasao and Miyata: segments with "
-                   "their Table 1 fields, classes, merged and connected units).")
+@click.option("--method", type=click.Choice(["sample", "algorithmic", "example"]), default="sample",
+              show_default=True,
+              help="Haeberli's sampling painter, the Algorithmic Painter (Kasao and Miyata: segments with "
+                   "their Table 1 fields, classes, merged and connected units), or example-based painting "
+                   "(Guo et al.: brushes from a library, a direction field, layers).")
+@click.option("--example", "example_path", default=None, metavar="PAINTING",
+              help="example: the example painting: its brush directions are synthesized over the photo's "
+                   "regions and its flattest patches make the ground.")
+@click.option("--library", default=None, metavar="DIR",
+              help="example: brush library (strokes-brushes) [default: the built-in bristle brushes]; render "
+                   "with strokes-render --brushes DIR.")
+@click.option("--curves", "curves_path", default=None, metavar="FILE",
+              help="example: key curves (text polylines or SVG paths) whose tangents orient the brushes.")
+@click.option("--labels", "labels_path", default=None, metavar="IMAGE",
+              help="example: the photo's regions as a label image (each colour a region) instead of mean shift.")
+@click.option("--ground-out", default=None, metavar="IMAGE",
+              help="example: write the grounding layer here (render with strokes-render --ground IMAGE).")
+@click.option("--layers", type=click.IntRange(min=1, max=8), default=3, show_default=True,
+              help="example: layers of brushes, each 1.6 times finer.")
 @click.option("--segments", type=click.IntRange(min=1), default=None,
               help="algorithmic: number of segments [default: one per 60 pixels].")
 @click.option("--compactness", type=float, default=5.0, show_default=True,
@@ -70,7 +88,7 @@ img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --br
               help="Refuse larger images.")
 @output_option
 @text_option
-def main(image, method, segments, compactness, ta, adaptive, units, min_fill, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
+def main(image, method, example_path, library, curves_path, labels_path, ground_out, layers, segments, compactness, ta, adaptive, units, min_fill, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
          direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, background, seed,
          max_pixels, output, as_text):
     """Paint IMAGE (any format OpenImageIO reads; default: scikit-image's
@@ -82,6 +100,13 @@ def main(image, method, segments, compactness, ta, adaptive, units, min_fill, sp
     from strokefmt.paint.sample import SampleOptions, paint
 
     pixels = _load(image, max_pixels)
+    if method == "example":
+        painting = _paint_example(pixels, example_path, library, curves_path, labels_path, ground_out, layers,
+                                  spacing, seed, max_pixels)
+        painting.header.meta["source"] = image or "skimage.data.astronaut"
+        painting.header.add_history(history_line(NAME))
+        write_painting(painting, output, as_text)
+        return
     if method == "algorithmic":
         from strokefmt.analysis.painter import AlgorithmicOptions
         from strokefmt.analysis.painter import paint as analyse
@@ -108,6 +133,37 @@ def main(image, method, segments, compactness, ta, adaptive, units, min_fill, sp
     painting.header.meta["source"] = image or "skimage.data.astronaut"
     painting.header.add_history(history_line(NAME))
     write_painting(painting, output, as_text)
+
+def _paint_example(pixels, example_path, library_dir, curves_path, labels_path, ground_out, layers, spacing, seed,
+                   max_pixels):
+    import numpy as np
+
+    from strokefmt.example import brushes
+    from strokefmt.example.painter import ExampleOptions, paint
+
+    library = brushes.read_library(library_dir) if library_dir else brushes.builtin_library()
+    example = _load(example_path, max_pixels)[..., :3] if example_path else None
+    curves = None
+    if curves_path:
+        from strokefmt.example.curves import read_curves
+        curves = read_curves(curves_path)
+    labels = None
+    if labels_path:
+        coded = _load(labels_path, max_pixels)[..., :3]
+        labels = np.unique(coded.reshape(-1, 3), axis=0, return_inverse=True)[1].reshape(coded.shape[:2])
+    try:
+        painting, ground, _ = paint(pixels[..., :3], library, example=example, curves=curves, labels=labels,
+                                    options=ExampleOptions(layers=layers, spacing=spacing, seed=seed))
+    except Exception as exc:
+        from strokefmt.errors import StrokeError
+        if isinstance(exc, StrokeError) and curves_path and "key curve" in exc.message:
+            raise StrokeError(exc.code, exc.message, curves_path) from None
+        raise
+    if ground_out:
+        from strokefmt.render.imageio import write_image
+        write_image(ground_out, np.dstack([ground, np.ones(ground.shape[:2])]).astype(np.float32), blend="srgb")
+    return painting
+
 
 def _load(path, max_pixels):
     """The image to paint: the file, or the built-in sample when ``path`` is None."""

@@ -1,0 +1,102 @@
+"""The grounding layer (Guo et al., "Grounding layer synthesis").
+
+For each region, a nearly textureless patch of the example painting (the
+window of least gradient energy inside the example region of the same
+class; low-passed when even that one has texture) is grown over the region
+by patch-based texture synthesis: image quilting (Efros and Freeman 2001)
+with blocks chosen, among random candidates, for the least squared
+difference over their overlap with what is already laid, and the overlaps
+feathered (a linear ramp instead of quilting's minimum-error cut: on a
+nearly flat sample the seams are invisible either way).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def flattest_patch(img, mask, size: int, *, flat: float = 0.02):
+    """The ``size``-pixel square of ``img`` inside ``mask`` with the least texture (low-passed if textured)."""
+    from scipy import ndimage
+
+    h, w = img.shape[:2]
+    size = int(max(4, min(size, h, w)))
+    lum = img[..., :3].mean(axis=2)
+    energy = ndimage.gaussian_gradient_magnitude(lum, 1.0)
+    local = ndimage.uniform_filter(energy, size)
+    inside = ndimage.uniform_filter(mask.astype(np.float64), size)
+    half = size // 2
+    valid = np.zeros((h, w), bool)
+    valid[half:h - size + half + 1, half:w - size + half + 1] = True
+    score = np.where(valid & (inside >= 0.95), local, np.inf)
+    if not np.isfinite(score).any():
+        score = np.where(valid, local + 10 * (1 - inside), np.inf)
+    cy, cx = np.unravel_index(np.argmin(score), score.shape)
+    y0, x0 = cy - half, cx - half
+    patch = img[y0:y0 + size, x0:x0 + size, :3].astype(np.float64)
+    if local[cy, cx] > flat:
+        patch = ndimage.gaussian_filter(patch, (2, 2, 0), mode="reflect")
+    return patch
+
+
+def quilt(sample, h: int, w: int, *, block: int | None = None, candidates: int = 24, seed: int = 0):
+    """An (h, w, 3) texture grown from ``sample`` by image quilting with feathered overlaps."""
+    rng = np.random.default_rng(seed)
+    sh, sw = sample.shape[:2]
+    block = int(block or max(4, min(sh, sw) // 2))
+    block = min(block, sh, sw)
+    overlap = max(1, block // 4)
+    step = block - overlap
+    out = np.zeros((h + block, w + block, 3))
+    laid = np.zeros((h + block, w + block), bool)
+    ramp = np.linspace(0, 1, overlap + 2)[1:-1]
+    for y in range(0, h, step):
+        for x in range(0, w, step):
+            ys = rng.integers(0, sh - block + 1, candidates)
+            xs = rng.integers(0, sw - block + 1, candidates)
+            region = out[y:y + block, x:x + block]
+            known = laid[y:y + block, x:x + block]
+            if known.any():
+                costs = [(((sample[a:a + block, b:b + block] - region) ** 2).sum(axis=2) * known).sum()
+                         for a, b in zip(ys, xs)]
+                k = int(np.argmin(costs))
+            else:
+                k = 0
+            piece = sample[ys[k]:ys[k] + block, xs[k]:xs[k] + block]
+            weight = np.ones((block, block))
+            if y > 0:
+                weight[:overlap] *= ramp[:, None]
+            if x > 0:
+                weight[:, :overlap] *= ramp[None, :]
+            weight = np.where(known, weight, 1.0)[..., None]
+            out[y:y + block, x:x + block] = weight * piece + (1 - weight) * region
+            laid[y:y + block, x:x + block] = True
+    return out[:h, :w]
+
+
+def grounding(shape, regions, region_class, example, example_classes, *, patch: int = 48, block: int = 24,
+              seed: int = 0):
+    """The grounding layer (h, w, 3) of a photo of ``shape`` with ``regions`` mapped to example classes.
+
+    Parameters
+    ----------
+    regions : (h, w) the photo's regions R_i
+    region_class : (n,) the example class of each region
+    example : (eh, ew, 3) the example painting, sRGB
+    example_classes : (eh, ew) the example's class labels
+    """
+    h, w = shape
+    out = np.zeros((h, w, 3))
+    samples = {}
+    for r in range(int(regions.max()) + 1):
+        ys, xs = np.nonzero(regions == r)
+        if not len(ys):
+            continue
+        c = int(region_class[r])
+        if c not in samples:
+            samples[c] = flattest_patch(example, example_classes == c, patch)
+        y0, y1, x0, x1 = ys.min(), ys.max() + 1, xs.min(), xs.max() + 1
+        texture = quilt(samples[c], y1 - y0, x1 - x0, block=block, seed=seed + r)
+        inside = regions[y0:y1, x0:x1] == r
+        out[y0:y1, x0:x1][inside] = texture[inside]
+    return np.clip(out, 0, 1)
