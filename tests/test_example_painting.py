@@ -1,0 +1,193 @@
+"""Example-based painting: brush libraries, the painter, its tools and their errors."""
+
+import json
+import os
+import struct
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from strokefmt.example import brushes as lib
+
+
+def stamped_painting(n=40, length=36, width=10, seed=0):
+    """A synthetic painting: ``n`` known elliptical brush marks, each with bristle streaks along it."""
+    rng = np.random.default_rng(seed)
+    h, w = 330, 460
+    img = np.empty((h, w, 3))
+    img[:] = (0.55, 0.6, 0.65)
+    rows, cols = np.mgrid[0:h, 0:w]
+    placed = []
+    for _ in range(100000):
+        if len(placed) == n:
+            break
+        x, y = rng.uniform(30, w - 30), rng.uniform(30, h - 30)
+        if any(np.hypot(x - px, y - py) < length + 6 for px, py in placed):
+            continue
+        t = np.radians(rng.uniform(0, 180))
+        dx, dy = cols - x, -(rows - y)  # as displayed, y up
+        along = dx * np.cos(t) + dy * np.sin(t)
+        across = -dx * np.sin(t) + dy * np.cos(t)
+        inside = (along / (length / 2)) ** 2 + (across / (width / 2)) ** 2 <= 1
+        colour = rng.uniform(0.1, 0.9, 3)
+        streak = 0.04 * np.sin(across * 2.2)  # bristle marks run along the stroke
+        img[inside] = np.clip(colour + streak[inside, None], 0, 1)
+        placed.append((x, y))
+    assert len(placed) == n
+    return img, length / width
+
+
+def test_extraction_recovers_the_stamped_brushes():
+    img, aspect = stamped_painting()
+    library = lib.extract(img, classes=np.zeros(img.shape[:2], int), per_class=100)
+    found = [b.aspect for b in library.brushes]
+    # measured here: 41 marks for the 40 stamped, aspects 2.9-4.6 (median 3.15) for a true 3.6: the soft
+    # alpha rounds the ends
+    assert 30 <= len(found) <= 45
+    assert np.median(found) == pytest.approx(aspect, rel=0.2)
+    assert all(2.4 < a < 5 for a in found)
+    assert all(b.image.shape[1] == 64 and b.image.shape[2] == 4 for b in library.brushes)
+    # the cut-out keeps the mark's colour inside a soft alpha
+    alpha = library.brushes[0].image[..., 3]
+    assert alpha.max() > 0.95 and alpha.min() == 0 and ((alpha > 0.05) & (alpha < 0.95)).any()
+
+
+def test_no_brush_marks_in_a_flat_painting(tmp_path):
+    from strokefmt.render.imageio import write_image
+    from strokefmt_tools.brushes import main
+    flat = tmp_path / "flat.png"
+    write_image(str(flat), np.full((60, 80, 4), 0.5, np.float32), blend="srgb")
+    result = CliRunner().invoke(main, [str(flat), "-o", str(tmp_path / "lib")])
+    assert result.exit_code == 1
+    assert result.stderr.strip() == (f"strokes-brushes: error: {flat}: the example holds no usable brush mark "
+                                     "(no elongated strokes of one colour)")
+    result = CliRunner().invoke(main, [str(tmp_path / "missing.jpg"), "-o", str(tmp_path / "lib")])
+    assert result.exit_code == 1 and "missing.jpg" in result.stderr and "Traceback" not in result.stderr
+    assert not (tmp_path / "lib").exists()
+
+
+def test_library_folder_round_trip_and_variants(tmp_path):
+    img, _ = stamped_painting(n=12)
+    library = lib.with_variants(lib.extract(img, classes=np.zeros(img.shape[:2], int)), 1, seed=3)
+    assert len(library.brushes) == 2 * 12 and library.brushes[1].name.endswith("-v1")
+    original, variant = library.brushes[0].image, library.brushes[1].image
+    # a deformed brush: another shape, about the same amount of paint
+    assert variant.shape != original.shape or np.abs(variant - original).max() > 0.2
+    assert variant[..., 3].sum() == pytest.approx(original[..., 3].sum(), rel=0.2)
+    lib.write_library(str(tmp_path / "lib"), library)
+    index = json.loads((tmp_path / "lib" / "index.json").read_text())
+    assert index["format"] == "strokefmt-brushes 1" and len(index["brushes"]) == 24
+    back = lib.read_library(str(tmp_path / "lib"))
+    assert [b.name for b in back.brushes] == [b.name for b in library.brushes]
+    for a, b in zip(back.brushes, library.brushes):
+        assert a.image.shape == b.image.shape
+        assert np.abs(a.image[..., 3] - b.image[..., 3]).max() <= 0.5 / 255 + 1e-6
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(Exception, match="the brush folder holds no brush"):
+        lib.read_library(str(tmp_path / "empty"))
+    with pytest.raises(Exception, match="no such brush folder"):
+        lib.read_library(str(tmp_path / "nowhere"))
+
+
+def gbr(width, height, pixels, name="dot", depth=1):
+    name_bytes = name.encode() + b"\0"
+    header = struct.pack(">5I", 28 + len(name_bytes), 2, width, height, depth) + b"GIMP" + struct.pack(">I", 25)
+    return header + name_bytes + bytes(pixels)
+
+
+def test_gimp_brushes(tmp_path):
+    pixels = np.arange(6 * 4, dtype=np.uint8).reshape(4, 6) * 10
+    (tmp_path / "a.gbr").write_bytes(gbr(6, 4, pixels.ravel()))
+    one = lib.import_gimp(str(tmp_path / "a.gbr"))
+    assert len(one.brushes) == 1 and np.allclose(one.brushes[0].image, pixels / 255)
+    hose = b"hose\n2 ncells:2 cellwidth:6 cellheight:4\n" + gbr(6, 4, pixels.ravel(), "c1") + \
+        gbr(3, 2, [255] * 6, "c2")
+    (tmp_path / "b.gih").write_bytes(hose)
+    two = lib.import_gimp(str(tmp_path / "b.gih"))
+    assert [b.image.shape for b in two.brushes] == [(4, 6), (2, 3)]
+    (tmp_path / "c.gbr").write_bytes(gbr(6, 4, pixels.ravel())[:-5])
+    with pytest.raises(Exception, match="truncated GIMP brush pixels"):
+        lib.import_gimp(str(tmp_path / "c.gbr"))
+    from strokefmt_tools.brushes import main
+    result = CliRunner().invoke(main, ["--gimp", str(tmp_path / "a.gbr"), "--gimp", str(tmp_path / "b.gih"),
+                                       "-o", str(tmp_path / "g")])
+    assert result.exit_code == 0, result.stderr
+    listing = CliRunner().invoke(main, ["--list", str(tmp_path / "g")]).stdout
+    assert listing.count("class 1") >= 2 and "a  class 0  6 x 4" in listing
+
+
+@pytest.fixture(scope="module")
+def photo(tmp_path_factory):
+    from skimage import data, transform
+    from strokefmt.render.imageio import write_image
+    d = tmp_path_factory.mktemp("photo")
+    img = transform.resize(data.coffee() / 255, (60, 90), anti_aliasing=True)
+    write_image(str(d / "coffee.png"), np.dstack([img, np.ones(img.shape[:2])]).astype(np.float32), blend="srgb")
+    ex, _ = stamped_painting(n=30)
+    write_image(str(d / "example.png"), np.dstack([ex, np.ones(ex.shape[:2])]).astype(np.float32), blend="srgb")
+    return d
+
+
+def test_example_method_end_to_end(photo, tmp_path):
+    from strokefmt import decode
+    from strokefmt_tools.brushes import main as brushes_main
+    from strokefmt_tools.img2strokes import main
+    from strokefmt_tools.render import main as render_main
+    assert CliRunner().invoke(brushes_main, [str(photo / "example.png"), "-o", str(tmp_path / "lib"),
+                                             "--variants", "1"]).exit_code == 0
+    args = [str(photo / "coffee.png"), "--method", "example", "--example", str(photo / "example.png"),
+            "--library", str(tmp_path / "lib"), "--ground-out", str(tmp_path / "ground.png"), "--seed", "4"]
+    first = CliRunner().invoke(main, [*args, "-o", str(tmp_path / "a.strokes")])
+    assert first.exit_code == 0, first.stderr
+    again = CliRunner().invoke(main, [*args, "-o", str(tmp_path / "a.strokes")])
+    header, s = decode((tmp_path / "a.strokes").read_bytes())
+    assert set(np.unique(s["layer"])) == {0, 1, 2}
+    assert (np.diff(s["layer"]) >= 0).all()  # coarse layers first
+    assert ((s["x"] >= 0) & (s["x"] <= 90) & (s["y"] >= 0) & (s["y"] <= 60)).all()
+    assert all(header.brush_names[k].startswith("texture:c") for k in np.unique(s["shape"]))
+    other = CliRunner().invoke(main, [*args[:-1], "5", "-o", str(tmp_path / "b.strokes")])
+    assert other.exit_code == 0
+    assert (tmp_path / "a.strokes").read_bytes() != (tmp_path / "b.strokes").read_bytes()
+    result = CliRunner().invoke(render_main, [str(tmp_path / "a.strokes"), "-o", str(tmp_path / "p.png"),
+                                              "--brushes", str(tmp_path / "lib"), "--ground",
+                                              str(tmp_path / "ground.png"), "--fuse", str(photo / "coffee.png")])
+    assert result.exit_code == 0, result.stderr
+
+
+def test_same_seed_same_bytes_with_the_builtin_library(photo, tmp_path):
+    from strokefmt_tools.img2strokes import main
+    out = []
+    for k in range(2):
+        path = tmp_path / f"{k}.strokes"
+        result = CliRunner().invoke(main, [str(photo / "coffee.png"), "--method", "example", "--layers", "2",
+                                           "-o", str(path)])
+        assert result.exit_code == 0, result.stderr
+        out.append(path.read_bytes().replace(str(path).encode(), b""))
+    assert out[0] == out[1]
+
+
+def test_curves_errors_through_the_tool(photo, tmp_path):
+    from strokefmt_tools.img2strokes import main
+    bad = tmp_path / "bad.txt"
+    bad.write_text("10,10 40,20\n\n# fine so far\n10,30 nope\n")
+    result = CliRunner().invoke(main, [str(photo / "coffee.png"), "--method", "example", "--curves", str(bad)])
+    assert result.exit_code == 1
+    assert result.stderr.strip() == f"img2strokes: error: {bad}: line 4: 'nope' is not a point x,y"
+    outside = tmp_path / "outside.txt"
+    outside.write_text("10,10 500,20\n")
+    result = CliRunner().invoke(main, [str(photo / "coffee.png"), "--method", "example", "--curves", str(outside)])
+    assert result.exit_code == 1 and "a key curve leaves the 90 x 60 photo" in result.stderr
+    assert str(outside) in result.stderr
+    good = tmp_path / "good.txt"
+    good.write_text("0,50 90,10\n")
+    result = CliRunner().invoke(main, [str(photo / "coffee.png"), "--method", "example", "--curves", str(good),
+                                       "--layers", "1", "-o", str(tmp_path / "c.strokes")])
+    assert result.exit_code == 0, result.stderr
+    from strokefmt import decode
+    _, s = decode((tmp_path / "c.strokes").read_bytes())
+    # every brush follows the one key curve (23.96 degrees), give or take the angle noise
+    assert np.abs(np.median(s["direction"]) - np.degrees(np.arctan2(40, 90))) < 2
+    result = CliRunner().invoke(main, [str(photo / "coffee.png"), "--method", "example", "--library",
+                                       str(tmp_path)])
+    assert result.exit_code == 1 and "holds no brush" in result.stderr
