@@ -35,6 +35,8 @@ bench: $(STAMP)
 	$(PY) bench/img2strokes.py
 	$(PY) bench/relax.py
 	$(PY) bench/algorithmic.py
+	$(PY) bench/animation.py
+	$(PY) bench/example.py
 
 # Fuzz the readers for FUZZ_SECONDS (atheris is installed here, not as a test extra).
 FUZZ_SECONDS ?= 60

@@ -95,6 +95,8 @@ def main():
     subprocess.run(["rm", "-rf", str(work)], check=True)
     photo.unlink()
     photo256.unlink()
+    from example_gallery import make as example_figures
+    lines += example_figures(OUT, env)
     (HERE / "GALLERY.md").write_text("\n".join(lines))
 
 

@@ -16,7 +16,8 @@ def _ground(path):
     return load_image(path, 1_000_000_000)
 
 
-def _fused_writer(write_rows, painting, photo_path, labels_path, k, chroma, options, full_w, full_h, window):
+def _fused_writer(write_rows, painting, photo_path, labels_path, k, chroma, soften, options, full_w, full_h,
+                  window):
     """``write_rows`` behind the YCbCr fusion with a photo (strokefmt.example.fusion)."""
     import numpy as np
 
@@ -40,7 +41,7 @@ def _fused_writer(write_rows, painting, photo_path, labels_path, k, chroma, opti
         labels, _ = mean_shift_clusters(photo)
     blend = options["blend"]
     small = encode_pixels(render(painting, pw, ph, **options), blend, "uint8")[..., :3]
-    fusion = Fusion(photo, labels, small, k, chroma)
+    fusion = Fusion(photo, labels, small, k, chroma, soften)
     x0, y0 = window[0], window[1]
 
     def write(y, rows):
@@ -115,6 +116,8 @@ strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8
               help="k of the fusion: how strongly the brushes' own light shows.")
 @click.option("--fuse-chroma", type=click.FloatRange(min=0, max=1), default=0.2, show_default=True,
               help="m_cb = m_cr: the share of the brushes' own hue.")
+@click.option("--fuse-soften", type=click.FloatRange(min=0), default=0.0, show_default=True, metavar="PIXELS",
+              help="Soften the photo's cluster means by a Gaussian of this many photo pixels.")
 @click.option("--blend", type=click.Choice(["linear", "srgb"]), default="linear", show_default=True,
               help="Blend in linear light, or on sRGB values as paint programs do.")
 @click.option("--backend", type=click.Choice(["auto", "compiled", "skia", "numpy"]), default="auto",
@@ -143,7 +146,7 @@ strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8
 @click.option("--max-pixels", type=click.IntRange(min=1), default=4_000_000_000, show_default=True,
               help="Refuse larger images.")
 def main(input, output, width, height, scale, fit, paper, dpi, brush, background, ground_path, fuse_path,
-         fuse_labels, fuse_k, fuse_chroma, blend, backend, brush_folders,
+         fuse_labels, fuse_k, fuse_chroma, fuse_soften, blend, backend, brush_folders,
          depth, region, band_rows, debug, fps, start, workers, scheduler, retries, max_pixels):
     """Render the painting in FILE (stdin by default) to an image.
 
@@ -241,7 +244,7 @@ def main(input, output, width, height, scale, fit, paper, dpi, brush, background
         write_rows = writer.write_rows
         if fuse_path is not None:
             write_rows = _fused_writer(writer.write_rows, painting, fuse_path, fuse_labels, fuse_k, fuse_chroma,
-                                       options, full_w, full_h, window or (0, 0, w, h))
+                                       fuse_soften, options, full_w, full_h, window or (0, 0, w, h))
         render_bands(painting, full_w, full_h, write_rows, band_rows=rows, progress=progress,
                      window=window, backend=backend, brush=brush, background=background, blend=blend,
                      brush_folders=folders, ground=ground)

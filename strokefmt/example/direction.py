@@ -89,7 +89,12 @@ def compass(lab, rect, cell: int, *, radius: float | None = None, orientations: 
         raise StrokeError("usage", f"rectangle {x0},{y0},{w},{h} must lie inside the {W} x {H} example "
                                    f"and hold at least one {cell}-pixel cell")
     radius = radius or max(2.0, cell / 2)
-    labels = quantize(lab, bins, seed)
+    # the colours are quantized over the rectangle (and the windows' margin), not the whole painting:
+    # a sky of blues then gets all the bins, and its strokes stand apart
+    m = int(np.ceil(radius))
+    ys, xs = slice(max(y0 - m, 0), min(y0 + h + m, H)), slice(max(x0 - m, 0), min(x0 + w + m, W))
+    labels = np.zeros((H, W), np.int32)
+    labels[ys, xs] = quantize(lab[ys, xs], bins, seed)
     rows, cols = h // cell, w // cell
     thetas = np.radians(np.arange(orientations) * 180.0 / orientations)
     angles = np.zeros((rows, cols))

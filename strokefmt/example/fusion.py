@@ -19,7 +19,12 @@ subset of [0, 255].  Beyond that bound (a white stroke in a cluster painted
 black on average) Y could leave the range by up to 10 % of u, so the
 deviation is clipped to the bound first (tests/test_example.py checks every
 case).  Cb and Cr are convex combinations of values in [0, 255], so they stay
-in it.  YCbCr is the full-range BT.601 of JPEG; converting back to RGB can
+in it.  The cluster means are laid out as an image and softened by a Gaussian of
+``soften`` pixels (0 by default: the paper's hard cluster means, which keep
+thin structures such as a pylon against the sky but show as flat patches where
+a smooth gradient was cut into clusters; a few pixels trade the one for the
+other); a weighted mean of values in range stays in range, so the proof
+holds.  YCbCr is the full-range BT.601 of JPEG; converting back to RGB can
 still leave the RGB cube for saturated colours, and is clipped there.
 """
 
@@ -100,11 +105,19 @@ class Fusion:
     painted_small : (ph, pw, 3) sRGB, the painting rendered at the photo's size (for Ybar_e)
     """
 
-    def __init__(self, photo, labels, painted_small, k: float = K, chroma: float = CHROMA):
+    def __init__(self, photo, labels, painted_small, k: float = K, chroma: float = CHROMA,
+                 soften: float | None = None):
+        from scipy import ndimage
+
         self.labels = labels
         self.k, self.chroma = k, chroma
-        self.photo_mean = cluster_means(rgb_to_ycbcr(np.asarray(photo, np.float64)), labels)
-        self.painted_mean = cluster_means(rgb_to_ycbcr(np.asarray(painted_small, np.float64))[..., :1], labels)[:, 0]
+        photo_mean = cluster_means(rgb_to_ycbcr(np.asarray(photo, np.float64)), labels)[labels]
+        painted_mean = cluster_means(rgb_to_ycbcr(np.asarray(painted_small, np.float64))[..., :1], labels)[labels]
+        sigma = soften or 0.0
+        if sigma > 0:
+            photo_mean = ndimage.gaussian_filter(photo_mean, (sigma, sigma, 0), mode="nearest")
+            painted_mean = ndimage.gaussian_filter(painted_mean, (sigma, sigma, 0), mode="nearest")
+        self.photo_mean, self.painted_mean = photo_mean, painted_mean[..., 0]
 
     def apply(self, rgb, y0: int, x0: int, width: int, height: int):
         """Fuse rows ``rgb`` (rows, cols, 3 sRGB) that start at (x0, y0) of a width x height image."""
@@ -112,7 +125,7 @@ class Fusion:
         rows, cols = rgb.shape[:2]
         py = np.minimum(((np.arange(y0, y0 + rows) + 0.5) * ph / height).astype(np.int64), ph - 1)
         px = np.minimum(((np.arange(x0, x0 + cols) + 0.5) * pw / width).astype(np.int64), pw - 1)
-        lab = self.labels[py[:, None], px[None, :]]
-        fused = fuse_ycbcr(rgb_to_ycbcr(np.asarray(rgb, np.float64)), self.photo_mean[lab], self.painted_mean[lab],
+        at = (py[:, None], px[None, :])
+        fused = fuse_ycbcr(rgb_to_ycbcr(np.asarray(rgb, np.float64)), self.photo_mean[at], self.painted_mean[at],
                            self.k, self.chroma)
         return ycbcr_to_rgb(fused)

@@ -168,16 +168,22 @@ def _draw_stamps(canvas, ps, draw, textures):
     if draw is None:
         draw_stamps(canvas, ps, textures)
         return
-    per_pixel = (ps.kind == TEXTURE) | (ps.shade != 0)  # textures and shading: drawn by numpy
-    edges = np.flatnonzero(np.diff(per_pixel.astype(np.int8))) + 1
+    # runs of plain shapes by the backend, of unshaded textures by the compiled texture kernel (with the
+    # compiled backend), of shaded stamps by numpy
+    group = np.where(ps.shade != 0, 2, np.where(ps.kind == TEXTURE, 1, 0))
+    compiled = getattr(draw, "__module__", "").endswith("stamp_compiled")
+    edges = np.flatnonzero(np.diff(group)) + 1
     for run in np.split(np.arange(len(ps)), edges):
         if not len(run):
             continue
         part = ps.select(run)
-        if per_pixel[run[0]]:
-            draw_stamps(canvas, part, textures)
-        else:
+        if group[run[0]] == 0:
             draw(canvas, part)
+        elif group[run[0]] == 1 and compiled:
+            from .stamp_texture import draw as draw_textures
+            draw_textures(canvas, part, textures)
+        else:
+            draw_stamps(canvas, part, textures)
 
 
 def _touches_rows(ps, height, width=None):
