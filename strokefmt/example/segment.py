@@ -66,13 +66,9 @@ def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions = SegmentOptions()):
 
 def merge_clusters(labels: np.ndarray, lab: np.ndarray, o: SegmentOptions = SegmentOptions()) -> np.ndarray:
     """Regions R_i (h, w) 0..n-1 from clusters: small ones absorbed, similar neighbours merged."""
-    from skimage import graph
-
     labels = _absorb_small(labels, lab, max(1, int(o.min_share * labels.size)))
     if o.merge > 0 and labels.max() > 0:
-        rag = graph.rag_mean_color(lab, labels, mode="distance")
-        labels = graph.merge_hierarchical(labels, rag, thresh=o.merge, rag_copy=False, in_place_merge=True,
-                                          merge_func=_merge_mean, weight_func=_weight_mean)
+        labels = _merge_similar(labels, lab, o.merge)
     # a region is connected: stray pieces of one (pixels coloured like it elsewhere) join their surroundings
     from skimage.measure import label as components
     pieces = components(labels, connectivity=1, background=-1) - 1
@@ -159,13 +155,34 @@ def _absorb_pieces(labels, min_pixels, rounds=20):
     return labels
 
 
-def _weight_mean(graph, src, dst, n):
-    diff = graph.nodes[dst]["mean color"] - graph.nodes[n]["mean color"]
-    return {"weight": float(np.linalg.norm(diff))}
+def _merge_similar(labels, lab, thresh):
+    """Merge the most similar pair of neighbours (mean-colour distance) while it is below ``thresh``.
 
+    The hierarchical merging of a region adjacency graph (as scikit-image's
+    merge_hierarchical), on the cluster level: a few hundred clusters, so a
+    merge a turn costs little, where building the graph from the pixels in
+    Python cost seconds.
+    """
+    from ..analysis.classify import adjacency
 
-def _merge_mean(graph, src, dst):
-    g = graph.nodes[dst]
-    g["total color"] += graph.nodes[src]["total color"]
-    g["pixel count"] += graph.nodes[src]["pixel count"]
-    g["mean color"] = g["total color"] / g["pixel count"]
+    _, labels = np.unique(labels, return_inverse=True)
+    labels = labels.reshape(lab.shape[:2])
+    n = int(labels.max()) + 1
+    counts = np.bincount(labels.ravel(), minlength=n).astype(np.float64)
+    sums = np.stack([np.bincount(labels.ravel(), lab[..., c].ravel(), n) for c in range(3)], axis=1)
+    pairs = adjacency(labels, n)
+    target = np.arange(n)
+    while len(pairs):
+        means = sums / np.maximum(counts, 1)[:, None]
+        d = np.linalg.norm(means[pairs[:, 0]] - means[pairs[:, 1]], axis=1)
+        k = int(np.argmin(d))
+        if d[k] >= thresh:
+            break
+        i, j = pairs[k]
+        counts[i] += counts[j]
+        sums[i] += sums[j]
+        counts[j], sums[j] = 0, 0
+        target[target == j] = i
+        pairs = np.where(pairs == j, i, pairs)
+        pairs = np.unique(np.sort(pairs[pairs[:, 0] != pairs[:, 1]], axis=1), axis=0)
+    return target[labels]
