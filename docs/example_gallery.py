@@ -145,5 +145,20 @@ def make(out: Path, env) -> list[str]:
               "--ground-out ground.png -o rocket.strokes",
               "strokes-render rocket.strokes -o fused.png --brushes starry/ --ground ground.png --fuse rocket.png",
               "```", "", "![painting](gallery/example-painting.png)", ""]
+    # Figure 9 in spirit: the directions drawn by hand as key curves (here a file of polylines)
+    (tmp / "curves.txt").write_text(
+        "# sky: long arcs sweeping over the rocket\n"
+        "0,120 160,60 320,40 480,60 640,120\n"
+        "0,220 200,170 440,170 640,220\n"
+        "# the ground: flat\n"
+        "0,400 640,395\n")
+    run("img2strokes rocket.png --method example --library starry --curves curves.txt --ground-out ground2.png "
+        "-o curved.strokes")
+    run("strokes-render curved.strokes -o curved.png --brushes starry --ground ground2.png --fuse rocket.png")
+    _save(out / "example-curves.png", _read(tmp / "curved.png"))
+    lines += ["### Key curves (Figure 9)", "", "The same photo with the brush directions given by three key curves "
+              "(two arcs over the sky, a flat line for the ground), interpolated by radial basis functions.", "",
+              "```text", "img2strokes rocket.png --method example --library starry/ --curves curves.txt "
+              "--ground-out ground.png -o curved.strokes", "```", "", "![curves](gallery/example-curves.png)", ""]
     subprocess.run(["rm", "-rf", str(tmp)], check=True)
     return lines

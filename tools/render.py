@@ -116,8 +116,9 @@ strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8
               help="k of the fusion: how strongly the brushes' own light shows.")
 @click.option("--fuse-chroma", type=click.FloatRange(min=0, max=1), default=0.2, show_default=True,
               help="m_cb = m_cr: the share of the brushes' own hue.")
-@click.option("--fuse-soften", type=click.FloatRange(min=0), default=0.0, show_default=True, metavar="PIXELS",
-              help="Soften the photo's cluster means by a Gaussian of this many photo pixels.")
+@click.option("--fuse-soften", type=click.FloatRange(min=0), default=None, metavar="PIXELS",
+              help="Melt the small steps between the photo's cluster means with a Gaussian of this many photo "
+                   "pixels; 0 keeps the hard cluster means [default: 1 % of the photo's diagonal].")
 @click.option("--blend", type=click.Choice(["linear", "srgb"]), default="linear", show_default=True,
               help="Blend in linear light, or on sRGB values as paint programs do.")
 @click.option("--backend", type=click.Choice(["auto", "compiled", "skia", "numpy"]), default="auto",

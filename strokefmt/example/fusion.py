@@ -20,10 +20,10 @@ black on average) Y could leave the range by up to 10 % of u, so the
 deviation is clipped to the bound first (tests/test_example.py checks every
 case).  Cb and Cr are convex combinations of values in [0, 255], so they stay
 in it.  The cluster means are laid out as an image and softened by a Gaussian of
-``soften`` pixels (0 by default: the paper's hard cluster means, which keep
-thin structures such as a pylon against the sky but show as flat patches where
-a smooth gradient was cut into clusters; a few pixels trade the one for the
-other); a weighted mean of values in range stays in range, so the proof
+``soften`` pixels where that changes them by less than ``STEP`` levels: the
+steps between clusters that cut a smooth gradient (a sky) melt, while the edge
+of a pylon against that sky, a large step, stays sharp (by default 1 % of the
+photo's diagonal; 0 keeps the paper's hard cluster means); a weighted mean of values in range stays in range, so the proof
 holds.  YCbCr is the full-range BT.601 of JPEG; converting back to RGB can
 still leave the RGB cube for saturated colours, and is clipped there.
 """
@@ -34,6 +34,7 @@ import numpy as np
 
 K = 0.7
 CHROMA = 0.2
+STEP = 8.0
 
 
 def rgb_to_ycbcr(rgb):
@@ -113,10 +114,13 @@ class Fusion:
         self.k, self.chroma = k, chroma
         photo_mean = cluster_means(rgb_to_ycbcr(np.asarray(photo, np.float64)), labels)[labels]
         painted_mean = cluster_means(rgb_to_ycbcr(np.asarray(painted_small, np.float64))[..., :1], labels)[labels]
-        sigma = soften or 0.0
+        sigma = 0.01 * float(np.hypot(*labels.shape)) if soften is None else soften
         if sigma > 0:
-            photo_mean = ndimage.gaussian_filter(photo_mean, (sigma, sigma, 0), mode="nearest")
-            painted_mean = ndimage.gaussian_filter(painted_mean, (sigma, sigma, 0), mode="nearest")
+            def melt(means):
+                soft = ndimage.gaussian_filter(means, (sigma, sigma, 0), mode="nearest")
+                small = (np.abs(soft - means) < STEP).all(axis=-1, keepdims=True)
+                return np.where(small, soft, means)
+            photo_mean, painted_mean = melt(photo_mean), melt(painted_mean)
         self.photo_mean, self.painted_mean = photo_mean, painted_mean[..., 0]
 
     def apply(self, rgb, y0: int, x0: int, width: int, height: int):
