@@ -6,7 +6,21 @@ import os
 import tempfile
 
 
-class AtomicOutput:
+class CommitOnSuccess:
+    """A ``with`` block that commits what it wrote when it ends normally and discards it on an exception."""
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, exc_type, exc, tb):
+        if exc_type is None:
+            self.commit()
+        else:
+            self.discard()
+        return False
+
+
+class AtomicOutput(CommitOnSuccess):
     """A binary file that replaces ``path`` only when closed without error.
 
     The data go to a temporary file in the same folder, which is renamed
@@ -50,16 +64,6 @@ class AtomicOutput:
             os.unlink(self.tmp)
         except FileNotFoundError:
             pass
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, exc_type, exc, tb):
-        if exc_type is None:
-            self.commit()
-        else:
-            self.discard()
-        return False
 
 
 def _umask() -> int:

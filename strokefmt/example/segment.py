@@ -114,13 +114,18 @@ def _absorb_small(labels, lab, min_pixels):
             continue
         means = sums / np.maximum(counts, 1)[:, None]
         j = neighbours[np.argmin(np.linalg.norm(means[neighbours] - means[i], axis=1))]
-        counts[j] += counts[i]
-        sums[j] += sums[i]
-        counts[i], sums[i] = 0, 0
-        target[target == i] = j
-        pairs = np.where(pairs == i, j, pairs)
-        pairs = np.unique(np.sort(pairs[pairs[:, 0] != pairs[:, 1]], axis=1), axis=0)
+        pairs = _join(i, j, counts, sums, target, pairs)
     return target[labels]
+
+
+def _join(i, j, counts, sums, target, pairs):
+    """Cluster ``i`` into ``j``: sizes, colour sums and the label map updated; the new adjacency."""
+    counts[j] += counts[i]
+    sums[j] += sums[i]
+    counts[i], sums[i] = 0, 0
+    target[target == i] = j
+    pairs = np.where(pairs == i, j, pairs)
+    return np.unique(np.sort(pairs[pairs[:, 0] != pairs[:, 1]], axis=1), axis=0)
 
 
 def _absorb_pieces(labels, min_pixels, rounds=20):
@@ -179,10 +184,5 @@ def _merge_similar(labels, lab, thresh):
         if d[k] >= thresh:
             break
         i, j = pairs[k]
-        counts[i] += counts[j]
-        sums[i] += sums[j]
-        counts[j], sums[j] = 0, 0
-        target[target == j] = i
-        pairs = np.where(pairs == j, i, pairs)
-        pairs = np.unique(np.sort(pairs[pairs[:, 0] != pairs[:, 1]], axis=1), axis=0)
+        pairs = _join(j, i, counts, sums, target, pairs)
     return target[labels]

@@ -116,6 +116,16 @@ def extent(ps: PixelStrokes) -> np.ndarray:
     return r + 1.0
 
 
+def pixel_boxes(ps: PixelStrokes, h: int, w: int):
+    """Each stamp's pixel box x0, x1, y0, y1 (int64, clipped to a ``w`` x ``h`` canvas)."""
+    r = extent(ps)
+    x0 = np.clip(np.floor(ps.cx - r), 0, w).astype(np.int64)
+    x1 = np.clip(np.ceil(ps.cx + r), 0, w).astype(np.int64)
+    y0 = np.clip(np.floor(ps.cy - r), 0, h).astype(np.int64)
+    y1 = np.clip(np.ceil(ps.cy + r), 0, h).astype(np.int64)
+    return x0, x1, y0, y1
+
+
 def points_offsets(index: np.ndarray, radius: np.ndarray):
     """Offsets (n, k, 2) of the dots of the ``points`` brush: a fixed scatter
     in the stroke's disc, the same for a stroke at every resolution."""

@@ -12,7 +12,7 @@ import tempfile
 
 import numpy as np
 
-from ..atomic import _umask
+from ..atomic import CommitOnSuccess, _umask
 from ..errors import StrokeError
 
 #: Default sample type per extension, and the ones allowed.
@@ -123,7 +123,7 @@ def _quantize(pixels: np.ndarray, sample: str) -> np.ndarray:
     return pixels.astype(np.float32)
 
 
-class ImageWriter:
+class ImageWriter(CommitOnSuccess):
     """Write an image row band by row band through OpenImageIO, atomically.
 
     Parameters
@@ -196,16 +196,6 @@ class ImageWriter:
             pass
         if os.path.exists(self.tmp):
             os.unlink(self.tmp)
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, exc_type, exc, tb):
-        if exc_type is None:
-            self.commit()
-        else:
-            self.discard()
-        return False
 
 
 def write_image(path: str, premultiplied: np.ndarray, *, blend: str = "linear", depth: str | None = None,

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from .geometry import (CIRCLE, CURVE, ELLIPSE, LINE, POINTS, POLYGON, POINTS_PER_STROKE, RECT, extent,
+from .geometry import (CIRCLE, CURVE, ELLIPSE, LINE, POINTS, POLYGON, POINTS_PER_STROKE, RECT, pixel_boxes,
                        points_offsets)
 
 CURVE_SEGMENTS = 16
@@ -103,12 +103,7 @@ def draw(canvas: np.ndarray, ps) -> None:
     n = len(ps)
     if n == 0:
         return
-    h, w = canvas.shape[:2]
-    r = extent(ps)
-    x0 = np.clip(np.floor(ps.cx - r), 0, w).astype(np.int64)
-    x1 = np.clip(np.ceil(ps.cx + r), 0, w).astype(np.int64)
-    y0 = np.clip(np.floor(ps.cy - r), 0, h).astype(np.int64)
-    y1 = np.clip(np.ceil(ps.cy + r), 0, h).astype(np.int64)
+    x0, x1, y0, y1 = pixel_boxes(ps, *canvas.shape[:2])
     a = np.maximum(ps.length / 2, 1e-6)
     b = np.maximum(ps.width / 2, 1e-6)
     kind = ps.kind.astype(np.int64)

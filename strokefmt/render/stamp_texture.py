@@ -7,7 +7,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from .geometry import extent
+from .geometry import pixel_boxes
 
 
 def atlas(textures):
@@ -34,12 +34,7 @@ def draw(canvas: np.ndarray, ps, textures) -> None:
     n = len(ps)
     if n == 0:
         return
-    h, w = canvas.shape[:2]
-    r = extent(ps)
-    x0 = np.clip(np.floor(ps.cx - r), 0, w).astype(np.int64)
-    x1 = np.clip(np.ceil(ps.cx + r), 0, w).astype(np.int64)
-    y0 = np.clip(np.floor(ps.cy - r), 0, h).astype(np.int64)
-    y1 = np.clip(np.ceil(ps.cy + r), 0, h).astype(np.int64)
+    x0, x1, y0, y1 = pixel_boxes(ps, *canvas.shape[:2])
     images, size, lookup = atlas(textures)
     tex = lookup[ps.param.astype(np.int64)]
     _kernel(canvas, ps.cx.astype(np.float64), ps.cy.astype(np.float64), ps.ux.astype(np.float64),

@@ -15,7 +15,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from ..atomic import _umask
+from ..atomic import CommitOnSuccess, _umask
 from ..errors import StrokeError
 
 #: x264 at CRF 18 (visually lossless).  Without MB-tree: with it x264's bytes varied from run to run for
@@ -37,7 +37,7 @@ def is_video(path: str) -> bool:
     return os.path.splitext(path)[1].lower() in CONTAINERS
 
 
-class VideoWriter:
+class VideoWriter(CommitOnSuccess):
     """Frames (h, w, 3) uint8 sRGB in, one video file out.
 
     Parameters
@@ -118,16 +118,6 @@ class VideoWriter:
             pass
         if os.path.exists(self.tmp):
             os.unlink(self.tmp)
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, exc_type, exc, tb):
-        if exc_type is None:
-            self.commit()
-        else:
-            self.discard()
-        return False
 
 
 def frame_rgb8(premultiplied: np.ndarray, blend: str) -> np.ndarray:
