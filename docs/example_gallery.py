@@ -160,5 +160,34 @@ def make(out: Path, env) -> list[str]:
               "(two arcs over the sky, a flat line for the ground), interpolated by radial basis functions.", "",
               "```text", "img2strokes rocket.png --method example --library starry/ --curves curves.txt "
               "--ground-out ground.png -o curved.strokes", "```", "", "![curves](gallery/example-curves.png)", ""]
+    # Figure 8 in spirit: another painting, another photo, layers of their own
+    shipwreck = STARRY.parent / "shipwreck.jpg"
+    if shipwreck.exists():
+        coffee = tmp / "coffee.png"
+        _save(coffee, data.coffee() / 255.0)
+        run(f"strokes-brushes {shipwreck} -o ship --variants 1")
+        run(f"img2strokes coffee.png --method example --example {shipwreck} --library ship --ground-out g3.png "
+            "--layer 'spacing=14,field=example' --layer 'spacing=8,field=edges,colour=0.1' -o coffee.strokes")
+        run("strokes-render coffee.strokes -o coffee-painted.png --brushes ship --ground g3.png --fuse coffee.png")
+        _save(out / "example-shipwreck.png", np.concatenate([_read(shipwreck_small(tmp, shipwreck)),
+                                                             _read(tmp / "coffee-painted.png")], axis=1))
+        lines += ["### Another example (Figure 8)", "", "Brushes, ground and directions from Turner's shipwreck "
+                  "(left, scaled), on scikit-image's coffee, in two layers of their own: the example's "
+                  "synthesized field, then finer strokes along the photo's edges.", "", "```text",
+                  "strokes-brushes shipwreck.jpg -o ship/ --variants 1",
+                  "img2strokes coffee.png --method example --example shipwreck.jpg --library ship/ "
+                  "--ground-out g.png --layer 'spacing=14,field=example' --layer 'spacing=8,field=edges,colour=0.1' "
+                  "| strokes-render -o p.png --brushes ship/ --ground g.png --fuse coffee.png", "```", "",
+                  "![shipwreck](gallery/example-shipwreck.png)", ""]
     subprocess.run(["rm", "-rf", str(tmp)], check=True)
     return lines
+
+
+def shipwreck_small(tmp, path):
+    """The example scaled to the coffee photo's height (400 pixels)."""
+    from skimage import transform
+    from strokefmt.render.imageio import load_image
+    img = load_image(str(path), 10 ** 8)[..., :3]
+    small = transform.resize(img, (400, round(img.shape[1] * 400 / img.shape[0])), anti_aliasing=True)
+    _save(tmp / "ship-small.png", small)
+    return tmp / "ship-small.png"

@@ -191,3 +191,33 @@ def test_curves_errors_through_the_tool(photo, tmp_path):
     result = CliRunner().invoke(main, [str(photo / "coffee.png"), "--method", "example", "--library",
                                        str(tmp_path)])
     assert result.exit_code == 1 and "holds no brush" in result.stderr
+
+
+def test_each_layer_its_own_field_density_brushes_and_colours(photo, tmp_path):
+    from strokefmt import decode
+    from strokefmt_tools.brushes import main as brushes_main
+    from strokefmt_tools.img2strokes import main
+    assert CliRunner().invoke(brushes_main, [str(photo / "example.png"), "-o", str(tmp_path / "lib"),
+                                             "--variants", "1"]).exit_code == 0
+    curves = tmp_path / "curves.txt"
+    curves.write_text("0,30 90,30\n")  # horizontal
+    result = CliRunner().invoke(main, [
+        str(photo / "coffee.png"), "--method", "example", "--library", str(tmp_path / "lib"), "--curves", str(curves),
+        "--layer", "spacing=10,field=curves,brushes=*-v1,angle=0",
+        "--layer", "spacing=5,size=2,field=edges,brushes=c0-00[0-4],colour=0.2",
+        "-o", str(tmp_path / "p.strokes")])
+    assert result.exit_code == 0, result.stderr
+    header, s = decode((tmp_path / "p.strokes").read_bytes())
+    names = np.array(header.brush_names)[s["shape"]]
+    first, second = s["layer"] == 0, s["layer"] == 1
+    assert set(np.unique(s["layer"])) == {0, 1}
+    assert all(n.endswith("-v1") for n in names[first])
+    assert all(n[len("texture:"):] in {f"c0-00{i}" for i in range(5)} for n in names[second])
+    assert second.sum() == pytest.approx(4 * first.sum(), rel=0.15)  # half the spacing, four times the seeds
+    assert np.allclose(s["direction"][first], 0, atol=1e-6)  # the curve's field, no angle noise
+    assert np.abs(s["direction"][second]).max() > 20  # the photo's edges
+    assert np.allclose(s["size"][second].mean() / s["size"][first].mean(), 2 * 5 / (3 * 10), rtol=0.1)
+    result = CliRunner().invoke(main, [str(photo / "coffee.png"), "--method", "example", "--layer", "field=curves"])
+    assert result.exit_code == 2 and "layer 0 asks for the key curves' field: give --curves FILE" in result.stderr
+    result = CliRunner().invoke(main, [str(photo / "coffee.png"), "--method", "example", "--layer", "brushes=zz*"])
+    assert result.exit_code == 2 and "no brush of the library matches 'zz*'" in result.stderr

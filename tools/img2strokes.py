@@ -39,6 +39,10 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method ex
               help="example: write the grounding layer here (render with strokes-render --ground IMAGE).")
 @click.option("--layers", type=click.IntRange(min=1, max=8), default=3, show_default=True,
               help="example: layers of brushes, each 1.6 times finer.")
+@click.option("--layer", "layer_specs", multiple=True, metavar="KEY=VALUE,...",
+              help="example: one layer's own settings (repeatable; the layers are then these): spacing (px), "
+                   "size (x spacing), jitter, colour and angle (noise), field (auto, curves, example, edges), "
+                   "brushes (a glob on brush names).")
 @click.option("--segments", type=click.IntRange(min=1), default=None,
               help="algorithmic: number of segments [default: one per 60 pixels].")
 @click.option("--compactness", type=float, default=5.0, show_default=True,
@@ -88,7 +92,7 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method ex
               help="Refuse larger images.")
 @output_option
 @text_option
-def main(image, method, example_path, library, curves_path, labels_path, ground_out, layers, segments, compactness, ta, adaptive, units, min_fill, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
+def main(image, method, example_path, library, curves_path, labels_path, ground_out, layers, layer_specs, segments, compactness, ta, adaptive, units, min_fill, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
          direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, background, seed,
          max_pixels, output, as_text):
     """Paint IMAGE (any format OpenImageIO reads; default: scikit-image's
@@ -102,7 +106,7 @@ def main(image, method, example_path, library, curves_path, labels_path, ground_
     pixels = _load(image, max_pixels)
     if method == "example":
         painting = _paint_example(pixels, example_path, library, curves_path, labels_path, ground_out, layers,
-                                  spacing, seed, max_pixels)
+                                  layer_specs, spacing, seed, max_pixels)
         painting.header.meta["source"] = image or "skimage.data.astronaut"
         painting.header.add_history(history_line(NAME))
         write_painting(painting, output, as_text)
@@ -134,12 +138,12 @@ def main(image, method, example_path, library, curves_path, labels_path, ground_
     painting.header.add_history(history_line(NAME))
     write_painting(painting, output, as_text)
 
-def _paint_example(pixels, example_path, library_dir, curves_path, labels_path, ground_out, layers, spacing, seed,
-                   max_pixels):
+def _paint_example(pixels, example_path, library_dir, curves_path, labels_path, ground_out, layers, layer_specs,
+                   spacing, seed, max_pixels):
     import numpy as np
 
     from strokefmt.example import brushes
-    from strokefmt.example.painter import ExampleOptions, paint
+    from strokefmt.example.painter import ExampleOptions, Layer, paint
 
     library = brushes.read_library(library_dir) if library_dir else brushes.builtin_library()
     example = _load(example_path, max_pixels)[..., :3] if example_path else None
@@ -153,7 +157,8 @@ def _paint_example(pixels, example_path, library_dir, curves_path, labels_path, 
         labels = np.unique(coded.reshape(-1, 3), axis=0, return_inverse=True)[1].reshape(coded.shape[:2])
     try:
         painting, ground, _ = paint(pixels[..., :3], library, example=example, curves=curves, labels=labels,
-                                    options=ExampleOptions(layers=layers, spacing=spacing, seed=seed))
+                                    options=ExampleOptions(layers=layers, spacing=spacing, seed=seed,
+                                                           layer_settings=tuple(Layer.parse(t) for t in layer_specs)))
     except Exception as exc:
         from strokefmt.errors import StrokeError
         if isinstance(exc, StrokeError) and curves_path and "key curve" in exc.message:

@@ -6,7 +6,9 @@ unit vectors (cos 2t, sin 2t), and angles come back in (-90, 90].
 
 * ``rbf_field``: the key curves' tangents interpolated to any point with
   radial basis functions (scipy's RBFInterpolator, thin-plate spline, no
-  smoothing: it reproduces the tangents at the curves' samples).
+  smoothing: it reproduces the tangents at the curves' samples; the linear
+  kernel r when all samples lie on one line, where the spline's plane is
+  undetermined).
 * ``compass``: the compass operator of Maxwell and Brubaker: in a circular
   window split by a diameter at angle t, the colour distributions of the two
   halves are compared, and the diameter with the largest difference gives
@@ -52,7 +54,13 @@ def rbf_field(points, angles, query):
     vec = to_vectors(np.asarray(angles)[first])
     if len(first) < 3:
         return np.full(len(query), float(to_degrees(vec.mean(axis=0))))
-    rbf = RBFInterpolator(points[first], vec, kernel="thin_plate_spline", smoothing=0.0, degree=1)
+    pts = points[first]
+    if np.linalg.matrix_rank(pts - pts.mean(axis=0), tol=1e-6) < 2:
+        # all the key points on one line: a thin-plate spline's plane is undetermined, so take r itself
+        # (whose polynomial part is a constant)
+        rbf = RBFInterpolator(pts, vec, kernel="linear", smoothing=0.0, degree=0)
+    else:
+        rbf = RBFInterpolator(pts, vec, kernel="thin_plate_spline", smoothing=0.0, degree=1)
     return to_degrees(rbf(np.asarray(query, np.float64)))
 
 

@@ -33,8 +33,50 @@ from .segment import SegmentOptions, segment
 
 
 @dataclass
+class Layer:
+    """One layer's own settings; None takes the painting's (ExampleOptions).
+
+    ``field``: 'auto' (key curves if given, else the example's synthesized
+    field if given, else the photo's edges), 'curves', 'example' or 'edges'.
+    ``brushes``: a glob on brush names ('c4-*', '*-v1') choosing the layer's
+    brushes among the library's.
+    """
+
+    spacing: float | None = None
+    size: float | None = None
+    jitter: float | None = None
+    colour_noise: float | None = None
+    angle_noise: float | None = None
+    field: str = "auto"
+    brushes: str = "*"
+
+    KEYS = {"spacing": float, "size": float, "jitter": float, "colour": float, "angle": float, "field": str,
+            "brushes": str}
+
+    @classmethod
+    def parse(cls, text: str) -> "Layer":
+        """A layer from ``key=value,key=value`` (keys: spacing size jitter colour angle field brushes)."""
+        layer = cls()
+        for item in filter(None, (t.strip() for t in text.split(","))):
+            key, _, value = item.partition("=")
+            if key not in cls.KEYS or not value:
+                raise StrokeError("usage", f"layer {text!r}: {item!r} is not KEY=VALUE with KEY one of "
+                                           f"{', '.join(cls.KEYS)}")
+            try:
+                v = cls.KEYS[key](value)
+            except ValueError:
+                raise StrokeError("usage", f"layer {text!r}: {key} must be a number, not {value!r}") from None
+            if key == "field" and v not in ("auto", "curves", "example", "edges"):
+                raise StrokeError("usage", f"layer {text!r}: field is auto, curves, example or edges")
+            name = {"colour": "colour_noise", "angle": "angle_noise"}.get(key, key)
+            setattr(layer, name, v)
+        return layer
+
+
+@dataclass
 class ExampleOptions:
     layers: int = 3
+    layer_settings: tuple = ()  # Layer settings, one a layer; when given they decide the number of layers
     spacing: float | None = None  # the first layer's seed spacing, photo pixels [default: diagonal / 70]
     size: float = 3.0  # brush length as a multiple of the spacing
     jitter: float = 0.8
@@ -109,32 +151,52 @@ def paint(photo, library: Library, *, example=None, curves=None, labels=None,
     by_class = {}
     for i, b in enumerate(library.brushes):
         by_class.setdefault(b.klass, []).append(i)
-    every = list(range(len(library.brushes)))
     aspects = np.array([max(b.aspect, 1.0) for b in library.brushes])
     tinted = np.array([b.image.ndim == 2 for b in library.brushes])  # grey brushes take the photo's colour
 
-    field = _direction_field(photo, lab, regions, klass, example, ex_classes, curves, o)
+    import fnmatch
+    settings = list(o.layer_settings) or [Layer() for _ in range(o.layers)]
+    fields = {}
     parts = []
-    for layer in range(o.layers):
-        spacing = spacing0 / 1.6 ** layer
-        xs, ys = _jittered_grid(w, h, spacing, o.jitter, rng)
+    for layer, spec in enumerate(settings):
+        kind = spec.field
+        if kind == "auto":
+            kind = "curves" if curves else ("example" if example is not None else "edges")
+        if kind == "curves" and not curves:
+            raise StrokeError("usage", f"layer {layer} asks for the key curves' field: give --curves FILE")
+        if kind == "example" and example is None:
+            raise StrokeError("usage", f"layer {layer} asks for the example's field: give --example PAINTING")
+        if kind not in fields:
+            fields[kind] = _direction_field(photo, lab, regions, klass, example if kind == "example" else None,
+                                            ex_classes, curves if kind == "curves" else None, o)
+        field = fields[kind]
+        allowed = {i for i, b in enumerate(library.brushes) if fnmatch.fnmatchcase(b.name, spec.brushes)}
+        if not allowed:
+            raise StrokeError("usage", f"layer {layer}: no brush of the library matches {spec.brushes!r}")
+        spacing = spec.spacing or spacing0 / 1.6 ** layer
+        jitter = o.jitter if spec.jitter is None else spec.jitter
+        colour_noise = o.colour_noise if spec.colour_noise is None else spec.colour_noise
+        angle_noise = o.angle_noise if spec.angle_noise is None else spec.angle_noise
+        size = o.size if spec.size is None else spec.size
+        xs, ys = _jittered_grid(w, h, spacing, jitter, rng)
         r = regions[np.minimum(ys.astype(int), h - 1), np.minimum(xs.astype(int), w - 1)]
         cls = klass[r]
         choice = np.empty(len(xs), np.int64)
+        layer_every = sorted(allowed)
         for c in np.unique(cls):
-            pool = by_class.get(int(c)) or every
+            pool = [i for i in by_class.get(int(c), []) if i in allowed] or layer_every
             m = cls == c
             choice[m] = np.asarray(pool)[rng.integers(0, len(pool), m.sum())]
         s = np.zeros(len(xs), header.dtype)
         s["x"], s["y"] = xs, ys
         colour = photo[np.minimum(ys.astype(int), h - 1), np.minimum(xs.astype(int), w - 1)]
-        noise = rng.normal(0, o.colour_noise, (len(xs), 3))
+        noise = rng.normal(0, colour_noise, (len(xs), 3))
         own = np.clip(1 - np.abs(noise), 0, 1)  # an own-colour brush is tinted a little darker or shifted
         mixed = np.where(tinted[choice][:, None], np.clip(colour + noise, 0, 1), own)
         s["r"], s["g"], s["b"] = mixed.T
         s["a"] = 1.0
-        s["size"] = o.size * spacing * np.clip(1 + o.size_noise * rng.standard_normal(len(xs)), 0.3, 2.0)
-        s["direction"] = field(xs, ys, r) + rng.normal(0, o.angle_noise, len(xs))
+        s["size"] = size * spacing * np.clip(1 + o.size_noise * rng.standard_normal(len(xs)), 0.3, 2.0)
+        s["direction"] = field(xs, ys, r) + rng.normal(0, angle_noise, len(xs))
         a2 = aspects[choice] ** 2
         s["thinness"] = (a2 - 1) / (a2 + 1)
         s["shape"] = np.asarray(names)[choice]
