@@ -16,15 +16,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .connect import vectorize_units
 
 MIN_FILL = 0.8
-
-
-def fill(rec) -> np.ndarray:
-    """How well each vectorized area fills the ellipse of its moments."""
-    spread = np.sqrt(np.maximum(rec["lambda1"].astype(np.float64) * rec["lambda2"], 1e-12))
-    return rec["area"] / (4 * np.pi * spread)
 
 
 def split_areas(labels, lab, mapping, segments, min_fill: float = MIN_FILL, rounds: int = 12) -> np.ndarray:
@@ -39,19 +32,20 @@ def split_areas(labels, lab, mapping, segments, min_fill: float = MIN_FILL, roun
     mapping = mapping.copy()
     x, y = segments["x"].astype(np.float64), segments["y"].astype(np.float64)
     area = segments["area"].astype(np.float64)
+    moments = _segment_moments(labels, len(segments))
     for _ in range(rounds):
         if not (mapping >= 0).any():
             break
-        _, rec, ids = vectorize_units(labels, lab, mapping)
+        ids, n, cx, cy, l1, l2, theta = _unit_shapes(moments, mapping)
         counts = np.bincount(mapping[mapping >= 0])
-        bad = np.flatnonzero((fill(rec) < min_fill) & (counts[ids] > 1))
+        filled = n / (4 * np.pi * np.sqrt(np.maximum(l1 * l2, 1e-12)))
+        bad = np.flatnonzero((filled < min_fill) & (counts[ids] > 1))
         if not len(bad):
             break
         next_id = int(mapping.max()) + 1
         for i in bad.tolist():  # a few areas a round
             members = np.flatnonzero(mapping == ids[i])
-            theta = np.radians(float(rec["direction"][i]))
-            along = (x[members] - rec["x"][i]) * np.cos(theta) - (y[members] - rec["y"][i]) * np.sin(theta)
+            along = (x[members] - cx[i]) * np.cos(theta[i]) - (y[members] - cy[i]) * np.sin(theta[i])
             order = np.argsort(along, kind="stable")
             weight = np.cumsum(area[members][order])
             upper = order[weight > weight[-1] / 2]
@@ -60,3 +54,31 @@ def split_areas(labels, lab, mapping, segments, min_fill: float = MIN_FILL, roun
             mapping[members[upper]] = next_id
             next_id += 1
     return mapping
+
+
+def _segment_moments(labels, n):
+    """Per segment: pixel count and the sums of x, y, x^2, xy, y^2 (pixel centres), one pass over the image."""
+    flat = labels.ravel()
+    h, w = labels.shape
+    ys, xs = np.divmod(np.arange(labels.size, dtype=np.int64), w)
+    xs = xs + 0.5
+    ys = ys + 0.5
+    return np.stack([np.bincount(flat, minlength=n).astype(np.float64)]
+                    + [np.bincount(flat, v, minlength=n) for v in (xs, ys, xs * xs, xs * ys, ys * ys)], axis=1)
+
+
+def _unit_shapes(moments, mapping):
+    """For each unit of ``mapping``: id, pixel count, centroid, lambda1, lambda2 and the primary axis as displayed
+    (radians, y up), from the sums of its segments' moments (the same PCA as vectorize, without the pixels)."""
+    ids = np.unique(mapping[mapping >= 0])
+    k = int(mapping.max()) + 1
+    m = np.zeros((k, 6))
+    np.add.at(m, mapping[mapping >= 0], moments[mapping >= 0])
+    m = m[ids]
+    n = np.maximum(m[:, 0], 1)
+    cx, cy = m[:, 1] / n, m[:, 2] / n
+    sxx, sxy, syy = m[:, 3] / n - cx ** 2, m[:, 4] / n - cx * cy, m[:, 5] / n - cy ** 2
+    half = (sxx + syy) / 2
+    root = np.sqrt(np.maximum(((sxx - syy) / 2) ** 2 + sxy ** 2, 0))
+    theta = 0.5 * np.arctan2(-2 * sxy, sxx - syy)  # y down in the image: the axis as displayed
+    return ids, m[:, 0], cx, cy, half + root, np.maximum(half - root, 0), theta
