@@ -68,9 +68,11 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         brushes.write_library(d, library)
         t_render, pixels = clock(render, painting, 1000, 1000, brush_folders=(d,), ground=ground)
+        t_numpy, slow = clock(render, painting, 1000, 1000, brush_folders=(d,), ground=ground, backend="numpy")
     t_plain, _ = clock(render, painting, 1000, 1000, brush="ellipse")
-    print(f"- render of the textured brushes: {t_render:.2f} s; the same strokes as plain ellipses "
-          f"(the compiled kernel): {t_plain:.2f} s")
+    print(f"- render of the textured brushes (compiled texture kernel): {t_render:.2f} s; the numpy path: "
+          f"{t_numpy:.2f} s (largest difference {np.abs(pixels - slow).max():.1e}); the same strokes as plain "
+          f"ellipses: {t_plain:.2f} s")
     rgb = encode_pixels(pixels, "linear", "uint8")[..., :3]
     t_fuse, _ = clock(lambda: Fusion(photo, clusters, rgb).apply(rgb, 0, 0, 1000, 1000))
     print(f"- fusion: {t_fuse:.2f} s")
