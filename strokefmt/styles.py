@@ -27,7 +27,10 @@ def flow(painting: Painting, mask: np.ndarray, *, iterations: int = 100, neighbo
     of their surroundings, as the paper's swirls do.  The thinness carried
     along is used only to drive the iteration unless ``carry_thinness``: kept
     in the strokes, it turned most strokes into slivers on the astronaut,
-    while the directions alone give the flow.
+    while the directions alone give the flow.  A stroke turns by the half
+    step times (1 - F) of its own shape: a round segment has no direction of
+    its own and follows its neighbours, while a long one, turned, would paint
+    a sliver across the areas beside it (streaks, seen on the astronaut).
 
     Parameters
     ----------
@@ -48,6 +51,7 @@ def flow(painting: Painting, mask: np.ndarray, *, iterations: int = 100, neighbo
     k = min(neighbours + 1, len(idx))
     _, near = cKDTree(pts).query(pts, k=k)
     thin = s["thinness"][idx].astype(np.float64)
+    own = 1.0 - np.clip(thin, 0.0, 1.0)  # how freely each stroke turns: by its own shape
     direction = s["direction"][idx].astype(np.float64)
     rows = np.arange(len(idx))
     for _ in range(iterations):
@@ -57,7 +61,7 @@ def flow(painting: Painting, mask: np.ndarray, *, iterations: int = 100, neighbo
         best = near[rows, np.argmax(thin[near], axis=1)]
         turn = (direction[best] - direction + 90.0) % 180.0 - 90.0
         thin = np.where(processed, thin + 0.5 * (thin[best] - thin), thin)
-        direction = np.where(processed, direction + 0.5 * turn, direction)
+        direction = np.where(processed, direction + 0.5 * own * turn, direction)
     if carry_thinness:
         s["thinness"][idx] = thin
     s["direction"][idx] = direction
