@@ -197,11 +197,13 @@ def test_flow_and_duplicate():
     s["thinness"] = [0.2, 0.95, 0.1]  # stroke 1 is the conspicuous one
     s["size"] = 10
     q = flow(p, np.ones(3, bool), iterations=1, neighbours=1)
-    assert q.strokes["direction"][0] == pytest.approx(30)  # half way towards its conspicuous neighbour
+    # half way towards its conspicuous neighbour, times (1 - F) of its own shape: 0.5 * 0.8 * 60
+    assert q.strokes["direction"][0] == pytest.approx(24)
     assert q.strokes["direction"][1] == 60  # thinner than 0.9: not processed
     q = flow(p, np.ones(3, bool), iterations=100, neighbours=1)
-    # four half-way steps (30, 45, 52.5, 56.25) carry its thinness past 0.9 (0.575, 0.76, 0.86, 0.90): dropped
-    assert q.strokes["direction"][0] == pytest.approx(56.25)
+    # four steps of 0.4 of the remaining turn (24, 38.4, 47.04, 52.22) carry its thinness past 0.9
+    # (0.575, 0.76, 0.86, 0.90): dropped
+    assert q.strokes["direction"][0] == pytest.approx(60 * (1 - 0.6 ** 4), abs=1e-4)
     assert q.strokes["thinness"].tolist() == pytest.approx([0.2, 0.95, 0.1])
     d = duplicate(p, np.array([True, False, False]), copies=2, spacing=1.0)
     assert len(d) == 5 and d.strokes["x"][[0, 3, 4]].tolist() == [10, 20, 90]
