@@ -45,8 +45,9 @@ DEEP_DISTANCE = 2.5
 
 
 @numba.njit(cache=True, fastmath=True, parallel=True)
-def _kernel(h, ox, oy, ux, uy, a, b, curv, kind, order, x0, x1, y0, y1, zbuf, owner, max_distance, fixed):
-    """Give each pixel to the stroke of least distance (ties: the earlier stroke).
+def _kernel(h, ox, oy, ux, uy, a, b, curv, kind, order, x0, x1, y0, y1, zbuf, owner, max_distance2, fixed):
+    """Give each pixel to the stroke of least distance (ties: the earlier stroke); ``zbuf`` holds squared
+    distances and ``max_distance2`` is the squared depth.
 
     Strokes come sorted by tile for memory locality; ``order`` is each one's
     index in painting order.  Row bands of 64 pixels run in parallel.
@@ -71,15 +72,17 @@ def _kernel(h, ox, oy, ux, uy, a, b, curv, kind, order, x0, x1, y0, y1, zbuf, ow
                     dx = px + 0.5 - oxj
                     along = dx * uxj + dy * uyj
                     across = dx * uyj - dy * uxj
+                    # squared distances: the same order as the distances, without a square root a pixel
                     if kj == 7:  # cone
-                        dist = np.sqrt(dx * dx + dy * dy) * inv_a
+                        dist = (dx * dx + dy * dy) * inv_a * inv_a
                     elif kj == 8:  # legacy: the angle to the axis as the pseudo-angle |y|/(|x|+|y|)
                         aa, cc = abs(along), abs(across)
-                        dist = np.sqrt(dx * dx + dy * dy) * (ratio + (1.0 - ratio) * cc / (aa + cc + 1e-12)) * inv_b
+                        wgt = (ratio + (1.0 - ratio) * cc / (aa + cc + 1e-12)) * inv_b
+                        dist = (dx * dx + dy * dy) * wgt * wgt
                     else:  # curved
                         bent = across - cj * along * along
-                        dist = np.sqrt((along * inv_a) ** 2 + (bent * inv_b) ** 2)
-                    if dist <= max_distance:
+                        dist = (along * inv_a) ** 2 + (bent * inv_b) ** 2
+                    if dist <= max_distance2:
                         z = zbuf[py, px]
                         if dist < z or (dist == z and idx < owner[py, px]):
                             zbuf[py, px] = dist
@@ -144,7 +147,7 @@ def partition(ps, h: int, w: int):
             open_pixels = table[y1, x1] - table[y0, x1] - table[y1, x0] + table[y0, x0]
             todo = tiles[open_pixels[tiles] > 0]
         _kernel(h, ox[todo], oy[todo], ps.ux[todo], ps.uy[todo], a[todo], b[todo], curv[todo], kind[todo],
-                todo.astype(np.int64), x0[todo], x1[todo], y0[todo], y1[todo], zbuf, owner, depth, fixed)
+                todo.astype(np.int64), x0[todo], x1[todo], y0[todo], y1[todo], zbuf, owner, depth * depth, fixed)
         fixed = owner >= 0
         if fixed.all():
             break  # (a rule that depends on each pixel alone, so bands match a single pass)
