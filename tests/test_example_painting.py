@@ -80,6 +80,7 @@ def test_library_folder_round_trip_and_variants(tmp_path):
     assert index["format"] == "strokefmt-brushes 1" and len(index["brushes"]) == 24
     back = lib.read_library(str(tmp_path / "lib"))
     assert [b.name for b in back.brushes] == [b.name for b in library.brushes]
+    assert back.class_map.shape == img.shape[:2] and (back.class_map == library.class_map).all()
     for a, b in zip(back.brushes, library.brushes):
         assert a.image.shape == b.image.shape
         assert np.abs(a.image[..., 3] - b.image[..., 3]).max() <= 0.5 / 255 + 1e-6

@@ -1,8 +1,10 @@
 """Brush libraries: brush images grouped by class, extracted from an example painting,
 built in (procedural bristle brushes), or imported from GIMP brushes.
 
-A library is a folder: ``index.json`` and one PNG per brush (RGBA, straight
-alpha, the stroke's length along x)::
+A library is a folder: ``index.json``, one PNG per brush (RGBA, straight
+alpha, the stroke's length along x) and, when extracted from a painting,
+``classes.png`` (grey: each pixel's class id of the example, at the working
+size)::
 
     {"format": "strokefmt-brushes 1",
      "classes": [{"id": 0, "name": "class-0", "lab": [L, a, b], "y": 0.2, "count": 24}, ...],
@@ -59,6 +61,7 @@ class Library:
     brushes: list
     classes: list = field(default_factory=list)  # dicts: id, name, lab, y, count
     folder: str | None = None
+    class_map: np.ndarray | None = None  # the example's pixels' class ids (classes.png), if extracted
 
     def of_class(self, klass: int) -> list:
         return [i for i, b in enumerate(self.brushes) if b.klass == klass]
@@ -208,7 +211,15 @@ def extract(img, *, per_class: int = 24, max_classes: int = 5, work_size: int = 
                          "y": round(float(ys.mean() / img.shape[0]), 4), "count": int(len(mine))})
     if not brushes:
         raise StrokeError("value", "the example holds no usable brush mark")
-    return Library(brushes, info)
+    # the example's class of every pixel: its region's class, or the class nearest in colour
+    n = int(classes.max()) + 1
+    flat = classes.ravel()
+    counts_all = np.maximum(np.bincount(flat, minlength=n), 1)
+    region_lab = np.stack([np.bincount(flat, lab[..., c].ravel(), n) / counts_all for c in range(3)], axis=1)
+    region_class = np.linalg.norm(region_lab[:, None] - class_lab[None], axis=2).argmin(axis=1)
+    for k, i in index.items():
+        region_class[k] = i
+    return Library(brushes, info, class_map=region_class[classes].astype(np.int32))
 
 
 # -- shape variation ----------------------------------------------------------------------------
@@ -246,7 +257,7 @@ def with_variants(library: Library, variants: int, seed: int = 0) -> Library:
         out.append(b)
         for k in range(1, variants + 1):
             out.append(Brush(deform(b.image, rng), b.klass, b.lab, f"{b.name}-v{k}"))
-    return Library(out, library.classes, library.folder)
+    return Library(out, library.classes, library.folder, library.class_map)
 
 
 # -- the built-in library ---------------------------------------------------------------------
@@ -275,6 +286,12 @@ def write_library(folder: str, library: Library) -> None:
             writer.write_rows(0, np.dstack([image[..., :3] * image[..., 3:4], image[..., 3:4]]).astype(np.float32))
         entries.append({"file": name + ".png", "class": int(b.klass), "aspect": round(b.aspect, 3),
                         "lab": [round(float(v), 2) for v in b.lab]})
+    if library.class_map is not None:
+        cm = library.class_map
+        grey = (cm.astype(np.float32) / 255.0)[..., None]
+        with ImageWriter(os.path.join(folder, "classes.png"), cm.shape[1], cm.shape[0], blend="srgb",
+                         alpha=False) as writer:
+            writer.write_rows(0, np.dstack([grey, grey, grey, np.ones_like(grey)]))
     index = {"format": FORMAT, "classes": library.classes, "brushes": entries}
     from ..atomic import AtomicOutput
     out = AtomicOutput(os.path.join(folder, "index.json"))
@@ -320,7 +337,11 @@ def read_library(folder: str) -> Library:
         img = read_brush(file, blend="srgb")
         brushes.append(Brush(img, int(e.get("class", 0)), tuple(e.get("lab", (50.0, 0.0, 0.0))),
                              os.path.splitext(e["file"])[0]))
-    return Library(brushes, classes, folder=folder)
+    class_map = None
+    if os.path.isfile(os.path.join(folder, "classes.png")):
+        from ..render.imageio import read_image
+        class_map = np.round(read_image(os.path.join(folder, "classes.png"))[..., 0] * 255).astype(np.int32)
+    return Library(brushes, classes, folder=folder, class_map=class_map)
 
 
 # -- GIMP brushes -----------------------------------------------------------------------------

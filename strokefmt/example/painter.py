@@ -218,7 +218,17 @@ def _jittered_grid(w, h, spacing, jitter, rng):
 
 
 def _example_classes(example, library):
-    """The example's class map in the library's class ids (its regions, each to the nearest class)."""
+    """The example's class map in the library's class ids: the library's own (classes.png, made with it from
+    this painting, when its shape fits), else the example's regions, each to the nearest class."""
+    cm = library.class_map
+    h, w = example.shape[:2]
+    if cm is not None and abs(cm.shape[1] / cm.shape[0] - w / h) < 0.01:
+        rows = np.minimum((np.arange(h) * cm.shape[0] / h).astype(int), cm.shape[0] - 1)
+        cols = np.minimum((np.arange(w) * cm.shape[1] / w).astype(int), cm.shape[1] - 1)
+        known = {c["id"] for c in library.classes}
+        mapped = cm[rows[:, None], cols[None, :]]
+        if np.isin(mapped, list(known)).all():
+            return mapped
     regions, _, lab = segment(example, SegmentOptions(merge=20.0, min_share=0.03))
     return region_classes(lab, regions, library)[regions]
 
