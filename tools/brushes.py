@@ -36,8 +36,6 @@ def main(painting, output, builtin, gimp_files, list_folder, per_class, max_clas
     of the painting it comes from.  A library is a folder of PNGs with an
     index.json; img2strokes --method example paints with it and
     strokes-render finds its brushes with --brushes DIR."""
-    import numpy as np
-
     from strokefmt.errors import StrokeError
     from strokefmt.example import brushes as lib
 
@@ -71,8 +69,8 @@ def main(painting, output, builtin, gimp_files, list_folder, per_class, max_clas
         img = load_image(painting, 100_000_000)[..., :3]
         classes = None
         if labels is not None:
-            coded = load_image(labels, 100_000_000)[..., :3]
-            classes = np.unique(coded.reshape(-1, 3), axis=0, return_inverse=True)[1].reshape(coded.shape[:2])
+            from strokefmt.render.imageio import load_labels
+            classes = load_labels(labels, 100_000_000, img.shape[:2])
         try:
             library = lib.extract(img, per_class=per_class, max_classes=max_classes, seed=seed, classes=classes)
         except StrokeError as exc:

@@ -42,13 +42,9 @@ def main(input, curves_path, example_path, rect, cell, seed, output, as_text):
     s, h = painting.strokes, painting.header
     xy = np.column_stack([s["x"], s["y"]]).astype(np.float64)
     if curves_path is not None:
-        from strokefmt.example.curves import read_curves, sample_curves
+        from strokefmt.example.curves import check_inside, read_curves, sample_curves
         curves = read_curves(curves_path)
-        for c in curves:
-            out = (c[:, 0] < 0) | (c[:, 0] > h.width) | (c[:, 1] < 0) | (c[:, 1] > h.height)
-            if out.any():
-                raise StrokeError("value", f"a key curve leaves the {h.width:g} x {h.height:g} canvas (a point "
-                                           f"at {c[np.argmax(out)].round(2).tolist()})", curves_path)
+        check_inside(curves, h.width, h.height, curves_path)
         points, angles = sample_curves(curves, max(float(np.hypot(h.width, h.height)) / 200, 1e-6))
         s["direction"] = fields.rbf_field(points, angles, xy)
     else:

@@ -147,23 +147,19 @@ def _paint_example(pixels, example_path, library_dir, curves_path, labels_path, 
 
     library = brushes.read_library(library_dir) if library_dir else brushes.builtin_library()
     example = _load(example_path, max_pixels)[..., :3] if example_path else None
+    h, w = pixels.shape[:2]
     curves = None
     if curves_path:
-        from strokefmt.example.curves import read_curves
+        from strokefmt.example.curves import check_inside, read_curves
         curves = read_curves(curves_path)
+        check_inside(curves, w, h, curves_path, slack=1.0, what="photo")
     labels = None
     if labels_path:
-        coded = _load(labels_path, max_pixels)[..., :3]
-        labels = np.unique(coded.reshape(-1, 3), axis=0, return_inverse=True)[1].reshape(coded.shape[:2])
-    try:
-        painting, ground, _ = paint(pixels[..., :3], library, example=example, curves=curves, labels=labels,
-                                    options=ExampleOptions(layers=layers, spacing=spacing, seed=seed,
-                                                           layer_settings=tuple(Layer.parse(t) for t in layer_specs)))
-    except Exception as exc:
-        from strokefmt.errors import StrokeError
-        if isinstance(exc, StrokeError) and curves_path and "key curve" in exc.message:
-            raise StrokeError(exc.code, exc.message, curves_path) from None
-        raise
+        from strokefmt.render.imageio import load_labels
+        labels = load_labels(labels_path, max_pixels, (h, w))
+    painting, ground, _ = paint(pixels[..., :3], library, example=example, curves=curves, labels=labels,
+                                options=ExampleOptions(layers=layers, spacing=spacing, seed=seed,
+                                                       layer_settings=tuple(Layer.parse(t) for t in layer_specs)))
     if ground_out:
         from strokefmt.render.imageio import write_image
         write_image(ground_out, np.dstack([ground, np.ones(ground.shape[:2])]).astype(np.float32), blend="srgb")

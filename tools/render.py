@@ -25,17 +25,12 @@ def _fused_writer(write_rows, painting, photo_path, labels_path, k, chroma, soft
     from strokefmt.example.fusion import Fusion
     from strokefmt.render import render
     from strokefmt.render.colour import srgb_to_linear
-    from strokefmt.render.imageio import encode_pixels, load_image
+    from strokefmt.render.imageio import encode_pixels, load_image, load_labels
 
     photo = load_image(photo_path, 200_000_000)[..., :3]
     ph, pw = photo.shape[:2]
     if labels_path is not None:
-        coded = load_image(labels_path, 200_000_000)[..., :3]
-        if coded.shape[:2] != (ph, pw):
-            raise StrokeError("usage", f"the label image is {coded.shape[1]} x {coded.shape[0]}, the photo "
-                                       f"{pw} x {ph}: they must match", labels_path)
-        # each distinct colour (or grey level) is one cluster
-        labels = np.unique(coded.reshape(-1, 3), axis=0, return_inverse=True)[1].reshape(ph, pw)
+        labels = load_labels(labels_path, 200_000_000, (ph, pw))
     else:
         from strokefmt.example.segment import mean_shift_clusters
         labels, _ = mean_shift_clusters(photo)

@@ -175,6 +175,16 @@ def _path_curves(d, path):
     return curves
 
 
+def check_inside(curves, width: float, height: float, source: str | None = None, *, slack: float = 0.0,
+                 what: str = "canvas") -> None:
+    """Raise a 'value' error naming the first point of a curve outside [0, width] x [0, height] (+ ``slack``)."""
+    for c in curves:
+        out = ((c[:, 0] < -slack) | (c[:, 0] > width + slack) | (c[:, 1] < -slack) | (c[:, 1] > height + slack))
+        if out.any():
+            raise StrokeError("value", f"a key curve leaves the {width:g} x {height:g} {what} (a point at "
+                                       f"{c[np.argmax(out)].round(2).tolist()})", source)
+
+
 def sample_curves(curves, spacing: float):
     """Points along the curves every ``spacing`` pixels and their tangent angles (degrees CCW as displayed)."""
     points, angles = [], []

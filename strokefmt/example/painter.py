@@ -134,10 +134,9 @@ def paint(photo, library: Library, *, example=None, curves=None, labels=None,
     rng = np.random.default_rng(o.seed)
     regions, clusters, lab = segment(photo, SegmentOptions(), user_labels=labels)
     klass = region_classes(lab, regions, library)
-    for c in curves or ():
-        if (c[:, 0] < -1).any() or (c[:, 0] > w + 1).any() or (c[:, 1] < -1).any() or (c[:, 1] > h + 1).any():
-            raise StrokeError("value", f"a key curve leaves the {w} x {h} photo (a point at "
-                                       f"{c[np.argmax((c[:, 0] < -1) | (c[:, 0] > w + 1) | (c[:, 1] < -1) | (c[:, 1] > h + 1))].round(1).tolist()})")
+    if curves:
+        from .curves import check_inside
+        check_inside(curves, w, h, slack=1.0, what="photo")
     ex_classes = _example_classes(example, library) if example is not None else None
     ground = _ground(photo, regions, klass, example, ex_classes, o)
     spacing0 = o.spacing or max(np.hypot(w, h) / 70, 2.0)

@@ -72,6 +72,18 @@ def read_image(path: str) -> np.ndarray:
     return data
 
 
+def load_labels(path: str, max_pixels: int, shape=None) -> np.ndarray:
+    """A label image as int labels 0..n-1 (h, w): each distinct colour (or grey level) one label.
+
+    ``shape`` (h, w), if given, is the size the labels must have (a 'usage' error names both).
+    """
+    coded = load_image(path, max_pixels)[..., :3]
+    if shape is not None and coded.shape[:2] != tuple(shape):
+        raise StrokeError("usage", f"the label image is {coded.shape[1]} x {coded.shape[0]}, the image it labels "
+                                   f"{shape[1]} x {shape[0]}: they must match", path)
+    return np.unique(coded.reshape(-1, 3), axis=0, return_inverse=True)[1].reshape(coded.shape[:2])
+
+
 def load_image(path: str, max_pixels: int) -> np.ndarray:
     """An image file as float RGB or RGBA in [0, 1] (grey made RGB), checked.
 
