@@ -3,6 +3,7 @@ image pays none of their imports)."""
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 
@@ -26,7 +27,7 @@ def render_frames(input, output, *, sequence, start, fps, farm, depth, size, deb
     from strokefmt.render import output_size
     from strokefmt.render.farm import render_window
     from strokefmt.render.imageio import ImageWriter
-    from strokefmt.render.video import VideoWriter, is_video
+    from strokefmt.render.video import VideoWriter, frame_rgb8, is_video
     from strokefmt.sequence import frame_files, is_pattern, output_names
     from strokefmt.stream import encode
 
@@ -51,7 +52,8 @@ def render_frames(input, output, *, sequence, start, fps, farm, depth, size, deb
             opts = dict(options)
             if path not in (None, "-"):
                 opts["brush_folders"] = [*options["brush_folders"], os.path.dirname(os.path.abspath(path))]
-            yield encode(painting.header, painting.strokes), opts
+            # the farm gets stroke bytes (no shared disk needed); a local render the painting itself
+            yield (painting if farm is None else encode(painting.header, painting.strokes)), opts
 
     tasks = ((data, full_w, full_h, None, opts) for data, opts in frames())
     blend = options["blend"]
@@ -65,7 +67,7 @@ def render_frames(input, output, *, sequence, start, fps, farm, depth, size, deb
             with VideoWriter(output, full_w, full_h, fps) as writer:
                 with _progress(results, f"{len(files)} frames, {full_w} x {full_h}") as bar:
                     for pixels in bar:
-                        writer.write(_video_rgb(pixels, blend))
+                        writer.write(frame_rgb8(pixels, blend))
         else:
             with _progress(results, f"{len(files)} frames, {full_w} x {full_h}") as bar:
                 for name, pixels in zip(names, bar):
@@ -76,21 +78,10 @@ def render_frames(input, output, *, sequence, start, fps, farm, depth, size, deb
             farm_.close()
 
 
-class _Nothing:
-    def __init__(self, items):
-        self.items = items
-
-    def __enter__(self):
-        return self.items
-
-    def __exit__(self, *exc):
-        return False
-
-
 def _progress(items, label):
     """A progress bar on a terminal; either way a context manager yielding the items."""
     if not sys.stderr.isatty():
-        return _Nothing(items)
+        return contextlib.nullcontext(items)
     return click.progressbar(items, label=f"{NAME}: {label}", file=sys.stderr)
 
 
@@ -100,11 +91,6 @@ def _read(path, debug):
         from strokefmt.analysis.debug import classes_as_colours
         painting = classes_as_colours(painting)
     return painting
-
-
-def _video_rgb(premultiplied, blend):
-    from strokefmt.render.video import frame_rgb8
-    return frame_rgb8(premultiplied, blend)
 
 
 def render_bands_on_farm(painting, output, full_w, full_h, window, farm, *, band_rows, depth, options):

@@ -28,6 +28,7 @@ from ..painting import Painting
 from ..schema import Brush as TableBrush
 from ..schema import Header, default_columns
 from . import direction as fields
+from ..paint.sample import jittered_grid
 from .brushes import Library
 from .segment import SegmentOptions, segment
 
@@ -177,7 +178,7 @@ def paint(photo, library: Library, *, example=None, curves=None, labels=None,
         colour_noise = o.colour_noise if spec.colour_noise is None else spec.colour_noise
         angle_noise = o.angle_noise if spec.angle_noise is None else spec.angle_noise
         size = o.size if spec.size is None else spec.size
-        xs, ys = _jittered_grid(w, h, spacing, jitter, rng)
+        xs, ys = jittered_grid(w, h, spacing, jitter, rng)
         r = regions[np.minimum(ys.astype(int), h - 1), np.minimum(xs.astype(int), w - 1)]
         cls = klass[r]
         choice = np.empty(len(xs), np.int64)
@@ -205,15 +206,6 @@ def paint(photo, library: Library, *, example=None, curves=None, labels=None,
     header.background = tuple(float(v) for v in np.round(ground.reshape(-1, 3).mean(axis=0), 4)) + (1.0,)
     header.meta["method"] = "example (Guo et al. 2006)"
     return Painting(header, strokes), ground, regions
-
-
-def _jittered_grid(w, h, spacing, jitter, rng):
-    gx = np.arange(spacing / 2, w, spacing)
-    gy = np.arange(spacing / 2, h, spacing)
-    X, Y = np.meshgrid(gx, gy)
-    X = X.ravel() + (rng.random(X.size) - 0.5) * jitter * spacing
-    Y = Y.ravel() + (rng.random(Y.size) - 0.5) * jitter * spacing
-    return np.clip(X, 0, w - 1e-3), np.clip(Y, 0, h - 1e-3)
 
 
 def _example_classes(example, library):
@@ -256,14 +248,17 @@ def _direction_field(photo, lab, regions, klass, example, ex_classes, curves, o)
         return lambda xs, ys, r: fields.rbf_field(points, angles, np.column_stack([xs, ys]))
     if example is not None:
         grids = {}
+        example_lab = None
         for reg in range(int(regions.max()) + 1):
             ys, xs = np.nonzero(regions == reg)
             if not len(ys):
                 continue
             c = int(klass[reg])
-            sample = _class_sample(lab_of(example), ex_classes == c, o) if c not in grids else None
             if c not in grids:
-                grids[c] = sample
+                if example_lab is None:  # once, for every class
+                    from skimage import color
+                    example_lab = color.rgb2lab(np.asarray(example, np.float32)[..., :3])
+                grids[c] = _class_sample(example_lab, ex_classes == c, o)
             y0, x0 = ys.min(), xs.min()
             rows = max(1, -(-(ys.max() + 1 - y0) // o.cell))
             cols = max(1, -(-(xs.max() + 1 - x0) // o.cell))
@@ -281,11 +276,6 @@ def _direction_field(photo, lab, regions, klass, example, ex_classes, curves, o)
     lum = photo @ np.array([0.299, 0.587, 0.114], np.float32)
     blur = max(1.0, np.hypot(*photo.shape[:2]) / 150)
     return lambda xs, ys, r: directions_at(lum, xs, ys, "gradient", blur=blur)
-
-
-def lab_of(img):
-    from skimage import color
-    return color.rgb2lab(np.asarray(img, np.float32)[..., :3])
 
 
 def _class_sample(lab, mask, o):

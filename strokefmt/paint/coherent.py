@@ -74,7 +74,7 @@ class CoherentPainter:
         p = sample.paint(img, self.o.sample)
         p = p.with_column("id", np.arange(len(p.strokes)))
         self.next_id = len(p.strokes)
-        self.spacing, self.size, self.blur = _geometry(img.shape[1], img.shape[0], self.o.sample)
+        self.spacing, self.size, self.blur = sample.stroke_geometry(img.shape[1], img.shape[0], self.o.sample)
         return p
 
     # -- later frames
@@ -126,18 +126,6 @@ class CoherentPainter:
         merged["direction"] = sample.directions_at(lum, merged["x"], merged["y"], self.o.sample.direction,
                                                    angle=self.o.sample.angle, blur=self.blur)
         self.painting = Painting(header, merged)
-
-
-def _geometry(w, h, o):
-    diag = float(np.hypot(w, h))
-    spacing = o.spacing
-    if o.count is not None:
-        spacing = np.sqrt(w * h / o.count)
-    if spacing is None:
-        spacing = max(diag / 180.0, 1.0)
-    size = o.size if o.size is not None else 3.5 * spacing
-    blur = o.blur if o.blur is not None else max(1.0, spacing)
-    return float(spacing), float(size), float(blur)
 
 
 def _cells(x, y, spacing, w):

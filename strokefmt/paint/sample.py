@@ -107,18 +107,7 @@ def paint(image: np.ndarray, options: SampleOptions = SampleOptions(), *, focus=
     if o.palette:
         spiced = spice.quantize(spiced, o.palette, rng)
 
-    diag = float(np.hypot(w, h))
-    spacing = o.spacing
-    if o.count is not None:
-        if o.count < 1:
-            raise StrokeError("usage", f"--count must be at least 1, not {o.count}")
-        spacing = np.sqrt(w * h / o.count)
-    if spacing is None:
-        spacing = max(diag / 180.0, 1.0)
-    if not spacing > 0:
-        raise StrokeError("usage", f"spacing must be > 0, not {spacing}")
-    size = o.size if o.size is not None else 3.5 * spacing
-    blur = o.blur if o.blur is not None else max(1.0, spacing)
+    spacing, size, blur = stroke_geometry(w, h, o)
 
     lum = spice.luminance(img)
     if focus is None:
@@ -130,13 +119,13 @@ def paint(image: np.ndarray, options: SampleOptions = SampleOptions(), *, focus=
         detail = lambda xs, ys: _sample(focus_map, xs, ys)  # noqa: E731
 
     # coarse pass: everywhere
-    xs, ys = _jittered_grid(w, h, spacing, o.jitter, rng)
+    xs, ys = jittered_grid(w, h, spacing, o.jitter, rng)
     sizes = np.full(len(xs), size, np.float64)
     d_here = detail(xs, ys)
     sizes *= 1 - 0.6 * o.size_by_detail * d_here
     # fine pass: where detail (or focus) is high
     if o.detail > 0:
-        fx, fy = _jittered_grid(w, h, spacing / 2, o.jitter, rng)
+        fx, fy = jittered_grid(w, h, spacing / 2, o.jitter, rng)
         keep = rng.random(len(fx)) < o.detail * detail(fx, fy) ** 1.5
         fx, fy = fx[keep], fy[keep]
         xs = np.concatenate([xs, fx])
@@ -167,7 +156,26 @@ def paint(image: np.ndarray, options: SampleOptions = SampleOptions(), *, focus=
     return Painting(header, strokes)
 
 
-def _jittered_grid(w, h, spacing, jitter, rng):
+def stroke_geometry(w: int, h: int, o: SampleOptions):
+    """``(spacing, size, blur)`` in pixels for a ``w`` x ``h`` image: the options' or their defaults
+    (spacing the diagonal / 180, or from a stroke count; size 3.5 spacings; blur one spacing)."""
+    spacing = o.spacing
+    if o.count is not None:
+        if o.count < 1:
+            raise StrokeError("usage", f"--count must be at least 1, not {o.count}")
+        spacing = np.sqrt(w * h / o.count)
+    if spacing is None:
+        spacing = max(float(np.hypot(w, h)) / 180.0, 1.0)
+    if not spacing > 0:
+        raise StrokeError("usage", f"spacing must be > 0, not {spacing}")
+    size = o.size if o.size is not None else 3.5 * spacing
+    blur = o.blur if o.blur is not None else max(1.0, spacing)
+    return float(spacing), float(size), float(blur)
+
+
+def jittered_grid(w, h, spacing, jitter, rng):
+    """Centres of the ``spacing`` cells of a ``w`` x ``h`` image, each moved by up to ``jitter`` / 2 spacings
+    (points pushed off the image are dropped)."""
     nx, ny = max(1, int(np.ceil(w / spacing))), max(1, int(np.ceil(h / spacing)))
     gy, gx = np.divmod(np.arange(nx * ny), nx)
     x = (gx + 0.5) * spacing + rng.uniform(-0.5, 0.5, nx * ny) * jitter * spacing

@@ -16,13 +16,14 @@ import numpy as np
 from ..errors import StrokeError
 
 
-def render_window(data: bytes, full_w: int, full_h: int, window, options: dict) -> np.ndarray:
-    """Premultiplied RGBA of ``window`` (x0, y0, w, h; None: all) of the painting in ``data``."""
+def render_window(data, full_w: int, full_h: int, window, options: dict) -> np.ndarray:
+    """Premultiplied RGBA of ``window`` (x0, y0, w, h; None: all) of the painting ``data`` (a Painting, or
+    its stroke-file bytes as the farm sends them)."""
     from ..painting import Painting
     from ..stream import decode
     from .compose import render_bands
 
-    painting = Painting(*decode(data))
+    painting = data if isinstance(data, Painting) else Painting(*decode(data))
     w, h = (full_w, full_h) if window is None else window[2:]
     out = np.empty((h, w, 4), np.float32)
 

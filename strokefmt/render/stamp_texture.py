@@ -35,7 +35,9 @@ def draw(canvas: np.ndarray, ps, textures) -> None:
     if n == 0:
         return
     x0, x1, y0, y1 = pixel_boxes(ps, *canvas.shape[:2])
-    images, size, lookup = atlas(textures)
+    if getattr(textures, "atlas", None) is None:  # once per render, not once per band
+        textures.atlas = atlas(textures)
+    images, size, lookup = textures.atlas
     tex = lookup[ps.param.astype(np.int64)]
     _kernel(canvas, ps.cx.astype(np.float64), ps.cy.astype(np.float64), ps.ux.astype(np.float64),
             ps.uy.astype(np.float64), np.maximum(ps.length, 1e-9).astype(np.float64),

@@ -61,6 +61,7 @@ class Textures:
     def __init__(self, kinds, *, folders=(), blend: str = "linear"):
         self.images = {}
         self.index = []
+        self.atlas = None  # the images packed for the compiled kernel (stamp_texture), made on first use
         for kind, name, path in kinds:
             if not isinstance(name, str):
                 self.index.append(None)
