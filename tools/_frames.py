@@ -8,7 +8,6 @@ import os
 import sys
 
 import click
-import numpy as np
 
 from ._common import read_whole
 

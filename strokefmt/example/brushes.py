@@ -83,6 +83,7 @@ def mark_candidates(img, *, scale: float = 30.0, min_pixels: int = 60, max_pixel
     from skimage import color, feature, segmentation
 
     seg = segmentation.felzenszwalb(img, scale=scale, sigma=0.8, min_size=min(min_pixels, 40))
+    seg = np.unique(seg, return_inverse=True)[1].reshape(seg.shape)
     n = int(seg.max()) + 1
     f = seg.ravel()
     counts = np.bincount(f, minlength=n).astype(np.float64)
@@ -91,17 +92,15 @@ def mark_candidates(img, *, scale: float = 30.0, min_pixels: int = 60, max_pixel
     def mean(values):
         return np.bincount(f, np.asarray(values, np.float64).ravel(), n) / safe
 
-    ys, xs = np.mgrid[0:seg.shape[0], 0:seg.shape[1]]
-    mx, my = mean(xs), mean(ys)
-    sxx, syy, sxy = mean(xs * xs) - mx ** 2, mean(ys * ys) - my ** 2, mean(xs * ys) - mx * my
-    half = (sxx + syy) / 2
-    root = np.sqrt(np.maximum(half ** 2 - (sxx * syy - sxy ** 2), 0))
-    l1, l2 = half + root, np.maximum(half - root, 1e-6)
+    # the segments' shapes as the Algorithmic Painter's Table 1 has them (PCA of their pixels)
+    from ..analysis.vectorize import vectorize
+    lab = color.rgb2lab(img)
+    _, shape = vectorize(seg, lab)
+    mx, my = shape["x"].astype(np.float64), shape["y"].astype(np.float64)
+    l1, l2 = shape["lambda1"].astype(np.float64), np.maximum(shape["lambda2"].astype(np.float64), 1e-6)
     elongation = np.sqrt(l1 / l2)
     fill = counts / (4 * np.pi * np.sqrt(l1 * l2))
-    # the axis as displayed (y up): the principal eigenvector of the position covariance
-    axis = np.degrees(0.5 * np.arctan2(-2 * sxy, sxx - syy))
-    lab = color.rgb2lab(img)
+    axis = shape["direction"].astype(np.float64)  # the primary axis as displayed (y up), degrees
     std = np.sqrt(sum(np.maximum(mean(lab[..., c] ** 2) - mean(lab[..., c]) ** 2, 0) for c in range(3)))
     # texture orientation: the structure tensor's direction of least change, averaged as doubled angles
     grey = lab[..., 0]
@@ -119,7 +118,7 @@ def mark_candidates(img, *, scale: float = 30.0, min_pixels: int = 60, max_pixel
     ids = np.flatnonzero(good)
     score = (elongation * fill * (0.5 + coherence))[ids]
     return seg, {"id": ids, "x": mx[ids], "y": my[ids], "angle": axis[ids], "elongation": elongation[ids],
-                 "score": score, "lab": np.stack([mean(lab[..., c])[ids] for c in range(3)], axis=1)}
+                 "score": score, "lab": np.stack([shape[c][ids] for c in "rgb"], axis=1).astype(np.float64)}
 
 
 def cut_out(img, seg, label: int, angle: float, length: int = 64) -> np.ndarray:
