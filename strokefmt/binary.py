@@ -29,8 +29,13 @@ TOTAL = struct.Struct("<Q")
 
 #: Largest chunk payload a reader accepts (and a writer may write).
 MAX_CHUNK_BYTES = 16 * 1024 * 1024
-#: What writers aim for: big enough to amortise the per-chunk cost.
+#: Payload of a canonical chunk: big enough to amortise the per-chunk cost.
 TARGET_CHUNK_BYTES = 1 << 20
+
+
+def canonical_chunk_strokes(record_size: int) -> int:
+    """Strokes in every chunk but the last: ``max(1, floor(1 MiB / record size))`` (spec: "Canonical chunking")."""
+    return max(1, TARGET_CHUNK_BYTES // record_size)
 
 
 def read_header(src) -> Header:
@@ -141,21 +146,46 @@ class BinaryWriter(MemberWriter):
 
     def __init__(self, out, header: Header):
         super().__init__(out, header)
-        self.chunk = max(1, min(65536 * 4, TARGET_CHUNK_BYTES // self.dtype.itemsize))
+        self.chunk = canonical_chunk_strokes(self.dtype.itemsize)
+        self._pending = np.empty(self.chunk, self.dtype)
+        self._filled = 0
         body = header.to_json_bytes()
         if len(body) > MAX_HEADER_BYTES:
             raise StrokeError("limit", f"header of {len(body)} bytes exceeds the limit of {MAX_HEADER_BYTES}")
         self.out.write(PREFIX.pack(MAGIC, FORMAT_MAJOR, header.write_minor(), len(body)) + body)
 
     def write(self, records: np.ndarray) -> None:
-        """Append strokes; ``records`` must have the header's dtype."""
+        """Append strokes; ``records`` must have the header's dtype.
+
+        Chunks are cut by the count of strokes, never where a caller's writes
+        end (spec: "Canonical chunking"), so any two writers of the same
+        strokes write the same bytes.
+        """
         self.check(records)
-        for start in range(0, len(records), self.chunk):
-            part = np.ascontiguousarray(records[start:start + self.chunk])
-            self.out.write(DATA + COUNT.pack(len(part)))
-            self.out.write(part.data)
-            self.count += len(part)
+        self.count += len(records)
+        start = 0
+        if self._filled:
+            start = min(len(records), self.chunk - self._filled)
+            self._pending[self._filled:self._filled + start] = records[:start]
+            self._filled += start
+            if self._filled == self.chunk:
+                self._emit(self._pending)
+                self._filled = 0
+        whole_end = start + (len(records) - start) // self.chunk * self.chunk
+        for at in range(start, whole_end, self.chunk):
+            self._emit(np.ascontiguousarray(records[at:at + self.chunk]))
+        rest = len(records) - whole_end
+        if rest:
+            self._pending[:rest] = records[whole_end:]
+            self._filled = rest
+
+    def _emit(self, part: np.ndarray) -> None:
+        self.out.write(DATA + COUNT.pack(len(part)))
+        self.out.write(part.data)
 
     def close(self) -> None:
-        """Write the end marker (the file itself is left open)."""
+        """Write the last chunk and the end marker (the file itself is left open)."""
+        if self._filled:
+            self._emit(self._pending[:self._filled])
+            self._filled = 0
         self.out.write(DONE + TOTAL.pack(self.count))

@@ -12,7 +12,9 @@ painted over those of earlier ones.  The rules for paintings that differ
 * canvas: the first painting's; later canvases are mapped onto it
   (``canvas='scale'``, the default), kept as they are (``'keep'``), or the
   canvas grows to the union of all (``'union'``);
-* colour space: must agree (convert first);
+* colour space: must agree, unless a target space is given
+  (``colorspace=``), to which every painting's colours are converted
+  (strokefmt.colorspace);
 * history: every input's history, in order; meta: the union, first wins.
 """
 
@@ -57,8 +59,11 @@ def canvas_mapping(source: Header, target: Header, mode: str):
     return sx, sy, math.sqrt(sx * sy)
 
 
-def merge_headers(headers, *, canvas: str = "scale") -> Header:
+def merge_headers(headers, *, canvas: str = "scale", colorspace: str | None = None) -> Header:
     """The header of the concatenation of paintings with ``headers``.
+
+    ``colorspace``, if given, is the colour space of the result: the
+    paintings may then differ in theirs (Converter converts the colours).
 
     Raises
     ------
@@ -73,10 +78,15 @@ def merge_headers(headers, *, canvas: str = "scale") -> Header:
     order = list(first.names)
     brushes = {b.name: b for b in out.brushes}
     history = list(first.history)
+    if colorspace is not None and colorspace != first.colorspace:
+        from .colorspace import convert_colours
+        rgb = convert_colours(np.array(first.background[:3]), first.colorspace, colorspace)[0]
+        out.background = tuple(float(v) for v in np.round(rgb, 6)) + (float(first.background[3]),)
+        out.colorspace = colorspace
     for h in headers[1:]:
-        if h.colorspace != first.colorspace:
+        if colorspace is None and h.colorspace != first.colorspace:
             raise StrokeError("mismatch", f"colour spaces differ ({first.colorspace} and {h.colorspace}); "
-                                          "convert one painting first")
+                                          "convert them to one with strokes-cat --colorspace SPACE")
         for name, typ in h.columns:
             if name in types:
                 types[name] = common_type(types[name], typ)
@@ -128,6 +138,9 @@ class Converter:
             self.identity = False
         self.remap = np.array([target.brush_names.index(n) for n in source.brush_names], dtype=np.int64)
         self.names = set(source.names)
+        self.convert_colour = source.colorspace != target.colorspace
+        if self.convert_colour:
+            self.identity = False
 
     def __call__(self, records: np.ndarray) -> np.ndarray:
         if self.identity:
@@ -149,6 +162,10 @@ class Converter:
             elif self.ssize != 1.0 and name in ("lambda1", "lambda2"):
                 col = col * self.ssize ** 2
             out[name] = col
+        if self.convert_colour:
+            from .colorspace import convert_colours
+            rgb = np.stack([records[c] for c in "rgb"], axis=1)
+            out["r"], out["g"], out["b"] = convert_colours(rgb, self.source.colorspace, self.target.colorspace).T
         return out
 
 

@@ -29,7 +29,7 @@ def lerp(a, b, t: float):
     -------
     Painting
         Float columns are interpolated linearly, ``direction`` along the
-        shorter arc (in degrees); colours and the columns with a range stay
+        shortest turn modulo the brush's symmetry (:func:`turn`); colours and the columns with a range stay
         inside it when extrapolating; integer columns (``shape``,
         ``class``...) take A's value for ``t < 0.5`` and B's from 0.5 on.
         At ``t = 0`` the result is A and at ``t = 1`` it is B exactly.
@@ -66,10 +66,10 @@ def lerp(a, b, t: float):
             out[name] = va if name in ha.names else vb
         elif typ not in FLOAT_TYPES:
             out[name] = va if t < 0.5 else vb
+        elif name == "direction":
+            out[name] = turn(va, vb, t, direction_periods(header, sa, sb))
         elif name in ANGLE_COLUMNS:
-            va64 = va.astype(np.float64)
-            delta = (vb.astype(np.float64) - va64 + 180.0) % 360.0 - 180.0
-            out[name] = va64 + t * delta
+            out[name] = turn(va, vb, t, np.full(len(va), 360.0))
         else:
             v = (1.0 - t) * va.astype(np.float64) + t * vb.astype(np.float64)
             lo, hi = ranges.get(name, (None, None))
@@ -80,6 +80,30 @@ def lerp(a, b, t: float):
                 v = np.clip(v, lo, hi)
             out[name] = v
     return Painting(header, out)
+
+
+def direction_periods(header, sa: np.ndarray, sb: np.ndarray) -> np.ndarray:
+    """Each stroke pair's rotational period (spec 1.5, "Symmetry"): the brush's own when both strokes share it,
+    the other's when one is round, 360 otherwise."""
+    if "shape" not in sa.dtype.names:
+        return np.full(len(sa), 360.0)
+    table = np.array([b.symmetry() for b in header.brushes] or [360.0])
+    pa = table[np.minimum(sa["shape"], len(table) - 1)]
+    pb = table[np.minimum(sb["shape"], len(table) - 1)]
+    return np.where(pa == pb, pa, np.where(pa == 0, pb, np.where(pb == 0, pa, 360.0)))
+
+
+def turn(va: np.ndarray, vb: np.ndarray, t: float, period: np.ndarray) -> np.ndarray:
+    """Directions from ``va`` to ``vb`` at ``t``, along the shortest turn modulo each stroke's ``period``.
+
+    A rect at 170 degrees goes to 0 through 175 (its period is 180), not
+    through 85.  A period of 0 (a round brush) never turns: the direction
+    steps from A's to B's at ``t = 0.5``, like an integer column.
+    """
+    va64, vb64 = va.astype(np.float64), vb.astype(np.float64)
+    safe = np.where(period > 0, period, 360.0)
+    delta = (vb64 - va64 + safe / 2) % safe - safe / 2
+    return np.where(period > 0, va64 + t * delta, va64 if t < 0.5 else vb64)
 
 
 class Tween:

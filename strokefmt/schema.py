@@ -90,6 +90,11 @@ STANDARD_BRUSHES = (
     "cone", "legacy", "curved",
 )
 
+#: Brushes no turn changes, and brushes a half turn leaves as they were (Brush.symmetry).
+ROUND_BRUSHES = ("circle", "cone")
+HALF_TURN_BRUSHES = ("ellipse", "rect", "line", "legacy")
+DEFAULT_POLYGON_SIDES = 6
+
 COLORSPACES = ("srgb", "linear-srgb", "lab")
 #: Allowed ranges of the colour columns in each colour space (None: open).
 COLOUR_BOUNDS = {
@@ -135,6 +140,23 @@ class Brush:
 
     def to_json(self) -> dict:
         return {"name": self.name, **self.params}
+
+    def symmetry(self) -> float:
+        """The brush's rotational period in degrees (spec 1.5, "Symmetry"): turning a stroke by it changes nothing.
+
+        0 for round brushes, which no turn changes (circle, cone); 180 for
+        ellipse, rect, line and legacy; 360 / sides for a polygon; 360 for
+        the rest (points, curve, curved, textures, unknown names).
+        """
+        if self.name in ROUND_BRUSHES:
+            return 0.0
+        if self.name in HALF_TURN_BRUSHES:
+            return 180.0
+        if self.name == "polygon":
+            sides = self.params.get("sides", DEFAULT_POLYGON_SIDES)
+            if isinstance(sides, int) and not isinstance(sides, bool) and sides >= 3:
+                return 360.0 / sides
+        return 360.0
 
 
 @dataclass
@@ -364,8 +386,23 @@ def tidy_number(value):
 
 
 def canonical_json(obj) -> str:
-    """JSON as the spec's canonical form: no spaces, UTF-8, shortest floats."""
-    return json.dumps(obj, separators=(",", ":"), ensure_ascii=False, allow_nan=False)
+    """JSON as the spec's canonical form (2.1): no spaces, UTF-8, integral numbers below 2**53 as integers,
+    other numbers in their shortest form."""
+    return json.dumps(_integral_as_int(obj), separators=(",", ":"), ensure_ascii=False, allow_nan=False)
+
+
+#: Integral floats below this magnitude are written as integers (spec 2.1): 640.0 is written 640.
+INTEGRAL_LIMIT = 2 ** 53
+
+
+def _integral_as_int(obj):
+    if isinstance(obj, float) and obj.is_integer() and abs(obj) < INTEGRAL_LIMIT:
+        return int(obj)
+    if isinstance(obj, dict):
+        return {k: _integral_as_int(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_integral_as_int(v) for v in obj]
+    return obj
 
 
 def _reject_constant(name):

@@ -1,6 +1,7 @@
 """Frame sequences: a printf pattern with one integer field names the files of
-an animation ('frame-%04d.strokes').  Numbering starts at 0 or 1 (whichever
-exists) unless given, and runs without gaps."""
+an animation ('frame-%04d.strokes').  Reading starts at the lowest number
+that exists unless told otherwise, and runs without gaps; writing numbers
+from 0 (spec 4.1)."""
 
 from __future__ import annotations
 

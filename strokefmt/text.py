@@ -115,6 +115,16 @@ def float32_precisions(values: np.ndarray) -> np.ndarray:
     return p
 
 
+def float64_precisions(values: np.ndarray) -> np.ndarray:
+    """Fewest significant digits (1..17) that give each float64 back exactly: the digits of Python's
+    shortest ``repr``, so ``'%.*g'`` with them writes the same decimal the f32 columns' rule would."""
+    out = np.empty(len(values), np.int64)
+    for i, v in enumerate(values.tolist()):
+        mantissa = repr(abs(v)).split("e")[0].replace(".", "").strip("0")
+        out[i] = max(1, len(mantissa))
+    return out
+
+
 def _roundtrips(x, e, p, target):
     k = (p - 1 - e).astype(np.float64)
     scale = 10.0 ** k
@@ -242,7 +252,7 @@ def _column_formats(header: Header):
         elif typ == "f32":
             fmts.append("%.*g")
         elif typ == "f64":
-            fmts.append("%r")
+            fmts.append("%.*g64")
         else:
             fmts.append("%d")
     return fmts
@@ -254,7 +264,7 @@ def format_records(records: np.ndarray, header: Header) -> str:
     if n == 0:
         return ""
     fmts = _column_formats(header)
-    nargs = sum(2 if f == "%.*g" else 1 for f in fmts)
+    nargs = sum(2 if f.startswith("%.*g") else 1 for f in fmts)
     args = np.empty((n, nargs), dtype=object)
     k = 0
     names = None
@@ -269,13 +279,15 @@ def format_records(records: np.ndarray, header: Header) -> str:
             args[:, k] = float32_precisions(col)
             args[:, k + 1] = col.astype(np.float64)
             k += 2
-        elif fmt == "%r":
-            args[:, k] = col.astype(np.float64)
-            k += 1
+        elif fmt == "%.*g64":
+            values = col.astype(np.float64)
+            args[:, k] = float64_precisions(values)
+            args[:, k + 1] = values
+            k += 2
         else:
             args[:, k] = col
             k += 1
-    line = " ".join(fmts) + "\n"
+    line = " ".join(f[:4] if f.startswith("%.*g") else f for f in fmts) + "\n"
     return (line * n) % tuple(args.ravel().tolist())
 
 

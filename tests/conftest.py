@@ -2,6 +2,7 @@
 
 import os
 import sys
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -11,6 +12,9 @@ from strokefmt import Header, Painting
 from strokefmt.schema import default_columns
 
 ROOT = Path(__file__).resolve().parents[1]
+
+# Brush libraries cut on demand go to a cache of the test run's own, never the user's ~/.cache.
+os.environ["STROKEFMT_CACHE"] = tempfile.mkdtemp(prefix="strokefmt-test-cache-")
 BIN = Path(sys.executable).parent
 
 

@@ -255,3 +255,27 @@ def test_strokes_field_tool(tmp_path):
     assert result.exit_code == 1 and "out.txt: a key curve leaves the 200 x 100 canvas" in result.stderr
     result = CliRunner().invoke(main, [str(tmp_path / "g.strokes")])
     assert result.exit_code == 2 and "give --curves FILE or --example PAINTING" in result.stderr
+
+
+# Covers issue 11.10: `--example PAINTING` alone painted with the built-in bristles; Guo's method paints with the
+# painting's own brushes, cut once and cached, and strokes-render finds them with no --brushes.
+def test_example_alone_paints_with_its_own_cached_library(photo, tmp_path, monkeypatch):
+    from strokefmt import decode
+    from strokefmt.cache import libraries_folder
+    from strokefmt_tools.img2strokes import main
+    from strokefmt_tools.render import main as render_main
+    monkeypatch.setenv("STROKEFMT_CACHE", str(tmp_path / "cache"))
+    args = [str(photo / "coffee.png"), "--method", "example", "--example", str(photo / "example.png")]
+    first = CliRunner().invoke(main, [*args, "-o", str(tmp_path / "a.strokes")])
+    assert first.exit_code == 0, first.stderr
+    (key,) = os.listdir(libraries_folder())
+    index = os.path.join(libraries_folder(), key, "index.json")
+    made = os.stat(index).st_mtime_ns
+    header, s = decode((tmp_path / "a.strokes").read_bytes())
+    used = [header.brushes[k] for k in np.unique(s["shape"])]
+    assert used and all(b.params["path"].startswith(key + "/c") for b in used)  # the painting's marks, not bristles
+    again = CliRunner().invoke(main, [*args, "-o", str(tmp_path / "b.strokes")])
+    assert again.exit_code == 0 and os.stat(index).st_mtime_ns == made  # read from the cache, not cut again
+    assert decode((tmp_path / "b.strokes").read_bytes())[1].tobytes() == s.tobytes()
+    rendered = CliRunner().invoke(render_main, [str(tmp_path / "a.strokes"), "-o", str(tmp_path / "a.png")])
+    assert rendered.exit_code == 0, rendered.stderr

@@ -41,7 +41,9 @@ def test_streaming_writer_needs_no_count_and_reader_reads_chunks():
     writer.close()
     reader = StrokeReader(io.BytesIO(buf.getvalue()), "s")
     chunks = list(reader)
-    assert [len(c) for c in chunks] == [3, 5, 1]
+    # chunks are cut by count, not where the writes ended (canonical chunking): one chunk of 9
+    assert [len(c) for c in chunks] == [9]
+    assert chunks[0]["x"].tolist() == [0, 0, 0, 2, 2, 2, 2, 2, 3]
     assert reader.count == 9
 
 

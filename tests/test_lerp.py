@@ -28,6 +28,8 @@ def test_ends_are_the_paintings(ab):
 
 def test_halfway_and_shorter_arc(ab):
     a, b, _, _ = ab
+    curve = a.header.brush_index("curve")  # a 360-degree brush: only a whole turn leaves it as it was
+    a.strokes["shape"][:3] = b.strokes["shape"][:3] = curve
     a.strokes["direction"][:3] = [350, 10, 90]
     b.strokes["direction"][:3] = [10, 350, 270]
     m = lerp(a, b, 0.5).strokes
@@ -161,3 +163,42 @@ def test_different_counts_straight_paths_and_easing(tmp_path):
     s = np.diff(paths["smooth"], axis=0)
     assert np.abs(s[:, 0] * d[0, 1] - s[:, 1] * d[0, 0]).max() < 1e-2  # the same line
     assert np.hypot(*s[0]) < np.hypot(*s[-1])  # slow in
+
+
+# Covers: every brush symmetry of spec 1.5 in the middle frames of an animation (half-turn brushes turned the
+# long way filled every middle frame with strokes standing across).
+@pytest.mark.parametrize("brush, params, a_dir, b_dir, halfway", [
+    ("rect", {}, 170, 0, 175),          # period 180: 170 -> 180 (= 0), not back through 85
+    ("ellipse", {}, 10, 190, 10),       # 190 is 10 turned half way round: no turn at all
+    ("line", {}, 100, 260, 90),         # 260 = 80 modulo 180: turn by -20
+    ("polygon", {"sides": 6}, 50, 0, 55),   # period 60: 50 -> 60
+    ("polygon", {"sides": 4}, 10, 350, 0),  # period 90
+    ("curve", {}, 170, 0, 85),          # period 360: the shorter way is through 85
+    ("texture:dab", {"path": "dab.png"}, 300, 20, 340),
+])
+def test_direction_turns_by_the_brush_symmetry(brush, params, a_dir, b_dir, halfway):
+    from strokefmt.painting import Painting
+    from strokefmt.schema import Brush, Header, default_columns
+
+    header = Header(columns=default_columns(), width=10, height=10, brushes=[Brush(brush, params)])
+    s = np.zeros(1, header.dtype)
+    s["size"], s["a"] = 2, 1
+    a, b = s.copy(), s.copy()
+    a["direction"], b["direction"] = a_dir, b_dir
+    m = lerp(Painting(header, a), Painting(header, b), 0.5).strokes
+    assert (float(m["direction"][0]) - halfway) % 360 == pytest.approx(0, abs=1e-4) or \
+        (float(m["direction"][0]) - halfway) % 360 == pytest.approx(360, abs=1e-4)
+
+
+def test_round_brushes_do_not_turn_and_mixed_pairs_take_the_shaped_period():
+    from strokefmt.painting import Painting
+    from strokefmt.schema import Brush, Header, default_columns
+
+    header = Header(columns=default_columns(), width=10, height=10, brushes=[Brush("circle"), Brush("rect")])
+    a, b = np.zeros(2, header.dtype), np.zeros(2, header.dtype)
+    a["direction"], b["direction"] = [10, 170], [80, 0]
+    a["shape"], b["shape"] = [0, 0], [0, 1]
+    pa, pb = Painting(header, a), Painting(header, b)
+    early, late = lerp(pa, pb, 0.4).strokes["direction"], lerp(pa, pb, 0.6).strokes["direction"]
+    assert (early[0], late[0]) == (10, 80)          # a circle never turns: it steps halfway
+    assert early[1] == pytest.approx(170 + 0.4 * 10)  # circle -> rect: the rect's period of 180

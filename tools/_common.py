@@ -220,13 +220,15 @@ def stream_through(name: str, reader, header, transform, output: str, as_text: b
 
 
 def colour_callback(ctx, param, value):
-    """Click callback: ``R,G,B[,A]`` (0..1) to a 4-tuple; alpha defaults to 1."""
+    """Click callback: a colour (CSS name, ``#rrggbb[aa]``, or 3-4 numbers in 0..1) to ``(r, g, b, a)``."""
+    from strokefmt.colour_names import parse_colour
+
     if value is None:
         return None
-    parts = value.split(",")
-    if len(parts) == 3:
-        parts.append("1")
-    return tuple(parse_pair(",".join(parts), "/".join(param.opts), count=4))
+    try:
+        return parse_colour(value)
+    except ValueError as exc:
+        raise click.BadParameter(str(exc), param_hint="/".join(param.opts)) from None
 
 
 def push_callback(ctx, param, value):

@@ -41,6 +41,8 @@ def render_frames(input, output, *, sequence, start, fps, farm, depth, size, deb
     if full_w * full_h > max_pixels:
         raise StrokeError("usage", f"{full_w} x {full_h} is more than the limit of {max_pixels} pixels")
     canvas = (first.header.width, first.header.height, first.header.units)
+    if fps is None:
+        fps = sequence_fps(first.header, files[0])
 
     def frames():
         for i, path in enumerate(files):
@@ -75,6 +77,16 @@ def render_frames(input, output, *, sequence, start, fps, farm, depth, size, deb
     finally:
         if farm_ is not None:
             farm_.close()
+
+
+def sequence_fps(header, name) -> float:
+    """The frame rate a sequence carries in its first frame's meta (``fps``), else 25."""
+    from strokefmt.errors import StrokeError
+
+    fps = header.meta.get("fps", 25.0)
+    if isinstance(fps, bool) or not isinstance(fps, (int, float)) or not 0 < fps <= 1000:
+        raise StrokeError("value", f"meta fps {fps!r} is not a frame rate in (0, 1000]: give --fps", name)
+    return float(fps)
 
 
 def _progress(items, label):

@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import input_argument, parse_pair, read_whole, seed_option, text_option, tool, write_painting
+from ._common import history_line, input_argument, parse_pair, read_whole, seed_option, text_option, tool, write_painting
 
 NAME = "strokes-field"
 
@@ -63,4 +63,5 @@ def main(input, curves_path, example_path, rect, cell, seed, output, as_text):
         cols = max(1, int(np.ceil(h.width / cell)))
         grid = fields.synthesize(angles, rows, cols, seed=seed)
         s["direction"] = fields.idw(grid, (0.0, 0.0), cell, xy)
+    painting.header.add_history(history_line(NAME))
     write_painting(painting, output, as_text)

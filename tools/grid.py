@@ -26,8 +26,8 @@ strokes-grid --canvas 1920x1080 --spacing 12 | strokes-noise --position 4 | stro
 @click.option("--jitter", type=float, default=0.0, show_default=True, metavar="J",
               help="Random offset, as a fraction of the spacing (1: anywhere in the cell).")
 @click.option("--size", type=float, default=None, metavar="S", help="Stroke size [default: 1.5 x spacing].")
-@click.option("--color", "--colour", "color", callback=colour_callback, default="0.5,0.5,0.5,1", show_default=True,
-              metavar="R,G,B[,A]", help="Colour of every stroke, 0..1.")
+@click.option("--color", "--colour", "color", callback=colour_callback, default="0.5,0.5,0.5", show_default=True,
+              metavar="COLOUR", help="Colour of every stroke: a CSS name, #rrggbb[aa], or 3-4 numbers in 0..1.")
 @click.option("--direction", type=float, default=0.0, show_default=True, metavar="DEG", help="Stroke direction.")
 @click.option("--shape", default="circle", show_default=True, help="Brush name.")
 @click.option("--ids", is_flag=True, help="Add an id column numbering the strokes.")

@@ -29,7 +29,8 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method ex
               help="example: the example painting: its brush directions are synthesized over the photo's "
                    "regions and its flattest patches make the ground.")
 @click.option("--library", default=None, metavar="DIR",
-              help="example: brush library (strokes-brushes) [default: the built-in bristle brushes]; render "
+              help="example: brush library (strokes-brushes) [default: the --example painting's own, cut once and "
+                   "kept in the cache (~/.cache/strokefmt), else the built-in bristle brushes]; render "
                    "with strokes-render --brushes DIR.")
 @click.option("--curves", "curves_path", default=None, metavar="FILE",
               help="example: key curves (text polylines or SVG paths) whose tangents orient the brushes.")
@@ -85,8 +86,8 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method ex
               help="Gaussian noise added to the image before sampling (0..1 units).")
 @click.option("--palette", type=click.IntRange(min=0), default=0, show_default=True,
               help="Quantize to N colours (0: off).")
-@click.option("--background", callback=colour_callback, default=None, metavar="R,G,B[,A]",
-              help="Wash colour of the canvas [default: from the image].")
+@click.option("--background", callback=colour_callback, default=None, metavar="COLOUR",
+              help="Wash colour of the canvas (CSS name, #rrggbb[aa], or 0..1 numbers) [default: from the image].")
 @click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True, help="Random seed.")
 @click.option("--max-pixels", type=click.IntRange(min=1), default=200_000_000, show_default=True,
               help="Refuse larger images.")
@@ -145,8 +146,15 @@ def _paint_example(pixels, example_path, library_dir, curves_path, labels_path, 
     from strokefmt.example import brushes
     from strokefmt.example.painter import ExampleOptions, Layer, paint
 
-    library = brushes.read_library(library_dir) if library_dir else brushes.builtin_library()
     example = _load(example_path, max_pixels)[..., :3] if example_path else None
+    if library_dir:
+        library = brushes.read_library(library_dir)
+    elif example_path:
+        from strokefmt.example.library_cache import library_for_example
+        library, prefix = library_for_example(example_path, example, seed)
+        library.path_prefix = prefix
+    else:
+        library = brushes.builtin_library()
     h, w = pixels.shape[:2]
     curves = None
     if curves_path:

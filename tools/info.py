@@ -67,6 +67,18 @@ def _fmt(v):
     return str(v)
 
 
+#: Brush names shown on the human-readable brushes line; --json lists them all.
+SHOWN_BRUSHES = 12
+
+
+def _brush_list(names) -> str:
+    """The brush table on one line: all names when few, else the first ones and how many more."""
+    if len(names) <= SHOWN_BRUSHES:
+        return " ".join(names)
+    return f"{' '.join(names[:SHOWN_BRUSHES - 2])} ... and {len(names) - SHOWN_BRUSHES + 2} more " \
+           f"({len(names)} in all; --json lists them)"
+
+
 def _human(info) -> str:
     c = info["canvas"]
     used = {k: v for k, v in info["brush_counts"].items() if v}
@@ -76,7 +88,7 @@ def _human(info) -> str:
         f"canvas      {_fmt(c['width'])} x {_fmt(c['height'])} {c['units']}",
         f"colorspace  {info['colorspace']}",
         f"background  {' '.join(_fmt(v) for v in info['background'])}",
-        f"brushes     {' '.join(b['name'] for b in info['brushes'])}",
+        f"brushes     {_brush_list([b['name'] for b in info['brushes']])}",
         f"used        {', '.join(f'{k} {v}' for k, v in used.items()) or '-'}",
     ]
     for key, value in info["meta"].items():

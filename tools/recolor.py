@@ -25,10 +25,15 @@ strokes-recolor --no-color --direction normal normals.png painting.strokes   # r
               help="Sizes (canvas units) for channel values 0 and 1.")
 @click.option("--direction", type=click.Choice(["gradient", "hue", "normal"]), default=None,
               help="Set direction along the image's edges, from its hue, or from it as a normal map.")
-@click.option("--blur", type=float, default=2.0, show_default=True, help="Blur (image pixels) before the gradient.")
+@click.option("--blur", type=click.FloatRange(min=0, max=10_000), default=2.0, show_default=True,
+              help="Blur (image pixels) before the gradient.")
+@click.option("--background", "background", default="keep", show_default=True, metavar="keep|image|COLOUR",
+              callback=lambda ctx, param, value: _background_choice(value),
+              help="The background wash: the painting's, the image's mean colour (no white between the strokes "
+                   "of a grid), or a colour.")
 @output_option
 @text_option
-def main(image, input, colour, alpha, size_channel, size_range, direction, blur, output, as_text):
+def main(image, input, colour, alpha, size_channel, size_range, direction, blur, background, output, as_text):
     """Set the colour (and, if asked, size, direction, alpha) of every stroke
     in FILE (stdin by default) from IMAGE, sampled under the stroke's centre.
 
@@ -44,4 +49,20 @@ def main(image, input, colour, alpha, size_channel, size_range, direction, blur,
     pixels = load_image(image, 400_000_000)
     recolor = Recolorer(reader.header, pixels, colour=colour, size_channel=size_channel, size_range=(lo, hi),
                         direction=direction, alpha=alpha, blur=blur)
-    stream_through(NAME, reader, reader.header, recolor, output, as_text)
+    header = reader.header
+    if background != "keep":
+        from strokefmt.paint.recolor import background_from
+        header = header.copy()
+        header.background = background_from(header, pixels, background)
+    stream_through(NAME, reader, header, recolor, output, as_text)
+
+
+def _background_choice(value: str):
+    """``'keep'``, ``'image'`` or a colour tuple, as a usage error if none of them."""
+    if value in ("keep", "image"):
+        return value
+    from strokefmt.colour_names import parse_colour
+    try:
+        return parse_colour(value)
+    except ValueError as exc:
+        raise click.BadParameter(str(exc), param_hint="--background") from None

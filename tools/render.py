@@ -96,10 +96,11 @@ strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8
               help="As large as fits in W x H pixels, the box turned to the canvas's orientation.")
 @click.option("--paper", default=None, metavar="SIZE",
               help="As large as fits on this sheet at --dpi: A0-A5, letter, legal, tabloid (a print).")
-@click.option("--dpi", type=float, default=150.0, show_default=True, help="Resolution for canvases in mm, cm, in, pt.")
+@click.option("--dpi", type=click.FloatRange(min=1, max=100_000), default=150.0, show_default=True,
+              help="Resolution for canvases in mm, cm, in, pt, and of --paper; recorded in the image file.")
 @click.option("--brush", default=None, metavar="NAME", help="Draw every stroke with this brush.")
-@click.option("--background", callback=colour_callback, default=None, metavar="R,G,B[,A]",
-              help="Background wash, sRGB 0..1 [default: the painting's].")
+@click.option("--background", callback=colour_callback, default=None, metavar="COLOUR",
+              help="Background wash (CSS name, #rrggbb[aa], or 0..1 numbers) [default: the painting's].")
 @click.option("--ground", "ground_path", default=None, metavar="IMAGE",
               help="An image under the strokes (over the background wash), stretched over the canvas.")
 @click.option("--fuse", "fuse_path", default=None, metavar="PHOTO",
@@ -129,8 +130,9 @@ strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8
               help="Render and write this many rows at a time [default: bands of 256 rows above 16 Mpixel].")
 @click.option("--debug", type=click.Choice(["class"]), default=None,
               help="Colour strokes by their class and merging level (Kasao and Miyata's Figure 6) instead.")
-@click.option("--fps", type=click.FloatRange(min=0, min_open=True), default=25.0, show_default=True,
-              help="Frame rate of a video output.")
+@click.option("--fps", type=click.FloatRange(min=0, min_open=True), default=None,
+              help="Frame rate of a video output [default: the first frame's meta fps (video2strokes records it), "
+                   "else 25].")
 @click.option("--start", type=click.IntRange(min=0), default=None,
               help="First frame number of an input pattern [default: the lowest that exists].")
 @click.option("--workers", type=click.IntRange(min=1), default=None,
@@ -236,7 +238,11 @@ def main(input, output, width, height, scale, fit, paper, dpi, brush, background
         from ._frames import render_bands_on_farm
         return render_bands_on_farm(painting, output, full_w, full_h, window or (0, 0, w, h), farm,
                                     band_rows=band_rows, depth=depth, options=options)
-    with ImageWriter(output, w, h, blend=blend, depth=depth) as writer:
+    from strokefmt.render.compose import print_resolution
+
+    dpi_asked = paper is not None or click.get_current_context().get_parameter_source("dpi").name != "DEFAULT"
+    resolution = print_resolution(painting.header, full_w, dpi, dpi_asked=dpi_asked)
+    with ImageWriter(output, w, h, blend=blend, depth=depth, dpi=resolution) as writer:
         write_rows = writer.write_rows
         if fuse_path is not None:
             write_rows = _fused_writer(writer.write_rows, painting, fuse_path, fuse_labels, fuse_k, fuse_chroma,

@@ -38,7 +38,7 @@ $(OUT)/grid.strokes: $(firstword $(frames)) | $(OUT)
 	  | $(BIN)strokes-noise --position $(NOISE) --seed $(SEED) -o $@
 
 $(OUT)/%.strokes: $(FRAMES)/%.png $(OUT)/grid.strokes
-	$(BIN)strokes-recolor $< $(OUT)/grid.strokes --direction gradient -o $@
+	$(BIN)strokes-recolor $< $(OUT)/grid.strokes --direction gradient --background image -o $@
 
 $(OUT)/%.png: $(OUT)/%.strokes
 	$(BIN)strokes-render $< -o $@

@@ -142,6 +142,13 @@ def valid_cases():
     hf.extra = {"future-field": {"anything": [1, 2, 3]}}
     yield "v-future-minor.strokes", encode(hf, rec), rec
     yield "v-future-minor.txt", encode(hf, rec, text=True), rec
+    # canonical numbers: a canvas held as floats is written 640, an integral f64 as 12345678 (spec 2.1, 3)
+    hn = header(width=640.0, height=400.0, background=[1.0, 1.0, 1.0, 1.0], meta={"fps": 25.0, "scale": 0.5},
+                columns=default_columns() + [("x_total", "f64")])
+    rn = strokes(hn, 4, 10)
+    rn["x_total"] = [12345678.0, 100.0, -0.0, 0.1 + 0.2]
+    yield "v-canonical-numbers.strokes", encode(hn, rn), rn
+    yield "v-canonical-numbers.txt", encode(hn, rn, text=True), rn
     # extreme but valid numbers
     he = header()
     re_ = strokes(he, 6, 7)
@@ -206,6 +213,10 @@ def invalid_cases():
     wider = np.zeros(5, header(columns=default_columns() + [("x_extra", "f32")]).dtype)
     yield "x-corrupt-record-size.strokes", (binary_prefix(1, 0, body) + chunk(wider[:2]) + chunk(wider[2:])
                                             + done(5))
+    # the chunk tags are a closed set: a tag no version defines is corrupt, never skipped
+    yield "x-corrupt-unknown-chunk-tag.strokes", (binary_prefix(1, 1, body) + chunk(rec[:2])
+                                                  + b"XTRA" + struct.pack("<I", 4) + b"abcd" + chunk(rec[2:])
+                                                  + done(5))
     yield "x-corrupt-empty-chunk.strokes", binary_prefix(1, 0, body) + chunk(rec[:0]) + done(0)
     yield "x-count-mismatch.strokes", binary_prefix(1, 0, body) + chunk(rec) + done(6)
     yield "x-count-mismatch.txt", text.replace(b"#end 5", b"#end 4")

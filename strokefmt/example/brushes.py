@@ -62,6 +62,7 @@ class Library:
     classes: list = field(default_factory=list)  # dicts: id, name, lab, y, count
     folder: str | None = None
     class_map: np.ndarray | None = None  # the example's pixels' class ids (classes.png), if extracted
+    path_prefix: str = ""  # what brush-table paths start with: a cached library's KEY/ (library_cache)
 
     def of_class(self, klass: int) -> list:
         return [i for i, b in enumerate(self.brushes) if b.klass == klass]

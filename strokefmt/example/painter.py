@@ -145,7 +145,7 @@ def paint(photo, library: Library, *, example=None, curves=None, labels=None,
     header = Header(columns=default_columns(("thinness", "layer")), width=w, height=h)
     names = []
     for b in library.brushes:
-        header.brushes.append(TableBrush(f"texture:{b.name}", {"path": f"{b.name}.png"}))
+        header.brushes.append(TableBrush(f"texture:{b.name}", {"path": f"{library.path_prefix}{b.name}.png"}))
         names.append(len(header.brushes) - 1)
     header.validate()
     by_class = {}

@@ -93,3 +93,21 @@ def _to_colourspace(rgb, colorspace):
         from skimage.color import rgb2lab
         return rgb2lab(rgb[None])[0]
     return rgb
+
+
+def background_from(header, image: np.ndarray, choice) -> tuple:
+    """The background wash for ``header``: the mean colour of ``image`` (``choice == 'image'``) or the sRGB
+    colour ``choice`` (r, g, b, a), in the header's colour space.
+
+    Rotoscoping recolours a grid of thin strokes by every frame; with the
+    frame's own mean under them, the gaps between strokes do not flash the
+    wash's white.
+    """
+    from ..colorspace import convert_colours
+
+    if choice == "image":
+        rgb, a = image[..., :3].reshape(-1, 3).astype(np.float64).mean(axis=0), 1.0
+    else:
+        rgb, a = np.array(choice[:3], np.float64), float(choice[3])
+    converted = convert_colours(rgb, "srgb", header.colorspace)[0]
+    return tuple(float(v) for v in np.round(converted, 6)) + (a,)

@@ -150,35 +150,54 @@ def _mutate(s, rng, w, h, scale=1.0):
 
 
 def grow(canvas: Canvas, options: RelaxOptions, rng, deadline: float | None, strokes=None, colours=None):
-    """Add strokes one at a time, primitive's way; returns (strokes, colours)."""
+    """Add strokes one at a time, primitive's way, until there are ``options.count``; returns (strokes, colours).
+
+    The count is always reached: a deadline shapes the effort per stroke
+    (fewer candidates and shorter climbs when the strokes so far took more
+    than their share of the time), it never cuts the painting short.
+    """
     strokes = [] if strokes is None else strokes
     colours = [] if colours is None else colours
-    w, h = canvas.w, canvas.h
+    effort = 1.0
     while len(strokes) < options.count:
-        if deadline is not None and time.perf_counter() > deadline and strokes:
+        started = time.perf_counter()
+        best, colour = _grow_one(canvas, options, rng, effort)
+        if best is None:
             break
-        best, best_gain, best_colour = None, -np.inf, None
-        for _ in range(options.climbs):
-            cands = [_random_stroke(rng, w, h) for _ in range(options.candidates)]
-            gains = [canvas.best_colour_and_gain(c)[1] for c in cands]
-            s = cands[int(np.argmax(gains))]
-            colour, gain = canvas.best_colour_and_gain(s)
-            failures = 0
-            while failures < options.age:
-                t = _mutate(s, rng, w, h)
-                c2, g2 = canvas.best_colour_and_gain(t)
-                if g2 > gain:
-                    s, colour, gain, failures = t, c2, g2, 0
-                else:
-                    failures += 1
-            if gain > best_gain:
-                best, best_gain, best_colour = s, gain, colour
-        if best_colour is None:
-            break
-        canvas.draw(best, best_colour)
+        canvas.draw(best, colour)
         strokes.append(best)
-        colours.append(best_colour)
+        colours.append(colour)
+        if deadline is not None:
+            share = (deadline - time.perf_counter()) / max(1, options.count - len(strokes))
+            took = time.perf_counter() - started
+            effort = float(np.clip(effort * np.sqrt(max(share, 0.0) / max(took, 1e-6)), 0.02, 1.0))
     return strokes, colours
+
+
+def _grow_one(canvas: Canvas, options: RelaxOptions, rng, effort: float):
+    """The best stroke of ``climbs`` hill climbs from random candidates, with its colour; ``effort`` in
+    (0, 1] scales the candidates, climbs and age down."""
+    w, h = canvas.w, canvas.h
+    candidates = max(4, int(options.candidates * effort))
+    climbs = max(1, int(round(options.climbs * effort)))
+    age = max(4, int(options.age * effort))
+    best, best_gain, best_colour = None, -np.inf, None
+    for _ in range(climbs):
+        cands = [_random_stroke(rng, w, h) for _ in range(candidates)]
+        gains = [canvas.best_colour_and_gain(c)[1] for c in cands]
+        s = cands[int(np.argmax(gains))]
+        colour, gain = canvas.best_colour_and_gain(s)
+        failures = 0
+        while failures < age:
+            t = _mutate(s, rng, w, h)
+            c2, g2 = canvas.best_colour_and_gain(t)
+            if g2 > gain:
+                s, colour, gain, failures = t, c2, g2, 0
+            else:
+                failures += 1
+        if gain > best_gain:
+            best, best_gain, best_colour = s, gain, colour
+    return best, best_colour
 
 
 def relax(canvas: Canvas, strokes, colours, options: RelaxOptions, rng, deadline: float | None,
@@ -278,8 +297,8 @@ def approximate(target: np.ndarray, options: RelaxOptions = RelaxOptions(), star
     target : array
     options : RelaxOptions
     start : Painting, optional
-        Relax this painting instead of growing one (its rect strokes; others
-        are treated as rects too).
+        Relax this painting instead of growing one: its brushes, count and
+        columns are kept (strokefmt.paint.relax_given).
     history : list, optional
         Gets the working RMSE after every accepted relaxation step.
 
@@ -299,23 +318,13 @@ def approximate(target: np.ndarray, options: RelaxOptions = RelaxOptions(), star
     rng = np.random.default_rng(o.seed)
     t0 = time.perf_counter()
     deadline = t0 + o.seconds if o.seconds is not None else None
-    strokes, colours = [], []
     if start is not None:
-        s = start.strokes
-        sx = small.shape[1] / start.header.width
-        sy = small.shape[0] / start.header.height
-        thin = s["thinness"] if "thinness" in s.dtype.names else np.full(len(s), 0.8)
-        ratio = np.sqrt((1 - thin) / (1 + thin))
-        for k in range(len(s)):
-            length = float(s["size"][k]) * np.sqrt(sx * sy)
-            strokes.append(np.array([s["x"][k] * sx, s["y"][k] * sy, length, length * ratio[k], s["direction"][k]],
-                                    np.float64))
-            colours.append(srgb_to_linear(np.array([s["r"][k], s["g"][k], s["b"][k]])).astype(np.float64))
-        for st, c in zip(strokes, colours):
-            canvas.draw(st, c)
-    else:
-        grow_deadline = t0 + o.seconds * o.growth_share if o.seconds is not None else None
-        strokes, colours = grow(canvas, o, rng, grow_deadline)
+        from .relax_given import relax_given
+        target_small = np.clip(_downsample(img, scale), 0, 1)
+        return relax_given(target_small, start, iterations=o.iterations, deadline=deadline, rng=rng,
+                           history=history)
+    grow_deadline = t0 + o.seconds * o.growth_share if o.seconds is not None else None
+    strokes, colours = grow(canvas, o, rng, grow_deadline)
     relax(canvas, strokes, colours, o, rng, deadline, o.iterations, history)
     return _to_painting(strokes, colours, W, H, small.shape[1] / W, o.alpha, canvas.background)
 

@@ -104,8 +104,10 @@ def paint(image: np.ndarray, options: SampleOptions = SampleOptions(), *, focus=
     spiced = spice.push_edges(img, o.push_radius, o.push)
     spiced = spice.saturate(spiced, o.saturation)
     spiced = spice.add_noise(spiced, o.noise, rng)
+    palette = None
     if o.palette:
-        spiced = spice.quantize(spiced, o.palette, rng)
+        palette = spice.find_palette(spiced, o.palette, rng)
+        spiced = spice.to_palette(spiced.reshape(-1, 3), palette).reshape(spiced.shape)
 
     spacing, size, blur = stroke_geometry(w, h, o)
 
@@ -140,6 +142,8 @@ def paint(image: np.ndarray, options: SampleOptions = SampleOptions(), *, focus=
     strokes = np.zeros(len(xs), header.dtype)
     strokes["x"], strokes["y"] = xs, ys
     colour = _area_colour(spiced, xs, ys, sizes) if o.area_colour else _sample_rgb(spiced, xs, ys)
+    if palette is not None:
+        colour = spice.to_palette(colour, palette)
     strokes["r"], strokes["g"], strokes["b"] = colour.T
     strokes["a"] = 1.0
     strokes["size"] = sizes

@@ -55,11 +55,28 @@ def quantize(img: np.ndarray, colours: int, rng) -> np.ndarray:
     Impressionists' palettes held fewer than twelve colours; noise added
     before quantizing hides the contours between them.
     """
-    from scipy.cluster.vq import kmeans2, vq
+    palette = find_palette(img, colours, rng)
+    return to_palette(img.reshape(-1, 3), palette).reshape(img.shape)
+
+
+def find_palette(img: np.ndarray, colours: int, rng) -> np.ndarray:
+    """The ``colours`` (at most) colours of the image's palette, float32 (k, 3): k-means on a sample of pixels."""
+    from scipy.cluster.vq import kmeans2
 
     pixels = img.reshape(-1, 3).astype(np.float64)
     sample = pixels[rng.choice(len(pixels), size=min(len(pixels), 20000), replace=False)]
     k = min(colours, len(np.unique(sample, axis=0)))
     centroids, _ = kmeans2(sample, k, minit="++", seed=rng)
-    codes, _ = vq(pixels, centroids)
-    return centroids[codes].reshape(img.shape).astype(np.float32)
+    return centroids.astype(np.float32)
+
+
+def to_palette(colours: np.ndarray, palette: np.ndarray) -> np.ndarray:
+    """Each colour (n, 3) replaced by the nearest colour of ``palette`` (k, 3), as float32.
+
+    A palette painting uses the palette: strokes sampled between two palette
+    areas, or averaged over a disc, would otherwise mix new colours.
+    """
+    from scipy.cluster.vq import vq
+
+    codes, _ = vq(np.asarray(colours, np.float64), palette.astype(np.float64))
+    return palette[codes]

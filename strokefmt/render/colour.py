@@ -50,14 +50,6 @@ def background_colour(header, override=None, *, blend: str = "linear") -> np.nda
 
 
 def lab_to_srgb(lab: np.ndarray) -> np.ndarray:
-    """CIE L*a*b* (D65) to sRGB-encoded values, clipped to [0, 1]."""
-    lab = np.asarray(lab, np.float64)
-    fy = (lab[:, 0] + 16.0) / 116.0
-    fx = fy + lab[:, 1] / 500.0
-    fz = fy - lab[:, 2] / 200.0
-    def finv(t):
-        return np.where(t > 6 / 29, t ** 3, 3 * (6 / 29) ** 2 * (t - 4 / 29))
-    xyz = np.stack([0.95047 * finv(fx), finv(fy), 1.08883 * finv(fz)], axis=1)
-    m = np.array([[3.2404542, -1.5371385, -0.4985314], [-0.9692660, 1.8760108, 0.0415560],
-                  [0.0556434, -0.2040259, 1.0572252]])
-    return linear_to_srgb(np.clip(xyz @ m.T, 0, 1))
+    """CIE L*a*b* (D65) to sRGB-encoded values, clipped to [0, 1] (strokefmt.colorspace holds the conversion)."""
+    from ..colorspace import lab_to_linear
+    return linear_to_srgb(np.clip(lab_to_linear(lab), 0, 1))

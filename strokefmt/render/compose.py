@@ -28,6 +28,23 @@ def paper_box(name: str, dpi: float):
     return int(round(w_mm / 25.4 * dpi)), int(round(h_mm / 25.4 * dpi))
 
 
+#: Canvas units per inch, for the physical units.
+UNITS_PER_INCH = {"mm": 25.4, "cm": 2.54, "in": 1.0, "pt": 72.0}
+
+
+def print_resolution(header, pixel_width: int, dpi: float, *, dpi_asked: bool) -> float | None:
+    """Dots per inch to record in a render of ``pixel_width`` pixels, or None when nothing says.
+
+    A physical canvas (mm, cm, in, pt) prints at its own size, so its
+    resolution is the pixels over its width in inches, whatever size was
+    asked for; otherwise the ``dpi`` the user gave (--dpi, --paper).
+    """
+    per_inch = UNITS_PER_INCH.get(header.units)
+    if per_inch is not None:
+        return pixel_width / (header.width / per_inch)
+    return dpi if dpi_asked else None
+
+
 def output_size(header, *, width=None, height=None, scale=None, dpi: float = 150.0, fit=None):
     """Pixel size of a render: the canvas's aspect at the requested size.
 

@@ -25,7 +25,17 @@ DEFAULT_THINNESS = 0.8
 #: Width of the ``line`` brush, as a fraction of its length (at least one pixel).
 LINE_WIDTH = 1 / 12
 POLYGON_SIDES = 6
+#: More sides than this draw a circle anyway; a limit keeps one header line from costing gigabytes.
+MAX_POLYGON_SIDES = 256
 POINTS_PER_STROKE = 9
+
+
+def polygon_sides(name: str, params: dict) -> int:
+    """The ``sides`` parameter of a brush-table entry, checked: an integer in 3 .. MAX_POLYGON_SIDES."""
+    sides = params.get("sides", POLYGON_SIDES)
+    if isinstance(sides, bool) or not isinstance(sides, int) or not 3 <= sides <= MAX_POLYGON_SIDES:
+        raise StrokeError("value", f"brush {name!r}: sides {sides!r} is not an integer in 3..{MAX_POLYGON_SIDES}")
+    return sides
 
 
 def brush_kinds(header, override: str | None = None):
@@ -41,9 +51,14 @@ def brush_kinds(header, override: str | None = None):
     out = []
     for name, p in zip(names, params):
         if name.startswith("texture:"):
-            out.append((TEXTURE, name[len("texture:"):], p.get("path")))
+            path, ink = p.get("path"), p.get("ink")
+            if path is not None and not isinstance(path, str):
+                raise StrokeError("value", f"brush {name!r}: path {path!r} is not a string")
+            if ink is not None and ink not in ("auto", "light", "dark"):
+                raise StrokeError("value", f"brush {name!r}: ink {ink!r} is not one of auto, light, dark")
+            out.append((TEXTURE, name[len("texture:"):], path, ink))
         elif name in KINDS:
-            out.append((KINDS[name], int(p.get("sides", POLYGON_SIDES)), None))
+            out.append((KINDS[name], polygon_sides(name, p), None))
         else:
             raise StrokeError("shape", f"unknown brush {name!r}: strokes-render draws "
                                        f"{', '.join(KINDS)} and texture:NAME")

@@ -147,10 +147,13 @@ class ImageWriter(CommitOnSuccess):
         How the pixels were blended (decides their encoding, see encode_pixels).
     depth : str, optional
         '8', '16', 'half' or 'float'; default per format.
+    dpi : float, optional
+        Resolution recorded in the file (TIFF, PNG pHYs, JPEG JFIF density), so a print
+        shop prints it at its size; none is recorded when not given.
     """
 
     def __init__(self, path: str, width: int, height: int, *, blend: str = "linear", depth: str | None = None,
-                 alpha: bool = True):
+                 alpha: bool = True, dpi: float | None = None):
         import OpenImageIO as oiio
 
         self.path = path
@@ -174,6 +177,10 @@ class ImageWriter(CommitOnSuccess):
             spec.attribute("oiio:UnassociatedAlpha", 0)
         if ext in (".jpg", ".jpeg"):
             spec.attribute("Compression", "jpeg:92")
+        if dpi is not None:
+            spec.attribute("XResolution", float(dpi))
+            spec.attribute("YResolution", float(dpi))
+            spec.attribute("ResolutionUnit", "in")
         self.out = oiio.ImageOutput.create(self.tmp)
         if self.out is None or not self.out.open(self.tmp, spec):
             self.discard()

@@ -76,7 +76,7 @@ def painting_to_svg(painting, width: int, height: int, *, brush=None, background
         from .textures import Textures
         textures = Textures(kinds, folders=brush_folders, blend="srgb")
         out.write("<defs>\n")
-        for index, (kind, name, _) in enumerate(kinds):
+        for index, (kind, name, *_) in enumerate(kinds):
             if kind == TEXTURE:
                 img = textures.images[name]
                 alpha = img if img.ndim == 2 else img[..., 3]

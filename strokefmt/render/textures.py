@@ -4,7 +4,7 @@ A brush image is grey (its value is the brush's alpha) or RGBA (its colour
 multiplies the stroke's; its alpha is the brush's).  Built-in brushes are
 made by code, so ``texture:bristle`` works with no files; others are read
 from the brush table's ``path``, relative to the stroke file's folder or to
-a ``--brushes`` folder.
+a ``--brushes`` folder, and never from anywhere else (:func:`resolve_brush`).
 """
 
 from __future__ import annotations
@@ -55,36 +55,83 @@ def builtin_brush(name: str, size: int = 128) -> np.ndarray:
     return np.clip(envelope * streak * grain, 0, 1).astype(np.float32)
 
 
-class Textures:
-    """The brush images a painting's texture brushes use, loaded once."""
+#: Largest brush image a renderer decodes (pixels); a small file can claim a huge image.
+MAX_BRUSH_PIXELS = 4096 * 4096
+#: How a grey brush image is read: auto (by its border), light paint on dark, or dark paint on light.
+INKS = ("auto", "light", "dark")
 
-    def __init__(self, kinds, *, folders=(), blend: str = "linear"):
+
+def resolve_brush(name: str, path, folders) -> str | None:
+    """The file of texture brush ``name`` (brush-table ``path``) inside one of ``folders``, or None.
+
+    A stroke file is untrusted (spec 12, "Security"): its paths are looked
+    up inside the brush folders and nowhere else.  Absolute paths, ``..``
+    and paths that leave a folder through a symbolic link are refused,
+    and the current directory is never searched.
+
+    Raises
+    ------
+    StrokeError
+        'security' for a path that names a file outside the brush folders.
+    """
+    relative = []
+    if path:
+        relative.append(confined_relative(path, f"texture brush {name!r}"))
+    relative += [confined_relative(name + ext, f"texture brush {name!r}") for ext in (".png", ".tif", ".exr", ".jpg")]
+    for folder in folders:
+        root = os.path.realpath(folder)
+        for rel in relative:
+            candidate = os.path.realpath(os.path.join(root, rel))
+            if os.path.commonpath([root, candidate]) != root:
+                raise StrokeError("security", f"texture brush {name!r}: {rel!r} leads out of the brush folder "
+                                              f"{folder!r} (through a symbolic link)")
+            if os.path.isfile(candidate):
+                return candidate
+    return None
+
+
+def confined_relative(path, what: str) -> str:
+    """``path`` checked to be a relative path with ``/`` separators and no ``..``: returned normalised."""
+    if not isinstance(path, str) or not path or "\0" in path or "\\" in path:
+        raise StrokeError("security", f"{what}: path {path!r} is not a relative path with / separators")
+    if path.startswith("/") or os.path.isabs(path) or ".." in path.split("/"):
+        raise StrokeError("security", f"{what}: path {path!r} leaves the brush folders (absolute or with ..); "
+                                      "brush paths are relative to a --brushes folder or the stroke file's folder")
+    return os.path.normpath(path)
+
+
+class Textures:
+    """The brush images a painting's texture brushes use, loaded once.
+
+    ``kinds`` holds (kind, name, path, ink) per brush-table entry; ``ink``
+    overrides how a grey image is read (see :func:`read_brush`).
+    """
+
+    def __init__(self, kinds, *, folders=(), blend: str = "linear", ink: str | None = None):
         self.images = {}
         self.index = []
         self.atlas = None  # the images packed for the compiled kernel (stamp_texture), made on first use
-        for kind, name, path in kinds:
+        for entry in kinds:
+            kind, name, path = entry[:3]
             if not isinstance(name, str):
                 self.index.append(None)
                 continue
             if name not in self.images:
-                self.images[name] = self._load(name, path, folders, blend)
+                brush_ink = ink or (entry[3] if len(entry) > 3 else None) or "auto"
+                self.images[name] = self._load(name, path, folders, blend, brush_ink)
             self.index.append(name)
 
-    def _load(self, name, path, folders, blend):
-        candidates = []
-        if path:
-            candidates += [os.path.join(folder, path) for folder in folders] + [path]
-        for folder in folders:
-            for ext in (".png", ".tif", ".exr", ".jpg"):
-                candidates.append(os.path.join(folder, name + ext))
-        for candidate in candidates:
-            if os.path.isfile(candidate):
-                return read_brush(candidate, blend)
+    def _load(self, name, path, folders, blend, ink):
+        from ..cache import libraries_folder
+
+        found = resolve_brush(name, path, [*folders, libraries_folder()])
+        if found is not None:
+            return read_brush(found, blend, ink=ink)
         if name in BUILTIN:
             return builtin_brush(name)
         where = f" (looked for {path!r})" if path else ""
-        raise StrokeError("io", f"texture brush {name!r} not found{where}; built-in brushes are "
-                                f"{', '.join(BUILTIN)}; give a folder with --brushes")
+        raise StrokeError("io", f"texture brush {name!r} not found in the brush folders{where}; built-in brushes "
+                                f"are {', '.join(BUILTIN)}; give a folder with --brushes")
 
     def coverage(self, ps, i, x0, y0, x1, y1):
         """(coverage, tint or None) of textured stroke ``i`` over a pixel box."""
@@ -120,14 +167,47 @@ def bilinear(img, u, v):
     return out
 
 
-def read_brush(path: str, blend: str = "linear") -> np.ndarray:
-    """A brush image: (h, w) alpha for grey images, (h, w, 4) for RGB(A)."""
-    from .imageio import read_image
+def read_brush(path: str, blend: str = "linear", *, ink: str = "auto") -> np.ndarray:
+    """A brush image: (h, w) alpha for grey images, (h, w, 4) for RGB(A).
+
+    How a grey image is read (``ink``):
+
+    - with an alpha channel, the alpha is the brush and the grey is ignored
+      (the stroke's colour tints it);
+    - without one, ``light`` reads white as paint (a mask), ``dark`` reads
+      black as paint (a scan: dark paint on white paper), and ``auto``
+      decides by the border: an image whose outermost pixels are mostly
+      light (mean above 0.5) is a scan.
+
+    Raises
+    ------
+    StrokeError
+        'limit' for an image above :data:`MAX_BRUSH_PIXELS`, before decoding it.
+    """
+    from .imageio import image_size, read_image
+
+    if ink not in INKS:
+        raise StrokeError("usage", f"ink {ink!r}: use one of {', '.join(INKS)}")
+    w, h = image_size(path)
+    if w * h > MAX_BRUSH_PIXELS:
+        raise StrokeError("limit", f"brush image is {w} x {h}, more than the limit of {MAX_BRUSH_PIXELS} pixels",
+                          path)
     img = read_image(path)
-    if img.shape[2] in (1, 2):
-        return img[..., 0].astype(np.float32)
+    if img.shape[2] == 2:
+        return np.clip(img[..., 1], 0, 1).astype(np.float32)
+    if img.shape[2] == 1:
+        grey = np.clip(img[..., 0], 0, 1)
+        if ink == "dark" or (ink == "auto" and _border_mean(grey) > 0.5):
+            grey = 1.0 - grey
+        return grey.astype(np.float32)
     rgb = img[..., :3]
     if blend == "linear":
         rgb = srgb_to_linear(rgb)
     alpha = img[..., 3] if img.shape[2] == 4 else np.ones(img.shape[:2], np.float32)
     return np.dstack([rgb, alpha]).astype(np.float32)
+
+
+def _border_mean(grey: np.ndarray) -> float:
+    """Mean of the outermost rows and columns of an image."""
+    edge = np.concatenate([grey[0], grey[-1], grey[:, 0], grey[:, -1]])
+    return float(edge.mean())
