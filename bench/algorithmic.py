@@ -15,11 +15,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from strokefmt.analysis.classify import classify  # noqa: E402
-from strokefmt.analysis.connect import connect  # noqa: E402
-from strokefmt.analysis.painter import paint  # noqa: E402
-from strokefmt.analysis.segment import MAX_SEGMENTS, PIXELS_PER_SEGMENT, segment  # noqa: E402
-from strokefmt.analysis.vectorize import vectorize  # noqa: E402
+from strokefmt.methods.kasao.classify import classify  # noqa: E402
+from strokefmt.methods.kasao.connect import connect  # noqa: E402
+from strokefmt.methods.kasao.painter import paint  # noqa: E402
+from strokefmt.methods.kasao.segment import MAX_SEGMENTS, PIXELS_PER_SEGMENT, segment  # noqa: E402
+from strokefmt.imaging.moments import vectorize  # noqa: E402
 from strokefmt.render import render  # noqa: E402
 
 

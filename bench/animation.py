@@ -40,8 +40,8 @@ def matching():
 
     sys.path.insert(0, str(ROOT / "tests"))
     from conftest import make_painting
-    from strokefmt.match import features, match
-    from strokefmt.painting import Painting
+    from strokefmt.ops.match import features, match
+    from strokefmt.format.painting import Painting
 
     print("## Matching two paintings (strokes-lerp)")
     for n in (100_000, 1_000_000):
@@ -78,7 +78,7 @@ def make_video(path, frames, w=1920, h=1080):
 def video(tmp):
     import av
     from skimage.registration import optical_flow_ilk
-    from strokefmt.paint.coherent import _scaled
+    from strokefmt.methods.litwinowicz.coherent import _scaled
 
     print(f"## A painted video: {FRAMES} frames of 1080p ({FRAMES / 25:.0f} s at 25 fps)")
     src = tmp / "clip.mp4"

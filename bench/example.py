@@ -27,11 +27,11 @@ def main():
     from skimage import color, data, segmentation, transform
     from sklearn.cluster import MeanShift
 
-    from strokefmt.example import brushes, direction, segment
-    from strokefmt.example.fusion import Fusion
-    from strokefmt.example.painter import ExampleOptions, paint
+    from strokefmt.methods.guo import brushes, direction, segment
+    from strokefmt.methods.guo.fusion import Fusion
+    from strokefmt.methods.guo.painter import ExampleOptions, paint
     from strokefmt.render import render
-    from strokefmt.render.imageio import encode_pixels, load_image
+    from strokefmt.imaging.imageio import encode_pixels, load_image
 
     photo = transform.resize(data.astronaut() / 255, (1000, 1000), anti_aliasing=True).astype(np.float32)
     example = load_image(str(PAINTING), 10 ** 8)[..., :3] if PAINTING.exists() else \

@@ -31,7 +31,7 @@ def measure(cmd):
 def main():
     from skimage import data, transform
 
-    from strokefmt.render.imageio import write_image
+    from strokefmt.imaging.imageio import write_image
     with tempfile.TemporaryDirectory() as tmp:
         photo = Path(tmp) / "photo12.png"
         img = transform.resize(data.astronaut().astype(np.float32) / 255, (3000, 4000), order=1)

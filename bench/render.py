@@ -20,12 +20,12 @@ sys.path.insert(0, str(ROOT))
 BIN = Path(sys.executable).parent
 
 from strokefmt import encode  # noqa: E402
-from strokefmt.grid import grid  # noqa: E402
+from strokefmt.ops.grid import grid  # noqa: E402
 from strokefmt.render import render  # noqa: E402
 
 
 def rect_painting(n, w, h, seed=0):
-    from strokefmt.painting import Painting
+    from strokefmt.format.painting import Painting
     p = Painting.empty(w, h, n=n)
     rng = np.random.default_rng(seed)
     s = p.strokes

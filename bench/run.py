@@ -24,7 +24,7 @@ sys.path.insert(0, str(ROOT))
 BIN = Path(sys.executable).parent
 
 from strokefmt import Header, decode, encode  # noqa: E402
-from strokefmt.schema import default_columns  # noqa: E402
+from strokefmt.format.schema import default_columns  # noqa: E402
 
 N = int(os.environ.get("BENCH_STROKES", 1_000_000))
 

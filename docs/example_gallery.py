@@ -17,13 +17,13 @@ STARRY = HERE.parent.parent / "shared" / "data" / "paintings" / "starry_night.jp
 
 
 def _save(path, rgb):
-    from strokefmt.render.imageio import write_image
+    from strokefmt.imaging.imageio import write_image
     rgb = np.asarray(rgb, np.float32)
     write_image(str(path), np.dstack([rgb, np.ones(rgb.shape[:2], np.float32)]), blend="srgb")
 
 
 def _read(path):
-    from strokefmt.render.imageio import read_image
+    from strokefmt.imaging.imageio import read_image
     return read_image(str(path))[..., :3]
 
 
@@ -33,9 +33,9 @@ def _pseudo(labels, seed=0):
 
 def _field_image(angles, cell, shape, background):
     """A direction grid drawn as short lines over ``background``, by the suite's own renderer."""
-    from strokefmt.painting import Painting
+    from strokefmt.format.painting import Painting
     from strokefmt.render import render
-    from strokefmt.render.imageio import encode_pixels
+    from strokefmt.imaging.imageio import encode_pixels
     rows, cols = angles.shape
     p = Painting.empty(shape[1], shape[0], n=rows * cols)
     s = p.strokes
@@ -52,8 +52,8 @@ def _field_image(angles, cell, shape, background):
 
 def make(out: Path, env) -> list[str]:
     from skimage import data, transform
-    from strokefmt.example import brushes, direction, segment
-    from strokefmt.render.imageio import load_image
+    from strokefmt.methods.guo import brushes, direction, segment
+    from strokefmt.imaging.imageio import load_image
 
     if not STARRY.exists():
         return []
@@ -186,7 +186,7 @@ def make(out: Path, env) -> list[str]:
 def shipwreck_small(tmp, path):
     """The example scaled to the coffee photo's height (400 pixels)."""
     from skimage import transform
-    from strokefmt.render.imageio import load_image
+    from strokefmt.imaging.imageio import load_image
     img = load_image(str(path), 10 ** 8)[..., :3]
     small = transform.resize(img, (400, round(img.shape[1] * 400 / img.shape[0])), anti_aliasing=True)
     _save(tmp / "ship-small.png", small)

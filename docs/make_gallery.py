@@ -64,7 +64,7 @@ def write_astronaut(path: Path, size: int) -> None:
     import numpy as np
     from skimage import data, transform
 
-    from strokefmt.render.imageio import write_image
+    from strokefmt.imaging.imageio import write_image
     img = transform.resize(data.astronaut() / 255, (size, size), anti_aliasing=True)
     write_image(str(path), np.dstack([img, np.ones((size, size))]).astype(np.float32), blend="srgb")
 

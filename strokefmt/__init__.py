@@ -9,13 +9,14 @@ The names below are imported on first use, so ``import strokefmt`` costs
 nothing until something is used (tools in a pipeline start every time).
 """
 
-from ._version import __version__
+from strokefmt._version import __version__
 
 _EXPORTS = {
-    "StrokeError": "errors", "Header": "schema", "Brush": "schema",
-    "STANDARD_COLUMNS": "schema", "STANDARD_BRUSHES": "schema", "CORE_COLUMNS": "schema",
-    "StrokeReader": "stream", "StrokeWriter": "stream", "encode": "stream", "decode": "stream",
-    "Painting": "painting", "read_painting": "painting", "write_painting": "painting",
+    "StrokeError": "format.errors", "Header": "format.schema", "Brush": "format.schema",
+    "STANDARD_COLUMNS": "format.schema", "STANDARD_BRUSHES": "format.schema", "CORE_COLUMNS": "format.schema",
+    "StrokeReader": "format.stream", "StrokeWriter": "format.stream", "encode": "format.stream",
+    "decode": "format.stream",
+    "Painting": "format.painting", "read_painting": "format.painting", "write_painting": "format.painting",
 }
 
 __all__ = ["__version__", *_EXPORTS]

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from strokefmt import Header, Painting
-from strokefmt.schema import default_columns
+from strokefmt.format.schema import default_columns
 
 ROOT = Path(__file__).resolve().parents[1]
 

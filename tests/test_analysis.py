@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from strokefmt.analysis.segment import segment
-from strokefmt.analysis.vectorize import vectorize
+from strokefmt.methods.kasao.segment import segment
+from strokefmt.imaging.moments import vectorize
 from strokefmt.render.partition import curvature
 from strokefmt.render.geometry import brush_kinds, to_pixels
 from strokefmt.render.colour import stroke_colours
@@ -70,9 +70,9 @@ def test_banana_parts_and_bend():
 def test_segmentation_and_faithful_rendering():
     from skimage import data
     from skimage.metrics import peak_signal_noise_ratio
-    from strokefmt.painting import Painting
+    from strokefmt.format.painting import Painting
     from strokefmt.render import render
-    from strokefmt.render.imageio import encode_pixels
+    from strokefmt.imaging.imageio import encode_pixels
     img = data.astronaut()[::2, ::2].astype(np.float32) / 255
     labels, lab = segment(img)
     assert labels.min() == 0 and len(np.unique(labels)) == labels.max() + 1
@@ -113,7 +113,7 @@ def synthetic_scene():
 
 
 def test_classification_by_merging():
-    from strokefmt.analysis.classify import CONTRAST, HOMOGENEOUS, ClassifyOptions, classify
+    from strokefmt.methods.kasao.classify import CONTRAST, HOMOGENEOUS, ClassifyOptions, classify
     img = synthetic_scene()
     labels, lab = segment(img, n_segments=400)
     header, rec = vectorize(labels, lab)
@@ -129,7 +129,7 @@ def test_classification_by_merging():
 
 
 def test_thin_segments_are_edges():
-    from strokefmt.analysis.classify import EDGE, classify
+    from strokefmt.methods.kasao.classify import EDGE, classify
     labels = np.zeros((60, 80), np.int64)
     labels[:, 40:] = 1
     labels[29:31, 5:75] = 2  # a thin segment: F > 0.95
@@ -143,8 +143,8 @@ def test_thin_segments_are_edges():
 
 
 def test_connection_conditions():
-    from strokefmt.analysis.classify import HOMOGENEOUS
-    from strokefmt.analysis.connect import connect
+    from strokefmt.methods.kasao.classify import HOMOGENEOUS
+    from strokefmt.methods.kasao.connect import connect
     # three horizontal bars side by side: 0 | 1 | 2, segment 1 turned a little counter-clockwise
     labels = np.zeros((20, 90), np.int64)
     labels[:, 30:60] = 1
@@ -163,7 +163,7 @@ def test_connection_conditions():
 
 def test_units_and_default_painting():
     from skimage import data
-    from strokefmt.analysis.painter import AlgorithmicOptions, paint as analyse
+    from strokefmt.methods.kasao.painter import AlgorithmicOptions, paint as analyse
     from strokefmt.render import render
     img = data.astronaut()[::2, ::2].astype(np.float32) / 255
     p = analyse(img, AlgorithmicOptions(units="all"))
@@ -188,8 +188,8 @@ def test_units_and_default_painting():
 
 
 def test_flow_and_duplicate():
-    from strokefmt.painting import Painting
-    from strokefmt.styles import duplicate, flow
+    from strokefmt.format.painting import Painting
+    from strokefmt.methods.kasao.styles import duplicate, flow
     p = Painting.empty(100, 100, n=3, extra_columns=("thinness",))
     s = p.strokes
     s["x"], s["y"] = [10, 20, 90], [10, 10, 90]
@@ -216,8 +216,8 @@ def test_flow_and_duplicate():
 def test_debug_rendering_by_class(tmp_path):
     from click.testing import CliRunner
     from strokefmt import encode
-    from strokefmt.analysis.painter import AlgorithmicOptions, paint as analyse
-    from strokefmt.render.imageio import read_image
+    from strokefmt.methods.kasao.painter import AlgorithmicOptions, paint as analyse
+    from strokefmt.imaging.imageio import read_image
     from strokefmt_tools.render import main as render_main
     img = synthetic_scene()
     p = analyse(img, AlgorithmicOptions(units="unconnected", segments=400))
@@ -245,7 +245,7 @@ def make_plain(tmp_path):
 
 def test_adaptive_condition_merges_a_gradient_sky():
     # Figure 7: with condition c1 a gradational sky merges into one area; with c2 alone it is cut early
-    from strokefmt.analysis.classify import ClassifyOptions, classify
+    from strokefmt.methods.kasao.classify import ClassifyOptions, classify
     h, w = 120, 240
     t = 0.3 * (np.mgrid[0:h, 0:w][1] / w) ** 2  # blue deepening slowly, then faster
     img = np.stack([0.75 - 0.6 * t, 0.85 - 0.5 * t, 1.0 - 0.2 * t], axis=-1).astype(np.float32)
@@ -265,7 +265,7 @@ def test_adaptive_condition_merges_a_gradient_sky():
 def test_algorithmic_bad_input(kind, tmp_path):
     from click.testing import CliRunner
     from strokefmt import decode
-    from strokefmt.render.imageio import write_image
+    from strokefmt.imaging.imageio import write_image
     from strokefmt_tools.img2strokes import main
     rng = np.random.default_rng(0)
     img = {"flat": np.full((40, 60, 4), 0.5), "tiny": np.full((2, 3, 4), 0.4),
@@ -296,9 +296,9 @@ def ring_scene():
 
 @pytest.mark.parametrize("min_fill, head_kept", [(0.8, True), (0.0, False)])
 def test_area_around_another_is_cut_so_it_does_not_swallow_it(min_fill, head_kept):
-    from strokefmt.analysis.painter import AlgorithmicOptions, paint
+    from strokefmt.methods.kasao.painter import AlgorithmicOptions, paint
     from strokefmt.render import render
-    from strokefmt.render.imageio import encode_pixels
+    from strokefmt.imaging.imageio import encode_pixels
     img, r = ring_scene()
     painting = paint(img, AlgorithmicOptions(segments=300, units="merged", min_fill=min_fill))
     out = encode_pixels(render(painting, 160, 160), "linear", "uint8")[..., :3]

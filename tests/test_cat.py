@@ -82,7 +82,7 @@ def test_stdin_twice_is_refused():
 
 
 def test_library_concatenate_and_with_column():
-    from strokefmt.combine import concatenate
+    from strokefmt.ops.combine import concatenate
     a, b = make_painting(3, seed=1), make_painting(2, seed=2, extra=("class",))
     c = concatenate([a, b])
     assert len(c) == 5 and c.header.names == [*a.header.names, "class"]

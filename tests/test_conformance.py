@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from strokefmt import StrokeError, decode, encode
-from strokefmt.stream import StrokeReader
+from strokefmt.format.stream import StrokeReader
 
 SUITE = Path(__file__).resolve().parents[1] / "spec" / "conformance"
 EXPECTED = json.loads((SUITE / "expected.json").read_text())

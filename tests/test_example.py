@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from strokefmt.example import fusion
-from strokefmt.example.segment import SegmentOptions, segment
+from strokefmt.methods.guo import fusion
+from strokefmt.methods.guo.segment import SegmentOptions, segment
 
 
 def test_fusion_keeps_y_cb_cr_in_range_for_every_input():
@@ -73,8 +73,8 @@ def test_mean_shift_then_merging_finds_the_regions():
 
 def test_render_fuse_option(tmp_path):
     from strokefmt import encode
-    from strokefmt.grid import grid
-    from strokefmt.render.imageio import read_image, write_image
+    from strokefmt.ops.grid import grid
+    from strokefmt.imaging.imageio import read_image, write_image
     from strokefmt_tools.render import main
     img, truth = blocks_image()
     photo, labels = tmp_path / "photo.png", tmp_path / "labels.png"
@@ -102,7 +102,7 @@ def test_render_fuse_option(tmp_path):
 @pytest.mark.parametrize("phi", [0, 30, 60, 90, 135])
 def test_compass_finds_the_orientation_of_stripes(phi):
     from skimage import color
-    from strokefmt.example.direction import compass
+    from strokefmt.methods.guo.direction import compass
     rows, xs = np.mgrid[0:96, 0:96]
     t = np.radians(phi)
     phase = (-np.sin(t) * xs - np.cos(t) * rows) / 12.0  # stripes along phi (degrees CCW as displayed)
@@ -115,8 +115,8 @@ def test_compass_finds_the_orientation_of_stripes(phi):
 
 
 def test_rbf_reproduces_the_key_tangents_and_is_smooth_between(tmp_path):
-    from strokefmt.example.curves import read_curves, sample_curves
-    from strokefmt.example.direction import rbf_field
+    from strokefmt.methods.guo.curves import read_curves, sample_curves
+    from strokefmt.methods.guo.direction import rbf_field
     path = tmp_path / "curves.txt"
     path.write_text("# a horizontal line above, a rising diagonal below\n0,10 100,10\n\n0,90 100,40  # up\n")
     points, angles = sample_curves(read_curves(str(path)), 5.0)
@@ -131,8 +131,8 @@ def test_rbf_reproduces_the_key_tangents_and_is_smooth_between(tmp_path):
 
 
 def test_curves_file_errors(tmp_path):
-    from strokefmt.errors import StrokeError
-    from strokefmt.example.curves import read_curves
+    from strokefmt.format.errors import StrokeError
+    from strokefmt.methods.guo.curves import read_curves
     bad = tmp_path / "bad.txt"
     bad.write_text("0,0 10,10\n5,5 x,3\n")
     with pytest.raises(StrokeError, match=r"line 2: 'x,3' is not a point x,y"):
@@ -150,7 +150,7 @@ def test_curves_file_errors(tmp_path):
 
 
 def test_direction_synthesis_copies_the_sample_structure():
-    from strokefmt.example.direction import idw, synthesize
+    from strokefmt.methods.guo.direction import idw, synthesize
     # a sample of rows alternating 0 and 90 degrees: the synthesized field alternates by rows too
     sample = np.zeros((6, 6))
     sample[1::2] = 90

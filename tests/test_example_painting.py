@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from strokefmt.example import brushes as lib
+from strokefmt.methods.guo import brushes as lib
 
 
 def stamped_painting(n=40, length=36, width=10, seed=0):
@@ -54,7 +54,7 @@ def test_extraction_recovers_the_stamped_brushes():
 
 
 def test_no_brush_marks_in_a_flat_painting(tmp_path):
-    from strokefmt.render.imageio import write_image
+    from strokefmt.imaging.imageio import write_image
     from strokefmt_tools.brushes import main
     flat = tmp_path / "flat.png"
     write_image(str(flat), np.full((60, 80, 4), 0.5, np.float32), blend="srgb")
@@ -121,7 +121,7 @@ def test_gimp_brushes(tmp_path):
 @pytest.fixture(scope="module")
 def photo(tmp_path_factory):
     from skimage import data, transform
-    from strokefmt.render.imageio import write_image
+    from strokefmt.imaging.imageio import write_image
     d = tmp_path_factory.mktemp("photo")
     img = transform.resize(data.coffee() / 255, (60, 90), anti_aliasing=True)
     write_image(str(d / "coffee.png"), np.dstack([img, np.ones(img.shape[:2])]).astype(np.float32), blend="srgb")
@@ -226,8 +226,8 @@ def test_each_layer_its_own_field_density_brushes_and_colours(photo, tmp_path):
 
 def test_strokes_field_tool(tmp_path):
     from strokefmt import decode, encode
-    from strokefmt.grid import grid
-    from strokefmt.render.imageio import write_image
+    from strokefmt.ops.grid import grid
+    from strokefmt.imaging.imageio import write_image
     from strokefmt_tools.field import main
     p = grid(200, 100, spacing=10, shape="rect")
     (tmp_path / "g.strokes").write_bytes(encode(p.header, p.strokes))
@@ -261,7 +261,7 @@ def test_strokes_field_tool(tmp_path):
 # painting's own brushes, cut once and cached, and strokes-render finds them with no --brushes.
 def test_example_alone_paints_with_its_own_cached_library(photo, tmp_path, monkeypatch):
     from strokefmt import decode
-    from strokefmt.cache import libraries_folder
+    from strokefmt.format.cache import libraries_folder
     from strokefmt_tools.img2strokes import main
     from strokefmt_tools.render import main as render_main
     monkeypatch.setenv("STROKEFMT_CACHE", str(tmp_path / "cache"))

@@ -7,7 +7,7 @@ import time
 import numpy as np
 
 from conftest import ROOT
-from strokefmt.render.imageio import read_image, write_image
+from strokefmt.imaging.imageio import read_image, write_image
 
 
 def frame(path, shift):

@@ -5,7 +5,7 @@ import pytest
 
 from conftest import make_painting
 from strokefmt import StrokeError
-from strokefmt.expr import Environment, Expression, Generators, parse_assignment
+from strokefmt.ops.expr import Environment, Expression, Generators, parse_assignment
 
 
 def evaluate(text, painting, offset=0):

@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 
 from conftest import make_painting
 from strokefmt import Header, StrokeError, StrokeReader, StrokeWriter, decode, encode
-from strokefmt.schema import default_columns
-from strokefmt.text import float32_precisions, parse_numbers
+from strokefmt.format.schema import default_columns
+from strokefmt.format.text import float32_precisions, parse_numbers
 
 
 def test_binary_text_binary_is_byte_identical(painting):

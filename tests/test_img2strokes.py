@@ -5,10 +5,10 @@ import pytest
 from click.testing import CliRunner
 
 from strokefmt import decode
-from strokefmt.paint import spice
-from strokefmt.paint.sample import SampleOptions, paint
+from strokefmt.methods.haeberli import spice
+from strokefmt.methods.haeberli.sample import SampleOptions, paint
 from strokefmt.render import render
-from strokefmt.render.imageio import encode_pixels
+from strokefmt.imaging.imageio import encode_pixels
 from strokefmt_tools.img2strokes import main
 
 
@@ -136,7 +136,7 @@ def test_cli_bad_images(tmp_path):
 
 
 def test_img_spice_tool(tmp_path):
-    from strokefmt.render.imageio import read_image
+    from strokefmt.imaging.imageio import read_image
     from strokefmt_tools.spice import main as spice_main
     rng = np.random.default_rng(3)
     src = tmp_path / "in.png"

@@ -1,7 +1,7 @@
 """The package as a user installs it: a wheel built from the tree, in a venv of its own.
 
 Covers the blind spot of the editable install (which finds every module in the source tree whether or not the
-package lists it): a wheel that left out strokefmt.example failed `img2strokes --method example`,
+package lists it): a wheel that left out strokefmt.methods.guo failed `img2strokes --method example`,
 `strokes-brushes`, `strokes-field` and `strokes-render --fuse` with ModuleNotFoundError.  The wheel is installed
 without its dependencies into a fresh venv that sees the test venv's dependencies through a .pth line (a .pth
 line adds a folder to sys.path but runs none of that folder's .pth files, so the test venv's editable strokefmt
@@ -87,7 +87,7 @@ def test_every_console_script_runs_from_the_wheel(installed, script):
 
 def test_every_method_and_the_example_tools_paint_from_the_wheel(installed):
     bin_dir, work, env = installed
-    from strokefmt.render.imageio import write_image
+    from strokefmt.imaging.imageio import write_image
 
     rng = np.random.default_rng(0)
     photo = np.dstack([np.kron(rng.random((8, 12, 3)), np.ones((8, 8, 1))), np.ones((64, 96))]).astype(np.float32)

@@ -6,7 +6,7 @@ from click.testing import CliRunner
 
 from conftest import make_painting
 from strokefmt import decode, encode
-from strokefmt.lerp import lerp
+from strokefmt.ops.lerp import lerp
 from strokefmt_tools.lerp import main
 
 
@@ -86,7 +86,7 @@ def test_errors(ab, tmp_path):
 
 def shuffled_copy(a, seed=3, jitter=0.5):
     """B: A's strokes in another order, each moved a little."""
-    from strokefmt.painting import Painting
+    from strokefmt.format.painting import Painting
     rng = np.random.default_rng(seed)
     perm = rng.permutation(len(a))
     s = a.strokes[perm].copy()
@@ -97,7 +97,7 @@ def shuffled_copy(a, seed=3, jitter=0.5):
 
 @pytest.mark.parametrize("n, method", [(500, "exact"), (20000, "bucket")])
 def test_assignment_finds_the_moved_strokes(n, method):
-    from strokefmt.match import match
+    from strokefmt.ops.match import match
     a = make_painting(n, seed=5, width=2000, height=1500)
     b, perm = shuffled_copy(a)
     m = match(a, b)
@@ -108,8 +108,8 @@ def test_assignment_finds_the_moved_strokes(n, method):
 
 
 def test_match_by_id_and_fading():
-    from strokefmt.lerp import Tween
-    from strokefmt.painting import Painting
+    from strokefmt.ops.lerp import Tween
+    from strokefmt.format.painting import Painting
     a = make_painting(50, seed=1, extra=("id",))
     a.strokes["id"] = np.arange(50) * 10
     keep = np.arange(50) % 5 != 0  # B loses every fifth stroke and gains two new ones
@@ -145,7 +145,7 @@ def test_different_counts_straight_paths_and_easing(tmp_path):
     pa, pb = tmp_path / "a.strokes", tmp_path / "b.strokes"
     pa.write_bytes(encode(a.header, a.strokes))
     pb.write_bytes(encode(b.header, b.strokes))
-    from strokefmt.match import match
+    from strokefmt.ops.match import match
     follow = int(match(a, b, "exact").ia[0])
     paths = {}
     for ease in ("linear", "smooth"):
@@ -177,8 +177,8 @@ def test_different_counts_straight_paths_and_easing(tmp_path):
     ("texture:dab", {"path": "dab.png"}, 300, 20, 340),
 ])
 def test_direction_turns_by_the_brush_symmetry(brush, params, a_dir, b_dir, halfway):
-    from strokefmt.painting import Painting
-    from strokefmt.schema import Brush, Header, default_columns
+    from strokefmt.format.painting import Painting
+    from strokefmt.format.schema import Brush, Header, default_columns
 
     header = Header(columns=default_columns(), width=10, height=10, brushes=[Brush(brush, params)])
     s = np.zeros(1, header.dtype)
@@ -191,8 +191,8 @@ def test_direction_turns_by_the_brush_symmetry(brush, params, a_dir, b_dir, half
 
 
 def test_round_brushes_do_not_turn_and_mixed_pairs_take_the_shaped_period():
-    from strokefmt.painting import Painting
-    from strokefmt.schema import Brush, Header, default_columns
+    from strokefmt.format.painting import Painting
+    from strokefmt.format.schema import Brush, Header, default_columns
 
     header = Header(columns=default_columns(), width=10, height=10, brushes=[Brush("circle"), Brush("rect")])
     a, b = np.zeros(2, header.dtype), np.zeros(2, header.dtype)

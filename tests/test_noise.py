@@ -6,7 +6,7 @@ from click.testing import CliRunner
 
 from conftest import make_painting
 from strokefmt import decode, encode
-from strokefmt.noise import NoiseAmounts, Noiser
+from strokefmt.ops.noise import NoiseAmounts, Noiser
 from strokefmt_tools.noise import main
 
 

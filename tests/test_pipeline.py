@@ -8,8 +8,8 @@ import time
 
 from conftest import make_painting, tool_path
 from strokefmt import decode, encode
-from strokefmt.noise import NoiseAmounts, Noiser
-from strokefmt.order import sort_strokes
+from strokefmt.ops.noise import NoiseAmounts, Noiser
+from strokefmt.ops.order import sort_strokes
 
 
 def pipeline(commands, data, env):

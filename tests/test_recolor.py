@@ -6,7 +6,7 @@ from click.testing import CliRunner
 
 from conftest import make_painting
 from strokefmt import decode, encode
-from strokefmt.render.imageio import write_image
+from strokefmt.imaging.imageio import write_image
 from strokefmt_tools.recolor import main
 
 

@@ -9,7 +9,7 @@ from click.testing import CliRunner
 from conftest import make_painting, tool_path
 from strokefmt import Brush, Painting, encode
 from strokefmt.render import output_size, render
-from strokefmt.render.imageio import read_image
+from strokefmt.imaging.imageio import read_image
 from strokefmt.render.partition import partition
 from strokefmt.render.geometry import to_pixels, brush_kinds
 from strokefmt.render.colour import stroke_colours
@@ -112,7 +112,7 @@ def test_equal_cones_are_dirichlet_domains():
 def test_linear_and_srgb_blending():
     p = one_stroke("rect", size=64, w=16, h=16, colour=(0, 0, 0, 0.5))
     p.strokes["size"] = 100
-    from strokefmt.render.imageio import encode_pixels
+    from strokefmt.imaging.imageio import encode_pixels
     lin = encode_pixels(render(p, 16, 16, blend="linear"), "linear", "uint8")
     srgb = encode_pixels(render(p, 16, 16, blend="srgb"), "srgb", "uint8")
     assert round(lin[8, 8, 0] * 255) == 188  # half the light of white, encoded as sRGB
@@ -321,7 +321,7 @@ def test_shade_column_writes_format_1_1():
 
 
 def test_ground_image_under_the_strokes(tmp_path):
-    from strokefmt.render.imageio import write_image
+    from strokefmt.imaging.imageio import write_image
     ground = np.zeros((10, 20, 4), np.float32)
     ground[:, :10] = (1, 0, 0, 1)  # left half red, right half transparent
     write_image(str(tmp_path / "ground.png"), ground, blend="srgb")

@@ -6,8 +6,8 @@ from click.testing import CliRunner
 
 from conftest import make_painting
 from strokefmt import decode, encode
-from strokefmt.colour import hue, luminance
-from strokefmt.order import hilbert_index
+from strokefmt.ops.colour import hue, luminance
+from strokefmt.ops.order import hilbert_index
 from strokefmt_tools.sort import main
 
 
@@ -80,7 +80,7 @@ def test_unknown_key():
 @pytest.mark.parametrize("dtype", [np.float32, np.float64, np.uint8, np.uint16, np.int32, np.int64])
 @pytest.mark.parametrize("reverse", [False, True])
 def test_stable_argsort_matches_numpy(dtype, reverse):
-    from strokefmt.order import stable_argsort
+    from strokefmt.ops.order import stable_argsort
     rng = np.random.default_rng(2)
     if np.dtype(dtype).kind == "f":
         key = np.round(rng.normal(0, 10, 5000), 1).astype(dtype)

@@ -4,11 +4,11 @@ import numpy as np
 
 from conftest import make_painting
 from strokefmt.render import render
-from strokefmt.schema import Brush
+from strokefmt.format.schema import Brush
 
 
 def test_compiled_textures_equal_numpy(tmp_path):
-    from strokefmt.render.imageio import write_image
+    from strokefmt.imaging.imageio import write_image
     rng = np.random.default_rng(0)
     rgba = np.dstack([rng.random((12, 40, 3)), np.clip(rng.random((12, 40)) * 1.5, 0, 1)]).astype(np.float32)
     write_image(str(tmp_path / "mark.png"), np.dstack([rgba[..., :3] * rgba[..., 3:], rgba[..., 3:]]), blend="srgb")

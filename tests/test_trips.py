@@ -9,10 +9,10 @@ from click.testing import CliRunner
 
 from conftest import make_painting
 from strokefmt import decode, encode
-from strokefmt.binary import canonical_chunk_strokes
-from strokefmt.painting import Painting
-from strokefmt.schema import Brush, Header, default_columns
-from strokefmt.stream import StrokeReader
+from strokefmt.format.binary import canonical_chunk_strokes
+from strokefmt.format.painting import Painting
+from strokefmt.format.schema import Brush, Header, default_columns
+from strokefmt.format.stream import StrokeReader
 
 
 def invoke(main, args, input=None):
@@ -68,7 +68,7 @@ def test_tools_that_pass_strokes_keep_canonical_chunks(big, tool, args):
 def test_writes_of_any_size_give_the_same_bytes():
     p = make_painting(70_000, seed=2)
     whole = encode(p.header, p.strokes)
-    from strokefmt.stream import StrokeWriter
+    from strokefmt.format.stream import StrokeWriter
     buf = io.BytesIO()
     with StrokeWriter(buf, p.header) as w:
         start = 0
@@ -100,7 +100,7 @@ def test_palette_painting_uses_only_the_palette(extra):
     ("0.25", (0.25, 0.25, 0.25, 1)),
 ])
 def test_colour_forms(text, rgba):
-    from strokefmt.colour_names import parse_colour
+    from strokefmt.format.colour_names import parse_colour
     assert parse_colour(text) == pytest.approx(rgba)
 
 
@@ -177,7 +177,7 @@ def test_prints_record_their_dpi(ext, tmp_path):
 ])
 def test_every_editor_appends_its_history(tool, args, tmp_path):
     import importlib
-    from strokefmt.render.imageio import write_image
+    from strokefmt.imaging.imageio import write_image
     main = importlib.import_module(f"strokefmt_tools.{tool}").main
     p = make_painting(40, extra=("thinness", "class"))
     p.header.history = ["made by a test"]
@@ -203,8 +203,8 @@ def test_every_editor_appends_its_history(tool, args, tmp_path):
 # -- 9. relaxation keeps what it is given -----------------------------------------------------------------------
 # Covers: painting handed to strokes-relax came back as rects at alpha 0.5, one stroke short.
 def test_relaxing_cones_keeps_cones_count_and_columns(tmp_path):
-    from strokefmt.grid import grid
-    from strokefmt.paint.relax import RelaxOptions, approximate
+    from strokefmt.ops.grid import grid
+    from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
     target = np.zeros((48, 64, 3))
     target[:, 32:] = (0.9, 0.2, 0.1)
     start = grid(64, 48, 8, jitter=1, seed=1, shape="cone", ids=True)
@@ -221,7 +221,7 @@ def test_relaxing_cones_keeps_cones_count_and_columns(tmp_path):
 
 
 def test_count_is_honoured_under_a_short_time_budget(tmp_path):
-    from strokefmt.paint.relax import RelaxOptions, approximate
+    from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
     rng = np.random.default_rng(0)
     target = np.kron(rng.random((4, 4, 3)), np.ones((16, 16, 1)))
     out = approximate(target, RelaxOptions(count=100, seconds=0.5, seed=0))
@@ -291,7 +291,7 @@ def test_cat_converts_colour_spaces_so_lab_and_srgb_combine(tmp_path):
     assert s[50:].tobytes() == rgb.strokes.tobytes()
     assert header.background[:3] == pytest.approx(lab2rgb(np.array([[50.0, 0, 0]]))[0], abs=2e-3)
     back = decode(invoke(main, ["--colorspace", "lab", "-"], input=result.stdout_bytes).stdout_bytes)[1]
-    from strokefmt.colorspace import lab_to_linear
+    from strokefmt.format.colorspace import lab_to_linear
     lab_in = np.stack([lab.strokes[c] for c in "rgb"], axis=1)
     in_gamut = ((lab_to_linear(lab_in) >= 0) & (lab_to_linear(lab_in) <= 1)).all(axis=1)
     assert in_gamut.sum() > 20  # out-of-gamut colours are clipped to sRGB on the way, as they must be
@@ -311,7 +311,7 @@ def test_info_shortens_a_long_brush_table():
 
 
 def test_recolor_takes_the_background_from_the_frame(tmp_path):
-    from strokefmt.render.imageio import write_image
+    from strokefmt.imaging.imageio import write_image
     from strokefmt_tools.recolor import main
     frame = np.zeros((10, 10, 4), np.float32)
     frame[..., 0], frame[..., 3] = 0.5, 1  # linear 0.5 red: sRGB 0.7354
@@ -341,7 +341,7 @@ def test_f64_values_are_written_like_f32_ones():
 
 
 def test_sequences_start_at_their_lowest_frame(tmp_path):
-    from strokefmt.sequence import frame_files
+    from strokefmt.format.sequence import frame_files
     for i in (3, 4, 5):
         (tmp_path / f"f-{i:02d}.strokes").write_bytes(b"")
     assert [p[-12:] for p in frame_files(str(tmp_path / "f-%02d.strokes"))] == \

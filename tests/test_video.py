@@ -137,7 +137,7 @@ def flaky(marker, fail_times):
 def test_farm_retries_then_names_the_failed_frame(tmp_path):
     import cloudpickle
     import sys
-    from strokefmt.errors import StrokeError
+    from strokefmt.format.errors import StrokeError
     from strokefmt.render.farm import Farm
     cloudpickle.register_pickle_by_value(sys.modules[__name__])
     with Farm(workers=2, retries=2) as farm:

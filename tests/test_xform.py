@@ -6,7 +6,7 @@ from click.testing import CliRunner
 
 from conftest import make_painting
 from strokefmt import decode, encode
-from strokefmt.xform import Transform, transform
+from strokefmt.ops.xform import Transform, transform
 from strokefmt_tools.xform import main
 
 

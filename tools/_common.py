@@ -17,7 +17,7 @@ import traceback
 import click
 
 from strokefmt._version import __version__
-from strokefmt.errors import StrokeError
+from strokefmt.format.errors import StrokeError
 
 #: Exit statuses (README, "Exit status").
 EXIT_OK, EXIT_DATA, EXIT_USAGE, EXIT_PIPE, EXIT_INTERRUPT = 0, 1, 2, 141, 130
@@ -122,7 +122,7 @@ def seed_option(func):
 # -- input and output ------------------------------------------------------------
 def open_reader(path: str):
     """A :class:`strokefmt.StrokeReader` on ``path`` (``-``: stdin)."""
-    from strokefmt.stream import StrokeReader, open_input
+    from strokefmt.format.stream import StrokeReader, open_input
 
     if path in (None, "-") and sys.stdin.isatty():
         raise StrokeError("usage", "no input: give a FILE or pipe a stroke stream in")
@@ -132,9 +132,9 @@ def open_reader(path: str):
 
 def read_whole(path: str):
     """Read a whole painting from ``path`` (``-``: stdin)."""
-    from strokefmt.painting import Painting
+    from strokefmt.format.painting import Painting
 
-    from strokefmt.stream import StrokeReader, open_input
+    from strokefmt.format.stream import StrokeReader, open_input
 
     if path in (None, "-") and sys.stdin.isatty():
         raise StrokeError("usage", "no input: give a FILE or pipe a stroke stream in")
@@ -162,7 +162,7 @@ class Output:
     """
 
     def __init__(self, path: str, *, binary: bool = True):
-        from strokefmt.atomic import AtomicOutput
+        from strokefmt.format.atomic import AtomicOutput
 
         self.path = path
         if path in (None, "-"):
@@ -199,7 +199,7 @@ class Output:
 
 def write_painting(painting, output: str, as_text: bool) -> None:
     """Write a whole painting to ``output`` (``-``: stdout)."""
-    from strokefmt.stream import StrokeWriter
+    from strokefmt.format.stream import StrokeWriter
 
     with Output(output, binary=not as_text) as f:
         with StrokeWriter(f, painting.header, text=as_text) as writer:
@@ -209,7 +209,7 @@ def write_painting(painting, output: str, as_text: bool) -> None:
 def stream_through(name: str, reader, header, transform, output: str, as_text: bool) -> None:
     """Write ``transform(chunk)`` for every chunk of ``reader`` under ``header``
     (with this command appended to its history): the body of a streaming tool."""
-    from strokefmt.stream import StrokeWriter
+    from strokefmt.format.stream import StrokeWriter
 
     header = header.copy()
     header.add_history(history_line(name))
@@ -221,7 +221,7 @@ def stream_through(name: str, reader, header, transform, output: str, as_text: b
 
 def colour_callback(ctx, param, value):
     """Click callback: a colour (CSS name, ``#rrggbb[aa]``, or 3-4 numbers in 0..1) to ``(r, g, b, a)``."""
-    from strokefmt.colour_names import parse_colour
+    from strokefmt.format.colour_names import parse_colour
 
     if value is None:
         return None

@@ -22,13 +22,13 @@ def _farm(farm):
 
 def render_frames(input, output, *, sequence, start, fps, farm, depth, size, debug, options, max_pixels):
     """Render a frame pattern (or one painting) to a video or an image pattern."""
-    from strokefmt.errors import StrokeError
+    from strokefmt.format.errors import StrokeError
     from strokefmt.render import output_size
     from strokefmt.render.farm import render_window
-    from strokefmt.render.imageio import ImageWriter
+    from strokefmt.imaging.imageio import ImageWriter
     from strokefmt.render.video import VideoWriter, frame_rgb8, is_video
-    from strokefmt.sequence import frame_files, is_pattern, output_names
-    from strokefmt.stream import encode
+    from strokefmt.format.sequence import frame_files, is_pattern, output_names
+    from strokefmt.format.stream import encode
 
     files = frame_files(input, start) if sequence else [input]
     video = is_video(output)
@@ -81,7 +81,7 @@ def render_frames(input, output, *, sequence, start, fps, farm, depth, size, deb
 
 def sequence_fps(header, name) -> float:
     """The frame rate a sequence carries in its first frame's meta (``fps``), else 25."""
-    from strokefmt.errors import StrokeError
+    from strokefmt.format.errors import StrokeError
 
     fps = header.meta.get("fps", 25.0)
     if isinstance(fps, bool) or not isinstance(fps, (int, float)) or not 0 < fps <= 1000:
@@ -99,7 +99,7 @@ def _progress(items, label):
 def _read(path, debug):
     painting = read_whole(path)
     if debug == "class":
-        from strokefmt.analysis.debug import classes_as_colours
+        from strokefmt.methods.kasao.debug import classes_as_colours
         painting = classes_as_colours(painting)
     return painting
 
@@ -107,8 +107,8 @@ def _read(path, debug):
 def render_bands_on_farm(painting, output, full_w, full_h, window, farm, *, band_rows, depth, options):
     """One image in row bands on a Dask cluster, written in order as they come back."""
     from strokefmt.render.farm import render_window
-    from strokefmt.render.imageio import ImageWriter
-    from strokefmt.stream import encode
+    from strokefmt.imaging.imageio import ImageWriter
+    from strokefmt.format.stream import encode
 
     x0, y0, w, h = window
     with _farm(farm) as f:

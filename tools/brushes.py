@@ -36,8 +36,8 @@ def main(painting, output, builtin, gimp_files, list_folder, per_class, max_clas
     of the painting it comes from.  A library is a folder of PNGs with an
     index.json; img2strokes --method example paints with it and
     strokes-render finds its brushes with --brushes DIR."""
-    from strokefmt.errors import StrokeError
-    from strokefmt.example import brushes as lib
+    from strokefmt.format.errors import StrokeError
+    from strokefmt.methods.guo import brushes as lib
 
     modes = sum([painting is not None, builtin, bool(gimp_files), list_folder is not None])
     if modes != 1:
@@ -65,11 +65,11 @@ def main(painting, output, builtin, gimp_files, list_folder, per_class, max_clas
             classes.append({**one.classes[0], "id": k})
         library = lib.Library(found, classes)
     else:
-        from strokefmt.render.imageio import load_image
+        from strokefmt.imaging.imageio import load_image
         img = load_image(painting, 100_000_000)[..., :3]
         classes = None
         if labels is not None:
-            from strokefmt.render.imageio import load_labels
+            from strokefmt.imaging.imageio import load_labels
             classes = load_labels(labels, 100_000_000, img.shape[:2])
         try:
             library = lib.extract(img, per_class=per_class, max_classes=max_classes, seed=seed, classes=classes)

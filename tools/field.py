@@ -33,8 +33,8 @@ def main(input, curves_path, example_path, rect, cell, seed, output, as_text):
     brush directions measured on a rectangle of an example painting."""
     import numpy as np
 
-    from strokefmt.errors import StrokeError
-    from strokefmt.example import direction as fields
+    from strokefmt.format.errors import StrokeError
+    from strokefmt.methods.guo import direction as fields
 
     if (curves_path is None) == (example_path is None):
         raise StrokeError("usage", "give --curves FILE or --example PAINTING")
@@ -42,14 +42,14 @@ def main(input, curves_path, example_path, rect, cell, seed, output, as_text):
     s, h = painting.strokes, painting.header
     xy = np.column_stack([s["x"], s["y"]]).astype(np.float64)
     if curves_path is not None:
-        from strokefmt.example.curves import check_inside, read_curves, sample_curves
+        from strokefmt.methods.guo.curves import check_inside, read_curves, sample_curves
         curves = read_curves(curves_path)
         check_inside(curves, h.width, h.height, curves_path)
         points, angles = sample_curves(curves, max(float(np.hypot(h.width, h.height)) / 200, 1e-6))
         s["direction"] = fields.rbf_field(points, angles, xy)
     else:
         from skimage import color
-        from strokefmt.render.imageio import load_image
+        from strokefmt.imaging.imageio import load_image
         img = load_image(example_path, 400_000_000)[..., :3]
         eh, ew = img.shape[:2]
         if rect is None:

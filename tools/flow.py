@@ -25,8 +25,8 @@ def main(input, where, iterations, neighbours, max_thinness, carry_thinness, out
     """Carry directions and thinness from the thinnest (most conspicuous)
     strokes to their neighbours, iteration after iteration: Van Gogh's
     swirling strokes (Kasao and Miyata 4.4.1)."""
-    from strokefmt.select import Selector
-    from strokefmt.styles import flow
+    from strokefmt.ops.select import Selector
+    from strokefmt.methods.kasao.styles import flow
 
     painting = read_whole(input)
     mask = Selector(painting.header, where).mask(painting.strokes)

@@ -40,7 +40,7 @@ def main(canvas, units, spacing, jitter, size, color, direction, shape, ids, see
     This is where rotoscoping starts (Haeberli): a grid, noise on positions
     (strokes-noise), then colours from a frame (strokes-recolor).
     """
-    from strokefmt.grid import grid
+    from strokefmt.ops.grid import grid
 
     painting = grid(canvas[0], canvas[1], spacing, jitter=jitter, seed=seed, size=size, color=color,
                     direction=direction, shape=shape, units=units, ids=ids)

@@ -102,7 +102,7 @@ def main(image, method, example_path, library, curves_path, labels_path, ground_
     The canvas is the image's size in pixels, so strokes-render gives back
     the image's size by default and any other size on request.
     """
-    from strokefmt.paint.sample import SampleOptions, paint
+    from strokefmt.methods.haeberli.sample import SampleOptions, paint
 
     pixels = _load(image, max_pixels)
     if method == "example":
@@ -113,8 +113,8 @@ def main(image, method, example_path, library, curves_path, labels_path, ground_
         write_painting(painting, output, as_text)
         return
     if method == "algorithmic":
-        from strokefmt.analysis.painter import AlgorithmicOptions
-        from strokefmt.analysis.painter import paint as analyse
+        from strokefmt.methods.kasao.painter import AlgorithmicOptions
+        from strokefmt.methods.kasao.painter import paint as analyse
         painting = analyse(pixels[..., :3], AlgorithmicOptions(segments=segments, compactness=compactness, ta=ta,
                                                                adaptive=adaptive, units=units,
                                                                min_fill=min_fill))
@@ -143,14 +143,14 @@ def _paint_example(pixels, example_path, library_dir, curves_path, labels_path, 
                    spacing, seed, max_pixels):
     import numpy as np
 
-    from strokefmt.example import brushes
-    from strokefmt.example.painter import ExampleOptions, Layer, paint
+    from strokefmt.methods.guo import brushes
+    from strokefmt.methods.guo.painter import ExampleOptions, Layer, paint
 
     example = _load(example_path, max_pixels)[..., :3] if example_path else None
     if library_dir:
         library = brushes.read_library(library_dir)
     elif example_path:
-        from strokefmt.example.library_cache import library_for_example
+        from strokefmt.methods.guo.library_cache import library_for_example
         library, prefix = library_for_example(example_path, example, seed)
         library.path_prefix = prefix
     else:
@@ -158,18 +158,18 @@ def _paint_example(pixels, example_path, library_dir, curves_path, labels_path, 
     h, w = pixels.shape[:2]
     curves = None
     if curves_path:
-        from strokefmt.example.curves import check_inside, read_curves
+        from strokefmt.methods.guo.curves import check_inside, read_curves
         curves = read_curves(curves_path)
         check_inside(curves, w, h, curves_path, slack=1.0, what="photo")
     labels = None
     if labels_path:
-        from strokefmt.render.imageio import load_labels
+        from strokefmt.imaging.imageio import load_labels
         labels = load_labels(labels_path, max_pixels, (h, w))
     painting, ground, _ = paint(pixels[..., :3], library, example=example, curves=curves, labels=labels,
                                 options=ExampleOptions(layers=layers, spacing=spacing, seed=seed,
                                                        layer_settings=tuple(Layer.parse(t) for t in layer_specs)))
     if ground_out:
-        from strokefmt.render.imageio import write_image
+        from strokefmt.imaging.imageio import write_image
         write_image(ground_out, np.dstack([ground, np.ones(ground.shape[:2])]).astype(np.float32), blend="srgb")
     return painting
 
@@ -180,5 +180,5 @@ def _load(path, max_pixels):
         import numpy as np
         from skimage import data
         return data.astronaut().astype(np.float32) / 255.0
-    from strokefmt.render.imageio import load_image
+    from strokefmt.imaging.imageio import load_image
     return load_image(path, max_pixels)

@@ -25,7 +25,7 @@ def main(input, as_json, validate):
 
     The whole stream is read and checked; a problem anywhere is an error.
     """
-    from strokefmt.stats import ColumnStats
+    from strokefmt.ops.stats import ColumnStats
 
     reader = open_reader(input)
     stats = ColumnStats(reader.header)

@@ -43,9 +43,9 @@ def main(a, b, t, frames, t0, t1, ease, method, output, as_text):
     exactly.  The paintings need the same canvas (see strokes-xform).  '-'
     reads one of them from stdin.
     """
-    from strokefmt.errors import StrokeError
-    from strokefmt.lerp import Tween, frame_times
-    from strokefmt.stream import StrokeWriter
+    from strokefmt.format.errors import StrokeError
+    from strokefmt.ops.lerp import Tween, frame_times
+    from strokefmt.format.stream import StrokeWriter
 
     if (t is None) == (frames is None):
         raise click.UsageError("give exactly one of --t T or --frames N")

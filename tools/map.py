@@ -30,7 +30,7 @@ def main(args, where, seed, output, as_text):
     assignment, is the input FILE (stdin by default).  The expression
     language is strokes-select's.
     """
-    from strokefmt.select import Mapper
+    from strokefmt.ops.select import Mapper
 
     args = list(args)
     path = "-"

@@ -30,7 +30,7 @@ def main(input, position, color, alpha, size, direction, distribution, seed, out
     Works as a stream, in constant memory.  The noise a stroke gets depends
     only on the seed and the stroke's place in the stream.
     """
-    from strokefmt.noise import NoiseAmounts, Noiser
+    from strokefmt.ops.noise import NoiseAmounts, Noiser
 
     reader = open_reader(input)
     noiser = Noiser(reader.header, NoiseAmounts(position, color, alpha, size, direction), seed=seed,

@@ -41,8 +41,8 @@ def main(image, input, colour, alpha, size_channel, size_range, direction, blur,
     grid of strokes this is rotoscoping (Haeberli): the same strokes,
     recoloured by every frame of a film.
     """
-    from strokefmt.paint.recolor import Recolorer
-    from strokefmt.render.imageio import load_image
+    from strokefmt.methods.haeberli.recolor import Recolorer
+    from strokefmt.imaging.imageio import load_image
 
     lo, hi = parse_pair(size_range, "--size-range")
     reader = open_reader(input)
@@ -51,7 +51,7 @@ def main(image, input, colour, alpha, size_channel, size_range, direction, blur,
                         direction=direction, alpha=alpha, blur=blur)
     header = reader.header
     if background != "keep":
-        from strokefmt.paint.recolor import background_from
+        from strokefmt.methods.haeberli.recolor import background_from
         header = header.copy()
         header.background = background_from(header, pixels, background)
     stream_through(NAME, reader, header, recolor, output, as_text)
@@ -61,7 +61,7 @@ def _background_choice(value: str):
     """``'keep'``, ``'image'`` or a colour tuple, as a usage error if none of them."""
     if value in ("keep", "image"):
         return value
-    from strokefmt.colour_names import parse_colour
+    from strokefmt.format.colour_names import parse_colour
     try:
         return parse_colour(value)
     except ValueError as exc:

@@ -39,9 +39,9 @@ def main(target, input, count, iterations, seconds, alpha, work_size, candidates
     With IN, that painting is relaxed instead.  Give --iterations or
     --seconds (or both: whichever ends first).
     """
-    from strokefmt.errors import StrokeError
-    from strokefmt.paint.relax import RelaxOptions, approximate
-    from strokefmt.render.imageio import load_image
+    from strokefmt.format.errors import StrokeError
+    from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
+    from strokefmt.imaging.imageio import load_image
 
     if iterations is None and seconds is None:
         raise StrokeError("usage", "give --iterations N or --seconds S")

@@ -12,27 +12,27 @@ NAME = "strokes-render"
 def _ground(path):
     if path is None:
         return None
-    from strokefmt.render.imageio import load_image
+    from strokefmt.imaging.imageio import load_image
     return load_image(path, 1_000_000_000)
 
 
 def _fused_writer(write_rows, painting, photo_path, labels_path, k, chroma, soften, options, full_w, full_h,
                   window):
-    """``write_rows`` behind the YCbCr fusion with a photo (strokefmt.example.fusion)."""
+    """``write_rows`` behind the YCbCr fusion with a photo (strokefmt.methods.guo.fusion)."""
     import numpy as np
 
-    from strokefmt.errors import StrokeError
-    from strokefmt.example.fusion import Fusion
+    from strokefmt.format.errors import StrokeError
+    from strokefmt.methods.guo.fusion import Fusion
     from strokefmt.render import render
     from strokefmt.render.colour import srgb_to_linear
-    from strokefmt.render.imageio import encode_pixels, load_image, load_labels
+    from strokefmt.imaging.imageio import encode_pixels, load_image, load_labels
 
     photo = load_image(photo_path, 200_000_000)[..., :3]
     ph, pw = photo.shape[:2]
     if labels_path is not None:
         labels = load_labels(labels_path, 200_000_000, (ph, pw))
     else:
-        from strokefmt.example.segment import mean_shift_clusters
+        from strokefmt.methods.guo.segment import mean_shift_clusters
         labels, _ = mean_shift_clusters(photo)
     blend = options["blend"]
     small = encode_pixels(render(painting, pw, ph, **options), blend, "uint8")[..., :3]
@@ -163,13 +163,13 @@ def main(input, output, width, height, scale, fit, paper, dpi, brush, background
     """
     import sys
 
-    from strokefmt.errors import StrokeError
+    from strokefmt.format.errors import StrokeError
     from strokefmt.render import output_size
     from strokefmt.render.compose import render_bands
-    from strokefmt.render.imageio import ImageWriter
+    from strokefmt.imaging.imageio import ImageWriter
 
     from strokefmt.render.video import is_video
-    from strokefmt.sequence import is_pattern
+    from strokefmt.format.sequence import is_pattern
 
     if scheduler is not None and workers is not None:
         raise StrokeError("usage", "give --workers N (a local cluster) or --scheduler ADDRESS, not both")
@@ -191,7 +191,7 @@ def main(input, output, width, height, scale, fit, paper, dpi, brush, background
                              max_pixels=max_pixels)
     painting = read_whole(input)
     if debug == "class":
-        from strokefmt.analysis.debug import classes_as_colours
+        from strokefmt.methods.kasao.debug import classes_as_colours
         painting = classes_as_colours(painting)
     full_w, full_h = output_size(painting.header, width=width, height=height, scale=scale, dpi=dpi, fit=fit)
     window = None

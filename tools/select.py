@@ -26,7 +26,7 @@ def main(expression, input, seed, output, as_text):
     (abs, sqrt, min, max, clip, where, sind, cosd, rand, ...); width, height
     and index name the canvas size and the stroke's place in the stream.
     """
-    from strokefmt.select import Selector
+    from strokefmt.ops.select import Selector
 
     reader = open_reader(input)
     select = Selector(reader.header, expression, seed=seed)

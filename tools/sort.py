@@ -25,7 +25,7 @@ def main(input, keys, reverse, output, as_text):
     The order of strokes is the order they are painted in: sorting by size
     with --reverse paints big strokes first and details over them.
     """
-    from strokefmt.order import sort_strokes
+    from strokefmt.ops.order import sort_strokes
 
     painting = read_whole(input)
     painting = sort_strokes(painting, [k.strip() for k in keys.split(",") if k.strip()], reverse=reverse)

@@ -29,9 +29,9 @@ def main(source, target, push, saturate, image_noise, palette, seed):
     """
     import numpy as np
 
-    from strokefmt.paint import spice
-    from strokefmt.render.imageio import write_image
-    from strokefmt.render.imageio import load_image
+    from strokefmt.methods.haeberli import spice
+    from strokefmt.imaging.imageio import write_image
+    from strokefmt.imaging.imageio import load_image
 
     radius, amount = push if push else (9.0, 0.0)
     pixels = load_image(source, 400_000_000)

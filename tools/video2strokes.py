@@ -54,11 +54,11 @@ def main(video, output, spacing, count, size, jitter, detail, shape, direction, 
     """
     import sys
 
-    from strokefmt.paint.coherent import CoherentOptions, CoherentPainter
-    from strokefmt.paint.sample import SampleOptions
+    from strokefmt.methods.litwinowicz.coherent import CoherentOptions, CoherentPainter
+    from strokefmt.methods.haeberli.sample import SampleOptions
     from strokefmt.render.video import read_frames
-    from strokefmt.sequence import check_pattern
-    from strokefmt.stream import StrokeWriter
+    from strokefmt.format.sequence import check_pattern
+    from strokefmt.format.stream import StrokeWriter
 
     check_pattern(output, "output")
     painter = CoherentPainter(CoherentOptions(
@@ -92,5 +92,5 @@ def main(video, output, spacing, count, size, jitter, detail, shape, direction, 
     if bar is not None:
         bar.render_finish()
     if not names:
-        from strokefmt.errors import StrokeError
+        from strokefmt.format.errors import StrokeError
         raise StrokeError("io", "no frame could be decoded", video)

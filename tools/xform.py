@@ -55,7 +55,7 @@ def main(input, stroke_scale, direction, flip, rotate, scale, translate, crop, r
     their order on the command line.  Positions are canvas units from the
     top-left corner; angles are degrees counter-clockwise as displayed.
     """
-    from strokefmt.xform import Transform, transform
+    from strokefmt.ops.xform import Transform, transform
 
     t = Transform(stroke_scale=stroke_scale, direction=direction, flip=flip, rotate=rotate,
                   scale=scale or (1.0, 1.0), translate=translate or (0.0, 0.0), crop=crop, resize=resize)

@@ -24,9 +24,9 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1]))
 
-from strokefmt.binary import MAGIC  # noqa: E402
-from strokefmt.schema import STANDARD_COLUMNS, Brush, Header, default_columns  # noqa: E402
-from strokefmt.stream import encode  # noqa: E402
+from strokefmt.format.binary import MAGIC  # noqa: E402
+from strokefmt.format.schema import STANDARD_COLUMNS, Brush, Header, default_columns  # noqa: E402
+from strokefmt.format.stream import encode  # noqa: E402
 
 
 def strokes(header: Header, n: int, seed: int = 0) -> np.ndarray:
@@ -301,7 +301,7 @@ def main(argv):
     gold = HERE / "gold"
     if write_gold:
         # the files of the newest minor version: those that need it (older ones have gold of their own)
-        from strokefmt.schema import FORMAT_MINOR
+        from strokefmt.format.schema import FORMAT_MINOR
         target = gold / f"v1.{FORMAT_MINOR}"
         if target.exists():
             sys.exit(f"{target} exists: gold files are never regenerated")

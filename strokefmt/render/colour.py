@@ -50,6 +50,6 @@ def background_colour(header, override=None, *, blend: str = "linear") -> np.nda
 
 
 def lab_to_srgb(lab: np.ndarray) -> np.ndarray:
-    """CIE L*a*b* (D65) to sRGB-encoded values, clipped to [0, 1] (strokefmt.colorspace holds the conversion)."""
-    from ..colorspace import lab_to_linear
+    """CIE L*a*b* (D65) to sRGB-encoded values, clipped to [0, 1] (strokefmt.format.colorspace holds the conversion)."""
+    from strokefmt.format.colorspace import lab_to_linear
     return linear_to_srgb(np.clip(lab_to_linear(lab), 0, 1))

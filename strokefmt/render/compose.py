@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import StrokeError
-from .colour import background_colour, stroke_colours
-from .geometry import PARTITION_KINDS, TEXTURE, brush_kinds, to_pixels
+from strokefmt.format.errors import StrokeError
+from strokefmt.render.colour import background_colour, stroke_colours
+from strokefmt.render.geometry import PARTITION_KINDS, TEXTURE, brush_kinds, to_pixels
 
 #: Largest image rendered without --max-pixels (16 bytes a pixel while rendering).
 MAX_PIXELS = 100_000_000
@@ -146,7 +146,7 @@ def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", 
     for layer in np.unique(layers):
         in_layer = (layers == layer) & on_band
         if (in_layer & is_partition).any():
-            from .partition import draw_partition
+            from strokefmt.render.partition import draw_partition
             draw_partition(canvas, ps.select(in_layer & is_partition))
         stamps = ps.select(in_layer & ~is_partition)
         if len(stamps):
@@ -158,14 +158,14 @@ def _stamp_backend(backend: str):
     """A function ``draw(canvas, ps)`` compositing stamps in order, or None for numpy."""
     if backend in ("auto", "compiled"):
         try:
-            from .stamp_compiled import draw
+            from strokefmt.render.stamp_compiled import draw
             return draw
         except ImportError:
             if backend == "compiled":
                 raise StrokeError("usage", "the compiled backend needs numba, which cannot be imported") from None
     if backend in ("auto", "skia"):
         try:
-            from .stamp_skia import draw_layer
+            from strokefmt.render.stamp_skia import draw_layer
         except ImportError:
             if backend == "skia":
                 raise StrokeError("usage", "the skia backend needs skia-python, which cannot be imported") from None
@@ -180,7 +180,7 @@ def _stamp_backend(backend: str):
 
 def _draw_stamps(canvas, ps, draw, textures):
     """Draw stamps in order: runs of plain shapes by the backend, per-pixel ones by numpy."""
-    from .stamp_numpy import draw_stamps
+    from strokefmt.render.stamp_numpy import draw_stamps
 
     if draw is None:
         draw_stamps(canvas, ps, textures)
@@ -197,7 +197,7 @@ def _draw_stamps(canvas, ps, draw, textures):
         if group[run[0]] == 0:
             draw(canvas, part)
         elif group[run[0]] == 1 and compiled:
-            from .stamp_texture import draw as draw_textures
+            from strokefmt.render.stamp_texture import draw as draw_textures
             draw_textures(canvas, part, textures)
         else:
             draw_stamps(canvas, part, textures)
@@ -205,7 +205,7 @@ def _draw_stamps(canvas, ps, draw, textures):
 
 def _touches_rows(ps, height, width=None):
     """Stamps whose footprint reaches the window (the others cannot paint in it)."""
-    from .geometry import extent
+    from strokefmt.render.geometry import extent
     r = extent(ps)
     inside = (ps.cy + r > 0) & (ps.cy - r < height)
     if width is not None:
@@ -244,14 +244,14 @@ def render_bands(painting, width: int, height: int, write_rows, *, band_rows: in
     ps = to_pixels(strokes, width / header.width, height / header.height, colours, kinds)
     textures = None
     if any(k[0] == TEXTURE for k in kinds):
-        from .textures import Textures
+        from strokefmt.render.textures import Textures
         textures = Textures(kinds, folders=options.get("brush_folders", ()), blend=blend)
     wx, wy, ww, wh = window if window is not None else (0, 0, width, height)
     ground = options.get("ground")
     ground_at = None
     if ground is not None:
         ground_at = _ground_sampler(ground, width, height, blend)
-    from .geometry import extent
+    from strokefmt.render.geometry import extent
     stamps = ~np.isin(ps.kind, PARTITION_KINDS)
     reach = int(min(MARGIN, np.ceil(extent(ps)[stamps].max()) + 1)) if stamps.any() else 0
     left, right = min(reach, wx), min(reach, width - wx - ww)
@@ -271,7 +271,7 @@ def _ground_sampler(image: np.ndarray, width: int, height: int, blend: str):
     (premultiplied, in the blending space)."""
     from scipy import ndimage
 
-    from .colour import srgb_to_linear
+    from strokefmt.render.colour import srgb_to_linear
     img = np.asarray(image, np.float32)
     if img.shape[2] == 3:
         img = np.dstack([img, np.ones(img.shape[:2], np.float32)])

@@ -13,15 +13,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import StrokeError
+from strokefmt.format.errors import StrokeError
 
 
 def render_window(data, full_w: int, full_h: int, window, options: dict) -> np.ndarray:
     """Premultiplied RGBA of ``window`` (x0, y0, w, h; None: all) of the painting ``data`` (a Painting, or
     its stroke-file bytes as the farm sends them)."""
-    from ..painting import Painting
-    from ..stream import decode
-    from .compose import render_bands
+    from strokefmt.format.painting import Painting
+    from strokefmt.format.stream import decode
+    from strokefmt.render.compose import render_bands
 
     painting = data if isinstance(data, Painting) else Painting(*decode(data))
     w, h = (full_w, full_h) if window is None else window[2:]

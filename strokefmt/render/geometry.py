@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import StrokeError
+from strokefmt.format.errors import StrokeError
 
 CIRCLE, ELLIPSE, RECT, LINE, POINTS, POLYGON, CURVE, CONE, LEGACY, CURVED, TEXTURE = range(11)
 KINDS = {"circle": CIRCLE, "ellipse": ELLIPSE, "rect": RECT, "line": LINE, "points": POINTS,

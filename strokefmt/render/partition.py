@@ -35,7 +35,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from .geometry import CONE, CURVED
+from strokefmt.render.geometry import CONE, CURVED
 
 #: The z-buffer's depth: a stroke is considered for the pixels where its distance
 #: is at most this (1 is its outline).  All strokes share it, so where any stroke
@@ -262,7 +262,7 @@ def _composite(canvas, owner, colour):
 
 def _composite_shaded(canvas, owner, ps):
     """Composite a partition whose strokes have shading modes, pixel by pixel in numpy."""
-    from .shading import shade
+    from strokefmt.render.shading import shade
     h, w = owner.shape
     yy, xx = np.mgrid[0:h, 0:w]
     dx = xx + 0.5 - ps.cx[owner]

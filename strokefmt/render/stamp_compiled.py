@@ -12,7 +12,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from .geometry import (CIRCLE, CURVE, ELLIPSE, LINE, POINTS, POLYGON, POINTS_PER_STROKE, RECT, pixel_boxes,
+from strokefmt.render.geometry import (CIRCLE, CURVE, ELLIPSE, LINE, POINTS, POLYGON, POINTS_PER_STROKE, RECT, pixel_boxes,
                        points_offsets)
 
 CURVE_SEGMENTS = 16

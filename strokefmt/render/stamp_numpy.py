@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .geometry import (CIRCLE, CURVE, ELLIPSE, LINE, POINTS, POLYGON, RECT, TEXTURE, extent,
+from strokefmt.render.geometry import (CIRCLE, CURVE, ELLIPSE, LINE, POINTS, POLYGON, RECT, TEXTURE, extent,
                        points_offsets)
 
 
@@ -113,7 +113,7 @@ def draw_stamps(canvas: np.ndarray, ps, textures=None) -> None:
 
 def _shaded(ps, i, x0, y0, x1, y1, rgb):
     """Per-pixel colours of stamp ``i`` under its shading mode."""
-    from .shading import shade
+    from strokefmt.render.shading import shade
     xs = np.arange(x0, x1) + 0.5 - ps.cx[i]
     ys = np.arange(y0, y1) + 0.5 - ps.cy[i]
     dx, dy = np.meshgrid(xs, ys)

@@ -14,7 +14,7 @@ import math
 import numpy as np
 import skia
 
-from .geometry import CIRCLE, CURVE, ELLIPSE, LINE, POINTS, POLYGON, RECT, extent, points_offsets
+from strokefmt.render.geometry import CIRCLE, CURVE, ELLIPSE, LINE, POINTS, POLYGON, RECT, extent, points_offsets
 
 
 def draw_layer(ps, h: int, w: int) -> np.ndarray:

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from .geometry import pixel_boxes
+from strokefmt.render.geometry import pixel_boxes
 
 
 def atlas(textures):

@@ -18,8 +18,8 @@ from xml.sax.saxutils import escape
 
 import numpy as np
 
-from .colour import stroke_colours
-from .geometry import (CIRCLE, CURVE, ELLIPSE, LINE, PARTITION_KINDS, POINTS, POLYGON, RECT, TEXTURE,
+from strokefmt.render.colour import stroke_colours
+from strokefmt.render.geometry import (CIRCLE, CURVE, ELLIPSE, LINE, PARTITION_KINDS, POINTS, POLYGON, RECT, TEXTURE,
                        brush_kinds, points_offsets, to_pixels)
 
 
@@ -37,7 +37,7 @@ def _png_data_uri(rgba: np.ndarray) -> str:
     import os
     import tempfile
 
-    from .imageio import write_image
+    from strokefmt.imaging.imageio import write_image
     fd, tmp = tempfile.mkstemp(suffix=".png")
     os.close(fd)
     try:
@@ -68,12 +68,12 @@ def painting_to_svg(painting, width: int, height: int, *, brush=None, background
         out.write(f"<!-- {escape(header.history[-1]).replace('--', '- -')} -->\n")
     bg = np.array(background if background is not None else header.background, np.float64)
     if header.colorspace == "lab" and background is None:
-        from .colour import lab_to_srgb
+        from strokefmt.render.colour import lab_to_srgb
         bg[:3] = lab_to_srgb(bg[None, :3])[0]
     out.write(f'<rect width="{_num(W)}" height="{_num(H)}" fill="{_colour(bg)}" fill-opacity="{_num(bg[3])}"/>\n')
     textures = None
     if any(k[0] == TEXTURE for k in kinds):
-        from .textures import Textures
+        from strokefmt.render.textures import Textures
         textures = Textures(kinds, folders=brush_folders, blend="srgb")
         out.write("<defs>\n")
         for index, (kind, name, *_) in enumerate(kinds):
@@ -140,8 +140,8 @@ def _element(ps, i: int) -> str:
 
 def _partition_image(header, painting, mask, width, height, brush) -> str:
     """The partition strokes of one layer, rasterized, as an embedded image."""
-    from ..painting import Painting
-    from .compose import render
+    from strokefmt.format.painting import Painting
+    from strokefmt.render.compose import render
     sub = Painting(header, painting.strokes[mask])
     img = render(sub, width, height, brush=brush, background=(0, 0, 0, 0), blend="srgb")
     straight = np.where(img[..., 3:4] > 0, img[..., :3] / np.maximum(img[..., 3:4], 1e-12), 0)

@@ -13,8 +13,8 @@ import os
 
 import numpy as np
 
-from ..errors import StrokeError
-from .colour import srgb_to_linear
+from strokefmt.format.errors import StrokeError
+from strokefmt.render.colour import srgb_to_linear
 
 BUILTIN = ("bristle", "bristle-dry", "bristle-wide", "flat", "dab")
 
@@ -122,7 +122,7 @@ class Textures:
             self.index.append(name)
 
     def _load(self, name, path, folders, blend, ink):
-        from ..cache import libraries_folder
+        from strokefmt.format.cache import libraries_folder
 
         found = resolve_brush(name, path, [*folders, libraries_folder()])
         if found is not None:
@@ -184,7 +184,7 @@ def read_brush(path: str, blend: str = "linear", *, ink: str = "auto") -> np.nda
     StrokeError
         'limit' for an image above :data:`MAX_BRUSH_PIXELS`, before decoding it.
     """
-    from .imageio import image_size, read_image
+    from strokefmt.imaging.imageio import image_size, read_image
 
     if ink not in INKS:
         raise StrokeError("usage", f"ink {ink!r}: use one of {', '.join(INKS)}")

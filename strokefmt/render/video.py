@@ -15,8 +15,8 @@ from fractions import Fraction
 
 import numpy as np
 
-from ..atomic import CommitOnSuccess, _umask
-from ..errors import StrokeError
+from strokefmt.format.atomic import CommitOnSuccess, _umask
+from strokefmt.format.errors import StrokeError
 
 #: x264 at CRF 18 (visually lossless).  Without MB-tree: with it x264's bytes varied from run to run for
 #: the same frames (3 files in 20 runs, measured; none in 20 without), and the same strokes must give the
@@ -123,11 +123,11 @@ class VideoWriter(CommitOnSuccess):
 def frame_rgb8(premultiplied: np.ndarray, blend: str) -> np.ndarray:
     """A rendered frame (premultiplied RGBA float) as 8-bit sRGB over black: a video has no alpha.
 
-    The same values as strokefmt.render.imageio.encode_pixels with the alpha
+    The same values as strokefmt.imaging.imageio.encode_pixels with the alpha
     multiplied back in, in one compiled pass (the numpy version took a third
     of a 1080p frame's time).
     """
-    from .video_kernels import to_rgb8
+    from strokefmt.render.video_kernels import to_rgb8
     out = np.empty(premultiplied.shape[:2] + (3,), np.uint8)
     to_rgb8(np.ascontiguousarray(premultiplied, np.float32), blend == "linear", out)
     return out

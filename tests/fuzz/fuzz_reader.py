@@ -11,8 +11,8 @@ from pathlib import Path
 import atheris
 
 with atheris.instrument_imports():
-    from strokefmt.errors import StrokeError
-    from strokefmt.stream import decode
+    from strokefmt.format.errors import StrokeError
+    from strokefmt.format.stream import decode
 
 
 def test_one_input(data: bytes) -> None:

@@ -1,1 +1,0 @@
-"""Example-based painting (Guo Yan-wen et al., "Example based painting generation", 2006)."""

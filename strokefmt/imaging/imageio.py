@@ -1,0 +1,225 @@
+"""Image files through OpenImageIO: reading brushes and photos, writing renders.
+
+Writes go to a temporary file in the target's folder and are renamed when
+complete.  The output format follows the file extension.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+
+import numpy as np
+
+from strokefmt.format.atomic import CommitOnSuccess, _umask
+from strokefmt.format.errors import StrokeError
+
+#: Default sample type per extension, and the ones allowed.
+FORMATS = {
+    ".png": ("uint8", ("uint8", "uint16")),
+    ".tif": ("uint8", ("uint8", "uint16", "float")),
+    ".tiff": ("uint8", ("uint8", "uint16", "float")),
+    ".exr": ("half", ("half", "float")),
+    ".jpg": ("uint8", ("uint8",)),
+    ".jpeg": ("uint8", ("uint8",)),
+}
+DEPTHS = {"8": "uint8", "16": "uint16", "half": "half", "float": "float"}
+
+
+def image_size(path: str):
+    """(width, height) of an image file, without reading its pixels."""
+    import OpenImageIO as oiio
+
+    if not os.path.exists(path):
+        raise StrokeError("io", "no such file", path)
+    inp = oiio.ImageInput.open(path)
+    if inp is None:
+        raise StrokeError("io", f"cannot read image: {_oiio_error(oiio)}", path)
+    spec = inp.spec()
+    inp.close()
+    if spec.width < 1 or spec.height < 1:
+        raise StrokeError("io", "image is empty", path)
+    return spec.width, spec.height
+
+
+def _oiio_error(oiio) -> str:
+    message = (oiio.geterror() or "unknown or damaged format").strip().splitlines()
+    return message[0] if message else "unknown or damaged format"
+
+
+def read_image(path: str) -> np.ndarray:
+    """(h, w, channels) float32 in [0, 1] for integer files, as stored for float files."""
+    import OpenImageIO as oiio
+
+    if not os.path.exists(path):
+        raise StrokeError("io", "no such file", path)
+    inp = oiio.ImageInput.open(path)
+    if inp is None:
+        raise StrokeError("io", f"cannot read image: {_oiio_error(oiio)}", path)
+    try:
+        spec = inp.spec()
+        data = np.empty((spec.height, spec.width, spec.nchannels), np.float32)
+        # in bands, so memory holds the image once, not also a decoder's copy of it
+        for y0 in range(0, spec.height, 256):
+            y1 = min(spec.height, y0 + 256)
+            rows = inp.read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, spec.nchannels, "float")
+            if rows is None:
+                raise StrokeError("io", f"cannot read image: {_oiio_error(oiio)}", path)
+            data[y0:y1] = np.asarray(rows, np.float32).reshape(y1 - y0, spec.width, spec.nchannels)
+    finally:
+        inp.close()
+    return data
+
+
+def load_labels(path: str, max_pixels: int, shape=None) -> np.ndarray:
+    """A label image as int labels 0..n-1 (h, w): each distinct colour (or grey level) one label.
+
+    ``shape`` (h, w), if given, is the size the labels must have (a 'usage' error names both).
+    """
+    coded = load_image(path, max_pixels)[..., :3]
+    if shape is not None and coded.shape[:2] != tuple(shape):
+        raise StrokeError("usage", f"the label image is {coded.shape[1]} x {coded.shape[0]}, the image it labels "
+                                   f"{shape[1]} x {shape[0]}: they must match", path)
+    return np.unique(coded.reshape(-1, 3), axis=0, return_inverse=True)[1].reshape(coded.shape[:2])
+
+
+def load_image(path: str, max_pixels: int) -> np.ndarray:
+    """An image file as float RGB or RGBA in [0, 1] (grey made RGB), checked.
+
+    Raises
+    ------
+    StrokeError
+        'usage' above ``max_pixels`` (before reading the pixels), 'value'
+        for NaN or infinite samples, 'io' for a file that cannot be read.
+    """
+    w, h = image_size(path)
+    if w * h > max_pixels:
+        raise StrokeError("usage", f"image is {w} x {h} = {w * h} pixels, more than the limit of {max_pixels}; "
+                                   "raise it with --max-pixels", path)
+    img = read_image(path)
+    if img.shape[2] == 1:
+        img = np.repeat(img, 3, axis=2)
+    elif img.shape[2] == 2:
+        img = np.dstack([np.repeat(img[..., :1], 3, axis=2), img[..., 1:]])
+    img = img[..., :4]
+    if not np.isfinite(img).all():
+        raise StrokeError("value", "image holds NaN or infinite values", path)
+    return np.clip(img, 0, 1, out=img)
+
+
+def encode_pixels(premultiplied: np.ndarray, blend: str, sample: str) -> np.ndarray:
+    """Pixels as written: straight alpha and sRGB-encoded for integer files;
+    premultiplied linear light for float files (the EXR convention)."""
+    from strokefmt.render.colour import linear_to_srgb
+
+    rgb, alpha = premultiplied[..., :3], premultiplied[..., 3:4]
+    if sample in ("half", "float"):
+        if blend == "srgb":
+            # values were blended as sRGB: decode them for a linear float file
+            from strokefmt.render.colour import srgb_to_linear
+            straight = np.where(alpha > 0, rgb / np.maximum(alpha, 1e-12), 0)
+            return np.concatenate([srgb_to_linear(straight) * alpha, alpha], axis=-1)
+        return premultiplied
+    straight = np.where(alpha > 0, rgb / np.maximum(alpha, 1e-12), 0)
+    if blend == "linear":
+        straight = linear_to_srgb(straight)
+    return np.concatenate([np.clip(straight, 0, 1), np.clip(alpha, 0, 1)], axis=-1)
+
+
+def _quantize(pixels: np.ndarray, sample: str) -> np.ndarray:
+    if sample == "uint8":
+        return np.round(pixels * 255).astype(np.uint8)
+    if sample == "uint16":
+        return np.round(pixels * 65535).astype(np.uint16)
+    return pixels.astype(np.float32)
+
+
+class ImageWriter(CommitOnSuccess):
+    """Write an image row band by row band through OpenImageIO, atomically.
+
+    Parameters
+    ----------
+    path : str
+        Target (``'-'``: PNG on stdout); the format follows the extension.
+    width, height : int
+    blend : str
+        How the pixels were blended (decides their encoding, see encode_pixels).
+    depth : str, optional
+        '8', '16', 'half' or 'float'; default per format.
+    dpi : float, optional
+        Resolution recorded in the file (TIFF, PNG pHYs, JPEG JFIF density), so a print
+        shop prints it at its size; none is recorded when not given.
+    """
+
+    def __init__(self, path: str, width: int, height: int, *, blend: str = "linear", depth: str | None = None,
+                 alpha: bool = True, dpi: float | None = None):
+        import OpenImageIO as oiio
+
+        self.path = path
+        ext = ".png" if path == "-" else os.path.splitext(path)[1].lower()
+        if ext not in FORMATS:
+            raise StrokeError("usage", f"cannot tell the image format from {path!r}: use one of "
+                                       f"{', '.join(sorted(FORMATS))}")
+        default, allowed = FORMATS[ext]
+        self.sample = DEPTHS.get(depth, default) if depth else default
+        if self.sample not in allowed:
+            raise StrokeError("usage", f"{ext} files cannot hold {depth}-bit samples (use {', '.join(allowed)})")
+        self.blend = blend
+        self.channels = 3 if (not alpha or ext in (".jpg", ".jpeg")) else 4
+        folder = os.path.dirname(os.path.abspath(path)) if path != "-" else None
+        if folder is not None and not os.path.isdir(folder):
+            raise StrokeError("io", "cannot write here: no such folder", path)
+        fd, self.tmp = tempfile.mkstemp(suffix=ext, prefix=".strokes-render.", dir=folder)
+        os.close(fd)
+        spec = oiio.ImageSpec(width, height, self.channels, self.sample)
+        if self.sample in ("half", "float") and self.channels == 4:
+            spec.attribute("oiio:UnassociatedAlpha", 0)
+        if ext in (".jpg", ".jpeg"):
+            spec.attribute("Compression", "jpeg:92")
+        if dpi is not None:
+            spec.attribute("XResolution", float(dpi))
+            spec.attribute("YResolution", float(dpi))
+            spec.attribute("ResolutionUnit", "in")
+        self.out = oiio.ImageOutput.create(self.tmp)
+        if self.out is None or not self.out.open(self.tmp, spec):
+            self.discard()
+            raise StrokeError("io", f"cannot write image: {_oiio_error(oiio)}", path)
+        self.oiio = oiio
+
+    def write_rows(self, y0: int, premultiplied: np.ndarray) -> None:
+        pixels = _quantize(encode_pixels(premultiplied, self.blend, self.sample)[..., :self.channels], self.sample)
+        if not self.out.write_scanlines(y0, y0 + pixels.shape[0], 0, pixels):
+            raise StrokeError("io", f"cannot write image: {_oiio_error(self.oiio)}", self.path)
+
+    def commit(self) -> None:
+        if not self.out.close():
+            raise StrokeError("io", f"cannot write image: {_oiio_error(self.oiio)}", self.path)
+        if self.path == "-":
+            with open(self.tmp, "rb") as f:
+                while True:
+                    block = f.read(1 << 20)
+                    if not block:
+                        break
+                    sys.stdout.buffer.write(block)
+            sys.stdout.buffer.flush()
+            os.unlink(self.tmp)
+        else:
+            os.chmod(self.tmp, 0o666 & ~_umask())
+            os.replace(self.tmp, self.path)
+
+    def discard(self) -> None:
+        try:
+            self.out.close()
+        except Exception:  # noqa: BLE001 - the file is being thrown away
+            pass
+        if os.path.exists(self.tmp):
+            os.unlink(self.tmp)
+
+
+def write_image(path: str, premultiplied: np.ndarray, *, blend: str = "linear", depth: str | None = None,
+                alpha: bool = True) -> None:
+    """Write a whole render to ``path`` (``'-'``: PNG on stdout), atomically."""
+    h, w = premultiplied.shape[:2]
+    with ImageWriter(path, w, h, blend=blend, depth=depth, alpha=alpha) as writer:
+        writer.write_rows(0, premultiplied)

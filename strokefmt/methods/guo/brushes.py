@@ -1,0 +1,401 @@
+"""Brush libraries: brush images grouped by class, extracted from an example painting,
+built in (procedural bristle brushes), or imported from GIMP brushes.
+
+A library is a folder: ``index.json``, one PNG per brush (RGBA, straight
+alpha, the stroke's length along x) and, when extracted from a painting,
+``classes.png`` (grey: each pixel's class id of the example, at the working
+size)::
+
+    {"format": "strokefmt-brushes 1",
+     "classes": [{"id": 0, "name": "class-0", "lab": [L, a, b], "y": 0.2, "count": 24}, ...],
+     "brushes": [{"file": "c0-000.png", "class": 0, "aspect": 3.1, "lab": [...]}, ...]}
+
+A stroke file refers to a brush as ``texture:NAME`` with the path of its
+PNG; strokes-render finds it beside the stroke file or in a --brushes folder.
+
+Extraction (our method; the paper picks brushes by hand with snakes): the
+example is cut into regions of coherent colour (Felzenszwalb and
+Huttenlocher's graph segmentation at the scale of a brush mark); a region is a
+brush mark when it is elongated (sqrt(lambda1 / lambda2) >= 2.2 from the
+second moments of its pixels), fills the ellipse of those moments (a compact
+mark, not a ragged patch), has a near-uniform colour, and the painting's
+texture inside it runs along its long axis (the structure tensor's orientation
+within 25 degrees of the region's axis).  Each mark is cut out with a soft
+alpha (the region's mask blurred by one pixel), turned so its long axis is
+horizontal, and grouped by the class of the example's region it lies in
+(mean-shift regions of the example, strokefmt.methods.guo.segment).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import struct
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from strokefmt.format.errors import StrokeError
+
+FORMAT = "strokefmt-brushes 1"
+
+
+@dataclass
+class Brush:
+    image: np.ndarray  # (h, w, 4) straight RGBA, or (h, w) alpha
+    klass: int = 0
+    lab: tuple = (50.0, 0.0, 0.0)
+    name: str = ""
+
+    @property
+    def aspect(self) -> float:
+        alpha = self.image[..., 3] if self.image.ndim == 3 else self.image
+        ys, xs = np.nonzero(alpha > 0.25)
+        if not len(xs):
+            return 1.0
+        return float((np.ptp(xs) + 1) / (np.ptp(ys) + 1))
+
+
+@dataclass
+class Library:
+    brushes: list
+    classes: list = field(default_factory=list)  # dicts: id, name, lab, y, count
+    folder: str | None = None
+    class_map: np.ndarray | None = None  # the example's pixels' class ids (classes.png), if extracted
+    path_prefix: str = ""  # what brush-table paths start with: a cached library's KEY/ (library_cache)
+
+    def of_class(self, klass: int) -> list:
+        return [i for i, b in enumerate(self.brushes) if b.klass == klass]
+
+
+# -- extraction -------------------------------------------------------------------------------
+
+def mark_candidates(img, *, scale: float = 30.0, min_pixels: int = 60, max_pixels: int = 4000,
+                    min_elongation: float = 2.2, min_fill: float = 0.7, max_colour_std: float = 14.0,
+                    max_angle: float = 25.0):
+    """Segments of ``img`` (h, w, 3 sRGB) that look like brush marks.
+
+    Returns
+    -------
+    seg : (h, w) segment labels
+    marks : dict of arrays over the chosen segments: id, x, y, angle (degrees, as displayed),
+        elongation, score
+    """
+    from skimage import color, feature, segmentation
+
+    seg = segmentation.felzenszwalb(img, scale=scale, sigma=0.8, min_size=min(min_pixels, 40))
+    seg = np.unique(seg, return_inverse=True)[1].reshape(seg.shape)
+    n = int(seg.max()) + 1
+    f = seg.ravel()
+    counts = np.bincount(f, minlength=n).astype(np.float64)
+    safe = np.maximum(counts, 1)
+
+    def mean(values):
+        return np.bincount(f, np.asarray(values, np.float64).ravel(), n) / safe
+
+    # the segments' shapes as the Algorithmic Painter's Table 1 has them (PCA of their pixels)
+    from strokefmt.imaging.moments import vectorize
+    lab = color.rgb2lab(img)
+    _, shape = vectorize(seg, lab)
+    mx, my = shape["x"].astype(np.float64), shape["y"].astype(np.float64)
+    l1, l2 = shape["lambda1"].astype(np.float64), np.maximum(shape["lambda2"].astype(np.float64), 1e-6)
+    elongation = np.sqrt(l1 / l2)
+    fill = counts / (4 * np.pi * np.sqrt(l1 * l2))
+    axis = shape["direction"].astype(np.float64)  # the primary axis as displayed (y up), degrees
+    std = np.sqrt(sum(np.maximum(mean(lab[..., c] ** 2) - mean(lab[..., c]) ** 2, 0) for c in range(3)))
+    # texture orientation: the structure tensor's direction of least change, averaged as doubled angles
+    grey = lab[..., 0]
+    arr, arc, acc = feature.structure_tensor(grey, sigma=1.5, order="rc")
+    texture = 0.5 * np.arctan2(2 * arc, acc - arr)  # gradient direction (rows down, cols right)
+    along = texture + np.pi / 2
+    vx, vy = np.cos(2 * along), np.sin(2 * along)
+    tx, ty = mean(vx), mean(vy)
+    coherence = np.hypot(tx, ty)
+    # as displayed, y up: flip the sign of the angle measured with rows down
+    tangle = -np.degrees(0.5 * np.arctan2(ty, tx))
+    off = np.abs((tangle - axis + 90) % 180 - 90)
+    good = ((counts >= min_pixels) & (counts <= max_pixels) & (elongation >= min_elongation) & (fill >= min_fill)
+            & (std <= max_colour_std) & (off <= max_angle))
+    ids = np.flatnonzero(good)
+    score = (elongation * fill * (0.5 + coherence))[ids]
+    return seg, {"id": ids, "x": mx[ids], "y": my[ids], "angle": axis[ids], "elongation": elongation[ids],
+                 "score": score, "lab": np.stack([shape[c][ids] for c in "rgb"], axis=1).astype(np.float64)}
+
+
+def cut_out(img, seg, label: int, angle: float, length: int = 64) -> np.ndarray:
+    """The mark ``label`` as straight RGBA, its long axis horizontal, ``length`` pixels long."""
+    from scipy import ndimage
+    from skimage import transform
+
+    ys, xs = np.nonzero(seg == label)
+    pad = 4
+    y0, y1 = max(ys.min() - pad, 0), min(ys.max() + pad + 1, seg.shape[0])
+    x0, x1 = max(xs.min() - pad, 0), min(xs.max() + pad + 1, seg.shape[1])
+    mask = (seg[y0:y1, x0:x1] == label).astype(np.float64)
+    alpha = np.clip(ndimage.gaussian_filter(mask, 1.0) * 1.6 - 0.2, 0, 1) * (ndimage.binary_dilation(mask, iterations=2))
+    rgb = img[y0:y1, x0:x1, :3]
+    premult = np.dstack([rgb * alpha[..., None], alpha])
+    turned = transform.rotate(premult, -angle, resize=True, order=1, mode="constant", cval=0)
+    a = turned[..., 3]
+    rows, cols = np.nonzero(a > 0.02)
+    turned = turned[rows.min():rows.max() + 1, cols.min():cols.max() + 1]
+    h, w = turned.shape[:2]
+    scale = length / max(w, 1)
+    turned = transform.resize(turned, (max(2, round(h * scale)), length), order=1, anti_aliasing=scale < 1)
+    a = np.clip(turned[..., 3], 0, 1)
+    straight = np.where(a[..., None] > 1e-6, turned[..., :3] / np.maximum(a[..., None], 1e-6), 0)
+    return np.dstack([np.clip(straight, 0, 1), a]).astype(np.float32)
+
+
+def extract(img, *, per_class: int = 24, max_classes: int = 5, work_size: int = 1024, seed: int = 0,
+            classes=None) -> Library:
+    """A brush library from an example painting ``img`` (h, w, 3 sRGB in [0, 1]).
+
+    Parameters
+    ----------
+    classes : (h, w) int labels, optional
+        The example's regions; default: its mean-shift regions, the largest
+        ``max_classes`` kept (marks elsewhere join the nearest in colour).
+
+    Raises
+    ------
+    StrokeError
+        'value' when the painting holds no usable brush mark.
+    """
+    from skimage import transform
+
+    img = np.asarray(img, np.float32)[..., :3]
+    h, w = img.shape[:2]
+    if min(h, w) < 16:
+        raise StrokeError("value", f"the example is {w} x {h} pixels: too small to find brush marks in")
+    factor = min(1.0, work_size / max(h, w))
+    if factor < 1:
+        img = transform.resize(img, (round(h * factor), round(w * factor)), anti_aliasing=True).astype(np.float32)
+    if classes is None:
+        from strokefmt.methods.guo.segment import SegmentOptions, segment
+        classes, _, _ = segment(img, SegmentOptions(merge=20.0, min_share=0.03))
+    else:
+        classes = np.asarray(classes)
+        if classes.shape[:2] != (h, w):
+            raise StrokeError("usage", "the class image and the example differ in size")
+        if factor < 1:
+            classes = transform.resize(classes, img.shape[:2], order=0, preserve_range=True,
+                                       anti_aliasing=False).astype(np.int64)
+    seg, marks = mark_candidates(img)
+    if not len(marks["id"]):
+        raise StrokeError("value", "the example holds no usable brush mark (no elongated strokes of one colour)")
+    counts = np.bincount(classes.ravel())
+    keep = np.argsort(-counts, kind="stable")[:max_classes]
+    keep = keep[counts[keep] > 0]
+    from skimage import color
+    lab = color.rgb2lab(img)
+    class_lab = np.array([lab[classes == k].mean(axis=0) for k in keep])
+    mark_class = classes[np.clip(marks["y"].round().astype(int), 0, img.shape[0] - 1),
+                         np.clip(marks["x"].round().astype(int), 0, img.shape[1] - 1)]
+    index = {int(k): i for i, k in enumerate(keep)}
+    mapped = np.array([index.get(int(c), -1) for c in mark_class])
+    stray = mapped < 0
+    if stray.any():
+        d = np.linalg.norm(marks["lab"][stray, None, :] - class_lab[None], axis=2)
+        mapped[stray] = d.argmin(axis=1)
+    brushes, info = [], []
+    for ci in range(len(keep)):
+        mine = np.flatnonzero(mapped == ci)
+        mine = mine[np.argsort(-marks["score"][mine], kind="stable")][:per_class]
+        for j, m in enumerate(mine):
+            image = cut_out(img, seg, int(marks["id"][m]), float(marks["angle"][m]))
+            brushes.append(Brush(image, ci, tuple(float(v) for v in marks["lab"][m]), f"c{ci}-{j:03d}"))
+        if len(mine):
+            ys = np.nonzero(classes == keep[ci])[0]
+            info.append({"id": ci, "name": f"class-{ci}", "lab": [round(float(v), 2) for v in class_lab[ci]],
+                         "y": round(float(ys.mean() / img.shape[0]), 4), "count": int(len(mine))})
+    if not brushes:
+        raise StrokeError("value", "the example holds no usable brush mark")
+    # the example's class of every pixel: its region's class, or the class nearest in colour
+    n = int(classes.max()) + 1
+    flat = classes.ravel()
+    counts_all = np.maximum(np.bincount(flat, minlength=n), 1)
+    region_lab = np.stack([np.bincount(flat, lab[..., c].ravel(), n) / counts_all for c in range(3)], axis=1)
+    region_class = np.linalg.norm(region_lab[:, None] - class_lab[None], axis=2).argmin(axis=1)
+    for k, i in index.items():
+        region_class[k] = i
+    return Library(brushes, info, class_map=region_class[classes].astype(np.int32))
+
+
+# -- shape variation ----------------------------------------------------------------------------
+
+def deform(image, rng, *, amount: float = 0.08, mesh=(3, 5)) -> np.ndarray:
+    """The brush image warped by a free-form deformation (Sederberg and Parry): a ``mesh`` of control
+    points around the brush, each moved at random by up to ``amount`` of the brush's size, the
+    displacement interpolated smoothly (cubic spline) over the image."""
+    from scipy import ndimage
+    from skimage.transform import warp
+
+    h, w = image.shape[:2]
+    pad = max(2, int(round(amount * max(h, w))))
+    padded = np.pad(image, ((pad, pad), (pad, pad)) + ((0, 0),) * (image.ndim - 2))
+    ph, pw = padded.shape[:2]
+    moves = rng.uniform(-1, 1, (2,) + tuple(mesh)) * amount * np.array([h, w])[:, None, None]
+    dy = ndimage.zoom(moves[0], (ph / mesh[0], pw / mesh[1]), order=3, mode="nearest")[:ph, :pw]
+    dx = ndimage.zoom(moves[1], (ph / mesh[0], pw / mesh[1]), order=3, mode="nearest")[:ph, :pw]
+    rows, cols = np.mgrid[0:ph, 0:pw].astype(np.float64)
+    coords = np.array([rows + dy, cols + dx])
+    if image.ndim == 2:
+        return np.clip(warp(padded, coords, order=1, mode="constant"), 0, 1).astype(np.float32)
+    premult = np.dstack([padded[..., :3] * padded[..., 3:4], padded[..., 3:4]])
+    out = np.stack([warp(premult[..., c], coords, order=1, mode="constant") for c in range(4)], axis=-1)
+    a = np.clip(out[..., 3:4], 0, 1)
+    rgb = np.where(a > 1e-6, out[..., :3] / np.maximum(a, 1e-6), 0)
+    return np.dstack([np.clip(rgb, 0, 1), a]).astype(np.float32)
+
+
+def with_variants(library: Library, variants: int, seed: int = 0) -> Library:
+    """The library with ``variants`` deformed copies of every brush (named NAME-v1, NAME-v2...)."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for b in library.brushes:
+        out.append(b)
+        for k in range(1, variants + 1):
+            out.append(Brush(deform(b.image, rng), b.klass, b.lab, f"{b.name}-v{k}"))
+    return Library(out, library.classes, library.folder, library.class_map)
+
+
+# -- the built-in library ---------------------------------------------------------------------
+
+def builtin_library() -> Library:
+    """Procedural bristle brushes (grey: the stroke's colour tints them), one class."""
+    from strokefmt.render.textures import BUILTIN, builtin_brush
+    brushes = [Brush(builtin_brush(name), 0, (50.0, 0.0, 0.0), name) for name in BUILTIN]
+    return Library(brushes, [{"id": 0, "name": "bristle", "lab": [50.0, 0.0, 0.0], "y": 0.5,
+                              "count": len(brushes)}], folder=None)
+
+
+# -- folders ----------------------------------------------------------------------------------
+
+def write_library(folder: str, library: Library) -> None:
+    """Write ``library`` as ``folder``/index.json and PNGs (each written atomically)."""
+    from strokefmt.imaging.imageio import ImageWriter
+
+    os.makedirs(folder, exist_ok=True)
+    entries = []
+    for b in library.brushes:
+        name = b.name or f"c{b.klass}-{len(entries):03d}"
+        image = b.image if b.image.ndim == 3 else np.dstack([np.ones(b.image.shape + (3,)), b.image])
+        h, w = image.shape[:2]
+        with ImageWriter(os.path.join(folder, name + ".png"), w, h, blend="srgb") as writer:
+            writer.write_rows(0, np.dstack([image[..., :3] * image[..., 3:4], image[..., 3:4]]).astype(np.float32))
+        entries.append({"file": name + ".png", "class": int(b.klass), "aspect": round(b.aspect, 3),
+                        "lab": [round(float(v), 2) for v in b.lab]})
+    if library.class_map is not None:
+        cm = library.class_map
+        grey = (cm.astype(np.float32) / 255.0)[..., None]
+        with ImageWriter(os.path.join(folder, "classes.png"), cm.shape[1], cm.shape[0], blend="srgb",
+                         alpha=False) as writer:
+            writer.write_rows(0, np.dstack([grey, grey, grey, np.ones_like(grey)]))
+    index = {"format": FORMAT, "classes": library.classes, "brushes": entries}
+    from strokefmt.format.atomic import AtomicOutput
+    out = AtomicOutput(os.path.join(folder, "index.json"))
+    out.write((json.dumps(index, indent=1) + "\n").encode())
+    out.commit()
+
+
+def read_library(folder: str) -> Library:
+    """The library in ``folder``.
+
+    Raises
+    ------
+    StrokeError
+        'io' for a missing folder, index or brush image; 'value' for an empty library.
+    """
+    from strokefmt.render.textures import read_brush
+
+    if not os.path.isdir(folder):
+        raise StrokeError("io", "no such brush folder", folder)
+    path = os.path.join(folder, "index.json")
+    if not os.path.isfile(path):
+        pngs = sorted(p for p in os.listdir(folder) if p.lower().endswith(".png"))
+        if not pngs:
+            raise StrokeError("value", "the brush folder holds no brush (no index.json, no PNG)", folder)
+        entries = [{"file": p, "class": 0} for p in pngs]
+        classes = [{"id": 0, "name": "class-0", "lab": [50.0, 0.0, 0.0], "y": 0.5, "count": len(pngs)}]
+    else:
+        try:
+            with open(path, encoding="utf-8") as f:
+                index = json.load(f)
+        except (OSError, json.JSONDecodeError) as exc:
+            raise StrokeError("io", f"cannot read the brush index: {exc}", path) from None
+        if index.get("format") != FORMAT:
+            raise StrokeError("value", f"not a brush index of format {FORMAT!r}", path)
+        entries, classes = index.get("brushes", []), index.get("classes", [])
+    if not entries:
+        raise StrokeError("value", "the brush library is empty", folder)
+    brushes = []
+    for e in entries:
+        file = os.path.join(folder, e["file"])
+        if not os.path.isfile(file):
+            raise StrokeError("io", "brush image missing", file)
+        img = read_brush(file, blend="srgb")
+        brushes.append(Brush(img, int(e.get("class", 0)), tuple(e.get("lab", (50.0, 0.0, 0.0))),
+                             os.path.splitext(e["file"])[0]))
+    class_map = None
+    if os.path.isfile(os.path.join(folder, "classes.png")):
+        from strokefmt.imaging.imageio import read_image
+        class_map = np.round(read_image(os.path.join(folder, "classes.png"))[..., 0] * 255).astype(np.int32)
+    return Library(brushes, classes, folder=folder, class_map=class_map)
+
+
+# -- GIMP brushes -----------------------------------------------------------------------------
+
+def read_gbr(data: bytes, source: str = "<gbr>", offset: int = 0):
+    """One GIMP brush (.gbr, version 1 or 2) at ``offset``: (image, name, end offset).
+
+    The image is (h, w) alpha for grey brushes (GIMP stores ink as 255; it
+    becomes alpha) or (h, w, 4) straight RGBA for colour brushes.
+    """
+    if len(data) - offset < 20:
+        raise StrokeError("value", "truncated GIMP brush header", source)
+    header_size, version, width, height, depth = struct.unpack(">5I", data[offset:offset + 20])
+    if version == 2:
+        if data[offset + 20:offset + 24] != b"GIMP":
+            raise StrokeError("value", "not a GIMP brush (no GIMP magic)", source)
+    elif version != 1:
+        raise StrokeError("value", f"GIMP brush version {version} is not 1 or 2", source)
+    if depth not in (1, 4) or not (0 < width <= 10000 and 0 < height <= 10000) or header_size < 20:
+        raise StrokeError("value", f"GIMP brush of {width} x {height} x {depth} cannot be read", source)
+    name_start = offset + (28 if version == 2 else 20)
+    name = data[name_start:offset + header_size].rstrip(b"\0").decode("utf-8", "replace")
+    start = offset + header_size
+    end = start + width * height * depth
+    if end > len(data):
+        raise StrokeError("value", "truncated GIMP brush pixels", source)
+    pixels = np.frombuffer(data[start:end], np.uint8).reshape(height, width, depth).astype(np.float32) / 255
+    image = pixels[..., 0] if depth == 1 else pixels
+    return image, name, end
+
+
+def import_gimp(path: str) -> Library:
+    """The brushes of a GIMP .gbr or .gih (image hose) file as a one-class library."""
+    try:
+        with open(path, "rb") as f:
+            data = f.read()
+    except FileNotFoundError:
+        raise StrokeError("io", "no such file", path) from None
+    brushes = []
+    base = os.path.splitext(os.path.basename(path))[0]
+    if path.lower().endswith(".gih"):
+        first = data.find(b"\n")
+        second = data.find(b"\n", first + 1)
+        if first < 0 or second < 0:
+            raise StrokeError("value", "not a GIMP image hose (no header lines)", path)
+        try:
+            cells = int(data[first + 1:second].split()[0])
+        except (ValueError, IndexError):
+            raise StrokeError("value", "not a GIMP image hose (no cell count)", path) from None
+        offset = second + 1
+        for i in range(cells):
+            image, _, offset = read_gbr(data, path, offset)
+            brushes.append(Brush(image, 0, (50.0, 0.0, 0.0), f"{base}-{i:03d}"))
+    else:
+        image, name, _ = read_gbr(data, path)
+        brushes.append(Brush(image, 0, (50.0, 0.0, 0.0), base))
+    return Library(brushes, [{"id": 0, "name": base, "lab": [50.0, 0.0, 0.0], "y": 0.5, "count": len(brushes)}])

@@ -1,0 +1,156 @@
+"""Painted video with coherent strokes (after Litwinowicz 1997).
+
+The first frame is painted by the sampling painter (strokefmt.methods.haeberli.sample)
+and every stroke gets an ``id``.  For each later frame the optical flow from
+the previous frame is measured (scikit-image's iterative Lucas-Kanade, or
+TV-L1, on a copy scaled to ``flow_width``), and every stroke moves with the
+flow at its centre; strokes that leave the frame are dropped.  The strokes
+are then recoloured and turned from the new frame.  Where they have thinned
+out (a grid cell of the spacing with no stroke: an uncovered area, or one
+the flow pulled apart) new strokes are added, with new ids, shuffled into
+the painting order so that they do not all lie on top; where they crowd
+(a cell holding more than ``crowd`` strokes) the newest are removed.  A
+stroke keeps its id, size and place in the order for as long as it lives,
+so the painting does not flicker.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from strokefmt.format.errors import StrokeError
+from strokefmt.format.painting import Painting
+from strokefmt.methods.haeberli import sample, spice
+
+
+@dataclass
+class CoherentOptions:
+    """Options of the painted video (video2strokes)."""
+
+    sample: sample.SampleOptions = field(default_factory=sample.SampleOptions)
+    flow: str = "ilk"
+    flow_width: int = 400
+    crowd: int = 6
+
+
+class CoherentPainter:
+    """Paints frame after frame, carrying the strokes along the optical flow.
+
+    Parameters
+    ----------
+    options : CoherentOptions
+    """
+
+    def __init__(self, options: CoherentOptions = CoherentOptions()):
+        if options.flow not in ("ilk", "tvl1"):
+            raise StrokeError("usage", f"flow {options.flow!r}: use ilk or tvl1")
+        self.o = options
+        self.rng = np.random.default_rng(options.sample.seed)
+        self.painting = None
+        self.previous = None  # the previous frame's luminance at flow scale
+        self.next_id = 0
+
+    def paint(self, rgb: np.ndarray) -> Painting:
+        """The painting of the next frame, (h, w, 3) floats in [0, 1]."""
+        img = np.asarray(rgb, np.float32)[..., :3]
+        lum = spice.luminance(img)
+        small = _scaled(lum, self.o.flow_width)
+        if self.painting is None:
+            self.painting = self._first(img)
+        else:
+            h, w = lum.shape
+            if (w, h) != (self.painting.header.width, self.painting.header.height):
+                raise StrokeError("io", f"frame size changed from {self.painting.header.width} x "
+                                            f"{self.painting.header.height} to {w} x {h}")
+            self._advance(img, lum, self.previous, small)
+        self.previous = small
+        return Painting(self.painting.header, self.painting.strokes.copy())
+
+    # -- the first frame
+
+    def _first(self, img):
+        p = sample.paint(img, self.o.sample)
+        p = p.with_column("id", np.arange(len(p.strokes)))
+        self.next_id = len(p.strokes)
+        self.spacing, self.size, self.blur = sample.stroke_geometry(img.shape[1], img.shape[0], self.o.sample)
+        return p
+
+    # -- later frames
+
+    def _advance(self, img, lum, before, after):
+        s = self.painting.strokes
+        header = self.painting.header
+        h, w = lum.shape
+        u, v = _flow(before, after, self.o.flow)
+        scale = w / before.shape[1]
+        fx, fy = s["x"] / scale, s["y"] / scale
+        s["x"] = s["x"] + sample._sample(u, fx, fy) * scale
+        s["y"] = s["y"] + sample._sample(v, fx, fy) * scale
+        inside = (s["x"] >= 0) & (s["x"] < w) & (s["y"] >= 0) & (s["y"] < h)
+        s = s[inside]
+        # crowding: the newest strokes of an over-full cell go
+        cells = _cells(s["x"], s["y"], self.spacing, w)
+        order = np.lexsort([-s["id"].astype(np.int64), cells])  # by cell, oldest first
+        rank = np.empty(len(s), np.int64)
+        starts = np.r_[0, np.flatnonzero(np.diff(cells[order])) + 1]
+        counts = np.diff(np.r_[starts, len(order)])
+        rank[order] = np.arange(len(order)) - np.repeat(starts, counts)
+        s = s[rank < self.o.crowd]
+        # thinning: a stroke for every empty cell, at a jittered point in it
+        occupied = np.zeros(_cell_count(w, h, self.spacing), bool)
+        occupied[_cells(s["x"], s["y"], self.spacing, w)] = True
+        empty = np.flatnonzero(~occupied)
+        new = np.zeros(len(empty), s.dtype)
+        if len(empty):
+            columns = int(np.ceil(w / self.spacing))
+            cx, cy = empty % columns, empty // columns
+            jitter = self.o.sample.jitter
+            nx = (cx + 0.5 + jitter * (self.rng.random(len(empty)) - 0.5)) * self.spacing
+            ny = (cy + 0.5 + jitter * (self.rng.random(len(empty)) - 0.5)) * self.spacing
+            new["x"], new["y"] = np.minimum(nx, w - 1e-3), np.minimum(ny, h - 1e-3)
+            new["a"] = 1.0
+            new["size"] = self.size
+            new["shape"] = header.brush_index(self.o.sample.shape)
+            new["id"] = self.next_id + np.arange(len(empty))
+            self.next_id += len(empty)
+        # new strokes go at random places in the order
+        merged = np.concatenate([s, new])
+        keys = np.concatenate([np.arange(len(s), dtype=np.float64), self.rng.random(len(new)) * max(len(s), 1)])
+        merged = merged[np.argsort(keys, kind="stable")]
+        # colour and direction from this frame
+        spiced = spice.saturate(img, self.o.sample.saturation)
+        colour = sample._sample_rgb(spiced, merged["x"], merged["y"])
+        merged["r"], merged["g"], merged["b"] = colour.T
+        merged["direction"] = sample.directions_at(lum, merged["x"], merged["y"], self.o.sample.direction,
+                                                   angle=self.o.sample.angle, blur=self.blur)
+        self.painting = Painting(header, merged)
+
+
+def _cells(x, y, spacing, w):
+    columns = int(np.ceil(w / spacing))
+    return (np.floor(y / spacing).astype(np.int64) * columns + np.floor(x / spacing).astype(np.int64))
+
+
+def _cell_count(w, h, spacing):
+    return int(np.ceil(w / spacing)) * int(np.ceil(h / spacing))
+
+
+def _scaled(lum, width):
+    h, w = lum.shape
+    if w <= width:
+        return lum.astype(np.float32)
+    from skimage.transform import resize
+    return resize(lum, (max(2, round(h * width / w)), width), anti_aliasing=True).astype(np.float32)
+
+
+def _flow(before, after, method):
+    """(u, v): where each pixel of ``before`` went in ``after``, in pixels of the flow scale."""
+    from skimage.registration import optical_flow_ilk, optical_flow_tvl1
+
+    if method == "ilk":
+        v, u = optical_flow_ilk(before, after, radius=7, num_warp=3)
+    else:
+        v, u = optical_flow_tvl1(before, after)
+    return u.astype(np.float32), v.astype(np.float32)

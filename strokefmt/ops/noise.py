@@ -1,0 +1,89 @@
+"""Noise on stroke attributes (Haeberli: "adding noise to brush stroke
+locations, color, size or direction")."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from strokefmt.ops.colour import colour_range
+from strokefmt.format.errors import StrokeError
+
+DISTRIBUTIONS = ("gaussian", "uniform")
+_ATTRIBUTES = ("position", "color", "alpha", "size", "direction")
+
+
+@dataclass
+class NoiseAmounts:
+    """How much noise each attribute gets; 0 leaves it untouched.
+
+    Attributes
+    ----------
+    position : float
+        Canvas units: the standard deviation (gaussian) or half-width
+        (uniform) of the offset added to ``x`` and ``y``.
+    color : float
+        Added to each colour component, in the colour space's units
+        (sRGB: 0..1); results are clipped to the valid range.
+    alpha : float
+        Added to ``a``, clipped to [0, 1].
+    size : float
+        Relative: ``size *= 1 + n``, kept >= 0.
+    direction : float
+        Degrees added to ``direction``.
+    """
+
+    position: float = 0.0
+    color: float = 0.0
+    alpha: float = 0.0
+    size: float = 0.0
+    direction: float = 0.0
+
+
+class Noiser:
+    """Add noise chunk by chunk, independent of how the stream is chunked.
+
+    Every attribute draws from its own generator (spawned from ``seed``), so
+    the noise a stroke gets depends only on its position in the stream and
+    the seed, not on chunk boundaries.
+    """
+
+    def __init__(self, header, amounts: NoiseAmounts, *, seed: int = 0, distribution: str = "gaussian"):
+        if distribution not in DISTRIBUTIONS:
+            raise StrokeError("usage", f"distribution {distribution!r}: use gaussian or uniform")
+        for name in _ATTRIBUTES:
+            value = getattr(amounts, name)
+            if not np.isfinite(value) or value < 0:
+                raise StrokeError("usage", f"--{name} amount must be a finite number >= 0, not {value}")
+        self.header = header
+        self.amounts = amounts
+        self.distribution = distribution
+        seqs = np.random.SeedSequence(seed).spawn(len(_ATTRIBUTES) + 4)
+        self.rngs = {name: np.random.default_rng(s) for name, s in
+                     zip(("x", "y", "r", "g", "b", "alpha", "size", "direction"), seqs)}
+        self.ranges = colour_range(header.colorspace)
+
+    def _draw(self, key, n, amount):
+        rng = self.rngs[key]
+        if self.distribution == "gaussian":
+            return rng.normal(0.0, amount, n)
+        return rng.uniform(-amount, amount, n)
+
+    def __call__(self, records: np.ndarray, *, in_place: bool = False) -> np.ndarray:
+        """Noisy strokes; with ``in_place`` the given array is changed and returned."""
+        a, n = self.amounts, len(records)
+        out = records if in_place else records.copy()
+        if a.position:
+            out["x"] = records["x"] + self._draw("x", n, a.position)
+            out["y"] = records["y"] + self._draw("y", n, a.position)
+        if a.color:
+            for key, (lo, hi) in zip("rgb", self.ranges):
+                out[key] = np.clip(records[key] + self._draw(key, n, a.color), lo, hi)
+        if a.alpha:
+            out["a"] = np.clip(records["a"] + self._draw("alpha", n, a.alpha), 0.0, 1.0)
+        if a.size:
+            out["size"] = records["size"] * np.maximum(0.0, 1.0 + self._draw("size", n, a.size))
+        if a.direction:
+            out["direction"] = records["direction"] + self._draw("direction", n, a.direction)
+        return out

@@ -1,2 +1,0 @@
-"""Painting images into strokes (img2strokes): Haeberli's sampling painter
-and the image "spice" applied before painting."""
