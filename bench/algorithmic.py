@@ -1,4 +1,4 @@
-"""The Algorithmic Painter's stages (img2strokes --method algorithmic), each beside
+"""The Algorithmic Painter's stages (img2strokes --method kasao), each beside
 the segmentation library call alone, measured in the same run.
 
 The paper: 393 s segmentation, 415 s merging, 432 s connection, 595 s rendering
@@ -15,11 +15,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from strokefmt.imaging.moments import vectorize  # noqa: E402
 from strokefmt.methods.kasao.classify import classify  # noqa: E402
 from strokefmt.methods.kasao.connect import connect  # noqa: E402
 from strokefmt.methods.kasao.painter import paint  # noqa: E402
 from strokefmt.methods.kasao.segment import MAX_SEGMENTS, PIXELS_PER_SEGMENT, segment  # noqa: E402
-from strokefmt.imaging.moments import vectorize  # noqa: E402
 from strokefmt.render import render  # noqa: E402
 
 

@@ -40,8 +40,9 @@ def matching():
 
     sys.path.insert(0, str(ROOT / "tests"))
     from conftest import make_painting
-    from strokefmt.ops.match import features, match
+
     from strokefmt.format.painting import Painting
+    from strokefmt.ops.match import features, match
 
     print("## Matching two paintings (strokes-lerp)")
     for n in (100_000, 1_000_000):
@@ -67,6 +68,7 @@ def matching():
 def make_video(path, frames, w=1920, h=1080):
     """A camera panning over scikit-image's astronaut (upscaled), 25 fps."""
     from skimage import data, transform
+
     from strokefmt.render.video import VideoWriter
     big = (transform.resize(data.astronaut() / 255, (h + 200, w + 2 * frames + 8), order=1) * 255).astype(np.uint8)
     with VideoWriter(str(path), w, h, 25) as writer:
@@ -78,6 +80,7 @@ def make_video(path, frames, w=1920, h=1080):
 def video(tmp):
     import av
     from skimage.registration import optical_flow_ilk
+
     from strokefmt.methods.litwinowicz.coherent import _scaled
 
     print(f"## A painted video: {FRAMES} frames of 1080p ({FRAMES / 25:.0f} s at 25 fps)")

@@ -27,11 +27,11 @@ def main():
     from skimage import color, data, segmentation, transform
     from sklearn.cluster import MeanShift
 
+    from strokefmt.imaging.imageio import encode_pixels, load_image
     from strokefmt.methods.guo import brushes, direction, segment
     from strokefmt.methods.guo.fusion import Fusion
     from strokefmt.methods.guo.painter import ExampleOptions, paint
     from strokefmt.render import render
-    from strokefmt.imaging.imageio import encode_pixels, load_image
 
     photo = transform.resize(data.astronaut() / 255, (1000, 1000), anti_aliasing=True).astype(np.float32)
     example = load_image(str(PAINTING), 10 ** 8)[..., :3] if PAINTING.exists() else \
@@ -63,7 +63,6 @@ def main():
                                             options=ExampleOptions(layers=3))
     print(f"- painting (segmentation, ground, fields, seeds; {len(painting.strokes)} strokes): {t_paint:.2f} s")
 
-    folders = ()
     import tempfile
     with tempfile.TemporaryDirectory() as d:
         brushes.write_library(d, library)

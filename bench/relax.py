@@ -19,9 +19,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from strokefmt.imaging.imageio import encode_pixels  # noqa: E402
 from strokefmt.methods.haeberli.relax import RelaxOptions, approximate  # noqa: E402
 from strokefmt.render import render  # noqa: E402
-from strokefmt.imaging.imageio import encode_pixels  # noqa: E402
 
 
 def rmse(painting, target):

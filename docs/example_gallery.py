@@ -5,7 +5,6 @@ Run by docs/make_gallery.py; the commands shown in the gallery are the tools' ow
 
 from __future__ import annotations
 
-import os
 import subprocess
 import tempfile
 from pathlib import Path
@@ -34,8 +33,8 @@ def _pseudo(labels, seed=0):
 def _field_image(angles, cell, shape, background):
     """A direction grid drawn as short lines over ``background``, by the suite's own renderer."""
     from strokefmt.format.painting import Painting
-    from strokefmt.render import render
     from strokefmt.imaging.imageio import encode_pixels
+    from strokefmt.render import render
     rows, cols = angles.shape
     p = Painting.empty(shape[1], shape[0], n=rows * cols)
     s = p.strokes
@@ -51,9 +50,10 @@ def _field_image(angles, cell, shape, background):
 
 
 def make(out: Path, env) -> list[str]:
-    from skimage import data, transform
-    from strokefmt.methods.guo import brushes, direction, segment
+    from skimage import data
+
     from strokefmt.imaging.imageio import load_image
+    from strokefmt.methods.guo import brushes, direction, segment
 
     if not STARRY.exists():
         return []
@@ -130,7 +130,7 @@ def make(out: Path, env) -> list[str]:
               "(across) and tinted more strongly (down).", "", "![variants](gallery/example-variants.png)", ""]
 
     # Figures 4 and 7: the ground, the painting, the fusion
-    run(f"img2strokes rocket.png --method example --example {STARRY} --library starry --ground-out ground.png "
+    run(f"img2strokes rocket.png --method guo --example {STARRY} --library starry --ground-out ground.png "
         "-o rocket.strokes")
     run("strokes-render rocket.strokes -o painted.png --brushes starry --ground ground.png")
     run("strokes-render rocket.strokes -o fused.png --brushes starry --ground ground.png --fuse rocket.png")
@@ -141,7 +141,7 @@ def make(out: Path, env) -> list[str]:
               "its class in the painting.", "", "![ground](gallery/example-ground.png)", "",
               "### The painting (Figure 7)", "", "Three layers of Starry Night brushes over the ground (left), and "
               "fused with the photo's luminance and colour in YCbCr (right).", "", "```text",
-              "img2strokes rocket.png --method example --example starry_night.jpg --library starry/ "
+              "img2strokes rocket.png --method guo --example starry_night.jpg --library starry/ "
               "--ground-out ground.png -o rocket.strokes",
               "strokes-render rocket.strokes -o fused.png --brushes starry/ --ground ground.png --fuse rocket.png",
               "```", "", "![painting](gallery/example-painting.png)", ""]
@@ -152,13 +152,13 @@ def make(out: Path, env) -> list[str]:
         "0,220 200,170 440,170 640,220\n"
         "# the ground: flat\n"
         "0,400 640,395\n")
-    run("img2strokes rocket.png --method example --library starry --curves curves.txt --ground-out ground2.png "
+    run("img2strokes rocket.png --method guo --library starry --curves curves.txt --ground-out ground2.png "
         "-o curved.strokes")
     run("strokes-render curved.strokes -o curved.png --brushes starry --ground ground2.png --fuse rocket.png")
     _save(out / "example-curves.png", _read(tmp / "curved.png"))
     lines += ["### Key curves (Figure 9)", "", "The same photo with the brush directions given by three key curves "
               "(two arcs over the sky, a flat line for the ground), interpolated by radial basis functions.", "",
-              "```text", "img2strokes rocket.png --method example --library starry/ --curves curves.txt "
+              "```text", "img2strokes rocket.png --method guo --library starry/ --curves curves.txt "
               "--ground-out ground.png -o curved.strokes", "```", "", "![curves](gallery/example-curves.png)", ""]
     # Figure 8 in spirit: another painting, another photo, layers of their own
     shipwreck = STARRY.parent / "shipwreck.jpg"
@@ -166,7 +166,7 @@ def make(out: Path, env) -> list[str]:
         coffee = tmp / "coffee.png"
         _save(coffee, data.coffee() / 255.0)
         run(f"strokes-brushes {shipwreck} -o ship --variants 1")
-        run(f"img2strokes coffee.png --method example --example {shipwreck} --library ship --ground-out g3.png "
+        run(f"img2strokes coffee.png --method guo --example {shipwreck} --library ship --ground-out g3.png "
             "--layer 'spacing=14,field=example' --layer 'spacing=8,field=edges,colour=0.1' -o coffee.strokes")
         run("strokes-render coffee.strokes -o coffee-painted.png --brushes ship --ground g3.png --fuse coffee.png")
         _save(out / "example-shipwreck.png", np.concatenate([_read(shipwreck_small(tmp, shipwreck)),
@@ -175,7 +175,7 @@ def make(out: Path, env) -> list[str]:
                   "(left, scaled), on scikit-image's coffee, in two layers of their own: the example's "
                   "synthesized field, then finer strokes along the photo's edges.", "", "```text",
                   "strokes-brushes shipwreck.jpg -o ship/ --variants 1",
-                  "img2strokes coffee.png --method example --example shipwreck.jpg --library ship/ "
+                  "img2strokes coffee.png --method guo --example shipwreck.jpg --library ship/ "
                   "--ground-out g.png --layer 'spacing=14,field=example' --layer 'spacing=8,field=edges,colour=0.1' "
                   "| strokes-render -o p.png --brushes ship/ --ground g.png --fuse coffee.png", "```", "",
                   "![shipwreck](gallery/example-shipwreck.png)", ""]
@@ -186,6 +186,7 @@ def make(out: Path, env) -> list[str]:
 def shipwreck_small(tmp, path):
     """The example scaled to the coffee photo's height (400 pixels)."""
     from skimage import transform
+
     from strokefmt.imaging.imageio import load_image
     img = load_image(str(path), 10 ** 8)[..., :3]
     small = transform.resize(img, (400, round(img.shape[1] * 400 / img.shape[0])), anti_aliasing=True)

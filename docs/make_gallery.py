@@ -25,27 +25,27 @@ ITEMS = [
      "Every stroke drawn with the built-in bristle texture brush (Haeberli, Figure 8)."),
     ("relax", "strokes-relax {photo256} --count 100 --seconds 15 | strokes-render -o {out} --width 512",
      "100 rotated rectangles found by relaxation (Haeberli, Figure 10)."),
-    ("segments", "img2strokes --method algorithmic --units unconnected | strokes-render -o {out} --brush curved",
+    ("segments", "img2strokes --method kasao --units unconnected | strokes-render -o {out} --brush curved",
      "The Algorithmic Painter's unconnected segments drawn as curved strokes (Kasao and Miyata, Equations 5-9)."),
-    ("classes", "img2strokes --method algorithmic --units unconnected | strokes-render -o {out} --debug class",
+    ("classes", "img2strokes --method kasao --units unconnected | strokes-render -o {out} --debug class",
      "Its classification by merging, coloured like the paper's Figure 6: black edges, white high-contrast areas, "
      "homogeneous areas by merging level."),
-    ("figure7-adaptive", "img2strokes --method algorithmic --ta 80 --units figure10 | strokes-render -o {out}",
+    ("figure7-adaptive", "img2strokes --method kasao --ta 80 --units figure10 | strokes-render -o {out}",
      "Figure 7 (d) and Figure 10 (a): merged segments with the adaptive condition c1 and c2, Ta = 80: large flat "
      "areas, the eyes lost as in the paper. An area that wraps around others (the wall around the head) is cut "
      "in pieces that fill their strokes (`--min-fill`, our addition), so it does not paint over them."),
-    ("figure10-whole", "img2strokes --method algorithmic --ta 80 --units figure10 --min-fill 0 "
+    ("figure10-whole", "img2strokes --method kasao --ta 80 --units figure10 --min-fill 0 "
                        "| strokes-render -o {out}",
      "The same with every merged area drawn as one stroke, as the paper does: the wall's stroke, centred near "
      "the head, swallows it. This is why `--min-fill` is on by default."),
-    ("figure7-c2-only", "img2strokes --method algorithmic --ta 80 --no-adaptive --units figure10 "
+    ("figure7-c2-only", "img2strokes --method kasao --ta 80 --no-adaptive --units figure10 "
                         "| strokes-render -o {out}",
      "Figure 7 (a): the same with condition c2 alone: areas are fixed as soon as they are big enough."),
-    ("figure10-ta150", "img2strokes --method algorithmic --ta 150 --units figure10 | strokes-render -o {out}",
+    ("figure10-ta150", "img2strokes --method kasao --ta 150 --units figure10 | strokes-render -o {out}",
      "Figure 10 (b): Ta = 150, the paper's best: the face is back, in large flat areas."),
-    ("figure10-ta240", "img2strokes --method algorithmic --ta 240 --units figure10 | strokes-render -o {out}",
+    ("figure10-ta240", "img2strokes --method kasao --ta 240 --units figure10 | strokes-render -o {out}",
      "Figure 10 (c): Ta = 240: more, smaller merged areas, and the facial features."),
-    ("connected", "img2strokes --method algorithmic --ta 150 --units figure11 | strokes-map 'bend = 1.6' "
+    ("connected", "img2strokes --method kasao --ta 150 --units figure11 | strokes-map 'bend = 1.6' "
                   "| strokes-render -o {out} --brush curved",
      "Connected segments for the homogeneous areas, fine ones for edges and contrast (Figure 11c), A_user = 1.6."),
 ]

@@ -30,7 +30,7 @@ $(OUT):
 
 # The analysis every style starts from: segments, Table 1, classes, all three units.
 $(OUT)/analysis.strokes: $(PHOTO) | $(OUT)
-	$(BIN)img2strokes $< --method algorithmic --ta 150 --units all -o $@
+	$(BIN)img2strokes $< --method kasao --ta 150 --units all -o $@
 
 # Van Gogh (4.4.1): the fine segments for edges and contrast, connected segments elsewhere; their
 # directions carried from the most conspicuous strokes (100 iterations, dropping F > 0.9);
@@ -55,7 +55,7 @@ $(OUT)/renoir.strokes: $(OUT)/analysis.strokes
 # Dufy (4.4.3): single large strokes from merged segments, merged without the adaptive
 # condition at Ta = 160; centre lines in deep colours, their neighbours light.
 $(OUT)/dufy.strokes: $(PHOTO) | $(OUT)
-	$(BIN)img2strokes $< --method algorithmic --ta 160 --no-adaptive --units figure10 \
+	$(BIN)img2strokes $< --method kasao --ta 160 --no-adaptive --units figure10 \
 	  | $(BIN)strokes-map 'shade = 4' -o $@
 
 $(OUT)/vangogh.png $(OUT)/dufy.png: $(OUT)/%.png: $(OUT)/%.strokes
@@ -84,7 +84,7 @@ $(OUT)/$(call name,$(1))-sample.strokes: $(1) | $(OUT)
 $(OUT)/$(call name,$(1))-ellipses.strokes: $(1) | $(OUT)
 	$$(BIN)img2strokes $$< --shape ellipse --detail 1 -o $$@
 $(OUT)/$(call name,$(1))-segments.strokes: $(1) | $(OUT)
-	$$(BIN)img2strokes $$< --method algorithmic --ta 150 -o $$@
+	$$(BIN)img2strokes $$< --method kasao --ta 150 -o $$@
 endef
 $(foreach p,$(photos),$(eval $(call photo_rules,$(p))))
 

@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from strokefmt.methods.kasao.segment import segment
 from strokefmt.imaging.moments import vectorize
-from strokefmt.render.partition import curvature
-from strokefmt.render.geometry import brush_kinds, to_pixels
+from strokefmt.methods.kasao.segment import segment
 from strokefmt.render.colour import stroke_colours
+from strokefmt.render.geometry import brush_kinds, to_pixels
+from strokefmt.render.partition import curvature
 
 
 def labelled(mask):
@@ -70,9 +70,10 @@ def test_banana_parts_and_bend():
 def test_segmentation_and_faithful_rendering():
     from skimage import data
     from skimage.metrics import peak_signal_noise_ratio
+
     from strokefmt.format.painting import Painting
-    from strokefmt.render import render
     from strokefmt.imaging.imageio import encode_pixels
+    from strokefmt.render import render
     img = data.astronaut()[::2, ::2].astype(np.float32) / 255
     labels, lab = segment(img)
     assert labels.min() == 0 and len(np.unique(labels)) == labels.max() + 1
@@ -90,6 +91,7 @@ def test_segmentation_and_faithful_rendering():
 
 def test_cli_algorithmic_method():
     from click.testing import CliRunner
+
     from strokefmt import decode
     from strokefmt_tools.img2strokes import main
     result = CliRunner().invoke(main, ["--method", "algorithmic", "--segments", "300", "--units", "unconnected"])
@@ -163,7 +165,9 @@ def test_connection_conditions():
 
 def test_units_and_default_painting():
     from skimage import data
-    from strokefmt.methods.kasao.painter import AlgorithmicOptions, paint as analyse
+
+    from strokefmt.methods.kasao.painter import AlgorithmicOptions
+    from strokefmt.methods.kasao.painter import paint as analyse
     from strokefmt.render import render
     img = data.astronaut()[::2, ::2].astype(np.float32) / 255
     p = analyse(img, AlgorithmicOptions(units="all"))
@@ -215,9 +219,11 @@ def test_flow_and_duplicate():
 
 def test_debug_rendering_by_class(tmp_path):
     from click.testing import CliRunner
+
     from strokefmt import encode
-    from strokefmt.methods.kasao.painter import AlgorithmicOptions, paint as analyse
     from strokefmt.imaging.imageio import read_image
+    from strokefmt.methods.kasao.painter import AlgorithmicOptions
+    from strokefmt.methods.kasao.painter import paint as analyse
     from strokefmt_tools.render import main as render_main
     img = synthetic_scene()
     p = analyse(img, AlgorithmicOptions(units="unconnected", segments=400))
@@ -236,6 +242,7 @@ def test_debug_rendering_by_class(tmp_path):
 
 def make_plain(tmp_path):
     from conftest import make_painting
+
     from strokefmt import encode
     p = make_painting(5)
     path = tmp_path / "plain.strokes"
@@ -264,6 +271,7 @@ def test_adaptive_condition_merges_a_gradient_sky():
 @pytest.mark.parametrize("kind", ["flat", "tiny", "noise", "grey", "alpha"])
 def test_algorithmic_bad_input(kind, tmp_path):
     from click.testing import CliRunner
+
     from strokefmt import decode
     from strokefmt.imaging.imageio import write_image
     from strokefmt_tools.img2strokes import main
@@ -296,9 +304,9 @@ def ring_scene():
 
 @pytest.mark.parametrize("min_fill, head_kept", [(0.8, True), (0.0, False)])
 def test_area_around_another_is_cut_so_it_does_not_swallow_it(min_fill, head_kept):
+    from strokefmt.imaging.imageio import encode_pixels
     from strokefmt.methods.kasao.painter import AlgorithmicOptions, paint
     from strokefmt.render import render
-    from strokefmt.imaging.imageio import encode_pixels
     img, r = ring_scene()
     painting = paint(img, AlgorithmicOptions(segments=300, units="merged", min_fill=min_fill))
     out = encode_pixels(render(painting, 160, 160), "linear", "uint8")[..., :3]

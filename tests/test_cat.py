@@ -2,8 +2,8 @@
 
 import numpy as np
 from click.testing import CliRunner
-
 from conftest import make_painting
+
 from strokefmt import Brush, decode, encode
 from strokefmt_tools.cat import main
 

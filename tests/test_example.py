@@ -5,7 +5,7 @@ import pytest
 from click.testing import CliRunner
 
 from strokefmt.methods.guo import fusion
-from strokefmt.methods.guo.segment import SegmentOptions, segment
+from strokefmt.methods.guo.segment import segment
 
 
 def test_fusion_keeps_y_cb_cr_in_range_for_every_input():
@@ -73,8 +73,8 @@ def test_mean_shift_then_merging_finds_the_regions():
 
 def test_render_fuse_option(tmp_path):
     from strokefmt import encode
-    from strokefmt.ops.grid import grid
     from strokefmt.imaging.imageio import read_image, write_image
+    from strokefmt.ops.grid import grid
     from strokefmt_tools.render import main
     img, truth = blocks_image()
     photo, labels = tmp_path / "photo.png", tmp_path / "labels.png"
@@ -102,6 +102,7 @@ def test_render_fuse_option(tmp_path):
 @pytest.mark.parametrize("phi", [0, 30, 60, 90, 135])
 def test_compass_finds_the_orientation_of_stripes(phi):
     from skimage import color
+
     from strokefmt.methods.guo.direction import compass
     rows, xs = np.mgrid[0:96, 0:96]
     t = np.radians(phi)

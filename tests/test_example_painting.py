@@ -9,6 +9,7 @@ import pytest
 from click.testing import CliRunner
 
 from strokefmt.methods.guo import brushes as lib
+from strokefmt.methods.guo import gimp
 
 
 def stamped_painting(n=40, length=36, width=10, seed=0):
@@ -100,16 +101,16 @@ def gbr(width, height, pixels, name="dot", depth=1):
 def test_gimp_brushes(tmp_path):
     pixels = np.arange(6 * 4, dtype=np.uint8).reshape(4, 6) * 10
     (tmp_path / "a.gbr").write_bytes(gbr(6, 4, pixels.ravel()))
-    one = lib.import_gimp(str(tmp_path / "a.gbr"))
+    one = gimp.import_gimp(str(tmp_path / "a.gbr"))
     assert len(one.brushes) == 1 and np.allclose(one.brushes[0].image, pixels / 255)
     hose = b"hose\n2 ncells:2 cellwidth:6 cellheight:4\n" + gbr(6, 4, pixels.ravel(), "c1") + \
         gbr(3, 2, [255] * 6, "c2")
     (tmp_path / "b.gih").write_bytes(hose)
-    two = lib.import_gimp(str(tmp_path / "b.gih"))
+    two = gimp.import_gimp(str(tmp_path / "b.gih"))
     assert [b.image.shape for b in two.brushes] == [(4, 6), (2, 3)]
     (tmp_path / "c.gbr").write_bytes(gbr(6, 4, pixels.ravel())[:-5])
     with pytest.raises(Exception, match="truncated GIMP brush pixels"):
-        lib.import_gimp(str(tmp_path / "c.gbr"))
+        gimp.import_gimp(str(tmp_path / "c.gbr"))
     from strokefmt_tools.brushes import main
     result = CliRunner().invoke(main, ["--gimp", str(tmp_path / "a.gbr"), "--gimp", str(tmp_path / "b.gih"),
                                        "-o", str(tmp_path / "g")])
@@ -121,6 +122,7 @@ def test_gimp_brushes(tmp_path):
 @pytest.fixture(scope="module")
 def photo(tmp_path_factory):
     from skimage import data, transform
+
     from strokefmt.imaging.imageio import write_image
     d = tmp_path_factory.mktemp("photo")
     img = transform.resize(data.coffee() / 255, (60, 90), anti_aliasing=True)
@@ -142,6 +144,7 @@ def test_example_method_end_to_end(photo, tmp_path):
     first = CliRunner().invoke(main, [*args, "-o", str(tmp_path / "a.strokes")])
     assert first.exit_code == 0, first.stderr
     again = CliRunner().invoke(main, [*args, "-o", str(tmp_path / "a.strokes")])
+    assert again.exit_code == 0, again.stderr  # overwriting its own output
     header, s = decode((tmp_path / "a.strokes").read_bytes())
     assert set(np.unique(s["layer"])) == {0, 1, 2}
     assert (np.diff(s["layer"]) >= 0).all()  # coarse layers first
@@ -219,15 +222,15 @@ def test_each_layer_its_own_field_density_brushes_and_colours(photo, tmp_path):
     assert np.abs(s["direction"][second]).max() > 20  # the photo's edges
     assert np.allclose(s["size"][second].mean() / s["size"][first].mean(), 2 * 5 / (3 * 10), rtol=0.1)
     result = CliRunner().invoke(main, [str(photo / "coffee.png"), "--method", "example", "--layer", "field=curves"])
-    assert result.exit_code == 2 and "layer 0 asks for the key curves' field: give --curves FILE" in result.stderr
+    assert result.exit_code == 2 and "layer 0 asks for the key curves' field: give key curves (--curves FILE)" in result.stderr
     result = CliRunner().invoke(main, [str(photo / "coffee.png"), "--method", "example", "--layer", "brushes=zz*"])
     assert result.exit_code == 2 and "no brush of the library matches 'zz*'" in result.stderr
 
 
 def test_strokes_field_tool(tmp_path):
     from strokefmt import decode, encode
-    from strokefmt.ops.grid import grid
     from strokefmt.imaging.imageio import write_image
+    from strokefmt.ops.grid import grid
     from strokefmt_tools.field import main
     p = grid(200, 100, spacing=10, shape="rect")
     (tmp_path / "g.strokes").write_bytes(encode(p.header, p.strokes))

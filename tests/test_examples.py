@@ -5,8 +5,8 @@ import subprocess
 import time
 
 import numpy as np
-
 from conftest import ROOT
+
 from strokefmt.imaging.imageio import read_image, write_image
 
 

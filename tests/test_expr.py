@@ -2,10 +2,11 @@
 
 import numpy as np
 import pytest
-
 from conftest import make_painting
+
 from strokefmt import StrokeError
-from strokefmt.ops.expr import Environment, Expression, Generators, parse_assignment
+from strokefmt.ops.expr import Expression, parse_assignment
+from strokefmt.ops.expr_env import Environment, Generators
 
 
 def evaluate(text, painting, offset=0):

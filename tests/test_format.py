@@ -4,13 +4,13 @@ import io
 
 import numpy as np
 import pytest
+from conftest import make_painting
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from conftest import make_painting
 from strokefmt import Header, StrokeError, StrokeReader, StrokeWriter, decode, encode
+from strokefmt.format.decimal import float32_precisions, parse_numbers
 from strokefmt.format.schema import default_columns
-from strokefmt.format.text import float32_precisions, parse_numbers
 
 
 def test_binary_text_binary_is_byte_identical(painting):

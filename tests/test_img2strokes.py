@@ -5,10 +5,10 @@ import pytest
 from click.testing import CliRunner
 
 from strokefmt import decode
-from strokefmt.methods.haeberli import spice
+from strokefmt.imaging import spice
+from strokefmt.imaging.imageio import encode_pixels
 from strokefmt.methods.haeberli.sample import SampleOptions, paint
 from strokefmt.render import render
-from strokefmt.imaging.imageio import encode_pixels
 from strokefmt_tools.img2strokes import main
 
 

@@ -3,8 +3,8 @@
 import json
 
 from click.testing import CliRunner
-
 from conftest import ROOT, make_painting
+
 from strokefmt import encode
 from strokefmt_tools.info import main
 

@@ -17,7 +17,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import ROOT
 from test_example_painting import stamped_painting
 
@@ -99,14 +98,14 @@ def test_every_method_and_the_example_tools_paint_from_the_wheel(installed):
     def tool(*argv):
         return run([str(bin_dir / argv[0]), *argv[1:]], cwd=work, env=env)
 
-    for method in ("sample", "algorithmic", "example"):
-        extra = ["--example", "example.png"] if method == "example" else []
+    for method in ("haeberli", "kasao", "guo"):
+        extra = ["--example", "example.png"] if method == "guo" else []
         tool("img2strokes", "photo.png", "--method", method, *extra, "-o", f"{method}.strokes")
         tool("strokes-render", f"{method}.strokes", "-o", f"{method}.png")
         assert (work / f"{method}.png").stat().st_size > 100
     tool("strokes-brushes", "--builtin", "-o", "bristles")
-    tool("strokes-field", "sample.strokes", "--example", "example.png", "-o", "field.strokes")
-    tool("strokes-render", "example.strokes", "-o", "fused.png", "--fuse", "photo.png")
+    tool("strokes-field", "haeberli.strokes", "--example", "example.png", "-o", "field.strokes")
+    tool("strokes-render", "guo.strokes", "-o", "fused.png", "--fuse", "photo.png")
     tool("video2strokes", "--help")
     info = tool("strokes-info", "field.strokes").stdout
     assert "strokes-field" in info  # the history line (issue 11.8)

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 from click.testing import CliRunner
-
 from conftest import make_painting
+
 from strokefmt import decode, encode
 from strokefmt.ops.lerp import lerp
 from strokefmt_tools.lerp import main
@@ -108,8 +108,8 @@ def test_assignment_finds_the_moved_strokes(n, method):
 
 
 def test_match_by_id_and_fading():
-    from strokefmt.ops.lerp import Tween
     from strokefmt.format.painting import Painting
+    from strokefmt.ops.lerp import Tween
     a = make_painting(50, seed=1, extra=("id",))
     a.strokes["id"] = np.arange(50) * 10
     keep = np.arange(50) % 5 != 0  # B loses every fifth stroke and gains two new ones

@@ -3,8 +3,8 @@
 
 import numpy as np
 from click.testing import CliRunner
-
 from conftest import make_painting
+
 from strokefmt import decode, encode
 from strokefmt.ops.noise import NoiseAmounts, Noiser
 from strokefmt_tools.noise import main

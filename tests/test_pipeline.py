@@ -5,8 +5,8 @@ import signal
 import subprocess
 import time
 
-
 from conftest import make_painting, tool_path
+
 from strokefmt import decode, encode
 from strokefmt.ops.noise import NoiseAmounts, Noiser
 from strokefmt.ops.order import sort_strokes

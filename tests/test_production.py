@@ -22,6 +22,7 @@ def make(*args, check=True):
 
 def write_photo(path, img, h=72):
     from skimage import transform
+
     from strokefmt.imaging.imageio import write_image
     small = transform.resize(img / 255, (h, int(h * img.shape[1] / img.shape[0])), anti_aliasing=True)
     write_image(str(path), np.dstack([small, np.ones(small.shape[:2])]).astype(np.float32), blend="srgb")

@@ -4,7 +4,6 @@ import re
 import subprocess
 
 import pytest
-
 from conftest import ROOT
 
 BLOCKS = re.findall(r"```sh\n(.*?)```", (ROOT / "README.md").read_text(), re.S)

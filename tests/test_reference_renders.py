@@ -10,9 +10,10 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from conftest import make_painting  # noqa: E402
+
 from strokefmt import Brush  # noqa: E402
-from strokefmt.render import render  # noqa: E402
 from strokefmt.imaging.imageio import encode_pixels, read_image, write_image  # noqa: E402
+from strokefmt.render import render  # noqa: E402
 
 REFERENCE = Path(__file__).resolve().parent / "reference"
 BRUSHES = ["circle", "ellipse", "rect", "line", "points", "polygon", "curve", "cone", "legacy", "curved",

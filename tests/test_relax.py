@@ -4,8 +4,8 @@ import numpy as np
 from click.testing import CliRunner
 
 from strokefmt import decode
-from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
 from strokefmt.imaging.imageio import write_image
+from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
 from strokefmt_tools.relax import main
 
 

@@ -5,14 +5,14 @@ import subprocess
 import numpy as np
 import pytest
 from click.testing import CliRunner
-
 from conftest import make_painting, tool_path
+
 from strokefmt import Brush, Painting, encode
-from strokefmt.render import output_size, render
 from strokefmt.imaging.imageio import read_image
-from strokefmt.render.partition import partition
-from strokefmt.render.geometry import to_pixels, brush_kinds
+from strokefmt.render import output_size, render
 from strokefmt.render.colour import stroke_colours
+from strokefmt.render.geometry import brush_kinds, to_pixels
+from strokefmt.render.partition import partition
 from strokefmt_tools.render import main
 
 STAMPS = ["circle", "ellipse", "rect", "line", "points", "polygon", "curve"]
@@ -280,6 +280,7 @@ def test_svg_embeds_textures_and_partitions(tmp_path):
     masked = [el for el in root.iter(f"{ns}rect") if el.get("mask") == "url(#brush9)"]
     assert len(masked) == (p.strokes["shape"] == 9).sum()
     import base64
+
     import OpenImageIO as oiio
     data = base64.b64decode(images[0].get("href").split(",", 1)[1])
     (tmp_path / "embedded.png").write_bytes(data)

@@ -2,8 +2,8 @@
 
 import numpy as np
 from click.testing import CliRunner
-
 from conftest import make_painting
+
 from strokefmt import decode, encode
 from strokefmt_tools.map import main as map_main
 from strokefmt_tools.select import main as select_main

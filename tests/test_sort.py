@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 from click.testing import CliRunner
-
 from conftest import make_painting
+
 from strokefmt import decode, encode
-from strokefmt.ops.colour import hue, luminance
+from strokefmt.format.colorspace import hue, luminance
 from strokefmt.ops.order import hilbert_index
 from strokefmt_tools.sort import main
 

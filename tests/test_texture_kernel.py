@@ -1,10 +1,10 @@
 """The compiled texture kernel against the numpy path."""
 
 import numpy as np
-
 from conftest import make_painting
-from strokefmt.render import render
+
 from strokefmt.format.schema import Brush
+from strokefmt.render import render
 
 
 def test_compiled_textures_equal_numpy(tmp_path):

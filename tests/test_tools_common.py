@@ -6,8 +6,8 @@ import subprocess
 
 import pytest
 from click.testing import CliRunner
-
 from conftest import make_painting, tool_path
+
 from strokefmt import decode, encode
 
 TOOLS = {
@@ -15,7 +15,8 @@ TOOLS = {
     "strokes-xform": ["--direction", "5"], "strokes-info": [], "strokes-select": ["size > 1"],
     "strokes-map": ["size = size * 2"],
 }
-ALL = [*TOOLS, "strokes-lerp", "strokes-grid", "strokes-render", "img2strokes", "strokes-recolor", "strokes-relax", "img-spice", "strokes-flow", "strokes-duplicate", "video2strokes", "strokes-brushes", "strokes-field"]
+ALL = [*TOOLS, "strokes-lerp", "strokes-grid", "strokes-render", "img2strokes", "strokes-recolor", "strokes-relax",
+       "img-spice", "strokes-flow", "strokes-duplicate", "video2strokes", "strokes-brushes", "strokes-field"]
 
 
 def module(name):

@@ -6,8 +6,8 @@ import json
 import numpy as np
 import pytest
 from click.testing import CliRunner
-
 from conftest import make_painting
+
 from strokefmt import decode, encode
 from strokefmt.format.binary import canonical_chunk_strokes
 from strokefmt.format.painting import Painting
@@ -132,6 +132,7 @@ def test_css_and_hex_colours_reach_the_header():
 # Covers: a sequence that carries its frame rate (video2strokes records meta fps) encoded at 25.
 def test_video_plays_at_the_sequence_rate(tmp_path):
     import av
+
     from strokefmt_tools.render import main
     for i in range(3):
         p = make_painting(20, seed=i, width=64, height=48)
@@ -149,6 +150,7 @@ def test_video_plays_at_the_sequence_rate(tmp_path):
 @pytest.mark.parametrize("ext", ["tif", "png", "jpg"])
 def test_prints_record_their_dpi(ext, tmp_path):
     import OpenImageIO as oiio
+
     from strokefmt_tools.render import main
     p = make_painting(30, width=300, height=200)
     src = tmp_path / "p.strokes"
@@ -177,6 +179,7 @@ def test_prints_record_their_dpi(ext, tmp_path):
 ])
 def test_every_editor_appends_its_history(tool, args, tmp_path):
     import importlib
+
     from strokefmt.imaging.imageio import write_image
     main = importlib.import_module(f"strokefmt_tools.{tool}").main
     p = make_painting(40, extra=("thinness", "class"))
@@ -203,8 +206,8 @@ def test_every_editor_appends_its_history(tool, args, tmp_path):
 # -- 9. relaxation keeps what it is given -----------------------------------------------------------------------
 # Covers: painting handed to strokes-relax came back as rects at alpha 0.5, one stroke short.
 def test_relaxing_cones_keeps_cones_count_and_columns(tmp_path):
-    from strokefmt.ops.grid import grid
     from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
+    from strokefmt.ops.grid import grid
     target = np.zeros((48, 64, 3))
     target[:, 32:] = (0.9, 0.2, 0.1)
     start = grid(64, 48, 8, jitter=1, seed=1, shape="cone", ids=True)
@@ -234,6 +237,7 @@ def test_count_is_honoured_under_a_short_time_budget(tmp_path):
     ("auto", True, True), ("auto", False, False), ("light", True, False), ("dark", False, True)])
 def test_grey_brush_polarity(ink, dark_on_white, paint_where_dark, tmp_path):
     import OpenImageIO as oiio
+
     from strokefmt.render.textures import read_brush
     mark = np.zeros((20, 40), np.float32)
     mark[5:15, 5:35] = 1
@@ -250,6 +254,7 @@ def test_grey_brush_polarity(ink, dark_on_white, paint_where_dark, tmp_path):
 
 def test_brush_table_ink_parameter_and_a_scan_in_a_render(tmp_path):
     import OpenImageIO as oiio
+
     from strokefmt.render.compose import render
     scan = np.ones((20, 40), np.uint8) * 255
     scan[6:14, 4:36] = 0  # dark paint on white paper
@@ -271,6 +276,7 @@ def test_brush_table_ink_parameter_and_a_scan_in_a_render(tmp_path):
 # -- 12. colour spaces --------------------------------------------------------------------------------------
 def test_cat_converts_colour_spaces_so_lab_and_srgb_combine(tmp_path):
     from skimage.color import lab2rgb
+
     from strokefmt_tools.cat import main
     lab = make_painting(50, seed=3, colorspace="lab", background=(50, 0, 0, 1))
     lab.strokes["r"] = np.random.default_rng(1).uniform(20, 90, 50)

@@ -5,8 +5,8 @@ import os
 import numpy as np
 import pytest
 from click.testing import CliRunner
-
 from conftest import make_painting
+
 from strokefmt import encode
 from strokefmt_tools.render import main as render_main
 
@@ -135,8 +135,10 @@ def flaky(marker, fail_times):
 
 
 def test_farm_retries_then_names_the_failed_frame(tmp_path):
-    import cloudpickle
     import sys
+
+    import cloudpickle
+
     from strokefmt.format.errors import StrokeError
     from strokefmt.render.farm import Farm
     cloudpickle.register_pickle_by_value(sys.modules[__name__])

@@ -53,14 +53,15 @@ def test_strokes_follow_the_flow_and_keep_their_ids(pan_video, tmp_path):
 
 def render(header, strokes):
     from strokefmt.format.painting import Painting
-    from strokefmt.render import render as render_painting
     from strokefmt.imaging.imageio import encode_pixels
+    from strokefmt.render import render as render_painting
     return encode_pixels(render_painting(Painting(header, strokes), W, H), "linear", "uint8")[..., :3]
 
 
 def test_coherent_strokes_do_not_flicker(pan_video, tmp_path):
     # the change between painted frames once the pan is undone, against painting every frame afresh
-    from strokefmt.methods.haeberli.sample import SampleOptions, paint as paint_image
+    from strokefmt.methods.haeberli.sample import SampleOptions
+    from strokefmt.methods.haeberli.sample import paint as paint_image
     frames = paint(pan_video, tmp_path)
     images = [render(h, s) for h, s in frames]
     fresh = []

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 from click.testing import CliRunner
-
 from conftest import make_painting
+
 from strokefmt import decode, encode
 from strokefmt.ops.xform import Transform, transform
 from strokefmt_tools.xform import main

@@ -52,7 +52,7 @@ def tool(name: str, *, examples: str):
             try:
                 return func(*args, **kwargs)
             except StrokeError as exc:
-                _fail(name, str(exc), EXIT_USAGE if exc.code == "usage" else EXIT_DATA, verbose)
+                _fail(name, str(exc) + _option_hint(exc), EXIT_USAGE if exc.code == "usage" else EXIT_DATA, verbose)
             except BrokenPipeError:
                 _quiet_pipe_exit()
             except KeyboardInterrupt:
@@ -70,6 +70,18 @@ def tool(name: str, *, examples: str):
                                        message="%(prog)s (strokefmt) %(version)s")(command)
         return command
     return decorate
+
+
+def _option_hint(exc: StrokeError) -> str:
+    """`` (--flag METAVAR)`` for a library error that names a setting this command has, else ``''``."""
+    ctx = click.get_current_context(silent=True)
+    if exc.option is None or ctx is None:
+        return ""
+    for param in ctx.command.params:
+        if isinstance(param, click.Option) and f"--{exc.option}" in param.opts:
+            metavar = "" if param.is_flag else f" {param.make_metavar(ctx)}" if hasattr(param, "make_metavar") else ""
+            return f" ({param.opts[-1] if len(param.opts) > 1 else param.opts[0]}{metavar})"
+    return ""
 
 
 def _terminated(signum, frame):
@@ -119,6 +131,18 @@ def seed_option(func):
                         help="Random seed: the same input and seed give the same bytes.")(func)
 
 
+# -- what the library leaves to the tools ------------------------------------------
+def progress_bar(name: str):
+    """A job's ``progress(items, label)``: a bar on stderr when it is a terminal, else nothing."""
+    import contextlib
+
+    def progress(items, label):
+        if not sys.stderr.isatty():
+            return contextlib.nullcontext(items)
+        return click.progressbar(items, label=f"{name}: {label}", file=sys.stderr)
+    return progress
+
+
 # -- input and output ------------------------------------------------------------
 def open_reader(path: str):
     """A :class:`strokefmt.StrokeReader` on ``path`` (``-``: stdin)."""
@@ -133,7 +157,6 @@ def open_reader(path: str):
 def read_whole(path: str):
     """Read a whole painting from ``path`` (``-``: stdin)."""
     from strokefmt.format.painting import Painting
-
     from strokefmt.format.stream import StrokeReader, open_input
 
     if path in (None, "-") and sys.stdin.isatty():

@@ -34,10 +34,11 @@ def main(painting, output, builtin, gimp_files, list_folder, per_class, max_clas
     (elongated strokes of one colour whose texture runs along them), cut each
     out with a soft alpha, turn it to lie along x and group it by the region
     of the painting it comes from.  A library is a folder of PNGs with an
-    index.json; img2strokes --method example paints with it and
+    index.json; img2strokes --method guo paints with it and
     strokes-render finds its brushes with --brushes DIR."""
     from strokefmt.format.errors import StrokeError
     from strokefmt.methods.guo import brushes as lib
+    from strokefmt.methods.guo import gimp
 
     modes = sum([painting is not None, builtin, bool(gimp_files), list_folder is not None])
     if modes != 1:
@@ -58,7 +59,7 @@ def main(painting, output, builtin, gimp_files, list_folder, per_class, max_clas
     elif gimp_files:
         found, classes = [], []
         for k, path in enumerate(gimp_files):
-            one = lib.import_gimp(path)
+            one = gimp.import_gimp(path)
             for b in one.brushes:
                 b.klass = k
             found += one.brushes

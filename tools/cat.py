@@ -35,9 +35,9 @@ def main(inputs, output, as_text, canvas, colorspace):
     through unchanged: this converts between the binary and text encodings,
     byte for byte.
     """
-    from strokefmt.ops.combine import Converter, merge_headers
     from strokefmt.format.errors import StrokeError
     from strokefmt.format.stream import StrokeWriter
+    from strokefmt.ops.combine import Converter, merge_headers
 
     inputs = list(inputs) or ["-"]
     if inputs.count("-") > 1:

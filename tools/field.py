@@ -2,7 +2,16 @@
 
 import click
 
-from ._common import history_line, input_argument, parse_pair, read_whole, seed_option, text_option, tool, write_painting
+from ._common import (
+    history_line,
+    input_argument,
+    parse_pair,
+    read_whole,
+    seed_option,
+    text_option,
+    tool,
+    write_painting,
+)
 
 NAME = "strokes-field"
 
@@ -31,37 +40,16 @@ def main(input, curves_path, example_path, rect, cell, seed, output, as_text):
     direction field (Guo et al.): the tangents of key curves interpolated by
     radial basis functions, or a field synthesized over the canvas from the
     brush directions measured on a rectangle of an example painting."""
-    import numpy as np
-
     from strokefmt.format.errors import StrokeError
-    from strokefmt.methods.guo import direction as fields
+    from strokefmt.methods.guo.fields import directions_from_curves, directions_from_example
 
     if (curves_path is None) == (example_path is None):
         raise StrokeError("usage", "give --curves FILE or --example PAINTING")
     painting = read_whole(input)
-    s, h = painting.strokes, painting.header
-    xy = np.column_stack([s["x"], s["y"]]).astype(np.float64)
     if curves_path is not None:
-        from strokefmt.methods.guo.curves import check_inside, read_curves, sample_curves
-        curves = read_curves(curves_path)
-        check_inside(curves, h.width, h.height, curves_path)
-        points, angles = sample_curves(curves, max(float(np.hypot(h.width, h.height)) / 200, 1e-6))
-        s["direction"] = fields.rbf_field(points, angles, xy)
+        directions_from_curves(painting, curves_path)
     else:
-        from skimage import color
-        from strokefmt.imaging.imageio import load_image
-        img = load_image(example_path, 400_000_000)[..., :3]
-        eh, ew = img.shape[:2]
-        if rect is None:
-            side = min(10 * cell, eh, ew)
-            box = ((ew - side) // 2, (eh - side) // 2, side, side)
-        else:
-            box = parse_pair(rect, "--rect", count=4)
-        angles, _ = fields.compass(color.rgb2lab(img), box, cell)
-        # the canvas in cells of the example's pixels, one canvas unit one pixel
-        rows = max(1, int(np.ceil(h.height / cell)))
-        cols = max(1, int(np.ceil(h.width / cell)))
-        grid = fields.synthesize(angles, rows, cols, seed=seed)
-        s["direction"] = fields.idw(grid, (0.0, 0.0), cell, xy)
+        box = None if rect is None else tuple(parse_pair(rect, "--rect", count=4))
+        directions_from_example(painting, example_path, rect=box, cell=cell, seed=seed)
     painting.header.add_history(history_line(NAME))
     write_painting(painting, output, as_text)

@@ -8,7 +8,7 @@ NAME = "strokes-flow"
 
 
 @tool(NAME, examples="""
-img2strokes photo.jpg --method algorithmic --units figure11 | strokes-flow --where 'class == 2' > swirl.strokes
+img2strokes photo.jpg --method kasao --units figure11 | strokes-flow --where 'class == 2' > swirl.strokes
 strokes-flow --iterations 100 --neighbours 8 --max-thinness 0.9 analysed.strokes
 """)
 @input_argument
@@ -25,8 +25,8 @@ def main(input, where, iterations, neighbours, max_thinness, carry_thinness, out
     """Carry directions and thinness from the thinnest (most conspicuous)
     strokes to their neighbours, iteration after iteration: Van Gogh's
     swirling strokes (Kasao and Miyata 4.4.1)."""
-    from strokefmt.ops.select import Selector
     from strokefmt.methods.kasao.styles import flow
+    from strokefmt.ops.select import Selector
 
     painting = read_whole(input)
     mask = Selector(painting.header, where).mask(painting.strokes)

@@ -2,8 +2,16 @@
 
 import click
 
-from ._common import (colour_callback, history_line, output_option, parse_pair, seed_option, text_option, tool,
-                      write_painting)
+from ._common import (
+    colour_callback,
+    history_line,
+    output_option,
+    parse_pair,
+    seed_option,
+    text_option,
+    tool,
+    write_painting,
+)
 
 NAME = "strokes-grid"
 

@@ -2,8 +2,15 @@
 
 import click
 
-from ._common import (colour_callback, history_line, output_option, push_callback, text_option, tool,
-                      write_painting)
+from ._common import (
+    colour_callback,
+    history_line,
+    output_option,
+    push_callback,
+    text_option,
+    tool,
+    write_painting,
+)
 
 NAME = "img2strokes"
 
@@ -15,50 +22,52 @@ img2strokes photo.jpg --spacing 6 --shape ellipse --detail 1 | strokes-render -o
 img2strokes photo.jpg --push 15,0.8 --saturate 1.4 --image-noise 0.04 --palette 10 | strokes-render -o p.png
 img2strokes photo.jpg --direction constant --angle 45 --shape rect   # Haeberli's diagonal strokes
 img2strokes photo.jpg --direction normal --direction-image normals.png  # ray-painting
-img2strokes photo.jpg --method algorithmic | strokes-render -o segments.png --brush curved
-strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method example --example starry_night.jpg \
+img2strokes photo.jpg --method kasao | strokes-render -o segments.png --brush curved
+strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method guo --example starry_night.jpg \
   --library starry/ --ground-out ground.png | strokes-render -o p.png --brushes starry/ --ground ground.png --fuse photo.jpg
 """)
 @click.argument("image", metavar="[IMAGE]", required=False)
-@click.option("--method", type=click.Choice(["sample", "algorithmic", "example"]), default="sample",
+@click.option("--method", type=click.Choice(["haeberli", "kasao", "guo", "sample", "algorithmic", "example"]),
+              default="haeberli",
               show_default=True,
-              help="Haeberli's sampling painter, the Algorithmic Painter (Kasao and Miyata: segments with "
-                   "their Table 1 fields, classes, merged and connected units), or example-based painting "
-                   "(Guo et al.: brushes from a library, a direction field, layers).")
+              help="haeberli: the sampling painter (Haeberli 1990); kasao: the Algorithmic Painter (Kasao and "
+                   "Miyata 2006: segments with their Table 1 fields, classes, merged and connected units); guo: "
+                   "example-based painting (Guo et al. 2006: brushes from a library, a direction field, layers). "
+                   "The names sample, algorithmic and example still work.")
 @click.option("--example", "example_path", default=None, metavar="PAINTING",
-              help="example: the example painting: its brush directions are synthesized over the photo's "
+              help="guo: the example painting: its brush directions are synthesized over the photo's "
                    "regions and its flattest patches make the ground.")
 @click.option("--library", default=None, metavar="DIR",
-              help="example: brush library (strokes-brushes) [default: the --example painting's own, cut once and "
+              help="guo: brush library (strokes-brushes) [default: the --example painting's own, cut once and "
                    "kept in the cache (~/.cache/strokefmt), else the built-in bristle brushes]; render "
                    "with strokes-render --brushes DIR.")
 @click.option("--curves", "curves_path", default=None, metavar="FILE",
-              help="example: key curves (text polylines or SVG paths) whose tangents orient the brushes.")
+              help="guo: key curves (text polylines or SVG paths) whose tangents orient the brushes.")
 @click.option("--labels", "labels_path", default=None, metavar="IMAGE",
-              help="example: the photo's regions as a label image (each colour a region) instead of mean shift.")
+              help="guo: the photo's regions as a label image (each colour a region) instead of mean shift.")
 @click.option("--ground-out", default=None, metavar="IMAGE",
-              help="example: write the grounding layer here (render with strokes-render --ground IMAGE).")
+              help="guo: write the grounding layer here (render with strokes-render --ground IMAGE).")
 @click.option("--layers", type=click.IntRange(min=1, max=8), default=3, show_default=True,
-              help="example: layers of brushes, each 1.6 times finer.")
+              help="guo: layers of brushes, each 1.6 times finer.")
 @click.option("--layer", "layer_specs", multiple=True, metavar="KEY=VALUE,...",
-              help="example: one layer's own settings (repeatable; the layers are then these): spacing (px), "
+              help="guo: one layer's own settings (repeatable; the layers are then these): spacing (px), "
                    "size (x spacing), jitter, colour and angle (noise), field (auto, curves, example, edges), "
                    "brushes (a glob on brush names).")
 @click.option("--segments", type=click.IntRange(min=1), default=None,
-              help="algorithmic: number of segments [default: one per 60 pixels].")
+              help="kasao: number of segments [default: one per 60 pixels].")
 @click.option("--compactness", type=float, default=5.0, show_default=True,
-              help="algorithmic: weight of position against colour in the segmentation.")
+              help="kasao: weight of position against colour in the segmentation.")
 @click.option("--ta", type=click.FloatRange(min=0, min_open=True), default=80.0, show_default=True,
-              help="algorithmic: Ta of Equation 3 (merging threshold Tc = (Cmax - Cmin) / Ta); the paper's best is 150.")
+              help="kasao: Ta of Equation 3 (merging threshold Tc = (Cmax - Cmin) / Ta); the paper's best is 150.")
 @click.option("--adaptive/--no-adaptive", default=True, show_default=True,
-              help="algorithmic: the adaptive condition (c1) of the merging.")
+              help="kasao: the adaptive condition (c1) of the merging.")
 @click.option("--units", type=click.Choice(["figure10", "figure11", "unconnected", "merged", "connected", "all"]),
               default="figure11", show_default=True,
-              help="algorithmic: which units to write: Figure 11's combination (fine segments for edges and "
+              help="kasao: which units to write: Figure 11's combination (fine segments for edges and "
                    "contrast, connected segments elsewhere), Figure 10's (merged areas elsewhere), one unit, or all "
                    "(choose later with strokes-select on unit, class, level).")
 @click.option("--min-fill", type=click.FloatRange(min=0, max=1), default=0.8, show_default=True,
-              help="algorithmic: cut a merged area that fills less than this of its stroke's ellipse (one that "
+              help="kasao: cut a merged area that fills less than this of its stroke's ellipse (one that "
                    "wraps around others) in pieces; 0 draws every merged area as one stroke, as the paper does.")
 @click.option("--spacing", type=float, default=None, help="Grid spacing, image pixels [default: diagonal / 180].")
 @click.option("--count", type=click.IntRange(min=1), default=None, help="About this many coarse strokes instead.")
@@ -93,7 +102,9 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method ex
               help="Refuse larger images.")
 @output_option
 @text_option
-def main(image, method, example_path, library, curves_path, labels_path, ground_out, layers, layer_specs, segments, compactness, ta, adaptive, units, min_fill, spacing, count, jitter, size, size_by_detail, detail, focus_path, direction, angle,
+def main(image, method, example_path, library, curves_path, labels_path, ground_out, layers, layer_specs, segments,
+         compactness, ta, adaptive, units, min_fill, spacing, count, jitter, size, size_by_detail, detail, focus_path,
+         direction, angle,
          direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, background, seed,
          max_pixels, output, as_text):
     """Paint IMAGE (any format OpenImageIO reads; default: scikit-image's
@@ -102,83 +113,25 @@ def main(image, method, example_path, library, curves_path, labels_path, ground_
     The canvas is the image's size in pixels, so strokes-render gives back
     the image's size by default and any other size on request.
     """
-    from strokefmt.methods.haeberli.sample import SampleOptions, paint
+    from strokefmt.methods.guo.painter import ExampleOptions, Layer
+    from strokefmt.methods.haeberli.sample import SampleOptions
+    from strokefmt.methods.kasao.painter import AlgorithmicOptions
+    from strokefmt.methods.photo import Images, PhotoJob, paint_photo
 
-    pixels = _load(image, max_pixels)
-    if method == "example":
-        painting = _paint_example(pixels, example_path, library, curves_path, labels_path, ground_out, layers,
-                                  layer_specs, spacing, seed, max_pixels)
-        painting.header.meta["source"] = image or "skimage.data.astronaut"
-        painting.header.add_history(history_line(NAME))
-        write_painting(painting, output, as_text)
-        return
-    if method == "algorithmic":
-        from strokefmt.methods.kasao.painter import AlgorithmicOptions
-        from strokefmt.methods.kasao.painter import paint as analyse
-        painting = analyse(pixels[..., :3], AlgorithmicOptions(segments=segments, compactness=compactness, ta=ta,
-                                                               adaptive=adaptive, units=units,
-                                                               min_fill=min_fill))
-        if shape != "rect":  # rect is the sampling painter's default; segments default to legacy
-            painting.strokes["shape"] = painting.header.brush_index(shape, add=True)
-        painting.header.meta["source"] = image or "skimage.data.astronaut"
-        painting.header.add_history(history_line(NAME))
-        write_painting(painting, output, as_text)
-        return
-    focus = _load(focus_path, max_pixels)[..., :3].mean(axis=2) if focus_path else None
-    if focus is not None and focus.shape != pixels.shape[:2]:
-        from scipy import ndimage
-        focus = ndimage.zoom(focus, (pixels.shape[0] / focus.shape[0], pixels.shape[1] / focus.shape[1]), order=1)
-    dimage = _load(direction_image, max_pixels) if direction_image else None
     radius, amount = push if push else (9.0, 0.0)
-    options = SampleOptions(spacing=spacing, count=count, jitter=jitter, size=size, size_by_detail=size_by_detail,
-                            detail=detail, direction=direction, angle=angle, blur=blur, shape=shape,
-                            area_colour=area_colour, push=amount, push_radius=radius, saturation=saturate,
-                            noise=image_noise, palette=palette, background=background, seed=seed)
-    painting = paint(pixels, options, focus=focus, direction_image=dimage)
-    painting.header.meta["source"] = image or "skimage.data.astronaut"
+    job = PhotoJob(
+        method=method, max_pixels=max_pixels,
+        haeberli=SampleOptions(spacing=spacing, count=count, jitter=jitter, size=size, size_by_detail=size_by_detail,
+                               detail=detail, direction=direction, angle=angle, blur=blur, shape=shape,
+                               area_colour=area_colour, push=amount, push_radius=radius, saturation=saturate,
+                               noise=image_noise, palette=palette, background=background, seed=seed),
+        kasao=AlgorithmicOptions(segments=segments, compactness=compactness, ta=ta, adaptive=adaptive, units=units,
+                                 min_fill=min_fill),
+        kasao_shape=None if shape == "rect" else shape,  # rect is the sampler's default; segments have their own
+        guo=ExampleOptions(layers=layers, spacing=spacing, seed=seed,
+                           layer_settings=tuple(Layer.parse(t) for t in layer_specs)),
+        images=Images(focus=focus_path, direction=direction_image, example=example_path, library=library,
+                      curves=curves_path, labels=labels_path, ground_out=ground_out))
+    painting = paint_photo(job, image)
     painting.header.add_history(history_line(NAME))
     write_painting(painting, output, as_text)
-
-def _paint_example(pixels, example_path, library_dir, curves_path, labels_path, ground_out, layers, layer_specs,
-                   spacing, seed, max_pixels):
-    import numpy as np
-
-    from strokefmt.methods.guo import brushes
-    from strokefmt.methods.guo.painter import ExampleOptions, Layer, paint
-
-    example = _load(example_path, max_pixels)[..., :3] if example_path else None
-    if library_dir:
-        library = brushes.read_library(library_dir)
-    elif example_path:
-        from strokefmt.methods.guo.library_cache import library_for_example
-        library, prefix = library_for_example(example_path, example, seed)
-        library.path_prefix = prefix
-    else:
-        library = brushes.builtin_library()
-    h, w = pixels.shape[:2]
-    curves = None
-    if curves_path:
-        from strokefmt.methods.guo.curves import check_inside, read_curves
-        curves = read_curves(curves_path)
-        check_inside(curves, w, h, curves_path, slack=1.0, what="photo")
-    labels = None
-    if labels_path:
-        from strokefmt.imaging.imageio import load_labels
-        labels = load_labels(labels_path, max_pixels, (h, w))
-    painting, ground, _ = paint(pixels[..., :3], library, example=example, curves=curves, labels=labels,
-                                options=ExampleOptions(layers=layers, spacing=spacing, seed=seed,
-                                                       layer_settings=tuple(Layer.parse(t) for t in layer_specs)))
-    if ground_out:
-        from strokefmt.imaging.imageio import write_image
-        write_image(ground_out, np.dstack([ground, np.ones(ground.shape[:2])]).astype(np.float32), blend="srgb")
-    return painting
-
-
-def _load(path, max_pixels):
-    """The image to paint: the file, or the built-in sample when ``path`` is None."""
-    if path is None:
-        import numpy as np
-        from skimage import data
-        return data.astronaut().astype(np.float32) / 255.0
-    from strokefmt.imaging.imageio import load_image
-    return load_image(path, max_pixels)

@@ -44,8 +44,8 @@ def main(a, b, t, frames, t0, t1, ease, method, output, as_text):
     reads one of them from stdin.
     """
     from strokefmt.format.errors import StrokeError
-    from strokefmt.ops.lerp import Tween, frame_times
     from strokefmt.format.stream import StrokeWriter
+    from strokefmt.ops.lerp import Tween, frame_times
 
     if (t is None) == (frames is None):
         raise click.UsageError("give exactly one of --t T or --frames N")

@@ -41,8 +41,8 @@ def main(image, input, colour, alpha, size_channel, size_range, direction, blur,
     grid of strokes this is rotoscoping (Haeberli): the same strokes,
     recoloured by every frame of a film.
     """
-    from strokefmt.methods.haeberli.recolor import Recolorer
     from strokefmt.imaging.imageio import load_image
+    from strokefmt.methods.haeberli.recolor import Recolorer
 
     lo, hi = parse_pair(size_range, "--size-range")
     reader = open_reader(input)

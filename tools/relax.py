@@ -40,8 +40,8 @@ def main(target, input, count, iterations, seconds, alpha, work_size, candidates
     --seconds (or both: whichever ends first).
     """
     from strokefmt.format.errors import StrokeError
-    from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
     from strokefmt.imaging.imageio import load_image
+    from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
 
     if iterations is None and seconds is None:
         raise StrokeError("usage", "give --iterations N or --seconds S")

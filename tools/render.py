@@ -1,53 +1,10 @@
 """strokes-render: a painting to an image, at any resolution."""
 
-import os
-
 import click
 
-from ._common import colour_callback, input_argument, parse_pair, read_whole, tool
+from ._common import colour_callback, input_argument, parse_pair, progress_bar, read_whole, tool
 
 NAME = "strokes-render"
-
-
-def _ground(path):
-    if path is None:
-        return None
-    from strokefmt.imaging.imageio import load_image
-    return load_image(path, 1_000_000_000)
-
-
-def _fused_writer(write_rows, painting, photo_path, labels_path, k, chroma, soften, options, full_w, full_h,
-                  window):
-    """``write_rows`` behind the YCbCr fusion with a photo (strokefmt.methods.guo.fusion)."""
-    import numpy as np
-
-    from strokefmt.format.errors import StrokeError
-    from strokefmt.methods.guo.fusion import Fusion
-    from strokefmt.render import render
-    from strokefmt.render.colour import srgb_to_linear
-    from strokefmt.imaging.imageio import encode_pixels, load_image, load_labels
-
-    photo = load_image(photo_path, 200_000_000)[..., :3]
-    ph, pw = photo.shape[:2]
-    if labels_path is not None:
-        labels = load_labels(labels_path, 200_000_000, (ph, pw))
-    else:
-        from strokefmt.methods.guo.segment import mean_shift_clusters
-        labels, _ = mean_shift_clusters(photo)
-    blend = options["blend"]
-    small = encode_pixels(render(painting, pw, ph, **options), blend, "uint8")[..., :3]
-    fusion = Fusion(photo, labels, small, k, chroma, soften)
-    x0, y0 = window[0], window[1]
-
-    def write(y, rows):
-        straight = encode_pixels(rows, blend, "uint8")
-        alpha = straight[..., 3:4]
-        fused = fusion.apply(straight[..., :3], y0 + y, x0, full_w, full_h).astype(np.float32)
-        if blend == "linear":
-            fused = srgb_to_linear(fused)
-        write_rows(y, np.concatenate([fused * alpha, alpha], axis=-1).astype(np.float32))
-
-    return write
 
 
 def _fit(ctx, param, value):
@@ -161,92 +118,21 @@ def main(input, output, width, height, scale, fit, paper, dpi, brush, background
     (or the row bands of one image) over a Dask cluster; the bytes are those
     of a local render.
     """
-    import sys
-
-    from strokefmt.format.errors import StrokeError
-    from strokefmt.render import output_size
-    from strokefmt.render.compose import render_bands
-    from strokefmt.imaging.imageio import ImageWriter
-
-    from strokefmt.render.video import is_video
-    from strokefmt.format.sequence import is_pattern
+    from strokefmt.render.job import RenderJob, run
 
     if scheduler is not None and workers is not None:
-        raise StrokeError("usage", "give --workers N (a local cluster) or --scheduler ADDRESS, not both")
-    if paper is not None:
-        from strokefmt.render.compose import paper_box
-        if fit is not None:
-            raise StrokeError("usage", "give --fit or --paper, not both")
-        fit = paper_box(paper, dpi)
+        raise click.UsageError("give --workers N (a local cluster) or --scheduler ADDRESS, not both")
     farm = (scheduler, workers, retries) if (scheduler is not None or workers is not None) else None
-    sequence = input not in (None, "-") and is_pattern(input)
-    if sequence or is_video(output) or is_pattern(output):
-        if region is not None:
-            raise StrokeError("usage", "--region is for one image, not a sequence or video")
-        from ._frames import render_frames
-        return render_frames(input, output, sequence=sequence, start=start, fps=fps, farm=farm, depth=depth,
-                             size=dict(width=width, height=height, scale=scale, dpi=dpi, fit=fit), debug=debug,
-                             options=dict(backend=backend, brush=brush, background=background, blend=blend,
-                                          brush_folders=list(brush_folders), ground=_ground(ground_path)),
-                             max_pixels=max_pixels)
-    painting = read_whole(input)
+    dpi_asked = click.get_current_context().get_parameter_source("dpi").name != "DEFAULT"
+    job = RenderJob(output, width=width, height=height, scale=scale, fit=fit, paper=paper, dpi=dpi,
+                    dpi_asked=dpi_asked, brush=brush, background=background, blend=blend, backend=backend,
+                    brush_folders=list(brush_folders), ground=ground_path, depth=depth, region=region,
+                    band_rows=band_rows, fps=fps, start=start, farm=farm, max_pixels=max_pixels,
+                    progress=progress_bar(NAME))
     if debug == "class":
         from strokefmt.methods.kasao.debug import classes_as_colours
-        painting = classes_as_colours(painting)
-    full_w, full_h = output_size(painting.header, width=width, height=height, scale=scale, dpi=dpi, fit=fit)
-    window = None
-    w, h = full_w, full_h
-    if region is not None:
-        # the pixels of the whole render that the region covers (rounded to whole pixels)
-        x, y, rw, rh = region
-        per_x, per_y = full_w / painting.header.width, full_h / painting.header.height
-        px0, py0 = int(round(x * per_x)), int(round(y * per_y))
-        px1, py1 = int(round((x + rw) * per_x)), int(round((y + rh) * per_y))
-        px0, py0, px1, py1 = max(px0, 0), max(py0, 0), min(px1, full_w), min(py1, full_h)
-        if px1 <= px0 or py1 <= py0:
-            raise StrokeError("usage", f"region {x},{y},{rw},{rh} lies outside the canvas "
-                                       f"({painting.header.width} x {painting.header.height})")
-        window = (px0, py0, px1 - px0, py1 - py0)
-        w, h = window[2], window[3]
-    if w * h > max_pixels:
-        raise StrokeError("usage", f"{w} x {h} is {w * h} pixels, more than the limit of {max_pixels}; "
-                                   "raise it with --max-pixels")
-    folders = list(brush_folders)
-    if input not in (None, "-"):
-        folders.append(os.path.dirname(os.path.abspath(input)))
-    ground = _ground(ground_path)
-    if output.lower().endswith(".svg"):
-        from strokefmt.render.svg import painting_to_svg
-        from ._common import Output
-        if region is not None or ground is not None or fuse_path is not None:
-            raise StrokeError("usage", "--region, --ground and --fuse are for raster images, not SVG")
-        data = painting_to_svg(painting, w, h, brush=brush, background=background, brush_folders=folders)
-        with Output(output, binary=False) as f:
-            f.write(data)
-        return
-    rows = band_rows or (h if w * h <= 16_000_000 else 256)
-    progress = None
-    if sys.stderr.isatty() and h > rows:
-        def progress(bands):
-            with click.progressbar(bands, label=f"{NAME}: {w} x {h}", file=sys.stderr) as bar:
-                yield from bar
-    options = dict(backend=backend, brush=brush, background=background, blend=blend, brush_folders=folders,
-                   ground=ground)
-    if farm is not None and fuse_path is not None:
-        raise StrokeError("usage", "--fuse is not done on the farm yet: render locally")
-    if farm is not None:
-        from ._frames import render_bands_on_farm
-        return render_bands_on_farm(painting, output, full_w, full_h, window or (0, 0, w, h), farm,
-                                    band_rows=band_rows, depth=depth, options=options)
-    from strokefmt.render.compose import print_resolution
-
-    dpi_asked = paper is not None or click.get_current_context().get_parameter_source("dpi").name != "DEFAULT"
-    resolution = print_resolution(painting.header, full_w, dpi, dpi_asked=dpi_asked)
-    with ImageWriter(output, w, h, blend=blend, depth=depth, dpi=resolution) as writer:
-        write_rows = writer.write_rows
-        if fuse_path is not None:
-            write_rows = _fused_writer(writer.write_rows, painting, fuse_path, fuse_labels, fuse_k, fuse_chroma,
-                                       fuse_soften, options, full_w, full_h, window or (0, 0, w, h))
-        render_bands(painting, full_w, full_h, write_rows, band_rows=rows, progress=progress,
-                     window=window, backend=backend, brush=brush, background=background, blend=blend,
-                     brush_folders=folders, ground=ground)
+        job.prepare = classes_as_colours
+    if fuse_path is not None:
+        from strokefmt.methods.guo.fusion import fused_writer
+        job.rows_filter = fused_writer(fuse_path, fuse_labels, fuse_k, fuse_chroma, fuse_soften)
+    run(job, input, read_whole)

@@ -27,21 +27,10 @@ def main(source, target, push, saturate, image_noise, palette, seed):
     noise, restrict the palette, in that order; write OUT (the format
     follows its extension), atomically.
     """
-    import numpy as np
+    from strokefmt.imaging.imageio import load_image, write_image
+    from strokefmt.imaging.spice import spice_image
 
-    from strokefmt.methods.haeberli import spice
-    from strokefmt.imaging.imageio import write_image
-    from strokefmt.imaging.imageio import load_image
-
-    radius, amount = push if push else (9.0, 0.0)
-    pixels = load_image(source, 400_000_000)
-    rgb, alpha = pixels[..., :3], (pixels[..., 3:4] if pixels.shape[2] == 4 else np.ones(pixels.shape[:2] + (1,),
-                                                                                         np.float32))
-    rng = np.random.default_rng(seed)
-    rgb = spice.push_edges(rgb, radius, amount)
-    rgb = spice.saturate(rgb, saturate)
-    rgb = spice.add_noise(rgb, image_noise, rng)
-    if palette:
-        rgb = spice.quantize(rgb, palette, rng)
+    spiced = spice_image(load_image(source, 400_000_000), push=push if push else (9.0, 0.0), saturation=saturate,
+                         noise=image_noise, palette=palette, seed=seed)
     # sRGB values as they are: "blended in sRGB" tells the writer not to re-encode them
-    write_image(target, np.concatenate([rgb * alpha, alpha], axis=2).astype(np.float32), blend="srgb")
+    write_image(target, spiced, blend="srgb")

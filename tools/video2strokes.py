@@ -54,17 +54,21 @@ def main(video, output, spacing, count, size, jitter, detail, shape, direction, 
     """
     import sys
 
-    from strokefmt.methods.litwinowicz.coherent import CoherentOptions, CoherentPainter
-    from strokefmt.methods.haeberli.sample import SampleOptions
-    from strokefmt.render.video import read_frames
     from strokefmt.format.sequence import check_pattern
     from strokefmt.format.stream import StrokeWriter
+    from strokefmt.methods.haeberli.sample import SampleOptions
+    from strokefmt.methods.litwinowicz.coherent import CoherentOptions, CoherentPainter
+    from strokefmt.render.video import read_frames
 
     check_pattern(output, "output")
-    painter = CoherentPainter(CoherentOptions(
-        sample=SampleOptions(spacing=spacing, count=count, size=size, jitter=jitter, detail=detail, shape=shape,
-                             direction=direction, angle=angle, saturation=saturate, seed=seed),
-        flow=flow, flow_width=flow_width, crowd=crowd))
+    from strokefmt.methods.haeberli.sample import paint, stroke_geometry
+
+    first = SampleOptions(spacing=spacing, count=count, size=size, jitter=jitter, detail=detail, shape=shape,
+                          direction=direction, angle=angle, saturation=saturate, seed=seed)
+    painter = CoherentPainter(lambda img: paint(img, first), lambda w, h: stroke_geometry(w, h, first),
+                              CoherentOptions(jitter=jitter, shape=shape, direction=direction, angle=angle,
+                                              saturation=saturate, seed=seed, flow=flow, flow_width=flow_width,
+                                              crowd=crowd))
     frames = read_frames(video)
     fps = next(frames)
     line = history_line(NAME)

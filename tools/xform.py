@@ -2,8 +2,16 @@
 
 import click
 
-from ._common import (history_line, input_argument, output_option, parse_pair, read_whole, text_option, tool,
-                      write_painting)
+from ._common import (
+    history_line,
+    input_argument,
+    output_option,
+    parse_pair,
+    read_whole,
+    text_option,
+    tool,
+    write_painting,
+)
 
 NAME = "strokes-xform"
 

@@ -18,7 +18,8 @@ import struct
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
-from strokefmt.format.schema import FORMAT_MAJOR, FORMAT_MINOR, MAX_HEADER_BYTES, Header, check_values
+from strokefmt.format.schema import FORMAT_MAJOR, MAX_HEADER_BYTES, Header, check_version
+from strokefmt.format.values import check_values
 
 MAGIC = b"\x89STK\r\n\x1a\n"
 DATA = b"DATA"
@@ -43,12 +44,7 @@ def read_header(src) -> Header:
     magic, major, minor, hlen = PREFIX.unpack(src.read_exact(PREFIX.size, "the binary prefix"))
     if magic != MAGIC:
         raise StrokeError("bad-magic", f"bad magic {magic!r}", src.name)
-    if major != FORMAT_MAJOR:
-        if major > FORMAT_MAJOR:
-            raise StrokeError("version", f"stream is format version {major}.{minor}; this reader reads "
-                                         f"{FORMAT_MAJOR}.x (up to {FORMAT_MAJOR}.{FORMAT_MINOR}): "
-                                         "upgrade strokefmt", src.name)
-        raise StrokeError("version", f"stream is format version {major}.{minor}, which never existed", src.name)
+    check_version(major, minor, src.name)
     if hlen > MAX_HEADER_BYTES:
         raise StrokeError("limit", f"header length {hlen} exceeds the limit of {MAX_HEADER_BYTES} bytes", src.name)
     data = src.read_exact(hlen, "the header")

@@ -1,4 +1,5 @@
-"""Conversion of stroke colours between the format's colour spaces (spec 1.4): srgb, linear-srgb, lab.
+"""The format's colour spaces (spec 1.4): srgb, linear-srgb, lab; conversion between them, the sRGB
+transfer functions, and Haeberli's luminance and the hue of stroke colours.
 
 Plain numpy, so the plumbing tools (strokes-cat --colorspace) pay no image
 library at start-up.  sRGB is IEC 61966-2-1; L*a*b* is CIE 1976 with the
@@ -19,6 +20,42 @@ RGB_TO_XYZ = np.array([[0.4124564, 0.3575761, 0.1804375],
 XYZ_TO_RGB = np.linalg.inv(RGB_TO_XYZ)
 WHITE_D65 = np.array([0.95047, 1.0, 1.08883])
 _DELTA = 6.0 / 29.0
+
+
+def srgb_to_linear(v):
+    """Decode sRGB values in [0, 1] to linear light."""
+    v = np.asarray(v, np.float32)
+    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4).astype(np.float32)
+
+
+def linear_to_srgb(v):
+    """Encode linear light in [0, 1] as sRGB."""
+    v = np.clip(np.asarray(v, np.float32), 0.0, 1.0)
+    return np.where(v <= 0.0031308, v * 12.92, 1.055 * v ** (1 / 2.4) - 0.055).astype(np.float32)
+
+
+def luminance(r, g, b, colorspace: str = "srgb") -> np.ndarray:
+    """Haeberli's luminance ``0.3 r + 0.59 g + 0.11 b``; ``L*`` in lab."""
+    if colorspace == "lab":
+        return np.asarray(r, np.float64)
+    return 0.3 * np.asarray(r, np.float64) + 0.59 * np.asarray(g, np.float64) + 0.11 * np.asarray(b, np.float64)
+
+
+def hue(r, g, b, colorspace: str = "srgb") -> np.ndarray:
+    """Hue angle in degrees, [0, 360): HSV hue for RGB, ``atan2(b*, a*)`` in lab.
+
+    Grey (no chroma) has hue 0.
+    """
+    r, g, b = (np.asarray(c, np.float64) for c in (r, g, b))
+    if colorspace == "lab":
+        return np.degrees(np.arctan2(b, g)) % 360.0
+    mx = np.maximum(np.maximum(r, g), b)
+    mn = np.minimum(np.minimum(r, g), b)
+    c = mx - mn
+    safe = np.where(c > 0, c, 1.0)
+    h = np.where(mx == r, ((g - b) / safe) % 6.0,
+                 np.where(mx == g, (b - r) / safe + 2.0, (r - g) / safe + 4.0))
+    return np.where(c > 0, h * 60.0, 0.0) % 360.0
 
 
 def srgb_decode(v: np.ndarray) -> np.ndarray:

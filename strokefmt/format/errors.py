@@ -43,9 +43,14 @@ class StrokeError(Exception):
         The file (or ``"<stdin>"``) the error was found in, if known.
     stroke : int, optional
         Index (from 0) of the offending stroke in the stream, if one.
+    option : str, optional
+        The setting that would change the outcome, by its long option's name
+        without dashes (``"max-pixels"``, ``"curves"``).  The library names no
+        command-line flag in its messages; a tool that has that option adds it.
     """
 
-    def __init__(self, code: str, message: str, source: str | None = None, *, stroke: int | None = None):
+    def __init__(self, code: str, message: str, source: str | None = None, *, stroke: int | None = None,
+                 option: str | None = None):
         if code not in CODES:
             raise ValueError(f"unknown strokefmt error code {code!r}")
         super().__init__(message)
@@ -53,6 +58,7 @@ class StrokeError(Exception):
         self.message = message
         self.source = source
         self.stroke = stroke  # index in the stream of the offending stroke, if one
+        self.option = option
 
     def __str__(self) -> str:
         if self.source:

@@ -14,6 +14,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from strokefmt.format.columns import (  # noqa: F401 - the data model's names, importable from here
+    COLUMN_SINCE,
+    CORE_COLUMNS,
+    FLOAT_TYPES,
+    STANDARD_COLUMNS,
+    TYPES,
+    UNSIGNED_TYPES,
+    ColumnSpec,
+)
 from strokefmt.format.errors import StrokeError
 
 #: Format version: the newest this library reads and writes.  Writers write
@@ -21,67 +30,6 @@ from strokefmt.format.errors import StrokeError
 FORMAT_MAJOR = 1
 FORMAT_MINOR = 1
 
-#: Column type name -> little-endian numpy dtype string.
-TYPES = {
-    "f32": "<f4", "f64": "<f8",
-    "i8": "i1", "i16": "<i2", "i32": "<i4", "i64": "<i8",
-    "u8": "u1", "u16": "<u2", "u32": "<u4", "u64": "<u8",
-}
-FLOAT_TYPES = frozenset({"f32", "f64"})
-UNSIGNED_TYPES = frozenset({"u8", "u16", "u32", "u64"})
-
-#: The columns every stroke has, in their canonical order.
-CORE_COLUMNS = ("x", "y", "r", "g", "b", "a", "size", "direction", "shape")
-
-
-@dataclass(frozen=True)
-class ColumnSpec:
-    """Meaning of a standard column: its default type, unit and allowed range."""
-
-    type: str
-    unit: str
-    meaning: str
-    low: float | None = None
-    high: float | None = None
-
-
-#: Standard columns: meaning fixed by the spec (see spec/FORMAT.md, "Columns").
-STANDARD_COLUMNS: dict[str, ColumnSpec] = {
-    "x": ColumnSpec("f32", "canvas", "horizontal position of the stroke's centre, from the left edge"),
-    "y": ColumnSpec("f32", "canvas", "vertical position of the stroke's centre, from the top edge"),
-    "r": ColumnSpec("f32", "colour", "first colour component (red; L* in lab)"),
-    "g": ColumnSpec("f32", "colour", "second colour component (green; a* in lab)"),
-    "b": ColumnSpec("f32", "colour", "third colour component (blue; b* in lab)"),
-    "a": ColumnSpec("f32", "1", "opacity, 0 transparent to 1 opaque", 0.0, 1.0),
-    "size": ColumnSpec("f32", "canvas", "length of the stroke along its direction (a circle's diameter)", 0.0),
-    "direction": ColumnSpec("f32", "degree", "angle of the stroke's long axis, counter-clockwise on the displayed image from +x"),
-    "shape": ColumnSpec("u16", "index", "index into the header's brush table"),
-    "thinness": ColumnSpec("f32", "1", "F_j = (l1 - l2) / (l1 + l2), Kasao Equation 1; 0 round, towards 1 thin", 0.0, 1.0),
-    "lambda1": ColumnSpec("f32", "canvas^2", "variance of the segment's pixels along the primary axis", 0.0),
-    "lambda2": ColumnSpec("f32", "canvas^2", "variance of the segment's pixels along the secondary axis", 0.0),
-    "xa": ColumnSpec("f32", "canvas", "x of the centroid of curvature part A"),
-    "ya": ColumnSpec("f32", "canvas", "y of the centroid of curvature part A"),
-    "xb": ColumnSpec("f32", "canvas", "x of the centroid of curvature part B"),
-    "yb": ColumnSpec("f32", "canvas", "y of the centroid of curvature part B"),
-    "xc": ColumnSpec("f32", "canvas", "x of the centroid of curvature part C"),
-    "yc": ColumnSpec("f32", "canvas", "y of the centroid of curvature part C"),
-    "na": ColumnSpec("u32", "pixel", "number of pixels in part A"),
-    "nb": ColumnSpec("u32", "pixel", "number of pixels in part B"),
-    "nc": ColumnSpec("u32", "pixel", "number of pixels in part C"),
-    "area": ColumnSpec("u32", "pixel", "N_j, number of pixels in the segment"),
-    "class": ColumnSpec("u8", "enum", "0 none, 1 edge, 2 homogeneous, 3 high contrast", 0, 3),
-    "level": ColumnSpec("u16", "count", "merging iteration n at which a type-2 area was fixed (0: not merged)"),
-    "group": ColumnSpec("i32", "id", "merged area the stroke belongs to (-1: none)"),
-    "pair": ColumnSpec("i32", "id", "connected pair the stroke belongs to (-1: none)"),
-    "layer": ColumnSpec("i32", "index", "layer the stroke is painted in; lower layers first"),
-    "id": ColumnSpec("i64", "id", "identity of the stroke across paintings (animation)"),
-    "bend": ColumnSpec("f32", "1", "A_user, curvature control of curved strokes (Kasao Eq. 7-8); 1 follows the segment", 0.0),
-    "shade": ColumnSpec("u8", "enum", "shading of the stroke: 0 flat, 1 rim, 2 relief, 3 fade, 4 centre line", 0, 4),
-    "unit": ColumnSpec("u8", "enum", "Algorithmic Painter unit: 0 unconnected segment, 1 merged, 2 connected", 0, 2),
-}
-
-#: The minor version that defined each standard column (1.0 unless listed).
-COLUMN_SINCE = {"shade": 1, "unit": 1}
 
 #: Brush names this version defines (the renderer's brushes).  ``texture:NAME``
 #: brushes are named in the brush table with a ``path``.
@@ -102,6 +50,14 @@ COLOUR_BOUNDS = {
     "linear-srgb": {"r": (0.0, None), "g": (0.0, None), "b": (0.0, None)},
     "lab": {"r": (0.0, 100.0)},
 }
+
+
+def colour_range(colorspace: str):
+    """Valid ranges ``[(lo, hi)] * 3`` of the colour columns (None: open), from :data:`COLOUR_BOUNDS`."""
+    bounds = COLOUR_BOUNDS[colorspace]
+    return [bounds.get(c, (None, None)) for c in "rgb"]
+
+
 UNITS = ("px", "mm", "cm", "in", "pt", "1")
 
 NAME_RE = re.compile(r"^[a-z_][a-z0-9_]{0,31}$")
@@ -112,6 +68,21 @@ KEY_RE = re.compile(r"^[a-z][a-z0-9_-]{0,63}$")
 MAX_COLUMNS = 1024
 MAX_BRUSHES = 65536
 MAX_HEADER_BYTES = 16 * 1024 * 1024
+
+
+def check_version(major: int, minor: int, name: str | None = None) -> None:
+    """Refuse a stream of a major version this reader does not read (spec 6); any minor version is read.
+
+    Raises
+    ------
+    StrokeError
+        'version', naming the stream's version and the versions this reader reads.
+    """
+    if major > FORMAT_MAJOR:
+        raise StrokeError("version", f"stream is format version {major}.{minor}; this reader reads "
+                                     f"{FORMAT_MAJOR}.x (up to {FORMAT_MAJOR}.{FORMAT_MINOR}): upgrade strokefmt", name)
+    if major != FORMAT_MAJOR:
+        raise StrokeError("version", f"stream is format version {major}.{minor}, which never existed", name)
 
 
 def dtype_for(columns) -> np.dtype:
@@ -269,6 +240,7 @@ class Header:
             "history": self.history,
         }
         obj.update(self.extra)
+        from strokefmt.format.values import canonical_json
         return canonical_json(obj).encode("utf-8")
 
     @classmethod
@@ -378,83 +350,10 @@ def validate_columns(columns) -> None:
             raise StrokeError("column", f"column 'shape' must have an unsigned type, not {typ}")
 
 
-def tidy_number(value):
-    """``value`` as an int if it is a whole number (so 640.0 is written 640)."""
-    if isinstance(value, float) and value.is_integer() and abs(value) < 2 ** 53:
-        return int(value)
-    return value
-
-
-def canonical_json(obj) -> str:
-    """JSON as the spec's canonical form (2.1): no spaces, UTF-8, integral numbers below 2**53 as integers,
-    other numbers in their shortest form."""
-    return json.dumps(_integral_as_int(obj), separators=(",", ":"), ensure_ascii=False, allow_nan=False)
-
-
-#: Integral floats below this magnitude are written as integers (spec 2.1): 640.0 is written 640.
-INTEGRAL_LIMIT = 2 ** 53
-
-
-def _integral_as_int(obj):
-    if isinstance(obj, float) and obj.is_integer() and abs(obj) < INTEGRAL_LIMIT:
-        return int(obj)
-    if isinstance(obj, dict):
-        return {k: _integral_as_int(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_integral_as_int(v) for v in obj]
-    return obj
-
-
-def _reject_constant(name):
-    raise ValueError(f"{name} is not allowed")
-
-
 def default_columns(extra=()) -> list:
     """The core columns (and ``extra`` standard or custom ones) with default types."""
     return [(n, default_type(n)) for n in (*CORE_COLUMNS, *extra)]
 
 
-def check_values(records: np.ndarray, header: Header, offset: int = 0) -> None:
-    """Raise ``StrokeError('value')`` if any stroke breaks a value rule.
-
-    Values must be finite; ``size`` and the other columns with a lower bound
-    must respect it; ``a`` and ``thinness`` must lie in [0, 1]; ``shape`` must
-    index the brush table.  ``offset`` is the index of ``records[0]`` in the
-    stream, so messages name the stroke as the user counts it.
-    """
-    if len(records) == 0:
-        return
-    colour_bounds = COLOUR_BOUNDS[header.colorspace]
-    for name, typ in header.columns:
-        col = records[name]
-        if name == "shape":
-            if int(col.max()) >= len(header.brushes):
-                i = int(np.argmax(col >= len(header.brushes)))
-                raise StrokeError("shape", f"stroke {offset + i}: shape index {int(col[i])} is outside the brush "
-                                           f"table ({len(header.brushes)} brushes)", stroke=offset + i)
-            continue
-        spec = STANDARD_COLUMNS.get(name)
-        low, high = (spec.low, spec.high) if spec is not None else (None, None)
-        if name in colour_bounds:
-            low, high = colour_bounds[name]
-        is_float = typ in FLOAT_TYPES
-        if not is_float and low is None and high is None:
-            continue
-        # min and max propagate NaN, so two reductions check finiteness and range at once
-        lo, hi = col.min(), col.max()
-        if is_float and not (np.isfinite(lo) and np.isfinite(hi)):
-            i = int(np.argmin(np.isfinite(col)))
-            raise StrokeError("value", f"stroke {offset + i}: {name} is {col[i].item()!r}; values must be finite",
-                              stroke=offset + i)
-        if (low is not None and lo < low) or (high is not None and hi > high):
-            bad = np.zeros(len(col), bool)
-            if low is not None:
-                bad |= col < low
-            if high is not None:
-                bad |= col > high
-            i = int(np.argmax(bad))
-            rng = (f"[{low:g}, {high:g}]" if high is not None and low is not None
-                   else f">= {low:g}" if low is not None else f"<= {high:g}")
-            raise StrokeError("value", f"stroke {offset + i}: {name} is {col[i].item()!r}; it must be {rng}",
-                              stroke=offset + i)
-
+def _reject_constant(name):
+    raise ValueError(f"{name} is not allowed")

@@ -95,8 +95,8 @@ def load_image(path: str, max_pixels: int) -> np.ndarray:
     """
     w, h = image_size(path)
     if w * h > max_pixels:
-        raise StrokeError("usage", f"image is {w} x {h} = {w * h} pixels, more than the limit of {max_pixels}; "
-                                   "raise it with --max-pixels", path)
+        raise StrokeError("usage", f"image is {w} x {h} = {w * h} pixels, more than the limit of {max_pixels}",
+                          path, option="max-pixels")
     img = read_image(path)
     if img.shape[2] == 1:
         img = np.repeat(img, 3, axis=2)
@@ -108,16 +108,29 @@ def load_image(path: str, max_pixels: int) -> np.ndarray:
     return np.clip(img, 0, 1, out=img)
 
 
+def load_photo(path: str | None, max_pixels: int) -> np.ndarray:
+    """:func:`load_image` of ``path``, or scikit-image's astronaut (the suite's sample photo) for None."""
+    if path is None:
+        from skimage import data
+        return data.astronaut().astype(np.float32) / 255.0
+    return load_image(path, max_pixels)
+
+
+def write_opaque(path: str, rgb: np.ndarray) -> None:
+    """Write an sRGB image (h, w, 3 in [0, 1]) with no alpha channel's transparency, atomically."""
+    write_image(path, np.dstack([rgb, np.ones(rgb.shape[:2])]).astype(np.float32), blend="srgb")
+
+
 def encode_pixels(premultiplied: np.ndarray, blend: str, sample: str) -> np.ndarray:
     """Pixels as written: straight alpha and sRGB-encoded for integer files;
     premultiplied linear light for float files (the EXR convention)."""
-    from strokefmt.render.colour import linear_to_srgb
+    from strokefmt.format.colorspace import linear_to_srgb
 
     rgb, alpha = premultiplied[..., :3], premultiplied[..., 3:4]
     if sample in ("half", "float"):
         if blend == "srgb":
             # values were blended as sRGB: decode them for a linear float file
-            from strokefmt.render.colour import srgb_to_linear
+            from strokefmt.format.colorspace import srgb_to_linear
             straight = np.where(alpha > 0, rgb / np.maximum(alpha, 1e-12), 0)
             return np.concatenate([srgb_to_linear(straight) * alpha, alpha], axis=-1)
         return premultiplied

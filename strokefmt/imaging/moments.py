@@ -91,26 +91,7 @@ def vectorize(labels: np.ndarray, lab: np.ndarray):
     direction = 180.0 * d - 90.0
     colour = np.stack([_sums(flat, n, lab[..., c].ravel()) / count for c in range(3)], axis=1)
 
-    # the curvature parts
-    t = dx * w1[flat] + dy * w2[flat]
-    cut = PART_CUT * np.sqrt(l1)[flat]
-    part = np.where(t > cut, 0, np.where(t < -cut, 2, 1))  # 0: positive end, 1: middle, 2: negative end
-    key = flat * 3 + part
-    pc = _sums(key, 3 * n, None).reshape(n, 3)
-    px = (_sums(key, 3 * n, xx).reshape(n, 3)) / np.maximum(pc, 1)
-    py = (_sums(key, 3 * n, yy).reshape(n, 3)) / np.maximum(pc, 1)
-    tmax = np.full(3 * n, -np.inf)
-    tmin = np.full(3 * n, np.inf)
-    np.maximum.at(tmax, key, t)
-    np.minimum.at(tmin, key, t)
-    length = np.where(pc.ravel() > 0, tmax - tmin, 0.0).reshape(n, 3)
-    # an empty part sits at the centroid of the whole segment
-    for k in range(3):
-        empty = pc[:, k] == 0
-        px[empty, k], py[empty, k] = cx[empty], cy[empty]
-    positive_is_a = length[:, 0] >= length[:, 2]
-    ia = np.where(positive_is_a, 0, 2)
-    ic = 2 - ia
+    px, py, pc, ia, ic = _curvature_parts(flat, n, xx, yy, dx * w1[flat] + dy * w2[flat], l1, cx, cy)
     rows = np.arange(n)
 
     header = Header(columns=default_columns(COLUMNS), width=w, height=h, colorspace="lab",
@@ -131,3 +112,26 @@ def vectorize(labels: np.ndarray, lab: np.ndarray):
     rec["na"], rec["nb"], rec["nc"] = pc[rows, ia], pc[:, 1], pc[rows, ic]
     rec["area"] = count
     return header, rec
+
+
+def _curvature_parts(flat, n, xx, yy, t, l1, cx, cy):
+    """Parts A, B, C of every segment: cut by the lines across its primary axis at PART_CUT sqrt(l1) from the
+    centroid (``t`` is each pixel's coordinate along the axis).  Returns the parts' centroids ``px``, ``py`` and
+    counts ``pc`` (n, 3: positive end, middle, negative end) and which end is A (``ia``) and C (``ic``): A is
+    the longer end along the axis."""
+    cut = PART_CUT * np.sqrt(l1)[flat]
+    part = np.where(t > cut, 0, np.where(t < -cut, 2, 1))
+    key = flat * 3 + part
+    pc = _sums(key, 3 * n, None).reshape(n, 3)
+    px = (_sums(key, 3 * n, xx).reshape(n, 3)) / np.maximum(pc, 1)
+    py = (_sums(key, 3 * n, yy).reshape(n, 3)) / np.maximum(pc, 1)
+    tmax = np.full(3 * n, -np.inf)
+    tmin = np.full(3 * n, np.inf)
+    np.maximum.at(tmax, key, t)
+    np.minimum.at(tmin, key, t)
+    length = np.where(pc.ravel() > 0, tmax - tmin, 0.0).reshape(n, 3)
+    for k in range(3):  # an empty part sits at the centroid of the whole segment
+        empty = pc[:, k] == 0
+        px[empty, k], py[empty, k] = cx[empty], cy[empty]
+    ia = np.where(length[:, 0] >= length[:, 2], 0, 2)
+    return px, py, pc, ia, 2 - ia

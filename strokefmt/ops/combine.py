@@ -5,7 +5,7 @@ painted over those of earlier ones.  The rules for paintings that differ
 (spec/FORMAT.md, "Combining paintings"):
 
 * columns: the union, in order of first appearance; a column a painting
-  lacks takes its fill value (:data:`FILL`); a column with different types
+  lacks takes its fill value (strokefmt.format.values.fill_value); a column with different types
   takes the smallest type that holds both (float64 as the last resort);
 * brushes: the union by name, shape indices remapped; one name with two
   different parameter sets is an error;
@@ -26,9 +26,7 @@ import numpy as np
 
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.schema import TYPES, Header
-
-#: Value a column takes in strokes that come from a painting without it.
-FILL = {"group": -1, "pair": -1, "bend": 1, "a": 1}
+from strokefmt.format.values import fill_value
 
 _NUMPY_TO_TYPE = {np.dtype(v).str.lstrip("<|="): k for k, v in TYPES.items()}
 
@@ -148,7 +146,7 @@ class Converter:
         out = np.empty(len(records), self.dtype)
         for name, _ in self.target.columns:
             if name not in self.names:
-                out[name] = FILL.get(name, 0)
+                out[name] = fill_value(name)
                 continue
             col = records[name]
             if name == "shape":

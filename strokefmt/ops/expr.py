@@ -33,12 +33,12 @@ seed, ``rand()`` (uniform in [0, 1)) and ``randn()`` (standard normal).
 
 from __future__ import annotations
 
-import math
 import re
 
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.ops.expr_env import CONSTANTS
 
 _TOKEN_RE = re.compile(r"""
     (?P<ws>\s+)
@@ -74,7 +74,6 @@ FUNCTIONS = {
     "radians": (np.radians, 1, 1), "degrees": (np.degrees, 1, 1), "sind": (_sind, 1, 1),
     "cosd": (_cosd, 1, 1), "rand": (None, 0, 0), "randn": (None, 0, 0),
 }
-CONSTANTS = {"pi": math.pi, "e": math.e}
 #: Names that stand for values of the stream rather than columns.
 SPECIAL_NAMES = ("width", "height", "index")
 
@@ -287,8 +286,8 @@ class Expression:
                 raise StrokeError("expression", f"in {self.text!r}: brush {s!r} is not in the brush table "
                                                 f"({', '.join(header.brush_names)})")
 
-    def evaluate(self, env: "Environment"):
-        """Value of the expression for every stroke of ``env``'s chunk."""
+    def evaluate(self, env):
+        """Value of the expression for every stroke of ``env``'s chunk (a strokefmt.ops.expr_env.Environment)."""
         with np.errstate(all="ignore"):
             return self._eval(self.tree, env)
 
@@ -335,59 +334,6 @@ def _truth(value):
     return bool(value)
 
 
-class Environment:
-    """Columns of one chunk as float64, plus the stream's special names."""
-
-    def __init__(self, header, records, offset: int, rngs=None):
-        self.header = header
-        self.records = records
-        self.offset = offset
-        self.n = len(records)
-        self.rngs = rngs
-        self.cache = {}
-
-    def lookup(self, name):
-        if name in CONSTANTS:
-            return CONSTANTS[name]
-        if name in self.cache:
-            return self.cache[name]
-        if name == "width":
-            return float(self.header.width)
-        if name == "height":
-            return float(self.header.height)
-        if name == "index":
-            value = np.arange(self.offset, self.offset + self.n, dtype=np.float64)
-        else:
-            value = self.records[name].astype(np.float64)
-        self.cache[name] = value
-        return value
-
-    def set(self, name, value):
-        self.cache[name] = value
-
-    def random(self, kind, site):
-        """Random values for one call site; each site has its own generator,
-        so the values a stroke gets do not depend on how the stream is chunked."""
-        if self.rngs is None:
-            raise StrokeError("expression", f"{kind}() needs a random generator")
-        rng = self.rngs.get(site)
-        return rng.random(self.n) if kind == "rand" else rng.standard_normal(self.n)
-
-
-class Generators:
-    """One random generator per ``rand()`` call site, all from one seed."""
-
-    def __init__(self, seed: int):
-        self.seed = seed
-        self.generators = {}
-
-    def get(self, site):
-        if site not in self.generators:
-            seq = np.random.SeedSequence(self.seed, spawn_key=(site[0], site[1]))
-            self.generators[site] = np.random.default_rng(seq)
-        return self.generators[site]
-
-
 def parse_assignment(text: str, site: int = 0):
     """Parse ``'NAME = EXPR'`` into ``(name, Expression)``."""
     parser = _Parser(text)
@@ -401,3 +347,4 @@ def broadcast(value, n: int) -> np.ndarray:
     if arr.dtype == bool:
         arr = arr.astype(np.float64)
     return np.broadcast_to(arr, (n,)) if arr.ndim == 0 else arr
+

@@ -9,7 +9,8 @@ import math
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
-from strokefmt.format.schema import Header, default_columns, tidy_number
+from strokefmt.format.schema import Header, default_columns
+from strokefmt.format.values import tidy_number
 
 
 def grid(width: float, height: float, spacing: float, *, jitter: float = 0.0, seed: int = 0,

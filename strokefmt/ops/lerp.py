@@ -6,10 +6,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from strokefmt.ops.colour import colour_range
-from strokefmt.ops.combine import Converter, merge_headers
 from strokefmt.format.errors import StrokeError
-from strokefmt.format.schema import FLOAT_TYPES, STANDARD_COLUMNS
+from strokefmt.format.schema import FLOAT_TYPES, STANDARD_COLUMNS, colour_range
+from strokefmt.ops.combine import Converter, merge_headers
 
 #: Columns interpolated as angles, along the shorter arc.
 ANGLE_COLUMNS = ("direction",)
@@ -123,8 +122,8 @@ class Tween:
     """
 
     def __init__(self, a, b, method: str = "auto"):
-        from strokefmt.ops.match import match
         from strokefmt.format.painting import Painting
+        from strokefmt.ops.match import match
 
         ha, hb = a.header, b.header
         if (ha.width, ha.height, ha.units) != (hb.width, hb.height, hb.units):
@@ -172,7 +171,7 @@ EASINGS = {
 def frame_times(frames: int, t0: float = 0.0, t1: float = 1.0, ease: str = "linear") -> np.ndarray:
     """``frames`` values from ``t0`` to ``t1`` inclusive, spaced by the easing curve ``ease``."""
     if frames < 1:
-        raise StrokeError("usage", f"--frames must be at least 1, not {frames}")
+        raise StrokeError("usage", f"the number of frames must be at least 1, not {frames}")
     if ease not in EASINGS:
         raise StrokeError("usage", f"easing {ease!r}: use one of {', '.join(EASINGS)}")
     if frames == 1:

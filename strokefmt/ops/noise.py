@@ -7,8 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from strokefmt.ops.colour import colour_range
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.schema import colour_range
 
 DISTRIBUTIONS = ("gaussian", "uniform")
 _ATTRIBUTES = ("position", "color", "alpha", "size", "direction")

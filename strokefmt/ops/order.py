@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from strokefmt.ops.colour import hue, luminance
+from strokefmt.format.colorspace import hue, luminance
 from strokefmt.format.errors import StrokeError
 from strokefmt.ops.rows import take
 

@@ -7,9 +7,11 @@ from __future__ import annotations
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.schema import FLOAT_TYPES, TYPES, default_type
+from strokefmt.format.values import check_values
+from strokefmt.ops.expr import Expression, broadcast, parse_assignment
+from strokefmt.ops.expr_env import Environment, Generators
 from strokefmt.ops.rows import compress
-from strokefmt.ops.expr import Environment, Expression, Generators, broadcast, parse_assignment
-from strokefmt.format.schema import FLOAT_TYPES, TYPES, check_values, default_type
 
 
 class Selector:

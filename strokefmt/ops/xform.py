@@ -14,8 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.values import tidy_number
 from strokefmt.ops.rows import compress
-from strokefmt.format.schema import tidy_number
 
 _XS = ("x", "xa", "xb", "xc")
 _YS = ("y", "ya", "yb", "yc")
@@ -100,26 +100,9 @@ def transform(painting, t: Transform):
     if t.direction:
         s["direction"] = s["direction"] + t.direction
     if t.flip:
-        if "h" in t.flip:
-            for n in xs:
-                s[n] = header.width - s[n]
-            s["direction"] = 180.0 - s["direction"]
-        if "v" in t.flip:
-            for n in ys:
-                s[n] = header.height - s[n]
-            s["direction"] = -s["direction"]
+        _flip(s, header, t.flip, xs, ys)
     if t.rotate:
-        cx, cy = header.width / 2.0, header.height / 2.0
-        th = math.radians(t.rotate)
-        c, si = math.cos(th), math.sin(th)
-        for nx, ny in zip(_XS, _YS):
-            if nx in names and ny in names:
-                dx = s[nx].astype(np.float64) - cx
-                dy = s[ny].astype(np.float64) - cy
-                # counter-clockwise as displayed, with y pointing down
-                s[nx] = cx + c * dx + si * dy
-                s[ny] = cy - si * dx + c * dy
-        s["direction"] = s["direction"] + t.rotate
+        _rotate(s, header, names, t.rotate)
     if t.scale != (1.0, 1.0):
         fx, fy = t.scale
         _scale_xy(s, names, fx, fy)
@@ -151,6 +134,32 @@ def transform(painting, t: Transform):
     header.width, header.height = tidy_number(float(header.width)), tidy_number(float(header.height))
     header.validate()
     return Painting(header, s)
+
+
+def _flip(s, header, flip: str, xs, ys) -> None:
+    """Mirror left-right (``h``) and/or top-bottom (``v``); directions mirror with the strokes."""
+    if "h" in flip:
+        for n in xs:
+            s[n] = header.width - s[n]
+        s["direction"] = 180.0 - s["direction"]
+    if "v" in flip:
+        for n in ys:
+            s[n] = header.height - s[n]
+        s["direction"] = -s["direction"]
+
+
+def _rotate(s, header, names, degrees: float) -> None:
+    """Turn every position about the canvas centre, counter-clockwise as displayed (y points down)."""
+    cx, cy = header.width / 2.0, header.height / 2.0
+    th = math.radians(degrees)
+    c, si = math.cos(th), math.sin(th)
+    for nx, ny in zip(_XS, _YS):
+        if nx in names and ny in names:
+            dx = s[nx].astype(np.float64) - cx
+            dy = s[ny].astype(np.float64) - cy
+            s[nx] = cx + c * dx + si * dy
+            s[ny] = cy - si * dx + c * dy
+    s["direction"] = s["direction"] + degrees
 
 
 def _scale_sizes(s, names, f):

@@ -10,4 +10,4 @@ Kasao and Miyata's Equations 4-9), so no pixel stays unpainted.
 Only this subpackage imports the heavy libraries, and only when used.
 """
 
-from strokefmt.render.compose import render, output_size  # noqa: F401
+from strokefmt.render.compose import output_size, render  # noqa: F401

@@ -1,20 +1,11 @@
-"""sRGB transfer functions (IEC 61966-2-1)."""
+"""Stroke and background colours in the blending space of a render (the transfer functions are in
+strokefmt.format.colorspace)."""
 
 from __future__ import annotations
 
 import numpy as np
 
-
-def srgb_to_linear(v):
-    """Decode sRGB values in [0, 1] to linear light."""
-    v = np.asarray(v, np.float32)
-    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4).astype(np.float32)
-
-
-def linear_to_srgb(v):
-    """Encode linear light in [0, 1] as sRGB."""
-    v = np.clip(np.asarray(v, np.float32), 0.0, 1.0)
-    return np.where(v <= 0.0031308, v * 12.92, 1.055 * v ** (1 / 2.4) - 0.055).astype(np.float32)
+from strokefmt.format.colorspace import linear_to_srgb, srgb_to_linear
 
 
 def stroke_colours(header, strokes, *, blend: str = "linear") -> np.ndarray:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
@@ -55,7 +54,7 @@ def output_size(header, *, width=None, height=None, scale=None, dpi: float = 150
     """
     given = [v is not None for v in (width, height, scale, fit)]
     if sum(given) > 1:
-        raise StrokeError("usage", "give at most one of --width, --height, --scale, --fit, --paper")
+        raise StrokeError("usage", "give at most one of a width, a height, a scale, a box to fit or a paper size")
     per_unit = {"px": 1.0, "mm": dpi / 25.4, "cm": dpi / 2.54, "in": dpi, "pt": dpi / 72.0}
     base = per_unit.get(header.units, 1000.0 / max(header.width, header.height))
     if fit is not None:
@@ -105,7 +104,7 @@ def render(painting, width: int, height: int, *, backend: str = "auto", brush: s
     """
     if width * height > max_pixels:
         raise StrokeError("usage", f"{width} x {height} is {width * height} pixels, more than the limit of "
-                                   f"{max_pixels}; raise it with --max-pixels")
+                                   f"{max_pixels}", option="max-pixels")
     out = []
     render_bands(painting, width, height, lambda y, rows: out.append(rows), band_rows=height, backend=backend,
                  brush=brush, background=background, blend=blend, brush_folders=brush_folders, ground=ground)
@@ -271,7 +270,7 @@ def _ground_sampler(image: np.ndarray, width: int, height: int, blend: str):
     (premultiplied, in the blending space)."""
     from scipy import ndimage
 
-    from strokefmt.render.colour import srgb_to_linear
+    from strokefmt.format.colorspace import srgb_to_linear
     img = np.asarray(image, np.float32)
     if img.shape[2] == 3:
         img = np.dstack([img, np.ones(img.shape[:2], np.float32)])

@@ -15,13 +15,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.values import DEFAULT_THINNESS, stroke_width
 
 CIRCLE, ELLIPSE, RECT, LINE, POINTS, POLYGON, CURVE, CONE, LEGACY, CURVED, TEXTURE = range(11)
 KINDS = {"circle": CIRCLE, "ellipse": ELLIPSE, "rect": RECT, "line": LINE, "points": POINTS,
          "polygon": POLYGON, "curve": CURVE, "cone": CONE, "legacy": LEGACY, "curved": CURVED}
 PARTITION_KINDS = (CONE, LEGACY, CURVED)
-#: F giving a width of a third of the length: sqrt((1 - 0.8) / 1.8) = 1/3.
-DEFAULT_THINNESS = 0.8
 #: Width of the ``line`` brush, as a fraction of its length (at least one pixel).
 LINE_WIDTH = 1 / 12
 POLYGON_SIDES = 6
@@ -106,7 +105,7 @@ def to_pixels(strokes, sx: float, sy: float, colour, kinds) -> PixelStrokes:
             else np.full(len(strokes), DEFAULT_THINNESS))
     thin = np.clip(thin, 0.0, 0.999)
     length = strokes["size"].astype(np.float64) * s
-    width = length * np.sqrt((1 - thin) / (1 + thin))
+    width = stroke_width(length, thin)
     width = np.where(kind == CIRCLE, length, width)
     width = np.where(kind == LINE, np.maximum(length * LINE_WIDTH, 1.0), width)
     parts = None

@@ -12,8 +12,18 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from strokefmt.render.geometry import (CIRCLE, CURVE, ELLIPSE, LINE, POINTS, POLYGON, POINTS_PER_STROKE, RECT, pixel_boxes,
-                       points_offsets)
+from strokefmt.render.geometry import (
+    CIRCLE,
+    CURVE,
+    ELLIPSE,
+    LINE,
+    POINTS,
+    POINTS_PER_STROKE,
+    POLYGON,
+    RECT,
+    pixel_boxes,
+    points_offsets,
+)
 
 CURVE_SEGMENTS = 16
 

@@ -11,8 +11,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from strokefmt.render.geometry import (CIRCLE, CURVE, ELLIPSE, LINE, POINTS, POLYGON, RECT, TEXTURE, extent,
-                       points_offsets)
+from strokefmt.render.geometry import (
+    CIRCLE,
+    CURVE,
+    ELLIPSE,
+    LINE,
+    POINTS,
+    POLYGON,
+    RECT,
+    TEXTURE,
+    extent,
+    points_offsets,
+)
 
 
 def signed_distance(kind, along, across, length, width, sides=6, bend=1.0):

@@ -19,8 +19,20 @@ from xml.sax.saxutils import escape
 import numpy as np
 
 from strokefmt.render.colour import stroke_colours
-from strokefmt.render.geometry import (CIRCLE, CURVE, ELLIPSE, LINE, PARTITION_KINDS, POINTS, POLYGON, RECT, TEXTURE,
-                       brush_kinds, points_offsets, to_pixels)
+from strokefmt.render.geometry import (
+    CIRCLE,
+    CURVE,
+    ELLIPSE,
+    LINE,
+    PARTITION_KINDS,
+    POINTS,
+    POLYGON,
+    RECT,
+    TEXTURE,
+    brush_kinds,
+    points_offsets,
+    to_pixels,
+)
 
 
 def _num(v: float) -> str:

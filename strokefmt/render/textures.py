@@ -13,8 +13,8 @@ import os
 
 import numpy as np
 
+from strokefmt.format.colorspace import srgb_to_linear
 from strokefmt.format.errors import StrokeError
-from strokefmt.render.colour import srgb_to_linear
 
 BUILTIN = ("bristle", "bristle-dry", "bristle-wide", "flat", "dab")
 

@@ -98,81 +98,83 @@ def _svg_curves(text, path):
 
 
 def _path_curves(d, path):
-    tokens = re.findall(rf"[MmLlHhVvCcSsQqTtAaZz]|{_NUMBER}", d)
-    curves, current = [], []
-    pos = np.zeros(2)
-    start = np.zeros(2)
-    last_control = None
-    cmd = None
-    i = 0
+    """The polylines of one SVG path's data ``d`` (curves flattened to 16 segments each)."""
+    return _PathReader(d, path).curves()
 
-    def take(k):
-        nonlocal i
+
+class _PathReader:
+    """SVG path data, command by command (M L H V C S Q T A Z, absolute and relative)."""
+
+    def __init__(self, d: str, path):
+        self.d, self.path = d, path
+        self.tokens = re.findall(rf"[MmLlHhVvCcSsQqTtAaZz]|{_NUMBER}", d)
+        self.i = 0
+        self.pos, self.start, self.last_control = np.zeros(2), np.zeros(2), None
+        self.done, self.current = [], []
+
+    def take(self, k):
         try:
-            vals = [float(t) for t in tokens[i:i + k]]
+            vals = [float(t) for t in self.tokens[self.i:self.i + k]]
         except ValueError:
-            raise StrokeError("syntax", f"path data {d[:40]!r}: a number is missing", path) from None
+            vals = []
         if len(vals) < k:
-            raise StrokeError("syntax", f"path data {d[:40]!r}: a number is missing", path)
-        i += k
+            raise StrokeError("syntax", f"path data {self.d[:40]!r}: a number is missing", self.path)
+        self.i += k
         return vals
 
-    while i < len(tokens):
-        if re.fullmatch("[A-Za-z]", tokens[i]):
-            cmd = tokens[i]
-            i += 1
-            if cmd in "Zz":
-                current.append(start.copy())
-                pos = start.copy()
-                continue
-        elif cmd is None:
-            raise StrokeError("syntax", f"path data {d[:40]!r} does not start with a command", path)
+    def curves(self):
+        cmd = None
+        while self.i < len(self.tokens):
+            if re.fullmatch("[A-Za-z]", self.tokens[self.i]):
+                cmd = self.tokens[self.i]
+                self.i += 1
+                if cmd in "Zz":
+                    self.current.append(self.start.copy())
+                    self.pos = self.start.copy()
+                    continue
+            elif cmd is None:
+                raise StrokeError("syntax", f"path data {self.d[:40]!r} does not start with a command", self.path)
+            cmd = self.step(cmd)
+        if len(self.current) >= 2:
+            self.done.append(np.array(self.current))
+        return self.done
+
+    def step(self, cmd: str) -> str:
+        """Read one command's numbers; returns the command that further numbers repeat (M repeats as L)."""
         rel = cmd.islower()
-        base = pos if rel else np.zeros(2)
+        base = self.pos if rel else np.zeros(2)
         c = cmd.upper()
+        pos = self.pos
         if c == "M":
-            if len(current) >= 2:
-                curves.append(np.array(current))
-            pos = base + take(2)
-            start = pos.copy()
-            current = [pos.copy()]
-            cmd = "l" if rel else "L"
-            last_control = None
-        elif c in "LT":
-            end = base + take(2)
-            current.append(end)
-            pos = end
-            last_control = None
-        elif c == "H":
-            x = take(1)[0]
-            pos = np.array([pos[0] + x if rel else x, pos[1]])
-            current.append(pos.copy())
-        elif c == "V":
-            y = take(1)[0]
-            pos = np.array([pos[0], pos[1] + y if rel else y])
-            current.append(pos.copy())
+            if len(self.current) >= 2:
+                self.done.append(np.array(self.current))
+            self.pos = base + self.take(2)
+            self.start, self.current, self.last_control = self.pos.copy(), [self.pos.copy()], None
+            return "l" if rel else "L"
+        if c in "LTA":
+            end = base + (self.take(2) if c != "A" else self.take(7)[5:7])
+            self.current.append(end)
+            self.pos, self.last_control = end, None if c != "A" else self.last_control
+        elif c in "HV":
+            v = self.take(1)[0]
+            k = 0 if c == "H" else 1
+            self.pos = pos.copy()
+            self.pos[k] = pos[k] + v if rel else v
+            self.current.append(self.pos.copy())
         elif c in "CS":
-            if c == "C":
-                c1 = base + take(2)
-            else:
-                c1 = 2 * pos - last_control if last_control is not None else pos.copy()
-            c2, end = base + take(2), base + take(2)
+            c1 = base + self.take(2) if c == "C" else (
+                2 * pos - self.last_control if self.last_control is not None else pos.copy())
+            c2, end = base + self.take(2), base + self.take(2)
             t = np.linspace(0, 1, 17)[1:, None]
-            current += list((1 - t) ** 3 * pos + 3 * (1 - t) ** 2 * t * c1 + 3 * (1 - t) * t ** 2 * c2 + t ** 3 * end)
-            pos, last_control = end, c2
+            self.current += list((1 - t) ** 3 * pos + 3 * (1 - t) ** 2 * t * c1 + 3 * (1 - t) * t ** 2 * c2
+                                 + t ** 3 * end)
+            self.pos, self.last_control = end, c2
         elif c == "Q":
-            q, end = base + take(2), base + take(2)
+            q, end = base + self.take(2), base + self.take(2)
             t = np.linspace(0, 1, 17)[1:, None]
-            current += list((1 - t) ** 2 * pos + 2 * (1 - t) * t * q + t ** 2 * end)
-            pos, last_control = end, None
-        elif c == "A":
-            vals = take(7)
-            end = base + vals[5:7]
-            current.append(end)
-            pos = end
-    if len(current) >= 2:
-        curves.append(np.array(current))
-    return curves
+            self.current += list((1 - t) ** 2 * pos + 2 * (1 - t) * t * q + t ** 2 * end)
+            self.pos, self.last_control = end, None
+        return cmd
 
 
 def check_inside(curves, width: float, height: float, source: str | None = None, *, slack: float = 0.0,

@@ -133,3 +133,44 @@ class Fusion:
         fused = fuse_ycbcr(rgb_to_ycbcr(np.asarray(rgb, np.float64)), self.photo_mean[at], self.painted_mean[at],
                            self.k, self.chroma)
         return ycbcr_to_rgb(fused)
+
+
+def fused_writer(photo_path: str, labels_path: str | None = None, k: float = 0.7, chroma: float = 0.2,
+                 soften: float | None = None):
+    """A render job's ``rows_filter`` (strokefmt.render.job) that fuses each band with the photo.
+
+    The painting is first rendered at the photo's size to measure the
+    brushes' luminance per cluster of the photo (mean shift, or the label
+    image ``labels_path``); each band of the real render is then fused by
+    :class:`Fusion` before it is written.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", 2006, section 5 (fusion in YCbCr).
+    """
+    def wrap(write_rows, painting, options, full_w, full_h, window):
+        from strokefmt.format.colorspace import srgb_to_linear
+        from strokefmt.imaging.imageio import encode_pixels, load_image, load_labels
+        from strokefmt.render import render
+
+        photo = load_image(photo_path, 200_000_000)[..., :3]
+        ph, pw = photo.shape[:2]
+        if labels_path is not None:
+            labels = load_labels(labels_path, 200_000_000, (ph, pw))
+        else:
+            from strokefmt.methods.guo.segment import mean_shift_clusters
+            labels, _ = mean_shift_clusters(photo)
+        blend = options["blend"]
+        small = encode_pixels(render(painting, pw, ph, **options), blend, "uint8")[..., :3]
+        fusion = Fusion(photo, labels, small, k, chroma, soften)
+        x0, y0 = window[0], window[1]
+
+        def write(y, rows):
+            straight = encode_pixels(rows, blend, "uint8")
+            alpha = straight[..., 3:4]
+            fused = fusion.apply(straight[..., :3], y0 + y, x0, full_w, full_h).astype(np.float32)
+            if blend == "linear":
+                fused = srgb_to_linear(fused)
+            write_rows(y, np.concatenate([fused * alpha, alpha], axis=-1).astype(np.float32))
+        return write
+    return wrap

@@ -1,7 +1,7 @@
 """Brush libraries made from example paintings on demand, kept in the user's cache.
 
 Guo et al.'s method paints with the example painting's own brushes (section
-2, "Brush library"), so ``img2strokes --method example --example PAINTING``
+2, "Brush library"), so ``img2strokes --method guo --example PAINTING``
 without ``--library`` cuts the painting's library itself, as
 ``strokes-brushes PAINTING`` would with its defaults, and keeps it under
 the cache folder (``$STROKEFMT_CACHE``, else ``$XDG_CACHE_HOME/strokefmt``,
@@ -63,7 +63,7 @@ def library_for_example(example_path: str, image, seed: int = 0):
         try:
             library = brushes.with_variants(brushes.extract(image, seed=seed), 2, seed)
         except StrokeError as exc:
-            raise StrokeError(exc.code, exc.message + " (give a library with --library, or make one with "
+            raise StrokeError(exc.code, exc.message + " (give a brush library, or make one with "
                                                       "strokes-brushes)", exc.source or example_path) from None
         _write_once(folder, library)
     return brushes.read_library(folder), key + "/"

@@ -27,8 +27,9 @@ from strokefmt.format.errors import StrokeError
 from strokefmt.format.painting import Painting
 from strokefmt.format.schema import Brush as TableBrush
 from strokefmt.format.schema import Header, default_columns
+from strokefmt.format.values import thinness_for
+from strokefmt.imaging.sampling import jittered_grid
 from strokefmt.methods.guo import direction as fields
-from strokefmt.methods.haeberli.sample import jittered_grid
 from strokefmt.methods.guo.brushes import Library
 from strokefmt.methods.guo.segment import SegmentOptions, segment
 
@@ -142,70 +143,105 @@ def paint(photo, library: Library, *, example=None, curves=None, labels=None,
     ground = _ground(photo, regions, klass, example, ex_classes, o)
     spacing0 = o.spacing or max(np.hypot(w, h) / 70, 2.0)
 
+    header, names = _header(library, w, h)
+    scene = _Scene(photo, regions, klass, header, names, library, rng, o, spacing0)
+    settings = list(o.layer_settings) or [Layer() for _ in range(o.layers)]
+    fields = {}
+    parts = []
+    for layer, spec in enumerate(settings):
+        kind = _field_kind(layer, spec, curves, example)
+        if kind not in fields:
+            fields[kind] = _direction_field(photo, lab, regions, klass, example if kind == "example" else None,
+                                            ex_classes, curves if kind == "curves" else None, o)
+        parts.append(_layer_strokes(scene, layer, spec, fields[kind]))
+    strokes = np.concatenate(parts)
+    header.background = tuple(float(v) for v in np.round(ground.reshape(-1, 3).mean(axis=0), 4)) + (1.0,)
+    header.meta["method"] = "example (Guo et al. 2006)"
+    return Painting(header, strokes), ground, regions
+
+
+class _Scene:
+    """What every layer of a painting draws from: the photo, its regions and their library classes, the brush
+    table, the random generator and the options."""
+
+    def __init__(self, photo, regions, klass, header, names, library, rng, options, spacing0):
+        self.photo, self.regions, self.klass = photo, regions, klass
+        self.header, self.names, self.library, self.rng, self.o = header, names, library, rng, options
+        self.spacing0 = spacing0
+        self.by_class = {}
+        for i, b in enumerate(library.brushes):
+            self.by_class.setdefault(b.klass, []).append(i)
+        self.aspects = np.array([max(b.aspect, 1.0) for b in library.brushes])
+        self.tinted = np.array([b.image.ndim == 2 for b in library.brushes])  # grey brushes take the photo's colour
+
+
+def _header(library, w, h):
+    """The painting's header, one texture brush per library brush, and those brushes' table indices."""
     header = Header(columns=default_columns(("thinness", "layer")), width=w, height=h)
     names = []
     for b in library.brushes:
         header.brushes.append(TableBrush(f"texture:{b.name}", {"path": f"{library.path_prefix}{b.name}.png"}))
         names.append(len(header.brushes) - 1)
     header.validate()
-    by_class = {}
-    for i, b in enumerate(library.brushes):
-        by_class.setdefault(b.klass, []).append(i)
-    aspects = np.array([max(b.aspect, 1.0) for b in library.brushes])
-    tinted = np.array([b.image.ndim == 2 for b in library.brushes])  # grey brushes take the photo's colour
+    return header, names
 
+
+def _field_kind(layer: int, spec, curves, example) -> str:
+    """Which direction field a layer follows: its own choice, or the best there is (curves, example, edges)."""
+    kind = spec.field
+    if kind == "auto":
+        kind = "curves" if curves else ("example" if example is not None else "edges")
+    if kind == "curves" and not curves:
+        raise StrokeError("usage", f"layer {layer} asks for the key curves' field: give key curves", option="curves")
+    if kind == "example" and example is None:
+        raise StrokeError("usage", f"layer {layer} asks for the example's field: give an example painting",
+                          option="example")
+    return kind
+
+
+def _layer_strokes(scene: _Scene, layer: int, spec, field) -> np.ndarray:
+    """The strokes of one layer: seeds on a jittered grid, a brush of the region's class on each, turned by the
+    field, scaled and tinted with the layer's noise (Guo et al., section 5)."""
     import fnmatch
-    settings = list(o.layer_settings) or [Layer() for _ in range(o.layers)]
-    fields = {}
-    parts = []
-    for layer, spec in enumerate(settings):
-        kind = spec.field
-        if kind == "auto":
-            kind = "curves" if curves else ("example" if example is not None else "edges")
-        if kind == "curves" and not curves:
-            raise StrokeError("usage", f"layer {layer} asks for the key curves' field: give --curves FILE")
-        if kind == "example" and example is None:
-            raise StrokeError("usage", f"layer {layer} asks for the example's field: give --example PAINTING")
-        if kind not in fields:
-            fields[kind] = _direction_field(photo, lab, regions, klass, example if kind == "example" else None,
-                                            ex_classes, curves if kind == "curves" else None, o)
-        field = fields[kind]
-        allowed = {i for i, b in enumerate(library.brushes) if fnmatch.fnmatchcase(b.name, spec.brushes)}
-        if not allowed:
-            raise StrokeError("usage", f"layer {layer}: no brush of the library matches {spec.brushes!r}")
-        spacing = spec.spacing or spacing0 / 1.6 ** layer
-        jitter = o.jitter if spec.jitter is None else spec.jitter
-        colour_noise = o.colour_noise if spec.colour_noise is None else spec.colour_noise
-        angle_noise = o.angle_noise if spec.angle_noise is None else spec.angle_noise
-        size = o.size if spec.size is None else spec.size
-        xs, ys = jittered_grid(w, h, spacing, jitter, rng)
-        r = regions[np.minimum(ys.astype(int), h - 1), np.minimum(xs.astype(int), w - 1)]
-        cls = klass[r]
-        choice = np.empty(len(xs), np.int64)
-        layer_every = sorted(allowed)
-        for c in np.unique(cls):
-            pool = [i for i in by_class.get(int(c), []) if i in allowed] or layer_every
-            m = cls == c
-            choice[m] = np.asarray(pool)[rng.integers(0, len(pool), m.sum())]
-        s = np.zeros(len(xs), header.dtype)
-        s["x"], s["y"] = xs, ys
-        colour = photo[np.minimum(ys.astype(int), h - 1), np.minimum(xs.astype(int), w - 1)]
-        noise = rng.normal(0, colour_noise, (len(xs), 3))
-        own = np.clip(1 - np.abs(noise), 0, 1)  # an own-colour brush is tinted a little darker or shifted
-        mixed = np.where(tinted[choice][:, None], np.clip(colour + noise, 0, 1), own)
-        s["r"], s["g"], s["b"] = mixed.T
-        s["a"] = 1.0
-        s["size"] = size * spacing * np.clip(1 + o.size_noise * rng.standard_normal(len(xs)), 0.3, 2.0)
-        s["direction"] = field(xs, ys, r) + rng.normal(0, angle_noise, len(xs))
-        a2 = aspects[choice] ** 2
-        s["thinness"] = (a2 - 1) / (a2 + 1)
-        s["shape"] = np.asarray(names)[choice]
-        s["layer"] = layer
-        parts.append(s)
-    strokes = np.concatenate(parts)
-    header.background = tuple(float(v) for v in np.round(ground.reshape(-1, 3).mean(axis=0), 4)) + (1.0,)
-    header.meta["method"] = "example (Guo et al. 2006)"
-    return Painting(header, strokes), ground, regions
+
+    o, rng, photo = scene.o, scene.rng, scene.photo
+    h, w = photo.shape[:2]
+    allowed = {i for i, b in enumerate(scene.library.brushes) if fnmatch.fnmatchcase(b.name, spec.brushes)}
+    if not allowed:
+        raise StrokeError("usage", f"layer {layer}: no brush of the library matches {spec.brushes!r}")
+    spacing = spec.spacing or scene.spacing0 / 1.6 ** layer
+    jitter = o.jitter if spec.jitter is None else spec.jitter
+    colour_noise = o.colour_noise if spec.colour_noise is None else spec.colour_noise
+    angle_noise = o.angle_noise if spec.angle_noise is None else spec.angle_noise
+    size = o.size if spec.size is None else spec.size
+    xs, ys = jittered_grid(w, h, spacing, jitter, rng)
+    r = scene.regions[np.minimum(ys.astype(int), h - 1), np.minimum(xs.astype(int), w - 1)]
+    choice = _brush_choice(scene, scene.klass[r], allowed)
+    s = np.zeros(len(xs), scene.header.dtype)
+    s["x"], s["y"] = xs, ys
+    colour = photo[np.minimum(ys.astype(int), h - 1), np.minimum(xs.astype(int), w - 1)]
+    noise = rng.normal(0, colour_noise, (len(xs), 3))
+    own = np.clip(1 - np.abs(noise), 0, 1)  # an own-colour brush is tinted a little darker or shifted
+    mixed = np.where(scene.tinted[choice][:, None], np.clip(colour + noise, 0, 1), own)
+    s["r"], s["g"], s["b"] = mixed.T
+    s["a"] = 1.0
+    s["size"] = size * spacing * np.clip(1 + o.size_noise * rng.standard_normal(len(xs)), 0.3, 2.0)
+    s["direction"] = field(xs, ys, r) + rng.normal(0, angle_noise, len(xs))
+    s["thinness"] = thinness_for(1.0 / scene.aspects[choice])
+    s["shape"] = np.asarray(scene.names)[choice]
+    s["layer"] = layer
+    return s
+
+
+def _brush_choice(scene: _Scene, cls: np.ndarray, allowed) -> np.ndarray:
+    """A random allowed brush of each seed's class (any allowed brush where the class has none)."""
+    choice = np.empty(len(cls), np.int64)
+    layer_every = sorted(allowed)
+    for c in np.unique(cls):
+        pool = [i for i in scene.by_class.get(int(c), []) if i in allowed] or layer_every
+        m = cls == c
+        choice[m] = np.asarray(pool)[scene.rng.integers(0, len(pool), m.sum())]
+    return choice
 
 
 def _example_classes(example, library):
@@ -272,7 +308,7 @@ def _direction_field(photo, lab, regions, klass, example, ex_classes, curves, o)
                 out[m] = fields.idw(grid, origin, o.cell, np.column_stack([xs[m], ys[m]]))
             return out
         return from_example
-    from strokefmt.methods.haeberli.sample import directions_at
+    from strokefmt.imaging.directions import directions_at
     lum = photo @ np.array([0.299, 0.587, 0.114], np.float32)
     blur = max(1.0, np.hypot(*photo.shape[:2]) / 150)
     return lambda xs, ys, r: directions_at(lum, xs, ys, "gradient", blur=blur)

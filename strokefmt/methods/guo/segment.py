@@ -95,7 +95,7 @@ def segment(rgb: np.ndarray, o: SegmentOptions = SegmentOptions(), user_labels=N
 
 def _absorb_small(labels, lab, min_pixels):
     """Merge the smallest cluster into its most similar neighbour until none is below ``min_pixels``."""
-    from strokefmt.methods.kasao.classify import adjacency
+    from strokefmt.imaging.regions import adjacency
 
     n = int(labels.max()) + 1
     counts = np.bincount(labels.ravel(), minlength=n).astype(np.float64)
@@ -168,7 +168,7 @@ def _merge_similar(labels, lab, thresh):
     merge a turn costs little, where building the graph from the pixels in
     Python cost seconds.
     """
-    from strokefmt.methods.kasao.classify import adjacency
+    from strokefmt.imaging.regions import adjacency
 
     _, labels = np.unique(labels, return_inverse=True)
     labels = labels.reshape(lab.shape[:2])

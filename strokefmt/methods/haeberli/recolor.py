@@ -11,8 +11,8 @@ import numpy as np
 from scipy import ndimage
 
 from strokefmt.format.errors import StrokeError
-from strokefmt.methods.haeberli import spice
-from strokefmt.methods.haeberli.sample import directions_at
+from strokefmt.imaging import spice
+from strokefmt.imaging.directions import directions_at
 
 CHANNELS = ("r", "g", "b", "a", "luminance")
 
@@ -45,12 +45,12 @@ class Recolorer:
         if img.ndim != 3 or img.shape[2] not in (3, 4) or min(img.shape[:2]) < 1:
             raise StrokeError("usage", f"image of shape {img.shape} cannot recolour strokes")
         if size_channel is not None and size_channel not in CHANNELS:
-            raise StrokeError("usage", f"--size channel {size_channel!r}: use one of {', '.join(CHANNELS)}")
+            raise StrokeError("usage", f"size channel {size_channel!r}: use one of {', '.join(CHANNELS)}")
         if direction not in (None, "gradient", "hue", "normal"):
-            raise StrokeError("usage", f"--direction {direction!r}: use gradient, hue or normal")
+            raise StrokeError("usage", f"direction mode {direction!r}: use gradient, hue or normal")
         lo, hi = size_range
         if not (0 <= lo <= hi):
-            raise StrokeError("usage", f"--size-range must be 0 <= MIN <= MAX, not {lo},{hi}")
+            raise StrokeError("usage", f"the size range must be 0 <= MIN <= MAX, not {lo},{hi}")
         self.header = header
         self.rgb = img[..., :3]
         self.alpha_channel = img[..., 3] if img.shape[2] == 4 else np.ones(img.shape[:2], np.float32)
@@ -87,7 +87,7 @@ class Recolorer:
 
 def _to_colourspace(rgb, colorspace):
     if colorspace == "linear-srgb":
-        from strokefmt.render.colour import srgb_to_linear
+        from strokefmt.format.colorspace import srgb_to_linear
         return srgb_to_linear(rgb)
     if colorspace == "lab":
         from skimage.color import rgb2lab

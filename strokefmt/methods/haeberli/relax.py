@@ -27,10 +27,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from strokefmt.format.colorspace import linear_to_srgb, srgb_to_linear
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.painting import Painting
-from strokefmt.render.colour import linear_to_srgb, srgb_to_linear
 from strokefmt.format.schema import Header, default_columns
+from strokefmt.format.values import thinness_for
 
 
 @dataclass
@@ -309,7 +310,7 @@ def approximate(target: np.ndarray, options: RelaxOptions = RelaxOptions(), star
     """
     o = options
     if o.iterations is None and o.seconds is None:
-        raise StrokeError("usage", "give --iterations or --seconds")
+        raise StrokeError("usage", "give a number of iterations or a time budget", option="iterations")
     img = np.asarray(target, np.float64)[..., :3]
     H, W = img.shape[:2]
     scale = min(1.0, o.work_size / max(H, W))
@@ -348,9 +349,7 @@ def _to_painting(strokes, colours, W, H, scale, alpha, background) -> Painting:
         rec["x"], rec["y"] = s[:, 0] / scale, s[:, 1] / scale
         rec["size"] = s[:, 2] / scale
         ratio = np.clip(s[:, 3] / np.maximum(s[:, 2], 1e-9), 1e-3, 1.0)
-        # width = size * sqrt((1 - F) / (1 + F))  =>  F = (1 - q) / (1 + q), q = ratio^2
-        q = ratio ** 2
-        rec["thinness"] = np.clip((1 - q) / (1 + q), 0, 0.999)
+        rec["thinness"] = thinness_for(ratio)
         rec["direction"] = s[:, 4]
         rec["r"], rec["g"], rec["b"] = linear_to_srgb(c).T
         rec["a"] = alpha

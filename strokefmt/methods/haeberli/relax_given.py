@@ -18,8 +18,8 @@ import time
 
 import numpy as np
 
+from strokefmt.format.colorspace import linear_to_srgb
 from strokefmt.format.painting import Painting
-from strokefmt.render.colour import linear_to_srgb
 
 
 def relax_given(target_small: np.ndarray, painting: Painting, *, iterations: int | None, deadline: float | None,

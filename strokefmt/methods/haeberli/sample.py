@@ -19,14 +19,16 @@ from scipy import ndimage
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.painting import Painting
 from strokefmt.format.schema import Header, default_columns
-from strokefmt.methods.haeberli import spice
+from strokefmt.imaging import spice
+from strokefmt.imaging.directions import detail_map, directions_at, working_scale
+from strokefmt.imaging.sampling import jittered_grid, sample_bilinear, sample_rgb
 
 DIRECTIONS = ("gradient", "constant", "hue", "normal")
 
 
 @dataclass
 class SampleOptions:
-    """Options of the sampling painter (img2strokes --method sample).
+    """Options of the sampling painter (img2strokes --method haeberli).
 
     Attributes
     ----------
@@ -101,47 +103,20 @@ def paint(image: np.ndarray, options: SampleOptions = SampleOptions(), *, focus=
         raise StrokeError("usage", "the image is fully transparent: nothing to paint")
     h, w = img.shape[:2]
     rng = np.random.default_rng(o.seed)
-    spiced = spice.push_edges(img, o.push_radius, o.push)
-    spiced = spice.saturate(spiced, o.saturation)
-    spiced = spice.add_noise(spiced, o.noise, rng)
-    palette = None
-    if o.palette:
-        palette = spice.find_palette(spiced, o.palette, rng)
-        spiced = spice.to_palette(spiced.reshape(-1, 3), palette).reshape(spiced.shape)
-
+    spiced, palette = _spiced(img, o, rng)
     spacing, size, blur = stroke_geometry(w, h, o)
-
     lum = spice.luminance(img)
-    if focus is None:
-        small, factor = working_scale(lum, blur)
-        detail_small = _detail_map(small, blur / factor)
-        detail = lambda xs, ys: _sample(detail_small, xs / factor, ys / factor)  # noqa: E731
-    else:
-        focus_map = np.clip(np.asarray(focus, np.float32), 0, 1)
-        detail = lambda xs, ys: _sample(focus_map, xs, ys)  # noqa: E731
-
-    # coarse pass: everywhere
-    xs, ys = jittered_grid(w, h, spacing, o.jitter, rng)
-    sizes = np.full(len(xs), size, np.float64)
-    d_here = detail(xs, ys)
-    sizes *= 1 - 0.6 * o.size_by_detail * d_here
-    # fine pass: where detail (or focus) is high
-    if o.detail > 0:
-        fx, fy = jittered_grid(w, h, spacing / 2, o.jitter, rng)
-        keep = rng.random(len(fx)) < o.detail * detail(fx, fy) ** 1.5
-        fx, fy = fx[keep], fy[keep]
-        xs = np.concatenate([xs, fx])
-        ys = np.concatenate([ys, fy])
-        sizes = np.concatenate([sizes, np.full(len(fx), size * 0.5)])
+    detail = _detail_sampler(lum, blur, focus)
+    xs, ys, sizes = _locations(w, h, spacing, size, o, rng, detail)
     if alpha is not None:
-        inside = _sample(alpha, xs, ys) > 0.5
+        inside = sample_bilinear(alpha, xs, ys) > 0.5
         xs, ys, sizes = xs[inside], ys[inside], sizes[inside]
 
     header = Header(columns=default_columns(), width=w, height=h)
     header.validate()
     strokes = np.zeros(len(xs), header.dtype)
     strokes["x"], strokes["y"] = xs, ys
-    colour = _area_colour(spiced, xs, ys, sizes) if o.area_colour else _sample_rgb(spiced, xs, ys)
+    colour = _area_colour(spiced, xs, ys, sizes) if o.area_colour else sample_rgb(spiced, xs, ys)
     if palette is not None:
         colour = spice.to_palette(colour, palette)
     strokes["r"], strokes["g"], strokes["b"] = colour.T
@@ -160,13 +135,54 @@ def paint(image: np.ndarray, options: SampleOptions = SampleOptions(), *, focus=
     return Painting(header, strokes)
 
 
+def _spiced(img, o: SampleOptions, rng):
+    """The image after Haeberli's spice, and the palette (None without --palette)."""
+    spiced = spice.push_edges(img, o.push_radius, o.push)
+    spiced = spice.saturate(spiced, o.saturation)
+    spiced = spice.add_noise(spiced, o.noise, rng)
+    palette = None
+    if o.palette:
+        palette = spice.find_palette(spiced, o.palette, rng)
+        spiced = spice.to_palette(spiced.reshape(-1, 3), palette).reshape(spiced.shape)
+    return spiced, palette
+
+
+def _detail_sampler(lum, blur: float, focus):
+    """``detail(xs, ys)`` in [0, 1]: the edge strength of the luminance, or the focus image stretched over it."""
+    h, w = lum.shape
+    if focus is None:
+        small, factor = working_scale(lum, blur)
+        detail_small = detail_map(small, blur / factor)
+        return lambda xs, ys: sample_bilinear(detail_small, xs / factor, ys / factor)
+    focus_map = np.clip(np.asarray(focus, np.float32), 0, 1)
+    if focus_map.shape != (h, w):
+        focus_map = ndimage.zoom(focus_map, (h / focus_map.shape[0], w / focus_map.shape[1]), order=1)
+    return lambda xs, ys: sample_bilinear(focus_map, xs, ys)
+
+
+def _locations(w, h, spacing, size, o: SampleOptions, rng, detail):
+    """Stroke centres and sizes: a coarse pass everywhere (shorter where detail is high), then a fine pass of
+    half-size strokes where detail (or focus) is high (Haeberli, Figure 4)."""
+    xs, ys = jittered_grid(w, h, spacing, o.jitter, rng)
+    sizes = np.full(len(xs), size, np.float64)
+    sizes *= 1 - 0.6 * o.size_by_detail * detail(xs, ys)
+    if o.detail > 0:
+        fx, fy = jittered_grid(w, h, spacing / 2, o.jitter, rng)
+        keep = rng.random(len(fx)) < o.detail * detail(fx, fy) ** 1.5
+        fx, fy = fx[keep], fy[keep]
+        xs = np.concatenate([xs, fx])
+        ys = np.concatenate([ys, fy])
+        sizes = np.concatenate([sizes, np.full(len(fx), size * 0.5)])
+    return xs, ys, sizes
+
+
 def stroke_geometry(w: int, h: int, o: SampleOptions):
     """``(spacing, size, blur)`` in pixels for a ``w`` x ``h`` image: the options' or their defaults
     (spacing the diagonal / 180, or from a stroke count; size 3.5 spacings; blur one spacing)."""
     spacing = o.spacing
     if o.count is not None:
         if o.count < 1:
-            raise StrokeError("usage", f"--count must be at least 1, not {o.count}")
+            raise StrokeError("usage", f"the stroke count must be at least 1, not {o.count}")
         spacing = np.sqrt(w * h / o.count)
     if spacing is None:
         spacing = max(float(np.hypot(w, h)) / 180.0, 1.0)
@@ -177,119 +193,13 @@ def stroke_geometry(w: int, h: int, o: SampleOptions):
     return float(spacing), float(size), float(blur)
 
 
-def jittered_grid(w, h, spacing, jitter, rng):
-    """Centres of the ``spacing`` cells of a ``w`` x ``h`` image, each moved by up to ``jitter`` / 2 spacings
-    (points pushed off the image are dropped)."""
-    nx, ny = max(1, int(np.ceil(w / spacing))), max(1, int(np.ceil(h / spacing)))
-    gy, gx = np.divmod(np.arange(nx * ny), nx)
-    x = (gx + 0.5) * spacing + rng.uniform(-0.5, 0.5, nx * ny) * jitter * spacing
-    y = (gy + 0.5) * spacing + rng.uniform(-0.5, 0.5, nx * ny) * jitter * spacing
-    keep = (x >= 0) & (x < w) & (y >= 0) & (y < h)
-    return x[keep], y[keep]
-
-
-def _sample(channel, xs, ys):
-    """Bilinear samples of a 2-D array at pixel coordinates (centres at +0.5)."""
-    return ndimage.map_coordinates(channel, [ys - 0.5, xs - 0.5], order=1, mode="nearest")
-
-
-def _sample_rgb(img, xs, ys):
-    return np.stack([_sample(img[..., c], xs, ys) for c in range(3)], axis=1).clip(0, 1)
-
-
 def _area_colour(img, xs, ys, sizes):
     """Colour averaged over a disc of the stroke's width, via a box-blurred image per size."""
     out = np.empty((len(xs), 3))
     for s in np.unique(np.round(sizes / 3).clip(1)):
         sel = np.round(sizes / 3).clip(1) == s
         blurred = ndimage.uniform_filter(img, size=(int(s), int(s), 1), mode="nearest")
-        out[sel] = _sample_rgb(blurred, xs[sel], ys[sel])
+        out[sel] = sample_rgb(blurred, xs[sel], ys[sel])
     return out
 
 
-def working_scale(lum, blur: float):
-    """The luminance at a reduced scale for analysis, and the reduction factor.
-
-    Detail finer than the blur is removed anyway, so edge strength and
-    direction are measured where the blur is about two pixels: on a
-    12-megapixel photo this makes the filters a few hundred times cheaper.
-    """
-    factor = max(1, int(blur // 2))
-    if factor == 1:
-        return lum, 1
-    h, w = lum.shape
-    ph, pw = -h % factor, -w % factor
-    padded = np.pad(lum, ((0, ph), (0, pw)), mode="edge")
-    small = padded.reshape(padded.shape[0] // factor, factor, padded.shape[1] // factor, factor).mean(axis=(1, 3))
-    return small, factor
-
-
-def _detail_map(lum, blur):
-    """Edge strength in [0, 1]: gradient magnitude of the luminance blurred by
-    half the direction blur (so features of a face count), normalised by its
-    90th percentile (so the strongest edges do not dwarf them)."""
-    smooth = ndimage.gaussian_filter(lum, blur / 2)
-    mag = np.hypot(ndimage.sobel(smooth, axis=1), ndimage.sobel(smooth, axis=0))
-    top = np.percentile(mag, 90)
-    return np.clip(mag / top, 0, 1) if top > 0 else np.zeros_like(mag)
-
-
-def directions_at(lum, xs, ys, mode: str, *, angle: float = 45.0, blur: float = 2.0, direction_image=None):
-    """Stroke directions at pixel positions, degrees counter-clockwise as displayed.
-
-    Parameters
-    ----------
-    lum : (h, w) array
-        Luminance of the image.
-    xs, ys : arrays
-        Positions in pixels.
-    mode : {'gradient', 'constant', 'hue', 'normal'}
-        Along the edges of the blurred luminance; ``angle``; from the hue of
-        ``direction_image`` (0..360 degrees); or across the slope of the
-        normal map ``direction_image`` (x, y of the normal in red, green).
-    """
-    if mode == "constant":
-        return np.full(len(xs), angle)
-    if mode == "gradient":
-        lum, factor = working_scale(lum, blur)
-        xs, ys, blur = xs / factor, ys / factor, blur / factor
-        # Structure tensor of the blurred luminance: its dominant orientation is the
-        # gradient's (as Haeberli's Figure 7, after Kass and Witkin), stable where a
-        # plain gradient flips sign; strokes run across it, along the edges.
-        smooth = ndimage.gaussian_filter(lum, blur)
-        gx = ndimage.sobel(smooth, axis=1)
-        gy = ndimage.sobel(smooth, axis=0)
-        window = 2.0 * blur
-        jxx = ndimage.gaussian_filter(gx * gx, window)
-        jxy = ndimage.gaussian_filter(gx * gy, window)
-        jyy = ndimage.gaussian_filter(gy * gy, window)
-        sxx, sxy, syy = (_sample(j, xs, ys) for j in (jxx, jxy, jyy))
-        grad_angle = 0.5 * np.arctan2(2 * sxy, sxx - syy)  # pixel coordinates, y down
-        # tangent = gradient turned a quarter; displayed counter-clockwise angle = -pixel angle
-        theta = -np.degrees(grad_angle + np.pi / 2)
-        strength = np.sqrt((sxx - syy) ** 2 + 4 * sxy ** 2)
-        top = np.percentile(strength, 90) if len(strength) else 0
-        weak = strength < 0.05 * top if top > 0 else np.ones(len(xs), bool)
-        theta = np.where(weak, angle, theta)
-        return np.mod(theta, 180.0)
-    if direction_image is None:
-        raise StrokeError("usage", f"--direction {mode} needs a direction image")
-    d = np.asarray(direction_image, np.float32)
-    if d.ndim == 2:
-        d = np.repeat(d[..., None], 3, axis=2)
-    if d.shape[:2] != lum.shape:
-        d = _resize(d[..., :3], lum.shape)
-    if mode == "hue":
-        from strokefmt.ops.colour import hue
-        r, g, b = (_sample(d[..., c], xs, ys) for c in range(3))
-        return hue(r, g, b)
-    # a normal map: x and y of the normal in the red and green channels, 0.5 = zero;
-    # strokes run across the surface's slope, wrapping around the shape (Figure 9)
-    nx = _sample(d[..., 0], xs, ys) * 2 - 1
-    ny = _sample(d[..., 1], xs, ys) * 2 - 1
-    return np.mod(np.degrees(np.arctan2(ny, nx)) + 90.0, 360.0)
-
-
-def _resize(img, shape):
-    zoom = (shape[0] / img.shape[0], shape[1] / img.shape[1], 1)
-    return ndimage.zoom(img, zoom, order=1)

@@ -27,6 +27,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from strokefmt.imaging.regions import adjacency
+
 EDGE, HOMOGENEOUS, CONTRAST = 1, 2, 3
 
 
@@ -38,18 +40,6 @@ class ClassifyOptions:
     adaptive: bool = True
     edge_thinness: float = 0.95
     max_level: int = 30
-
-
-def adjacency(labels: np.ndarray, n: int) -> np.ndarray:
-    """Pairs (i, j), i < j, of segments that touch (4-neighbourhood)."""
-    pairs = []
-    for a, b in ((labels[:, :-1], labels[:, 1:]), (labels[:-1, :], labels[1:, :])):
-        diff = a != b
-        p = np.stack([np.minimum(a[diff], b[diff]), np.maximum(a[diff], b[diff])], axis=1)
-        pairs.append(p)
-    p = np.concatenate(pairs).astype(np.int64)
-    codes = np.unique(p[:, 0] * n + p[:, 1])
-    return np.stack([codes // n, codes % n], axis=1)
 
 
 def colour_threshold(lab: np.ndarray, ta: float) -> float:

@@ -20,8 +20,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from strokefmt.methods.kasao.classify import HOMOGENEOUS, adjacency
 from strokefmt.imaging.moments import vectorize
+from strokefmt.imaging.regions import adjacency
+from strokefmt.methods.kasao.classify import HOMOGENEOUS
 
 UNCONNECTED, MERGED, CONNECTED = 0, 1, 2
 

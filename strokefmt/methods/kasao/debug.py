@@ -19,7 +19,7 @@ def classes_as_colours(painting: Painting) -> Painting:
     homogeneous areas by the merging level they were fixed at, unclassified grey), in sRGB."""
     names = painting.header.names
     if "class" not in names:
-        raise StrokeError("usage", "the strokes have no class column (img2strokes --method algorithmic)")
+        raise StrokeError("usage", "the strokes have no class column (paint them with the Algorithmic Painter)")
     header = painting.header.copy()
     header.colorspace = "srgb"
     header.background = (1, 1, 1, 1)

@@ -10,11 +10,11 @@ import numpy as np
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.painting import Painting
 from strokefmt.format.schema import Header, default_columns
+from strokefmt.imaging.moments import COLUMNS, vectorize
 from strokefmt.methods.kasao.classify import HOMOGENEOUS, ClassifyOptions, classify
 from strokefmt.methods.kasao.connect import CONNECTED, MERGED, UNCONNECTED, connect, vectorize_units
 from strokefmt.methods.kasao.segment import segment
 from strokefmt.methods.kasao.split import MIN_FILL, split_areas
-from strokefmt.imaging.moments import COLUMNS, vectorize
 
 #: Which units a painting holds (img2strokes --units); the default is Figure 11's: with Figure 10's,
 #: a merged area that surrounds others (the background around a head) is drawn as one stroke and

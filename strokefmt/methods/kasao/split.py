@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import numpy as np
 
-
 MIN_FILL = 0.8
 
 

@@ -42,7 +42,7 @@ def flow(painting: Painting, mask: np.ndarray, *, iterations: int = 100, neighbo
     from scipy.spatial import cKDTree
 
     if "thinness" not in painting.header.names:
-        raise StrokeError("usage", "strokes-flow needs a thinness column (img2strokes --method algorithmic)")
+        raise StrokeError("usage", "the flow needs a thinness column (paint with the Algorithmic Painter)")
     s = painting.strokes.copy()
     idx = np.flatnonzero(mask)
     if len(idx) < 2:
@@ -77,12 +77,12 @@ def duplicate(painting: Painting, mask: np.ndarray, *, copies: int = 2, spacing:
     size of the one before; they are painted right after it.
     """
     if copies < 0:
-        raise StrokeError("usage", f"--copies must be >= 0, not {copies}")
-    from strokefmt.render.geometry import DEFAULT_THINNESS
+        raise StrokeError("usage", f"copies must be >= 0, not {copies}")
+    from strokefmt.format.values import DEFAULT_THINNESS, stroke_width
     s = painting.strokes
     n = len(s)
     thin = s["thinness"].astype(np.float64) if "thinness" in s.dtype.names else np.full(n, DEFAULT_THINNESS)
-    width = s["size"].astype(np.float64) * np.sqrt((1 - np.clip(thin, 0, 0.999)) / (1 + np.clip(thin, 0, 0.999)))
+    width = stroke_width(s["size"], thin)
     theta = np.radians(s["direction"].astype(np.float64))
     # the secondary axis as a canvas vector (y down): the direction turned a quarter
     vx, vy = -np.sin(theta), -np.cos(theta)

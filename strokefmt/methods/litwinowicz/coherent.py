@@ -1,7 +1,8 @@
 """Painted video with coherent strokes (after Litwinowicz 1997).
 
-The first frame is painted by the sampling painter (strokefmt.methods.haeberli.sample)
-and every stroke gets an ``id``.  For each later frame the optical flow from
+The first frame is painted by a painter the caller gives (video2strokes gives
+Haeberli's sampler, strokefmt.methods.haeberli.sample, with the stroke geometry
+it chose), and every stroke gets an ``id``.  For each later frame the optical flow from
 the previous frame is measured (scikit-image's iterative Lucas-Kanade, or
 TV-L1, on a copy scaled to ``flow_width``), and every stroke moves with the
 flow at its centre; strokes that leave the frame are dropped.  The strokes
@@ -16,20 +17,39 @@ so the painting does not flicker.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.painting import Painting
-from strokefmt.methods.haeberli import sample, spice
+from strokefmt.imaging import spice
+from strokefmt.imaging.directions import directions_at
+from strokefmt.imaging.sampling import sample_bilinear, sample_rgb
 
 
 @dataclass
 class CoherentOptions:
-    """Options of the painted video (video2strokes)."""
+    """Options of the painted video (video2strokes).
 
-    sample: sample.SampleOptions = field(default_factory=sample.SampleOptions)
+    Attributes
+    ----------
+    jitter, shape, direction, angle, saturation, seed
+        How new strokes are placed, drawn, turned and coloured (as the first frame's painter does).
+    flow : {'ilk', 'tvl1'}
+    flow_width : int
+        Width of the copy the optical flow is measured on.
+    crowd : int
+        Most strokes a grid cell keeps.
+    """
+
+    jitter: float = 1.0
+    shape: str = "rect"
+    direction: str = "gradient"
+    angle: float = 45.0
+    saturation: float = 1.0
+    seed: int = 0
     flow: str = "ilk"
     flow_width: int = 400
     crowd: int = 6
@@ -40,14 +60,24 @@ class CoherentPainter:
 
     Parameters
     ----------
+    first_frame : callable
+        ``first_frame(img)`` paints the first frame, (h, w, 3) floats in [0, 1].
+    geometry : callable
+        ``geometry(w, h)`` gives ``(spacing, size, blur)`` in pixels: the grid cells new strokes fill,
+        their size, and the blur of the direction field.
     options : CoherentOptions
+
+    References
+    ----------
+    Litwinowicz, "Processing Images and Video for an Impressionist Effect", SIGGRAPH 1997, sections 3-4.
     """
 
-    def __init__(self, options: CoherentOptions = CoherentOptions()):
+    def __init__(self, first_frame: Callable, geometry: Callable, options: CoherentOptions = CoherentOptions()):
         if options.flow not in ("ilk", "tvl1"):
             raise StrokeError("usage", f"flow {options.flow!r}: use ilk or tvl1")
         self.o = options
-        self.rng = np.random.default_rng(options.sample.seed)
+        self.first_frame, self.geometry = first_frame, geometry
+        self.rng = np.random.default_rng(options.seed)
         self.painting = None
         self.previous = None  # the previous frame's luminance at flow scale
         self.next_id = 0
@@ -71,10 +101,10 @@ class CoherentPainter:
     # -- the first frame
 
     def _first(self, img):
-        p = sample.paint(img, self.o.sample)
+        p = self.first_frame(img)
         p = p.with_column("id", np.arange(len(p.strokes)))
         self.next_id = len(p.strokes)
-        self.spacing, self.size, self.blur = sample.stroke_geometry(img.shape[1], img.shape[0], self.o.sample)
+        self.spacing, self.size, self.blur = self.geometry(img.shape[1], img.shape[0])
         return p
 
     # -- later frames
@@ -86,8 +116,8 @@ class CoherentPainter:
         u, v = _flow(before, after, self.o.flow)
         scale = w / before.shape[1]
         fx, fy = s["x"] / scale, s["y"] / scale
-        s["x"] = s["x"] + sample._sample(u, fx, fy) * scale
-        s["y"] = s["y"] + sample._sample(v, fx, fy) * scale
+        s["x"] = s["x"] + sample_bilinear(u, fx, fy) * scale
+        s["y"] = s["y"] + sample_bilinear(v, fx, fy) * scale
         inside = (s["x"] >= 0) & (s["x"] < w) & (s["y"] >= 0) & (s["y"] < h)
         s = s[inside]
         # crowding: the newest strokes of an over-full cell go
@@ -106,13 +136,13 @@ class CoherentPainter:
         if len(empty):
             columns = int(np.ceil(w / self.spacing))
             cx, cy = empty % columns, empty // columns
-            jitter = self.o.sample.jitter
+            jitter = self.o.jitter
             nx = (cx + 0.5 + jitter * (self.rng.random(len(empty)) - 0.5)) * self.spacing
             ny = (cy + 0.5 + jitter * (self.rng.random(len(empty)) - 0.5)) * self.spacing
             new["x"], new["y"] = np.minimum(nx, w - 1e-3), np.minimum(ny, h - 1e-3)
             new["a"] = 1.0
             new["size"] = self.size
-            new["shape"] = header.brush_index(self.o.sample.shape)
+            new["shape"] = header.brush_index(self.o.shape)
             new["id"] = self.next_id + np.arange(len(empty))
             self.next_id += len(empty)
         # new strokes go at random places in the order
@@ -120,11 +150,11 @@ class CoherentPainter:
         keys = np.concatenate([np.arange(len(s), dtype=np.float64), self.rng.random(len(new)) * max(len(s), 1)])
         merged = merged[np.argsort(keys, kind="stable")]
         # colour and direction from this frame
-        spiced = spice.saturate(img, self.o.sample.saturation)
-        colour = sample._sample_rgb(spiced, merged["x"], merged["y"])
+        spiced = spice.saturate(img, self.o.saturation)
+        colour = sample_rgb(spiced, merged["x"], merged["y"])
         merged["r"], merged["g"], merged["b"] = colour.T
-        merged["direction"] = sample.directions_at(lum, merged["x"], merged["y"], self.o.sample.direction,
-                                                   angle=self.o.sample.angle, blur=self.blur)
+        merged["direction"] = directions_at(lum, merged["x"], merged["y"], self.o.direction, angle=self.o.angle,
+                                           blur=self.blur)
         self.painting = Painting(header, merged)
 
 

@@ -80,3 +80,23 @@ def to_palette(colours: np.ndarray, palette: np.ndarray) -> np.ndarray:
 
     codes, _ = vq(np.asarray(colours, np.float64), palette.astype(np.float64))
     return palette[codes]
+
+
+def spice_image(pixels: np.ndarray, *, push=(9.0, 0.0), saturation: float = 1.0, noise: float = 0.0,
+                palette: int = 0, seed: int = 0) -> np.ndarray:
+    """The whole spice of img-spice on an RGB or RGBA image, in Haeberli's order: edges pushed (``push`` is
+    (radius, amount)), saturation, noise, palette; alpha is kept.  Returns premultiplied RGBA in sRGB values.
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers", SIGGRAPH 1990, "Video-Sodium Glutamate".
+    """
+    rgb = pixels[..., :3]
+    alpha = pixels[..., 3:4] if pixels.shape[2] == 4 else np.ones(pixels.shape[:2] + (1,), np.float32)
+    rng = np.random.default_rng(seed)
+    rgb = push_edges(rgb, push[0], push[1])
+    rgb = saturate(rgb, saturation)
+    rgb = add_noise(rgb, noise, rng)
+    if palette:
+        rgb = quantize(rgb, palette, rng)
+    return np.concatenate([rgb * alpha, alpha], axis=2).astype(np.float32)

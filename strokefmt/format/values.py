@@ -1,0 +1,113 @@
+"""The value rules of the data model, each in one place: what a stroke's values may be (spec 1.3-1.5),
+the fill value of a missing column (1.3), a stroke's width from its thinness (1.3), and the canonical form of
+numbers (2.1, 3).
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+from strokefmt.format.errors import StrokeError
+from strokefmt.format.schema import COLOUR_BOUNDS, FLOAT_TYPES, STANDARD_COLUMNS, Header
+
+#: Integral floats below this magnitude are written as integers (spec 2.1): 640.0 is written 640.
+INTEGRAL_LIMIT = 2 ** 53
+
+#: Value a column takes in strokes that come from a painting without it (spec 1.3); 0 for the others.
+FILL = {"group": -1, "pair": -1, "bend": 1, "a": 1}
+
+#: Thinness of the elongated brushes when a painting has no thinness column: a stroke a third as wide as
+#: long, sqrt((1 - 0.8) / 1.8) = 1/3.
+DEFAULT_THINNESS = 0.8
+
+
+def fill_value(name: str):
+    """The value column ``name`` takes in strokes of a painting that lacks it."""
+    return FILL.get(name, 0)
+
+
+def stroke_width(size, thinness):
+    """A stroke's width from its length ``size`` and thinness F (spec 1.3): ``size * sqrt((1 - F) / (1 + F))``.
+
+    F is Kasao and Miyata's Equation 1, (l1 - l2) / (l1 + l2), so the width
+    of a segment drawn this way is 4 sqrt(l2) when its length is 4 sqrt(l1).
+    """
+    f = np.clip(np.asarray(thinness, np.float64), 0.0, 0.999)
+    return np.asarray(size, np.float64) * np.sqrt((1 - f) / (1 + f))
+
+
+def thinness_for(width_over_size):
+    """The thinness F whose stroke is ``width_over_size`` times as wide as long: the inverse of stroke_width."""
+    q = np.asarray(width_over_size, np.float64) ** 2
+    return np.clip((1 - q) / (1 + q), 0.0, 0.999)
+
+
+def tidy_number(value):
+    """``value`` as an int if it is a whole number below :data:`INTEGRAL_LIMIT` (so 640.0 is written 640)."""
+    if isinstance(value, float) and value.is_integer() and abs(value) < INTEGRAL_LIMIT:
+        return int(value)
+    return value
+
+
+def canonical_json(obj) -> str:
+    """JSON as the spec's canonical form (2.1): no spaces, UTF-8, integral numbers below 2**53 as integers,
+    other numbers in their shortest form."""
+    return json.dumps(_integral_as_int(obj), separators=(",", ":"), ensure_ascii=False, allow_nan=False)
+
+
+def _integral_as_int(obj):
+    if isinstance(obj, float):
+        return tidy_number(obj)
+    if isinstance(obj, dict):
+        return {k: _integral_as_int(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_integral_as_int(v) for v in obj]
+    return obj
+
+
+def check_values(records: np.ndarray, header: Header, offset: int = 0) -> None:
+    """Raise ``StrokeError('value')`` if any stroke breaks a value rule.
+
+    Values must be finite; ``size`` and the other columns with a lower bound
+    must respect it; ``a`` and ``thinness`` must lie in [0, 1]; ``shape`` must
+    index the brush table.  ``offset`` is the index of ``records[0]`` in the
+    stream, so messages name the stroke as the user counts it.
+    """
+    if len(records) == 0:
+        return
+    colour_bounds = COLOUR_BOUNDS[header.colorspace]
+    for name, typ in header.columns:
+        col = records[name]
+        if name == "shape":
+            if int(col.max()) >= len(header.brushes):
+                i = int(np.argmax(col >= len(header.brushes)))
+                raise StrokeError("shape", f"stroke {offset + i}: shape index {int(col[i])} is outside the brush "
+                                           f"table ({len(header.brushes)} brushes)", stroke=offset + i)
+            continue
+        spec = STANDARD_COLUMNS.get(name)
+        low, high = (spec.low, spec.high) if spec is not None else (None, None)
+        if name in colour_bounds:
+            low, high = colour_bounds[name]
+        is_float = typ in FLOAT_TYPES
+        if not is_float and low is None and high is None:
+            continue
+        # min and max propagate NaN, so two reductions check finiteness and range at once
+        lo, hi = col.min(), col.max()
+        if is_float and not (np.isfinite(lo) and np.isfinite(hi)):
+            i = int(np.argmin(np.isfinite(col)))
+            raise StrokeError("value", f"stroke {offset + i}: {name} is {col[i].item()!r}; values must be finite",
+                              stroke=offset + i)
+        if (low is not None and lo < low) or (high is not None and hi > high):
+            bad = np.zeros(len(col), bool)
+            if low is not None:
+                bad |= col < low
+            if high is not None:
+                bad |= col > high
+            i = int(np.argmax(bad))
+            rng = (f"[{low:g}, {high:g}]" if high is not None and low is not None
+                   else f">= {low:g}" if low is not None else f"<= {high:g}")
+            raise StrokeError("value", f"stroke {offset + i}: {name} is {col[i].item()!r}; it must be {rng}",
+                              stroke=offset + i)
+

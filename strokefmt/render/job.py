@@ -1,0 +1,186 @@
+"""A render as a whole process: what strokes-render does, from a stroke file to an image file.
+
+The tool parses its options into a :class:`RenderJob` and calls :func:`run`;
+everything after that is here: the output size (and a print's resolution),
+the region of a tile, the band policy, SVG, the farm, and sequences and
+videos (strokefmt.render.job_frames).  What a painting method adds to a
+render (Kasao's class colours, Guo's fusion with a photo) comes in as the
+job's ``prepare`` and ``rows_filter``, so this layer imports no method.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import sys
+from dataclasses import dataclass, field
+from typing import Callable
+
+from strokefmt.format.errors import StrokeError
+
+#: Renders above this many pixels are drawn and written in bands (of BAND_ROWS rows unless asked).
+BAND_THRESHOLD = 16_000_000
+BAND_ROWS = 256
+
+
+@dataclass
+class RenderJob:
+    """What to render and how; see ``strokes-render --help`` for each field.
+
+    ``progress(items, label)`` wraps an iterable in a progress display and
+    returns a context manager yielding the items (the tool's is a bar on a
+    terminal); the default shows nothing.  ``prepare(painting)`` changes
+    each painting read before it is drawn; ``rows_filter(write_rows,
+    painting, options, full_w, full_h, window)`` returns the function that
+    takes the rendered bands instead of the image writer's own.
+    """
+
+    output: str
+    width: int | None = None
+    height: int | None = None
+    scale: float | None = None
+    fit: tuple | None = None
+    paper: str | None = None
+    dpi: float = 150.0
+    dpi_asked: bool = False
+    brush: str | None = None
+    background: tuple | None = None
+    blend: str = "linear"
+    backend: str = "auto"
+    brush_folders: list = field(default_factory=list)
+    ground: str | None = None
+    prepare: Callable | None = None
+    rows_filter: Callable | None = None
+    depth: str | None = None
+    region: tuple | None = None
+    band_rows: int | None = None
+    fps: float | None = None
+    start: int | None = None
+    farm: tuple | None = None
+    max_pixels: int = 100_000_000
+    progress: Callable = lambda items, label: contextlib.nullcontext(items)
+
+    def size(self) -> dict:
+        """The output-size arguments of strokefmt.render.output_size (--paper made a box)."""
+        fit = self.fit
+        if self.paper is not None:
+            from strokefmt.render.compose import paper_box
+            if fit is not None:
+                raise StrokeError("usage", "give a box to fit or a paper size, not both")
+            fit = paper_box(self.paper, self.dpi)
+        return dict(width=self.width, height=self.height, scale=self.scale, dpi=self.dpi, fit=fit)
+
+    def options(self, folders, ground) -> dict:
+        """The keyword arguments every renderer call takes."""
+        return dict(backend=self.backend, brush=self.brush, background=self.background, blend=self.blend,
+                    brush_folders=list(folders), ground=ground)
+
+
+def run(job: RenderJob, input: str, read: Callable) -> None:
+    """Render the stroke file ``input`` (a path, ``-``, or a frame pattern) as ``job`` says.
+
+    ``read(path)`` reads a whole painting (the tool's reader, which refuses
+    a terminal on stdin).
+    """
+    from strokefmt.format.sequence import is_pattern
+    from strokefmt.render.video import is_video
+
+    sequence = input not in (None, "-") and is_pattern(input)
+    if sequence or is_video(job.output) or is_pattern(job.output):
+        if job.region is not None:
+            raise StrokeError("usage", "a region is for one image, not a sequence or video")
+        from strokefmt.render.job_frames import render_frames
+        return render_frames(job, input, sequence, read)
+    painting = read_for(job, input, read)
+    render_image(job, painting, [*job.brush_folders, *stream_folder(input)])
+
+
+def read_for(job: RenderJob, path: str, read: Callable):
+    """The painting at ``path``, through the job's ``prepare``."""
+    painting = read(path)
+    return painting if job.prepare is None else job.prepare(painting)
+
+
+def stream_folder(path: str) -> list:
+    """The stroke file's own folder, a brush folder of its painting (none for stdin)."""
+    return [] if path in (None, "-") else [os.path.dirname(os.path.abspath(path))]
+
+
+def load_ground(path):
+    """The --ground image, or None."""
+    if path is None:
+        return None
+    from strokefmt.imaging.imageio import load_image
+    return load_image(path, 1_000_000_000)
+
+
+def pixel_window(header, full_w: int, full_h: int, region):
+    """The pixels ``(x0, y0, w, h)`` of the whole render that a canvas ``region`` (x, y, w, h) covers, rounded to
+    whole pixels, so tiles rendered apart give the pixels of the whole; None for no region."""
+    if region is None:
+        return None
+    x, y, rw, rh = region
+    per_x, per_y = full_w / header.width, full_h / header.height
+    px0, py0 = int(round(x * per_x)), int(round(y * per_y))
+    px1, py1 = int(round((x + rw) * per_x)), int(round((y + rh) * per_y))
+    px0, py0, px1, py1 = max(px0, 0), max(py0, 0), min(px1, full_w), min(py1, full_h)
+    if px1 <= px0 or py1 <= py0:
+        raise StrokeError("usage", f"region {x},{y},{rw},{rh} lies outside the canvas "
+                                   f"({header.width} x {header.height})")
+    return (px0, py0, px1 - px0, py1 - py0)
+
+
+def check_pixels(w: int, h: int, limit: int) -> None:
+    """Refuse a render of more than ``limit`` pixels (the tool's hint names its option)."""
+    if w * h > limit:
+        raise StrokeError("usage", f"{w} x {h} is {w * h} pixels, more than the limit of {limit}",
+                          option="max-pixels")
+
+
+def render_image(job: RenderJob, painting, folders) -> None:
+    """One painting to one image file (PNG, TIFF, EXR, JPEG or SVG), or to its bands on the farm."""
+    from strokefmt.render.compose import output_size, print_resolution, render_bands
+
+    full_w, full_h = output_size(painting.header, **job.size())
+    window = pixel_window(painting.header, full_w, full_h, job.region)
+    w, h = (full_w, full_h) if window is None else window[2:]
+    check_pixels(w, h, job.max_pixels)
+    ground = load_ground(job.ground)
+    if job.output.lower().endswith(".svg"):
+        return write_svg(job, painting, w, h, folders, ground)
+    options = job.options(folders, ground)
+    if job.farm is not None:
+        if job.rows_filter is not None:
+            raise StrokeError("usage", "fusion with a photo is not done on the farm yet: render locally")
+        from strokefmt.render.job_frames import render_bands_on_farm
+        return render_bands_on_farm(job, painting, full_w, full_h, window or (0, 0, w, h), options)
+    from strokefmt.imaging.imageio import ImageWriter
+
+    rows = job.band_rows or (h if w * h <= BAND_THRESHOLD else BAND_ROWS)
+    resolution = print_resolution(painting.header, full_w, job.dpi, dpi_asked=job.dpi_asked or job.paper is not None)
+    with ImageWriter(job.output, w, h, blend=job.blend, depth=job.depth, dpi=resolution) as writer:
+        write_rows = writer.write_rows
+        if job.rows_filter is not None:
+            write_rows = job.rows_filter(write_rows, painting, options, full_w, full_h, window or (0, 0, w, h))
+
+        def progress(bands):
+            with job.progress(bands, f"{w} x {h}") as bar:
+                yield from bar
+        render_bands(painting, full_w, full_h, write_rows, band_rows=rows, progress=progress if h > rows else None,
+                     window=window, **options)
+
+
+def write_svg(job: RenderJob, painting, w: int, h: int, folders, ground) -> None:
+    """The painting as SVG, written atomically (``-``: stdout)."""
+    from strokefmt.format.atomic import AtomicOutput
+    from strokefmt.render.svg import painting_to_svg
+
+    if job.region is not None or ground is not None or job.rows_filter is not None:
+        raise StrokeError("usage", "a region, a ground image and fusion are for raster images, not SVG")
+    data = painting_to_svg(painting, w, h, brush=job.brush, background=job.background, brush_folders=folders)
+    if job.output == "-":
+        sys.stdout.buffer.write(data)
+        sys.stdout.buffer.flush()
+        return
+    with AtomicOutput(job.output) as out:
+        out.write(data)

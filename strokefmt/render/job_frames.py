@@ -1,0 +1,117 @@
+"""strokes-render's sequences, videos and render farm: frame patterns to a video or to image patterns, and the
+row bands of one image on a Dask cluster (kept apart so a single image pays none of their imports)."""
+
+from __future__ import annotations
+
+from strokefmt.format.errors import StrokeError
+
+#: Frame rate of a video when neither the user nor the sequence says.
+DEFAULT_FPS = 25.0
+
+
+def _farm(farm):
+    from strokefmt.render.farm import Farm
+    scheduler, workers, retries = farm
+    return Farm(scheduler, workers, retries)
+
+
+def sequence_fps(header, name) -> float:
+    """The frame rate a sequence carries in its first frame's meta (``fps``), else 25."""
+    fps = header.meta.get("fps", DEFAULT_FPS)
+    if isinstance(fps, bool) or not isinstance(fps, (int, float)) or not 0 < fps <= 1000:
+        raise StrokeError("value", f"meta fps {fps!r} is not a frame rate in (0, 1000]: give one", name)
+    return float(fps)
+
+
+def render_frames(job, input: str, sequence: bool, read) -> None:
+    """Render a frame pattern (or one painting) to a video or an image pattern."""
+    from strokefmt.format.sequence import frame_files, is_pattern, output_names
+    from strokefmt.render.compose import output_size
+    from strokefmt.render.job import check_pixels, load_ground, read_for, stream_folder
+    from strokefmt.render.video import is_video
+
+    files = frame_files(input, job.start) if sequence else [input]
+    video = is_video(job.output)
+    if not video and not is_pattern(job.output):
+        raise StrokeError("usage", f"a frame sequence renders to a video (.mp4 .webm .mkv .mov .gif) or to an "
+                                   f"image pattern with one %d, not to {job.output!r}")
+    names = None if video else output_names(job.output, len(files))
+    first = read_for(job, files[0], read)
+    full_w, full_h = output_size(first.header, **job.size())
+    check_pixels(full_w, full_h, job.max_pixels)
+    fps = job.fps if job.fps is not None else sequence_fps(first.header, files[0])
+    ground = load_ground(job.ground)
+    frames = _frames(job, files, first, read, ground, read_for, stream_folder)
+    results = _rendered(job, frames, files, full_w, full_h)
+    label = f"{len(files)} frames, {full_w} x {full_h}"
+    if video:
+        _write_video(job, results, full_w, full_h, fps, label)
+    else:
+        _write_images(job, results, names, full_w, full_h, label)
+
+
+def _frames(job, files, first, read, ground, read_for, stream_folder):
+    """``(painting or its bytes, options)`` of each frame: bytes for the farm (no shared disk needed)."""
+    from strokefmt.format.stream import encode
+
+    canvas = (first.header.width, first.header.height, first.header.units)
+    for i, path in enumerate(files):
+        painting = first if i == 0 else read_for(job, path, read)
+        if (painting.header.width, painting.header.height, painting.header.units) != canvas:
+            raise StrokeError("mismatch", f"canvas {painting.header.width}x{painting.header.height} differs "
+                                          f"from the first frame's {canvas[0]}x{canvas[1]}", path)
+        options = job.options([*job.brush_folders, *stream_folder(path)], ground)
+        yield (painting if job.farm is None else encode(painting.header, painting.strokes)), options
+
+
+def _rendered(job, frames, files, full_w, full_h):
+    """The frames' pixels, in order: rendered here, or on the farm."""
+    from strokefmt.render.farm import render_window
+
+    tasks = ((data, full_w, full_h, None, options) for data, options in frames)
+    if job.farm is None:
+        yield from (render_window(*task) for task in tasks)
+        return
+    farm = _farm(job.farm)
+    try:
+        yield from farm.map_ordered(render_window, tasks, files)
+    finally:
+        farm.close()
+
+
+def _write_video(job, results, full_w, full_h, fps, label):
+    from strokefmt.render.video import VideoWriter, frame_rgb8
+
+    with VideoWriter(job.output, full_w, full_h, fps) as writer:
+        with job.progress(results, label) as bar:
+            for pixels in bar:
+                writer.write(frame_rgb8(pixels, job.blend))
+
+
+def _write_images(job, results, names, full_w, full_h, label):
+    from strokefmt.imaging.imageio import ImageWriter
+
+    with job.progress(results, label) as bar:
+        for name, pixels in zip(names, bar):
+            with ImageWriter(name, full_w, full_h, blend=job.blend, depth=job.depth) as writer:
+                writer.write_rows(0, pixels)
+
+
+def render_bands_on_farm(job, painting, full_w, full_h, window, options) -> None:
+    """One image in row bands on a Dask cluster, written in order as they come back."""
+    from strokefmt.format.stream import encode
+    from strokefmt.imaging.imageio import ImageWriter
+    from strokefmt.render.farm import render_window
+
+    x0, y0, w, h = window
+    with _farm(job.farm) as f:
+        rows = job.band_rows or max(64, -(-h // (4 * f.workers)))
+        data = f.client.scatter(encode(painting.header, painting.strokes), broadcast=True)
+        bands = [(data, full_w, full_h, (x0, y0 + y, w, min(rows, h - y)), options) for y in range(0, h, rows)]
+        names = [f"{job.output} rows {y0 + y}..{y0 + y + min(rows, h - y) - 1}" for y in range(0, h, rows)]
+        with ImageWriter(job.output, w, h, blend=job.blend, depth=job.depth) as writer:
+            with job.progress(f.map_ordered(render_window, bands, names), f"{w} x {h} in {len(bands)} bands") as bar:
+                y = 0
+                for pixels in bar:
+                    writer.write_rows(y, pixels)
+                    y += pixels.shape[0]

@@ -1,0 +1,94 @@
+"""The house's rules, measured (docs/ARCHITECTURE.md): imports only go down the layers and never sideways
+between methods, modules stay under 400 lines and functions under 60, and the tools hold no numpy arithmetic."""
+
+import ast
+from pathlib import Path
+
+from conftest import ROOT
+
+#: Each folder's layer; a module may import from its own layer (same folder) and the layers below it.
+LAYERS = {"format": 0, "imaging": 1, "ops": 1, "render": 2, "methods": 3}
+#: What each layer may import besides itself.
+ALLOWED = {"format": set(), "imaging": {"format"}, "ops": {"format"}, "render": {"format", "imaging"},
+           "methods": {"format", "imaging", "ops", "render"}}
+MAX_MODULE_LINES = 400
+MAX_FUNCTION_LINES = 60
+
+
+def modules():
+    return sorted(p for p in (ROOT / "strokefmt").rglob("*.py"))
+
+
+def folder_of(module: str) -> tuple:
+    """(layer folder, method or None) of a dotted strokefmt module name; the method is the folder under
+    strokefmt/methods/ (None for the modules beside those folders, which dispatch among the methods)."""
+    parts = module.split(".")
+    if len(parts) < 2 or parts[1] not in LAYERS:
+        return (None, None)
+    in_method = parts[1] == "methods" and len(parts) >= 3 and (ROOT / "strokefmt" / "methods" / parts[2]).is_dir()
+    return (parts[1], parts[2] if in_method else None)
+
+
+def imports_of(path: Path):
+    tree = ast.parse(path.read_text())
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            names = [node.module] + [f"{node.module}.{a.name}" for a in node.names]
+            yield node.lineno, node.module, names
+        elif isinstance(node, ast.Import):
+            for a in node.names:
+                yield node.lineno, a.name, [a.name]
+        elif isinstance(node, ast.ImportFrom) and node.level:
+            yield node.lineno, "." * node.level + (node.module or ""), []
+
+
+def test_imports_go_down_the_layers_and_never_between_methods():
+    wrong = []
+    for path in modules():
+        module = ".".join(path.relative_to(ROOT).with_suffix("").parts)
+        layer, method = folder_of(module)
+        if layer is None:
+            continue
+        for line, target, names in imports_of(path):
+            where = f"{path.relative_to(ROOT)}:{line} imports {target}"
+            if target.startswith("."):
+                wrong.append(f"{where} (relative: write strokefmt.LAYER.MODULE)")
+                continue
+            if not target.startswith("strokefmt.") or target == "strokefmt._version":
+                continue
+            to_layer, to_method = folder_of(target)
+            if to_layer is None:
+                wrong.append(f"{where} (not in a layer)")
+            elif to_layer != layer and to_layer not in ALLOWED[layer]:
+                wrong.append(f"{where} (upward or sideways: {layer} may use {sorted(ALLOWED[layer])})")
+            elif layer == "methods" and to_layer == "methods" and method is not None and to_method != method:
+                wrong.append(f"{where} (sideways between methods, or up to the dispatch beside them)")
+    assert wrong == []
+
+
+def test_modules_and_functions_are_small():
+    long_modules, long_functions = [], []
+    for path in [*modules(), *sorted((ROOT / "tools").glob("*.py"))]:
+        text = path.read_text()
+        if text.count("\n") > MAX_MODULE_LINES:
+            long_modules.append(f"{path.relative_to(ROOT)}: {text.count(chr(10))} lines")
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                body_start = node.body[0].lineno
+                if isinstance(node.body[0], ast.Expr) and isinstance(node.body[0].value, ast.Constant):
+                    body_start = node.body[0].end_lineno + 1  # the docstring is not code
+                length = node.end_lineno - body_start + 1
+                if length > MAX_FUNCTION_LINES:
+                    long_functions.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.name}: {length} lines")
+    assert long_modules == []
+    assert long_functions == []
+
+
+def test_tools_hold_no_numpy_arithmetic():
+    """A tool parses options and calls the library: numpy there means library logic in the wrong house."""
+    found = []
+    for path in sorted((ROOT / "tools").glob("*.py")):
+        for line, target, _ in imports_of(path):
+            if target.split(".")[0] in ("numpy", "scipy", "skimage"):
+                found.append(f"{path.relative_to(ROOT)}:{line} imports {target}")
+    assert found == []
