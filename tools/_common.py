@@ -131,6 +131,40 @@ def seed_option(func):
                         help="Random seed: the same input and seed give the same bytes.")(func)
 
 
+def shape_option(default: str, help: str = "Brush name of every stroke."):
+    """``--shape NAME``: a brush name of the format (checked as the brush table checks it)."""
+    def check(ctx, param, value):
+        from strokefmt.format.schema import check_brush_name
+        try:
+            check_brush_name(value)
+        except StrokeError as exc:
+            raise click.BadParameter(exc.message) from None
+        return value
+    return click.option("--shape", default=default, show_default=True, callback=check, metavar="NAME", help=help)
+
+
+def where_option(default: str | None, help: str):
+    """``--where EXPR``: the strokes an operation applies to (strokefmt.ops.expr; checked when it runs)."""
+    return click.option("--where", default=default, show_default=default is not None, metavar="EXPR", help=help)
+
+
+def spice_options(func):
+    """Haeberli's spice: ``--push``, ``--saturate``, ``--image-noise``, ``--palette`` (img2strokes, img-spice)."""
+    options = [
+        click.option("--push", callback=push_callback, default=None, metavar="[RADIUS,]AMOUNT",
+                     help="Push edges by unsharp extrapolation (radius default 9 px; amount 0.5 is Haeberli's -0.5)."),
+        click.option("--saturate", type=click.FloatRange(min=0, max=100), default=1.0, show_default=True,
+                     help="Extrapolate colours away from luminance 0.3r + 0.59g + 0.11b (1: unchanged)."),
+        click.option("--image-noise", type=click.FloatRange(min=0, max=1), default=0.0, show_default=True,
+                     help="Gaussian noise added to the image first (0..1 units)."),
+        click.option("--palette", type=click.IntRange(min=0, max=256), default=0, show_default=True,
+                     help="Quantize to N colours (0: off); noise first hides the contours."),
+    ]
+    for option in reversed(options):
+        func = option(func)
+    return func
+
+
 # -- what the library leaves to the tools ------------------------------------------
 def progress_bar(name: str):
     """A job's ``progress(items, label)``: a bar on stderr when it is a terminal, else nothing."""

@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import history_line, input_argument, output_option, read_whole, text_option, tool, write_painting
+from ._common import history_line, input_argument, output_option, read_whole, text_option, tool, where_option, write_painting
 
 NAME = "strokes-duplicate"
 
@@ -12,7 +12,7 @@ strokes-duplicate --where 'class == 2 and level > 1' --copies 2 analysed.strokes
 strokes-duplicate --copies 4 --spacing 0.8 --shrink 0.9 painting.strokes
 """)
 @input_argument
-@click.option("--where", default="class == 2", show_default=True, metavar="EXPR", help="The strokes to duplicate.")
+@where_option("class == 2", "The strokes to duplicate.")
 @click.option("--copies", type=click.IntRange(min=0), default=2, show_default=True, help="Copies of each stroke.")
 @click.option("--spacing", type=float, default=1.0, show_default=True,
               help="Distance between copies, in stroke widths, across the stroke (its secondary axis).")

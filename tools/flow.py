@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import history_line, input_argument, output_option, read_whole, text_option, tool, write_painting
+from ._common import history_line, input_argument, output_option, read_whole, text_option, tool, where_option, write_painting
 
 NAME = "strokes-flow"
 
@@ -12,7 +12,7 @@ img2strokes photo.jpg --method kasao --units figure11 | strokes-flow --where 'cl
 strokes-flow --iterations 100 --neighbours 8 --max-thinness 0.9 analysed.strokes
 """)
 @input_argument
-@click.option("--where", default="class == 2", show_default=True, metavar="EXPR", help="The strokes taking part.")
+@where_option("class == 2", "The strokes taking part.")
 @click.option("--iterations", type=click.IntRange(min=0), default=100, show_default=True)
 @click.option("--neighbours", type=click.IntRange(min=1), default=8, show_default=True,
               help="How many nearest strokes each one looks at.")

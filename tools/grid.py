@@ -8,6 +8,7 @@ from ._common import (
     output_option,
     parse_pair,
     seed_option,
+    shape_option,
     text_option,
     tool,
     write_painting,
@@ -37,7 +38,7 @@ strokes-grid --canvas 1920x1080 --spacing 12 | strokes-noise --position 4 | stro
 @click.option("--color", "--colour", "color", callback=colour_callback, default="0.5,0.5,0.5", show_default=True,
               metavar="COLOUR", help="Colour of every stroke: a CSS name, #rrggbb[aa], or 3-4 numbers in 0..1.")
 @click.option("--direction", type=float, default=0.0, show_default=True, metavar="DEG", help="Stroke direction.")
-@click.option("--shape", default="circle", show_default=True, help="Brush name.")
+@shape_option("circle")
 @click.option("--ids", is_flag=True, help="Add an id column numbering the strokes.")
 @seed_option
 @output_option

@@ -6,7 +6,9 @@ from ._common import (
     colour_callback,
     history_line,
     output_option,
-    push_callback,
+    seed_option,
+    shape_option,
+    spice_options,
     text_option,
     tool,
     write_painting,
@@ -85,19 +87,12 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method gu
               help="Degrees: the constant direction, and the one used where edges are too weak.")
 @click.option("--direction-image", default=None, metavar="IMAGE", help="Image whose hue or normals give directions.")
 @click.option("--blur", type=float, default=None, help="Blur (pixels) before the gradient [default: the spacing].")
-@click.option("--shape", default="rect", show_default=True, help="Brush name of every stroke.")
+@shape_option("rect")
 @click.option("--area-colour", is_flag=True, help="Average colours over each stroke instead of point sampling.")
-@click.option("--push", callback=push_callback, default=None, metavar="[RADIUS,]AMOUNT",
-              help="Push edges by unsharp extrapolation (radius default 9 px; amount 0.5 is Haeberli's -0.5).")
-@click.option("--saturate", type=float, default=1.0, show_default=True,
-              help="Extrapolate colours away from luminance (1: unchanged).")
-@click.option("--image-noise", type=float, default=0.0, show_default=True,
-              help="Gaussian noise added to the image before sampling (0..1 units).")
-@click.option("--palette", type=click.IntRange(min=0), default=0, show_default=True,
-              help="Quantize to N colours (0: off).")
+@spice_options
 @click.option("--background", callback=colour_callback, default=None, metavar="COLOUR",
               help="Wash colour of the canvas (CSS name, #rrggbb[aa], or 0..1 numbers) [default: from the image].")
-@click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True, help="Random seed.")
+@seed_option
 @click.option("--max-pixels", type=click.IntRange(min=1), default=200_000_000, show_default=True,
               help="Refuse larger images.")
 @output_option

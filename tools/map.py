@@ -4,7 +4,7 @@ import re
 
 import click
 
-from ._common import open_reader, output_option, seed_option, stream_through, text_option, tool
+from ._common import open_reader, output_option, seed_option, stream_through, text_option, tool, where_option
 
 NAME = "strokes-map"
 _ASSIGNMENT = re.compile(r"^\s*[A-Za-z_][A-Za-z0-9_]*\s*=(?!=)")
@@ -17,7 +17,7 @@ strokes-map 'shape = "cone"' painting.strokes | strokes-render -o cells.png
 strokes-map --seed 4 'direction = direction + 20 * randn()' painting.strokes
 """)
 @click.argument("args", metavar="ASSIGNMENT... [FILE]", nargs=-1, required=True)
-@click.option("--where", metavar="EXPR", default=None, help="Change only the strokes where EXPR holds.")
+@where_option(None, "Change only the strokes where EXPR holds.")
 @seed_option
 @output_option
 @text_option

@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import history_line, output_option, read_whole, text_option, tool, write_painting
+from ._common import history_line, output_option, read_whole, seed_option, text_option, tool, write_painting
 
 NAME = "strokes-relax"
 
@@ -26,7 +26,7 @@ strokes-relax photo.png start.strokes --iterations 5000 > better.strokes   # rel
 @click.option("--candidates", type=click.IntRange(min=1), default=100, show_default=True,
               help="Random candidates per hill climb when growing.")
 @click.option("--climbs", type=click.IntRange(min=1), default=4, show_default=True, help="Hill climbs per stroke.")
-@click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True, help="Random seed.")
+@seed_option
 @output_option
 @text_option
 def main(target, input, count, iterations, seconds, alpha, work_size, candidates, climbs, seed, output, as_text):

@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import push_callback, tool
+from ._common import seed_option, spice_options, tool
 
 NAME = "img-spice"
 
@@ -14,14 +14,8 @@ img-spice photo.jpg spiced.png --saturate 1.5 && img2strokes spiced.png | stroke
 """)
 @click.argument("source", metavar="IN")
 @click.argument("target", metavar="OUT")
-@click.option("--push", callback=push_callback, default=None, metavar="[RADIUS,]AMOUNT",
-              help="Push edges by unsharp extrapolation (radius default 9 px; 0.5 is Haeberli's -0.5).")
-@click.option("--saturate", type=float, default=1.0, show_default=True,
-              help="Extrapolate colours away from luminance 0.3r + 0.59g + 0.11b (1: unchanged).")
-@click.option("--image-noise", type=float, default=0.0, show_default=True, help="Gaussian noise (0..1 units).")
-@click.option("--palette", type=click.IntRange(min=0), default=0, show_default=True,
-              help="Quantize to N colours (0: off); noise first hides the contours.")
-@click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True, help="Random seed.")
+@spice_options
+@seed_option
 def main(source, target, push, saturate, image_noise, palette, seed):
     """Spice an image (Video-Sodium Glutamate): push edges, saturate, add
     noise, restrict the palette, in that order; write OUT (the format

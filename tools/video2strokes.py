@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import Output, history_line, seed_option, text_option, tool
+from ._common import Output, history_line, seed_option, shape_option, text_option, tool
 
 NAME = "video2strokes"
 
@@ -24,7 +24,7 @@ video2strokes clip.mp4 -o 'f-%04d.strokes' && strokes-render 'f-%04d.strokes' -o
               help="Random offset of new strokes in their cell, fraction of the spacing.")
 @click.option("--detail", type=click.FloatRange(min=0), default=0.8, show_default=True,
               help="Density of the fine strokes of the first frame where there is detail.")
-@click.option("--shape", default="rect", show_default=True, help="Brush name.")
+@shape_option("rect")
 @click.option("--direction", type=click.Choice(["gradient", "constant"]), default="gradient", show_default=True,
               help="Strokes along the edges of each frame, or all at --angle.")
 @click.option("--angle", type=float, default=45.0, show_default=True, help="Direction where edges are weak.")
