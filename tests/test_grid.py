@@ -42,6 +42,6 @@ def test_bad_canvas():
     result = CliRunner().invoke(main, ["--canvas", "40", "--spacing", "10"])
     assert result.exit_code == 2 and "expected 2 numbers separated by 'x'" in result.stderr
     result = CliRunner().invoke(main, ["--canvas", "40x20", "--spacing", "0"])
-    assert result.exit_code == 2 and "spacing must be > 0" in result.stderr
+    assert result.exit_code == 2 and "--spacing" in result.stderr and "0<x" in result.stderr
     result = CliRunner().invoke(main, ["--canvas", "40x20", "--spacing", "1", "--shape", "blob"])
     assert result.exit_code == 1 and "brush 'blob' is not in the brush table" in result.stderr

@@ -8,11 +8,13 @@ is paid at every step of a pipeline.
 from __future__ import annotations
 
 import functools
+import math
 import os
 import shlex
 import signal
 import sys
 import traceback
+import warnings
 
 import click
 
@@ -48,7 +50,10 @@ def tool(name: str, *, examples: str):
     def decorate(func):
         @functools.wraps(func)
         def run(*args, verbose: bool = False, **kwargs):
-            signal.signal(signal.SIGTERM, _terminated)
+            for signum in (signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT):
+                signal.signal(signum, _terminated)
+            # numpy's overflow warnings say nothing a user can act on; the writers refuse what overflowed
+            warnings.filterwarnings("ignore", category=RuntimeWarning)
             try:
                 return func(*args, **kwargs)
             except StrokeError as exc:
@@ -108,6 +113,24 @@ def _quiet_pipe_exit():
 
 
 # -- shared options ------------------------------------------------------------
+class Number(click.FloatRange):
+    """A finite number in a range: click's FloatRange lets NaN and infinity through (every comparison with NaN
+    is false), and one ``--scale nan`` then reaches the library."""
+
+    name = "number"
+
+    def convert(self, value, param, ctx):
+        number = super().convert(value, param, ctx)
+        if not math.isfinite(number):
+            self.fail(f"{value!r} is not a finite number", param, ctx)
+        return number
+
+
+#: Any finite number a stroke's coordinates could use (float32 holds up to 3.4e38; 1e15 keeps sums finite).
+FINITE = Number(min=-1e15, max=1e15)
+#: A length or size: positive and finite.
+POSITIVE = Number(min=0, max=1e15, min_open=True)
+
 def input_argument(func):
     """``[FILE]``: a stroke stream; none or ``-`` reads stdin."""
     return click.argument("input", metavar="[FILE]", required=False, default="-")(func)

@@ -2,7 +2,17 @@
 
 import click
 
-from ._common import history_line, input_argument, output_option, read_whole, text_option, tool, where_option, write_painting
+from ._common import (
+    FINITE,
+    history_line,
+    input_argument,
+    output_option,
+    read_whole,
+    text_option,
+    tool,
+    where_option,
+    write_painting,
+)
 
 NAME = "strokes-duplicate"
 
@@ -14,9 +24,9 @@ strokes-duplicate --copies 4 --spacing 0.8 --shrink 0.9 painting.strokes
 @input_argument
 @where_option("class == 2", "The strokes to duplicate.")
 @click.option("--copies", type=click.IntRange(min=0), default=2, show_default=True, help="Copies of each stroke.")
-@click.option("--spacing", type=float, default=1.0, show_default=True,
+@click.option("--spacing", type=FINITE, default=1.0, show_default=True,
               help="Distance between copies, in stroke widths, across the stroke (its secondary axis).")
-@click.option("--shrink", type=float, default=0.85, show_default=True, help="Size factor of each farther copy.")
+@click.option("--shrink", type=FINITE, default=0.85, show_default=True, help="Size factor of each farther copy.")
 @output_option
 @text_option
 def main(input, where, copies, spacing, shrink, output, as_text):

@@ -2,7 +2,17 @@
 
 import click
 
-from ._common import history_line, input_argument, output_option, read_whole, text_option, tool, where_option, write_painting
+from ._common import (
+    FINITE,
+    history_line,
+    input_argument,
+    output_option,
+    read_whole,
+    text_option,
+    tool,
+    where_option,
+    write_painting,
+)
 
 NAME = "strokes-flow"
 
@@ -16,7 +26,7 @@ strokes-flow --iterations 100 --neighbours 8 --max-thinness 0.9 analysed.strokes
 @click.option("--iterations", type=click.IntRange(min=0), default=100, show_default=True)
 @click.option("--neighbours", type=click.IntRange(min=1), default=8, show_default=True,
               help="How many nearest strokes each one looks at.")
-@click.option("--max-thinness", type=float, default=0.9, show_default=True,
+@click.option("--max-thinness", type=FINITE, default=0.9, show_default=True,
               help="Strokes thinner than this are not changed (they pass their values on).")
 @click.option("--carry-thinness", is_flag=True, help="Also keep the carried thinness in the strokes.")
 @output_option

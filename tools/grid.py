@@ -3,6 +3,9 @@
 import click
 
 from ._common import (
+    FINITE,
+    POSITIVE,
+    Number,
     colour_callback,
     history_line,
     output_option,
@@ -31,13 +34,13 @@ strokes-grid --canvas 1920x1080 --spacing 12 | strokes-noise --position 4 | stro
 @click.option("--canvas", callback=_canvas, required=True, metavar="WxH", help="Canvas size.")
 @click.option("--units", type=click.Choice(["px", "mm", "cm", "in", "pt", "1"]), default="px", show_default=True,
               help="Units of the canvas (and of every position and size).")
-@click.option("--spacing", type=float, required=True, metavar="S", help="Distance between strokes.")
-@click.option("--jitter", type=float, default=0.0, show_default=True, metavar="J",
+@click.option("--spacing", type=POSITIVE, required=True, metavar="S", help="Distance between strokes.")
+@click.option("--jitter", type=FINITE, default=0.0, show_default=True, metavar="J",
               help="Random offset, as a fraction of the spacing (1: anywhere in the cell).")
-@click.option("--size", type=float, default=None, metavar="S", help="Stroke size [default: 1.5 x spacing].")
+@click.option("--size", type=Number(min=0, max=1e15), default=None, metavar="S", help="Stroke size [default: 1.5 x spacing].")
 @click.option("--color", "--colour", "color", callback=colour_callback, default="0.5,0.5,0.5", show_default=True,
               metavar="COLOUR", help="Colour of every stroke: a CSS name, #rrggbb[aa], or 3-4 numbers in 0..1.")
-@click.option("--direction", type=float, default=0.0, show_default=True, metavar="DEG", help="Stroke direction.")
+@click.option("--direction", type=FINITE, default=0.0, show_default=True, metavar="DEG", help="Stroke direction.")
 @shape_option("circle")
 @click.option("--ids", is_flag=True, help="Add an id column numbering the strokes.")
 @seed_option

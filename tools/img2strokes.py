@@ -3,6 +3,9 @@
 import click
 
 from ._common import (
+    FINITE,
+    POSITIVE,
+    Number,
     colour_callback,
     history_line,
     output_option,
@@ -57,9 +60,9 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method gu
                    "brushes (a glob on brush names).")
 @click.option("--segments", type=click.IntRange(min=1), default=None,
               help="kasao: number of segments [default: one per 60 pixels].")
-@click.option("--compactness", type=float, default=5.0, show_default=True,
+@click.option("--compactness", type=FINITE, default=5.0, show_default=True,
               help="kasao: weight of position against colour in the segmentation.")
-@click.option("--ta", type=click.FloatRange(min=0, min_open=True), default=80.0, show_default=True,
+@click.option("--ta", type=Number(min=0, min_open=True), default=80.0, show_default=True,
               help="kasao: Ta of Equation 3 (merging threshold Tc = (Cmax - Cmin) / Ta); the paper's best is 150.")
 @click.option("--adaptive/--no-adaptive", default=True, show_default=True,
               help="kasao: the adaptive condition (c1) of the merging.")
@@ -68,25 +71,26 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method gu
               help="kasao: which units to write: Figure 11's combination (fine segments for edges and "
                    "contrast, connected segments elsewhere), Figure 10's (merged areas elsewhere), one unit, or all "
                    "(choose later with strokes-select on unit, class, level).")
-@click.option("--min-fill", type=click.FloatRange(min=0, max=1), default=0.8, show_default=True,
+@click.option("--min-fill", type=Number(min=0, max=1), default=0.8, show_default=True,
               help="kasao: cut a merged area that fills less than this of its stroke's ellipse (one that "
                    "wraps around others) in pieces; 0 draws every merged area as one stroke, as the paper does.")
-@click.option("--spacing", type=float, default=None, help="Grid spacing, image pixels [default: diagonal / 180].")
+@click.option("--spacing", type=POSITIVE, default=None, help="Grid spacing, image pixels [default: diagonal / 180].")
 @click.option("--count", type=click.IntRange(min=1), default=None, help="About this many coarse strokes instead.")
-@click.option("--jitter", type=float, default=1.0, show_default=True, help="Random offset, fraction of the spacing.")
-@click.option("--size", type=float, default=None, help="Stroke length, pixels [default: 3.5 x spacing].")
-@click.option("--size-by-detail", type=float, default=0.5, show_default=True,
+@click.option("--jitter", type=FINITE, default=1.0, show_default=True, help="Random offset, fraction of the spacing.")
+@click.option("--size", type=POSITIVE, default=None, help="Stroke length, pixels [default: 3.5 x spacing].")
+@click.option("--size-by-detail", type=FINITE, default=0.5, show_default=True,
               help="Shorten strokes near edges: 0 constant size, 1 up to 60 % shorter.")
-@click.option("--detail", type=float, default=0.8, show_default=True,
+@click.option("--detail", type=FINITE, default=0.8, show_default=True,
               help="Density of the fine second pass where detail is high (0 off).")
 @click.option("--focus", "focus_path", default=None, metavar="IMAGE",
               help="Grey image: put the fine strokes where it is bright instead of on edges.")
 @click.option("--direction", type=click.Choice(["gradient", "constant", "hue", "normal"]), default="gradient",
               show_default=True, help="Along edges of the blurred luminance, one angle, or from --direction-image.")
-@click.option("--angle", type=float, default=45.0, show_default=True,
+@click.option("--angle", type=FINITE, default=45.0, show_default=True,
               help="Degrees: the constant direction, and the one used where edges are too weak.")
 @click.option("--direction-image", default=None, metavar="IMAGE", help="Image whose hue or normals give directions.")
-@click.option("--blur", type=float, default=None, help="Blur (pixels) before the gradient [default: the spacing].")
+@click.option("--blur", type=Number(min=0, max=1e6), default=None,
+              help="Blur (pixels) before the gradient [default: the spacing].")
 @shape_option("rect")
 @click.option("--area-colour", is_flag=True, help="Average colours over each stroke instead of point sampling.")
 @spice_options

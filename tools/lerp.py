@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import Output, history_line, read_whole, text_option, tool
+from ._common import FINITE, Output, history_line, read_whole, text_option, tool
 
 NAME = "strokes-lerp"
 
@@ -16,11 +16,11 @@ strokes-lerp a.strokes b.strokes --match order --t 0.5     # i-th stroke to i-th
 """)
 @click.argument("a", metavar="A")
 @click.argument("b", metavar="B")
-@click.option("--t", "t", type=float, default=None, help="0 gives A, 1 gives B; below 0 or above 1 extrapolates.")
+@click.option("--t", "t", type=FINITE, default=None, help="0 gives A, 1 gives B; below 0 or above 1 extrapolates.")
 @click.option("--frames", type=click.IntRange(min=1), default=None,
               help="Write N frames from --from to --to; -o is then a printf pattern ('frame-%04d.strokes').")
-@click.option("--from", "t0", type=float, default=0.0, show_default=True, help="t of the first frame.")
-@click.option("--to", "t1", type=float, default=1.0, show_default=True, help="t of the last frame.")
+@click.option("--from", "t0", type=FINITE, default=0.0, show_default=True, help="t of the first frame.")
+@click.option("--to", "t1", type=FINITE, default=1.0, show_default=True, help="t of the last frame.")
 @click.option("--ease", type=click.Choice(["linear", "smooth", "in", "out", "in-out"]), default="linear",
               show_default=True, help="Easing curve of --frames: smooth is smoothstep, in/out/in-out cubic.")
 @click.option("--match", "method", type=click.Choice(["auto", "id", "exact", "bucket", "order"]), default="auto",

@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import input_argument, open_reader, output_option, seed_option, stream_through, text_option, tool
+from ._common import FINITE, input_argument, open_reader, output_option, seed_option, stream_through, text_option, tool
 
 NAME = "strokes-noise"
 
@@ -13,12 +13,12 @@ strokes-grid --canvas 640x480 --spacing 8 | strokes-noise --position 3 --seed 7
 strokes-noise --color 0.05 --size 0.2 --distribution uniform painting.strokes
 """)
 @input_argument
-@click.option("--position", type=float, default=0.0, metavar="UNITS", help="Offset of x and y, canvas units.")
-@click.option("--color", "--colour", "color", type=float, default=0.0, metavar="AMOUNT",
+@click.option("--position", type=FINITE, default=0.0, metavar="UNITS", help="Offset of x and y, canvas units.")
+@click.option("--color", "--colour", "color", type=FINITE, default=0.0, metavar="AMOUNT",
               help="Added to r, g, b (sRGB: 0..1), clipped to range.")
-@click.option("--alpha", type=float, default=0.0, metavar="AMOUNT", help="Added to a, clipped to 0..1.")
-@click.option("--size", type=float, default=0.0, metavar="FRACTION", help="Relative: size *= 1 + noise.")
-@click.option("--direction", type=float, default=0.0, metavar="DEGREES", help="Added to direction.")
+@click.option("--alpha", type=FINITE, default=0.0, metavar="AMOUNT", help="Added to a, clipped to 0..1.")
+@click.option("--size", type=FINITE, default=0.0, metavar="FRACTION", help="Relative: size *= 1 + noise.")
+@click.option("--direction", type=FINITE, default=0.0, metavar="DEGREES", help="Added to direction.")
 @click.option("--distribution", type=click.Choice(["gaussian", "uniform"]), default="gaussian",
               show_default=True, help="Amounts are standard deviations (gaussian) or half-widths (uniform).")
 @seed_option

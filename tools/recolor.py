@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import input_argument, open_reader, output_option, parse_pair, stream_through, text_option, tool
+from ._common import Number, input_argument, open_reader, output_option, parse_pair, stream_through, text_option, tool
 
 NAME = "strokes-recolor"
 
@@ -25,7 +25,7 @@ strokes-recolor --no-color --direction normal normals.png painting.strokes   # r
               help="Sizes (canvas units) for channel values 0 and 1.")
 @click.option("--direction", type=click.Choice(["gradient", "hue", "normal"]), default=None,
               help="Set direction along the image's edges, from its hue, or from it as a normal map.")
-@click.option("--blur", type=click.FloatRange(min=0, max=10_000), default=2.0, show_default=True,
+@click.option("--blur", type=Number(min=0, max=10_000), default=2.0, show_default=True,
               help="Blur (image pixels) before the gradient.")
 @click.option("--background", "background", default="keep", show_default=True, metavar="keep|image|COLOUR",
               callback=lambda ctx, param, value: _background_choice(value),

@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import history_line, output_option, read_whole, seed_option, text_option, tool, write_painting
+from ._common import Number, history_line, output_option, read_whole, seed_option, text_option, tool, write_painting
 
 NAME = "strokes-relax"
 
@@ -18,9 +18,9 @@ strokes-relax photo.png start.strokes --iterations 5000 > better.strokes   # rel
               help="Strokes to grow when there is no IN painting.")
 @click.option("--iterations", type=click.IntRange(min=0), default=None,
               help="Relaxation steps after growing (reproducible with --seed).")
-@click.option("--seconds", type=click.FloatRange(min=0, min_open=True), default=None,
+@click.option("--seconds", type=Number(min=0, min_open=True), default=None,
               help="Time budget for growing and relaxing (not reproducible: it depends on the machine).")
-@click.option("--alpha", type=click.FloatRange(0.01, 1), default=0.5, show_default=True, help="Stroke opacity.")
+@click.option("--alpha", type=Number(0.01, 1), default=0.5, show_default=True, help="Stroke opacity.")
 @click.option("--work-size", type=click.IntRange(min=8), default=96, show_default=True,
               help="Longest side of the working resolution (strokes stay in the target's pixels).")
 @click.option("--candidates", type=click.IntRange(min=1), default=100, show_default=True,

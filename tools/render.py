@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import colour_callback, input_argument, parse_pair, progress_bar, read_whole, tool
+from ._common import Number, colour_callback, input_argument, parse_pair, progress_bar, read_whole, tool
 
 NAME = "strokes-render"
 
@@ -48,12 +48,13 @@ strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8
               help="Image to write; the format follows the extension (.png .tif .exr .jpg .svg); '-' is PNG on stdout.")
 @click.option("--width", type=click.IntRange(min=1), default=None, help="Output width in pixels (height follows).")
 @click.option("--height", type=click.IntRange(min=1), default=None, help="Output height in pixels (width follows).")
-@click.option("--scale", type=float, default=None, help="Pixels per canvas pixel (px canvases) or per dot at --dpi.")
+@click.option("--scale", type=Number(min=0, max=1e6, min_open=True), default=None,
+              help="Pixels per canvas pixel (px canvases) or per dot at --dpi.")
 @click.option("--fit", callback=_fit, default=None, metavar="WxH",
               help="As large as fits in W x H pixels, the box turned to the canvas's orientation.")
 @click.option("--paper", default=None, metavar="SIZE",
               help="As large as fits on this sheet at --dpi: A0-A5, letter, legal, tabloid (a print).")
-@click.option("--dpi", type=click.FloatRange(min=1, max=100_000), default=150.0, show_default=True,
+@click.option("--dpi", type=Number(min=1, max=100_000), default=150.0, show_default=True,
               help="Resolution for canvases in mm, cm, in, pt, and of --paper; recorded in the image file.")
 @click.option("--brush", default=None, metavar="NAME", help="Draw every stroke with this brush.")
 @click.option("--background", callback=colour_callback, default=None, metavar="COLOUR",
@@ -65,11 +66,11 @@ strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8
                    "photo's light and colour, cluster by cluster.")
 @click.option("--fuse-labels", default=None, metavar="IMAGE",
               help="The photo's clusters as a label image (any integer image) [default: mean shift of PHOTO].")
-@click.option("--fuse-k", type=click.FloatRange(min=0, max=1), default=0.7, show_default=True,
+@click.option("--fuse-k", type=Number(min=0, max=1), default=0.7, show_default=True,
               help="k of the fusion: how strongly the brushes' own light shows.")
-@click.option("--fuse-chroma", type=click.FloatRange(min=0, max=1), default=0.2, show_default=True,
+@click.option("--fuse-chroma", type=Number(min=0, max=1), default=0.2, show_default=True,
               help="m_cb = m_cr: the share of the brushes' own hue.")
-@click.option("--fuse-soften", type=click.FloatRange(min=0), default=None, metavar="PIXELS",
+@click.option("--fuse-soften", type=Number(min=0), default=None, metavar="PIXELS",
               help="Melt the small steps between the photo's cluster means with a Gaussian of this many photo "
                    "pixels; 0 keeps the hard cluster means [default: 1 % of the photo's diagonal].")
 @click.option("--blend", type=click.Choice(["linear", "srgb"]), default="linear", show_default=True,
@@ -87,7 +88,7 @@ strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8
               help="Render and write this many rows at a time [default: bands of 256 rows above 16 Mpixel].")
 @click.option("--debug", type=click.Choice(["class"]), default=None,
               help="Colour strokes by their class and merging level (Kasao and Miyata's Figure 6) instead.")
-@click.option("--fps", type=click.FloatRange(min=0, min_open=True), default=None,
+@click.option("--fps", type=Number(min=0, min_open=True), default=None,
               help="Frame rate of a video output [default: the first frame's meta fps (video2strokes records it), "
                    "else 25].")
 @click.option("--start", type=click.IntRange(min=0), default=None,
@@ -118,7 +119,12 @@ def main(input, output, width, height, scale, fit, paper, dpi, brush, background
     (or the row bands of one image) over a Dask cluster; the bytes are those
     of a local render.
     """
+    import sys
+
     from strokefmt.render.job import RenderJob, run
+
+    if output == "-" and sys.stdout.isatty():
+        raise click.UsageError("refusing to write an image to a terminal: give -o FILE, or a pipe")
 
     if scheduler is not None and workers is not None:
         raise click.UsageError("give --workers N (a local cluster) or --scheduler ADDRESS, not both")

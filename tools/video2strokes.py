@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import Output, history_line, seed_option, shape_option, text_option, tool
+from ._common import FINITE, Number, Output, history_line, seed_option, shape_option, text_option, tool
 
 NAME = "video2strokes"
 
@@ -15,20 +15,20 @@ video2strokes clip.mp4 -o 'f-%04d.strokes' && strokes-render 'f-%04d.strokes' -o
 @click.argument("video", metavar="VIDEO")
 @click.option("-o", "--output", metavar="PATTERN", required=True,
               help="Frame files: a pattern with one %d, numbered from 0 ('f-%04d.strokes').")
-@click.option("--spacing", type=click.FloatRange(min=0, min_open=True), default=None,
+@click.option("--spacing", type=Number(min=0, min_open=True), default=None,
               help="Stroke spacing, pixels [default: frame diagonal / 180].")
 @click.option("--count", type=click.IntRange(min=1), default=None, help="About this many strokes instead.")
-@click.option("--size", type=click.FloatRange(min=0, min_open=True), default=None,
+@click.option("--size", type=Number(min=0, min_open=True), default=None,
               help="Stroke length, pixels [default: 3.5 x spacing].")
-@click.option("--jitter", type=click.FloatRange(min=0, max=1), default=1.0, show_default=True,
+@click.option("--jitter", type=Number(min=0, max=1), default=1.0, show_default=True,
               help="Random offset of new strokes in their cell, fraction of the spacing.")
-@click.option("--detail", type=click.FloatRange(min=0), default=0.8, show_default=True,
+@click.option("--detail", type=Number(min=0), default=0.8, show_default=True,
               help="Density of the fine strokes of the first frame where there is detail.")
 @shape_option("rect")
 @click.option("--direction", type=click.Choice(["gradient", "constant"]), default="gradient", show_default=True,
               help="Strokes along the edges of each frame, or all at --angle.")
-@click.option("--angle", type=float, default=45.0, show_default=True, help="Direction where edges are weak.")
-@click.option("--saturate", type=click.FloatRange(min=0), default=1.0, show_default=True,
+@click.option("--angle", type=FINITE, default=45.0, show_default=True, help="Direction where edges are weak.")
+@click.option("--saturate", type=Number(min=0), default=1.0, show_default=True,
               help="Saturation factor of the colours.")
 @click.option("--flow", type=click.Choice(["ilk", "tvl1"]), default="ilk", show_default=True,
               help="Optical flow: iterative Lucas-Kanade (fast) or TV-L1 (finer, slower).")

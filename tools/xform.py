@@ -3,6 +3,7 @@
 import click
 
 from ._common import (
+    FINITE,
     history_line,
     input_argument,
     output_option,
@@ -41,10 +42,10 @@ strokes-xform --crop 100,100,400,300 painting.strokes > detail.strokes
 strokes-xform --resize 2048x1280 painting.strokes
 """)
 @input_argument
-@click.option("--stroke-scale", type=float, default=1.0, metavar="F", help="Multiply every stroke's size.")
-@click.option("--direction", type=float, default=0.0, metavar="DEG", help="Add DEG to every direction.")
+@click.option("--stroke-scale", type=FINITE, default=1.0, metavar="F", help="Multiply every stroke's size.")
+@click.option("--direction", type=FINITE, default=0.0, metavar="DEG", help="Add DEG to every direction.")
 @click.option("--flip", type=click.Choice(["h", "v", "hv"]), default=None, help="Mirror left-right (h), top-bottom (v).")
-@click.option("--rotate", type=float, default=0.0, metavar="DEG",
+@click.option("--rotate", type=FINITE, default=0.0, metavar="DEG",
               help="Turn the painting about the canvas centre, counter-clockwise (directions turn too).")
 @click.option("--scale", callback=_pair("--scale"), default=None, metavar="S|SX,SY",
               help="Scale positions, sizes and the canvas.")

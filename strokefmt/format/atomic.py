@@ -1,9 +1,21 @@
-"""Write a file so that it appears whole or not at all."""
+"""Write a file so that it appears whole or not at all.
+
+Every output goes to a temporary file in the target's folder and is renamed
+over the target only when it is complete (and, for images, verified), so a
+failed or interrupted run leaves the old target and no temporary file.  The
+target is followed through symbolic links; a target that is not a regular
+file (a FIFO, ``/dev/null``, a terminal) is written in place, since renaming
+over it would replace it; an existing target keeps its permission bits.
+"""
 
 from __future__ import annotations
 
 import os
+import shutil
+import stat
 import tempfile
+
+from strokefmt.format.errors import StrokeError
 
 
 class CommitOnSuccess:
@@ -14,10 +26,61 @@ class CommitOnSuccess:
 
     def __exit__(self, exc_type, exc, tb):
         if exc_type is None:
-            self.commit()
+            try:
+                self.commit()
+            except BaseException:
+                self.discard()
+                raise
         else:
             self.discard()
         return False
+
+
+def resolve_target(path: str) -> tuple[str, bool]:
+    """``(real path, is special)`` of an output target: symbolic links followed; special means it exists and is
+    not a regular file (it is then written in place).
+
+    Raises
+    ------
+    StrokeError
+        'io' for a directory, or a folder that does not exist.
+    """
+    real = os.path.realpath(path)
+    try:
+        mode = os.stat(real).st_mode
+    except FileNotFoundError:
+        mode = None
+    if mode is not None and stat.S_ISDIR(mode):
+        raise StrokeError("io", "is a directory: give a file name to write", path)
+    if not os.path.isdir(os.path.dirname(real)):
+        raise StrokeError("io", "cannot write here: no such folder", path)
+    return real, mode is not None and not stat.S_ISREG(mode)
+
+
+def temporary_beside(real: str, suffix: str = ".part") -> str:
+    """A new empty temporary file in the folder of ``real`` (hidden, named after it)."""
+    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(real)}.", suffix=suffix, dir=os.path.dirname(real))
+    os.close(fd)
+    return tmp
+
+
+def publish(tmp: str, real: str, special: bool) -> None:
+    """Put the finished temporary file ``tmp`` in place of ``real``: renamed over it (keeping an existing file's
+    permission bits), or copied into it when it is special.  ``tmp`` is gone afterwards, whatever happens."""
+    try:
+        if special:
+            with open(tmp, "rb") as src, open(real, "wb") as dst:
+                shutil.copyfileobj(src, dst, 1 << 20)
+            return
+        try:
+            mode = stat.S_IMODE(os.stat(real).st_mode)
+        except FileNotFoundError:
+            mode = 0o666 & ~_umask()
+        os.chmod(tmp, mode)
+        os.replace(tmp, real)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
 
 
 class AtomicOutput(CommitOnSuccess):
@@ -26,7 +89,7 @@ class AtomicOutput(CommitOnSuccess):
     The data go to a temporary file in the same folder, which is renamed
     over ``path`` by :meth:`commit`, so ``make`` never sees a half-written
     target; :meth:`discard` (or leaving a ``with`` block by an exception)
-    removes it.
+    removes it.  A special target (a FIFO) is written in place, as it comes.
 
     Examples
     --------
@@ -36,10 +99,9 @@ class AtomicOutput(CommitOnSuccess):
 
     def __init__(self, path: str):
         self.path = path
-        folder = os.path.dirname(os.path.abspath(path))
-        base = os.path.basename(path)
-        fd, self.tmp = tempfile.mkstemp(prefix=f".{base}.", suffix=".part", dir=folder)
-        self.file = os.fdopen(fd, "wb")
+        self.real, self.special = resolve_target(path)
+        self.tmp = None if self.special else temporary_beside(self.real)
+        self.file = open(self.real if self.special else self.tmp, "wb")
 
     def write(self, data) -> int:
         return self.file.write(data)
@@ -51,19 +113,20 @@ class AtomicOutput(CommitOnSuccess):
         if self.file.closed:
             return
         self.file.flush()
-        os.fsync(self.file.fileno())
+        if not self.special:
+            os.fsync(self.file.fileno())
         self.file.close()
-        mode = 0o666 & ~_umask()
-        os.chmod(self.tmp, mode)
-        os.replace(self.tmp, self.path)
+        if not self.special:
+            publish(self.tmp, self.real, False)
 
     def discard(self) -> None:
         if not self.file.closed:
-            self.file.close()
-        try:
+            try:
+                self.file.close()
+            except OSError:
+                pass  # a full disk refuses the last flush too; the file is being thrown away
+        if self.tmp is not None and os.path.exists(self.tmp):
             os.unlink(self.tmp)
-        except FileNotFoundError:
-            pass
 
 
 def _umask() -> int:

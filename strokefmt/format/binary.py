@@ -127,8 +127,14 @@ class MemberWriter:
         self.count = 0
 
     def check(self, records: np.ndarray) -> None:
+        """Refuse records a reader would refuse (spec 8: writers write only valid values)."""
         if records.dtype != self.dtype:
             raise StrokeError("usage", f"records have dtype {records.dtype}, the header says {self.dtype}")
+        try:
+            check_values(records, self.header, self.count)
+        except StrokeError as exc:
+            raise StrokeError(exc.code, f"the result would not be a valid painting: {exc.message}",
+                              stroke=exc.stroke) from None
 
 
 class BinaryWriter(MemberWriter):

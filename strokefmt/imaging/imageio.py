@@ -12,7 +12,7 @@ import tempfile
 
 import numpy as np
 
-from strokefmt.format.atomic import CommitOnSuccess, _umask
+from strokefmt.format.atomic import CommitOnSuccess, publish, resolve_target, temporary_beside
 from strokefmt.format.errors import StrokeError
 
 #: Default sample type per extension, and the ones allowed.
@@ -180,34 +180,44 @@ class ImageWriter(CommitOnSuccess):
             raise StrokeError("usage", f"{ext} files cannot hold {depth}-bit samples (use {', '.join(allowed)})")
         self.blend = blend
         self.channels = 3 if (not alpha or ext in (".jpg", ".jpeg")) else 4
-        folder = os.path.dirname(os.path.abspath(path)) if path != "-" else None
-        if folder is not None and not os.path.isdir(folder):
-            raise StrokeError("io", "cannot write here: no such folder", path)
-        fd, self.tmp = tempfile.mkstemp(suffix=ext, prefix=".strokes-render.", dir=folder)
-        os.close(fd)
+        if path == "-":
+            self.real, self.special = None, True
+            fd, self.tmp = tempfile.mkstemp(suffix=ext, prefix=".strokes-render.")
+            os.close(fd)
+        else:
+            self.real, self.special = resolve_target(path)
+            self.tmp = temporary_beside(self.real, ext)
+        self.ext = ext
         spec = oiio.ImageSpec(width, height, self.channels, self.sample)
         if self.sample in ("half", "float") and self.channels == 4:
             spec.attribute("oiio:UnassociatedAlpha", 0)
-        if ext in (".jpg", ".jpeg"):
-            spec.attribute("Compression", "jpeg:92")
         if dpi is not None:
             spec.attribute("XResolution", float(dpi))
             spec.attribute("YResolution", float(dpi))
             spec.attribute("ResolutionUnit", "in")
+        self.oiio = oiio
+        if ext in (".jpg", ".jpeg"):
+            from strokefmt.imaging.jpeg import JpegOutput
+            self.out = JpegOutput(self.tmp, width, height, self.channels, dpi)
+            return
         self.out = oiio.ImageOutput.create(self.tmp)
         if self.out is None or not self.out.open(self.tmp, spec):
             self.discard()
             raise StrokeError("io", f"cannot write image: {_oiio_error(oiio)}", path)
-        self.oiio = oiio
 
     def write_rows(self, y0: int, premultiplied: np.ndarray) -> None:
         pixels = _quantize(encode_pixels(premultiplied, self.blend, self.sample)[..., :self.channels], self.sample)
         if not self.out.write_scanlines(y0, y0 + pixels.shape[0], 0, pixels):
-            raise StrokeError("io", f"cannot write image: {_oiio_error(self.oiio)}", self.path)
+            raise StrokeError("io", f"cannot write image: {_write_failure(self.oiio, self.tmp)}", self.path)
 
     def commit(self) -> None:
-        if not self.out.close():
-            raise StrokeError("io", f"cannot write image: {_oiio_error(self.oiio)}", self.path)
+        try:
+            closed = self.out.close()
+        except OSError as exc:
+            raise StrokeError("io", f"cannot write image: {exc.strerror or exc}", self.path) from None
+        if not closed:
+            raise StrokeError("io", f"cannot write image: {_write_failure(self.oiio, self.tmp)}", self.path)
+        verify_written(self.tmp, self.ext, self.path)
         if self.path == "-":
             with open(self.tmp, "rb") as f:
                 while True:
@@ -218,8 +228,7 @@ class ImageWriter(CommitOnSuccess):
             sys.stdout.buffer.flush()
             os.unlink(self.tmp)
         else:
-            os.chmod(self.tmp, 0o666 & ~_umask())
-            os.replace(self.tmp, self.path)
+            publish(self.tmp, self.real, self.special)
 
     def discard(self) -> None:
         try:
@@ -228,6 +237,63 @@ class ImageWriter(CommitOnSuccess):
             pass
         if os.path.exists(self.tmp):
             os.unlink(self.tmp)
+
+
+#: The last bytes of a complete file: PNG's IEND chunk, JPEG's end-of-image marker.
+TRAILERS = {".png": b"\x00\x00\x00\x00IEND\xaeB`\x82", ".jpg": b"\xff\xd9", ".jpeg": b"\xff\xd9"}
+
+
+def verify_written(tmp: str, ext: str, name: str) -> None:
+    """Check that an image file came out whole before it replaces its target.
+
+    Some writers do not report a failed write (PNG on a full disk, or past
+    ``ulimit -f``): the file then lacks its trailer.  PNG and JPEG must end
+    with theirs; TIFF and EXR must open and give back their last row.
+
+    Raises
+    ------
+    StrokeError
+        'io' naming the target, when the file is incomplete.
+    """
+    size = os.path.getsize(tmp)
+    trailer = TRAILERS.get(ext)
+    whole = size > 0
+    if whole and trailer is not None:
+        with open(tmp, "rb") as f:
+            f.seek(max(0, size - len(trailer)))
+            whole = f.read() == trailer
+    elif whole:
+        import OpenImageIO as oiio
+        inp = oiio.ImageInput.open(tmp)
+        whole = inp is not None
+        if whole:
+            spec = inp.spec()
+            whole = inp.read_scanline(spec.y + spec.height - 1, 0, "float") is not None
+            inp.close()
+    if not whole:
+        raise StrokeError("io", f"cannot write image: the file came out incomplete ({size} bytes): "
+                                f"{_space_hint(tmp)}", name)
+
+
+def _write_failure(oiio, tmp: str) -> str:
+    message = (oiio.geterror() or "").strip().splitlines()
+    return message[0] if message and message[0] else _space_hint(tmp)
+
+
+def _space_hint(tmp: str) -> str:
+    """Why a write may have failed: the disk full, or the file size limit (ulimit -f)."""
+    import resource
+
+    try:
+        free = os.statvfs(os.path.dirname(os.path.abspath(tmp)))
+        if free.f_bavail * free.f_frsize < 1 << 20:
+            return "the disk is full"
+    except OSError:
+        pass
+    limit = resource.getrlimit(resource.RLIMIT_FSIZE)[0]
+    if limit != resource.RLIM_INFINITY:
+        return f"the file size limit is {limit} bytes (ulimit -f)"
+    return "the write failed (is the disk full?)"
 
 
 def write_image(path: str, premultiplied: np.ndarray, *, blend: str = "linear", depth: str | None = None,

@@ -10,12 +10,11 @@ leaves no half-written video.
 from __future__ import annotations
 
 import os
-import tempfile
 from fractions import Fraction
 
 import numpy as np
 
-from strokefmt.format.atomic import CommitOnSuccess, _umask
+from strokefmt.format.atomic import CommitOnSuccess, publish, resolve_target, temporary_beside
 from strokefmt.format.errors import StrokeError
 
 #: x264 at CRF 18 (visually lossless).  Without MB-tree: with it x264's bytes varied from run to run for
@@ -57,13 +56,10 @@ class VideoWriter(CommitOnSuccess):
             raise StrokeError("usage", f"cannot tell the video format from {path!r}: use one of "
                                        f"{', '.join(sorted(CONTAINERS))}")
         fmt, codec, pix_fmt, options = CONTAINERS[ext]
-        folder = os.path.dirname(os.path.abspath(path))
-        if not os.path.isdir(folder):
-            raise StrokeError("io", "cannot write here: no such folder", path)
+        self.real, self.special = resolve_target(path)
         self.path, self.width, self.height = path, width, height
         self.even = pix_fmt == "yuv420p"
-        fd, self.tmp = tempfile.mkstemp(suffix=ext, prefix=".strokes-render.", dir=folder)
-        os.close(fd)
+        self.tmp = temporary_beside(self.real, ext)
         try:
             # bitexact: no encoder version strings or random segment ids, so the same frames give the same bytes
             self.container = av.open(self.tmp, mode="w", format=fmt, options={"fflags": "+bitexact"})
@@ -107,8 +103,7 @@ class VideoWriter(CommitOnSuccess):
         for packet in self.stream.encode():
             self.container.mux(packet)
         self.container.close()
-        os.chmod(self.tmp, 0o666 & ~_umask())
-        os.replace(self.tmp, self.path)
+        publish(self.tmp, self.real, self.special)
 
     def discard(self) -> None:
         try:
