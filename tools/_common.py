@@ -64,6 +64,8 @@ def tool(name: str, *, examples: str):
                 _fail(name, "interrupted", EXIT_INTERRUPT, verbose)
             except MemoryError:
                 _fail(name, "out of memory", EXIT_DATA, verbose)
+            except RecursionError:
+                _fail(name, "the input is nested too deeply to read", EXIT_DATA, verbose)
             except OSError as exc:
                 where = f"{exc.filename}: " if exc.filename else ""
                 _fail(name, f"{where}{exc.strerror or exc}", EXIT_DATA, verbose)
@@ -327,6 +329,8 @@ def parse_pair(text: str, what: str, sep: str = ",", count: int = 2):
         values = [float(p) for p in parts]
     except ValueError:
         values = []
+    if not all(math.isfinite(v) and abs(v) <= 1e15 for v in values):
+        raise click.BadParameter(f"{text!r}: numbers must be finite", param_hint=what)
     if len(values) != count:
         raise click.BadParameter(f"{text!r}: expected {count} numbers separated by '{'x' if sep == 'x' else sep}'",
                                  param_hint=what)

@@ -99,8 +99,8 @@ strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8
               help="Render on the dask.distributed cluster whose scheduler is at ADDRESS (tcp://host:8786).")
 @click.option("--retries", type=click.IntRange(min=0), default=2, show_default=True,
               help="Farm: how often a failed task is tried again before the render fails.")
-@click.option("--max-pixels", type=click.IntRange(min=1), default=4_000_000_000, show_default=True,
-              help="Refuse larger images.")
+@click.option("--max-pixels", type=click.IntRange(min=1), default=1_000_000_000, show_default=True,
+              help="Refuse larger images (a canvas can ask for any size; this is what you allow).")
 def main(input, output, width, height, scale, fit, paper, dpi, brush, background, ground_path, fuse_path,
          fuse_labels, fuse_k, fuse_chroma, fuse_soften, blend, backend, brush_folders,
          depth, region, band_rows, debug, fps, start, workers, scheduler, retries, max_pixels):

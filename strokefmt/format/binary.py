@@ -65,38 +65,65 @@ def iter_chunks(src, header: Header, *, validate: bool = True):
         marker disagrees with the strokes read, 'value'/'shape' on bad data.
     """
     dtype = header.dtype
-    total = 0
+    batch = canonical_chunk_strokes(dtype.itemsize)
+    pending, pending_n, total = [], 0, 0
     while True:
-        if src.at_eof():
-            raise StrokeError("truncated", f"stream ends at byte {src.offset} after {total} strokes, without "
-                                           "its end marker: was it cut, or its writer killed?", src.name)
-        tag = src.read_exact(4, "a chunk tag")
-        if tag == DATA:
-            (n,) = COUNT.unpack(src.read_exact(4, "a chunk header"))
-            if n == 0:
-                raise StrokeError("corrupt", f"empty DATA chunk at byte {src.offset - 8}", src.name)
-            if n * dtype.itemsize > MAX_CHUNK_BYTES:
-                raise StrokeError("limit", f"chunk of {n} strokes ({n * dtype.itemsize} bytes) exceeds the "
-                                           f"limit of {MAX_CHUNK_BYTES} bytes; the header may lie about sizes",
-                                  src.name)
+        n = _next_chunk_size(src, dtype, total + pending_n)
+        if n is None:
+            break
+        if n >= batch:
             records = np.empty(n, dtype)
             src.readinto_exact(records, f"a chunk of {n} strokes")
-            if validate:
-                try:
-                    check_values(records, header, total)
-                except StrokeError as exc:
-                    raise exc.with_source(src.name)
-            total += n
-            yield records
-        elif tag == DONE:
-            (declared,) = TOTAL.unpack(src.read_exact(8, "the end marker"))
-            if declared != total:
-                raise StrokeError("count", f"end marker declares {declared} strokes, the stream holds {total}",
-                                  src.name)
-            return
         else:
-            raise StrokeError("corrupt", f"expected a chunk tag at byte {src.offset - 4}, found {tag!r}; "
-                                         "the data do not match the header's record size", src.name)
+            records = src.read_exact(n * dtype.itemsize, f"a chunk of {n} strokes")
+        pending.append(records)
+        pending_n += n
+        if pending_n >= batch:
+            # small chunks are validated and passed on together: a stream of one-stroke chunks costs what
+            # its bytes cost, not a numpy pass per stroke
+            yield _checked(pending, header, total, validate, src.name)
+            total += pending_n
+            pending, pending_n = [], 0
+    if pending:
+        yield _checked(pending, header, total, validate, src.name)
+        total += pending_n
+    (declared,) = TOTAL.unpack(src.read_exact(8, "the end marker"))
+    if declared != total:
+        raise StrokeError("count", f"end marker declares {declared} strokes, the stream holds {total}", src.name)
+
+
+def _next_chunk_size(src, dtype, total: int):
+    """The stroke count of the next DATA chunk, or None at the end marker (its tag read)."""
+    if src.at_eof():
+        raise StrokeError("truncated", f"stream ends at byte {src.offset} after {total} strokes, without "
+                                       "its end marker: was it cut, or its writer killed?", src.name)
+    tag = src.read_exact(4, "a chunk tag")
+    if tag == DONE:
+        return None
+    if tag != DATA:
+        raise StrokeError("corrupt", f"expected a chunk tag at byte {src.offset - 4}, found {tag!r}; "
+                                     "the data do not match the header's record size", src.name)
+    (n,) = COUNT.unpack(src.read_exact(4, "a chunk header"))
+    if n == 0:
+        raise StrokeError("corrupt", f"empty DATA chunk at byte {src.offset - 8}", src.name)
+    if n * dtype.itemsize > MAX_CHUNK_BYTES:
+        raise StrokeError("limit", f"chunk of {n} strokes ({n * dtype.itemsize} bytes) exceeds the "
+                                   f"limit of {MAX_CHUNK_BYTES} bytes; the header may lie about sizes", src.name)
+    return n
+
+
+def _checked(parts, header: Header, offset: int, validate: bool, name: str) -> np.ndarray:
+    if all(isinstance(p, bytes) for p in parts):
+        records = np.frombuffer(b"".join(parts), header.dtype).copy()
+    else:
+        records = parts[0] if len(parts) == 1 else np.concatenate(
+            [np.frombuffer(p, header.dtype) if isinstance(p, bytes) else p for p in parts])
+    if validate:
+        try:
+            check_values(records, header, offset)
+        except StrokeError as exc:
+            raise exc.with_source(name)
+    return records
 
 
 class WriteAll:

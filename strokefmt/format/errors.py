@@ -26,6 +26,7 @@ CODES = {
     "expression": "an expression cannot be parsed or evaluated",
     "mismatch": "two paintings cannot be combined",
     "io": "a file cannot be opened, read or written",
+    "security": "a stroke file or brush library names a file outside its brush folders",
     "usage": "a request is invalid (bad option value, bad argument)",
 }
 

@@ -206,7 +206,8 @@ class Header:
 
     def same_layout(self, other: "Header") -> bool:
         """True if strokes of ``other`` can follow this header's unchanged."""
-        return (self.columns == other.columns and self.brush_names == other.brush_names
+        return (self.columns == other.columns
+                and [b.to_json() for b in self.brushes] == [b.to_json() for b in other.brushes]
                 and (self.width, self.height, self.units) == (other.width, other.height, other.units)
                 and self.colorspace == other.colorspace)
 
@@ -246,7 +247,8 @@ class Header:
     @classmethod
     def from_json_bytes(cls, data: bytes, minor: int) -> "Header":
         try:
-            obj = json.loads(data.decode("utf-8"), parse_constant=_reject_constant)
+            from strokefmt.format.values import read_json
+            obj = read_json(data.decode("utf-8"))
         except (UnicodeDecodeError, ValueError) as exc:
             raise StrokeError("header", f"header is not valid UTF-8 JSON ({exc})") from None
         if not isinstance(obj, dict):
@@ -316,7 +318,7 @@ class Header:
                 raise StrokeError("header", f"brush {b.name!r} appears twice in the brush table")
             seen.add(b.name)
             if b.name.startswith("texture:") and not isinstance(b.params.get("path"), str):
-                raise StrokeError("header", f"texture brush {b.name!r} has no path")
+                raise StrokeError("header", f"texture brush {b.name!r} has no path (a string naming its image)")
         validate_columns(self.columns)
         shape_type = self.column_type("shape")
         limit = np.iinfo(TYPES[shape_type]).max
@@ -353,7 +355,3 @@ def validate_columns(columns) -> None:
 def default_columns(extra=()) -> list:
     """The core columns (and ``extra`` standard or custom ones) with default types."""
     return [(n, default_type(n)) for n in (*CORE_COLUMNS, *extra)]
-
-
-def _reject_constant(name):
-    raise ValueError(f"{name} is not allowed")

@@ -19,8 +19,6 @@ byte-identical.
 
 from __future__ import annotations
 
-import json
-import math
 import re
 
 import numpy as np
@@ -37,7 +35,7 @@ from strokefmt.format.schema import (
     default_type,
 )
 from strokefmt.format.text_data import _END_RE, MAX_LINE, iter_chunks  # noqa: F401 - iter_chunks: the reader's half, for stream.py
-from strokefmt.format.values import canonical_json
+from strokefmt.format.values import canonical_json, read_json
 
 MAGIC = b"#strokes"
 
@@ -46,23 +44,13 @@ _KEYWORD_RE = re.compile(r"^#([a-z][a-z0-9_-]*)(?:[ \t](.*))?$")
 
 
 # -- numbers --------------------------------------------------------------------
-def _finite_float(text: str) -> float:
-    value = float(text)
-    if not math.isfinite(value):
-        raise ValueError(f"{text} is not finite")
-    return value
-
-
-def _reject_constant(name):
-    raise ValueError(f"{name} is not allowed")
-
-
 def parse_json(text: str, what: str):
     """Parse a JSON value of a header line (numbers must be finite)."""
     try:
-        return json.loads(text, parse_float=_finite_float, parse_constant=_reject_constant)
+        return read_json(text)
     except ValueError as exc:
-        raise StrokeError("header", f"{what}: {text!r} is not valid JSON ({exc})") from None
+        shown = text if len(text) <= 80 else text[:77] + "..."
+        raise StrokeError("header", f"{what}: {shown!r} is not valid JSON ({exc})") from None
 
 
 def _number(token: str, what: str):

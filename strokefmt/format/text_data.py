@@ -131,6 +131,9 @@ def _frames(src, first_line: int):
         else:
             cut = block.rfind(b"\n") + 1
             if cut == 0:
+                if len(block) > MAX_LINE:
+                    raise StrokeError("limit", f"line {lineno} is longer than {MAX_LINE} bytes: not a line of "
+                                               "strokes", src.name)
                 more = src.read_block(BLOCK)
                 if not more:
                     raise StrokeError("truncated", f"line {lineno}: stream ends inside a line (no '#end')",

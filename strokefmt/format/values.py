@@ -6,6 +6,8 @@ numbers (2.1, 3).
 from __future__ import annotations
 
 import json
+import math
+import re
 
 import numpy as np
 
@@ -21,6 +23,44 @@ FILL = {"group": -1, "pair": -1, "bend": 1, "a": 1}
 #: Thinness of the elongated brushes when a painting has no thinness column: a stroke a third as wide as
 #: long, sqrt((1 - 0.8) / 1.8) = 1/3.
 DEFAULT_THINNESS = 0.8
+
+
+#: Deepest nesting of arrays and objects a header's JSON may have (spec 12): Python's parser recurses per level.
+MAX_JSON_DEPTH = 64
+_JSON_STRING = re.compile(r'"(?:[^"\\]|\\.)*"')
+
+
+def read_json(text: str):
+    """A JSON value of a header (spec 2.1, 3): numbers finite, no NaN or Infinity, nesting at most
+    :data:`MAX_JSON_DEPTH` deep.
+
+    Raises
+    ------
+    ValueError
+        With what is wrong.
+    """
+    outside = _JSON_STRING.sub("", text)
+    if outside.count("[") + outside.count("{") > MAX_JSON_DEPTH:
+        depth = np.cumsum(_depth_steps(outside))
+        if depth.size and depth.max() > MAX_JSON_DEPTH:
+            raise ValueError(f"arrays and objects nested more than {MAX_JSON_DEPTH} deep")
+    return json.loads(text, parse_float=_finite_float, parse_constant=_reject_constant)
+
+
+def _depth_steps(text: str) -> np.ndarray:
+    codes = np.frombuffer(text.encode("utf-8", "replace"), np.uint8)
+    return ((codes == 91) | (codes == 123)).astype(np.int16) - ((codes == 93) | (codes == 125)).astype(np.int16)
+
+
+def _finite_float(text: str) -> float:
+    value = float(text)
+    if not math.isfinite(value):
+        raise ValueError(f"{text} is beyond the range of a float")
+    return value
+
+
+def _reject_constant(name):
+    raise ValueError(f"{name} is not allowed")
 
 
 def fill_value(name: str):

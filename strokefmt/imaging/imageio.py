@@ -232,7 +232,8 @@ class ImageWriter(CommitOnSuccess):
 
     def discard(self) -> None:
         try:
-            self.out.close()
+            with _quiet_stderr():  # libpng complains on stderr about a file closed before its rows
+                self.out.close()
         except Exception:  # noqa: BLE001 - the file is being thrown away
             pass
         if os.path.exists(self.tmp):
@@ -273,6 +274,22 @@ def verify_written(tmp: str, ext: str, name: str) -> None:
     if not whole:
         raise StrokeError("io", f"cannot write image: the file came out incomplete ({size} bytes): "
                                 f"{_space_hint(tmp)}", name)
+
+
+class _quiet_stderr:
+    """Send file descriptor 2 to /dev/null for a while: C libraries print there, not through Python."""
+
+    def __enter__(self):
+        sys.stderr.flush()
+        self.saved = os.dup(2)
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, 2)
+        os.close(devnull)
+
+    def __exit__(self, *exc):
+        os.dup2(self.saved, 2)
+        os.close(self.saved)
+        return False
 
 
 def _write_failure(oiio, tmp: str) -> str:

@@ -78,6 +78,22 @@ FUNCTIONS = {
 SPECIAL_NAMES = ("width", "height", "index")
 
 
+#: An expression's size limits: its tree is walked recursively, and a user's text must not exhaust the stack.
+MAX_TOKENS = 400
+MAX_NESTING = 40
+
+
+def _nesting(tokens) -> int:
+    depth = deepest = 0
+    for kind, value, _ in tokens:
+        if value == "(":
+            depth += 1
+            deepest = max(deepest, depth)
+        elif value == ")":
+            depth -= 1
+    return deepest
+
+
 class _Parser:
     def __init__(self, text: str):
         self.text = text
@@ -96,9 +112,16 @@ class _Parser:
             pos = m.end()
         self.tokens.append(("end", "", len(text)))
         self.i = 0
+        if len(self.tokens) > MAX_TOKENS:
+            self.fail(0, f"an expression may have at most {MAX_TOKENS} tokens, this one has {len(self.tokens)}")
+        depth = max(_nesting(self.tokens), 0)
+        if depth > MAX_NESTING:
+            self.fail(0, f"brackets nested {depth} deep; at most {MAX_NESTING}")
 
     def fail(self, pos, message):
-        raise StrokeError("expression", f"in {self.text!r} at column {pos + 1}: {message}")
+        text = self.text if len(self.text) <= 80 else self.text[max(0, pos - 30):pos + 30]
+        where = "" if text is self.text else " (near here)"
+        raise StrokeError("expression", f"in {text!r}{where} at column {pos + 1}: {message}")
 
     def peek(self):
         return self.tokens[self.i]

@@ -18,9 +18,22 @@ from typing import Callable
 
 from strokefmt.format.errors import StrokeError
 
-#: Renders above this many pixels are drawn and written in bands (of BAND_ROWS rows unless asked).
+#: Renders above this many pixels are drawn and written in bands of at most BAND_PIXELS pixels (16 bytes each
+#: while drawn): memory is bounded by the band's area, so a canvas very wide and low is cut as finely as a tall one.
 BAND_THRESHOLD = 16_000_000
-BAND_ROWS = 256
+BAND_PIXELS = 4_000_000
+#: The default limit of a render's pixels (strokes-render --max-pixels; README and spec/FORMAT.md section 12).
+MAX_RENDER_PIXELS = 1_000_000_000
+
+
+def band_rows(w: int, h: int, asked: int | None = None) -> int:
+    """Rows drawn and written at once: what was asked, the whole image up to BAND_THRESHOLD pixels, else as many
+    rows as BAND_PIXELS holds (at least one)."""
+    if asked:
+        return asked
+    if w * h <= BAND_THRESHOLD:
+        return h
+    return max(1, min(h, BAND_PIXELS // w))
 
 
 @dataclass
@@ -57,7 +70,7 @@ class RenderJob:
     fps: float | None = None
     start: int | None = None
     farm: tuple | None = None
-    max_pixels: int = 100_000_000
+    max_pixels: int = MAX_RENDER_PIXELS
     progress: Callable = lambda items, label: contextlib.nullcontext(items)
 
     def size(self) -> dict:
@@ -156,7 +169,7 @@ def render_image(job: RenderJob, painting, folders) -> None:
         return render_bands_on_farm(job, painting, full_w, full_h, window or (0, 0, w, h), options)
     from strokefmt.imaging.imageio import ImageWriter
 
-    rows = job.band_rows or (h if w * h <= BAND_THRESHOLD else BAND_ROWS)
+    rows = band_rows(w, h, job.band_rows)
     resolution = print_resolution(painting.header, full_w, job.dpi, dpi_asked=job.dpi_asked or job.paper is not None)
     with ImageWriter(job.output, w, h, blend=job.blend, depth=job.depth, dpi=resolution) as writer:
         write_rows = writer.write_rows

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import base64
 import io
+import re
 from xml.sax.saxutils import escape
 
 import numpy as np
@@ -33,6 +34,9 @@ from strokefmt.render.geometry import (
     points_offsets,
     to_pixels,
 )
+
+#: Characters XML 1.0 does not allow anywhere (section 2.2), which a history line may hold.
+_NOT_XML = re.compile("[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
 
 
 def _num(v: float) -> str:
@@ -77,7 +81,7 @@ def painting_to_svg(painting, width: int, height: int, *, brush=None, background
     out.write(f'<svg xmlns="http://www.w3.org/2000/svg" '
               f'width="{width}" height="{height}" viewBox="0 0 {_num(W)} {_num(H)}">\n')
     if header.history:
-        out.write(f"<!-- {escape(header.history[-1]).replace('--', '- -')} -->\n")
+        out.write(f"<!-- {xml_comment(header.history[-1])} -->\n")
     bg = np.array(background if background is not None else header.background, np.float64)
     if header.colorspace == "lab" and background is None:
         from strokefmt.render.colour import lab_to_srgb
@@ -160,3 +164,11 @@ def _partition_image(header, painting, mask, width, height, brush) -> str:
     rgba = np.concatenate([straight, img[..., 3:4]], axis=2)
     return (f'<image width="{_num(header.width)}" height="{_num(header.height)}" preserveAspectRatio="none" '
             f'href="{_png_data_uri(rgba)}"/>\n')
+
+
+def xml_comment(text: str) -> str:
+    """``text`` made safe inside an XML comment: no ``--``, no trailing ``-``, only characters XML allows."""
+    text = _NOT_XML.sub("\ufffd", escape(text))
+    while "--" in text:
+        text = text.replace("--", "- -")
+    return text + " " if text.endswith("-") else text

@@ -9,10 +9,9 @@ a ``--brushes`` folder, and never from anywhere else (:func:`resolve_brush`).
 
 from __future__ import annotations
 
-import os
-
 import numpy as np
 
+from strokefmt.format.brush_files import resolve_brush
 from strokefmt.format.colorspace import srgb_to_linear
 from strokefmt.format.errors import StrokeError
 
@@ -59,45 +58,6 @@ def builtin_brush(name: str, size: int = 128) -> np.ndarray:
 MAX_BRUSH_PIXELS = 4096 * 4096
 #: How a grey brush image is read: auto (by its border), light paint on dark, or dark paint on light.
 INKS = ("auto", "light", "dark")
-
-
-def resolve_brush(name: str, path, folders) -> str | None:
-    """The file of texture brush ``name`` (brush-table ``path``) inside one of ``folders``, or None.
-
-    A stroke file is untrusted (spec 12, "Security"): its paths are looked
-    up inside the brush folders and nowhere else.  Absolute paths, ``..``
-    and paths that leave a folder through a symbolic link are refused,
-    and the current directory is never searched.
-
-    Raises
-    ------
-    StrokeError
-        'security' for a path that names a file outside the brush folders.
-    """
-    relative = []
-    if path:
-        relative.append(confined_relative(path, f"texture brush {name!r}"))
-    relative += [confined_relative(name + ext, f"texture brush {name!r}") for ext in (".png", ".tif", ".exr", ".jpg")]
-    for folder in folders:
-        root = os.path.realpath(folder)
-        for rel in relative:
-            candidate = os.path.realpath(os.path.join(root, rel))
-            if os.path.commonpath([root, candidate]) != root:
-                raise StrokeError("security", f"texture brush {name!r}: {rel!r} leads out of the brush folder "
-                                              f"{folder!r} (through a symbolic link)")
-            if os.path.isfile(candidate):
-                return candidate
-    return None
-
-
-def confined_relative(path, what: str) -> str:
-    """``path`` checked to be a relative path with ``/`` separators and no ``..``: returned normalised."""
-    if not isinstance(path, str) or not path or "\0" in path or "\\" in path:
-        raise StrokeError("security", f"{what}: path {path!r} is not a relative path with / separators")
-    if path.startswith("/") or os.path.isabs(path) or ".." in path.split("/"):
-        raise StrokeError("security", f"{what}: path {path!r} leaves the brush folders (absolute or with ..); "
-                                      "brush paths are relative to a --brushes folder or the stroke file's folder")
-    return os.path.normpath(path)
 
 
 class Textures:

@@ -34,9 +34,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from strokefmt.format.brush_files import confined_relative
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.values import read_json
 
 FORMAT = "strokefmt-brushes 1"
+#: Largest index.json read (a library of thousands of brushes takes well under a megabyte).
+MAX_INDEX_BYTES = 16 * 1024 * 1024
 
 
 @dataclass
@@ -320,24 +324,43 @@ def read_library(folder: str) -> Library:
     else:
         try:
             with open(path, encoding="utf-8") as f:
-                index = json.load(f)
-        except (OSError, json.JSONDecodeError) as exc:
+                index = read_json(f.read(MAX_INDEX_BYTES + 1)[:MAX_INDEX_BYTES])
+        except (OSError, ValueError) as exc:
             raise StrokeError("io", f"cannot read the brush index: {exc}", path) from None
-        if index.get("format") != FORMAT:
+        if not isinstance(index, dict) or index.get("format") != FORMAT:
             raise StrokeError("value", f"not a brush index of format {FORMAT!r}", path)
-        entries, classes = index.get("brushes", []), index.get("classes", [])
+        entries, classes = _checked_index(index, path)
     if not entries:
         raise StrokeError("value", "the brush library is empty", folder)
     brushes = []
     for e in entries:
-        file = os.path.join(folder, e["file"])
+        file = os.path.join(folder, confined_relative(e["file"], f"brush library entry {e['file']!r}"))
         if not os.path.isfile(file):
             raise StrokeError("io", "brush image missing", file)
         img = read_brush(file, blend="srgb")
-        brushes.append(Brush(img, int(e.get("class", 0)), tuple(e.get("lab", (50.0, 0.0, 0.0))),
+        brushes.append(Brush(img, e.get("class", 0), tuple(e.get("lab", (50.0, 0.0, 0.0))),
                              os.path.splitext(e["file"])[0]))
     class_map = None
     if os.path.isfile(os.path.join(folder, "classes.png")):
         from strokefmt.imaging.imageio import read_image
         class_map = np.round(read_image(os.path.join(folder, "classes.png"))[..., 0] * 255).astype(np.int32)
     return Library(brushes, classes, folder=folder, class_map=class_map)
+
+
+def _checked_index(index: dict, path: str):
+    """The brush entries and classes of a library index, each checked: an index is untrusted like a stroke file."""
+    entries, classes = index.get("brushes", []), index.get("classes", [])
+    if not isinstance(entries, list) or not isinstance(classes, list):
+        raise StrokeError("value", "brushes and classes must be lists", path)
+    for e in entries:
+        lab = e.get("lab", [50.0, 0.0, 0.0]) if isinstance(e, dict) else None
+        if (not isinstance(e, dict) or not isinstance(e.get("file"), str)
+                or not isinstance(e.get("class", 0), int) or isinstance(e.get("class", 0), bool)
+                or not isinstance(lab, list) or len(lab) != 3
+                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in lab)):
+            raise StrokeError("value", f"brush entry {str(e)[:60]!r}: needs a file name, an integer class and "
+                                       "three L*a*b* numbers", path)
+    for c in classes:
+        if not isinstance(c, dict) or not isinstance(c.get("id"), int):
+            raise StrokeError("value", f"class {str(c)[:60]!r}: needs an integer id", path)
+    return entries, classes

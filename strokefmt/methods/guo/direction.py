@@ -44,13 +44,28 @@ def to_degrees(vectors):
     return np.where(a <= -90, a + 180, a)
 
 
+#: Most key points the RBF is solved on: its dense system costs k**2 memory and k**3 time, so a long or
+#: hostile curve file (thousands of points) is thinned evenly to this many (0.3 s and 20 MB here).
+MAX_RBF_CENTRES = 1500
+
+
 def rbf_field(points, angles, query):
-    """Angles (degrees) at ``query`` (n, 2) from key directions ``angles`` at ``points`` (k, 2)."""
+    """Angles (degrees) at ``query`` (n, 2) from key directions ``angles`` at ``points`` (k, 2).
+
+    More than :data:`MAX_RBF_CENTRES` distinct key points are thinned to that
+    many, evenly along their order (along the curves).
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", 2006, section 4.1 (RBF interpolation of key directions).
+    """
     from scipy.interpolate import RBFInterpolator
 
     points = np.asarray(points, np.float64)
     unique, first = np.unique(np.round(points, 6), axis=0, return_index=True)
     first = np.sort(first)
+    if len(first) > MAX_RBF_CENTRES:
+        first = first[np.linspace(0, len(first) - 1, MAX_RBF_CENTRES).round().astype(np.int64)]
     vec = to_vectors(np.asarray(angles)[first])
     if len(first) < 3:
         return np.full(len(query), float(to_degrees(vec.mean(axis=0))))
