@@ -45,6 +45,9 @@ fuzz: $(STAMP)
 	$(PY) -m pip install --quiet atheris
 	mkdir -p $(OUT)/fuzz-corpus
 	$(PY) tests/fuzz/fuzz_reader.py $(OUT)/fuzz-corpus -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=1024
+	mkdir -p $(OUT)/fuzz-render $(OUT)/fuzz-options
+	$(PY) tests/fuzz/fuzz_render.py $(OUT)/fuzz-render -max_total_time=$(FUZZ_SECONDS) -timeout=20 -rss_limit_mb=2048
+	$(PY) tests/fuzz/fuzz_options.py $(OUT)/fuzz-options -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=1024
 
 # Regenerate the conformance files that are not gold (gold/ is never regenerated).
 conformance: $(STAMP)
