@@ -30,6 +30,7 @@ def main():
     from strokefmt.imaging.imageio import encode_pixels, load_image
     from strokefmt.methods.guo import brushes, direction, segment
     from strokefmt.methods.guo.fusion import Fusion
+    from strokefmt.methods.guo.library_files import write_library
     from strokefmt.methods.guo.painter import ExampleOptions, paint
     from strokefmt.render import render
 
@@ -65,7 +66,7 @@ def main():
 
     import tempfile
     with tempfile.TemporaryDirectory() as d:
-        brushes.write_library(d, library)
+        write_library(d, library)
         t_render, pixels = clock(render, painting, 1000, 1000, brush_folders=(d,), ground=ground)
         t_numpy, slow = clock(render, painting, 1000, 1000, brush_folders=(d,), ground=ground, backend="numpy")
     t_plain, _ = clock(render, painting, 1000, 1000, brush="ellipse")

@@ -54,6 +54,7 @@ def make(out: Path, env) -> list[str]:
 
     from strokefmt.imaging.imageio import load_image
     from strokefmt.methods.guo import brushes, direction, segment
+    from strokefmt.methods.guo.library_files import read_library
 
     if not STARRY.exists():
         return []
@@ -75,7 +76,7 @@ def make(out: Path, env) -> list[str]:
               "regions (right).", "", "![segmentation](gallery/example-segmentation.png)", ""]
 
     # Figure 2: the library, a row per class
-    library = brushes.read_library(str(lib))
+    library = read_library(str(lib))
     rows = []
     for c in library.classes:
         tiles = []

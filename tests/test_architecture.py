@@ -92,3 +92,14 @@ def test_tools_hold_no_numpy_arithmetic():
             if target.split(".")[0] in ("numpy", "scipy", "skimage"):
                 found.append(f"{path.relative_to(ROOT)}:{line} imports {target}")
     assert found == []
+
+
+def test_every_public_function_of_a_method_cites_its_paper():
+    """numpydoc docstrings with a References section (paper, section, equation) on every public name."""
+    missing = []
+    for path in sorted((ROOT / "strokefmt" / "methods").rglob("*.py")):
+        for node in ast.parse(path.read_text()).body:
+            if isinstance(node, (ast.FunctionDef, ast.ClassDef)) and not node.name.startswith("_"):
+                if "References\n" not in (ast.get_docstring(node) or ""):
+                    missing.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.name}")
+    assert missing == []

@@ -10,6 +10,7 @@ from click.testing import CliRunner
 
 from strokefmt.methods.guo import brushes as lib
 from strokefmt.methods.guo import gimp
+from strokefmt.methods.guo import library_files as files
 
 
 def stamped_painting(n=40, length=36, width=10, seed=0):
@@ -76,10 +77,10 @@ def test_library_folder_round_trip_and_variants(tmp_path):
     # a deformed brush: another shape, about the same amount of paint
     assert variant.shape != original.shape or np.abs(variant - original).max() > 0.2
     assert variant[..., 3].sum() == pytest.approx(original[..., 3].sum(), rel=0.2)
-    lib.write_library(str(tmp_path / "lib"), library)
+    files.write_library(str(tmp_path / "lib"), library)
     index = json.loads((tmp_path / "lib" / "index.json").read_text())
     assert index["format"] == "strokefmt-brushes 1" and len(index["brushes"]) == 24
-    back = lib.read_library(str(tmp_path / "lib"))
+    back = files.read_library(str(tmp_path / "lib"))
     assert [b.name for b in back.brushes] == [b.name for b in library.brushes]
     assert back.class_map.shape == img.shape[:2] and (back.class_map == library.class_map).all()
     for a, b in zip(back.brushes, library.brushes):
@@ -87,9 +88,9 @@ def test_library_folder_round_trip_and_variants(tmp_path):
         assert np.abs(a.image[..., 3] - b.image[..., 3]).max() <= 0.5 / 255 + 1e-6
     (tmp_path / "empty").mkdir()
     with pytest.raises(Exception, match="the brush folder holds no brush"):
-        lib.read_library(str(tmp_path / "empty"))
+        files.read_library(str(tmp_path / "empty"))
     with pytest.raises(Exception, match="no such brush folder"):
-        lib.read_library(str(tmp_path / "nowhere"))
+        files.read_library(str(tmp_path / "nowhere"))
 
 
 def gbr(width, height, pixels, name="dot", depth=1):

@@ -39,12 +39,13 @@ def main(painting, output, builtin, gimp_files, list_folder, per_class, max_clas
     from strokefmt.format.errors import StrokeError
     from strokefmt.methods.guo import brushes as lib
     from strokefmt.methods.guo import gimp
+    from strokefmt.methods.guo import library_files as files
 
     modes = sum([painting is not None, builtin, bool(gimp_files), list_folder is not None])
     if modes != 1:
         raise StrokeError("usage", "give one of PAINTING, --builtin, --gimp FILE or --list DIR")
     if list_folder is not None:
-        library = lib.read_library(list_folder)
+        library = files.read_library(list_folder)
         for c in library.classes:
             click.echo(f"class {c['id']}  {c.get('name', '')}  L*a*b* {c.get('lab')}  height {c.get('y')}  "
                        f"{len(library.of_class(c['id']))} brushes")
@@ -78,5 +79,5 @@ def main(painting, output, builtin, gimp_files, list_folder, per_class, max_clas
             raise StrokeError(exc.code, exc.message, exc.source or painting) from None
     if variants and not gimp_files:
         library = lib.with_variants(library, variants, seed)
-    lib.write_library(output, library)
+    files.write_library(output, library)
     click.echo(f"{NAME}: {len(library.brushes)} brushes in {len(library.classes)} classes -> {output}", err=True)

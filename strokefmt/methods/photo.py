@@ -19,7 +19,14 @@ BUILTIN_SOURCE = "skimage.data.astronaut"
 
 
 def method_name(name: str) -> str:
-    """The method's name (``haeberli``, ``kasao``, ``guo``) from it or its former name."""
+    """The method's name (``haeberli``, ``kasao``, ``guo``) from it or its former name.
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990; Kasao and Miyata,
+    "Algorithmic Painter", The Visual Computer 22(1), 2006; Guo et al., "Example based painting generation",
+    J. Zhejiang Univ. SCIENCE A 7(7), 2006.
+    """
     canonical = ALIASES.get(name, name)
     if canonical not in METHODS:
         raise StrokeError("usage", f"method {name!r}: use one of {', '.join(METHODS)}")
@@ -37,6 +44,12 @@ class Images:
     example, library, curves, labels, ground_out : str
         Guo: the example painting, a brush library folder, key curves, a label image of the photo's regions,
         and where to write the grounding layer.
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990; Kasao and Miyata,
+    "Algorithmic Painter", The Visual Computer 22(1), 2006; Guo et al., "Example based painting generation",
+    J. Zhejiang Univ. SCIENCE A 7(7), 2006.
     """
 
     focus: str | None = None
@@ -51,7 +64,14 @@ class Images:
 @dataclass
 class PhotoJob:
     """A method and its options: ``haeberli`` a SampleOptions, ``kasao`` an AlgorithmicOptions (and the brush
-    its strokes get, None for its own), ``guo`` an ExampleOptions."""
+    its strokes get, None for its own), ``guo`` an ExampleOptions.
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990; Kasao and Miyata,
+    "Algorithmic Painter", The Visual Computer 22(1), 2006; Guo et al., "Example based painting generation",
+    J. Zhejiang Univ. SCIENCE A 7(7), 2006.
+    """
 
     method: str = "haeberli"
     haeberli: object = None
@@ -63,7 +83,14 @@ class PhotoJob:
 
 
 def paint_photo(job: PhotoJob, photo: str | None):
-    """The painting of the image file ``photo`` (None: scikit-image's astronaut) by ``job.method``."""
+    """The painting of the image file ``photo`` (None: scikit-image's astronaut) by ``job.method``.
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990; Kasao and Miyata,
+    "Algorithmic Painter", The Visual Computer 22(1), 2006; Guo et al., "Example based painting generation",
+    J. Zhejiang Univ. SCIENCE A 7(7), 2006.
+    """
     from strokefmt.imaging.imageio import load_photo
 
     pixels = load_photo(photo, job.max_pixels)
@@ -99,12 +126,13 @@ def _paint_kasao(job, pixels):
 def _paint_guo(job, pixels):
     from strokefmt.imaging.imageio import load_labels, load_photo, write_opaque
     from strokefmt.methods.guo import brushes
+    from strokefmt.methods.guo.library_files import read_library
     from strokefmt.methods.guo.painter import ExampleOptions, paint
 
     im = job.images
     example = load_photo(im.example, job.max_pixels)[..., :3] if im.example else None
     if im.library:
-        library = brushes.read_library(im.library)
+        library = read_library(im.library)
     elif im.example:
         from strokefmt.methods.guo.library_cache import library_for_example
         library, prefix = library_for_example(im.example, example, (job.guo or ExampleOptions()).seed)

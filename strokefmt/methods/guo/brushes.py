@@ -28,23 +28,23 @@ horizontal, and grouped by the class of the example's region it lies in
 
 from __future__ import annotations
 
-import json
-import os
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from strokefmt.format.brush_files import confined_relative
 from strokefmt.format.errors import StrokeError
-from strokefmt.format.values import read_json
 
 FORMAT = "strokefmt-brushes 1"
-#: Largest index.json read (a library of thousands of brushes takes well under a megabyte).
-MAX_INDEX_BYTES = 16 * 1024 * 1024
 
 
 @dataclass
 class Brush:
+    """One brush of a library: its image along x, its class, mean L*a*b* and name.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library construction".
+    """
     image: np.ndarray  # (h, w, 4) straight RGBA, or (h, w) alpha
     klass: int = 0
     lab: tuple = (50.0, 0.0, 0.0)
@@ -61,6 +61,12 @@ class Brush:
 
 @dataclass
 class Library:
+    """A brush library: brushes grouped in classes (the example's regions), and where it lives.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library construction".
+    """
     brushes: list
     classes: list = field(default_factory=list)  # dicts: id, name, lab, y, count
     folder: str | None = None
@@ -83,6 +89,11 @@ def mark_candidates(img, *, scale: float = 30.0, min_pixels: int = 60, max_pixel
     seg : (h, w) segment labels
     marks : dict of arrays over the chosen segments: id, x, y, angle (degrees, as displayed),
         elongation, score
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
+    construction".
     """
     from skimage import color, feature, segmentation
 
@@ -126,7 +137,13 @@ def mark_candidates(img, *, scale: float = 30.0, min_pixels: int = 60, max_pixel
 
 
 def cut_out(img, seg, label: int, angle: float, length: int = 64) -> np.ndarray:
-    """The mark ``label`` as straight RGBA, its long axis horizontal, ``length`` pixels long."""
+    """The mark ``label`` as straight RGBA, its long axis horizontal, ``length`` pixels long.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
+    construction".
+    """
     from scipy import ndimage
     from skimage import transform
 
@@ -164,6 +181,11 @@ def extract(img, *, per_class: int = 24, max_classes: int = 5, work_size: int = 
     ------
     StrokeError
         'value' when the painting holds no usable brush mark.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
+    construction".
     """
     from skimage import transform
 
@@ -230,7 +252,13 @@ def extract(img, *, per_class: int = 24, max_classes: int = 5, work_size: int = 
 def deform(image, rng, *, amount: float = 0.08, mesh=(3, 5)) -> np.ndarray:
     """The brush image warped by a free-form deformation (Sederberg and Parry): a ``mesh`` of control
     points around the brush, each moved at random by up to ``amount`` of the brush's size, the
-    displacement interpolated smoothly (cubic spline) over the image."""
+    displacement interpolated smoothly (cubic spline) over the image.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
+    construction".
+    """
     from scipy import ndimage
     from skimage.transform import warp
 
@@ -253,7 +281,13 @@ def deform(image, rng, *, amount: float = 0.08, mesh=(3, 5)) -> np.ndarray:
 
 
 def with_variants(library: Library, variants: int, seed: int = 0) -> Library:
-    """The library with ``variants`` deformed copies of every brush (named NAME-v1, NAME-v2...)."""
+    """The library with ``variants`` deformed copies of every brush (named NAME-v1, NAME-v2...).
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
+    construction".
+    """
     rng = np.random.default_rng(seed)
     out = []
     for b in library.brushes:
@@ -266,101 +300,14 @@ def with_variants(library: Library, variants: int, seed: int = 0) -> Library:
 # -- the built-in library ---------------------------------------------------------------------
 
 def builtin_library() -> Library:
-    """Procedural bristle brushes (grey: the stroke's colour tints them), one class."""
+    """Procedural bristle brushes (grey: the stroke's colour tints them), one class.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
+    construction".
+    """
     from strokefmt.render.textures import BUILTIN, builtin_brush
     brushes = [Brush(builtin_brush(name), 0, (50.0, 0.0, 0.0), name) for name in BUILTIN]
     return Library(brushes, [{"id": 0, "name": "bristle", "lab": [50.0, 0.0, 0.0], "y": 0.5,
                               "count": len(brushes)}], folder=None)
-
-
-# -- folders ----------------------------------------------------------------------------------
-
-def write_library(folder: str, library: Library) -> None:
-    """Write ``library`` as ``folder``/index.json and PNGs (each written atomically)."""
-    from strokefmt.imaging.imageio import ImageWriter
-
-    os.makedirs(folder, exist_ok=True)
-    entries = []
-    for b in library.brushes:
-        name = b.name or f"c{b.klass}-{len(entries):03d}"
-        image = b.image if b.image.ndim == 3 else np.dstack([np.ones(b.image.shape + (3,)), b.image])
-        h, w = image.shape[:2]
-        with ImageWriter(os.path.join(folder, name + ".png"), w, h, blend="srgb") as writer:
-            writer.write_rows(0, np.dstack([image[..., :3] * image[..., 3:4], image[..., 3:4]]).astype(np.float32))
-        entries.append({"file": name + ".png", "class": int(b.klass), "aspect": round(b.aspect, 3),
-                        "lab": [round(float(v), 2) for v in b.lab]})
-    if library.class_map is not None:
-        cm = library.class_map
-        grey = (cm.astype(np.float32) / 255.0)[..., None]
-        with ImageWriter(os.path.join(folder, "classes.png"), cm.shape[1], cm.shape[0], blend="srgb",
-                         alpha=False) as writer:
-            writer.write_rows(0, np.dstack([grey, grey, grey, np.ones_like(grey)]))
-    index = {"format": FORMAT, "classes": library.classes, "brushes": entries}
-    from strokefmt.format.atomic import AtomicOutput
-    out = AtomicOutput(os.path.join(folder, "index.json"))
-    out.write((json.dumps(index, indent=1) + "\n").encode())
-    out.commit()
-
-
-def read_library(folder: str) -> Library:
-    """The library in ``folder``.
-
-    Raises
-    ------
-    StrokeError
-        'io' for a missing folder, index or brush image; 'value' for an empty library.
-    """
-    from strokefmt.render.textures import read_brush
-
-    if not os.path.isdir(folder):
-        raise StrokeError("io", "no such brush folder", folder)
-    path = os.path.join(folder, "index.json")
-    if not os.path.isfile(path):
-        pngs = sorted(p for p in os.listdir(folder) if p.lower().endswith(".png"))
-        if not pngs:
-            raise StrokeError("value", "the brush folder holds no brush (no index.json, no PNG)", folder)
-        entries = [{"file": p, "class": 0} for p in pngs]
-        classes = [{"id": 0, "name": "class-0", "lab": [50.0, 0.0, 0.0], "y": 0.5, "count": len(pngs)}]
-    else:
-        try:
-            with open(path, encoding="utf-8") as f:
-                index = read_json(f.read(MAX_INDEX_BYTES + 1)[:MAX_INDEX_BYTES])
-        except (OSError, ValueError) as exc:
-            raise StrokeError("io", f"cannot read the brush index: {exc}", path) from None
-        if not isinstance(index, dict) or index.get("format") != FORMAT:
-            raise StrokeError("value", f"not a brush index of format {FORMAT!r}", path)
-        entries, classes = _checked_index(index, path)
-    if not entries:
-        raise StrokeError("value", "the brush library is empty", folder)
-    brushes = []
-    for e in entries:
-        file = os.path.join(folder, confined_relative(e["file"], f"brush library entry {e['file']!r}"))
-        if not os.path.isfile(file):
-            raise StrokeError("io", "brush image missing", file)
-        img = read_brush(file, blend="srgb")
-        brushes.append(Brush(img, e.get("class", 0), tuple(e.get("lab", (50.0, 0.0, 0.0))),
-                             os.path.splitext(e["file"])[0]))
-    class_map = None
-    if os.path.isfile(os.path.join(folder, "classes.png")):
-        from strokefmt.imaging.imageio import read_image
-        class_map = np.round(read_image(os.path.join(folder, "classes.png"))[..., 0] * 255).astype(np.int32)
-    return Library(brushes, classes, folder=folder, class_map=class_map)
-
-
-def _checked_index(index: dict, path: str):
-    """The brush entries and classes of a library index, each checked: an index is untrusted like a stroke file."""
-    entries, classes = index.get("brushes", []), index.get("classes", [])
-    if not isinstance(entries, list) or not isinstance(classes, list):
-        raise StrokeError("value", "brushes and classes must be lists", path)
-    for e in entries:
-        lab = e.get("lab", [50.0, 0.0, 0.0]) if isinstance(e, dict) else None
-        if (not isinstance(e, dict) or not isinstance(e.get("file"), str)
-                or not isinstance(e.get("class", 0), int) or isinstance(e.get("class", 0), bool)
-                or not isinstance(lab, list) or len(lab) != 3
-                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in lab)):
-            raise StrokeError("value", f"brush entry {str(e)[:60]!r}: needs a file name, an integer class and "
-                                       "three L*a*b* numbers", path)
-    for c in classes:
-        if not isinstance(c, dict) or not isinstance(c.get("id"), int):
-            raise StrokeError("value", f"class {str(c)[:60]!r}: needs an integer id", path)
-    return entries, classes

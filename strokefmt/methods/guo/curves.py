@@ -31,6 +31,11 @@ def read_curves(path: str) -> list[np.ndarray]:
     StrokeError
         'io' if the file cannot be read; 'syntax' naming the line of a bad
         point; 'value' for a curve of fewer than two distinct points.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Direction field
+    construction" (1. interactive construction: key curves).
     """
     try:
         with open(path, encoding="utf-8") as f:
@@ -179,7 +184,13 @@ class _PathReader:
 
 def check_inside(curves, width: float, height: float, source: str | None = None, *, slack: float = 0.0,
                  what: str = "canvas") -> None:
-    """Raise a 'value' error naming the first point of a curve outside [0, width] x [0, height] (+ ``slack``)."""
+    """Raise a 'value' error naming the first point of a curve outside [0, width] x [0, height] (+ ``slack``).
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Direction field
+    construction" (1. interactive construction: key curves).
+    """
     for c in curves:
         out = ((c[:, 0] < -slack) | (c[:, 0] > width + slack) | (c[:, 1] < -slack) | (c[:, 1] > height + slack))
         if out.any():
@@ -188,7 +199,13 @@ def check_inside(curves, width: float, height: float, source: str | None = None,
 
 
 def sample_curves(curves, spacing: float):
-    """Points along the curves every ``spacing`` pixels and their tangent angles (degrees CCW as displayed)."""
+    """Points along the curves every ``spacing`` pixels and their tangent angles (degrees CCW as displayed).
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Direction field
+    construction" (1. interactive construction: key curves).
+    """
     points, angles = [], []
     for c in curves:
         seg = np.diff(c, axis=0)

@@ -35,11 +35,23 @@ from strokefmt.format.errors import StrokeError
 
 
 def to_vectors(degrees):
+    """Orientations (degrees, modulo 180) as doubled-angle unit vectors, so they can be averaged.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Direction field construction".
+    """
     t = np.radians(np.asarray(degrees, np.float64)) * 2
     return np.stack([np.cos(t), np.sin(t)], axis=-1)
 
 
 def to_degrees(vectors):
+    """Doubled-angle vectors back to orientations in (-90, 90] degrees.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Direction field construction".
+    """
     a = np.degrees(np.arctan2(vectors[..., 1], vectors[..., 0])) / 2
     return np.where(a <= -90, a + 180, a)
 
@@ -80,7 +92,13 @@ def rbf_field(points, angles, query):
 
 
 def quantize(lab, bins: int, seed: int = 0):
-    """Labels (h, w) of ``bins`` colour clusters of an L*a*b* image (k-means on a sample)."""
+    """Labels (h, w) of ``bins`` colour clusters of an L*a*b* image (k-means on a sample).
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Direction field
+    construction" (2. direction synthesis; the compass operator).
+    """
     from scipy.cluster.vq import kmeans2
 
     flat = lab.reshape(-1, 3).astype(np.float64)
@@ -105,6 +123,11 @@ def compass(lab, rect, cell: int, *, radius: float | None = None, orientations: 
     Returns
     -------
     angles, responses : (rows, cols) arrays
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Direction field
+    construction" (2. direction synthesis; the compass operator).
     """
     x0, y0, w, h = (int(round(v)) for v in rect)
     H, W = lab.shape[:2]
@@ -189,6 +212,11 @@ def synthesize(sample_angles, rows: int, cols: int, *, radius: int = 2, seed: in
     neighbourhood (the cells above within ``radius`` and those left of it in
     its row) is nearest; among candidates within ``tolerance`` of the best
     (relative), one is chosen at random (seeded).
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Direction field
+    construction" (2. direction synthesis; the compass operator).
     """
     sample = to_vectors(sample_angles)
     sr, sc = sample.shape[:2]
@@ -225,7 +253,13 @@ def synthesize(sample_angles, rows: int, cols: int, *, radius: int = 2, seed: in
 
 
 def idw(grid_angles, origin, cell: float, query, *, power: float = 2.0, reach: int = 1):
-    """Angles at ``query`` (n, 2) by inverse-distance weighting of the grid centres within ``reach`` cells."""
+    """Angles at ``query`` (n, 2) by inverse-distance weighting of the grid centres within ``reach`` cells.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Direction field
+    construction" (2. direction synthesis; the compass operator).
+    """
     rows, cols = grid_angles.shape
     vec = to_vectors(grid_angles)
     q = np.asarray(query, np.float64)

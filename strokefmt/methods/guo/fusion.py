@@ -38,7 +38,13 @@ STEP = 8.0
 
 
 def rgb_to_ycbcr(rgb):
-    """Full-range BT.601 (JPEG) Y'CbCr, 0..255, from sRGB in [0, 1]."""
+    """Full-range BT.601 (JPEG) Y'CbCr, 0..255, from sRGB in [0, 1].
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Fusion with
+    image" (the YCbCr equations).
+    """
     r, g, b = (rgb[..., i] * 255.0 for i in range(3))
     y = 0.299 * r + 0.587 * g + 0.114 * b
     cb = 128 - 0.168736 * r - 0.331264 * g + 0.5 * b
@@ -47,7 +53,13 @@ def rgb_to_ycbcr(rgb):
 
 
 def ycbcr_to_rgb(ycc):
-    """sRGB in [0, 1] (clipped) from full-range Y'CbCr."""
+    """sRGB in [0, 1] (clipped) from full-range Y'CbCr.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Fusion with
+    image" (the YCbCr equations).
+    """
     y, cb, cr = ycc[..., 0], ycc[..., 1] - 128, ycc[..., 2] - 128
     r = y + 1.402 * cr
     g = y - 0.344136 * cb - 0.714136 * cr
@@ -56,7 +68,13 @@ def ycbcr_to_rgb(ycc):
 
 
 def deviation_bound(k: float = K) -> float:
-    """Largest |Y_e - Ybar_e| for which the fusion provably keeps Y in [0, 255]."""
+    """Largest |Y_e - Ybar_e| for which the fusion provably keeps Y in [0, 255].
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Fusion with
+    image" (the YCbCr equations).
+    """
     return 255.0 if k * np.pi / 2 <= 1 else 255.0 / (k * np.pi / 2)
 
 
@@ -68,6 +86,11 @@ def fuse_ycbcr(painted, photo_mean, painted_mean, k: float = K, chroma: float = 
     painted : (..., 3) Y_e, Cb_e, Cr_e
     photo_mean : (..., 3) Ybar_p, Cbbar_p, Crbar_p of each pixel's cluster
     painted_mean : (...,) Ybar_e of each pixel's cluster
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Fusion with
+    image" (the YCbCr equations).
     """
     yp = photo_mean[..., 0]
     m_e = k * np.sin(np.pi / 2 * np.minimum(yp, 255 - yp) / 255)
@@ -80,7 +103,13 @@ def fuse_ycbcr(painted, photo_mean, painted_mean, k: float = K, chroma: float = 
 
 
 def cluster_means(values, labels):
-    """Mean of ``values`` (h, w, c) over each label: (n, c)."""
+    """Mean of ``values`` (h, w, c) over each label: (n, c).
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Fusion with
+    image" (the YCbCr equations).
+    """
     n = int(labels.max()) + 1
     flat = labels.ravel()
     counts = np.maximum(np.bincount(flat, minlength=n), 1)
@@ -88,7 +117,13 @@ def cluster_means(values, labels):
 
 
 def fuse(painted_rgb, photo_rgb, labels, k: float = K, chroma: float = CHROMA):
-    """The painting (h, w, 3 sRGB in [0, 1]) fused with the photo (same size) over clusters ``labels``."""
+    """The painting (h, w, 3 sRGB in [0, 1]) fused with the photo (same size) over clusters ``labels``.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Fusion with
+    image" (the YCbCr equations).
+    """
     pe = rgb_to_ycbcr(np.asarray(painted_rgb, np.float64))
     pp = rgb_to_ycbcr(np.asarray(photo_rgb, np.float64))
     photo_mean = cluster_means(pp, labels)[labels]
@@ -104,6 +139,11 @@ class Fusion:
     photo : (ph, pw, 3) sRGB in [0, 1]
     labels : (ph, pw) the photo's mean-shift clusters C_j
     painted_small : (ph, pw, 3) sRGB, the painting rendered at the photo's size (for Ybar_e)
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Fusion with
+    image" (the YCbCr equations).
     """
 
     def __init__(self, photo, labels, painted_small, k: float = K, chroma: float = CHROMA,

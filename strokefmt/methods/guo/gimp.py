@@ -21,6 +21,11 @@ def read_gbr(data: bytes, source: str = "<gbr>", offset: int = 0):
 
     The image is (h, w) alpha for grey brushes (GIMP stores ink as 255; it
     becomes alpha) or (h, w, 4) straight RGBA for colour brushes.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
+    construction" (here from GIMP brushes instead of an example).
     """
     if len(data) - offset < 20:
         raise StrokeError("value", "truncated GIMP brush header", source)
@@ -44,7 +49,13 @@ def read_gbr(data: bytes, source: str = "<gbr>", offset: int = 0):
 
 
 def import_gimp(path: str) -> Library:
-    """The brushes of a GIMP .gbr or .gih (image hose) file as a one-class library."""
+    """The brushes of a GIMP .gbr or .gih (image hose) file as a one-class library.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
+    construction" (here from GIMP brushes instead of an example).
+    """
     try:
         with open(path, "rb") as f:
             data = f.read()

@@ -16,7 +16,13 @@ import numpy as np
 
 
 def flattest_patch(img, mask, size: int, *, flat: float = 0.02):
-    """The ``size``-pixel square of ``img`` inside ``mask`` with the least texture (low-passed if textured)."""
+    """The ``size``-pixel square of ``img`` inside ``mask`` with the least texture (low-passed if textured).
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Grounding layer
+    synthesis"; Efros and Freeman, "Image Quilting", SIGGRAPH 2001.
+    """
     from scipy import ndimage
 
     h, w = img.shape[:2]
@@ -40,7 +46,13 @@ def flattest_patch(img, mask, size: int, *, flat: float = 0.02):
 
 
 def quilt(sample, h: int, w: int, *, block: int | None = None, candidates: int = 24, seed: int = 0):
-    """An (h, w, 3) texture grown from ``sample`` by image quilting with feathered overlaps."""
+    """An (h, w, 3) texture grown from ``sample`` by image quilting with feathered overlaps.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Grounding layer
+    synthesis"; Efros and Freeman, "Image Quilting", SIGGRAPH 2001.
+    """
     rng = np.random.default_rng(seed)
     sh, sw = sample.shape[:2]
     block = int(block or max(4, min(sh, sw) // 2))
@@ -84,6 +96,11 @@ def grounding(shape, regions, region_class, example, example_classes, *, patch: 
     region_class : (n,) the example class of each region
     example : (eh, ew, 3) the example painting, sRGB
     example_classes : (eh, ew) the example's class labels
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Grounding layer
+    synthesis"; Efros and Freeman, "Image Quilting", SIGGRAPH 2001.
     """
     h, w = shape
     out = np.zeros((h, w, 3))

@@ -25,7 +25,13 @@ EXTRACTION_VERSION = "guo-extract-1 per_class=24 classes=5 variants=2"
 
 
 def library_key(example_path: str, seed: int) -> str:
-    """The cache key of the library of the painting in ``example_path`` with ``seed``."""
+    """The cache key of the library of the painting in ``example_path`` with ``seed``.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
+    construction".
+    """
     digest = hashlib.sha256(f"{EXTRACTION_VERSION} seed={seed}\n".encode())
     with open(example_path, "rb") as f:
         for block in iter(lambda: f.read(1 << 20), b""):
@@ -56,6 +62,7 @@ def library_for_example(example_path: str, image, seed: int = 0):
     """
     from strokefmt.format.errors import StrokeError
     from strokefmt.methods.guo import brushes
+    from strokefmt.methods.guo.library_files import read_library
 
     key = library_key(example_path, seed)
     folder = os.path.join(libraries_folder(), key)
@@ -66,19 +73,19 @@ def library_for_example(example_path: str, image, seed: int = 0):
             raise StrokeError(exc.code, exc.message + " (give a brush library, or make one with "
                                                       "strokes-brushes)", exc.source or example_path) from None
         _write_once(folder, library)
-    return brushes.read_library(folder), key + "/"
+    return read_library(folder), key + "/"
 
 
 def _write_once(folder: str, library) -> None:
     """Write the library to a folder of its own, then rename it into place (two painters at once under
     ``make -j`` both succeed; the first rename wins)."""
-    from strokefmt.methods.guo import brushes
+    from strokefmt.methods.guo.library_files import write_library
 
     parent = os.path.dirname(folder)
     os.makedirs(parent, exist_ok=True)
     work = tempfile.mkdtemp(prefix=".library.", dir=parent)
     try:
-        brushes.write_library(work, library)
+        write_library(work, library)
         try:
             os.rename(work, folder)
         except OSError:

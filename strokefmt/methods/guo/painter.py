@@ -42,6 +42,10 @@ class Layer:
     field if given, else the photo's edges), 'curves', 'example' or 'edges'.
     ``brushes``: a glob on brush names ('c4-*', '*-v1') choosing the layer's
     brushes among the library's.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush painting".
     """
 
     spacing: float | None = None
@@ -77,6 +81,12 @@ class Layer:
 
 @dataclass
 class ExampleOptions:
+    """Options of the example-based painter: layers, their seeds, brushes, noise and the ground.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush painting".
+    """
     layers: int = 3
     layer_settings: tuple = ()  # Layer settings, one a layer; when given they decide the number of layers
     spacing: float | None = None  # the first layer's seed spacing, photo pixels [default: diagonal / 70]
@@ -91,7 +101,12 @@ class ExampleOptions:
 
 
 def region_classes(lab, regions, library: Library) -> np.ndarray:
-    """The library class of each region (see the module's readings)."""
+    """The library class of each region (see the module's readings).
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush painting".
+    """
     n = int(regions.max()) + 1
     classes = library.classes or [{"id": 0, "lab": [50, 0, 0], "y": 0.5}]
     ids = np.array([c["id"] for c in classes])
@@ -125,6 +140,10 @@ def paint(photo, library: Library, *, example=None, curves=None, labels=None,
     painting : Painting
     ground : (h, w, 3) sRGB, the grounding layer
     regions : (h, w) the regions painted
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush painting".
     """
     o = options
     photo = np.asarray(photo, np.float32)[..., :3]

@@ -23,6 +23,12 @@ from strokefmt.format.errors import StrokeError
 
 @dataclass
 class SegmentOptions:
+    """Mean shift on a small copy (bandwidths h_s, h_r), then merging of the clusters.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Region segmentation".
+    """
     work_size: int = 96
     spatial: float = 1 / 8  # h_s, fraction of the work image's long side
     colour: float = 8.0  # h_r, L*a*b* units
@@ -31,7 +37,13 @@ class SegmentOptions:
 
 
 def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions = SegmentOptions()):
-    """Cluster labels (h, w) 0..m-1 of the full image, and the image in L*a*b*."""
+    """Cluster labels (h, w) 0..m-1 of the full image, and the image in L*a*b*.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Region
+    segmentation"; Comaniciu and Meer, "Mean Shift", IEEE PAMI 24(5), 2002.
+    """
     from skimage import color, transform
     from sklearn.cluster import MeanShift
 
@@ -65,7 +77,13 @@ def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions = SegmentOptions()):
 
 
 def merge_clusters(labels: np.ndarray, lab: np.ndarray, o: SegmentOptions = SegmentOptions()) -> np.ndarray:
-    """Regions R_i (h, w) 0..n-1 from clusters: small ones absorbed, similar neighbours merged."""
+    """Regions R_i (h, w) 0..n-1 from clusters: small ones absorbed, similar neighbours merged.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Region
+    segmentation"; Comaniciu and Meer, "Mean Shift", IEEE PAMI 24(5), 2002.
+    """
     labels = _absorb_small(labels, lab, max(1, int(o.min_share * labels.size)))
     if o.merge > 0 and labels.max() > 0:
         labels = _merge_similar(labels, lab, o.merge)
@@ -81,6 +99,11 @@ def segment(rgb: np.ndarray, o: SegmentOptions = SegmentOptions(), user_labels=N
     """``(regions, clusters, lab)``: the final regions R_i, the mean-shift clusters C_j, L*a*b*.
 
     ``user_labels`` (h, w) integers replaces the merging (its distinct values are the regions).
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Region
+    segmentation"; Comaniciu and Meer, "Mean Shift", IEEE PAMI 24(5), 2002.
     """
     clusters, lab = mean_shift_clusters(rgb, o)
     if user_labels is not None:

@@ -37,6 +37,11 @@ class Recolorer:
         Set a from the image's alpha channel.
     blur : float
         Blur (image pixels) before the gradient.
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "Operations on Paintings"
+    (modifying a stored painting from an image).
     """
 
     def __init__(self, header, image, *, colour=True, size_channel=None, size_range=(2.0, 8.0),
@@ -102,6 +107,11 @@ def background_from(header, image: np.ndarray, choice) -> tuple:
     Rotoscoping recolours a grid of thin strokes by every frame; with the
     frame's own mean under them, the gaps between strokes do not flash the
     wash's white.
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "Operations on Paintings"
+    (modifying a stored painting from an image).
     """
     from strokefmt.format.colorspace import convert_colours
 

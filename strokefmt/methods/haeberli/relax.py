@@ -56,6 +56,11 @@ class RelaxOptions:
     growth_share : float
         Part of ``seconds`` spent growing.
     seed : int
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "Operations on Paintings",
+    Figure 10 (relaxation); M. Fogleman, primitive (growth).
     """
 
     count: int = 100
@@ -71,7 +76,13 @@ class RelaxOptions:
 
 
 class Canvas:
-    """The working image, the target, and hard-edged rect strokes on them."""
+    """The working image, the target, and hard-edged rect strokes on them.
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "Operations on Paintings",
+    Figure 10 (relaxation); M. Fogleman, primitive (growth).
+    """
 
     def __init__(self, target: np.ndarray, alpha: float):
         self.target = target.astype(np.float64)
@@ -156,6 +167,11 @@ def grow(canvas: Canvas, options: RelaxOptions, rng, deadline: float | None, str
     The count is always reached: a deadline shapes the effort per stroke
     (fewer candidates and shorter climbs when the strokes so far took more
     than their share of the time), it never cuts the painting short.
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "Operations on Paintings",
+    Figure 10 (relaxation); M. Fogleman, primitive (growth).
     """
     strokes = [] if strokes is None else strokes
     colours = [] if colours is None else colours
@@ -203,7 +219,13 @@ def _grow_one(canvas: Canvas, options: RelaxOptions, rng, effort: float):
 
 def relax(canvas: Canvas, strokes, colours, options: RelaxOptions, rng, deadline: float | None,
           iterations: int | None, history=None):
-    """Haeberli's relaxation: perturb one stroke at a time, keep what lowers the RMS error."""
+    """Haeberli's relaxation: perturb one stroke at a time, keep what lowers the RMS error.
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "Operations on Paintings",
+    Figure 10 (relaxation); M. Fogleman, primitive (growth).
+    """
     n = len(strokes)
     if n == 0:
         return
@@ -307,6 +329,11 @@ def approximate(target: np.ndarray, options: RelaxOptions = RelaxOptions(), star
     -------
     Painting
         Canvas = the target's size in px; ``rect`` strokes with ``thinness``.
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "Operations on Paintings",
+    Figure 10 (relaxation); M. Fogleman, primitive (growth).
     """
     o = options
     if o.iterations is None and o.seconds is None:

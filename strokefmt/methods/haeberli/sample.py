@@ -62,6 +62,11 @@ class SampleOptions:
     background : 4 floats or None
         The wash; default the image's mean colour, lightened.
     seed : int
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "A Simple Painting Technique"
+    and Figures 4-9.
     """
 
     spacing: float | None = None
@@ -92,6 +97,11 @@ def paint(image: np.ndarray, options: SampleOptions = SampleOptions(), *, focus=
     Painting
         Canvas = the image's size in px; big strokes first, the detail pass
         over them.
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "A Simple Painting Technique"
+    and Figures 4-9.
     """
     o = options
     img = np.asarray(image, np.float32)
@@ -178,7 +188,13 @@ def _locations(w, h, spacing, size, o: SampleOptions, rng, detail):
 
 def stroke_geometry(w: int, h: int, o: SampleOptions):
     """``(spacing, size, blur)`` in pixels for a ``w`` x ``h`` image: the options' or their defaults
-    (spacing the diagonal / 180, or from a stroke count; size 3.5 spacings; blur one spacing)."""
+    (spacing the diagonal / 180, or from a stroke count; size 3.5 spacings; blur one spacing).
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "A Simple Painting Technique"
+    and Figures 4-9.
+    """
     spacing = o.spacing
     if o.count is not None:
         if o.count < 1:

@@ -34,7 +34,13 @@ EDGE, HOMOGENEOUS, CONTRAST = 1, 2, 3
 
 @dataclass
 class ClassifyOptions:
-    """Parameters of section 3.4 (defaults: the paper's)."""
+    """Parameters of section 3.4 (defaults: the paper's).
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 3.4 (segment
+    classification by merging), Equation 3.
+    """
 
     ta: float = 80.0
     adaptive: bool = True
@@ -43,7 +49,13 @@ class ClassifyOptions:
 
 
 def colour_threshold(lab: np.ndarray, ta: float) -> float:
-    """Tc of Equation 3 from the brightest and darkest pixels of the image."""
+    """Tc of Equation 3 from the brightest and darkest pixels of the image.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 3.4 (segment
+    classification by merging), Equation 3.
+    """
     flat = lab.reshape(-1, 3)
     brightest, darkest = flat[np.argmax(flat[:, 0])], flat[np.argmin(flat[:, 0])]
     return float(np.linalg.norm(brightest - darkest)) / ta
@@ -57,6 +69,11 @@ def classify(labels: np.ndarray, lab: np.ndarray, strokes: np.ndarray, options: 
     labels : (h, w) segment labels 0 .. n-1
     lab : (h, w, 3) the image in L*a*b*
     strokes : the vectorized segments (vectorize.vectorize), for colour, thinness, area
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 3.4 (segment
+    classification by merging), Equation 3.
     """
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components

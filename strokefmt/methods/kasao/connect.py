@@ -28,7 +28,13 @@ UNCONNECTED, MERGED, CONNECTED = 0, 1, 2
 
 
 def connect(labels: np.ndarray, strokes: np.ndarray, klass: np.ndarray) -> np.ndarray:
-    """``pair`` id of every segment (-1: not connected), pairs nearest first."""
+    """``pair`` id of every segment (-1: not connected), pairs nearest first.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 3.5 (connecting
+    segments).
+    """
     n = len(strokes)
     pairs = adjacency(labels, n)
     pair = np.full(n, -1, np.int32)
@@ -61,7 +67,13 @@ def connect(labels: np.ndarray, strokes: np.ndarray, klass: np.ndarray) -> np.nd
 
 
 def vectorize_units(labels, lab, mapping):
-    """Vectorize unions of segments: ``mapping[segment]`` = unit id 0..k-1, or -1 to leave out."""
+    """Vectorize unions of segments: ``mapping[segment]`` = unit id 0..k-1, or -1 to leave out.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 3.5 (connecting
+    segments).
+    """
     k = int(mapping.max()) + 1 if len(mapping) and mapping.max() >= 0 else 0
     relabeled = np.where(mapping[labels] >= 0, mapping[labels], k)
     used = np.unique(relabeled)

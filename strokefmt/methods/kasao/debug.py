@@ -16,7 +16,13 @@ LEVEL_COLOURS = np.array([
 
 def classes_as_colours(painting: Painting) -> Painting:
     """The painting with every stroke coloured by its class (edges black, high contrast white,
-    homogeneous areas by the merging level they were fixed at, unclassified grey), in sRGB."""
+    homogeneous areas by the merging level they were fixed at, unclassified grey), in sRGB.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 3.4.2, Figure 6 (results
+    of segment merging).
+    """
     names = painting.header.names
     if "class" not in names:
         raise StrokeError("usage", "the strokes have no class column (paint them with the Algorithmic Painter)")

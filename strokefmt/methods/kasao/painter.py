@@ -32,6 +32,12 @@ EXTRA = (*COLUMNS, "class", "level", "group", "pair", "unit", "bend")
 
 @dataclass
 class AlgorithmicOptions:
+    """Options of the Algorithmic Painter: segmentation, merging threshold Ta, units and cuts.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, sections 3.2-3.5.
+    """
     segments: int | None = None
     compactness: float = 5.0
     ta: float = 80.0
@@ -42,7 +48,12 @@ class AlgorithmicOptions:
 
 
 def paint(rgb: np.ndarray, o: AlgorithmicOptions = AlgorithmicOptions()) -> Painting:
-    """Segment, vectorize, classify and connect ``rgb`` (h, w, 3 in [0, 1]) into strokes."""
+    """Segment, vectorize, classify and connect ``rgb`` (h, w, 3 in [0, 1]) into strokes.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, sections 3.1-3.6.
+    """
     if o.units not in SELECTIONS:
         raise StrokeError("usage", f"units {o.units!r}: use one of {', '.join(SELECTIONS)}")
     labels, lab = segment(rgb, n_segments=o.segments, compactness=o.compactness)

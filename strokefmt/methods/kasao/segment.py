@@ -26,7 +26,13 @@ MAX_SEGMENTS = 4000
 
 
 def segment(rgb: np.ndarray, *, n_segments: int | None = None, compactness: float = 5.0, sigma: float = 0.5):
-    """Labels (h, w) 0..n-1 and the L*a*b* image of an sRGB image (h, w, 3 in [0, 1])."""
+    """Labels (h, w) 0..n-1 and the L*a*b* image of an sRGB image (h, w, 3 in [0, 1]).
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 3.2 (image
+    segmentation).
+    """
     from skimage.color import rgb2lab
     from skimage.segmentation import relabel_sequential, slic
 

@@ -27,6 +27,11 @@ def split_areas(labels, lab, mapping, segments, min_fill: float = MIN_FILL, roun
     labels, lab : the segmentation and the image in L*a*b*
     mapping : segment -> merged-area id, -1 for segments in no area
     segments : the vectorized segments (for centroids and areas)
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 3.4 (merged areas; the
+    cut is this project's, spec 1.3).
     """
     mapping = mapping.copy()
     x, y = segments["x"].astype(np.float64), segments["y"].astype(np.float64)

@@ -38,6 +38,11 @@ def flow(painting: Painting, mask: np.ndarray, *, iterations: int = 100, neighbo
         Needs a ``thinness`` column.
     mask : bool array
         The strokes taking part (the paper: the homogeneous, connected ones).
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4 (4.4.1 Van Gogh,
+    4.4.2 Renoir).
     """
     from scipy.spatial import cKDTree
 
@@ -75,6 +80,11 @@ def duplicate(painting: Painting, mask: np.ndarray, *, copies: int = 2, spacing:
     Each selected stroke gets ``copies`` more, on both sides of it in turn,
     ``spacing`` widths apart across its direction, each ``shrink`` times the
     size of the one before; they are painted right after it.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4 (4.4.1 Van Gogh,
+    4.4.2 Renoir).
     """
     if copies < 0:
         raise StrokeError("usage", f"copies must be >= 0, not {copies}")

@@ -42,6 +42,10 @@ class CoherentOptions:
         Width of the copy the optical flow is measured on.
     crowd : int
         Most strokes a grid cell keeps.
+
+    References
+    ----------
+    Litwinowicz, "Processing Images and Video for an Impressionist Effect", SIGGRAPH 1997, sections 3-4.
     """
 
     jitter: float = 1.0
