@@ -103,3 +103,9 @@ def test_every_public_function_of_a_method_cites_its_paper():
                 if "References\n" not in (ast.get_docstring(node) or ""):
                     missing.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.name}")
     assert missing == []
+
+
+def test_one_test_file_per_tool():
+    """Each tool has tests/test_<tool>.py (the shared behaviour is tested over every tool in test_tools_common)."""
+    tools = {p.stem for p in (ROOT / "tools").glob("*.py") if not p.name.startswith("_")}
+    assert {t for t in tools if not (ROOT / "tests" / f"test_{t}.py").exists()} == set()

@@ -9,7 +9,6 @@ import pytest
 from click.testing import CliRunner
 
 from strokefmt.methods.guo import brushes as lib
-from strokefmt.methods.guo import gimp
 from strokefmt.methods.guo import library_files as files
 
 
@@ -55,18 +54,6 @@ def test_extraction_recovers_the_stamped_brushes():
     assert alpha.max() > 0.95 and alpha.min() == 0 and ((alpha > 0.05) & (alpha < 0.95)).any()
 
 
-def test_no_brush_marks_in_a_flat_painting(tmp_path):
-    from strokefmt.imaging.imageio import write_image
-    from strokefmt_tools.brushes import main
-    flat = tmp_path / "flat.png"
-    write_image(str(flat), np.full((60, 80, 4), 0.5, np.float32), blend="srgb")
-    result = CliRunner().invoke(main, [str(flat), "-o", str(tmp_path / "lib")])
-    assert result.exit_code == 1
-    assert result.stderr.strip() == (f"strokes-brushes: error: {flat}: the example holds no usable brush mark "
-                                     "(no elongated strokes of one colour)")
-    result = CliRunner().invoke(main, [str(tmp_path / "missing.jpg"), "-o", str(tmp_path / "lib")])
-    assert result.exit_code == 1 and "missing.jpg" in result.stderr and "Traceback" not in result.stderr
-    assert not (tmp_path / "lib").exists()
 
 
 def test_library_folder_round_trip_and_variants(tmp_path):
@@ -99,25 +86,6 @@ def gbr(width, height, pixels, name="dot", depth=1):
     return header + name_bytes + bytes(pixels)
 
 
-def test_gimp_brushes(tmp_path):
-    pixels = np.arange(6 * 4, dtype=np.uint8).reshape(4, 6) * 10
-    (tmp_path / "a.gbr").write_bytes(gbr(6, 4, pixels.ravel()))
-    one = gimp.import_gimp(str(tmp_path / "a.gbr"))
-    assert len(one.brushes) == 1 and np.allclose(one.brushes[0].image, pixels / 255)
-    hose = b"hose\n2 ncells:2 cellwidth:6 cellheight:4\n" + gbr(6, 4, pixels.ravel(), "c1") + \
-        gbr(3, 2, [255] * 6, "c2")
-    (tmp_path / "b.gih").write_bytes(hose)
-    two = gimp.import_gimp(str(tmp_path / "b.gih"))
-    assert [b.image.shape for b in two.brushes] == [(4, 6), (2, 3)]
-    (tmp_path / "c.gbr").write_bytes(gbr(6, 4, pixels.ravel())[:-5])
-    with pytest.raises(Exception, match="truncated GIMP brush pixels"):
-        gimp.import_gimp(str(tmp_path / "c.gbr"))
-    from strokefmt_tools.brushes import main
-    result = CliRunner().invoke(main, ["--gimp", str(tmp_path / "a.gbr"), "--gimp", str(tmp_path / "b.gih"),
-                                       "-o", str(tmp_path / "g")])
-    assert result.exit_code == 0, result.stderr
-    listing = CliRunner().invoke(main, ["--list", str(tmp_path / "g")]).stdout
-    assert listing.count("class 1") >= 2 and "a  class 0  6 x 4" in listing
 
 
 @pytest.fixture(scope="module")
@@ -228,37 +196,6 @@ def test_each_layer_its_own_field_density_brushes_and_colours(photo, tmp_path):
     assert result.exit_code == 2 and "no brush of the library matches 'zz*'" in result.stderr
 
 
-def test_strokes_field_tool(tmp_path):
-    from strokefmt import decode, encode
-    from strokefmt.imaging.imageio import write_image
-    from strokefmt.ops.grid import grid
-    from strokefmt_tools.field import main
-    p = grid(200, 100, spacing=10, shape="rect")
-    (tmp_path / "g.strokes").write_bytes(encode(p.header, p.strokes))
-    (tmp_path / "c.txt").write_text("0,80 200,30\n0,20 200,20\n")
-    result = CliRunner().invoke(main, [str(tmp_path / "g.strokes"), "--curves", str(tmp_path / "c.txt"),
-                                       "-o", str(tmp_path / "f.strokes")])
-    assert result.exit_code == 0, result.stderr
-    _, s = decode((tmp_path / "f.strokes").read_bytes())
-    near_top = (np.abs(s["y"] - 20) < 6) & (s["x"] < 120)  # 5 pixels off the flat curve, where the two are apart
-    assert np.abs(s["direction"][near_top]).max() < 3  # measured here: up to 2.4 degrees
-    assert s["direction"][np.abs(s["y"] - (80 - 50 * s["x"] / 200)) < 4].mean() == pytest.approx(14.04, abs=3)
-    # from an example: stripes at 60 degrees give strokes at 60 degrees
-    rows, xs = np.mgrid[0:160, 0:160]
-    t = np.radians(60)
-    stripes = np.where(np.sin(2 * np.pi * (-np.sin(t) * xs - np.cos(t) * rows) / 12) > 0, 0.9, 0.2)
-    write_image(str(tmp_path / "ex.png"), np.dstack([stripes] * 3 + [np.ones_like(stripes)]).astype(np.float32),
-                blend="srgb")
-    result = CliRunner().invoke(main, [str(tmp_path / "g.strokes"), "--example", str(tmp_path / "ex.png"),
-                                       "-o", str(tmp_path / "e.strokes")])
-    assert result.exit_code == 0, result.stderr
-    _, e = decode((tmp_path / "e.strokes").read_bytes())
-    assert np.median(np.abs((e["direction"] - 60 + 90) % 180 - 90)) < 4
-    (tmp_path / "out.txt").write_text("0,80 300,30\n")
-    result = CliRunner().invoke(main, [str(tmp_path / "g.strokes"), "--curves", str(tmp_path / "out.txt")])
-    assert result.exit_code == 1 and "out.txt: a key curve leaves the 200 x 100 canvas" in result.stderr
-    result = CliRunner().invoke(main, [str(tmp_path / "g.strokes")])
-    assert result.exit_code == 2 and "give --curves FILE or --example PAINTING" in result.stderr
 
 
 # Covers issue 11.10: `--example PAINTING` alone painted with the built-in bristles; Guo's method paints with the

@@ -86,7 +86,7 @@ def _option_hint(exc: StrokeError) -> str:
         return ""
     for param in ctx.command.params:
         if isinstance(param, click.Option) and f"--{exc.option}" in param.opts:
-            metavar = "" if param.is_flag else f" {param.make_metavar(ctx)}" if hasattr(param, "make_metavar") else ""
+            metavar = f" {param.metavar}" if param.metavar and not param.is_flag else ""
             return f" ({param.opts[-1] if len(param.opts) > 1 else param.opts[0]}{metavar})"
     return ""
 

@@ -19,7 +19,7 @@ NAME = "strokes-duplicate"
 
 @tool(NAME, examples="""
 strokes-duplicate --where 'class == 2 and level > 1' --copies 2 analysed.strokes > renoir.strokes
-strokes-duplicate --copies 4 --spacing 0.8 --shrink 0.9 painting.strokes
+strokes-duplicate --copies 4 --spacing 0.8 --shrink 0.9 analysed.strokes
 """)
 @input_argument
 @where_option("class == 2", "The strokes to duplicate.")

@@ -37,11 +37,11 @@ strokes-render painting.strokes -o cells.png --brush cone        # the same pain
 strokes-render painting.strokes -o linear.exr --depth float
 strokes-render painting.strokes -o painting.svg                # vector shapes, for Inkscape
 img2strokes photo.jpg | strokes-render -o - > painting.png
-strokes-render huge.strokes -o tile.png --width 40000 --region 0,0,512,512   # one tile of a print
+strokes-render huge.strokes -o tile.png --width 40000 --region 0,0,100,100   # a tile (canvas units)
 strokes-render 'frame-%04d.strokes' -o anim.mp4 --fps 25      # a sequence to H.264 (.webm: VP9, .gif)
 strokes-render 'frame-%04d.strokes' -o 'png/frame-%04d.png'  # a sequence to images
 strokes-render 'frame-%04d.strokes' -o anim.mp4 --width 3840 --workers 2     # on a local Dask cluster
-strokes-render print.strokes -o print.tif --width 40000 --scheduler tcp://farm:8786   # bands on a cluster
+strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8786   # bands on a cluster
 """)
 @input_argument
 @click.option("-o", "--output", metavar="IMAGE", required=True,
