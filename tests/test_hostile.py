@@ -147,6 +147,11 @@ def test_output_targets(tmp_path):
     assert run(["strokes-cat", str(src), "-o", str(fifo)])[0] == 0
     assert decode(reader.communicate(timeout=30)[0])[1].tobytes() == p.strokes.tobytes()
     assert fifo.is_fifo()
+    # a link to a descriptor (/dev/stdout) is written through, not replaced by a file
+    (tmp_path / "out.strokes").symlink_to("/dev/stdout")
+    r = subprocess.run([tool_path("strokes-cat"), str(src), "-o", str(tmp_path / "out.strokes")], capture_output=True)
+    assert r.returncode == 0 and decode(r.stdout)[1].tobytes() == p.strokes.tobytes()
+    assert (tmp_path / "out.strokes").is_symlink()
 
 
 def test_no_image_to_a_terminal_and_signals_leave_nothing(tmp_path):

@@ -45,21 +45,25 @@ def resolve_target(path: str) -> tuple[str, bool]:
     StrokeError
         'io' for a directory, or a folder that does not exist.
     """
-    real = os.path.realpath(path)
     try:
-        mode = os.stat(real).st_mode
+        mode = os.stat(path).st_mode  # follows links: /dev/stdout is the pipe or terminal it names
     except FileNotFoundError:
         mode = None
     if mode is not None and stat.S_ISDIR(mode):
         raise StrokeError("io", "is a directory: give a file name to write", path)
+    if mode is not None and not stat.S_ISREG(mode):
+        return path, True  # written in place, through the link if it is one
+    real = os.path.realpath(path)
     if not os.path.isdir(os.path.dirname(real)):
         raise StrokeError("io", "cannot write here: no such folder", path)
-    return real, mode is not None and not stat.S_ISREG(mode)
+    return real, False
 
 
-def temporary_beside(real: str, suffix: str = ".part") -> str:
-    """A new empty temporary file in the folder of ``real`` (hidden, named after it)."""
-    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(real)}.", suffix=suffix, dir=os.path.dirname(real))
+def temporary_beside(real: str, suffix: str = ".part", special: bool = False) -> str:
+    """A new empty temporary file in the folder of ``real`` (hidden, named after it); for a special target
+    (``/dev/stdout``, a FIFO) in the system's temporary folder, since it is copied, not renamed."""
+    folder = None if special else os.path.dirname(real)
+    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(real)}.", suffix=suffix, dir=folder)
     os.close(fd)
     return tmp
 

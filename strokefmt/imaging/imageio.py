@@ -186,7 +186,7 @@ class ImageWriter(CommitOnSuccess):
             os.close(fd)
         else:
             self.real, self.special = resolve_target(path)
-            self.tmp = temporary_beside(self.real, ext)
+            self.tmp = temporary_beside(self.real, ext, self.special)
         self.ext = ext
         spec = oiio.ImageSpec(width, height, self.channels, self.sample)
         if self.sample in ("half", "float") and self.channels == 4:

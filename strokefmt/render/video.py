@@ -59,7 +59,7 @@ class VideoWriter(CommitOnSuccess):
         self.real, self.special = resolve_target(path)
         self.path, self.width, self.height = path, width, height
         self.even = pix_fmt == "yuv420p"
-        self.tmp = temporary_beside(self.real, ext)
+        self.tmp = temporary_beside(self.real, ext, self.special)
         try:
             # bitexact: no encoder version strings or random segment ids, so the same frames give the same bytes
             self.container = av.open(self.tmp, mode="w", format=fmt, options={"fflags": "+bitexact"})
