@@ -99,8 +99,31 @@ def main():
         t = min(timed(lambda: render(q, 1920, 1080)) for _ in range(2))
         t8 = timed(lambda: render(q, 8000, 4500))
         print(f"{brush}: 50k strokes at 1920x1080: {t:.2f} s; at 8000x4500: {t8:.2f} s")
+    encoding(render(p, 1920, 1080))
     if os.environ.get("BENCH_GIGAPIXEL"):
         gigapixel()
+
+
+def encoding(pixels):
+    """8-bit encoding of a 1080p render (un-premultiply, sRGB, round) and its PNG write, each beside its
+    baseline in this run: the formula with a power a sample, and zlib level 6 (OpenImageIO's default)."""
+    import tempfile
+
+    from strokefmt.imaging.imageio import ImageWriter, _quantize, encode_pixels
+    from strokefmt.imaging.srgb8 import encode_srgb8
+
+    t_formula = min(timed(lambda: _quantize(encode_pixels(pixels, "linear", "uint8"), "uint8")) for _ in range(3))
+    t_table = min(timed(lambda: encode_srgb8(pixels, 4)) for _ in range(3))
+    print(f"encoding 1920x1080 to 8-bit sRGB: table {t_table:.3f} s, formula {t_formula:.3f} s (same bytes)")
+    with tempfile.TemporaryDirectory() as d:
+        for level in (3, 6, 9):
+            path = os.path.join(d, f"l{level}.png")
+
+            def write():
+                with ImageWriter(path, pixels.shape[1], pixels.shape[0], png_level=level) as w:
+                    w.write_rows(0, pixels)
+            t = min(timed(write) for _ in range(2))
+            print(f"  PNG level {level}: {t:.3f} s, {os.path.getsize(path) / 1e6:.2f} MB")
 
 
 def gigapixel():

@@ -332,3 +332,33 @@ def test_ground_image_under_the_strokes(tmp_path):
     assert np.allclose(img[10, 5, :3], [1, 0, 0], atol=0.01)   # the ground
     assert np.allclose(img[10, 22, :3], [1, 1, 1], atol=0.01)  # the wash where the ground is clear
     assert np.allclose(img[10, 30, :3], [0, 0, 1], atol=0.01)  # the stroke over both
+
+
+# Covers: the table encoder (strokefmt/imaging/srgb8.py) against the formula at every bucket's both ends, where a
+# wrong table entry would show, and on a whole render; and the PNG level changing size, never pixels.
+def test_table_encoding_is_the_formula_exactly():
+    from strokefmt.imaging.imageio import _quantize, encode_pixels
+    from strokefmt.imaging.srgb8 import SHIFT, encode_srgb8, exact_levels, linear_to_srgb8
+    idx = np.arange((np.float32(1.0).view(np.uint32) >> SHIFT) + 1, dtype=np.uint32)
+    ends = np.concatenate([(idx << SHIFT), (idx << SHIFT) | np.uint32((1 << SHIFT) - 1)]).view(np.float32)
+    ends = np.concatenate([ends[ends <= 1], np.float32([0.0, -0.5, 2.0, np.inf])])
+    assert (linear_to_srgb8(ends) == exact_levels(ends)).all()
+    rng = np.random.default_rng(5)
+    img = rng.random((300, 500, 4), dtype=np.float32)
+    img[..., :3] *= img[..., 3:]
+    img[::3, ::7, 3] = 0
+    assert (encode_srgb8(img, 4) == _quantize(encode_pixels(img, "linear", "uint8"), "uint8")).all()
+
+
+def test_png_level_changes_size_not_pixels(tmp_path):
+    from strokefmt.imaging.imageio import ImageWriter, read_image
+    rng = np.random.default_rng(0)
+    img = np.kron(rng.random((40, 60, 4)), np.ones((8, 8, 1))).astype(np.float32)
+    sizes = {}
+    for level in (1, 9):
+        path = tmp_path / f"l{level}.png"
+        with ImageWriter(str(path), 480, 320, png_level=level) as w:
+            w.write_rows(0, img)
+        sizes[level] = path.stat().st_size
+    assert sizes[9] < sizes[1]
+    assert (read_image(str(tmp_path / "l1.png")) == read_image(str(tmp_path / "l9.png"))).all()

@@ -99,11 +99,13 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
               help="Render on the dask.distributed cluster whose scheduler is at ADDRESS (tcp://host:8786).")
 @click.option("--retries", type=click.IntRange(min=0), default=2, show_default=True,
               help="Farm: how often a failed task is tried again before the render fails.")
+@click.option("--png-level", type=click.IntRange(0, 9), default=3, show_default=True,
+              help="zlib level of PNG output: 1 fastest, 9 smallest (a few % smaller than 3, three times slower).")
 @click.option("--max-pixels", type=click.IntRange(min=1), default=1_000_000_000, show_default=True,
               help="Refuse larger images (a canvas can ask for any size; this is what you allow).")
 def main(input, output, width, height, scale, fit, paper, dpi, brush, background, ground_path, fuse_path,
          fuse_labels, fuse_k, fuse_chroma, fuse_soften, blend, backend, brush_folders,
-         depth, region, band_rows, debug, fps, start, workers, scheduler, retries, max_pixels):
+         depth, region, band_rows, debug, fps, start, workers, scheduler, retries, png_level, max_pixels):
     """Render the painting in FILE (stdin by default) to an image.
 
     The canvas is resolution independent: --width 8000 paints the same
@@ -133,7 +135,7 @@ def main(input, output, width, height, scale, fit, paper, dpi, brush, background
     job = RenderJob(output, width=width, height=height, scale=scale, fit=fit, paper=paper, dpi=dpi,
                     dpi_asked=dpi_asked, brush=brush, background=background, blend=blend, backend=backend,
                     brush_folders=list(brush_folders), ground=ground_path, depth=depth, region=region,
-                    band_rows=band_rows, fps=fps, start=start, farm=farm, max_pixels=max_pixels,
+                    band_rows=band_rows, fps=fps, start=start, farm=farm, max_pixels=max_pixels, png_level=png_level,
                     progress=progress_bar(NAME))
     if debug == "class":
         from strokefmt.methods.kasao.debug import classes_as_colours

@@ -25,6 +25,9 @@ FORMATS = {
     ".jpeg": ("uint8", ("uint8",)),
 }
 DEPTHS = {"8": "uint8", "16": "uint16", "half": "half", "float": "float"}
+#: zlib level of PNG files: 3 writes a 1080p render in 70 % of level 6's time (OpenImageIO's default) for a
+#: file 3 % larger; 9 is 0.4 % smaller than 6 in twice its time (bench/render.py, encoding()).
+PNG_LEVEL = 3
 
 
 def image_size(path: str):
@@ -160,13 +163,15 @@ class ImageWriter(CommitOnSuccess):
         How the pixels were blended (decides their encoding, see encode_pixels).
     depth : str, optional
         '8', '16', 'half' or 'float'; default per format.
+    png_level : int
+        zlib compression level of a PNG, 0 (none) to 9 (smallest, slowest).
     dpi : float, optional
         Resolution recorded in the file (TIFF, PNG pHYs, JPEG JFIF density), so a print
         shop prints it at its size; none is recorded when not given.
     """
 
     def __init__(self, path: str, width: int, height: int, *, blend: str = "linear", depth: str | None = None,
-                 alpha: bool = True, dpi: float | None = None):
+                 alpha: bool = True, dpi: float | None = None, png_level: int = PNG_LEVEL):
         import OpenImageIO as oiio
 
         self.path = path
@@ -191,22 +196,32 @@ class ImageWriter(CommitOnSuccess):
         spec = oiio.ImageSpec(width, height, self.channels, self.sample)
         if self.sample in ("half", "float") and self.channels == 4:
             spec.attribute("oiio:UnassociatedAlpha", 0)
+        if ext == ".png":
+            spec.attribute("png:compressionLevel", int(png_level))
         if dpi is not None:
             spec.attribute("XResolution", float(dpi))
             spec.attribute("YResolution", float(dpi))
             spec.attribute("ResolutionUnit", "in")
         self.oiio = oiio
         if ext in (".jpg", ".jpeg"):
-            from strokefmt.imaging.jpeg import JpegOutput
-            self.out = JpegOutput(self.tmp, width, height, self.channels, dpi)
-            return
+            from strokefmt.imaging.jpeg import WHOLE_PIXELS, JpegOutput, check_room
+            if width * height <= WHOLE_PIXELS:
+                self.out = JpegOutput(self.tmp, width, height, self.channels, dpi)
+                return
+            check_room(self.tmp, width, height, path)  # streamed by libjpeg, which cannot report a short write
+            spec.attribute("Compression", "jpeg:92")
         self.out = oiio.ImageOutput.create(self.tmp)
         if self.out is None or not self.out.open(self.tmp, spec):
             self.discard()
             raise StrokeError("io", f"cannot write image: {_oiio_error(oiio)}", path)
 
     def write_rows(self, y0: int, premultiplied: np.ndarray) -> None:
-        pixels = _quantize(encode_pixels(premultiplied, self.blend, self.sample)[..., :self.channels], self.sample)
+        if self.sample == "uint8" and self.blend == "linear":
+            from strokefmt.imaging.srgb8 import encode_srgb8
+            pixels = encode_srgb8(premultiplied, self.channels)  # the same bytes, a table lookup a sample
+        else:
+            pixels = _quantize(encode_pixels(premultiplied, self.blend, self.sample)[..., :self.channels],
+                               self.sample)
         if not self.out.write_scanlines(y0, y0 + pixels.shape[0], 0, pixels):
             raise StrokeError("io", f"cannot write image: {_write_failure(self.oiio, self.tmp)}", self.path)
 

@@ -5,15 +5,38 @@ ends the process (``exit``) when a write fails, on a full disk or past
 ``ulimit -f``: no error reaches Python, and the temporary file stays behind.
 Pillow raises an OSError instead, which the atomic writer turns into an
 error message and a removed temporary file.  JPEG is written whole (its
-largest size, 65535 pixels a side, fits in memory as bands do not need to).
+largest sizes are streamed instead, see WHOLE_PIXELS).
 """
 
 from __future__ import annotations
 
+import os
+import resource
+
 import numpy as np
+
+from strokefmt.format.errors import StrokeError
 
 #: The quality every JPEG is written with (OpenImageIO's was set to the same).
 QUALITY = 92
+#: JPEGs up to this many pixels are written whole through Pillow (192 MB of rows); larger ones are streamed by
+#: OpenImageIO in bands, after check_room, since a print of a gigapixel must not be held in memory.
+WHOLE_PIXELS = 64_000_000
+
+
+def check_room(tmp: str, width: int, height: int, name: str) -> None:
+    """Refuse to stream a JPEG that might not fit: the disk's free space and the file size limit must hold
+    3 bytes a pixel (more than baseline JPEG at quality 92 takes), because libjpeg ends the process on a
+    failed write instead of reporting it."""
+    need = 3 * width * height
+    free = os.statvfs(os.path.dirname(os.path.abspath(tmp)))
+    limit = resource.getrlimit(resource.RLIMIT_FSIZE)[0]
+    room = free.f_bavail * free.f_frsize
+    if limit != resource.RLIM_INFINITY:
+        room = min(room, limit)
+    if room < need:
+        raise StrokeError("io", f"not enough room for a {width} x {height} JPEG: up to {need} bytes, "
+                                f"{room} available (disk space or ulimit -f)", name)
 
 
 class JpegOutput:

@@ -71,6 +71,7 @@ class RenderJob:
     start: int | None = None
     farm: tuple | None = None
     max_pixels: int = MAX_RENDER_PIXELS
+    png_level: int = 3
     progress: Callable = lambda items, label: contextlib.nullcontext(items)
 
     def size(self) -> dict:
@@ -171,7 +172,8 @@ def render_image(job: RenderJob, painting, folders) -> None:
 
     rows = band_rows(w, h, job.band_rows)
     resolution = print_resolution(painting.header, full_w, job.dpi, dpi_asked=job.dpi_asked or job.paper is not None)
-    with ImageWriter(job.output, w, h, blend=job.blend, depth=job.depth, dpi=resolution) as writer:
+    with ImageWriter(job.output, w, h, blend=job.blend, depth=job.depth, dpi=resolution,
+                     png_level=job.png_level) as writer:
         write_rows = writer.write_rows
         if job.rows_filter is not None:
             write_rows = job.rows_filter(write_rows, painting, options, full_w, full_h, window or (0, 0, w, h))

@@ -93,7 +93,7 @@ def _write_images(job, results, names, full_w, full_h, label):
 
     with job.progress(results, label) as bar:
         for name, pixels in zip(names, bar):
-            with ImageWriter(name, full_w, full_h, blend=job.blend, depth=job.depth) as writer:
+            with ImageWriter(name, full_w, full_h, blend=job.blend, depth=job.depth, png_level=job.png_level) as writer:
                 writer.write_rows(0, pixels)
 
 
@@ -109,7 +109,7 @@ def render_bands_on_farm(job, painting, full_w, full_h, window, options) -> None
         data = f.client.scatter(encode(painting.header, painting.strokes), broadcast=True)
         bands = [(data, full_w, full_h, (x0, y0 + y, w, min(rows, h - y)), options) for y in range(0, h, rows)]
         names = [f"{job.output} rows {y0 + y}..{y0 + y + min(rows, h - y) - 1}" for y in range(0, h, rows)]
-        with ImageWriter(job.output, w, h, blend=job.blend, depth=job.depth) as writer:
+        with ImageWriter(job.output, w, h, blend=job.blend, depth=job.depth, png_level=job.png_level) as writer:
             with job.progress(f.map_ordered(render_window, bands, names), f"{w} x {h} in {len(bands)} bands") as bar:
                 y = 0
                 for pixels in bar:
