@@ -5,6 +5,7 @@ import click
 from ._common import (
     history_line,
     input_argument,
+    output_option,
     parse_pair,
     read_whole,
     seed_option,
@@ -32,8 +33,7 @@ strokes-grid --canvas 640x480 --spacing 8 --shape rect | strokes-field --curves 
 @click.option("--cell", type=click.IntRange(min=4), default=16, show_default=True,
               help="Grid cell of the measured and synthesized fields, pixels.")
 @seed_option
-@click.option("-o", "--output", metavar="FILE", default="-", show_default=True,
-              help="Write here instead of stdout ('-'); written to a temporary file, then renamed.")
+@output_option
 @text_option
 def main(input, curves_path, example_path, rect, cell, seed, output, as_text):
     """Set the direction of every stroke in FILE (stdin by default) from a
