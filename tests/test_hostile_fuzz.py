@@ -48,9 +48,9 @@ def test_random_brush_tables_give_library_errors_only(tmp_path_factory, table):
         pass
 
 
-@settings(max_examples=400, deadline=None)
-@given(st.text(max_size=60))
-def test_typed_text_gives_its_own_errors_only(text):
+def typed_text_errors_only(text: str) -> None:
+    """Parse ``text`` as a colour, an expression, an assignment and a JSON value; each may fail only with its
+    own error (also the body of the atheris fuzzer tests/fuzz/fuzz_options.py)."""
     try:
         parse_colour(text)
     except ValueError:
@@ -64,6 +64,12 @@ def test_typed_text_gives_its_own_errors_only(text):
         read_json(text)
     except ValueError:
         pass
+
+
+@settings(max_examples=400, deadline=None)
+@given(st.text(max_size=60))
+def test_typed_text_gives_its_own_errors_only(text):
+    typed_text_errors_only(text)
 
 
 @settings(max_examples=60, deadline=None)

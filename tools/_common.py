@@ -87,7 +87,7 @@ def _option_hint(exc: StrokeError) -> str:
     for param in ctx.command.params:
         if isinstance(param, click.Option) and f"--{exc.option}" in param.opts:
             metavar = f" {param.metavar}" if param.metavar and not param.is_flag else ""
-            return f" ({param.opts[-1] if len(param.opts) > 1 else param.opts[0]}{metavar})"
+            return f" (--{exc.option}{metavar})"
     return ""
 
 

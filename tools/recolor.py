@@ -2,7 +2,17 @@
 
 import click
 
-from ._common import Number, input_argument, open_reader, output_option, parse_pair, stream_through, text_option, tool
+from ._common import (
+    Number,
+    colour_callback,
+    input_argument,
+    open_reader,
+    output_option,
+    parse_pair,
+    stream_through,
+    text_option,
+    tool,
+)
 
 NAME = "strokes-recolor"
 
@@ -28,7 +38,8 @@ strokes-recolor --no-color --direction normal normals.png painting.strokes   # r
 @click.option("--blur", type=Number(min=0, max=10_000), default=2.0, show_default=True,
               help="Blur (image pixels) before the gradient.")
 @click.option("--background", "background", default="keep", show_default=True, metavar="keep|image|COLOUR",
-              callback=lambda ctx, param, value: _background_choice(value),
+              callback=lambda ctx, param, value: value if value in ("keep", "image") else
+              colour_callback(ctx, param, value),
               help="The background wash: the painting's, the image's mean colour (no white between the strokes "
                    "of a grid), or a colour.")
 @output_option
@@ -55,14 +66,3 @@ def main(image, input, colour, alpha, size_channel, size_range, direction, blur,
         header = header.copy()
         header.background = background_from(header, pixels, background)
     stream_through(NAME, reader, header, recolor, output, as_text)
-
-
-def _background_choice(value: str):
-    """``'keep'``, ``'image'`` or a colour tuple, as a usage error if none of them."""
-    if value in ("keep", "image"):
-        return value
-    from strokefmt.format.colour_names import parse_colour
-    try:
-        return parse_colour(value)
-    except ValueError as exc:
-        raise click.BadParameter(str(exc), param_hint="--background") from None

@@ -133,6 +133,19 @@ class AtomicOutput(CommitOnSuccess):
             os.unlink(self.tmp)
 
 
+def room_to_write(path: str) -> tuple[int, int | None]:
+    """``(free bytes on the disk of path's folder, the file size limit or None)``: what a write can still use."""
+    import resource
+
+    try:
+        st = os.statvfs(os.path.dirname(os.path.abspath(path)))
+        free = st.f_bavail * st.f_frsize
+    except OSError:
+        free = 1 << 62
+    limit = resource.getrlimit(resource.RLIMIT_FSIZE)[0]
+    return free, (None if limit == resource.RLIM_INFINITY else limit)
+
+
 def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)

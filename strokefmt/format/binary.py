@@ -66,26 +66,27 @@ def iter_chunks(src, header: Header, *, validate: bool = True):
     """
     dtype = header.dtype
     batch = canonical_chunk_strokes(dtype.itemsize)
-    pending, pending_n, total = [], 0, 0
+    # small chunks are gathered and validated together: a stream of one-stroke chunks costs what its bytes
+    # cost, not a numpy pass per stroke
+    pending, pending_n, total = bytearray(), 0, 0
     while True:
         n = _next_chunk_size(src, dtype, total + pending_n)
         if n is None:
             break
-        if n >= batch:
+        if n >= batch and not pending_n:
             records = np.empty(n, dtype)
             src.readinto_exact(records, f"a chunk of {n} strokes")
-        else:
-            records = src.read_exact(n * dtype.itemsize, f"a chunk of {n} strokes")
-        pending.append(records)
+            yield _checked(records, header, total, validate, src.name)
+            total += n
+            continue
+        pending += src.read_exact(n * dtype.itemsize, f"a chunk of {n} strokes")
         pending_n += n
         if pending_n >= batch:
-            # small chunks are validated and passed on together: a stream of one-stroke chunks costs what
-            # its bytes cost, not a numpy pass per stroke
-            yield _checked(pending, header, total, validate, src.name)
+            yield _checked(np.frombuffer(pending, dtype), header, total, validate, src.name)
             total += pending_n
-            pending, pending_n = [], 0
-    if pending:
-        yield _checked(pending, header, total, validate, src.name)
+            pending, pending_n = bytearray(), 0
+    if pending_n:
+        yield _checked(np.frombuffer(pending, dtype), header, total, validate, src.name)
         total += pending_n
     (declared,) = TOTAL.unpack(src.read_exact(8, "the end marker"))
     if declared != total:
@@ -112,12 +113,7 @@ def _next_chunk_size(src, dtype, total: int):
     return n
 
 
-def _checked(parts, header: Header, offset: int, validate: bool, name: str) -> np.ndarray:
-    if all(isinstance(p, bytes) for p in parts):
-        records = np.frombuffer(b"".join(parts), header.dtype).copy()
-    else:
-        records = parts[0] if len(parts) == 1 else np.concatenate(
-            [np.frombuffer(p, header.dtype) if isinstance(p, bytes) else p for p in parts])
+def _checked(records: np.ndarray, header: Header, offset: int, validate: bool, name: str) -> np.ndarray:
     if validate:
         try:
             check_values(records, header, offset)

@@ -22,23 +22,28 @@ WHITE_D65 = np.array([0.95047, 1.0, 1.08883])
 _DELTA = 6.0 / 29.0
 
 
-def srgb_to_linear(v):
-    """Decode sRGB values in [0, 1] to linear light."""
-    v = np.asarray(v, np.float32)
-    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4).astype(np.float32)
+def srgb_to_linear(v, dtype=np.float32):
+    """Decode sRGB values in [0, 1] to linear light, computed in ``dtype`` (images: float32)."""
+    v = np.asarray(v, dtype)
+    return np.where(v <= 0.04045, v / 12.92, ((np.maximum(v, 0.04045) + 0.055) / 1.055) ** 2.4).astype(dtype)
 
 
-def linear_to_srgb(v):
-    """Encode linear light in [0, 1] as sRGB."""
-    v = np.clip(np.asarray(v, np.float32), 0.0, 1.0)
-    return np.where(v <= 0.0031308, v * 12.92, 1.055 * v ** (1 / 2.4) - 0.055).astype(np.float32)
+def linear_to_srgb(v, dtype=np.float32):
+    """Encode linear light as sRGB, clipped to [0, 1] first, computed in ``dtype`` (images: float32)."""
+    v = np.clip(np.asarray(v, dtype), 0.0, 1.0)
+    return np.where(v <= 0.0031308, v * 12.92, 1.055 * np.maximum(v, 0.0031308) ** (1 / 2.4) - 0.055).astype(dtype)
+
+
+#: Haeberli's luminance weights: lum = 0.3 r + 0.59 g + 0.11 b (strokes here, images in strokefmt.imaging.spice).
+LUMA_WEIGHTS = (0.3, 0.59, 0.11)
 
 
 def luminance(r, g, b, colorspace: str = "srgb") -> np.ndarray:
     """Haeberli's luminance ``0.3 r + 0.59 g + 0.11 b``; ``L*`` in lab."""
     if colorspace == "lab":
         return np.asarray(r, np.float64)
-    return 0.3 * np.asarray(r, np.float64) + 0.59 * np.asarray(g, np.float64) + 0.11 * np.asarray(b, np.float64)
+    wr, wg, wb = LUMA_WEIGHTS
+    return wr * np.asarray(r, np.float64) + wg * np.asarray(g, np.float64) + wb * np.asarray(b, np.float64)
 
 
 def hue(r, g, b, colorspace: str = "srgb") -> np.ndarray:
@@ -56,18 +61,6 @@ def hue(r, g, b, colorspace: str = "srgb") -> np.ndarray:
     h = np.where(mx == r, ((g - b) / safe) % 6.0,
                  np.where(mx == g, (b - r) / safe + 2.0, (r - g) / safe + 4.0))
     return np.where(c > 0, h * 60.0, 0.0) % 360.0
-
-
-def srgb_decode(v: np.ndarray) -> np.ndarray:
-    """sRGB-encoded values to linear light (float64)."""
-    v = np.asarray(v, np.float64)
-    return np.where(v <= 0.04045, v / 12.92, ((np.maximum(v, 0.04045) + 0.055) / 1.055) ** 2.4)
-
-
-def srgb_encode(v: np.ndarray) -> np.ndarray:
-    """Linear light in [0, 1] to sRGB-encoded values (float64); clipped to [0, 1] first."""
-    v = np.clip(np.asarray(v, np.float64), 0.0, 1.0)
-    return np.where(v <= 0.0031308, v * 12.92, 1.055 * np.maximum(v, 0.0031308) ** (1 / 2.4) - 0.055)
 
 
 def lab_to_linear(lab: np.ndarray) -> np.ndarray:
@@ -98,9 +91,10 @@ def convert_colours(rgb: np.ndarray, source: str, target: str) -> np.ndarray:
     rgb = np.asarray(rgb, np.float64).reshape(-1, 3)
     if source == target:
         return rgb.copy()
-    linear = {"srgb": srgb_decode, "linear-srgb": np.asarray, "lab": lab_to_linear}[source](rgb)
+    linear = {"srgb": lambda v: srgb_to_linear(v, np.float64), "linear-srgb": np.asarray,
+              "lab": lab_to_linear}[source](rgb)
     if target == "srgb":
-        out = srgb_encode(linear)
+        out = linear_to_srgb(linear, np.float64)
     elif target == "lab":
         out = linear_to_lab(np.clip(linear, 0.0, None))
     else:

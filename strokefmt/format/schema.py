@@ -42,6 +42,8 @@ STANDARD_BRUSHES = (
 ROUND_BRUSHES = ("circle", "cone")
 HALF_TURN_BRUSHES = ("ellipse", "rect", "line", "legacy")
 DEFAULT_POLYGON_SIDES = 6
+#: More sides than this draw a circle anyway; a limit keeps one header line from costing gigabytes.
+MAX_POLYGON_SIDES = 256
 
 COLORSPACES = ("srgb", "linear-srgb", "lab")
 #: Allowed ranges of the colour columns in each colour space (None: open).
@@ -124,10 +126,25 @@ class Brush:
         if self.name in HALF_TURN_BRUSHES:
             return 180.0
         if self.name == "polygon":
-            sides = self.params.get("sides", DEFAULT_POLYGON_SIDES)
-            if isinstance(sides, int) and not isinstance(sides, bool) and sides >= 3:
-                return 360.0 / sides
+            try:
+                return 360.0 / self.sides()
+            except StrokeError:
+                pass  # a renderer refuses it; as a direction it has no symmetry to honour
         return 360.0
+
+    def sides(self) -> int:
+        """The ``sides`` parameter (a polygon's), checked: an integer in 3 .. MAX_POLYGON_SIDES.
+
+        Raises
+        ------
+        StrokeError
+            'value', naming the brush.
+        """
+        sides = self.params.get("sides", DEFAULT_POLYGON_SIDES)
+        if isinstance(sides, bool) or not isinstance(sides, int) or not 3 <= sides <= MAX_POLYGON_SIDES:
+            raise StrokeError("value", f"brush {self.name!r}: sides {sides!r} is not an integer in "
+                                       f"3..{MAX_POLYGON_SIDES}")
+        return sides
 
 
 @dataclass

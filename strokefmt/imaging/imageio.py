@@ -12,7 +12,7 @@ import tempfile
 
 import numpy as np
 
-from strokefmt.format.atomic import CommitOnSuccess, publish, resolve_target, temporary_beside
+from strokefmt.format.atomic import CommitOnSuccess, publish, resolve_target, room_to_write, temporary_beside
 from strokefmt.format.errors import StrokeError
 
 #: Default sample type per extension, and the ones allowed.
@@ -314,16 +314,10 @@ def _write_failure(oiio, tmp: str) -> str:
 
 def _space_hint(tmp: str) -> str:
     """Why a write may have failed: the disk full, or the file size limit (ulimit -f)."""
-    import resource
-
-    try:
-        free = os.statvfs(os.path.dirname(os.path.abspath(tmp)))
-        if free.f_bavail * free.f_frsize < 1 << 20:
-            return "the disk is full"
-    except OSError:
-        pass
-    limit = resource.getrlimit(resource.RLIMIT_FSIZE)[0]
-    if limit != resource.RLIM_INFINITY:
+    free, limit = room_to_write(tmp)
+    if free < 1 << 20:
+        return "the disk is full"
+    if limit is not None:
         return f"the file size limit is {limit} bytes (ulimit -f)"
     return "the write failed (is the disk full?)"
 

@@ -10,11 +10,9 @@ largest sizes are streamed instead, see WHOLE_PIXELS).
 
 from __future__ import annotations
 
-import os
-import resource
-
 import numpy as np
 
+from strokefmt.format.atomic import room_to_write
 from strokefmt.format.errors import StrokeError
 
 #: The quality every JPEG is written with (OpenImageIO's was set to the same).
@@ -29,11 +27,8 @@ def check_room(tmp: str, width: int, height: int, name: str) -> None:
     3 bytes a pixel (more than baseline JPEG at quality 92 takes), because libjpeg ends the process on a
     failed write instead of reporting it."""
     need = 3 * width * height
-    free = os.statvfs(os.path.dirname(os.path.abspath(tmp)))
-    limit = resource.getrlimit(resource.RLIMIT_FSIZE)[0]
-    room = free.f_bavail * free.f_frsize
-    if limit != resource.RLIM_INFINITY:
-        room = min(room, limit)
+    free, limit = room_to_write(tmp)
+    room = free if limit is None else min(free, limit)
     if room < need:
         raise StrokeError("io", f"not enough room for a {width} x {height} JPEG: up to {need} bytes, "
                                 f"{room} available (disk space or ulimit -f)", name)

@@ -8,8 +8,9 @@ from __future__ import annotations
 import numpy as np
 from scipy import ndimage
 
-#: Haeberli's luminance weights: lum = 0.3 r + 0.59 g + 0.11 b.
-LUMA = np.array([0.3, 0.59, 0.11], np.float32)
+from strokefmt.format.colorspace import LUMA_WEIGHTS
+
+LUMA = np.array(LUMA_WEIGHTS, np.float32)
 
 
 def luminance(img: np.ndarray) -> np.ndarray:

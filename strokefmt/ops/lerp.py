@@ -10,9 +10,6 @@ from strokefmt.format.errors import StrokeError
 from strokefmt.format.schema import FLOAT_TYPES, STANDARD_COLUMNS, colour_range
 from strokefmt.ops.combine import Converter, merge_headers
 
-#: Columns interpolated as angles, along the shorter arc.
-ANGLE_COLUMNS = ("direction",)
-
 
 def lerp(a, b, t: float):
     """The painting ``(1 - t) A + t B``; ``t`` outside [0, 1] extrapolates.
@@ -67,8 +64,6 @@ def lerp(a, b, t: float):
             out[name] = va if t < 0.5 else vb
         elif name == "direction":
             out[name] = turn(va, vb, t, direction_periods(header, sa, sb))
-        elif name in ANGLE_COLUMNS:
-            out[name] = turn(va, vb, t, np.full(len(va), 360.0))
         else:
             v = (1.0 - t) * va.astype(np.float64) + t * vb.astype(np.float64)
             lo, hi = ranges.get(name, (None, None))

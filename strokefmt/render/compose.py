@@ -73,6 +73,13 @@ def output_size(header, *, width=None, height=None, scale=None, dpi: float = 150
     return w, h
 
 
+def check_pixels(w: int, h: int, limit: int) -> None:
+    """Refuse a render of more than ``limit`` pixels (the tool's hint names its option)."""
+    if w * h > limit:
+        raise StrokeError("usage", f"{w} x {h} is {w * h} pixels, more than the limit of {limit}",
+                          option="max-pixels")
+
+
 def render(painting, width: int, height: int, *, backend: str = "auto", brush: str | None = None,
            background=None, blend: str = "linear", brush_folders=(), ground=None,
            max_pixels: int = MAX_PIXELS) -> np.ndarray:
@@ -102,9 +109,7 @@ def render(painting, width: int, height: int, *, backend: str = "auto", brush: s
     numpy.ndarray
         Colour premultiplied by alpha, in the blending space.
     """
-    if width * height > max_pixels:
-        raise StrokeError("usage", f"{width} x {height} is {width * height} pixels, more than the limit of "
-                                   f"{max_pixels}", option="max-pixels")
+    check_pixels(width, height, max_pixels)
     out = []
     render_bands(painting, width, height, lambda y, rows: out.append(rows), band_rows=height, backend=backend,
                  brush=brush, background=background, blend=blend, brush_folders=brush_folders, ground=ground)

@@ -15,7 +15,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.schema import Brush
 from strokefmt.format.values import DEFAULT_THINNESS, stroke_width
+from strokefmt.render.textures import INKS
 
 CIRCLE, ELLIPSE, RECT, LINE, POINTS, POLYGON, CURVE, CONE, LEGACY, CURVED, TEXTURE = range(11)
 KINDS = {"circle": CIRCLE, "ellipse": ELLIPSE, "rect": RECT, "line": LINE, "points": POINTS,
@@ -23,22 +25,11 @@ KINDS = {"circle": CIRCLE, "ellipse": ELLIPSE, "rect": RECT, "line": LINE, "poin
 PARTITION_KINDS = (CONE, LEGACY, CURVED)
 #: Width of the ``line`` brush, as a fraction of its length (at least one pixel).
 LINE_WIDTH = 1 / 12
-POLYGON_SIDES = 6
-#: More sides than this draw a circle anyway; a limit keeps one header line from costing gigabytes.
-MAX_POLYGON_SIDES = 256
 POINTS_PER_STROKE = 9
 
 
-def polygon_sides(name: str, params: dict) -> int:
-    """The ``sides`` parameter of a brush-table entry, checked: an integer in 3 .. MAX_POLYGON_SIDES."""
-    sides = params.get("sides", POLYGON_SIDES)
-    if isinstance(sides, bool) or not isinstance(sides, int) or not 3 <= sides <= MAX_POLYGON_SIDES:
-        raise StrokeError("value", f"brush {name!r}: sides {sides!r} is not an integer in 3..{MAX_POLYGON_SIDES}")
-    return sides
-
-
 def brush_kinds(header, override: str | None = None):
-    """Per brush-table entry: (kind, parameter); parameter is sides or texture name.
+    """Per brush-table entry: (kind, parameter, texture path, texture ink); parameter is sides or texture name.
 
     Raises
     ------
@@ -53,11 +44,11 @@ def brush_kinds(header, override: str | None = None):
             path, ink = p.get("path"), p.get("ink")
             if path is not None and not isinstance(path, str):
                 raise StrokeError("value", f"brush {name!r}: path {path!r} is not a string")
-            if ink is not None and ink not in ("auto", "light", "dark"):
-                raise StrokeError("value", f"brush {name!r}: ink {ink!r} is not one of auto, light, dark")
+            if ink is not None and ink not in INKS:
+                raise StrokeError("value", f"brush {name!r}: ink {ink!r} is not one of {', '.join(INKS)}")
             out.append((TEXTURE, name[len("texture:"):], path, ink))
         elif name in KINDS:
-            out.append((KINDS[name], polygon_sides(name, p), None))
+            out.append((KINDS[name], Brush(name, p).sides(), None, None))
         else:
             raise StrokeError("shape", f"unknown brush {name!r}: strokes-render draws "
                                        f"{', '.join(KINDS)} and texture:NAME")

@@ -144,16 +144,9 @@ def pixel_window(header, full_w: int, full_h: int, region):
     return (px0, py0, px1 - px0, py1 - py0)
 
 
-def check_pixels(w: int, h: int, limit: int) -> None:
-    """Refuse a render of more than ``limit`` pixels (the tool's hint names its option)."""
-    if w * h > limit:
-        raise StrokeError("usage", f"{w} x {h} is {w * h} pixels, more than the limit of {limit}",
-                          option="max-pixels")
-
-
 def render_image(job: RenderJob, painting, folders) -> None:
     """One painting to one image file (PNG, TIFF, EXR, JPEG or SVG), or to its bands on the farm."""
-    from strokefmt.render.compose import output_size, print_resolution, render_bands
+    from strokefmt.render.compose import check_pixels, output_size, print_resolution, render_bands
 
     full_w, full_h = output_size(painting.header, **job.size())
     window = pixel_window(painting.header, full_w, full_h, job.region)

@@ -26,8 +26,8 @@ def sequence_fps(header, name) -> float:
 def render_frames(job, input: str, sequence: bool, read) -> None:
     """Render a frame pattern (or one painting) to a video or an image pattern."""
     from strokefmt.format.sequence import frame_files, is_pattern, output_names
-    from strokefmt.render.compose import output_size
-    from strokefmt.render.job import check_pixels, load_ground, read_for, stream_folder
+    from strokefmt.render.compose import check_pixels, output_size
+    from strokefmt.render.job import load_ground, read_for
     from strokefmt.render.video import is_video
 
     files = frame_files(input, job.start) if sequence else [input]
@@ -41,7 +41,7 @@ def render_frames(job, input: str, sequence: bool, read) -> None:
     check_pixels(full_w, full_h, job.max_pixels)
     fps = job.fps if job.fps is not None else sequence_fps(first.header, files[0])
     ground = load_ground(job.ground)
-    frames = _frames(job, files, first, read, ground, read_for, stream_folder)
+    frames = _frames(job, files, first, read, ground)
     results = _rendered(job, frames, files, full_w, full_h)
     label = f"{len(files)} frames, {full_w} x {full_h}"
     if video:
@@ -50,9 +50,10 @@ def render_frames(job, input: str, sequence: bool, read) -> None:
         _write_images(job, results, names, full_w, full_h, label)
 
 
-def _frames(job, files, first, read, ground, read_for, stream_folder):
+def _frames(job, files, first, read, ground):
     """``(painting or its bytes, options)`` of each frame: bytes for the farm (no shared disk needed)."""
     from strokefmt.format.stream import encode
+    from strokefmt.render.job import read_for, stream_folder
 
     canvas = (first.header.width, first.header.height, first.header.units)
     for i, path in enumerate(files):

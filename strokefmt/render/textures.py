@@ -63,7 +63,7 @@ INKS = ("auto", "light", "dark")
 class Textures:
     """The brush images a painting's texture brushes use, loaded once.
 
-    ``kinds`` holds (kind, name, path, ink) per brush-table entry; ``ink``
+    ``kinds`` holds (kind, name, path, ink) per brush-table entry (strokefmt.render.geometry.brush_kinds); ``ink``
     overrides how a grey image is read (see :func:`read_brush`).
     """
 
@@ -71,14 +71,12 @@ class Textures:
         self.images = {}
         self.index = []
         self.atlas = None  # the images packed for the compiled kernel (stamp_texture), made on first use
-        for entry in kinds:
-            kind, name, path = entry[:3]
+        for kind, name, path, brush_ink in kinds:
             if not isinstance(name, str):
                 self.index.append(None)
                 continue
             if name not in self.images:
-                brush_ink = ink or (entry[3] if len(entry) > 3 else None) or "auto"
-                self.images[name] = self._load(name, path, folders, blend, brush_ink)
+                self.images[name] = self._load(name, path, folders, blend, ink or brush_ink or "auto")
             self.index.append(name)
 
     def _load(self, name, path, folders, blend, ink):

@@ -1,35 +1,22 @@
 """Coverage-guided fuzzing of the parsers of what people type (`make fuzz`): colours, expressions of
 strokes-select and strokes-map, and header JSON values.
 
-A colour may only raise ValueError, an expression and a JSON value only StrokeError or ValueError.
+The body is the suite's property test (tests/test_hostile_fuzz.py): each parser may fail only with its own error.
 """
 
 import sys
+from pathlib import Path
 
 import atheris
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
 with atheris.instrument_imports():
-    from strokefmt.format.colour_names import parse_colour
-    from strokefmt.format.errors import StrokeError
-    from strokefmt.format.values import read_json
-    from strokefmt.ops.expr import Expression, parse_assignment
+    from test_hostile_fuzz import typed_text_errors_only
 
 
 def test_one_input(data: bytes) -> None:
-    text = atheris.FuzzedDataProvider(data).ConsumeUnicodeNoSurrogates(4096)
-    try:
-        parse_colour(text)
-    except ValueError:
-        pass
-    for parse in (Expression, parse_assignment):
-        try:
-            parse(text)
-        except StrokeError:
-            pass
-    try:
-        read_json(text)
-    except ValueError:
-        pass
+    typed_text_errors_only(atheris.FuzzedDataProvider(data).ConsumeUnicodeNoSurrogates(4096))
 
 
 if __name__ == "__main__":

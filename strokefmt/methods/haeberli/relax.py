@@ -341,16 +341,16 @@ def approximate(target: np.ndarray, options: RelaxOptions = RelaxOptions(), star
     img = np.asarray(target, np.float64)[..., :3]
     H, W = img.shape[:2]
     scale = min(1.0, o.work_size / max(H, W))
-    small = srgb_to_linear(np.clip(_downsample(img, scale), 0, 1)).astype(np.float64)
-    canvas = Canvas(small, o.alpha)
+    target_small = np.clip(_downsample(img, scale), 0, 1)
     rng = np.random.default_rng(o.seed)
     t0 = time.perf_counter()
     deadline = t0 + o.seconds if o.seconds is not None else None
     if start is not None:
         from strokefmt.methods.haeberli.relax_given import relax_given
-        target_small = np.clip(_downsample(img, scale), 0, 1)
         return relax_given(target_small, start, iterations=o.iterations, deadline=deadline, rng=rng,
                            history=history)
+    small = srgb_to_linear(target_small).astype(np.float64)
+    canvas = Canvas(small, o.alpha)
     grow_deadline = t0 + o.seconds * o.growth_share if o.seconds is not None else None
     strokes, colours = grow(canvas, o, rng, grow_deadline)
     relax(canvas, strokes, colours, o, rng, deadline, o.iterations, history)
