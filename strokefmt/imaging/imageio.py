@@ -193,11 +193,21 @@ class ImageWriter(CommitOnSuccess):
             self.real, self.special = resolve_target(path)
             self.tmp = temporary_beside(self.real, ext, self.special)
         self.ext = ext
+        self.own = None
+        from strokefmt.imaging.tiff8 import MAX_BYTES
+        large = width * height * self.channels > MAX_BYTES
+        if self.sample == "uint8" and (ext == ".png" or (ext in (".tif", ".tiff") and not large)):
+            self._open_own(width, height, png_level, dpi)
+            return
         spec = oiio.ImageSpec(width, height, self.channels, self.sample)
         if self.sample in ("half", "float") and self.channels == 4:
             spec.attribute("oiio:UnassociatedAlpha", 0)
         if ext == ".png":
             spec.attribute("png:compressionLevel", int(png_level))
+        if ext in (".exr", ".tif", ".tiff"):
+            spec.attribute("Compression", "zip")  # lossless: what compositors and print workflows read
+        if ext in (".tif", ".tiff") and large:
+            spec.attribute("tiff:bigtiff", 1)
         if dpi is not None:
             spec.attribute("XResolution", float(dpi))
             spec.attribute("YResolution", float(dpi))
@@ -215,6 +225,16 @@ class ImageWriter(CommitOnSuccess):
             self.discard()
             raise StrokeError("io", f"cannot write image: {_oiio_error(oiio)}", path)
 
+    def _open_own(self, width: int, height: int, level: int, dpi) -> None:
+        """8-bit PNG and TIFF: written here, compressed on every core (strokefmt.imaging.png8, tiff8)."""
+        from strokefmt.imaging.png8 import PngWriter
+        from strokefmt.imaging.tiff8 import TiffWriter
+        from strokefmt.kernels import threads
+
+        kind = PngWriter if self.ext == ".png" else TiffWriter
+        self.own = open(self.tmp, "wb")
+        self.out = kind(self.own, width, height, self.channels, level=int(level), threads=threads(), dpi=dpi)
+
     def write_rows(self, y0: int, premultiplied: np.ndarray) -> None:
         if self.sample == "uint8" and self.blend == "linear":
             from strokefmt.imaging.srgb8 import encode_srgb8
@@ -222,17 +242,29 @@ class ImageWriter(CommitOnSuccess):
         else:
             pixels = _quantize(encode_pixels(premultiplied, self.blend, self.sample)[..., :self.channels],
                                self.sample)
+        if self.own is not None:
+            try:
+                self.out.write_rows(pixels)
+            except OSError as exc:
+                raise StrokeError("io", f"cannot write image: {exc.strerror or exc}", self.path) from None
+            return
         if not self.out.write_scanlines(y0, y0 + pixels.shape[0], 0, pixels):
+            raise StrokeError("io", f"cannot write image: {_write_failure(self.oiio, self.tmp)}", self.path)
+
+    def _close(self) -> None:
+        if self.own is not None:
+            self.out.close()
+            self.own.close()
+            return
+        if not self.out.close():
             raise StrokeError("io", f"cannot write image: {_write_failure(self.oiio, self.tmp)}", self.path)
 
     def commit(self) -> None:
         try:
-            closed = self.out.close()
+            self._close()
         except OSError as exc:
             raise StrokeError("io", f"cannot write image: {exc.strerror or exc}", self.path) from None
-        if not closed:
-            raise StrokeError("io", f"cannot write image: {_write_failure(self.oiio, self.tmp)}", self.path)
-        verify_written(self.tmp, self.ext, self.path)
+        verify_written(self.tmp, self.ext, self.path, size=getattr(self.out, "size", None))
         if self.path == "-":
             with open(self.tmp, "rb") as f:
                 while True:
@@ -247,8 +279,12 @@ class ImageWriter(CommitOnSuccess):
 
     def discard(self) -> None:
         try:
-            with _quiet_stderr():  # libpng complains on stderr about a file closed before its rows
-                self.out.close()
+            if self.own is not None:
+                self.out.abandon()
+                self.own.close()
+            else:
+                with _quiet_stderr():  # libpng complains on stderr about a file closed before its rows
+                    self.out.close()
         except Exception:  # noqa: BLE001 - the file is being thrown away
             pass
         if os.path.exists(self.tmp):
@@ -259,22 +295,25 @@ class ImageWriter(CommitOnSuccess):
 TRAILERS = {".png": b"\x00\x00\x00\x00IEND\xaeB`\x82", ".jpg": b"\xff\xd9", ".jpeg": b"\xff\xd9"}
 
 
-def verify_written(tmp: str, ext: str, name: str) -> None:
+def verify_written(tmp: str, ext: str, name: str, size: int | None = None) -> None:
     """Check that an image file came out whole before it replaces its target.
 
     Some writers do not report a failed write (PNG on a full disk, or past
     ``ulimit -f``): the file then lacks its trailer.  PNG and JPEG must end
-    with theirs; TIFF and EXR must open and give back their last row.
+    with theirs; TIFF and EXR must open and give back their last row, or have
+    the ``size`` their writer wrote when it says.
 
     Raises
     ------
     StrokeError
         'io' naming the target, when the file is incomplete.
     """
-    size = os.path.getsize(tmp)
+    expected, size = size, os.path.getsize(tmp)
     trailer = TRAILERS.get(ext)
     whole = size > 0
-    if whole and trailer is not None:
+    if expected is not None:
+        whole = size == expected
+    elif whole and trailer is not None:
         with open(tmp, "rb") as f:
             f.seek(max(0, size - len(trailer)))
             whole = f.read() == trailer

@@ -7,6 +7,10 @@ bucket for every value that shares its exponent and first 11 mantissa bits,
 holding the level every value of the bucket encodes to.  The few buckets
 that straddle a level boundary are marked, and only their samples are
 computed by the formula, so the result is the formula's exactly.
+
+The compiled encoder (strokefmt/kernels/csrc/encode.c) does it all in one pass
+per sample (un-premultiply, look up, compute the straddling ones, round the
+alpha) on every core; the numpy version here is its reference and fallback.
 """
 
 from __future__ import annotations
@@ -49,9 +53,22 @@ def linear_to_srgb8(v: np.ndarray) -> np.ndarray:
     return out.astype(np.uint8).reshape(np.shape(v))
 
 
-def encode_srgb8(premultiplied: np.ndarray, channels: int) -> np.ndarray:
+def _compiled():
+    try:
+        from strokefmt.kernels import _native as _kernels
+        from strokefmt.kernels import threads
+    except ImportError:
+        return None
+    return lambda *args: _kernels.encode(*args, threads())
+
+
+def encode_srgb8(premultiplied: np.ndarray, channels: int, *, compiled: bool = True) -> np.ndarray:
     """Premultiplied linear RGBA rows (h, w, 4) to straight 8-bit sRGB with ``channels`` channels (3 or 4): the
-    bytes of strokefmt.imaging.imageio.encode_pixels followed by its quantization."""
+    bytes of strokefmt.imaging.imageio.encode_pixels followed by its quantization (``compiled``: by the compiled
+    kernel when it is built, else in numpy)."""
+    kernel = _compiled() if compiled else None
+    if kernel is not None:
+        return _encode_compiled(kernel, premultiplied, channels, over_black=False, linear=True)
     rgb, alpha = premultiplied[..., :3], premultiplied[..., 3:4]
     straight = np.zeros(rgb.shape, np.float32)
     np.divide(rgb, np.maximum(alpha, 1e-12), out=straight, where=alpha > 0)
@@ -60,3 +77,27 @@ def encode_srgb8(premultiplied: np.ndarray, channels: int) -> np.ndarray:
     if channels == 4:
         out[..., 3:] = np.round(np.clip(alpha, 0, 1) * 255).astype(np.uint8)
     return out
+
+
+def _encode_compiled(kernel, premultiplied, channels, *, over_black, linear):
+    pixels = np.ascontiguousarray(premultiplied, np.float32)
+    h, w = pixels.shape[:2]
+    out = np.empty((h, w, channels), np.uint8)
+    table = _levels_table()
+    kernel(pixels, out, h, w, channels, table, len(table), SHIFT, _AMBIGUOUS, int(over_black), int(linear))
+    return out
+
+
+def encode_over_black(premultiplied: np.ndarray, *, linear: bool) -> np.ndarray:
+    """A rendered frame (premultiplied RGBA) as 8-bit sRGB over black (a video frame has no alpha):
+    ``round(255 alpha srgb(straight))``, sRGB-encoded first when ``linear``."""
+    kernel = _compiled()
+    if kernel is not None:
+        return _encode_compiled(kernel, premultiplied, 3, over_black=True, linear=linear)
+    rgb, alpha = premultiplied[..., :3], np.clip(premultiplied[..., 3:4], 0, 1)
+    straight = np.zeros(rgb.shape, np.float32)
+    np.divide(rgb, np.maximum(premultiplied[..., 3:4], 1e-12), out=straight, where=premultiplied[..., 3:4] > 0)
+    straight = np.clip(straight, 0, 1)
+    if linear:
+        straight = np.clip(linear_to_srgb(straight), 0, 1)
+    return np.round(straight * alpha * np.float32(255)).astype(np.uint8)

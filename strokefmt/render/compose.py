@@ -158,27 +158,40 @@ def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", 
     return canvas
 
 
-def _stamp_backend(backend: str):
-    """A function ``draw(canvas, ps)`` compositing stamps in order, or None for numpy."""
+def resolve_backend(backend: str) -> str:
+    """The backend that draws: 'auto' is the compiled kernels, or skia, or numpy, whichever imports first."""
     if backend in ("auto", "compiled"):
         try:
-            from strokefmt.render.stamp_compiled import draw
-            return draw
+            from strokefmt.render import stamp_compiled  # noqa: F401
+            return "compiled"
         except ImportError:
             if backend == "compiled":
-                raise StrokeError("usage", "the compiled backend needs numba, which cannot be imported") from None
+                raise StrokeError("usage", "the compiled backend was not built with this installation "
+                                           "(strokefmt.kernels): reinstall with a C compiler") from None
     if backend in ("auto", "skia"):
         try:
-            from strokefmt.render.stamp_skia import draw_layer
+            import skia  # noqa: F401
+            return "skia"
         except ImportError:
             if backend == "skia":
                 raise StrokeError("usage", "the skia backend needs skia-python, which cannot be imported") from None
-        else:
-            def draw(canvas, ps):
-                layer = draw_layer(ps, canvas.shape[0], canvas.shape[1])
-                canvas *= 1 - layer[..., 3:4]
-                canvas += layer
-            return draw
+    return "numpy"
+
+
+def _stamp_backend(backend: str):
+    """A function ``draw(canvas, ps)`` compositing stamps in order, or None for numpy."""
+    chosen = resolve_backend(backend)
+    if chosen == "compiled":
+        from strokefmt.render.stamp_compiled import draw
+        return draw
+    if chosen == "skia":
+        from strokefmt.render.stamp_skia import draw_layer
+
+        def draw(canvas, ps):
+            layer = draw_layer(ps, canvas.shape[0], canvas.shape[1])
+            canvas *= 1 - layer[..., 3:4]
+            canvas += layer
+        return draw
     return None
 
 
@@ -217,9 +230,10 @@ def _touches_rows(ps, height, width=None):
     return inside
 
 
-#: Rows (and columns) drawn beyond a band's or tile's edge, so that a stamp
+#: Rows (and columns) skia draws beyond a band's or tile's edge, so that a stamp
 #: crossing it is rasterized whole, as in a single pass (skia's anti-aliasing
-#: depends on where a shape is clipped).
+#: depends on where a shape is clipped).  The compiled and numpy rasterizers
+#: give each pixel from its own distances, so they draw no margin.
 MARGIN = 256
 
 
@@ -258,6 +272,8 @@ def render_bands(painting, width: int, height: int, write_rows, *, band_rows: in
     from strokefmt.render.geometry import extent
     stamps = ~np.isin(ps.kind, PARTITION_KINDS)
     reach = int(min(MARGIN, np.ceil(extent(ps)[stamps].max()) + 1)) if stamps.any() else 0
+    if resolve_backend(options.get("backend", "auto")) != "skia":
+        reach = 0
     left, right = min(reach, wx), min(reach, width - wx - ww)
     bands = range(0, wh, band_rows)
     for y in (progress(bands) if progress else bands):

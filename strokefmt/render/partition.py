@@ -24,17 +24,18 @@
   (A_user = ``bend``; with no part columns k = 1 / length, an arc whose
   ends lift bend * length / 4).
 
-A compiled kernel (numba) visits each stroke's neighbourhood, row band by
-row band on every core; a pixel no neighbourhood reached goes to the least
+A compiled kernel (strokefmt/kernels/csrc/partition.c) visits each stroke's
+neighbourhood, row band by row band on every core; a pixel no neighbourhood reached goes to the least
 distant of the strokes whose centres are nearest it (at least eight, found
 ring by ring in a grid of cells), so coverage is total.
 """
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
+from strokefmt.kernels import PARTITION_COLUMNS, canvas_buffer, rows, threads
+from strokefmt.kernels import _native as _kernels
 from strokefmt.render.geometry import CONE, CURVED
 
 #: The z-buffer's depth: a stroke is considered for the pixels where its distance
@@ -42,51 +43,6 @@ from strokefmt.render.geometry import CONE, CURVED
 #: is within it the kernel's choice is exact; beyond it the nearest centres decide.
 MAX_DISTANCE = 1.5
 DEEP_DISTANCE = 2.5
-
-
-@numba.njit(cache=True, fastmath=True, parallel=True)
-def _kernel(h, ox, oy, ux, uy, a, b, curv, kind, order, x0, x1, y0, y1, zbuf, owner, max_distance2, fixed):
-    """Give each pixel to the stroke of least distance (ties: the earlier stroke); ``zbuf`` holds squared
-    distances and ``max_distance2`` is the squared depth.
-
-    Strokes come sorted by tile for memory locality; ``order`` is each one's
-    index in painting order.  Row bands of 64 pixels run in parallel.
-    """
-    nbands = (h + 63) // 64
-    n = ox.shape[0]
-    for band in numba.prange(nbands):
-        by0 = band * 64
-        by1 = min(h, by0 + 64)
-        for j in range(n):
-            if y1[j] <= by0 or y0[j] >= by1:
-                continue
-            oxj, oyj, uxj, uyj = ox[j], oy[j], ux[j], uy[j]
-            inv_a, inv_b = 1.0 / a[j], 1.0 / b[j]
-            ratio = b[j] * inv_a
-            cj, kj, idx = curv[j], kind[j], order[j]
-            for py in range(max(y0[j], by0), min(y1[j], by1)):
-                dy = py + 0.5 - oyj
-                for px in range(x0[j], x1[j]):
-                    if fixed[py, px]:
-                        continue
-                    dx = px + 0.5 - oxj
-                    along = dx * uxj + dy * uyj
-                    across = dx * uyj - dy * uxj
-                    # squared distances: the same order as the distances, without a square root a pixel
-                    if kj == 7:  # cone
-                        dist = (dx * dx + dy * dy) * inv_a * inv_a
-                    elif kj == 8:  # legacy: the angle to the axis as the pseudo-angle |y|/(|x|+|y|)
-                        aa, cc = abs(along), abs(across)
-                        wgt = (ratio + (1.0 - ratio) * cc / (aa + cc + 1e-12)) * inv_b
-                        dist = (dx * dx + dy * dy) * wgt * wgt
-                    else:  # curved
-                        bent = across - cj * along * along
-                        dist = (along * inv_a) ** 2 + (bent * inv_b) ** 2
-                    if dist <= max_distance2:
-                        z = zbuf[py, px]
-                        if dist < z or (dist == z and idx < owner[py, px]):
-                            zbuf[py, px] = dist
-                            owner[py, px] = idx
 
 
 def curvature(ps) -> np.ndarray:
@@ -125,7 +81,7 @@ def partition(ps, h: int, w: int):
         ox[curved] = ps.parts[curved, 2]
         oy[curved] = ps.parts[curved, 3]
     curv = np.where(curved, ps.bend * curvature(ps), 0.0)
-    zbuf = np.full((h, w), 1e30, np.float64)  # finite: the kernel is compiled with fastmath
+    zbuf = np.full((h, w), 1e30, np.float64)
     kind = ps.kind.astype(np.int64)
     fixed = np.zeros((h, w), np.bool_)
     # locality: visit strokes tile by tile
@@ -141,13 +97,11 @@ def partition(ps, h: int, w: int):
         y1 = np.clip(np.ceil(oy + ey), 0, h).astype(np.int64)
         todo = tiles
         if depth != MAX_DISTANCE:
-            # only the strokes whose neighbourhood holds a pixel still without owner
-            table = np.zeros((h + 1, w + 1), np.int64)
-            table[1:, 1:] = np.cumsum(np.cumsum(~fixed, axis=0), axis=1)
-            open_pixels = table[y1, x1] - table[y0, x1] - table[y1, x0] + table[y0, x0]
-            todo = tiles[open_pixels[tiles] > 0]
-        _kernel(h, ox[todo], oy[todo], ps.ux[todo], ps.uy[todo], a[todo], b[todo], curv[todo], kind[todo],
-                todo.astype(np.int64), x0[todo], x1[todo], y0[todo], y1[todo], zbuf, owner, depth * depth, fixed)
+            todo = tiles[_reaches_open(~fixed, x0, x1, y0, y1)[tiles]]
+        params = rows(PARTITION_COLUMNS, ox=ox[todo], oy=oy[todo], ux=ps.ux[todo], uy=ps.uy[todo], a=a[todo],
+                      b=b[todo], curv=curv[todo], kind=kind[todo], order=todo, x0=x0[todo], x1=x1[todo],
+                      y0=y0[todo], y1=y1[todo])
+        _kernels.partition(h, w, params, len(todo), zbuf, owner, fixed, depth * depth, threads())
         fixed = owner >= 0
         if fixed.all():
             break  # (a rule that depends on each pixel alone, so bands match a single pass)
@@ -163,74 +117,32 @@ def partition(ps, h: int, w: int):
         order = np.argsort(key, kind="stable")
         starts = np.searchsorted(key[order], np.arange(ncx * ncy + 1))
         py, px = np.divmod(missing, w)
-        owner.ravel()[missing] = _nearest(px.astype(np.float64) + 0.5, py.astype(np.float64) + 0.5, order, starts,
-                                          ncx, ncy, cell, ox, oy, ps.ux, ps.uy, a, b, curv, kind)
+        params = rows(PARTITION_COLUMNS, ox=ox, oy=oy, ux=ps.ux, uy=ps.uy, a=a, b=b, curv=curv, kind=kind,
+                      order=0, x0=0, x1=0, y0=0, y1=0)
+        found = np.empty(len(missing), np.int32)
+        _kernels.nearest(px.astype(np.float64) + 0.5, py.astype(np.float64) + 0.5, found, len(missing),
+                         order.astype(np.int64), starts.astype(np.int64), ncx, ncy, cell, params, n, threads())
+        owner.ravel()[missing] = found
     return owner
 
 
-@numba.njit(cache=True)
-def _nearest(px, py, order, starts, ncx, ncy, cell, ox, oy, ux, uy, a, b, curv, kind):
-    """For each pixel, the least distant (by the brush's distance; ties: the earlier
-    stroke) of the eight strokes whose centres are nearest it.  The eight are found
-    ring by ring in a grid of cells until no farther ring can hold a nearer centre,
-    so the answer depends on the geometry alone (bands and tiles agree)."""
-    k = 8
-    out = np.empty(px.shape[0], np.int32)
-    near_d = np.empty(k)
-    near_j = np.empty(k, np.int64)
-    for i in range(px.shape[0]):
-        cx = min(max(int(px[i] // cell), 0), ncx - 1)
-        cy = min(max(int(py[i] // cell), 0), ncy - 1)
-        count = 0
-        ring = 0
-        while True:
-            for yy in range(cy - ring, cy + ring + 1):
-                for xx in range(cx - ring, cx + ring + 1):
-                    if max(abs(yy - cy), abs(xx - cx)) != ring or yy < 0 or xx < 0 or yy >= ncy or xx >= ncx:
-                        continue
-                    c = yy * ncx + xx
-                    for m in range(starts[c], starts[c + 1]):
-                        j = order[m]
-                        d = (px[i] - ox[j]) ** 2 + (py[i] - oy[j]) ** 2
-                        # keep the k nearest, ordered by (distance, index)
-                        if count < k:
-                            pos = count
-                            count += 1
-                        elif d < near_d[k - 1] or (d == near_d[k - 1] and j < near_j[k - 1]):
-                            pos = k - 1
-                        else:
-                            continue
-                        while pos > 0 and (near_d[pos - 1] > d or (near_d[pos - 1] == d and near_j[pos - 1] > j)):
-                            near_d[pos] = near_d[pos - 1]
-                            near_j[pos] = near_j[pos - 1]
-                            pos -= 1
-                        near_d[pos] = d
-                        near_j[pos] = j
-            reach = max(ring - 1, 0) * cell  # no centre beyond this ring is nearer than this
-            if (count == k and reach * reach > near_d[k - 1]) or ring > ncx + ncy:
-                break
-            ring += 1
-        best, best_j = 1e300, -1
-        for m in range(count):
-            j = near_j[m]
-            dx = px[i] - ox[j]
-            dy = py[i] - oy[j]
-            along = dx * ux[j] + dy * uy[j]
-            across = dx * uy[j] - dy * ux[j]
-            r = np.sqrt(dx * dx + dy * dy)
-            if kind[j] == 7:
-                d = r / a[j]
-            elif kind[j] == 8:
-                ratio = b[j] / a[j]
-                aa, cc = abs(along), abs(across)
-                d = r * (ratio + (1.0 - ratio) * cc / (aa + cc + 1e-12)) / b[j]
-            else:
-                bent = across - curv[j] * along * along
-                d = np.sqrt((along / a[j]) ** 2 + (bent / b[j]) ** 2)
-            if d < best or (d == best and j < best_j):
-                best, best_j = d, j
-        out[i] = best_j
-    return out
+#: Side of the blocks in which the deeper pass looks for pixels without an owner.
+OPEN_BLOCK = 16
+
+
+def _reaches_open(open_pixels: np.ndarray, x0, x1, y0, y1) -> np.ndarray:
+    """Which pixel boxes [x0, x1) x [y0, y1) meet a block of OPEN_BLOCK pixels holding an open pixel: a superset
+    of the boxes holding one, which the kernel narrows pixel by pixel (it skips owned pixels)."""
+    h, w = open_pixels.shape
+    k = OPEN_BLOCK
+    padded = np.zeros((-(-h // k) * k, -(-w // k) * k), np.bool_)
+    padded[:h, :w] = open_pixels
+    blocks = padded.reshape(padded.shape[0] // k, k, padded.shape[1] // k, k).any(axis=(1, 3))
+    table = np.zeros((blocks.shape[0] + 1, blocks.shape[1] + 1), np.int64)
+    table[1:, 1:] = np.cumsum(np.cumsum(blocks, axis=0), axis=1)
+    bx0, by0 = x0 // k, y0 // k
+    bx1, by1 = -(-x1 // k), -(-y1 // k)
+    return table[by1, bx1] - table[by0, bx1] - table[by1, bx0] + table[by0, bx0] > 0
 
 
 def draw_partition(canvas: np.ndarray, ps) -> None:
@@ -240,24 +152,14 @@ def draw_partition(canvas: np.ndarray, ps) -> None:
     if ps.shade.any():
         _composite_shaded(canvas, owner, ps)
         return
-    if (ps.colour[:, 3] == 1).all():
-        canvas[..., :3] = ps.colour[:, :3][owner]
-        canvas[..., 3] = 1
-        return
     _composite(canvas, owner, ps.colour.astype(np.float32))
 
 
-@numba.njit(cache=True, parallel=True)
 def _composite(canvas, owner, colour):
-    """Paint each pixel's owner over it: premultiplied "over"."""
+    """Paint each pixel's owner over it: premultiplied "over" (csrc/partition.c)."""
     h, w = owner.shape
-    for y in numba.prange(h):
-        for x in range(w):
-            c = colour[owner[y, x]]
-            a = c[3]
-            for k in range(3):
-                canvas[y, x, k] = c[k] * a + canvas[y, x, k] * (1 - a)
-            canvas[y, x, 3] = a + canvas[y, x, 3] * (1 - a)
+    _kernels.composite(canvas_buffer(canvas), h, w, np.ascontiguousarray(owner, np.int32), colour, len(colour),
+                       threads())
 
 
 def _composite_shaded(canvas, owner, ps):

@@ -122,10 +122,8 @@ def frame_rgb8(premultiplied: np.ndarray, blend: str) -> np.ndarray:
     multiplied back in, in one compiled pass (the numpy version took a third
     of a 1080p frame's time).
     """
-    from strokefmt.render.video_kernels import to_rgb8
-    out = np.empty(premultiplied.shape[:2] + (3,), np.uint8)
-    to_rgb8(np.ascontiguousarray(premultiplied, np.float32), blend == "linear", out)
-    return out
+    from strokefmt.imaging.srgb8 import encode_over_black
+    return encode_over_black(premultiplied, linear=blend == "linear")
 
 
 def rgb_to_yuv420p(rgb: np.ndarray) -> np.ndarray:

@@ -1,0 +1,47 @@
+"""The compiled kernels (strokefmt/kernels/csrc, built by the install as
+strokefmt.kernels._native): how many threads they run on, and the rows of
+parameters they take.
+
+The kernels are plain C compiled ahead of time, so a render pays no JIT
+start-up; each takes C-contiguous arrays and checks their lengths against the
+sizes it is given.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from strokefmt.kernels import _native  # noqa: F401  (an ImportError here: the extension was not built)
+
+#: Layout of a stamp stroke's row of parameters (csrc/kernels.h, P_*).
+STAMP_COLUMNS = ("cx", "cy", "ux", "uy", "a", "b", "kind", "sides", "x0", "x1", "y0", "y1", "r", "g", "b_", "alpha")
+#: Layout of a partition stroke's row (csrc/kernels.h, Q_*).
+PARTITION_COLUMNS = ("ox", "oy", "ux", "uy", "a", "b", "curv", "kind", "order", "x0", "x1", "y0", "y1")
+
+
+def threads() -> int:
+    """The cores this process may run on (STROKEFMT_THREADS caps them)."""
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        cores = os.cpu_count() or 1
+    asked = os.environ.get("STROKEFMT_THREADS", "")
+    return max(1, min(cores, int(asked))) if asked.isdigit() and int(asked) > 0 else cores
+
+
+def rows(columns, **values) -> np.ndarray:
+    """A C-contiguous (n, len(columns)) float64 array, one column per name, in order."""
+    n = len(next(iter(values.values())))
+    out = np.empty((n, len(columns)), np.float64)
+    for k, name in enumerate(columns):
+        out[:, k] = values[name]
+    return out
+
+
+def canvas_buffer(canvas: np.ndarray) -> np.ndarray:
+    """``canvas`` itself when the kernels can write it in place (float32, C-contiguous)."""
+    if canvas.dtype != np.float32 or not canvas.flags.c_contiguous:
+        raise ValueError("the compiled kernels draw on a C-contiguous float32 canvas")
+    return canvas

@@ -1,0 +1,124 @@
+/* The compiled kernels of strokefmt's renderer: plain C over flat arrays, no Python.
+ *
+ * Every kernel works on a range of row bands (or pixels) and is run on every
+ * core by run_parallel; a band is owned by one thread, so results do not depend
+ * on how many threads ran.  Stroke parameters come as rows of doubles (the
+ * P_* and Q_* layouts below), packed by strokefmt/render/native.py.
+ */
+#ifndef STROKEFMT_KERNELS_H
+#define STROKEFMT_KERNELS_H
+
+#include <stdint.h>
+
+typedef void (*band_fn)(void *ctx, long band);
+
+/* Call fn(ctx, b) for b in [0, nbands) on up to `threads` threads. */
+void run_parallel(long nbands, int threads, band_fn fn, void *ctx);
+
+/* Where a stamp can cover a pixel (its distance below 0.5), as a superset: a disc of radius r about the
+ * centre (r > 0), or else a box [al0, al1] x [ac0, ac1] in the stroke's along and across coordinates. */
+typedef struct {
+    double r, al0, al1, ac0, ac1;
+} reach;
+
+/* Narrow the columns [*x0, *x1) of a row, dy below a stroke's centre (cx, ux, uy its centre's column and
+ * direction), to those its reach meets. */
+void row_span(const reach *r, double cx, double ux, double uy, double dy, long *x0, long *x1);
+
+/* Each band's strokes: items[start[b]] .. items[start[b + 1] - 1], in order. */
+typedef struct {
+    long *start;
+    long *items;
+} band_bins;
+
+/* Bin n rows of `stride` doubles by their rows [y0, y1) (columns y0_col, y1_col); 0 when out of memory. */
+int make_bins(const double *rows, long stride, long n, int y0_col, int y1_col, long band_rows, long nbands,
+              band_bins *out);
+void free_bins(band_bins *bins);
+
+/* One stamp stroke: a row of P_COUNT doubles. */
+enum { P_CX, P_CY, P_UX, P_UY, P_A, P_B, P_KIND, P_SIDES, P_X0, P_X1, P_Y0, P_Y1,
+       P_RED, P_GREEN, P_BLUE, P_ALPHA, P_COUNT };
+
+/* Brush kinds, as strokefmt/render/geometry.py numbers them. */
+enum { K_CIRCLE, K_ELLIPSE, K_RECT, K_LINE, K_POINTS, K_POLYGON, K_CURVE, K_CONE, K_LEGACY, K_CURVED };
+
+typedef struct {
+    float *canvas;           /* (h, w, 4) premultiplied */
+    long h, w;
+    const double *p;         /* (n, P_COUNT) */
+    long n;
+    const double *dots;      /* (n, ndots, 2): the points brush's dot offsets */
+    long ndots;
+    const double *curve;     /* (n, ncurve, 2): the curve brush's polyline, local coordinates */
+    long ncurve;
+    /* texture brushes: P_KIND holds the brush image's index */
+    const float *images;     /* (k, ih, iw, 4) */
+    const int64_t *sizes;    /* (k, 3): height, width, 1 for a grey brush */
+    long k, ih, iw;
+    band_bins bins;
+} stamp_job;
+
+void stamp_band(void *job, long band);
+void texture_band(void *job, long band);
+#define STAMP_BAND_ROWS 16
+
+/* One partition stroke: a row of Q_COUNT doubles. */
+enum { Q_OX, Q_OY, Q_UX, Q_UY, Q_A, Q_B, Q_CURV, Q_KIND, Q_ORDER, Q_X0, Q_X1, Q_Y0, Q_Y1, Q_COUNT };
+
+typedef struct {
+    long h, w;
+    const double *q;         /* (n, Q_COUNT) */
+    long n;
+    double *zbuf;            /* (h, w) squared distances */
+    int32_t *owner;          /* (h, w) */
+    const uint8_t *fixed;    /* (h, w): pixels already owned */
+    double max_distance2;
+    band_bins bins;
+} partition_job;
+
+void partition_band(void *job, long band);
+#define PARTITION_BAND_ROWS 64
+
+typedef struct {
+    const double *px, *py;   /* pixel centres */
+    int32_t *out;
+    long count;
+    const int64_t *order, *starts;
+    long ncx, ncy;
+    double cell;
+    const double *q;         /* (n, Q_COUNT); only Q_OX..Q_KIND used */
+} nearest_job;
+
+void nearest_chunk(void *job, long chunk);
+#define NEAREST_CHUNK 1024
+
+typedef struct {
+    float *canvas;
+    const int32_t *owner;
+    const float *colour;     /* (n, 4) straight */
+    long h, w, n;
+} composite_job;
+
+void composite_band(void *job, long band);
+
+typedef struct {
+    const float *pixels;     /* (h, w, 4) premultiplied linear */
+    uint8_t *out;            /* (h, w, channels) */
+    long h, w, channels;
+    const uint16_t *table;   /* levels by float bits >> shift; `ambiguous` marks the buckets to compute */
+    long table_size;
+    int shift;
+    int ambiguous;
+    int64_t *marks;          /* per band: the first sample index to compute, in band-local lists */
+    int64_t *band_marks;     /* (bands, capacity) */
+    int64_t *band_counts;    /* (bands,) */
+    long capacity;
+    int over_black;          /* video: round(srgb(v) * alpha * 255), no alpha channel */
+    int linear;              /* video: the values are linear light */
+} encode_job;
+
+void encode_band(void *job, long band);
+#define ENCODE_BAND_ROWS 32
+
+#endif

@@ -1,0 +1,273 @@
+/* strokefmt.kernels._native: the renderer's kernels (kernels.h) for Python.
+ *
+ * Arguments are C-contiguous buffers (numpy arrays) and sizes; every buffer's
+ * length is checked against the sizes before a kernel runs, so a wrong call is
+ * a ValueError, never a read out of bounds.  The GIL is released while the
+ * kernels run on `threads` threads. */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+
+#include "kernels.h"
+
+#define MAX_BUFFERS 12
+
+typedef struct {
+    Py_buffer views[MAX_BUFFERS];
+    int held;
+} buffers;
+
+/* Take obj's buffer, which must hold at least count items of itemsize bytes. */
+static void *take(buffers *b, PyObject *obj, Py_ssize_t itemsize, Py_ssize_t count, int writable, const char *name)
+{
+    Py_buffer *view = &b->views[b->held];
+    int flags = PyBUF_C_CONTIGUOUS | (writable ? PyBUF_WRITABLE : 0);
+    if (PyObject_GetBuffer(obj, view, flags) < 0)
+        return NULL;
+    b->held++;
+    if (view->itemsize != itemsize || count < 0 || view->len < count * itemsize) {
+        PyErr_Format(PyExc_ValueError, "%s: expected %zd items of %zd bytes, got %zd bytes of %zd-byte items",
+                     name, count, itemsize, view->len, view->itemsize);
+        return NULL;
+    }
+    return view->buf;
+}
+
+static void release(buffers *b)
+{
+    for (int i = 0; i < b->held; i++)
+        PyBuffer_Release(&b->views[i]);
+    b->held = 0;
+}
+
+static PyObject *done(buffers *b, int ok)
+{
+    release(b);
+    if (!ok)
+        return NULL;
+    Py_RETURN_NONE;
+}
+
+/* done(), or a MemoryError when the kernel could not bin its strokes. */
+static PyObject *done_binned(buffers *b, int ok, int nomemory)
+{
+    if (ok && nomemory) {
+        release(b);
+        return PyErr_NoMemory();
+    }
+    return done(b, ok);
+}
+
+static int positive_sizes(long a, long b, long c)
+{
+    if (a < 0 || b < 0 || c < 0) {
+        PyErr_SetString(PyExc_ValueError, "negative size");
+        return 0;
+    }
+    return 1;
+}
+
+static PyObject *py_stamps(PyObject *self, PyObject *args)
+{
+    PyObject *canvas, *params, *dots, *curve;
+    long h, w, n, ndots, ncurve;
+    int threads;
+    buffers b = {.held = 0};
+    int nomemory = 0;
+    stamp_job job = {0};
+    if (!PyArg_ParseTuple(args, "OllOlOlOli", &canvas, &h, &w, &params, &n, &dots, &ndots, &curve, &ncurve, &threads))
+        return NULL;
+    if (!positive_sizes(h, w, n) || !positive_sizes(ndots, ncurve, 0))
+        return NULL;
+    job = (stamp_job){.h = h, .w = w, .n = n, .ndots = ndots, .ncurve = ncurve};
+    int ok = (job.canvas = take(&b, canvas, 4, h * w * 4, 1, "canvas"))
+          && (job.p = take(&b, params, 8, n * P_COUNT, 0, "params"))
+          && (job.dots = take(&b, dots, 8, n * ndots * 2, 0, "dots"))
+          && (job.curve = take(&b, curve, 8, n * ncurve * 2, 0, "curve"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        long nbands = (h + STAMP_BAND_ROWS - 1) / STAMP_BAND_ROWS;
+        if (make_bins(job.p, P_COUNT, n, P_Y0, P_Y1, STAMP_BAND_ROWS, nbands, &job.bins)) {
+            run_parallel(nbands, threads, stamp_band, &job);
+            free_bins(&job.bins);
+        } else {
+            nomemory = 1;
+        }
+        Py_END_ALLOW_THREADS
+    }
+    return done_binned(&b, ok, nomemory);
+}
+
+static PyObject *py_textures(PyObject *self, PyObject *args)
+{
+    PyObject *canvas, *params, *images, *sizes;
+    long h, w, n, k, ih, iw;
+    int threads;
+    buffers b = {.held = 0};
+    int nomemory = 0;
+    stamp_job job = {0};
+    if (!PyArg_ParseTuple(args, "OllOlOlllOi", &canvas, &h, &w, &params, &n, &images, &k, &ih, &iw, &sizes, &threads))
+        return NULL;
+    if (!positive_sizes(h, w, n) || !positive_sizes(k, ih, iw))
+        return NULL;
+    job = (stamp_job){.h = h, .w = w, .n = n, .k = k, .ih = ih, .iw = iw};
+    int ok = (job.canvas = take(&b, canvas, 4, h * w * 4, 1, "canvas"))
+          && (job.p = take(&b, params, 8, n * P_COUNT, 0, "params"))
+          && (job.images = take(&b, images, 4, k * ih * iw * 4, 0, "images"))
+          && (job.sizes = take(&b, sizes, 8, k * 3, 0, "sizes"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        long nbands = (h + STAMP_BAND_ROWS - 1) / STAMP_BAND_ROWS;
+        if (make_bins(job.p, P_COUNT, n, P_Y0, P_Y1, STAMP_BAND_ROWS, nbands, &job.bins)) {
+            run_parallel(nbands, threads, texture_band, &job);
+            free_bins(&job.bins);
+        } else {
+            nomemory = 1;
+        }
+        Py_END_ALLOW_THREADS
+    }
+    return done_binned(&b, ok, nomemory);
+}
+
+static PyObject *py_partition(PyObject *self, PyObject *args)
+{
+    PyObject *params, *zbuf, *owner, *fixed;
+    long h, w, n;
+    double max_distance2;
+    int threads;
+    buffers b = {.held = 0};
+    int nomemory = 0;
+    partition_job job = {0};
+    if (!PyArg_ParseTuple(args, "llOlOOOdi", &h, &w, &params, &n, &zbuf, &owner, &fixed, &max_distance2, &threads))
+        return NULL;
+    if (!positive_sizes(h, w, n))
+        return NULL;
+    job = (partition_job){.h = h, .w = w, .n = n, .max_distance2 = max_distance2};
+    int ok = (job.q = take(&b, params, 8, n * Q_COUNT, 0, "params"))
+          && (job.zbuf = take(&b, zbuf, 8, h * w, 1, "zbuf"))
+          && (job.owner = take(&b, owner, 4, h * w, 1, "owner"))
+          && (job.fixed = take(&b, fixed, 1, h * w, 0, "fixed"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        long nbands = (h + PARTITION_BAND_ROWS - 1) / PARTITION_BAND_ROWS;
+        if (make_bins(job.q, Q_COUNT, n, Q_Y0, Q_Y1, PARTITION_BAND_ROWS, nbands, &job.bins)) {
+            run_parallel(nbands, threads, partition_band, &job);
+            free_bins(&job.bins);
+        } else {
+            nomemory = 1;
+        }
+        Py_END_ALLOW_THREADS
+    }
+    return done_binned(&b, ok, nomemory);
+}
+
+static int valid_grid(const nearest_job *job, long n)
+{
+    long cells = job->ncx * job->ncy;
+    for (long c = 0; c <= cells; c++)
+        if (job->starts[c] < 0 || job->starts[c] > n || (c && job->starts[c] < job->starts[c - 1]))
+            return 0;
+    for (long m = 0; m < n; m++)
+        if (job->order[m] < 0 || job->order[m] >= n)
+            return 0;
+    return job->cell > 0;
+}
+
+static PyObject *py_nearest(PyObject *self, PyObject *args)
+{
+    PyObject *px, *py, *out, *order, *starts, *params;
+    long count, ncx, ncy, n;
+    double cell;
+    int threads;
+    buffers b = {.held = 0};
+    nearest_job job = {0};
+    if (!PyArg_ParseTuple(args, "OOOlOOlldOli", &px, &py, &out, &count, &order, &starts, &ncx, &ncy, &cell,
+                          &params, &n, &threads))
+        return NULL;
+    if (!positive_sizes(count, n, 0) || ncx < 1 || ncy < 1 || n < 1) {
+        PyErr_SetString(PyExc_ValueError, "nearest: empty grid");
+        return NULL;
+    }
+    job = (nearest_job){.count = count, .ncx = ncx, .ncy = ncy, .cell = cell};
+    int ok = (job.px = take(&b, px, 8, count, 0, "px")) && (job.py = take(&b, py, 8, count, 0, "py"))
+          && (job.out = take(&b, out, 4, count, 1, "out"))
+          && (job.order = take(&b, order, 8, n, 0, "order"))
+          && (job.starts = take(&b, starts, 8, ncx * ncy + 1, 0, "starts"))
+          && (job.q = take(&b, params, 8, n * Q_COUNT, 0, "params"));
+    if (ok && !valid_grid(&job, n)) {
+        PyErr_SetString(PyExc_ValueError, "nearest: the grid's order or starts are out of range");
+        ok = 0;
+    }
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        run_parallel((count + NEAREST_CHUNK - 1) / NEAREST_CHUNK, threads, nearest_chunk, &job);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, ok);
+}
+
+static PyObject *py_composite(PyObject *self, PyObject *args)
+{
+    PyObject *canvas, *owner, *colour;
+    long h, w, n;
+    int threads;
+    buffers b = {.held = 0};
+    composite_job job = {0};
+    if (!PyArg_ParseTuple(args, "OllOOli", &canvas, &h, &w, &owner, &colour, &n, &threads))
+        return NULL;
+    if (!positive_sizes(h, w, n))
+        return NULL;
+    job = (composite_job){.h = h, .w = w, .n = n};
+    int ok = (job.canvas = take(&b, canvas, 4, h * w * 4, 1, "canvas"))
+          && (job.owner = take(&b, owner, 4, h * w, 0, "owner"))
+          && (job.colour = take(&b, colour, 4, n * 4, 0, "colour"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        run_parallel((h + PARTITION_BAND_ROWS - 1) / PARTITION_BAND_ROWS, threads, composite_band, &job);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, ok);
+}
+
+static PyObject *py_encode(PyObject *self, PyObject *args)
+{
+    PyObject *pixels, *out, *table;
+    long h, w, channels, table_size;
+    int shift, ambiguous, over_black, linear, threads;
+    buffers b = {.held = 0};
+    encode_job job = {0};
+    if (!PyArg_ParseTuple(args, "OOlllOliiiii", &pixels, &out, &h, &w, &channels, &table, &table_size, &shift,
+                          &ambiguous, &over_black, &linear, &threads))
+        return NULL;
+    if (!positive_sizes(h, w, table_size) || channels < 3 || channels > 4 || shift < 0 || shift > 31) {
+        PyErr_SetString(PyExc_ValueError, "encode: bad sizes");
+        return NULL;
+    }
+    job = (encode_job){.h = h, .w = w, .channels = channels, .table_size = table_size, .shift = shift,
+                       .ambiguous = ambiguous, .over_black = over_black, .linear = linear};
+    int ok = (job.pixels = take(&b, pixels, 4, h * w * 4, 0, "pixels"))
+          && (job.out = take(&b, out, 1, h * w * channels, 1, "out"))
+          && (job.table = take(&b, table, 2, table_size, 0, "table"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        run_parallel((h + ENCODE_BAND_ROWS - 1) / ENCODE_BAND_ROWS, threads, encode_band, &job);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, ok);
+}
+
+static PyMethodDef methods[] = {
+    {"stamps", py_stamps, METH_VARARGS, "stamps(canvas, h, w, params, n, dots, ndots, curve, ncurve, threads)"},
+    {"textures", py_textures, METH_VARARGS, "textures(canvas, h, w, params, n, images, k, ih, iw, sizes, threads)"},
+    {"partition", py_partition, METH_VARARGS, "partition(h, w, params, n, zbuf, owner, fixed, max_distance2, threads)"},
+    {"nearest", py_nearest, METH_VARARGS,
+     "nearest(px, py, out, count, order, starts, ncx, ncy, cell, params, n, threads)"},
+    {"composite", py_composite, METH_VARARGS, "composite(canvas, h, w, owner, colour, n, threads)"},
+    {"encode", py_encode, METH_VARARGS,
+     "encode(pixels, out, h, w, channels, table, table_size, shift, ambiguous, over_black, linear, threads)"},
+    {NULL, NULL, 0, NULL},
+};
+
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_native",
+                                    "The renderer's compiled kernels (see strokefmt/render/native.py).", -1, methods};
+
+PyMODINIT_FUNC PyInit__native(void) { return PyModule_Create(&module); }

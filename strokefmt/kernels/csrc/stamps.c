@@ -1,0 +1,242 @@
+/* Stamp brushes: coverage clip(0.5 - d, 0, 1) from the signed distance d (pixels)
+ * to the brush outline, composited "over" in painter's order.  The distances are
+ * those of strokefmt/render/stamp_numpy.py, so the two agree to float rounding. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "kernels.h"
+
+static double polyline_distance(const double *pts, long count, double along, double across)
+{
+    double best = 1e30;
+    for (long m = 0; m + 1 < count; m++) {
+        double ax = pts[2 * m], ay = pts[2 * m + 1];
+        double vx = pts[2 * m + 2] - ax, vy = pts[2 * m + 3] - ay;
+        double h = ((along - ax) * vx + (across - ay) * vy) / fmax(vx * vx + vy * vy, 1e-12);
+        h = fmin(fmax(h, 0.0), 1.0);
+        double ex = along - ax - h * vx, ey = across - ay - h * vy;
+        double d = sqrt(ex * ex + ey * ey);
+        if (d < best)
+            best = d;
+    }
+    return best;
+}
+
+static double signed_distance(const stamp_job *job, long j, const double *p, double dx, double dy)
+{
+    double along = dx * p[P_UX] + dy * p[P_UY];
+    double across = dx * p[P_UY] - dy * p[P_UX];
+    double a = p[P_A], b = p[P_B];
+
+    switch ((int)p[P_KIND]) {
+    case K_CIRCLE:
+        return sqrt(along * along + across * across) - a;
+    case K_ELLIPSE: {
+        double k = sqrt((along / a) * (along / a) + (across / b) * (across / b));
+        if (k <= 0.0)
+            return -fmin(a, b);
+        double ga = along / (a * a), gb = across / (b * b);
+        return (k - 1.0) * k / fmax(sqrt(ga * ga + gb * gb), 1e-12);
+    }
+    case K_RECT:
+    case K_LINE: {
+        double qx = fabs(along) - a, qy = fabs(across) - b;
+        double ox = fmax(qx, 0.0), oy = fmax(qy, 0.0);
+        return sqrt(ox * ox + oy * oy) + fmin(fmax(qx, qy), 0.0);
+    }
+    case K_POLYGON: {
+        int n = p[P_SIDES] < 3 ? 3 : (int)p[P_SIDES];
+        double sector = 2.0 * M_PI / n;
+        double local = fmod(atan2(across, along) + M_PI / n, sector);
+        if (local < 0)
+            local += sector; /* Python's floored modulo */
+        local -= M_PI / n;
+        return sqrt(along * along + across * across) * cos(local) - a * cos(M_PI / n);
+    }
+    case K_POINTS: {
+        double dot = fmax(a / 5.0, 0.6), best = 1e30;
+        const double *offsets = job->dots + j * job->ndots * 2;
+        for (long m = 0; m < job->ndots; m++) {
+            double ex = dx - offsets[2 * m], ey = dy - offsets[2 * m + 1];
+            double d = sqrt(ex * ex + ey * ey) - dot;
+            if (d < best)
+                best = d;
+        }
+        return best;
+    }
+    default: /* curve: distance to the polyline through the Bezier, minus half the width */
+        return polyline_distance(job->curve + j * job->ncurve * 2, job->ncurve, along, across) - b;
+    }
+}
+
+/* The rows [y0, y1) and columns [x0, x1) of stroke p clipped to the band and the canvas. */
+static int clip_box(const double *p, long w, long by0, long by1, long *x0, long *x1, long *y0, long *y1)
+{
+    *y0 = (long)p[P_Y0] > by0 ? (long)p[P_Y0] : by0;
+    *y1 = (long)p[P_Y1] < by1 ? (long)p[P_Y1] : by1;
+    *x0 = (long)p[P_X0] > 0 ? (long)p[P_X0] : 0;
+    *x1 = (long)p[P_X1] < w ? (long)p[P_X1] : w;
+    return *y0 < *y1 && *x0 < *x1;
+}
+
+static reach stamp_reach(const stamp_job *job, long j, const double *p)
+{
+    double a = p[P_A], b = p[P_B];
+    switch ((int)p[P_KIND]) {
+    case K_CIRCLE:
+        return (reach){.r = a + 0.5};
+    case K_POLYGON: /* d >= (r - a) cos(pi / n) with cos(pi / n) >= 1/2 */
+        return (reach){.r = a + 1.0};
+    case K_POINTS: /* dots of radius max(a / 5, 0.6) within 0.85 a of the centre */
+        return (reach){.r = a + fmax(a / 5.0, 0.6) + 0.5};
+    case K_CURVE: { /* the polyline's box, widened by half the width */
+        const double *pts = job->curve + j * job->ncurve * 2;
+        reach r = {.r = 0.0, .al0 = 1e300, .al1 = -1e300, .ac0 = 1e300, .ac1 = -1e300};
+        for (long m = 0; m < job->ncurve; m++) {
+            r.al0 = fmin(r.al0, pts[2 * m] - b - 0.5);
+            r.al1 = fmax(r.al1, pts[2 * m] + b + 0.5);
+            r.ac0 = fmin(r.ac0, pts[2 * m + 1] - b - 0.5);
+            r.ac1 = fmax(r.ac1, pts[2 * m + 1] + b + 0.5);
+        }
+        return r;
+    }
+    case K_ELLIPSE: /* the distance estimate is at least the excess along either axis, less than a pixel off */
+        return (reach){.r = 0.0, .al0 = -a - 1.5, .al1 = a + 1.5, .ac0 = -b - 1.5, .ac1 = b + 1.5};
+    default: /* rect, line: d >= max(|along| - a, |across| - b) */
+        return (reach){.r = 0.0, .al0 = -a - 0.5, .al1 = a + 0.5, .ac0 = -b - 0.5, .ac1 = b + 0.5};
+    }
+}
+
+static inline void over(float *px, double r, double g, double b, double alpha)
+{
+    double keep = 1.0 - alpha;
+    px[0] = (float)(r * alpha + px[0] * keep);
+    px[1] = (float)(g * alpha + px[1] * keep);
+    px[2] = (float)(b * alpha + px[2] * keep);
+    px[3] = (float)(alpha + px[3] * keep);
+}
+
+/* Coverage of the pixels [x0, x1) of one row by a rect (or line), circle or ellipse, in closed loops the
+ * compiler can vectorize; along and across step by ux and uy from pixel to pixel. */
+static void cover_row(int kind, const double *p, double dx0, double dy, long count, double *cov)
+{
+    double ux = p[P_UX], uy = p[P_UY], a = p[P_A], b = p[P_B];
+    double along0 = dx0 * ux + dy * uy, across0 = dx0 * uy - dy * ux;
+    if (kind == K_CIRCLE) {
+        for (long i = 0; i < count; i++) {
+            double al = along0 + i * ux, ac = across0 + i * uy;
+            cov[i] = 0.5 - (sqrt(al * al + ac * ac) - a);
+        }
+    } else if (kind == K_ELLIPSE) {
+        double ia = 1.0 / a, ib = 1.0 / b, ia2 = ia * ia, ib2 = ib * ib, floor_d = a < b ? -a : -b;
+        for (long i = 0; i < count; i++) {
+            double al = along0 + i * ux, ac = across0 + i * uy;
+            double k = sqrt((al * ia) * (al * ia) + (ac * ib) * (ac * ib));
+            double g = sqrt((al * ia2) * (al * ia2) + (ac * ib2) * (ac * ib2));
+            g = g > 1e-12 ? g : 1e-12;
+            cov[i] = 0.5 - (k > 0.0 ? (k - 1.0) * k / g : floor_d);
+        }
+    } else { /* rect, line */
+        for (long i = 0; i < count; i++) {
+            double qx = fabs(along0 + i * ux) - a, qy = fabs(across0 + i * uy) - b;
+            double ox = qx > 0.0 ? qx : 0.0, oy = qy > 0.0 ? qy : 0.0, inner = qx > qy ? qx : qy;
+            cov[i] = 0.5 - (sqrt(ox * ox + oy * oy) + (inner < 0.0 ? inner : 0.0));
+        }
+    }
+}
+
+static void stamp_row(const stamp_job *job, long j, const double *p, const reach *r, long py, double *cov)
+{
+    long x0 = (long)p[P_X0] > 0 ? (long)p[P_X0] : 0, x1 = (long)p[P_X1] < job->w ? (long)p[P_X1] : job->w;
+    double dy = py + 0.5 - p[P_CY];
+    row_span(r, p[P_CX], p[P_UX], p[P_UY], dy, &x0, &x1);
+    if (x1 <= x0)
+        return;
+    int kind = (int)p[P_KIND];
+    if (kind == K_CIRCLE || kind == K_ELLIPSE || kind == K_RECT || kind == K_LINE)
+        cover_row(kind, p, x0 + 0.5 - p[P_CX], dy, x1 - x0, cov);
+    else
+        for (long px = x0; px < x1; px++)
+            cov[px - x0] = 0.5 - signed_distance(job, j, p, px + 0.5 - p[P_CX], dy);
+    float *row = job->canvas + py * job->w * 4;
+    for (long px = x0; px < x1; px++) {
+        double c = cov[px - x0];
+        if (c <= 0.0)
+            continue;
+        over(row + px * 4, p[P_RED], p[P_GREEN], p[P_BLUE], (c < 1.0 ? c : 1.0) * p[P_ALPHA]);
+    }
+}
+
+void stamp_band(void *arg, long band)
+{
+    const stamp_job *job = arg;
+    long by0 = band * STAMP_BAND_ROWS;
+    long by1 = by0 + STAMP_BAND_ROWS < job->h ? by0 + STAMP_BAND_ROWS : job->h;
+    double *cov = malloc(sizeof(double) * (size_t)(job->w > 0 ? job->w : 1));
+    if (!cov)
+        return; /* (no memory for one row: the band stays unpainted, as the caller's bins would have) */
+
+    for (long m = job->bins.start[band]; m < job->bins.start[band + 1]; m++) {
+        long j = job->bins.items[m];
+        const double *p = job->p + j * P_COUNT;
+        long y0 = (long)p[P_Y0] > by0 ? (long)p[P_Y0] : by0, y1 = (long)p[P_Y1] < by1 ? (long)p[P_Y1] : by1;
+        reach r = stamp_reach(job, j, p);
+        for (long py = y0; py < y1; py++)
+            stamp_row(job, j, p, &r, py, cov);
+    }
+    free(cov);
+}
+
+/* Bilinear sample of channel c of brush image t at (u, v) in its pixels, zero outside it. */
+static double bilinear(const stamp_job *job, long t, long th, long tw, int c, double u, double v)
+{
+    long u0 = (long)floor(u), v0 = (long)floor(v);
+    double fu = u - u0, fv = v - v0, out = 0.0;
+    for (int du = 0; du < 2; du++)
+        for (int dv = 0; dv < 2; dv++) {
+            long uu = u0 + du, vv = v0 + dv;
+            if (uu < 0 || uu >= tw || vv < 0 || vv >= th)
+                continue;
+            double wgt = (du ? fu : 1.0 - fu) * (dv ? fv : 1.0 - fv);
+            out += job->images[((t * job->ih + vv) * job->iw + uu) * 4 + c] * wgt;
+        }
+    return out;
+}
+
+void texture_band(void *arg, long band)
+{
+    const stamp_job *job = arg;
+    long by0 = band * STAMP_BAND_ROWS;
+    long by1 = by0 + STAMP_BAND_ROWS < job->h ? by0 + STAMP_BAND_ROWS : job->h;
+
+    for (long m = job->bins.start[band]; m < job->bins.start[band + 1]; m++) {
+        long j = job->bins.items[m];
+        const double *p = job->p + j * P_COUNT;
+        long t = (long)p[P_KIND], x0, x1, y0, y1;
+        if (t < 0 || t >= job->k || !clip_box(p, job->w, by0, by1, &x0, &x1, &y0, &y1))
+            continue;
+        long th = job->sizes[3 * t], tw = job->sizes[3 * t + 1];
+        int grey = job->sizes[3 * t + 2] != 0;
+        if (th > job->ih || tw > job->iw)
+            continue;
+        for (long py = y0; py < y1; py++) {
+            double dy = py + 0.5 - p[P_CY];
+            float *row = job->canvas + py * job->w * 4;
+            for (long px = x0; px < x1; px++) {
+                double dx = px + 0.5 - p[P_CX];
+                double along = dx * p[P_UX] + dy * p[P_UY], across = dx * p[P_UY] - dy * p[P_UX];
+                double u = (along / p[P_A] + 0.5) * tw - 0.5, v = (0.5 - across / p[P_B]) * th - 0.5;
+                if (u <= -1.0 || u >= tw || v <= -1.0 || v >= th)
+                    continue;
+                double cov = bilinear(job, t, th, tw, 3, u, v);
+                if (cov <= 0.0)
+                    continue;
+                double rgb[3] = {p[P_RED], p[P_GREEN], p[P_BLUE]};
+                if (!grey) /* an RGBA brush tints the stroke's colour */
+                    for (int c = 0; c < 3; c++)
+                        rgb[c] *= bilinear(job, t, th, tw, c, u, v);
+                over(row + px * 4, rgb[0], rgb[1], rgb[2], cov * p[P_ALPHA]);
+            }
+        }
+    }
+}
