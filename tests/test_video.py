@@ -149,3 +149,26 @@ def test_farm_retries_then_names_the_failed_frame(tmp_path):
         with pytest.raises(StrokeError) as err:
             list(farm.map_ordered(flaky, [(str(tmp_path / "fine"), 0), bad], ["frame-0.strokes", "frame-1.strokes"]))
     assert str(err.value).startswith("frame-1.strokes: failed on the farm after 2 retries: attempt 3 failed")
+
+
+def test_a_frame_like_the_one_before_is_not_drawn_again(frames, tmp_path, monkeypatch):
+    import strokefmt.render.farm as farm
+    held = tmp_path / "held"
+    held.mkdir()
+    names = ["f-000", "f-000", "f-000", "f-003", "f-003", "f-005"]  # a hold of three frames, then of two
+    for i, name in enumerate(names):
+        os.link(frames / f"{name}.strokes", held / f"h-{i}.strokes")
+    calls = []
+    drawn = farm.render_window
+    monkeypatch.setattr(farm, "render_window", lambda *a: calls.append(1) or drawn(*a))
+    result = run(held / "h-%d.strokes", "-o", tmp_path / "held.mp4", "--width", 320)
+    assert result.exit_code == 0, result.stderr
+    assert len(calls) == 3
+    _, video = decode_video(tmp_path / "held.mp4")
+    assert len(video) == 6
+    # the same video, byte for byte, as drawing every frame
+    import strokefmt.render.job_frames as job_frames
+    monkeypatch.setattr(job_frames, "_unchanged", lambda *a: False)
+    assert run(held / "h-%d.strokes", "-o", tmp_path / "drawn.mp4", "--width", 320).exit_code == 0
+    assert len(calls) == 3 + 6
+    assert (tmp_path / "drawn.mp4").read_bytes() == (tmp_path / "held.mp4").read_bytes()

@@ -76,7 +76,7 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
 @click.option("--blend", type=click.Choice(["linear", "srgb"]), default="linear", show_default=True,
               help="Blend in linear light, or on sRGB values as paint programs do.")
 @click.option("--backend", type=click.Choice(["auto", "compiled", "skia", "numpy"]), default="auto",
-              show_default=True, help="Rasterizer of the stamp brushes: a compiled (numba) kernel, skia, numpy.")
+              show_default=True, help="Rasterizer of the stamp brushes: the compiled C kernels, skia, numpy.")
 @click.option("--brushes", "brush_folders", multiple=True, metavar="DIR",
               help="Folder of texture brushes (repeatable); the stroke file's folder is searched too.")
 @click.option("--depth", type=click.Choice(["8", "16", "half", "float"]), default=None,
@@ -100,7 +100,8 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
 @click.option("--retries", type=click.IntRange(min=0), default=2, show_default=True,
               help="Farm: how often a failed task is tried again before the render fails.")
 @click.option("--png-level", type=click.IntRange(0, 9), default=3, show_default=True,
-              help="zlib level of PNG output: 1 fastest, 9 smallest (a few % smaller than 3, three times slower).")
+              help="zlib level of 8-bit PNG and TIFF output: 1 fastest, 9 smallest (a few % smaller than 3, "
+                   "about three times slower).")
 @click.option("--max-pixels", type=click.IntRange(min=1), default=1_000_000_000, show_default=True,
               help="Refuse larger images (a canvas can ask for any size; this is what you allow).")
 def main(input, output, width, height, scale, fit, paper, dpi, brush, background, ground_path, fuse_path,

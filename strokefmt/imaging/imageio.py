@@ -172,8 +172,6 @@ class ImageWriter(CommitOnSuccess):
 
     def __init__(self, path: str, width: int, height: int, *, blend: str = "linear", depth: str | None = None,
                  alpha: bool = True, dpi: float | None = None, png_level: int = PNG_LEVEL):
-        import OpenImageIO as oiio
-
         self.path = path
         ext = ".png" if path == "-" else os.path.splitext(path)[1].lower()
         if ext not in FORMATS:
@@ -199,6 +197,8 @@ class ImageWriter(CommitOnSuccess):
         if self.sample == "uint8" and (ext == ".png" or (ext in (".tif", ".tiff") and not large)):
             self._open_own(width, height, png_level, dpi)
             return
+        import OpenImageIO as oiio
+
         spec = oiio.ImageSpec(width, height, self.channels, self.sample)
         if self.sample in ("half", "float") and self.channels == 4:
             spec.attribute("oiio:UnassociatedAlpha", 0)

@@ -79,11 +79,15 @@ def encode_srgb8(premultiplied: np.ndarray, channels: int, *, compiled: bool = T
     return out
 
 
+#: Below this many samples the compiled encoder computes the formula for each (the table costs a million).
+TABLE_SAMPLES = 1 << 21
+
+
 def _encode_compiled(kernel, premultiplied, channels, *, over_black, linear):
     pixels = np.ascontiguousarray(premultiplied, np.float32)
     h, w = pixels.shape[:2]
     out = np.empty((h, w, channels), np.uint8)
-    table = _levels_table()
+    table = _levels_table() if h * w * 3 >= TABLE_SAMPLES else np.zeros(0, np.uint16)
     kernel(pixels, out, h, w, channels, table, len(table), SHIFT, _AMBIGUOUS, int(over_black), int(linear))
     return out
 

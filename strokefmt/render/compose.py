@@ -91,7 +91,7 @@ def render(painting, width: int, height: int, *, backend: str = "auto", brush: s
     width, height : int
         Output size in pixels; the canvas is mapped onto it.
     backend : {'auto', 'compiled', 'skia', 'numpy'}
-        Who draws the stamp brushes: a numba kernel, skia, or numpy; 'auto'
+        Who draws the stamp brushes: the compiled C kernels, skia, or numpy; 'auto'
         is the compiled kernel, or skia, or numpy, whichever imports first.
     brush : str, optional
         Draw every stroke with this brush, whatever the file says.
@@ -147,7 +147,7 @@ def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", 
     layers = strokes["layer"] if "layer" in strokes.dtype.names else np.zeros(len(strokes), np.int64)
     is_partition = np.isin(ps.kind, PARTITION_KINDS)
     on_band = _touches_rows(ps, height, width) | is_partition
-    for layer in np.unique(layers):
+    for layer in distinct(layers):
         in_layer = (layers == layer) & on_band
         if (in_layer & is_partition).any():
             from strokefmt.render.partition import draw_partition
@@ -156,6 +156,12 @@ def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", 
         if len(stamps):
             _draw_stamps(canvas, stamps, draw, textures)
     return canvas
+
+
+def distinct(values: np.ndarray) -> np.ndarray:
+    """The sorted distinct values (np.unique without its import of numpy.ma, a tenth of a small render's time)."""
+    ordered = np.sort(values)
+    return ordered[np.concatenate([[True], ordered[1:] != ordered[:-1]])] if len(ordered) else ordered
 
 
 def resolve_backend(backend: str) -> str:

@@ -69,10 +69,17 @@ def _rendered(job, frames, files, full_w, full_h):
     """The frames' pixels, in order: rendered here, or on the farm."""
     from strokefmt.render.farm import render_window
 
-    tasks = ((data, full_w, full_h, None, options) for data, options in frames)
     if job.farm is None:
-        yield from (render_window(*task) for task in tasks)
+        previous = None
+        for data, options in frames:
+            if previous is not None and _unchanged(previous[0], data, previous[1], options):
+                yield previous[2]  # a frame like the one before it is not drawn again
+                continue
+            pixels = render_window(data, full_w, full_h, None, options)
+            previous = (data, options, pixels)
+            yield pixels
         return
+    tasks = ((data, full_w, full_h, None, options) for data, options in frames)
     farm = _farm(job.farm)
     try:
         yield from farm.map_ordered(render_window, tasks, files)
@@ -80,13 +87,31 @@ def _rendered(job, frames, files, full_w, full_h):
         farm.close()
 
 
+def _unchanged(a, b, options_a, options_b) -> bool:
+    """Whether two frames' paintings and render options are the same (the second renders as the first)."""
+    if a.header != b.header or a.strokes.dtype != b.strokes.dtype or a.strokes.tobytes() != b.strokes.tobytes():
+        return False
+    return options_a.keys() == options_b.keys() and all(
+        options_a[k] is options_b[k] or (not hasattr(options_a[k], "shape") and options_a[k] == options_b[k])
+        for k in options_a)
+
+
 def _write_video(job, results, full_w, full_h, fps, label):
+    """Encode each frame on a thread of its own while the next is drawn (the encoder lets go of the GIL)."""
+    from concurrent.futures import ThreadPoolExecutor
+
     from strokefmt.render.video import VideoWriter, frame_rgb8
 
-    with VideoWriter(job.output, full_w, full_h, fps) as writer:
+    with VideoWriter(job.output, full_w, full_h, fps) as writer, ThreadPoolExecutor(1) as encoder:
+        pending = None
         with job.progress(results, label) as bar:
             for pixels in bar:
-                writer.write(frame_rgb8(pixels, job.blend))
+                frame = frame_rgb8(pixels, job.blend)
+                if pending is not None:
+                    pending.result()  # in order, one frame ahead at most; an encoder error surfaces here
+                pending = encoder.submit(writer.write, frame)
+        if pending is not None:
+            pending.result()
 
 
 def _write_images(job, results, names, full_w, full_h, label):

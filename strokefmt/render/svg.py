@@ -20,6 +20,7 @@ from xml.sax.saxutils import escape
 import numpy as np
 
 from strokefmt.render.colour import stroke_colours
+from strokefmt.render.compose import distinct
 from strokefmt.render.geometry import (
     CIRCLE,
     CURVE,
@@ -104,7 +105,7 @@ def painting_to_svg(painting, width: int, height: int, *, brush=None, background
         out.write("</defs>\n")
     layers = strokes["layer"] if "layer" in strokes.dtype.names else np.zeros(len(strokes), np.int64)
     is_partition = np.isin(ps.kind, PARTITION_KINDS)
-    for layer in np.unique(layers):
+    for layer in distinct(layers):
         in_layer = layers == layer
         if (in_layer & is_partition).any():
             out.write(_partition_image(header, painting, in_layer & is_partition, width, height, brush))

@@ -131,8 +131,22 @@ def rgb_to_yuv420p(rgb: np.ndarray) -> np.ndarray:
 
     Done here rather than by FFmpeg's swscale, whose output varied from run to
     run (its fast paths depend on the buffer's alignment), so that the same
-    strokes always give the same video.
+    strokes always give the same video: by the compiled kernel
+    (strokefmt/kernels/csrc/yuv.c) when it is built, else by
+    :func:`rgb_to_yuv420p_numpy`, which it follows to within one level.
     """
+    try:
+        from strokefmt.kernels import _native, threads
+    except ImportError:
+        return rgb_to_yuv420p_numpy(rgb)
+    h, w = rgb.shape[:2]
+    out = np.empty((h * 3 // 2, w), np.uint8)
+    _native.yuv420p(np.ascontiguousarray(rgb, np.uint8), out, h, w, threads())
+    return out
+
+
+def rgb_to_yuv420p_numpy(rgb: np.ndarray) -> np.ndarray:
+    """:func:`rgb_to_yuv420p` in numpy."""
     h, w = rgb.shape[:2]
     v = rgb.astype(np.float32) / 255
     y = 0.2126 * v[..., 0] + 0.7152 * v[..., 1] + 0.0722 * v[..., 2]

@@ -47,7 +47,9 @@ void encode_band(void *arg, long band)
         float alpha = px[3];
         for (int c = 0; c < 3; c++) {
             float straight = alpha > 0 ? px[c] / fmaxf(alpha, 1e-12f) : 0.0f;
-            if (job->over_black) { /* a video frame: the colour over black, no alpha channel */
+            if (job->over_black && alpha == 1.0f) { /* opaque: the level of the straight colour */
+                out[c] = job->linear ? level(job, straight) : (uint8_t)nearbyintf(clip01(straight) * 255.0f);
+            } else if (job->over_black) { /* a video frame: the colour over black, no alpha channel */
                 float v = clip01(straight);
                 if (job->linear)
                     v = clip01(srgb(v));

@@ -121,4 +121,13 @@ typedef struct {
 void encode_band(void *job, long band);
 #define ENCODE_BAND_ROWS 32
 
+typedef struct {
+    const uint8_t *rgb;      /* (h, w, 3) sRGB, h and w even */
+    uint8_t *out;            /* (h * 3 / 2, w): the Y plane, then Cb and Cr, each (h / 2, w / 2) */
+    long h, w;
+} yuv_job;
+
+/* BT.709 limited-range Y'CbCr 4:2:0, for two rows of the image (one row of chroma) a band. */
+void yuv_band(void *job, long band);
+
 #endif

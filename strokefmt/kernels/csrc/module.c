@@ -255,6 +255,29 @@ static PyObject *py_encode(PyObject *self, PyObject *args)
     return done(&b, ok);
 }
 
+static PyObject *py_yuv420p(PyObject *self, PyObject *args)
+{
+    PyObject *rgb, *out;
+    long h, w;
+    int threads;
+    buffers b = {.held = 0};
+    yuv_job job = {0};
+    if (!PyArg_ParseTuple(args, "OOlli", &rgb, &out, &h, &w, &threads))
+        return NULL;
+    if (h < 2 || w < 2 || h % 2 || w % 2) {
+        PyErr_SetString(PyExc_ValueError, "yuv420p: the frame's sides must be even");
+        return NULL;
+    }
+    job = (yuv_job){.h = h, .w = w};
+    int ok = (job.rgb = take(&b, rgb, 1, h * w * 3, 0, "rgb")) && (job.out = take(&b, out, 1, h * w * 3 / 2, 1, "out"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        run_parallel(h / 2, threads, yuv_band, &job);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, ok);
+}
+
 static PyMethodDef methods[] = {
     {"stamps", py_stamps, METH_VARARGS, "stamps(canvas, h, w, params, n, dots, ndots, curve, ncurve, threads)"},
     {"textures", py_textures, METH_VARARGS, "textures(canvas, h, w, params, n, images, k, ih, iw, sizes, threads)"},
@@ -264,6 +287,7 @@ static PyMethodDef methods[] = {
     {"composite", py_composite, METH_VARARGS, "composite(canvas, h, w, owner, colour, n, threads)"},
     {"encode", py_encode, METH_VARARGS,
      "encode(pixels, out, h, w, channels, table, table_size, shift, ambiguous, over_black, linear, threads)"},
+    {"yuv420p", py_yuv420p, METH_VARARGS, "yuv420p(rgb, out, h, w, threads)"},
     {NULL, NULL, 0, NULL},
 };
 
