@@ -40,6 +40,42 @@ static reach partition_reach(const double *q, double depth2)
                    .ac0 = (lift < 0 ? lift : 0) - depth * b - 1e-9, .ac1 = (lift > 0 ? lift : 0) + depth * b + 1e-9};
 }
 
+/* One row's pixels [x0, x1) against stroke q: the kind chosen once, along and across stepped by ux and uy. */
+static void partition_row(const partition_job *job, const double *q, int32_t idx, long base, long x0, long x1,
+                          double dy)
+{
+    double ux = q[Q_UX], uy = q[Q_UY], dx0 = x0 + 0.5 - q[Q_OX];
+    double along0 = dx0 * ux + dy * uy, across0 = dx0 * uy - dy * ux;
+    double inv_a = 1.0 / q[Q_A], inv_b = 1.0 / q[Q_B], ratio = q[Q_B] * inv_a, curv = q[Q_CURV];
+    int kind = (int)q[Q_KIND];
+    for (long px = x0; px < x1; px++) {
+        if (job->fixed[base + px])
+            continue;
+        long i = px - x0;
+        double along = along0 + i * ux, across = across0 + i * uy, dist;
+        if (kind == K_CURVED) {
+            double bent = across - curv * along * along;
+            dist = (along * inv_a) * (along * inv_a) + (bent * inv_b) * (bent * inv_b);
+        } else {
+            double dx = dx0 + i, r2 = dx * dx + dy * dy;
+            if (kind == K_CONE) {
+                dist = r2 * inv_a * inv_a;
+            } else { /* legacy: the angle to the axis as the pseudo-angle |y| / (|x| + |y|) */
+                double aa = fabs(along), cc = fabs(across);
+                double wgt = (ratio + (1.0 - ratio) * cc / (aa + cc + 1e-12)) * inv_b;
+                dist = r2 * wgt * wgt;
+            }
+        }
+        if (dist > job->max_distance2)
+            continue;
+        double z = job->zbuf[base + px];
+        if (dist < z || (dist == z && idx < job->owner[base + px])) {
+            job->zbuf[base + px] = dist;
+            job->owner[base + px] = idx;
+        }
+    }
+}
+
 void partition_band(void *arg, long band)
 {
     const partition_job *job = arg;
@@ -56,18 +92,7 @@ void partition_band(void *arg, long band)
             double dy = py + 0.5 - q[Q_OY];
             long base = py * job->w, sx0 = x0, sx1 = x1;
             row_span(&r, q[Q_OX], q[Q_UX], q[Q_UY], dy, &sx0, &sx1);
-            for (long px = sx0; px < sx1; px++) {
-                if (job->fixed[base + px])
-                    continue;
-                double dist = distance2(q, px + 0.5 - q[Q_OX], dy);
-                if (dist > job->max_distance2)
-                    continue;
-                double z = job->zbuf[base + px];
-                if (dist < z || (dist == z && idx < job->owner[base + px])) {
-                    job->zbuf[base + px] = dist;
-                    job->owner[base + px] = idx;
-                }
-            }
+            partition_row(job, q, idx, base, sx0, sx1, dy);
         }
     }
 }
