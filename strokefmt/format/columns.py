@@ -63,7 +63,9 @@ STANDARD_COLUMNS: dict[str, ColumnSpec] = {
     "bend": ColumnSpec("f32", "1", "A_user, curvature control of curved strokes (Kasao Eq. 7-8); 1 follows the segment", 0.0),
     "shade": ColumnSpec("u8", "enum", "shading of the stroke: 0 flat, 1 rim, 2 relief, 3 fade, 4 centre line", 0, 4),
     "unit": ColumnSpec("u8", "enum", "Algorithmic Painter unit: 0 unconnected segment, 1 merged, 2 connected", 0, 2),
+    "vertex": ColumnSpec("u16", "index", "control point of a path stroke: 0 starts a stroke, k > 0 is the k-th "
+                                         "point of the stroke the record before belongs to", 0),
 }
 
 #: The minor version that defined each standard column (1.0 unless listed).
-COLUMN_SINCE = {"shade": 1, "unit": 1}
+COLUMN_SINCE = {"shade": 1, "unit": 1, "vertex": 2}

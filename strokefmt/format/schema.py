@@ -28,7 +28,7 @@ from strokefmt.format.errors import StrokeError
 #: Format version: the newest this library reads and writes.  Writers write
 #: the oldest minor version that holds what they write (see Header.write_minor).
 FORMAT_MAJOR = 1
-FORMAT_MINOR = 1
+FORMAT_MINOR = 2
 
 
 #: Brush names this version defines (the renderer's brushes).  ``texture:NAME``

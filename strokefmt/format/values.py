@@ -12,6 +12,7 @@ import re
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.paths import VERTEX, broken_vertex
 from strokefmt.format.schema import COLOUR_BOUNDS, FLOAT_TYPES, STANDARD_COLUMNS, Header
 
 #: Integral floats below this magnitude are written as integers (spec 2.1): 640.0 is written 640.
@@ -150,4 +151,15 @@ def check_values(records: np.ndarray, header: Header, offset: int = 0) -> None:
                    else f">= {low:g}" if low is not None else f"<= {high:g}")
             raise StrokeError("value", f"stroke {offset + i}: {name} is {col[i].item()!r}; it must be {rng}",
                               stroke=offset + i)
+    if VERTEX in records.dtype.names:
+        _check_vertices(records[VERTEX], offset)
+
+
+def _check_vertices(vertex: np.ndarray, offset: int) -> None:
+    """A path stroke's records follow each other: vertex k after k - 1, the stream's first a 0 (spec 1.7)."""
+    i = broken_vertex(vertex, first_of_stream=offset == 0)
+    if i is not None:
+        before = f"vertex {int(vertex[i - 1])}" if i else "the start of the stream"
+        raise StrokeError("value", f"stroke {offset + i}: vertex {int(vertex[i])} does not continue the path "
+                                   f"before it ({before}); 0 starts a stroke", stroke=offset + i)
 

@@ -6,7 +6,7 @@ import numpy as np
 
 from strokefmt.format.errors import StrokeError
 from strokefmt.render.colour import background_colour, stroke_colours
-from strokefmt.render.geometry import PARTITION_KINDS, TEXTURE, brush_kinds, to_pixels
+from strokefmt.render.geometry import PARTITION_KINDS, PATH, TEXTURE, brush_kinds, to_pixels
 
 #: Largest image rendered without --max-pixels (16 bytes a pixel while rendering).
 MAX_PIXELS = 100_000_000
@@ -135,6 +135,8 @@ def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", 
             ps.parts = ps.parts.copy()
             ps.parts[:, 1::2] -= row0
             ps.parts[:, 0::2] -= col0
+        if ps.paths is not None:
+            ps.paths = ps.paths.shifted(col0, row0)
     draw = _stamp_backend(backend)
     canvas = np.empty((height, width, 4), np.float32)
     canvas[:] = background_colour(header, background, blend=blend)
@@ -205,19 +207,22 @@ def _draw_stamps(canvas, ps, draw, textures):
     """Draw stamps in order: runs of plain shapes by the backend, per-pixel ones by numpy."""
     from strokefmt.render.stamp_numpy import draw_stamps
 
-    if draw is None:
+    if draw is None and not (ps.kind == PATH).any():
         draw_stamps(canvas, ps, textures)
         return
-    # runs of plain shapes by the backend, of unshaded textures by the compiled texture kernel (with the
-    # compiled backend), of shaded stamps by numpy
-    group = np.where(ps.shade != 0, 2, np.where(ps.kind == TEXTURE, 1, 0))
+    # runs of path strokes by the compiled path kernel (or numpy), of plain shapes by the backend, of
+    # unshaded textures by the compiled texture kernel (with the compiled backend), of shaded stamps by numpy
+    group = np.where(ps.kind == PATH, 3, np.where(ps.shade != 0, 2, np.where(ps.kind == TEXTURE, 1, 0)))
     compiled = getattr(draw, "__module__", "").endswith("stamp_compiled")
     edges = np.flatnonzero(np.diff(group)) + 1
     for run in np.split(np.arange(len(ps)), edges):
         if not len(run):
             continue
         part = ps.select(run)
-        if group[run[0]] == 0:
+        if group[run[0]] == 3:
+            from strokefmt.render.paths import draw_paths
+            draw_paths(canvas, part, compiled)
+        elif group[run[0]] == 0 and draw is not None:
             draw(canvas, part)
         elif group[run[0]] == 1 and compiled:
             from strokefmt.render.stamp_texture import draw as draw_textures
@@ -266,6 +271,8 @@ def render_bands(painting, width: int, height: int, write_rows, *, band_rows: in
     _check_options(options.get("backend", "auto"), blend)
     colours = stroke_colours(header, strokes, blend=blend)
     ps = to_pixels(strokes, width / header.width, height / header.height, colours, kinds)
+    from strokefmt.render.paths import path_strokes
+    ps, strokes, _ = path_strokes(ps, strokes)
     textures = None
     if any(k[0] == TEXTURE for k in kinds):
         from strokefmt.render.textures import Textures

@@ -19,7 +19,7 @@ from strokefmt.format.schema import Brush
 from strokefmt.format.values import DEFAULT_THINNESS, stroke_width
 from strokefmt.render.textures import INKS
 
-CIRCLE, ELLIPSE, RECT, LINE, POINTS, POLYGON, CURVE, CONE, LEGACY, CURVED, TEXTURE = range(11)
+CIRCLE, ELLIPSE, RECT, LINE, POINTS, POLYGON, CURVE, CONE, LEGACY, CURVED, TEXTURE, PATH = range(12)
 KINDS = {"circle": CIRCLE, "ellipse": ELLIPSE, "rect": RECT, "line": LINE, "points": POINTS,
          "polygon": POLYGON, "curve": CURVE, "cone": CONE, "legacy": LEGACY, "curved": CURVED}
 PARTITION_KINDS = (CONE, LEGACY, CURVED)
@@ -73,6 +73,8 @@ class PixelStrokes:
     parts: np.ndarray | None   # (n, 6) centroids of parts A, B, C in pixels, or None
     index: np.ndarray    # stroke index in the painting (seeds the points brush)
     shade: np.ndarray    # shading mode (render/shading.py)
+    reach: np.ndarray | None = None   # a path stroke's reach from its first point (render/paths.py)
+    paths: object = None              # the path strokes' polylines (render.paths.PathGeometry)
 
     def __len__(self):
         return len(self.cx)
@@ -118,6 +120,8 @@ def extent(ps: PixelStrokes) -> np.ndarray:
     """Radius around the centre that holds each stamp's footprint (pixels)."""
     r = 0.5 * np.hypot(ps.length, ps.width)
     r = np.where(ps.kind == CURVE, 0.5 * ps.length + 0.5 * ps.width + 0.25 * ps.length * np.abs(ps.bend), r)
+    if ps.reach is not None:
+        r = np.where(ps.kind == PATH, ps.reach, r)
     return r + 1.0
 
 

@@ -121,6 +121,26 @@ typedef struct {
 void encode_band(void *job, long band);
 #define ENCODE_BAND_ROWS 32
 
+/* One path stroke: a row of H_COUNT doubles (its pixel box and its run of polyline points). */
+enum { H_X0, H_X1, H_Y0, H_Y1, H_START, H_END, H_COUNT };
+/* One point of a path's polyline: a row of V_COUNT doubles (radius: half the width there; colour straight). */
+enum { V_X, V_Y, V_RADIUS, V_RED, V_GREEN, V_BLUE, V_ALPHA, V_U, V_COUNT };
+
+typedef struct {
+    float *canvas;
+    long h, w;
+    const double *heads;     /* (n, H_COUNT) */
+    long n;
+    const double *points;    /* (m, V_COUNT) */
+    long m;
+    band_bins bins;
+} path_job;
+
+/* Paths as the union of round-capped segments whose radius varies linearly along each: a pixel takes the
+ * colour of the segment that covers it most, and the path is composited once. */
+void path_band(void *job, long band);
+#define PATH_BAND_ROWS 16
+
 typedef struct {
     const uint8_t *rgb;      /* (h, w, 3) sRGB, h and w even */
     uint8_t *out;            /* (h * 3 / 2, w): the Y plane, then Cb and Cr, each (h / 2, w / 2) */

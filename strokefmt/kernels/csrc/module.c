@@ -255,6 +255,35 @@ static PyObject *py_encode(PyObject *self, PyObject *args)
     return done(&b, ok);
 }
 
+static PyObject *py_paths(PyObject *self, PyObject *args)
+{
+    PyObject *canvas, *heads, *points;
+    long h, w, n, m;
+    int threads, nomemory = 0;
+    buffers b = {.held = 0};
+    path_job job = {0};
+    if (!PyArg_ParseTuple(args, "OllOlOli", &canvas, &h, &w, &heads, &n, &points, &m, &threads))
+        return NULL;
+    if (!positive_sizes(h, w, n) || !positive_sizes(m, 0, 0))
+        return NULL;
+    job = (path_job){.h = h, .w = w, .n = n, .m = m};
+    int ok = (job.canvas = take(&b, canvas, 4, h * w * 4, 1, "canvas"))
+          && (job.heads = take(&b, heads, 8, n * H_COUNT, 0, "heads"))
+          && (job.points = take(&b, points, 8, m * V_COUNT, 0, "points"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        long nbands = (h + PATH_BAND_ROWS - 1) / PATH_BAND_ROWS;
+        if (make_bins(job.heads, H_COUNT, n, H_Y0, H_Y1, PATH_BAND_ROWS, nbands, &job.bins)) {
+            run_parallel(nbands, threads, path_band, &job);
+            free_bins(&job.bins);
+        } else {
+            nomemory = 1;
+        }
+        Py_END_ALLOW_THREADS
+    }
+    return done_binned(&b, ok, nomemory);
+}
+
 static PyObject *py_yuv420p(PyObject *self, PyObject *args)
 {
     PyObject *rgb, *out;
@@ -287,6 +316,7 @@ static PyMethodDef methods[] = {
     {"composite", py_composite, METH_VARARGS, "composite(canvas, h, w, owner, colour, n, threads)"},
     {"encode", py_encode, METH_VARARGS,
      "encode(pixels, out, h, w, channels, table, table_size, shift, ambiguous, over_black, linear, threads)"},
+    {"paths", py_paths, METH_VARARGS, "paths(canvas, h, w, heads, n, points, m, threads)"},
     {"yuv420p", py_yuv420p, METH_VARARGS, "yuv420p(rgb, out, h, w, threads)"},
     {NULL, NULL, 0, NULL},
 };
