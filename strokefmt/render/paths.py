@@ -28,14 +28,16 @@ X, Y, RADIUS, RED, GREEN, BLUE, ALPHA, U, COLUMNS = range(9)
 @dataclass
 class PathGeometry:
     """The polylines of a painting's path strokes: ``points`` (m, COLUMNS), path i in
-    ``points[starts[i]:starts[i + 1]]``; ``shift`` is subtracted from x and y (a band's or tile's origin)."""
+    ``points[starts[i]:starts[i + 1]]``, within the pixel box ``boxes[i]`` (x0, x1, y0, y1, its width
+    included); ``shift`` is subtracted from x and y (a band's or tile's origin)."""
 
     points: np.ndarray
     starts: np.ndarray
+    boxes: np.ndarray
     shift: tuple = (0.0, 0.0)
 
     def shifted(self, dx: float, dy: float) -> "PathGeometry":
-        return PathGeometry(self.points, self.starts, (self.shift[0] + dx, self.shift[1] + dy))
+        return PathGeometry(self.points, self.starts, self.boxes, (self.shift[0] + dx, self.shift[1] + dy))
 
     def local_points(self) -> np.ndarray:
         if self.shift == (0.0, 0.0):
@@ -46,22 +48,36 @@ class PathGeometry:
         return out
 
 
-def catmull_rom(control: np.ndarray) -> np.ndarray:
-    """Sample the Catmull-Rom spline through ``control`` (k, c) points (k >= 2): rows of c values, the first
-    and last control points included, about every SAMPLE_PIXELS along each span.  Columns 0-2 (x, y, radius)
-    follow the spline; the others (colour, alpha) are interpolated linearly from point to point."""
-    padded = np.concatenate([control[:1], control, control[-1:]])
-    p0, p1, p2, p3 = padded[:-3], padded[1:-2], padded[2:-1], padded[3:]
-    chord = np.hypot(*(p2[:, :2] - p1[:, :2]).T)
-    count = np.clip(np.ceil(chord / SAMPLE_PIXELS), 1, MAX_SAMPLES).astype(np.int64)
-    span = np.repeat(np.arange(len(p1)), count)
-    t = (np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)) / np.repeat(count, count)
-    t = t[:, None]
-    a, b, c, d = p0[span], p1[span], p2[span], p3[span]
-    out = 0.5 * (2 * b + (c - a) * t + (2 * a - 5 * b + 4 * c - d) * t ** 2 + (3 * b - a - 3 * c + d) * t ** 3)
-    # colour and alpha (the columns after x, y and the radius) go straight from point to point: no overshoot
-    out[:, 3:] = b[:, 3:] + (c[:, 3:] - b[:, 3:]) * t
-    return np.concatenate([out, control[-1:]])
+def catmull_rom(control: np.ndarray, first: np.ndarray, count: np.ndarray):
+    """Sample the Catmull-Rom splines through runs of control points: run k is ``control[first[k]:first[k] +
+    count[k]]`` (count >= 2), its end points doubled.  Gives the samples (rows of ``control``'s columns, each
+    run's first and last control points included, about every SAMPLE_PIXELS along each span) and where each
+    run's samples start.  Columns 0-2 (x, y, radius) follow the spline; the others (colour, alpha) go
+    linearly from point to point, so they never overshoot."""
+    spans = count - 1
+    run = np.repeat(np.arange(len(first)), spans)
+    j = np.arange(spans.sum()) - np.repeat(np.cumsum(spans) - spans, spans)
+    b = first[run] + j
+    c = b + 1
+    a = np.maximum(b - 1, first[run])
+    d = np.minimum(c + 1, first[run] + count[run] - 1)
+    chord = np.hypot(*(control[c, :2] - control[b, :2]).T)
+    pieces = np.clip(np.ceil(chord / SAMPLE_PIXELS), 1, MAX_SAMPLES).astype(np.int64)
+    span = np.repeat(np.arange(len(b)), pieces)
+    t = ((np.arange(pieces.sum()) - np.repeat(np.cumsum(pieces) - pieces, pieces)) / pieces[span])[:, None]
+    p0, p1, p2, p3 = control[a[span]], control[b[span]], control[c[span]], control[d[span]]
+    out = 0.5 * (2 * p1 + (p2 - p0) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t ** 2
+                 + (3 * p1 - p0 - 3 * p2 + p3) * t ** 3)
+    out[:, 3:] = p1[:, 3:] + (p2[:, 3:] - p1[:, 3:]) * t
+    # each run's samples, then its last control point
+    per_run = np.bincount(run, weights=pieces, minlength=len(first)).astype(np.int64) + 1
+    starts = np.concatenate([[0], np.cumsum(per_run)])
+    samples = np.empty((starts[-1], control.shape[1]))
+    is_last = np.zeros(starts[-1], bool)
+    is_last[starts[1:] - 1] = True
+    samples[is_last] = control[first + count - 1]
+    samples[~is_last] = out
+    return samples, starts
 
 
 def path_strokes(ps, strokes):
@@ -72,23 +88,38 @@ def path_strokes(ps, strokes):
     if VERTEX not in strokes.dtype.names or not (strokes[VERTEX] > 0).any():
         return ps, strokes, None
     starts, lengths = runs(strokes)
-    values = np.column_stack([ps.cx, ps.cy, ps.length / 2, ps.colour[:, 0], ps.colour[:, 1], ps.colour[:, 2],
-                              ps.colour[:, 3]])
+    control = np.column_stack([ps.cx, ps.cy, ps.length / 2, ps.colour[:, 0], ps.colour[:, 1], ps.colour[:, 2],
+                               ps.colour[:, 3]])
     multi = lengths > 1
-    lines, reach = [], np.zeros(len(starts))
-    for k in np.flatnonzero(multi):
-        line = catmull_rom(values[starts[k]:starts[k] + lengths[k]])
-        line[:, RADIUS] = np.maximum(line[:, RADIUS], 0)
-        arc = np.concatenate([[0], np.cumsum(np.hypot(*np.diff(line[:, :2], axis=0).T))])
-        lines.append(np.column_stack([line, arc / max(arc[-1], 1e-9)]))
-        reach[k] = np.max(np.hypot(line[:, X] - ps.cx[starts[k]], line[:, Y] - ps.cy[starts[k]]) + line[:, RADIUS])
+    samples, offsets = catmull_rom(control, starts[multi], lengths[multi])
+    samples[:, RADIUS] = np.maximum(samples[:, RADIUS], 0)
+    step = np.hypot(*np.diff(samples[:, :2], axis=0).T)
+    step[offsets[1:-1] - 1] = 0  # no step from one path to the next
+    arc = np.concatenate([[0], np.cumsum(step)])
+    arc -= np.repeat(arc[offsets[:-1]], np.diff(offsets))
+    total = np.repeat(arc[offsets[1:] - 1], np.diff(offsets))
+    points = np.column_stack([samples, arc / np.maximum(total, 1e-9)])
+    boxes = _boxes(points, offsets)
     heads = ps.select(starts)
     heads.kind = np.where(multi, PATH, heads.kind)
     heads.param = np.where(multi, np.cumsum(multi) - 1, heads.param)
-    heads.reach = np.where(multi, reach, 0.0)
-    offsets = np.concatenate([[0], np.cumsum([len(line) for line in lines])]).astype(np.int64)
-    heads.paths = PathGeometry(np.concatenate(lines) if lines else np.zeros((0, COLUMNS)), offsets)
+    reach = np.zeros(len(starts))
+    head_x, head_y = ps.cx[starts[multi]], ps.cy[starts[multi]]
+    reach[multi] = np.maximum(np.maximum(np.abs(boxes[:, 0] - head_x), np.abs(boxes[:, 1] - head_x)),
+                              np.maximum(np.abs(boxes[:, 2] - head_y), np.abs(boxes[:, 3] - head_y))) * np.sqrt(2)
+    heads.reach = reach
+    heads.paths = PathGeometry(points, offsets, boxes)
     return heads, strokes[starts], heads.paths
+
+
+def _boxes(points: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+    """Each path's box (x0, x1, y0, y1) in pixels, its radius and a pixel of anti-aliasing included."""
+    if len(offsets) < 2:
+        return np.zeros((0, 4))
+    first = offsets[:-1]
+    r = np.maximum.reduceat(points[:, RADIUS], first) + 1
+    return np.column_stack([np.minimum.reduceat(points[:, X], first) - r, np.maximum.reduceat(points[:, X], first) + r,
+                            np.minimum.reduceat(points[:, Y], first) - r, np.maximum.reduceat(points[:, Y], first) + r])
 
 
 def draw_paths(canvas: np.ndarray, ps, compiled: bool) -> None:
@@ -96,18 +127,13 @@ def draw_paths(canvas: np.ndarray, ps, compiled: bool) -> None:
     geometry = ps.paths
     points = geometry.local_points()
     index = ps.param.astype(np.int64)
-    first, last = geometry.starts[index], geometry.starts[index + 1]
     h, w = canvas.shape[:2]
-    heads = np.zeros((len(ps), 6))
-    if len(points):
-        r = np.maximum.reduceat(points[:, RADIUS], first) + 1
-        heads[:, 0] = np.floor(np.minimum.reduceat(points[:, X], first) - r)
-        heads[:, 1] = np.ceil(np.maximum.reduceat(points[:, X], first) + r)
-        heads[:, 2] = np.floor(np.minimum.reduceat(points[:, Y], first) - r)
-        heads[:, 3] = np.ceil(np.maximum.reduceat(points[:, Y], first) + r)
-    heads[:, 0:2] = np.clip(heads[:, 0:2], 0, w)
-    heads[:, 2:4] = np.clip(heads[:, 2:4], 0, h)
-    heads[:, 4], heads[:, 5] = first, last
+    box = geometry.boxes[index] - np.array([geometry.shift[0], geometry.shift[0], geometry.shift[1],
+                                            geometry.shift[1]])
+    heads = np.column_stack([np.clip(np.floor(box[:, :2]), 0, w), np.clip(np.floor(box[:, 2:]), 0, h),
+                             geometry.starts[index], geometry.starts[index + 1]]).astype(np.float64)
+    heads[:, 1] = np.clip(np.ceil(box[:, 1]), 0, w)
+    heads[:, 3] = np.clip(np.ceil(box[:, 3]), 0, h)
     if compiled:
         from strokefmt.kernels import _native, threads
         _native.paths(canvas, h, w, heads, len(heads), np.ascontiguousarray(points), len(points), threads())
