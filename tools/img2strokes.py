@@ -16,6 +16,7 @@ from ._common import (
     tool,
     write_painting,
 )
+from ._hertzmann import hertzmann_options, style_from
 
 NAME = "img2strokes"
 
@@ -28,17 +29,21 @@ img2strokes photo.jpg --push 15,0.8 --saturate 1.4 --image-noise 0.04 --palette 
 img2strokes photo.jpg --direction constant --angle 45 --shape rect   # Haeberli's diagonal strokes
 img2strokes photo.jpg --direction normal --direction-image normals.png  # ray-painting
 img2strokes photo.jpg --method kasao | strokes-render -o segments.png --brush curved
+img2strokes photo.jpg --method hertzmann --style expressionist | strokes-render -o p.png --width 4000
+img2strokes photo.jpg --method hertzmann --radii 16,8,4,2 --curvature-filter 0.5 -o curved.strokes
 strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method guo --example starry_night.jpg \
   --library starry/ --ground-out ground.png | strokes-render -o p.png --brushes starry/ --ground ground.png --fuse photo.jpg
 """)
 @click.argument("image", metavar="[IMAGE]", required=False)
-@click.option("--method", type=click.Choice(["haeberli", "kasao", "guo", "sample", "algorithmic", "example"]),
+@click.option("--method", type=click.Choice(["haeberli", "kasao", "guo", "hertzmann", "sample", "algorithmic",
+                                            "example"]),
               default="haeberli",
               show_default=True,
               help="haeberli: the sampling painter (Haeberli 1990); kasao: the Algorithmic Painter (Kasao and "
                    "Miyata 2006: segments with their Table 1 fields, classes, merged and connected units); guo: "
-                   "example-based painting (Guo et al. 2006: brushes from a library, a direction field, layers). "
-                   "The names sample, algorithmic and example still work.")
+                   "example-based painting (Guo et al. 2006: brushes from a library, a direction field, layers); "
+                   "hertzmann: long curved strokes of several sizes (Hertzmann 1998, path strokes of format "
+                   "1.2). The names sample, algorithmic and example still work.")
 @click.option("--example", "example_path", default=None, metavar="PAINTING",
               help="guo: the example painting: its brush directions are synthesized over the photo's "
                    "regions and its flattest patches make the ground.")
@@ -96,6 +101,7 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method gu
 @spice_options
 @click.option("--background", callback=colour_callback, default=None, metavar="COLOUR",
               help="Wash colour of the canvas (CSS name, #rrggbb[aa], or 0..1 numbers) [default: from the image].")
+@hertzmann_options
 @seed_option
 @click.option("--max-pixels", type=click.IntRange(min=1), default=200_000_000, show_default=True,
               help="Refuse larger images.")
@@ -104,8 +110,9 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method gu
 def main(image, method, example_path, library, curves_path, labels_path, ground_out, layers, layer_specs, segments,
          compactness, ta, adaptive, units, min_fill, spacing, count, jitter, size, size_by_detail, detail, focus_path,
          direction, angle,
-         direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, background, seed,
-         max_pixels, output, as_text):
+         direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, background, style,
+         threshold, radii, curvature_filter, blur_factor, opacity, grid_factor, min_length, max_length, jitter_hsv,
+         jitter_rgb, seed, max_pixels, output, as_text):
     """Paint IMAGE (any format OpenImageIO reads; default: scikit-image's
     astronaut) into strokes, by point sampling at jittered grid locations.
 
@@ -129,6 +136,8 @@ def main(image, method, example_path, library, curves_path, labels_path, ground_
         kasao_shape=None if shape == "rect" else shape,  # rect is the sampler's default; segments have their own
         guo=ExampleOptions(layers=layers, spacing=spacing, seed=seed,
                            layer_settings=tuple(Layer.parse(t) for t in layer_specs)),
+        hertzmann=(style_from(style, threshold, radii, curvature_filter, blur_factor, opacity, grid_factor,
+                              min_length, max_length, jitter_hsv, jitter_rgb), seed),
         images=Images(focus=focus_path, direction=direction_image, example=example_path, library=library,
                       curves=curves_path, labels=labels_path, ground_out=ground_out))
     painting = paint_photo(job, image)

@@ -44,6 +44,7 @@ def main(input, as_json, validate):
         "colorspace": h.colorspace,
         "background": list(h.background),
         "count": stats.count,
+        "records": stats.records,
         "columns": dict(h.columns),
         "brushes": [b.to_json() for b in h.brushes],
         "brush_counts": stats.brush_counts(),
@@ -84,6 +85,7 @@ def _human(info) -> str:
     used = {k: v for k, v in info["brush_counts"].items() if v}
     lines = [
         f"{info['file']}: strokefmt {info['version']} {info['encoding']}, {info['count']} strokes"
+        + (f" ({info['records']} records: path strokes)" if info["records"] != info["count"] else "")
         + (f" in {info['members']} members" if info["members"] > 1 else ""),
         f"canvas      {_fmt(c['width'])} x {_fmt(c['height'])} {c['units']}",
         f"colorspace  {info['colorspace']}",

@@ -12,20 +12,21 @@ from dataclasses import dataclass, field
 from strokefmt.format.errors import StrokeError
 
 #: The methods, by their papers' first authors, and the names they had before.
-METHODS = ("haeberli", "kasao", "guo")
+METHODS = ("haeberli", "kasao", "guo", "hertzmann")
 ALIASES = {"sample": "haeberli", "algorithmic": "kasao", "example": "guo"}
 #: What the painting's meta says when no photo was given.
 BUILTIN_SOURCE = "skimage.data.astronaut"
 
 
 def method_name(name: str) -> str:
-    """The method's name (``haeberli``, ``kasao``, ``guo``) from it or its former name.
+    """The method's name (``haeberli``, ``kasao``, ``guo``, ``hertzmann``) from it or its former name.
 
     References
     ----------
     Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990; Kasao and Miyata,
     "Algorithmic Painter", The Visual Computer 22(1), 2006; Guo et al., "Example based painting generation",
-    J. Zhejiang Univ. SCIENCE A 7(7), 2006.
+    J. Zhejiang Univ. SCIENCE A 7(7), 2006; Hertzmann, "Painterly Rendering with Curved Brush Strokes of
+    Multiple Sizes", SIGGRAPH 1998.
     """
     canonical = ALIASES.get(name, name)
     if canonical not in METHODS:
@@ -64,7 +65,7 @@ class Images:
 @dataclass
 class PhotoJob:
     """A method and its options: ``haeberli`` a SampleOptions, ``kasao`` an AlgorithmicOptions (and the brush
-    its strokes get, None for its own), ``guo`` an ExampleOptions.
+    its strokes get, None for its own), ``guo`` an ExampleOptions, ``hertzmann`` a (Style, seed) pair.
 
     References
     ----------
@@ -78,6 +79,7 @@ class PhotoJob:
     kasao: object = None
     kasao_shape: str | None = None
     guo: object = None
+    hertzmann: object = None
     images: Images = field(default_factory=Images)
     max_pixels: int = 200_000_000
 
@@ -97,6 +99,11 @@ def paint_photo(job: PhotoJob, photo: str | None):
     method = method_name(job.method)
     if method == "guo":
         painting = _paint_guo(job, pixels)
+    elif method == "hertzmann":
+        from strokefmt.methods.hertzmann.painter import paint
+        from strokefmt.methods.hertzmann.styles import STYLES
+        style, seed = job.hertzmann or (STYLES["impressionist"], 0)
+        painting = paint(pixels[..., :3], style, seed=seed)
     elif method == "kasao":
         painting = _paint_kasao(job, pixels)
     else:

@@ -11,6 +11,17 @@ from strokefmt.format.schema import FLOAT_TYPES, STANDARD_COLUMNS, colour_range
 from strokefmt.ops.combine import Converter, merge_headers
 
 
+def _check_paths(a, b) -> None:
+    """Path strokes (spec 1.7) interpolate point by point: both paintings must have the same points a path."""
+    from strokefmt.format.paths import VERTEX
+
+    va = a.strokes[VERTEX] if VERTEX in a.strokes.dtype.names else np.zeros(len(a.strokes), np.int64)
+    vb = b.strokes[VERTEX] if VERTEX in b.strokes.dtype.names else np.zeros(len(b.strokes), np.int64)
+    if len(va) == len(vb) and not np.array_equal(va, vb):
+        raise StrokeError("mismatch", "the paintings' path strokes have different numbers of points; "
+                                      "strokes-lerp interpolates paths point by point and does not resample them yet")
+
+
 def lerp(a, b, t: float):
     """The painting ``(1 - t) A + t B``; ``t`` outside [0, 1] extrapolates.
 
@@ -37,6 +48,7 @@ def lerp(a, b, t: float):
     """
     from strokefmt.format.painting import Painting
 
+    _check_paths(a, b)
     if not np.isfinite(t):
         raise StrokeError("usage", f"t must be finite, not {t}")
     if len(a) != len(b):

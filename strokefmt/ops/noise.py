@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.paths import WholeStrokes, has_paths
 from strokefmt.format.schema import colour_range
 
 DISTRIBUTIONS = ("gaussian", "uniform")
@@ -63,27 +64,46 @@ class Noiser:
         self.rngs = {name: np.random.default_rng(s) for name, s in
                      zip(("x", "y", "r", "g", "b", "alpha", "size", "direction"), seqs)}
         self.ranges = colour_range(header.colorspace)
+        self.paths = has_paths(header.names)
+        self.whole = {key: WholeStrokes() for key in (*self.rngs, "hx", "hy")}
 
-    def _draw(self, key, n, amount):
-        rng = self.rngs[key]
-        if self.distribution == "gaussian":
-            return rng.normal(0.0, amount, n)
-        return rng.uniform(-amount, amount, n)
+    def _draw(self, key, records, amount):
+        rng, n = self.rngs[key], len(records)
+        values = rng.normal(0.0, amount, n) if self.distribution == "gaussian" else rng.uniform(-amount, amount, n)
+        # a path stroke (spec 1.7) takes its first record's draw at every point: it moves as a whole
+        return self.whole[key].spread(records, values) if self.paths else values
 
     def __call__(self, records: np.ndarray, *, in_place: bool = False) -> np.ndarray:
-        """Noisy strokes; with ``in_place`` the given array is changed and returned."""
-        a, n = self.amounts, len(records)
+        """Noisy strokes; with ``in_place`` the given array is changed and returned.
+
+        A path stroke moves, turns, changes size and colour as a whole: every
+        point gets its first record's offsets, and its direction noise turns
+        the path about its first point.
+        """
+        a = self.amounts
         out = records if in_place else records.copy()
+        if a.direction:
+            turn = self._draw("direction", records, a.direction)
+            if self.paths:
+                self._turn_paths(out, records, turn)
+            out["direction"] = records["direction"] + turn
         if a.position:
-            out["x"] = records["x"] + self._draw("x", n, a.position)
-            out["y"] = records["y"] + self._draw("y", n, a.position)
+            out["x"] = out["x"] + self._draw("x", records, a.position)
+            out["y"] = out["y"] + self._draw("y", records, a.position)
         if a.color:
             for key, (lo, hi) in zip("rgb", self.ranges):
-                out[key] = np.clip(records[key] + self._draw(key, n, a.color), lo, hi)
+                out[key] = np.clip(records[key] + self._draw(key, records, a.color), lo, hi)
         if a.alpha:
-            out["a"] = np.clip(records["a"] + self._draw("alpha", n, a.alpha), 0.0, 1.0)
+            out["a"] = np.clip(records["a"] + self._draw("alpha", records, a.alpha), 0.0, 1.0)
         if a.size:
-            out["size"] = records["size"] * np.maximum(0.0, 1.0 + self._draw("size", n, a.size))
-        if a.direction:
-            out["direction"] = records["direction"] + self._draw("direction", n, a.direction)
+            out["size"] = records["size"] * np.maximum(0.0, 1.0 + self._draw("size", records, a.size))
         return out
+
+    def _turn_paths(self, out, records, turn) -> None:
+        """Turn each path's points about its first point by ``turn`` degrees (counter-clockwise as displayed)."""
+        hx = self.whole["hx"].spread(records, records["x"].astype(np.float64))
+        hy = self.whole["hy"].spread(records, records["y"].astype(np.float64))
+        t = np.radians(turn)
+        dx, dy = records["x"] - hx, records["y"] - hy
+        out["x"] = hx + dx * np.cos(t) + dy * np.sin(t)
+        out["y"] = hy - dx * np.sin(t) + dy * np.cos(t)

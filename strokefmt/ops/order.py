@@ -73,10 +73,15 @@ def sort_strokes(painting, keys, *, reverse: bool = False):
     Painting
     """
     from strokefmt.format.painting import Painting
+    from strokefmt.format.paths import runs
 
+    starts, lengths = runs(painting.strokes)
+    whole = len(starts) == len(painting.strokes)
+    # a path stroke (spec 1.7) sorts by its first record and moves whole
+    firsts = painting if whole else Painting(painting.header, take(painting.strokes, starts))
     arrays = []
     for key in reversed(list(keys)):
-        k = sort_key(painting, key)
+        k = sort_key(firsts, key)
         arrays.extend(k if isinstance(k, tuple) else (k,))
     if len(painting.strokes) == 0:
         return painting
@@ -86,7 +91,14 @@ def sort_strokes(painting, keys, *, reverse: bool = False):
         if reverse:
             arrays = [-np.asarray(a, np.float64) for a in arrays]
         order = np.lexsort(arrays)
+    if not whole:
+        order = np.repeat(starts[order], lengths[order]) + _within(lengths[order])
     return Painting(painting.header, take(painting.strokes, order))
+
+
+def _within(lengths: np.ndarray) -> np.ndarray:
+    """0, 1, .. k - 1 for each run of length k, laid end to end."""
+    return np.arange(lengths.sum()) - np.repeat(np.cumsum(lengths) - lengths, lengths)
 
 
 def _sortable_u32(key: np.ndarray) -> np.ndarray | None:

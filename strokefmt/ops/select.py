@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.paths import WholeStrokes
 from strokefmt.format.schema import FLOAT_TYPES, TYPES, default_type
 from strokefmt.format.values import check_values
 from strokefmt.ops.expr import Expression, broadcast, parse_assignment
@@ -32,13 +33,15 @@ class Selector:
         self.expression.check(header)
         self.rngs = Generators(seed)
         self.offset = 0
+        self.whole = WholeStrokes()
 
     def mask(self, records: np.ndarray) -> np.ndarray:
-        """Where the expression holds, for the next chunk of the stream."""
+        """Where the expression holds, for the next chunk of the stream; a path stroke (spec 1.7) is kept or
+        dropped whole, as its first record decides."""
         env = Environment(self.header, records, self.offset, self.rngs)
         self.offset += len(records)
         value = broadcast(self.expression.evaluate(env), len(records))
-        return value if value.dtype == bool else value != 0
+        return self.whole.spread(records, value if value.dtype == bool else value != 0)
 
     def __call__(self, records: np.ndarray) -> np.ndarray:
         return compress(records, self.mask(records))

@@ -4,13 +4,17 @@ from __future__ import annotations
 
 import numpy as np
 
+from strokefmt.format.paths import heads
+
 
 class ColumnStats:
-    """Running count, minimum, maximum and mean of every column."""
+    """Running count of strokes and records (a path stroke has a record a control point, spec 1.7), and the
+    minimum, maximum and mean of every column over the records."""
 
     def __init__(self, header):
         self.header = header
         self.count = 0
+        self.records = 0
         self.min = {n: None for n in header.names}
         self.max = {n: None for n in header.names}
         self.sum = {n: 0.0 for n in header.names}
@@ -19,20 +23,23 @@ class ColumnStats:
     def add(self, records: np.ndarray) -> None:
         if not len(records):
             return
-        self.count += len(records)
+        first = heads(records)
+        self.count += int(np.count_nonzero(first))
+        self.records += len(records)
         for name in self.header.names:
             col = records[name]
             lo, hi = col.min().item(), col.max().item()
             self.min[name] = lo if self.min[name] is None else min(self.min[name], lo)
             self.max[name] = hi if self.max[name] is None else max(self.max[name], hi)
             self.sum[name] += float(col.sum(dtype=np.float64))
-        self.shapes += np.bincount(records["shape"].astype(np.int64), minlength=len(self.shapes))[:len(self.shapes)]
+        shapes = records["shape"][first].astype(np.int64)  # a stroke's brush is its first record's
+        self.shapes += np.bincount(shapes, minlength=len(self.shapes))[:len(self.shapes)]
 
     def summary(self) -> dict:
         """``{column: {"min", "max", "mean"}}`` (``None`` for an empty stream)."""
         out = {}
         for name in self.header.names:
-            mean = self.sum[name] / self.count if self.count else None
+            mean = self.sum[name] / self.records if self.records else None
             out[name] = {"min": self.min[name], "max": self.max[name], "mean": mean}
         return out
 

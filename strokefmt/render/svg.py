@@ -27,6 +27,7 @@ from strokefmt.render.geometry import (
     ELLIPSE,
     LINE,
     PARTITION_KINDS,
+    PATH,
     POINTS,
     POLYGON,
     RECT,
@@ -35,6 +36,7 @@ from strokefmt.render.geometry import (
     points_offsets,
     to_pixels,
 )
+from strokefmt.render.paths import path_strokes
 
 #: Characters XML 1.0 does not allow anywhere (section 2.2), which a history line may hold.
 _NOT_XML = re.compile("[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
@@ -76,6 +78,7 @@ def painting_to_svg(painting, width: int, height: int, *, brush=None, background
     colours = stroke_colours(header, strokes, blend="srgb")
     # geometry in canvas units: one "pixel" per unit, the viewBox scales it
     ps = to_pixels(strokes, 1.0, 1.0, colours, kinds)
+    ps, strokes, _ = path_strokes(ps, strokes)
     out = io.StringIO()
     W, H = header.width, header.height
     out.write('<?xml version="1.0" encoding="UTF-8"?>\n')
@@ -149,10 +152,34 @@ def _element(ps, i: int) -> str:
              f"{_num(x + a * ux)},{_num(y + a * uy)}")
         return (f'<path d="{d}" fill="none" stroke="{_colour(c)}" stroke-opacity="{_num(c[3])}" '
                 f'stroke-width="{_num(2 * b)}" stroke-linecap="round"/>\n')
+    if k == PATH:
+        return _path_element(ps, i, fill)
     if k == TEXTURE:
         return (f'<rect x="{_num(-a)}" y="{_num(-b)}" width="{_num(2 * a)}" height="{_num(2 * b)}" {turn} '
                 f'{fill} mask="url(#brush{int(ps.param[i])})"/>\n')
     raise ValueError(k)
+
+
+def _path_element(ps, i: int, fill: str) -> str:
+    """A path stroke (spec 1.7) as one filled <path>: its outline at the varying width, with round caps.
+
+    SVG strokes have one width, so the outline is drawn instead: the
+    polyline's points offset by the radius either side, joined by arcs at the
+    ends.  The colour is the stroke's first point's (SVG paths have one fill).
+    """
+    from strokefmt.render.paths import RADIUS, X, Y
+    geometry = ps.paths
+    pts = geometry.points[geometry.starts[int(ps.param[i])]:geometry.starts[int(ps.param[i]) + 1]]
+    xy, r = pts[:, [X, Y]], pts[:, RADIUS]
+    tangent = np.gradient(xy, axis=0)
+    tangent /= np.maximum(np.hypot(tangent[:, 0], tangent[:, 1]), 1e-12)[:, None]
+    normal = np.column_stack([-tangent[:, 1], tangent[:, 0]])
+    left, right = xy + normal * r[:, None], xy - normal * r[:, None]
+    line = " L".join(f"{_num(x)},{_num(y)}" for x, y in left)
+    back = " L".join(f"{_num(x)},{_num(y)}" for x, y in right[::-1])
+    d = (f"M{line} A{_num(r[-1])},{_num(r[-1])} 0 0 1 {_num(right[-1, 0])},{_num(right[-1, 1])} "
+         f"L{back} A{_num(r[0])},{_num(r[0])} 0 0 1 {_num(left[0, 0])},{_num(left[0, 1])} Z")
+    return f'<path d="{d}" {fill} fill-rule="nonzero"/>\n'
 
 
 def _partition_image(header, painting, mask, width, height, brush) -> str:

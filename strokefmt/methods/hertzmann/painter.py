@@ -26,19 +26,29 @@ from scipy import ndimage
 from strokefmt.format.colorspace import LUMA_WEIGHTS
 from strokefmt.format.painting import Painting
 from strokefmt.format.schema import Header, default_columns
-from strokefmt.methods.hertzmann.styles import Style
 from strokefmt.methods.hertzmann.strokes import jittered_colours, layer_records
+from strokefmt.methods.hertzmann.styles import Style
 
 
 def reference(photo: np.ndarray, radius: float, style: Style) -> np.ndarray:
-    """The photo (h, w, 3, 0..255) blurred by a Gaussian of f_sigma R (section 2.1)."""
+    """The photo (h, w, 3, 0..255) blurred by a Gaussian of f_sigma R.
+
+    References
+    ----------
+    Hertzmann, "Painterly Rendering with Curved Brush Strokes of Multiple Sizes", SIGGRAPH 1998, section 2.1 (``referenceImage``).
+    """
     sigma = style.blur * radius
     return ndimage.gaussian_filter(photo, (sigma, sigma, 0)) if sigma > 0 else photo.copy()
 
 
 def stroke_starts(difference: np.ndarray, radius: float, style: Style):
     """Where the layer's strokes start: per grid cell of f_g R pixels whose mean difference exceeds T, the
-    cell's pixel of largest difference (x, y), in cell order (section 2.1, ``paintLayer``)."""
+    cell's pixel of largest difference (x, y), in cell order.
+
+    References
+    ----------
+    Hertzmann, "Painterly Rendering with Curved Brush Strokes of Multiple Sizes", SIGGRAPH 1998, section 2.1 (``paintLayer``).
+    """
     h, w = difference.shape
     g = max(1, int(round(style.grid * radius)))
     ny, nx = -(-h // g), -(-w // g)
@@ -55,7 +65,13 @@ def stroke_starts(difference: np.ndarray, radius: float, style: Style):
 
 def grow(ref: np.ndarray, canvas: np.ndarray, x0, y0, radius: float, style: Style):
     """Every stroke of a layer at once: the control points (n, max_length + 1, 2) and how many each has
-    (section 2.2, ``makeSplineStroke``; the gradient is normalized before the curvature filter)."""
+    (section 2.2, ``makeSplineStroke``; the gradient is normalized before the curvature filter, and a stroke
+    also ends where its next point would leave the canvas).
+
+    References
+    ----------
+    Hertzmann, "Painterly Rendering with Curved Brush Strokes of Multiple Sizes", SIGGRAPH 1998, section 2.2 (``makeSplineStroke``).
+    """
     h, w = ref.shape[:2]
     luminance = ref @ np.asarray(LUMA_WEIGHTS)
     gx, gy = ndimage.sobel(luminance, axis=1), ndimage.sobel(luminance, axis=0)
@@ -82,7 +98,9 @@ def grow(ref: np.ndarray, canvas: np.ndarray, x0, y0, radius: float, style: Styl
         d = np.where(((d * last).sum(axis=1) < 0)[:, None], -d, d)
         d = style.curvature * d + (1 - style.curvature) * last
         d /= np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-12)[:, None]
-        pos = np.where(alive[:, None], pos + radius * d, pos)
+        step = pos + radius * d
+        alive &= (step[:, 0] >= 0) & (step[:, 0] < w) & (step[:, 1] >= 0) & (step[:, 1] < h)  # off the canvas
+        pos = np.where(alive[:, None], step, pos)
         last = np.where(alive[:, None], d, last)
         points[alive, i] = pos[alive]
         count += alive

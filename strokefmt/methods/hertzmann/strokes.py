@@ -16,7 +16,12 @@ from strokefmt.methods.hertzmann.styles import Style
 
 def jittered_colours(colour: np.ndarray, style: Style, rng) -> np.ndarray:
     """Stroke colours (n, 3, sRGB 0..1) with the style's random jitter: uniform within +-j/2 in hue (turns),
-    saturation and value, then in red, green and blue; clipped to 0..1."""
+    saturation and value, then in red, green and blue; clipped to 0..1.
+
+    References
+    ----------
+    Hertzmann, "Painterly Rendering with Curved Brush Strokes of Multiple Sizes", SIGGRAPH 1998, section 3.3 (jitter).
+    """
     n = len(colour)
     out = np.clip(colour, 0, 1)
     hsv_jitter = np.array([style.jitter_hue, style.jitter_saturation, style.jitter_value])
@@ -32,7 +37,12 @@ def jittered_colours(colour: np.ndarray, style: Style, rng) -> np.ndarray:
 
 def layer_records(header, points, count, colour, radius: float, opacity: float, layer: int) -> np.ndarray:
     """The records of one layer's strokes: stroke k's control points ``points[k, :count[k]]``, each a record
-    (vertex 0, 1, ...) of the stroke's colour, the brush's diameter, and the direction of the path there."""
+    (vertex 0, 1, ...) of the stroke's colour, the brush's diameter, and the direction of the path there.
+
+    References
+    ----------
+    Hertzmann, "Painterly Rendering with Curved Brush Strokes of Multiple Sizes", SIGGRAPH 1998, section 2.2: a stroke is a spline through its control points, of the brush's radius.
+    """
     n = len(count)
     total = int(count.sum())
     rec = np.zeros(total, header.dtype)

@@ -35,6 +35,10 @@ class Style:
     jitter_hue, jitter_saturation, jitter_value, jitter_red, jitter_green, jitter_blue : float
         j_h, j_s, j_v, j_r, j_g, j_b: random amounts added to a stroke's colour (uniform within +-j/2 of the
         component's range).
+
+    References
+    ----------
+    Hertzmann, "Painterly Rendering with Curved Brush Strokes of Multiple Sizes", SIGGRAPH 1998, sections 3.3 and 4.
     """
 
     threshold: float = 100.0
@@ -53,7 +57,12 @@ class Style:
     jitter_blue: float = 0.0
 
     def with_changes(self, **changes) -> "Style":
-        """This style with the parameters given (None: keep this style's)."""
+        """This style with the parameters given (None: keep this style's).
+
+        References
+        ----------
+        Hertzmann, "Painterly Rendering with Curved Brush Strokes of Multiple Sizes", SIGGRAPH 1998, section 3.3.
+        """
         return replace(self, **{k: v for k, v in changes.items() if v is not None})
 
 
