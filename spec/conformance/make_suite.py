@@ -56,6 +56,8 @@ def strokes(header: Header, n: int, seed: int = 0) -> np.ndarray:
             rec[name] = rng.integers(0, 5, n)
         elif name == "unit":
             rec[name] = rng.integers(0, 3, n)
+        elif name == "vertex":
+            rec[name] = np.arange(n) % 3  # paths of three points
         elif typ.startswith("f"):
             rec[name] = rng.normal(0, 1000, n)
         else:
@@ -169,6 +171,12 @@ def valid_cases():
     rs["shade"] = [0, 1, 2, 3, 4, 0]
     yield "v-shade.strokes", encode(hs, rs), rs
     yield "v-shade.txt", encode(hs, rs, text=True), rs
+    # format 1.2: path strokes, a record a control point
+    hp = header(columns=default_columns(["vertex"]))
+    rp = strokes(hp, 9, 11)
+    rp["vertex"] = [0, 1, 2, 3, 0, 0, 1, 2, 0]
+    yield "v-paths.strokes", encode(hp, rp), rp
+    yield "v-paths.txt", encode(hp, rp, text=True), rp
     # hand-written text: no #types, no #brush, comments, blank lines, tabs, CRLF, bare #end
     yield "v-handwritten.txt", (b"#strokes 1.0\n# a painting written by hand\n#canvas 100 100\n#\n"
                                 b"# x y r g b a size direction shape\n"
@@ -189,6 +197,12 @@ def invalid_cases():
     text = encode(h, rec, text=True)
     hdr_end = 14 + len(body)
     yield "x-empty-file.strokes", b""
+    hp = header(columns=default_columns(["vertex"]))
+    rp = strokes(hp, 4, 12)
+    rp["vertex"] = [0, 1, 3, 0]  # point 3 after point 1
+    yield "x-value-vertex-gap.strokes", binary_prefix(1, 2, hp.to_json_bytes()) + chunk(rp) + done(4)
+    rp["vertex"] = [1, 2, 0, 1]  # the stream starts inside a path
+    yield "x-value-vertex-first.txt", encode_unchecked_text(hp, rp)
     yield "x-bad-magic-binary.strokes", b"\x89STX\r\n\x1a\n" + good[8:]
     yield "x-bad-magic-png.strokes", b"\x89PNG\r\n\x1a\n" + b"\0" * 32
     yield "x-bad-magic-gzip.strokes", b"\x1f\x8b\x08\x00" + b"\0" * 20
@@ -258,6 +272,18 @@ def invalid_cases():
     yield "x-syntax-header-in-data.txt", text.replace(b"#end 5", b"#meta late 1\n#end 5")
     other = header(width=320)
     yield "x-member-mismatch.strokes", good + encode(other, strokes(other, 2))
+
+
+def encode_unchecked_text(h: Header, rec: np.ndarray) -> bytes:
+    """Text with the records' last column (``vertex`` here) as given, valid or not: written with zeros there,
+    then each data line's last field replaced."""
+    zero = rec.copy()
+    zero[rec.dtype.names[-1]] = 0
+    lines = encode(h, zero, text=True).split(b"\n")
+    values = iter(rec[rec.dtype.names[-1]])
+    out = [line.rsplit(b" ", 1)[0] + b" " + str(int(next(values))).encode() if line and not line.startswith(b"#")
+           else line for line in lines]
+    return b"\n".join(out)
 
 
 def _with_column(rec, name, value):

@@ -179,11 +179,11 @@ def iter_chunks(src, header: Header, first_line: int, *, validate: bool = True):
     """
     parser = _DataParser(header, src.name)
 
-    def parse(data, lineno):
+    def parse(data, lineno, first):
         records = parser.parse(data, lineno)
         if validate:
             try:
-                check_values(records, header, 0)
+                check_values(records, header, 0, starts_stream=first)
             except StrokeError as exc:
                 line = parser._line_of(data, lineno, exc.stroke)
                 raise StrokeError(exc.code, f"line {line}: {exc.message.split(': ', 1)[1]}", src.name,
@@ -194,6 +194,7 @@ def iter_chunks(src, header: Header, first_line: int, *, validate: bool = True):
     total = 0
     pending = collections.deque()
     ending = framing_error = None
+    blocks = 0
     with ThreadPoolExecutor(max_workers=PARSE_THREADS) as pool:
         while True:
             try:
@@ -204,7 +205,8 @@ def iter_chunks(src, header: Header, first_line: int, *, validate: bool = True):
             except StrokeError as exc:
                 framing_error = exc  # reported after the blocks before it, in stream order
                 break
-            pending.append(pool.submit(parse, data, lineno))
+            pending.append(pool.submit(parse, data, lineno, not blocks))
+            blocks += 1
             while len(pending) > PARSE_THREADS:
                 records = _result(pending.popleft(), total)
                 total += len(records)

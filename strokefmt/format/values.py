@@ -108,13 +108,15 @@ def _integral_as_int(obj):
     return obj
 
 
-def check_values(records: np.ndarray, header: Header, offset: int = 0) -> None:
+def check_values(records: np.ndarray, header: Header, offset: int = 0, *, starts_stream: bool | None = None) -> None:
     """Raise ``StrokeError('value')`` if any stroke breaks a value rule.
 
     Values must be finite; ``size`` and the other columns with a lower bound
     must respect it; ``a`` and ``thinness`` must lie in [0, 1]; ``shape`` must
     index the brush table.  ``offset`` is the index of ``records[0]`` in the
-    stream, so messages name the stroke as the user counts it.
+    stream, so messages name the stroke as the user counts it; ``starts_stream``
+    (default: ``offset == 0``) says whether ``records[0]`` is the stream's
+    first, which must begin a stroke (spec 1.7).
     """
     if len(records) == 0:
         return
@@ -152,12 +154,12 @@ def check_values(records: np.ndarray, header: Header, offset: int = 0) -> None:
             raise StrokeError("value", f"stroke {offset + i}: {name} is {col[i].item()!r}; it must be {rng}",
                               stroke=offset + i)
     if VERTEX in records.dtype.names:
-        _check_vertices(records[VERTEX], offset)
+        _check_vertices(records[VERTEX], offset, offset == 0 if starts_stream is None else starts_stream)
 
 
-def _check_vertices(vertex: np.ndarray, offset: int) -> None:
+def _check_vertices(vertex: np.ndarray, offset: int, first: bool) -> None:
     """A path stroke's records follow each other: vertex k after k - 1, the stream's first a 0 (spec 1.7)."""
-    i = broken_vertex(vertex, first_of_stream=offset == 0)
+    i = broken_vertex(vertex, first_of_stream=first)
     if i is not None:
         before = f"vertex {int(vertex[i - 1])}" if i else "the start of the stream"
         raise StrokeError("value", f"stroke {offset + i}: vertex {int(vertex[i])} does not continue the path "

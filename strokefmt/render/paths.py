@@ -18,7 +18,7 @@ import numpy as np
 
 from strokefmt.format.paths import VERTEX, runs
 
-#: Polyline samples: one about every SAMPLE_PIXELS along a span, at most MAX_SAMPLES a span.
+#: Polyline samples: one about every SAMPLE_PIXELS (or quarter radius) along a span, at most MAX_SAMPLES a span.
 SAMPLE_PIXELS = 2.0
 MAX_SAMPLES = 64
 #: Columns of a polyline point (csrc/kernels.h, V_*).
@@ -62,7 +62,10 @@ def catmull_rom(control: np.ndarray, first: np.ndarray, count: np.ndarray):
     a = np.maximum(b - 1, first[run])
     d = np.minimum(c + 1, first[run] + count[run] - 1)
     chord = np.hypot(*(control[c, :2] - control[b, :2]).T)
-    pieces = np.clip(np.ceil(chord / SAMPLE_PIXELS), 1, MAX_SAMPLES).astype(np.int64)
+    # a piece every SAMPLE_PIXELS, or every quarter radius on thick strokes: the outline's chords then stray
+    # less than radius / 128 from a span bending a radian over its radius, and pieces overlap fourfold at most
+    spacing = np.maximum(SAMPLE_PIXELS, (control[b, 2] + control[c, 2]) / 8)
+    pieces = np.clip(np.ceil(chord / spacing), 1, MAX_SAMPLES).astype(np.int64)
     span = np.repeat(np.arange(len(b)), pieces)
     t = ((np.arange(pieces.sum()) - np.repeat(np.cumsum(pieces) - pieces, pieces)) / pieces[span])[:, None]
     p0, p1, p2, p3 = control[a[span]], control[b[span]], control[c[span]], control[d[span]]
