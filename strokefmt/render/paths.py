@@ -5,7 +5,7 @@ end points doubled): it passes through every point of the file, so what a
 painter traced, Hertzmann's control points and a Bezier's ends stay on the
 stroke, and each span depends on four points only.  Width, colour and alpha
 are interpolated along it with the same basis.  The spline is sampled into
-a polyline about every two pixels, which the compiled kernel
+a polyline within a fifth of a pixel of it, which the compiled kernel
 (strokefmt/kernels/csrc/paths.c) or numpy draws as round-capped segments of
 varying radius.
 """
@@ -18,8 +18,6 @@ import numpy as np
 
 from strokefmt.format.paths import VERTEX, runs
 
-#: Polyline samples: one about every SAMPLE_PIXELS (or quarter radius) along a span, at most MAX_SAMPLES a span.
-SAMPLE_PIXELS = 2.0
 MAX_SAMPLES = 64
 #: Columns of a polyline point (csrc/kernels.h, V_*).
 X, Y, RADIUS, RED, GREEN, BLUE, ALPHA, U, COLUMNS = range(9)
@@ -51,9 +49,9 @@ class PathGeometry:
 def catmull_rom(control: np.ndarray, first: np.ndarray, count: np.ndarray):
     """Sample the Catmull-Rom splines through runs of control points: run k is ``control[first[k]:first[k] +
     count[k]]`` (count >= 2), its end points doubled.  Gives the samples (rows of ``control``'s columns, each
-    run's first and last control points included, about every SAMPLE_PIXELS along each span) and where each
-    run's samples start.  Columns 0-2 (x, y, radius) follow the spline; the others (colour, alpha) go
-    linearly from point to point, so they never overshoot."""
+    run's first and last control points included) and where each run's samples start.  Columns 0-2 (x, y,
+    radius) follow the spline; the others (colour, alpha) go linearly from point to point, so they never
+    overshoot.  A span is cut in as many pieces as keep the polyline within TOLERANCE pixels of the curve."""
     spans = count - 1
     run = np.repeat(np.arange(len(first)), spans)
     j = np.arange(spans.sum()) - np.repeat(np.cumsum(spans) - spans, spans)
@@ -61,26 +59,45 @@ def catmull_rom(control: np.ndarray, first: np.ndarray, count: np.ndarray):
     c = b + 1
     a = np.maximum(b - 1, first[run])
     d = np.minimum(c + 1, first[run] + count[run] - 1)
-    chord = np.hypot(*(control[c, :2] - control[b, :2]).T)
-    # a piece every SAMPLE_PIXELS, or every quarter radius on thick strokes: the outline's chords then stray
-    # less than radius / 128 from a span bending a radian over its radius, and pieces overlap fourfold at most
-    spacing = np.maximum(SAMPLE_PIXELS, (control[b, 2] + control[c, 2]) / 8)
-    pieces = np.clip(np.ceil(chord / spacing), 1, MAX_SAMPLES).astype(np.int64)
-    span = np.repeat(np.arange(len(b)), pieces)
-    t = ((np.arange(pieces.sum()) - np.repeat(np.cumsum(pieces) - pieces, pieces)) / pieces[span])[:, None]
-    p0, p1, p2, p3 = control[a[span]], control[b[span]], control[c[span]], control[d[span]]
-    out = 0.5 * (2 * p1 + (p2 - p0) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t ** 2
-                 + (3 * p1 - p0 - 3 * p2 + p3) * t ** 3)
-    out[:, 3:] = p1[:, 3:] + (p2[:, 3:] - p1[:, 3:]) * t
-    # each run's samples, then its last control point
+    pieces = _pieces(control[a, :3], control[b, :3], control[c, :3], control[d, :3])
     per_run = np.bincount(run, weights=pieces, minlength=len(first)).astype(np.int64) + 1
     starts = np.concatenate([[0], np.cumsum(per_run)])
     samples = np.empty((starts[-1], control.shape[1]))
     is_last = np.zeros(starts[-1], bool)
     is_last[starts[1:] - 1] = True
     samples[is_last] = control[first + count - 1]
-    samples[~is_last] = out
+    inner = np.flatnonzero(~is_last)
+    done = 0
+    for lo in range(0, len(b), BLOCK_SPANS):  # a block of spans at a time: memory bounded by the block
+        hi = min(len(b), lo + BLOCK_SPANS)
+        block = _sample_spans(control, a[lo:hi], b[lo:hi], c[lo:hi], d[lo:hi], pieces[lo:hi])
+        samples[inner[done:done + len(block)]] = block
+        done += len(block)
     return samples, starts
+
+
+#: Largest distance (pixels) between a span of the curve and its polyline; spans are cut into at most MAX_SAMPLES.
+TOLERANCE = 0.2
+BLOCK_SPANS = 1 << 16
+
+
+def _pieces(p0, p1, p2, p3) -> np.ndarray:
+    """Pieces for each span p1 -> p2: a Hermite span strays from its chord by about a quarter of its tangents'
+    difference from the chord, and n pieces divide that by n squared (x, y and the radius together)."""
+    chord = p2 - p1
+    stray = np.maximum(np.linalg.norm((p2 - p0) / 2 - chord, axis=1), np.linalg.norm((p3 - p1) / 2 - chord, axis=1))
+    return np.clip(np.ceil(np.sqrt(stray / 4 / TOLERANCE)), 1, MAX_SAMPLES).astype(np.int64)
+
+
+def _sample_spans(control, a, b, c, d, pieces) -> np.ndarray:
+    span = np.repeat(np.arange(len(b)), pieces)
+    t = ((np.arange(pieces.sum()) - np.repeat(np.cumsum(pieces) - pieces, pieces)) / pieces[span])[:, None]
+    p1, p2 = control[b[span]], control[c[span]]
+    out = p1 + (p2 - p1) * t  # colour and alpha: linear
+    q0, q1, q2, q3 = control[a[span], :3], p1[:, :3], p2[:, :3], control[d[span], :3]
+    out[:, :3] = 0.5 * (2 * q1 + (q2 - q0) * t + (2 * q0 - 5 * q1 + 4 * q2 - q3) * t ** 2
+                        + (3 * q1 - q0 - 3 * q2 + q3) * t ** 3)
+    return out
 
 
 def path_strokes(ps, strokes):
@@ -128,7 +145,6 @@ def _boxes(points: np.ndarray, offsets: np.ndarray) -> np.ndarray:
 def draw_paths(canvas: np.ndarray, ps, compiled: bool) -> None:
     """Composite the path strokes of ``ps`` (all of kind PATH) over ``canvas``, in order."""
     geometry = ps.paths
-    points = geometry.local_points()
     index = ps.param.astype(np.int64)
     h, w = canvas.shape[:2]
     box = geometry.boxes[index] - np.array([geometry.shift[0], geometry.shift[0], geometry.shift[1],
@@ -139,8 +155,10 @@ def draw_paths(canvas: np.ndarray, ps, compiled: bool) -> None:
     heads[:, 3] = np.clip(np.ceil(box[:, 3]), 0, h)
     if compiled:
         from strokefmt.kernels import _native, threads
-        _native.paths(canvas, h, w, heads, len(heads), np.ascontiguousarray(points), len(points), threads())
+        _native.paths(canvas, h, w, heads, len(heads), geometry.points, len(geometry.points), *geometry.shift,
+                      threads())
         return
+    points = geometry.local_points()
     for head in heads:
         _draw_path_numpy(canvas, points[int(head[4]):int(head[5])], head[:4].astype(np.int64))
 
@@ -166,7 +184,7 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box) -> None:
         radius = p[RADIUS] + t * (q[RADIUS] - p[RADIUS])
         c = np.minimum(0.5 - (np.hypot(dx - t * vx, dy - t * vy) - radius), 1)
         window = (slice(sy0 - y0, sy1 - y0), slice(sx0 - x0, sx1 - x0))
-        better = c > cov[window]
+        better = (c > cov[window]) & (cov[window] < 1)
         cov[window] = np.where(better, c, cov[window]).astype(np.float32)
         colour = p[RED:ALPHA + 1] + t[..., None] * (q[RED:ALPHA + 1] - p[RED:ALPHA + 1])
         rgba[window] = np.where(better[..., None], colour, rgba[window])

@@ -133,6 +133,7 @@ typedef struct {
     long n;
     const double *points;    /* (m, V_COUNT) */
     long m;
+    double shift_x, shift_y; /* subtracted from the points' x and y: the window's origin */
     band_bins bins;
 } path_job;
 

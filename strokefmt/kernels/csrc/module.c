@@ -259,14 +259,16 @@ static PyObject *py_paths(PyObject *self, PyObject *args)
 {
     PyObject *canvas, *heads, *points;
     long h, w, n, m;
+    double shift_x, shift_y;
     int threads, nomemory = 0;
     buffers b = {.held = 0};
     path_job job = {0};
-    if (!PyArg_ParseTuple(args, "OllOlOli", &canvas, &h, &w, &heads, &n, &points, &m, &threads))
+    if (!PyArg_ParseTuple(args, "OllOlOlddi", &canvas, &h, &w, &heads, &n, &points, &m, &shift_x, &shift_y,
+                          &threads))
         return NULL;
     if (!positive_sizes(h, w, n) || !positive_sizes(m, 0, 0))
         return NULL;
-    job = (path_job){.h = h, .w = w, .n = n, .m = m};
+    job = (path_job){.h = h, .w = w, .n = n, .m = m, .shift_x = shift_x, .shift_y = shift_y};
     int ok = (job.canvas = take(&b, canvas, 4, h * w * 4, 1, "canvas"))
           && (job.heads = take(&b, heads, 8, n * H_COUNT, 0, "heads"))
           && (job.points = take(&b, points, 8, m * V_COUNT, 0, "points"));
@@ -316,7 +318,7 @@ static PyMethodDef methods[] = {
     {"composite", py_composite, METH_VARARGS, "composite(canvas, h, w, owner, colour, n, threads)"},
     {"encode", py_encode, METH_VARARGS,
      "encode(pixels, out, h, w, channels, table, table_size, shift, ambiguous, over_black, linear, threads)"},
-    {"paths", py_paths, METH_VARARGS, "paths(canvas, h, w, heads, n, points, m, threads)"},
+    {"paths", py_paths, METH_VARARGS, "paths(canvas, h, w, heads, n, points, m, shift_x, shift_y, threads)"},
     {"yuv420p", py_yuv420p, METH_VARARGS, "yuv420p(rgb, out, h, w, threads)"},
     {NULL, NULL, 0, NULL},
 };
