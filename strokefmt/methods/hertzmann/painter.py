@@ -70,7 +70,8 @@ def grow(ref: np.ndarray, canvas: np.ndarray, x0, y0, radius: float, style: Styl
 
     References
     ----------
-    Hertzmann, "Painterly Rendering with Curved Brush Strokes of Multiple Sizes", SIGGRAPH 1998, section 2.2 (``makeSplineStroke``).
+    Hertzmann, "Painterly Rendering with Curved Brush Strokes of Multiple Sizes", SIGGRAPH 1998,
+    section 2.2 (``makeSplineStroke``).
     """
     h, w = ref.shape[:2]
     luminance = ref @ np.asarray(LUMA_WEIGHTS)

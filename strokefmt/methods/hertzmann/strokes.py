@@ -41,7 +41,8 @@ def layer_records(header, points, count, colour, radius: float, opacity: float, 
 
     References
     ----------
-    Hertzmann, "Painterly Rendering with Curved Brush Strokes of Multiple Sizes", SIGGRAPH 1998, section 2.2: a stroke is a spline through its control points, of the brush's radius.
+    Hertzmann, "Painterly Rendering with Curved Brush Strokes of Multiple Sizes", SIGGRAPH 1998,
+    section 2.2: a stroke is a spline through its control points, of the brush's radius.
     """
     n = len(count)
     total = int(count.sum())
