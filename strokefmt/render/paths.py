@@ -5,7 +5,7 @@ end points doubled): it passes through every point of the file, so what a
 painter traced, Hertzmann's control points and a Bezier's ends stay on the
 stroke, and each span depends on four points only.  Width, colour and alpha
 are interpolated along it with the same basis.  The spline is sampled into
-a polyline within a fifth of a pixel of it, which the compiled kernel
+a polyline within half a pixel of it, which the compiled kernel
 (strokefmt/kernels/csrc/paths.c) or numpy draws as round-capped segments of
 varying radius.
 """
@@ -76,8 +76,9 @@ def catmull_rom(control: np.ndarray, first: np.ndarray, count: np.ndarray):
     return samples, starts
 
 
-#: Largest distance (pixels) between a span of the curve and its polyline; spans are cut into at most MAX_SAMPLES.
-TOLERANCE = 0.2
+#: Largest distance (pixels) between a span of the curve and its polyline (the outline strays as much at most);
+#: spans are cut into at most MAX_SAMPLES.
+TOLERANCE = 0.5
 BLOCK_SPANS = 1 << 16
 
 
@@ -164,30 +165,39 @@ def draw_paths(canvas: np.ndarray, ps, compiled: bool) -> None:
 
 
 def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box) -> None:
-    """The compiled kernel's path in numpy: segment by segment over its box, the largest coverage kept."""
+    """The compiled kernel's path in numpy: pass 1 fills, segment by segment, the pixels a segment covers whole
+    (centre within its smaller radius less half a pixel) with its colour where none did before; pass 2 gives
+    the rest the largest coverage of any segment, with that segment's colour."""
     x0, x1, y0, y1 = (int(v) for v in box)
     if x1 <= x0 or y1 <= y0:
         return
     cov = np.zeros((y1 - y0, x1 - x0), np.float32)  # as the compiled kernel keeps it
     rgba = np.zeros((y1 - y0, x1 - x0, 4))
-    for p, q in zip(points[:-1], points[1:]):
-        r = max(p[RADIUS], q[RADIUS]) + 1
-        sx0, sx1 = max(x0, int(np.floor(min(p[X], q[X]) - r))), min(x1, int(np.ceil(max(p[X], q[X]) + r)))
-        sy0, sy1 = max(y0, int(np.floor(min(p[Y], q[Y]) - r))), min(y1, int(np.ceil(max(p[Y], q[Y]) + r)))
-        if sx1 <= sx0 or sy1 <= sy0:
-            continue
-        yy, xx = np.mgrid[sy0:sy1, sx0:sx1]
-        dx, dy = xx + 0.5 - p[X], yy + 0.5 - p[Y]
-        vx, vy = q[X] - p[X], q[Y] - p[Y]
-        length2 = vx * vx + vy * vy
-        t = np.clip((dx * vx + dy * vy) / length2, 0, 1) if length2 > 1e-12 else np.zeros(dx.shape)
-        radius = p[RADIUS] + t * (q[RADIUS] - p[RADIUS])
-        c = np.minimum(0.5 - (np.hypot(dx - t * vx, dy - t * vy) - radius), 1)
-        window = (slice(sy0 - y0, sy1 - y0), slice(sx0 - x0, sx1 - x0))
-        better = (c > cov[window]) & (cov[window] < 1)
-        cov[window] = np.where(better, c, cov[window]).astype(np.float32)
-        colour = p[RED:ALPHA + 1] + t[..., None] * (q[RED:ALPHA + 1] - p[RED:ALPHA + 1])
-        rgba[window] = np.where(better[..., None], colour, rgba[window])
+    for whole in (True, False):
+        for p, q in zip(points[:-1], points[1:]):
+            reach = min(p[RADIUS], q[RADIUS]) - 0.5 if whole else max(p[RADIUS], q[RADIUS]) + 1
+            if reach <= 0:
+                continue
+            sx0, sx1 = max(x0, int(np.floor(min(p[X], q[X]) - reach))), min(x1, int(np.ceil(max(p[X], q[X]) + reach)))
+            sy0, sy1 = max(y0, int(np.floor(min(p[Y], q[Y]) - reach))), min(y1, int(np.ceil(max(p[Y], q[Y]) + reach)))
+            if sx1 <= sx0 or sy1 <= sy0:
+                continue
+            yy, xx = np.mgrid[sy0:sy1, sx0:sx1]
+            dx, dy = xx + 0.5 - p[X], yy + 0.5 - p[Y]
+            vx, vy = q[X] - p[X], q[Y] - p[Y]
+            length2 = vx * vx + vy * vy
+            t = np.clip((dx * vx + dy * vy) / length2, 0, 1) if length2 > 1e-12 else np.zeros(dx.shape)
+            distance = np.hypot(dx - t * vx, dy - t * vy)
+            window = (slice(sy0 - y0, sy1 - y0), slice(sx0 - x0, sx1 - x0))
+            if whole:
+                c = np.ones(distance.shape)
+                better = (distance <= reach) & (cov[window] < 1)
+            else:
+                c = np.minimum(0.5 - (distance - (p[RADIUS] + t * (q[RADIUS] - p[RADIUS]))), 1)
+                better = (c > cov[window]) & (cov[window] < 1)
+            cov[window] = np.where(better, c, cov[window]).astype(np.float32)
+            colour = p[RED:ALPHA + 1] + t[..., None] * (q[RED:ALPHA + 1] - p[RED:ALPHA + 1])
+            rgba[window] = np.where(better[..., None], colour, rgba[window])
     alpha = (cov * rgba[..., 3])[..., None]
     target = canvas[y0:y1, x0:x1]
     target[..., :3] = rgba[..., :3] * alpha + target[..., :3] * (1 - alpha)

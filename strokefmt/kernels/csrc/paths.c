@@ -1,8 +1,9 @@
 /* Path strokes (spec 1.7): a polyline sampled from the stroke's Catmull-Rom curve (strokefmt/render/paths.py),
  * drawn as the union of its round-capped segments, each with a radius varying linearly from end to end, so
  * caps and joins are round.  Coverage is clip(0.5 - d, 0, 1) as for the stamps; a pixel covered by several
- * segments takes the largest coverage (and that segment's colour), so the stroke is painted once, not once
- * a segment. */
+ * segments takes the largest coverage, so the stroke is painted once, not once a segment.  Its colour is that
+ * of the first segment covering it whole (pass 1, cheap: whole runs of a row at once), else of the segment
+ * covering it most (pass 2, the rim). */
 #include <stdlib.h>
 #include <string.h>
 #include <math.h>
@@ -13,51 +14,97 @@ typedef struct {
     float *cov;   /* (rows, w), zero outside the spans being drawn */
     float *rgba;  /* (rows, w, 4) */
     long *lo, *hi; /* (rows,): the columns [lo, hi) a path has touched in each row */
+    long *fl, *fh; /* (rows,): a run of columns [fl, fh) covered whole (pass 1) */
     long by0, rows, w;
 } path_buffer;
 
-/* The columns [*x0, *x1) of a row, dy below p, within `reach` of the segment p -> p + (vx, vy): the union of
- * the two end discs and the band between them, an interval since the capsule is convex. */
-static void capsule_span(double px, double vx, double vy, double dy, double reach, long *x0, long *x1)
+/* The x of the points of a row, dy below p, within `reach` of the segment p -> p + (vx, vy), as [*lo, *hi]
+ * (x measured as p's): the union of the two end discs and the band between them, one interval since the
+ * capsule is convex.  Returns 0 when the row misses it. */
+static int capsule_interval(double px, double vx, double vy, double dy, double reach, double *lo, double *hi)
 {
-    double lo = 1e300, hi = -1e300, len = sqrt(vx * vx + vy * vy);
+    double len = sqrt(vx * vx + vy * vy);
+    *lo = 1e300, *hi = -1e300;
     for (int end = 0; end < 2; end++) { /* the end discs, centred at px (+ vx) and dy (- vy) */
         double ey = dy - end * vy, q = reach * reach - ey * ey;
         if (q >= 0) {
             double half = sqrt(q), cx = px + end * vx;
-            lo = fmin(lo, cx - half);
-            hi = fmax(hi, cx + half);
+            *lo = fmin(*lo, cx - half);
+            *hi = fmax(*hi, cx + half);
         }
     }
-    if (len > 1e-9) { /* the band: 0 <= along <= len and |across| <= reach, with x measured from px */
+    if (len > 1e-9) { /* the band: 0 <= along <= len and |across| <= reach */
         double ux = vx / len, uy = vy / len, blo = -1e300, bhi = 1e300;
-        double bounds[2][3] = {{ux, dy * uy, len}, {uy, -dy * ux, reach}}; /* slope, offset, limit */
+        double slope[2] = {ux, uy}, offset[2] = {dy * uy, -dy * ux}, a[2] = {0.0, -reach}, b[2] = {len, reach};
         for (int k = 0; k < 2; k++) {
-            double slope = bounds[k][0], offset = bounds[k][1];
-            double a = k == 0 ? 0.0 : -reach, b = bounds[k][2];
-            if (fabs(slope) < 1e-12) {
-                if (offset < a || offset > b)
+            if (fabs(slope[k]) < 1e-12) {
+                if (offset[k] < a[k] || offset[k] > b[k])
                     bhi = -1e300;
                 continue;
             }
-            double t0 = (a - offset) / slope, t1 = (b - offset) / slope;
+            double t0 = (a[k] - offset[k]) / slope[k], t1 = (b[k] - offset[k]) / slope[k];
             blo = fmax(blo, fmin(t0, t1));
             bhi = fmin(bhi, fmax(t0, t1));
         }
         if (bhi >= blo) {
-            lo = fmin(lo, px + blo);
-            hi = fmax(hi, px + bhi);
+            *lo = fmin(*lo, px + blo);
+            *hi = fmax(*hi, px + bhi);
         }
     }
-    if (hi < lo) {
-        *x1 = *x0;
+    return *hi >= *lo;
+}
+
+static long clamp_column(double x, long x0, long x1) { return x < x0 ? x0 : (x > x1 ? x1 : (long)x); }
+
+static void touch(path_buffer *buf, long row, long a, long b)
+{
+    if (a < buf->lo[row])
+        buf->lo[row] = a;
+    if (b > buf->hi[row])
+        buf->hi[row] = b;
+}
+
+/* Pass 1: the pixels whose centre is within min(r_p, r_q) - 0.5 of the segment are covered whole by it
+ * (coverage 1 whatever the radius between): filled with its colour where nothing filled them before.  Each
+ * row keeps the run [fl, fh) filled so far, so overlapping segments only look at what they add. */
+static void fill_segment(path_buffer *buf, const double *p, const double *q, long x0, long x1, long y0, long y1)
+{
+    double vx = q[V_X] - p[V_X], vy = q[V_Y] - p[V_Y], len2 = vx * vx + vy * vy;
+    double inv = len2 > 1e-12 ? 1.0 / len2 : 0.0, reach = fmin(p[V_RADIUS], q[V_RADIUS]) - 0.5;
+    if (reach <= 0)
         return;
+    long sy0 = (long)floor(fmin(p[V_Y], q[V_Y]) - reach), sy1 = (long)ceil(fmax(p[V_Y], q[V_Y]) + reach) + 1;
+    sy0 = sy0 > y0 ? sy0 : y0, sy1 = sy1 < y1 ? sy1 : y1;
+    for (long py = sy0; py < sy1; py++) {
+        double dy = py + 0.5 - p[V_Y], lo, hi;
+        if (!capsule_interval(p[V_X], vx, vy, dy, reach, &lo, &hi))
+            continue;
+        /* the pixels whose centre px + 0.5 lies in [lo, hi] */
+        long a = clamp_column(ceil(lo - 0.5), x0, x1), b = clamp_column(floor(hi - 0.5) + 1, x0, x1);
+        if (b <= a)
+            continue;
+        long row = py - buf->by0, fl = buf->fl[row], fh = buf->fh[row];
+        float *cov = buf->cov + row * buf->w, *rgba = buf->rgba + row * buf->w * 4;
+        int joins = fh > fl && a <= fh && b >= fl;
+        for (long px = a; px < b; px++) {
+            if (joins && px >= fl && px < fh) {
+                px = fh - 1; /* the run filled before: skip it */
+                continue;
+            }
+            if (cov[px] >= 1.0f)
+                continue;
+            double dx = px + 0.5 - p[V_X], t = (dx * vx + dy * vy) * inv;
+            t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+            cov[px] = 1.0f;
+            for (int k = 0; k < 4; k++)
+                rgba[4 * px + k] = (float)(p[V_RED + k] + t * (q[V_RED + k] - p[V_RED + k]));
+        }
+        touch(buf, row, a, b);
+        if (fh <= fl || joins) {
+            buf->fl[row] = fh > fl && fl < a ? fl : a;
+            buf->fh[row] = fh > fl && fh > b ? fh : b;
+        }
     }
-    long first = (long)floor(lo - 0.5), last = (long)ceil(hi - 0.5) + 1;
-    if (first > *x0)
-        *x0 = first < *x1 ? first : *x1;
-    if (last < *x1)
-        *x1 = last > *x0 ? last : *x0;
 }
 
 static void cover_segment(path_buffer *buf, const double *p0, const double *q0, double sx, double sy, long x0,
@@ -74,17 +121,22 @@ static void cover_segment(path_buffer *buf, const double *p0, const double *q0, 
     sx0 = sx0 > x0 ? sx0 : x0, sx1 = sx1 < x1 ? sx1 : x1, sy0 = sy0 > y0 ? sy0 : y0, sy1 = sy1 < y1 ? sy1 : y1;
     for (long py = sy0; py < sy1; py++) {
         double dy = py + 0.5 - p[V_Y];
-        long row = py - buf->by0, rx0 = sx0, rx1 = sx1;
-        capsule_span(p[V_X], vx, vy, dy, reach, &rx0, &rx1);
+        long row = py - buf->by0;
+        double lo, hi;
+        if (!capsule_interval(p[V_X], vx, vy, dy, reach, &lo, &hi))
+            continue;
+        long rx0 = clamp_column(floor(lo - 0.5), sx0, sx1), rx1 = clamp_column(ceil(hi - 0.5) + 1, sx0, sx1);
         if (rx1 <= rx0)
             continue;
         float *cov = buf->cov + row * buf->w;
-        if (rx0 < buf->lo[row])
-            buf->lo[row] = rx0;
-        if (rx1 > buf->hi[row])
-            buf->hi[row] = rx1;
+        touch(buf, row, rx0, rx1);
         float *rgba = buf->rgba + (py - buf->by0) * buf->w * 4;
+        long fl = buf->fl[row], fh = buf->fh[row];
         for (long px = rx0; px < rx1; px++) {
+            if (px >= fl && px < fh) { /* the filled run of pass 1: coverage 1 already */
+                px = fh - 1;
+                continue;
+            }
             if (cov[px] >= 1.0f) /* covered whole by an earlier segment: it keeps that one's colour */
                 continue;
             double dx = px + 0.5 - p[V_X];
@@ -103,6 +155,14 @@ static void cover_segment(path_buffer *buf, const double *p0, const double *q0, 
     }
 }
 
+/* Point k of the polyline in the window's pixels. */
+static void local_point(const path_job *job, long k, double *out)
+{
+    memcpy(out, job->points + k * V_COUNT, sizeof(double) * V_COUNT);
+    out[V_X] -= job->shift_x;
+    out[V_Y] -= job->shift_y;
+}
+
 static void draw_path(const path_job *job, path_buffer *buf, const double *head)
 {
     long x0 = (long)head[H_X0] > 0 ? (long)head[H_X0] : 0, x1 = (long)head[H_X1] < job->w ? (long)head[H_X1] : job->w;
@@ -114,6 +174,13 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head)
     for (long py = y0; py < y1; py++) {
         buf->lo[py - buf->by0] = x1;
         buf->hi[py - buf->by0] = x0;
+        buf->fl[py - buf->by0] = buf->fh[py - buf->by0] = 0;
+    }
+    for (long k = start; k + 1 < end; k++) {
+        double p[V_COUNT], q[V_COUNT];
+        local_point(job, k, p);
+        local_point(job, k + 1, q);
+        fill_segment(buf, p, q, x0, x1, y0, y1);
     }
     for (long k = start; k + 1 < end; k++)
         cover_segment(buf, job->points + k * V_COUNT, job->points + (k + 1) * V_COUNT, job->shift_x, job->shift_y,
@@ -147,11 +214,15 @@ void path_band(void *arg, long band)
     buf.rgba = malloc(sizeof(float) * 4 * (size_t)(buf.rows * job->w));
     buf.lo = malloc(sizeof(long) * (size_t)buf.rows);
     buf.hi = malloc(sizeof(long) * (size_t)buf.rows);
-    if (buf.cov && buf.rgba && buf.lo && buf.hi)
+    buf.fl = malloc(sizeof(long) * (size_t)buf.rows);
+    buf.fh = malloc(sizeof(long) * (size_t)buf.rows);
+    if (buf.cov && buf.rgba && buf.lo && buf.hi && buf.fl && buf.fh)
         for (long m = job->bins.start[band]; m < job->bins.start[band + 1]; m++)
             draw_path(job, &buf, job->heads + job->bins.items[m] * H_COUNT);
     free(buf.cov);
     free(buf.rgba);
     free(buf.lo);
     free(buf.hi);
+    free(buf.fl);
+    free(buf.fh);
 }
