@@ -7,9 +7,9 @@ from pathlib import Path
 from conftest import ROOT
 
 #: Each folder's layer; a module may import from its own layer (same folder) and the layers below it.
-LAYERS = {"format": 0, "kernels": 0, "imaging": 1, "ops": 1, "render": 2, "methods": 3}
+LAYERS = {"format": 0, "kernels": 0, "interop": 1, "imaging": 1, "ops": 1, "render": 2, "methods": 3}
 #: What each layer may import besides itself.
-ALLOWED = {"format": set(), "kernels": set(), "imaging": {"format", "kernels"}, "ops": {"format"},
+ALLOWED = {"format": set(), "kernels": set(), "interop": {"format"}, "imaging": {"format", "kernels"}, "ops": {"format"},
            "render": {"format", "imaging", "kernels"},
            "methods": {"format", "kernels", "imaging", "ops", "render"}}
 MAX_MODULE_LINES = 400

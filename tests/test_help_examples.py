@@ -63,6 +63,8 @@ def workspace(tmp_path_factory):
     (d / "curves.txt").write_text("10,10 60,40 90,50\n")
     (d / "c.txt").write_text("10,10 300,200 600,400\n")
     (d / "sketch.svg").write_text('<svg xmlns="http://www.w3.org/2000/svg"><path d="M 5 5 Q 40 60 90 10"/></svg>')
+    shutil.copy(ROOT / "tests" / "data" / "interop" / "primitive.svg", d / "shapes.svg")
+    shutil.copy(ROOT / "tests" / "data" / "interop" / "geometrize.json", d / "shapes.json")
     for folder in ("png", "strokes"):
         (d / folder).mkdir()
     setup = [

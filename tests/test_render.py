@@ -179,7 +179,7 @@ def test_errors_leave_no_file(tmp_path):
     result = CliRunner().invoke(main, [str(src), "-o", str(out), "--brush", "watercolour"])
     assert result.exit_code == 1
     assert result.stderr == "strokes-render: error: unknown brush 'watercolour': strokes-render draws circle, " \
-                            "ellipse, rect, line, points, polygon, curve, cone, legacy, curved and texture:NAME\n"
+                            "ellipse, rect, line, points, polygon, curve, cone, legacy, curved, fill and texture:NAME\n"
     result = CliRunner().invoke(main, [str(src), "-o", str(out), "--width", "100000", "--max-pixels", "1000000"])
     assert result.exit_code == 2 and "more than the limit of 1000000" in result.stderr
     result = CliRunner().invoke(main, [str(src), "-o", str(tmp_path / "out.bmpx")])

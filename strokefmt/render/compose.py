@@ -6,7 +6,7 @@ import numpy as np
 
 from strokefmt.format.errors import StrokeError
 from strokefmt.render.colour import background_colour, stroke_colours
-from strokefmt.render.geometry import PARTITION_KINDS, PATH, TEXTURE, brush_kinds, to_pixels
+from strokefmt.render.geometry import FILL, PARTITION_KINDS, PATH, TEXTURE, brush_kinds, to_pixels
 
 #: Largest image rendered without --max-pixels (16 bytes a pixel while rendering).
 MAX_PIXELS = 100_000_000
@@ -207,12 +207,13 @@ def _draw_stamps(canvas, ps, draw, textures):
     """Draw stamps in order: runs of plain shapes by the backend, per-pixel ones by numpy."""
     from strokefmt.render.stamp_numpy import draw_stamps
 
-    if draw is None and not (ps.kind == PATH).any():
+    if draw is None and not np.isin(ps.kind, (PATH, FILL)).any():
         draw_stamps(canvas, ps, textures)
         return
     # runs of path strokes by the compiled path kernel (or numpy), of plain shapes by the backend, of
     # unshaded textures by the compiled texture kernel (with the compiled backend), of shaded stamps by numpy
-    group = np.where(ps.kind == PATH, 3, np.where(ps.shade != 0, 2, np.where(ps.kind == TEXTURE, 1, 0)))
+    is_path = (ps.kind == PATH) | (ps.kind == FILL)
+    group = np.where(is_path, 3, np.where(ps.shade != 0, 2, np.where(ps.kind == TEXTURE, 1, 0)))
     compiled = getattr(draw, "__module__", "").endswith("stamp_compiled")
     edges = np.flatnonzero(np.diff(group)) + 1
     for run in np.split(np.arange(len(ps)), edges):

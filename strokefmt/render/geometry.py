@@ -19,9 +19,9 @@ from strokefmt.format.schema import Brush
 from strokefmt.format.values import DEFAULT_THINNESS, stroke_width
 from strokefmt.render.textures import INKS
 
-CIRCLE, ELLIPSE, RECT, LINE, POINTS, POLYGON, CURVE, CONE, LEGACY, CURVED, TEXTURE, PATH = range(12)
+CIRCLE, ELLIPSE, RECT, LINE, POINTS, POLYGON, CURVE, CONE, LEGACY, CURVED, TEXTURE, PATH, FILL = range(13)
 KINDS = {"circle": CIRCLE, "ellipse": ELLIPSE, "rect": RECT, "line": LINE, "points": POINTS,
-         "polygon": POLYGON, "curve": CURVE, "cone": CONE, "legacy": LEGACY, "curved": CURVED}
+         "polygon": POLYGON, "curve": CURVE, "cone": CONE, "legacy": LEGACY, "curved": CURVED, "fill": FILL}
 PARTITION_KINDS = (CONE, LEGACY, CURVED)
 #: Width of the ``line`` brush, as a fraction of its length (at least one pixel).
 LINE_WIDTH = 1 / 12
@@ -121,7 +121,7 @@ def extent(ps: PixelStrokes) -> np.ndarray:
     r = 0.5 * np.hypot(ps.length, ps.width)
     r = np.where(ps.kind == CURVE, 0.5 * ps.length + 0.5 * ps.width + 0.25 * ps.length * np.abs(ps.bend), r)
     if ps.reach is not None:
-        r = np.where(ps.kind == PATH, ps.reach, r)
+        r = np.where((ps.kind == PATH) | (ps.kind == FILL), ps.reach, r)
     return r + 1.0
 
 

@@ -103,34 +103,54 @@ def _sample_spans(control, a, b, c, d, pieces) -> np.ndarray:
 
 def path_strokes(ps, strokes):
     """Gather path strokes: the pixel strokes and records of the strokes (a path counts once, at its first
-    record), with each path's polyline; ``(ps, strokes, None)`` when there are none."""
-    from strokefmt.render.geometry import PATH
+    record), with each path's polyline; ``(ps, strokes, None)`` when there are none.  A path whose first
+    record has the ``fill`` brush is a filled polygon: its points are its corners, unsampled; a ``fill``
+    stroke of fewer than three points draws nothing."""
+    from strokefmt.render.geometry import FILL, PATH
 
-    if VERTEX not in strokes.dtype.names or not (strokes[VERTEX] > 0).any():
+    has_fill = (ps.kind == FILL).any()
+    if not has_fill and (VERTEX not in strokes.dtype.names or not (strokes[VERTEX] > 0).any()):
         return ps, strokes, None
     starts, lengths = runs(strokes)
     control = np.column_stack([ps.cx, ps.cy, ps.length / 2, ps.colour[:, 0], ps.colour[:, 1], ps.colour[:, 2],
                                ps.colour[:, 3]])
-    multi = lengths > 1
-    samples, offsets = catmull_rom(control, starts[multi], lengths[multi])
+    fill = ps.kind[starts] == FILL
+    curve = (lengths > 1) & ~fill
+    shown = ~fill | (lengths >= 3)
+    samples, offsets = catmull_rom(control, starts[curve], lengths[curve])
     samples[:, RADIUS] = np.maximum(samples[:, RADIUS], 0)
+    corners = control[np.concatenate([np.arange(a, a + n) for a, n in zip(starts[fill], lengths[fill])]
+                                     or [np.zeros(0, np.int64)])]
+    corners[:, RADIUS] = 0
+    points = np.concatenate([_with_arc(samples, offsets), np.column_stack([corners, np.zeros(len(corners))])])
+    offsets = np.concatenate([offsets, offsets[-1] + np.cumsum(lengths[fill])])
+    boxes = _boxes(points, offsets)
+    order = np.zeros(len(starts), np.int64)  # each stroke's polyline: the curves first, then the polygons
+    order[curve] = np.arange(curve.sum())
+    order[fill] = curve.sum() + np.arange(fill.sum())
+    heads = ps.select(starts)
+    heads.kind = np.where(curve, PATH, heads.kind)
+    heads.param = np.where(curve | fill, order, heads.param)
+    heads.reach = np.zeros(len(starts))
+    drawn = curve | fill
+    head_x, head_y = ps.cx[starts[drawn]], ps.cy[starts[drawn]]
+    box = boxes[order[drawn]]
+    heads.reach[drawn] = np.hypot(np.maximum(np.abs(box[:, 0] - head_x), np.abs(box[:, 1] - head_x)),
+                                  np.maximum(np.abs(box[:, 2] - head_y), np.abs(box[:, 3] - head_y)))
+    heads.paths = PathGeometry(points, offsets, boxes)
+    return heads.select(shown), strokes[starts[shown]], heads.paths
+
+
+def _with_arc(samples: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+    """The samples with a last column: the arc length along each path, from 0 to 1."""
+    if not len(samples):
+        return np.zeros((0, COLUMNS))
     step = np.hypot(*np.diff(samples[:, :2], axis=0).T)
     step[offsets[1:-1] - 1] = 0  # no step from one path to the next
     arc = np.concatenate([[0], np.cumsum(step)])
     arc -= np.repeat(arc[offsets[:-1]], np.diff(offsets))
     total = np.repeat(arc[offsets[1:] - 1], np.diff(offsets))
-    points = np.column_stack([samples, arc / np.maximum(total, 1e-9)])
-    boxes = _boxes(points, offsets)
-    heads = ps.select(starts)
-    heads.kind = np.where(multi, PATH, heads.kind)
-    heads.param = np.where(multi, np.cumsum(multi) - 1, heads.param)
-    reach = np.zeros(len(starts))
-    head_x, head_y = ps.cx[starts[multi]], ps.cy[starts[multi]]
-    reach[multi] = np.maximum(np.maximum(np.abs(boxes[:, 0] - head_x), np.abs(boxes[:, 1] - head_x)),
-                              np.maximum(np.abs(boxes[:, 2] - head_y), np.abs(boxes[:, 3] - head_y))) * np.sqrt(2)
-    heads.reach = reach
-    heads.paths = PathGeometry(points, offsets, boxes)
-    return heads, strokes[starts], heads.paths
+    return np.column_stack([samples, arc / np.maximum(total, 1e-9)])
 
 
 def _boxes(points: np.ndarray, offsets: np.ndarray) -> np.ndarray:
@@ -144,7 +164,16 @@ def _boxes(points: np.ndarray, offsets: np.ndarray) -> np.ndarray:
 
 
 def draw_paths(canvas: np.ndarray, ps, compiled: bool) -> None:
-    """Composite the path strokes of ``ps`` (all of kind PATH) over ``canvas``, in order."""
+    """Composite the path strokes of ``ps`` (all of kind PATH or FILL) over ``canvas``, in order."""
+    from strokefmt.render.geometry import FILL
+
+    edges = np.flatnonzero(np.diff(ps.kind)) + 1
+    for run in np.split(np.arange(len(ps)), edges):
+        if len(run):
+            _draw_run(canvas, ps.select(run), compiled, filled=ps.kind[run[0]] == FILL)
+
+
+def _draw_run(canvas: np.ndarray, ps, compiled: bool, filled: bool) -> None:
     geometry = ps.paths
     index = ps.param.astype(np.int64)
     h, w = canvas.shape[:2]
@@ -156,12 +185,13 @@ def draw_paths(canvas: np.ndarray, ps, compiled: bool) -> None:
     heads[:, 3] = np.clip(np.ceil(box[:, 3]), 0, h)
     if compiled:
         from strokefmt.kernels import _native, threads
-        _native.paths(canvas, h, w, heads, len(heads), geometry.points, len(geometry.points), *geometry.shift,
-                      threads())
+        kernel = _native.polygons if filled else _native.paths
+        kernel(canvas, h, w, heads, len(heads), geometry.points, len(geometry.points), *geometry.shift, threads())
         return
     points = geometry.local_points()
+    draw = _draw_polygon_numpy if filled else _draw_path_numpy
     for head in heads:
-        _draw_path_numpy(canvas, points[int(head[4]):int(head[5])], head[:4].astype(np.int64))
+        draw(canvas, points[int(head[4]):int(head[5])], head[:4].astype(np.int64))
 
 
 def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box) -> None:
@@ -201,4 +231,29 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box) -> None:
     alpha = (cov * rgba[..., 3])[..., None]
     target = canvas[y0:y1, x0:x1]
     target[..., :3] = rgba[..., :3] * alpha + target[..., :3] * (1 - alpha)
+    target[..., 3:] = alpha + target[..., 3:] * (1 - alpha)
+
+
+def _draw_polygon_numpy(canvas: np.ndarray, points: np.ndarray, box) -> None:
+    """The compiled kernel's filled polygon in numpy: the signed distance to its edges, inside by even-odd."""
+    x0, x1, y0, y1 = (int(v) for v in box)
+    if x1 <= x0 or y1 <= y0 or len(points) < 3:
+        return
+    yy, xx = np.mgrid[y0:y1, x0:x1] + 0.5
+    inside = np.zeros(xx.shape, bool)
+    best = np.full(xx.shape, np.inf)
+    for i in range(len(points)):
+        xi, yi = points[i, X], points[i, Y]
+        xj, yj = points[i - 1, X], points[i - 1, Y]
+        crosses = (yi > yy) != (yj > yy)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inside ^= crosses & (xx < (xj - xi) * (yy - yi) / (yj - yi) + xi)
+        vx, vy = xj - xi, yj - yi
+        length2 = vx * vx + vy * vy
+        t = np.clip(((xx - xi) * vx + (yy - yi) * vy) / length2, 0, 1) if length2 > 1e-12 else np.zeros(xx.shape)
+        best = np.minimum(best, np.hypot(xx - xi - t * vx, yy - yi - t * vy))
+    cov = np.clip(0.5 - np.where(inside, -best, best), 0, 1)
+    alpha = (cov * points[0, ALPHA])[..., None]
+    target = canvas[y0:y1, x0:x1]
+    target[..., :3] = points[0, RED:BLUE + 1] * alpha + target[..., :3] * (1 - alpha)
     target[..., 3:] = alpha + target[..., 3:] * (1 - alpha)

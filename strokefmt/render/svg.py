@@ -25,6 +25,7 @@ from strokefmt.render.geometry import (
     CIRCLE,
     CURVE,
     ELLIPSE,
+    FILL,
     LINE,
     PARTITION_KINDS,
     PATH,
@@ -154,6 +155,12 @@ def _element(ps, i: int) -> str:
                 f'stroke-width="{_num(2 * b)}" stroke-linecap="round"/>\n')
     if k == PATH:
         return _path_element(ps, i, fill)
+    if k == FILL:
+        geometry = ps.paths
+        pts = geometry.points[geometry.starts[int(ps.param[i])]:geometry.starts[int(ps.param[i]) + 1]]
+        corners = " ".join(f"{_num(x)},{_num(y)}" for x, y in pts[:, :2])
+        return f'<polygon points="{corners}" {fill} fill-rule="evenodd"/>\n'
+
     if k == TEXTURE:
         return (f'<rect x="{_num(-a)}" y="{_num(-b)}" width="{_num(2 * a)}" height="{_num(2 * b)}" {turn} '
                 f'{fill} mask="url(#brush{int(ps.param[i])})"/>\n')

@@ -140,6 +140,8 @@ typedef struct {
 /* Paths as the union of round-capped segments whose radius varies linearly along each: a pixel takes the
  * colour of the segment that covers it most, and the path is composited once. */
 void path_band(void *job, long band);
+/* Filled polygons through a path's points (the `fill` brush): the colour of the first point. */
+void polygon_band(void *job, long band);
 #define PATH_BAND_ROWS 16
 
 typedef struct {

@@ -255,7 +255,7 @@ static PyObject *py_encode(PyObject *self, PyObject *args)
     return done(&b, ok);
 }
 
-static PyObject *py_paths(PyObject *self, PyObject *args)
+static PyObject *paths_or_polygons(PyObject *args, band_fn fn)
 {
     PyObject *canvas, *heads, *points;
     long h, w, n, m;
@@ -276,7 +276,7 @@ static PyObject *py_paths(PyObject *self, PyObject *args)
         Py_BEGIN_ALLOW_THREADS
         long nbands = (h + PATH_BAND_ROWS - 1) / PATH_BAND_ROWS;
         if (make_bins(job.heads, H_COUNT, n, H_Y0, H_Y1, PATH_BAND_ROWS, nbands, &job.bins)) {
-            run_parallel(nbands, threads, path_band, &job);
+            run_parallel(nbands, threads, fn, &job);
             free_bins(&job.bins);
         } else {
             nomemory = 1;
@@ -285,6 +285,10 @@ static PyObject *py_paths(PyObject *self, PyObject *args)
     }
     return done_binned(&b, ok, nomemory);
 }
+
+static PyObject *py_paths(PyObject *self, PyObject *args) { return paths_or_polygons(args, path_band); }
+
+static PyObject *py_polygons(PyObject *self, PyObject *args) { return paths_or_polygons(args, polygon_band); }
 
 static PyObject *py_yuv420p(PyObject *self, PyObject *args)
 {
@@ -319,6 +323,7 @@ static PyMethodDef methods[] = {
     {"encode", py_encode, METH_VARARGS,
      "encode(pixels, out, h, w, channels, table, table_size, shift, ambiguous, over_black, linear, threads)"},
     {"paths", py_paths, METH_VARARGS, "paths(canvas, h, w, heads, n, points, m, shift_x, shift_y, threads)"},
+    {"polygons", py_polygons, METH_VARARGS, "polygons(canvas, h, w, heads, n, points, m, shift_x, shift_y, threads)"},
     {"yuv420p", py_yuv420p, METH_VARARGS, "yuv420p(rgb, out, h, w, threads)"},
     {NULL, NULL, 0, NULL},
 };

@@ -226,3 +226,52 @@ void path_band(void *arg, long band)
     free(buf.fl);
     free(buf.fh);
 }
+
+/* Filled polygons (the `fill` brush, spec 1.7): the corners are a path's points, joined by straight edges;
+ * coverage clip(0.5 - d, 0, 1) from the signed distance to the outline (inside by the even-odd rule). */
+static double polygon_distance(const double *pts, long k, double x, double y, double sx, double sy)
+{
+    double best = 1e300;
+    int inside = 0;
+    for (long i = 0, j = k - 1; i < k; j = i++) {
+        double xi = pts[i * V_COUNT + V_X] - sx, yi = pts[i * V_COUNT + V_Y] - sy;
+        double xj = pts[j * V_COUNT + V_X] - sx, yj = pts[j * V_COUNT + V_Y] - sy;
+        if ((yi > y) != (yj > y) && x < (xj - xi) * (y - yi) / (yj - yi) + xi)
+            inside = !inside;
+        double vx = xj - xi, vy = yj - yi, len2 = vx * vx + vy * vy;
+        double t = len2 > 1e-12 ? ((x - xi) * vx + (y - yi) * vy) / len2 : 0.0;
+        t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+        double ex = x - xi - t * vx, ey = y - yi - t * vy, d = ex * ex + ey * ey;
+        if (d < best)
+            best = d;
+    }
+    return inside ? -sqrt(best) : sqrt(best);
+}
+
+void polygon_band(void *arg, long band)
+{
+    const path_job *job = arg;
+    long by0 = band * PATH_BAND_ROWS, by1 = by0 + PATH_BAND_ROWS < job->h ? by0 + PATH_BAND_ROWS : job->h;
+    for (long m = job->bins.start[band]; m < job->bins.start[band + 1]; m++) {
+        const double *head = job->heads + job->bins.items[m] * H_COUNT;
+        long start = (long)head[H_START], end = (long)head[H_END];
+        if (start < 0 || end > job->m || end - start < 3)
+            continue;
+        const double *pts = job->points + start * V_COUNT, *c = pts;
+        long x0 = (long)head[H_X0] > 0 ? (long)head[H_X0] : 0, x1 = (long)head[H_X1] < job->w ? (long)head[H_X1] : job->w;
+        long y0 = (long)head[H_Y0] > by0 ? (long)head[H_Y0] : by0, y1 = (long)head[H_Y1] < by1 ? (long)head[H_Y1] : by1;
+        for (long py = y0; py < y1; py++) {
+            float *row = job->canvas + py * job->w * 4;
+            for (long px = x0; px < x1; px++) {
+                double cov = 0.5 - polygon_distance(pts, end - start, px + 0.5, py + 0.5, job->shift_x, job->shift_y);
+                if (cov <= 0.0)
+                    continue;
+                double alpha = (cov < 1.0 ? cov : 1.0) * c[V_ALPHA], keep = 1.0 - alpha;
+                float *out = row + px * 4;
+                for (int k = 0; k < 3; k++)
+                    out[k] = (float)(c[V_RED + k] * alpha + out[k] * keep);
+                out[3] = (float)(alpha + out[3] * keep);
+            }
+        }
+    }
+}

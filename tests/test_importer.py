@@ -1,0 +1,100 @@
+"""strokes-import: primitive's and Geometrize's files, written as those programs write them (the samples in
+tests/data/interop follow primitive's SVG() format strings and Geometrize's svgexporter.cpp and
+shapejsonexporter.cpp), as stroke files."""
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+from conftest import ROOT
+
+from strokefmt import decode
+from strokefmt.format.paths import runs
+from strokefmt.render import render
+from strokefmt_tools.importer import main
+
+DATA = ROOT / "tests" / "data" / "interop"
+
+
+def imported(tmp_path, name, *args):
+    out = tmp_path / "out.strokes"
+    result = CliRunner().invoke(main, [str(DATA / name), "-o", str(out), *args])
+    assert result.exit_code == 0, result.stderr
+    return decode(out.read_bytes())
+
+
+def by_brush(h, s):
+    starts, lengths = runs(s)
+    names = [h.brush_names[int(s["shape"][i])] for i in starts]
+    return starts, lengths, names
+
+
+def test_primitive_svg_keeps_every_shape_its_size_angle_and_colour(tmp_path):
+    h, s = imported(tmp_path, "primitive.svg")
+    assert (h.width, h.height) == (256, 192)
+    assert h.background[:3] == pytest.approx((0x7b / 255, 0x7c / 255, 0x6c / 255))  # the first rect
+    starts, lengths, names = by_brush(h, s)
+    assert names == ["rect", "rect", "ellipse", "circle", "ellipse", "fill", "circle", "fill"]
+    rect = s[starts[0]]  # x=10 y=20 40 x 10, under scale(2) translate(0.5 0.5)
+    assert (rect["x"], rect["y"], rect["size"], rect["direction"]) == pytest.approx((61, 51, 80, 0))
+    width = rect["size"] * np.sqrt((1 - rect["thinness"]) / (1 + rect["thinness"]))
+    assert width == pytest.approx(20, rel=1e-5)
+    assert rect["a"] == pytest.approx(0.501961, abs=1e-6)
+    turned = s[starts[1]]  # rotate(30) turns +x towards +y: -30 degrees counter-clockwise
+    assert (turned["x"], turned["y"], turned["size"], turned["direction"]) == pytest.approx((129, 97, 60, -30))
+    assert s["size"][starts[3]] == pytest.approx(24)  # rx = ry = 6, scaled twice
+    assert lengths[5] == 3 and lengths[7] == 4  # a triangle and a four-cornered polygon
+    curve = s[starts[6]:starts[6] + lengths[6]]
+    assert (curve["x"][0], curve["y"][0], curve["x"][-1], curve["y"][-1]) == pytest.approx((21, 161, 141, 171))
+    assert curve["size"] == pytest.approx(4)
+
+
+def test_primitive_svg_renders_as_a_browser_draws_it(tmp_path):
+    import skia
+    h, s = imported(tmp_path, "primitive.svg")
+    from strokefmt import Painting
+    ours = render(Painting(h, s), 256, 192, blend="srgb")
+    dom = skia.SVGDOM.MakeFromStream(skia.Stream.MakeFromFile(str(DATA / "primitive.svg")))
+    surface = skia.Surface(256, 192)
+    with surface as canvas:
+        dom.render(canvas)
+    theirs = surface.makeImageSnapshot().toarray()[..., [2, 1, 0]] / 255
+    diff = np.abs(ours[..., :3] - theirs)
+    # measured: mean 0.005; the differences are anti-aliased rims and the curve's round caps (SVG's are butt)
+    assert diff.mean() < 0.01
+    assert (diff.max(axis=2) > 0.1).mean() < 0.01
+
+
+def test_geometrize_svg_and_json(tmp_path):
+    h, s = imported(tmp_path, "geometrize.svg")
+    assert (h.width, h.height) == (200, 100)
+    assert h.background[:3] == pytest.approx((120 / 255, 130 / 255, 140 / 255))
+    _, lengths, names = by_brush(h, s)
+    assert names == ["fill", "ellipse", "circle", "circle", "circle", "circle"]
+    assert list(lengths) == [4, 1, 1, 2, 5, 3]  # polygon, ellipse, circle, line, Bezier, polyline
+    h, s = imported(tmp_path, "geometrize.json", "--canvas", "200x100")
+    starts, lengths, names = by_brush(h, s)
+    assert names == ["rect", "fill", "ellipse", "ellipse", "circle", "circle", "circle", "circle"]
+    turned = s[starts[0]]  # 60 x 20 about (70, 30), 30 degrees clockwise as displayed
+    assert (turned["x"], turned["y"], turned["size"], turned["direction"]) == pytest.approx((70, 30, 60, -30))
+    assert turned["a"] == pytest.approx(128 / 255)
+
+
+@pytest.mark.parametrize("text, message", [
+    (b"<svg width='10' height='10'><path d='M 0 0 L 5 5' stroke='#fff'/></svg>", "only 'M x y Q"),
+    (b"<svg width='10' height='10'><rect width='5' height='x' fill='#fff'/></svg>", "height"),
+    (b"<svg width='0' height='10'/>", "both sides must be positive"),
+    (b"<svg width='10' height='10'><rect width='5' height='5' fill='hsl(0,0,0)'/></svg>", "expected #rrggbb"),
+    (b"<html/>", "not <svg>"),
+    (b"<svg", "not an SVG document"),
+    (b'{"shapes": [{"type": 3, "data": [1, 2], "color": [0, 0, 0, 255]}]}', "shape 0"),
+    (b'{"shapes": [{"type": 999, "data": [1, 2, 3], "color": [0, 0, 0, 255]}]}', "not one of Geometrize's"),
+    (b'{"shapes": [{"type": 32, "data": [1, 2, NaN], "color": [0, 0, 0, 255]}]}', "not JSON"),
+])
+def test_bad_files_get_one_line_naming_the_file(tmp_path, text, message):
+    path = tmp_path / ("bad.json" if text.startswith(b"{") else "bad.svg")
+    path.write_bytes(text)
+    result = CliRunner().invoke(main, [str(path), "-o", str(tmp_path / "o.strokes")])
+    assert result.exit_code == 1
+    assert str(path) in result.stderr and message in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
+    assert not (tmp_path / "o.strokes").exists()
