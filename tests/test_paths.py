@@ -164,6 +164,26 @@ def test_svg_draws_a_path_as_one_outline():
     assert svg.count(" A") >= 6  # two round caps a path
 
 
+def test_strokes_lerp_matches_paths_and_resamples_them_to_one_count():
+    from strokefmt.ops.lerp import Tween
+    a = path_painting(n_paths=10, points=4, seed=1, plain=2)
+    b = path_painting(n_paths=8, points=7, seed=2, plain=3)
+    tween = Tween(a, b)
+    assert tween.at(0).strokes.tobytes() == a.strokes.tobytes()
+    assert tween.at(1).strokes.tobytes() == b.strokes.tobytes()
+    mid = tween.at(0.5)
+    encode(mid.header, mid.strokes)  # a valid painting: every path's vertices in order
+    starts, lengths = runs(mid.strokes)
+    assert stroke_count(mid.strokes) == len(tween.runs)
+    # each pair has the larger of its two counts of points, and moves point by point
+    m = tween.matching
+    la, lb = runs(a.strokes)[1], runs(b.strokes)[1]
+    assert list(tween.runs[:len(m.ia)]) == list(np.maximum(la[m.ia], lb[m.ib]))
+    pa, pb = tween.start.strokes, tween.end.strokes
+    halfway = (pa["x"].astype(np.float64) + pb["x"]) / 2
+    assert np.allclose(np.sort(mid.strokes["x"]), np.sort(halfway.astype(np.float32)), atol=1e-3)
+
+
 def test_lerp_interpolates_equal_paths_point_by_point_and_refuses_others():
     from strokefmt.ops.lerp import lerp
     a = path_painting(n_paths=5, points=4, seed=1)

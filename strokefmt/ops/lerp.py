@@ -9,6 +9,7 @@ import numpy as np
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.schema import FLOAT_TYPES, STANDARD_COLUMNS, colour_range
 from strokefmt.ops.combine import Converter, merge_headers
+from strokefmt.ops.lerp_paths import has_multi_point_paths
 
 
 def _check_paths(a, b) -> None:
@@ -138,9 +139,14 @@ class Tween:
                                           f"{hb.width}x{hb.height} {hb.units}); bring them together with "
                                           "strokes-xform")
         self.a, self.b = a, b
-        self.matching = m = match(a, b, method)
         header = merge_headers([ha, hb])
         sa, sb = Converter(ha, header)(a.strokes), Converter(hb, header)(b.strokes)
+        self.header = header
+        if has_multi_point_paths(sa) or has_multi_point_paths(sb):
+            self._pair_paths(a, b, sa, sb, method)
+            return
+        self.matching = m = match(a, b, method)
+        self.runs = None
         fade_in, fade_out = sb[m.only_b].copy(), sa[m.only_a].copy()
         for faded in (fade_in, fade_out):
             faded["a"] = 0
@@ -150,7 +156,31 @@ class Tween:
         na, nb = max(len(a), 1), max(len(b), 1)
         self.rank_a = np.concatenate([m.ia / na, m.only_a / na, m.only_b / nb])
         self.rank_b = np.concatenate([m.ib / nb, m.only_a / na, m.only_b / nb])
-        self.header = header
+
+    def _pair_paths(self, a, b, sa, sb, method):
+        """Tween set-up for paintings with path strokes: match their strokes by first record, resample each
+        pair of paths to one count (strokefmt.ops.lerp_paths)."""
+        from strokefmt.format.painting import Painting
+        from strokefmt.ops.lerp_paths import heads, paired_runs, whole_runs
+        from strokefmt.ops.match import match
+
+        head_a, starts_a, lengths_a = heads(sa)
+        head_b, starts_b, lengths_b = heads(sb)
+        self.matching = m = match(Painting(self.header, head_a), Painting(self.header, head_b),
+                                  "order" if method == "order" else method if method != "auto" else "auto")
+        pa, pb, counts = paired_runs(sa, sb, m.ia, m.ib, starts_a, lengths_a, starts_b, lengths_b)
+        out_a, len_out_a = whole_runs(sa, m.only_a, starts_a, lengths_a)
+        in_b, len_in_b = whole_runs(sb, m.only_b, starts_b, lengths_b)
+        fade_in, fade_out = in_b.copy(), out_a.copy()
+        for faded in (fade_in, fade_out):
+            faded["a"] = 0
+            faded["size"] = 0
+        self.start = Painting(self.header, np.concatenate([pa, out_a, fade_in]))
+        self.end = Painting(self.header, np.concatenate([pb, fade_out, in_b]))
+        self.runs = np.concatenate([counts, len_out_a, len_in_b]).astype(np.int64)
+        na, nb = max(len(head_a), 1), max(len(head_b), 1)
+        self.rank_a = np.concatenate([m.ia / na, m.only_a / na, m.only_b / nb])
+        self.rank_b = np.concatenate([m.ib / nb, m.only_a / na, m.only_b / nb])
 
     def at(self, t: float):
         """The painting at ``t``: A at 0 and B at 1 exactly, as paintings."""
@@ -162,7 +192,14 @@ class Tween:
             return Painting(self.header, Converter(self.b.header, self.header)(self.b.strokes).copy())
         p = lerp(self.start, self.end, t)
         order = np.argsort((1 - t) * self.rank_a + t * self.rank_b, kind="stable")
+        if self.runs is not None:  # path strokes: whole runs move
+            first = np.concatenate([[0], np.cumsum(self.runs)[:-1]])
+            order = np.repeat(first[order], self.runs[order]) + _within(self.runs[order])
         return Painting(p.header, p.strokes[order])
+
+
+def _within(lengths: np.ndarray) -> np.ndarray:
+    return np.arange(lengths.sum()) - np.repeat(np.cumsum(lengths) - lengths, lengths)
 
 
 #: Easing curves of an animation: u in [0, 1] to the fraction of the way.

@@ -68,11 +68,7 @@ def match(a, b, method: str = "auto") -> Matching:
     -------
     Matching
     """
-    from strokefmt.format.paths import VERTEX
-    for p in (a, b):
-        if method != "order" and VERTEX in p.strokes.dtype.names and (p.strokes[VERTEX] > 0).any():
-            raise StrokeError("usage", "matching path strokes (format 1.2) is not done yet: use --match order "
-                                       "with paintings whose paths have the same points")
+
     na, nb = len(a), len(b)
     has_ids = "id" in a.header.names and "id" in b.header.names
     if method == "auto":
