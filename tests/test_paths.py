@@ -194,3 +194,24 @@ def test_lerp_interpolates_equal_paths_point_by_point_and_refuses_others():
     c = path_painting(n_paths=4, points=5, seed=2, plain=3)
     with pytest.raises(StrokeError, match="different numbers of points"):
         lerp(a, c, 0.5)
+
+
+def test_a_texture_brush_is_laid_along_the_whole_path(tmp_path):
+    from strokefmt.format.schema import Brush
+    from strokefmt.imaging.imageio import write_image
+    brush = np.zeros((8, 16, 4), np.float32)
+    brush[..., :3] = 1
+    brush[:, :8, 3] = 1  # the first half of the brush's length is paint, the second nothing
+    write_image(str(tmp_path / "half.png"), brush, blend="srgb")
+    p = Painting.empty(120, 40, n=4, extra_columns=("vertex",))
+    s = p.strokes
+    p.header.brushes.append(Brush("texture:half", {"path": "half.png"}))
+    s["shape"] = len(p.header.brushes) - 1
+    s["x"], s["y"], s["size"], s["vertex"] = [10, 40, 70, 100], 20, 16, [0, 1, 2, 3]
+    s["r"], s["g"], s["b"], s["a"] = 0, 0, 0, 1
+    compiled = render(p, 120, 40, blend="srgb", brush_folders=(str(tmp_path),))
+    reference = render(p, 120, 40, blend="srgb", backend="numpy", brush_folders=(str(tmp_path),))
+    assert np.abs(compiled - reference).max() < 1e-5
+    ink = 1 - compiled[20, :, 0]
+    # painted from the start of the path (x = 10, less the cap) to its middle (x = 55), not beyond
+    assert ink[12:50].min() > 0.9 and ink[60:].max() < 0.05

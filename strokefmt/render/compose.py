@@ -222,7 +222,7 @@ def _draw_stamps(canvas, ps, draw, textures):
         part = ps.select(run)
         if group[run[0]] == 3:
             from strokefmt.render.paths import draw_paths
-            draw_paths(canvas, part, compiled)
+            draw_paths(canvas, part, compiled, textures)
         elif group[run[0]] == 0 and draw is not None:
             draw(canvas, part)
         elif group[run[0]] == 1 and compiled:

@@ -75,6 +75,7 @@ class PixelStrokes:
     shade: np.ndarray    # shading mode (render/shading.py)
     reach: np.ndarray | None = None   # a path stroke's reach from its first point (render/paths.py)
     paths: object = None              # the path strokes' polylines (render.paths.PathGeometry)
+    texture: np.ndarray | None = None  # a path stroke's texture brush (brush-table index), -1 none
 
     def __len__(self):
         return len(self.cx)

@@ -106,7 +106,7 @@ def path_strokes(ps, strokes):
     record), with each path's polyline; ``(ps, strokes, None)`` when there are none.  A path whose first
     record has the ``fill`` brush is a filled polygon: its points are its corners, unsampled; a ``fill``
     stroke of fewer than three points draws nothing."""
-    from strokefmt.render.geometry import FILL, PATH
+    from strokefmt.render.geometry import FILL, PATH, TEXTURE
 
     has_fill = (ps.kind == FILL).any()
     if not has_fill and (VERTEX not in strokes.dtype.names or not (strokes[VERTEX] > 0).any()):
@@ -129,6 +129,7 @@ def path_strokes(ps, strokes):
     order[curve] = np.arange(curve.sum())
     order[fill] = curve.sum() + np.arange(fill.sum())
     heads = ps.select(starts)
+    heads.texture = np.where(curve & (heads.kind == TEXTURE), heads.param, -1)  # a brush image along the path
     heads.kind = np.where(curve, PATH, heads.kind)
     heads.param = np.where(curve | fill, order, heads.param)
     heads.reach = np.zeros(len(starts))
@@ -163,38 +164,59 @@ def _boxes(points: np.ndarray, offsets: np.ndarray) -> np.ndarray:
                             np.minimum.reduceat(points[:, Y], first) - r, np.maximum.reduceat(points[:, Y], first) + r])
 
 
-def draw_paths(canvas: np.ndarray, ps, compiled: bool) -> None:
-    """Composite the path strokes of ``ps`` (all of kind PATH or FILL) over ``canvas``, in order."""
+def draw_paths(canvas: np.ndarray, ps, compiled: bool, textures=None) -> None:
+    """Composite the path strokes of ``ps`` (all of kind PATH or FILL) over ``canvas``, in order; a path of a
+    texture brush has the brush image laid along it (its width across, its length along the whole path)."""
     from strokefmt.render.geometry import FILL
 
+    atlas = _atlas(textures)
     edges = np.flatnonzero(np.diff(ps.kind)) + 1
     for run in np.split(np.arange(len(ps)), edges):
         if len(run):
-            _draw_run(canvas, ps.select(run), compiled, filled=ps.kind[run[0]] == FILL)
+            _draw_run(canvas, ps.select(run), compiled, ps.kind[run[0]] == FILL, atlas)
 
 
-def _draw_run(canvas: np.ndarray, ps, compiled: bool, filled: bool) -> None:
+def _atlas(textures):
+    """(images, sizes, index of each brush-table entry's image) of the texture brushes, or empty ones."""
+    if textures is None:
+        return np.zeros((0, 1, 1, 4), np.float32), np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
+    from strokefmt.render.stamp_texture import atlas
+    if getattr(textures, "atlas", None) is None:
+        textures.atlas = atlas(textures)
+    return textures.atlas
+
+
+def _draw_run(canvas: np.ndarray, ps, compiled: bool, filled: bool, atlas) -> None:
+    images, sizes, lookup = atlas
+    texture = ps.texture if ps.texture is not None else np.full(len(ps), -1)
+    texture = np.where(texture >= 0, lookup[np.maximum(texture, 0)] if len(lookup) else -1, -1)
     geometry = ps.paths
     index = ps.param.astype(np.int64)
     h, w = canvas.shape[:2]
     box = geometry.boxes[index] - np.array([geometry.shift[0], geometry.shift[0], geometry.shift[1],
                                             geometry.shift[1]])
     heads = np.column_stack([np.clip(np.floor(box[:, :2]), 0, w), np.clip(np.floor(box[:, 2:]), 0, h),
-                             geometry.starts[index], geometry.starts[index + 1]]).astype(np.float64)
+                             geometry.starts[index], geometry.starts[index + 1], texture]).astype(np.float64)
     heads[:, 1] = np.clip(np.ceil(box[:, 1]), 0, w)
     heads[:, 3] = np.clip(np.ceil(box[:, 3]), 0, h)
     if compiled:
         from strokefmt.kernels import _native, threads
         kernel = _native.polygons if filled else _native.paths
-        kernel(canvas, h, w, heads, len(heads), geometry.points, len(geometry.points), *geometry.shift, threads())
+        k, ih, iw = images.shape[:3]
+        kernel(canvas, h, w, heads, len(heads), geometry.points, len(geometry.points), *geometry.shift, images, k,
+               ih, iw, sizes, threads())
         return
     points = geometry.local_points()
-    draw = _draw_polygon_numpy if filled else _draw_path_numpy
     for head in heads:
-        draw(canvas, points[int(head[4]):int(head[5])], head[:4].astype(np.int64))
+        run, box = points[int(head[4]):int(head[5])], head[:4].astype(np.int64)
+        if filled:
+            _draw_polygon_numpy(canvas, run, box)
+        else:
+            brush = (images[int(head[6])], sizes[int(head[6])]) if head[6] >= 0 else None
+            _draw_path_numpy(canvas, run, box, brush)
 
 
-def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box) -> None:
+def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None) -> None:
     """The compiled kernel's path in numpy: pass 1 fills, segment by segment, the pixels a segment covers whole
     (centre within its smaller radius less half a pixel) with its colour where none did before; pass 2 gives
     the rest the largest coverage of any segment, with that segment's colour."""
@@ -203,7 +225,8 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box) -> None:
         return
     cov = np.zeros((y1 - y0, x1 - x0), np.float32)  # as the compiled kernel keeps it
     rgba = np.zeros((y1 - y0, x1 - x0, 4))
-    for whole in (True, False):
+    uv = np.zeros((y1 - y0, x1 - x0, 2))
+    for whole in ((False,) if brush is not None else (True, False)):  # a brush image: the nearest segment's
         for p, q in zip(points[:-1], points[1:]):
             reach = min(p[RADIUS], q[RADIUS]) - 0.5 if whole else max(p[RADIUS], q[RADIUS]) + 1
             if reach <= 0:
@@ -223,15 +246,53 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box) -> None:
                 c = np.ones(distance.shape)
                 better = (distance <= reach) & (cov[window] < 1)
             else:
-                c = np.minimum(0.5 - (distance - (p[RADIUS] + t * (q[RADIUS] - p[RADIUS]))), 1)
-                better = (c > cov[window]) & (cov[window] < 1)
+                c = 0.5 - (distance - (p[RADIUS] + t * (q[RADIUS] - p[RADIUS])))
+                if brush is None:
+                    c = np.minimum(c, 1)
+                    better = (c > cov[window]) & (cov[window] < 1)
+                else:
+                    better = c > cov[window]
             cov[window] = np.where(better, c, cov[window]).astype(np.float32)
             colour = p[RED:ALPHA + 1] + t[..., None] * (q[RED:ALPHA + 1] - p[RED:ALPHA + 1])
             rgba[window] = np.where(better[..., None], colour, rgba[window])
-    alpha = (cov * rgba[..., 3])[..., None]
+            if brush is not None:
+                uv[window] = np.where(better[..., None], _brush_point(p, q, t, dx, dy, distance), uv[window])
+    ink = rgba[..., :3]
+    alpha = np.minimum(cov, 1) * rgba[..., 3]
+    if brush is not None:
+        sample = _bilinear(*brush, uv)
+        alpha = alpha * sample[..., 3]
+        ink = ink * (sample[..., :3] if not brush[1][2] else 1)
+    alpha = alpha[..., None]
     target = canvas[y0:y1, x0:x1]
-    target[..., :3] = rgba[..., :3] * alpha + target[..., :3] * (1 - alpha)
+    target[..., :3] = ink * alpha + target[..., :3] * (1 - alpha)
     target[..., 3:] = alpha + target[..., 3:] * (1 - alpha)
+
+
+def _brush_point(p, q, t, dx, dy, distance) -> np.ndarray:
+    """(u, v) on a brush laid along the path: arc length, and signed distance across over the radius."""
+    vx, vy = q[X] - p[X], q[Y] - p[Y]
+    length = np.hypot(vx, vy)
+    across = (dx * vy - dy * vx) / length if length > 1e-12 else np.zeros(dx.shape)
+    radius = p[RADIUS] + t * (q[RADIUS] - p[RADIUS])
+    v = np.where(radius > 1e-9, np.copysign(distance, across) / np.maximum(radius, 1e-9), 0)
+    return np.stack([p[U] + t * (q[U] - p[U]), np.clip(v, -1, 1)], axis=-1)
+
+
+def _bilinear(image: np.ndarray, size, uv: np.ndarray) -> np.ndarray:
+    """The brush image (h, w, 4 of an atlas, ``size`` its height, width, grey) at uv, zero outside."""
+    th, tw = int(size[0]), int(size[1])
+    u = uv[..., 0] * tw - 0.5
+    v = (0.5 - uv[..., 1] / 2) * th - 0.5
+    u0, v0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
+    out = np.zeros(uv.shape[:2] + (4,))
+    for du in (0, 1):
+        for dv in (0, 1):
+            uu, vv = u0 + du, v0 + dv
+            ok = (uu >= 0) & (uu < tw) & (vv >= 0) & (vv < th)
+            wgt = np.where(du, u - u0, 1 - (u - u0)) * np.where(dv, v - v0, 1 - (v - v0))
+            out += np.where(ok[..., None], image[np.clip(vv, 0, th - 1), np.clip(uu, 0, tw - 1)], 0) * wgt[..., None]
+    return out
 
 
 def _draw_polygon_numpy(canvas: np.ndarray, points: np.ndarray, box) -> None:

@@ -122,7 +122,7 @@ void encode_band(void *job, long band);
 #define ENCODE_BAND_ROWS 32
 
 /* One path stroke: a row of H_COUNT doubles (its pixel box and its run of polyline points). */
-enum { H_X0, H_X1, H_Y0, H_Y1, H_START, H_END, H_COUNT };
+enum { H_X0, H_X1, H_Y0, H_Y1, H_START, H_END, H_TEXTURE, H_COUNT }; /* H_TEXTURE: brush image, -1 none */
 /* One point of a path's polyline: a row of V_COUNT doubles (radius: half the width there; colour straight). */
 enum { V_X, V_Y, V_RADIUS, V_RED, V_GREEN, V_BLUE, V_ALPHA, V_U, V_COUNT };
 
@@ -134,6 +134,9 @@ typedef struct {
     const double *points;    /* (m, V_COUNT) */
     long m;
     double shift_x, shift_y; /* subtracted from the points' x and y: the window's origin */
+    const float *images;     /* texture brushes along paths: (k, ih, iw, 4), as stamp_job's */
+    const int64_t *sizes;
+    long k, ih, iw;
     band_bins bins;
 } path_job;
 

@@ -257,21 +257,24 @@ static PyObject *py_encode(PyObject *self, PyObject *args)
 
 static PyObject *paths_or_polygons(PyObject *args, band_fn fn)
 {
-    PyObject *canvas, *heads, *points;
-    long h, w, n, m;
+    PyObject *canvas, *heads, *points, *images, *sizes;
+    long h, w, n, m, k, ih, iw;
     double shift_x, shift_y;
     int threads, nomemory = 0;
     buffers b = {.held = 0};
     path_job job = {0};
-    if (!PyArg_ParseTuple(args, "OllOlOlddi", &canvas, &h, &w, &heads, &n, &points, &m, &shift_x, &shift_y,
-                          &threads))
+    if (!PyArg_ParseTuple(args, "OllOlOlddOlllOi", &canvas, &h, &w, &heads, &n, &points, &m, &shift_x, &shift_y,
+                          &images, &k, &ih, &iw, &sizes, &threads))
         return NULL;
-    if (!positive_sizes(h, w, n) || !positive_sizes(m, 0, 0))
+    if (!positive_sizes(h, w, n) || !positive_sizes(m, k, 0) || !positive_sizes(ih, iw, 0))
         return NULL;
-    job = (path_job){.h = h, .w = w, .n = n, .m = m, .shift_x = shift_x, .shift_y = shift_y};
+    job = (path_job){.h = h, .w = w, .n = n, .m = m, .shift_x = shift_x, .shift_y = shift_y, .k = k, .ih = ih,
+                     .iw = iw};
     int ok = (job.canvas = take(&b, canvas, 4, h * w * 4, 1, "canvas"))
           && (job.heads = take(&b, heads, 8, n * H_COUNT, 0, "heads"))
-          && (job.points = take(&b, points, 8, m * V_COUNT, 0, "points"));
+          && (job.points = take(&b, points, 8, m * V_COUNT, 0, "points"))
+          && (job.images = take(&b, images, 4, k * ih * iw * 4, 0, "images"))
+          && (job.sizes = take(&b, sizes, 8, k * 3, 0, "sizes"));
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
         long nbands = (h + PATH_BAND_ROWS - 1) / PATH_BAND_ROWS;
@@ -322,8 +325,8 @@ static PyMethodDef methods[] = {
     {"composite", py_composite, METH_VARARGS, "composite(canvas, h, w, owner, colour, n, threads)"},
     {"encode", py_encode, METH_VARARGS,
      "encode(pixels, out, h, w, channels, table, table_size, shift, ambiguous, over_black, linear, threads)"},
-    {"paths", py_paths, METH_VARARGS, "paths(canvas, h, w, heads, n, points, m, shift_x, shift_y, threads)"},
-    {"polygons", py_polygons, METH_VARARGS, "polygons(canvas, h, w, heads, n, points, m, shift_x, shift_y, threads)"},
+    {"paths", py_paths, METH_VARARGS, "paths(canvas, h, w, heads, n, points, m, shift_x, shift_y, images, k, ih, iw, sizes, threads)"},
+    {"polygons", py_polygons, METH_VARARGS, "polygons(canvas, h, w, heads, n, points, m, shift_x, shift_y, images, k, ih, iw, sizes, threads)"},
     {"yuv420p", py_yuv420p, METH_VARARGS, "yuv420p(rgb, out, h, w, threads)"},
     {NULL, NULL, 0, NULL},
 };

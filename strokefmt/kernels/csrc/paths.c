@@ -13,6 +13,7 @@
 typedef struct {
     float *cov;   /* (rows, w), zero outside the spans being drawn */
     float *rgba;  /* (rows, w, 4) */
+    float *uv;    /* (rows, w, 2): where a pixel falls on the brush image: along the path, across it */
     long *lo, *hi; /* (rows,): the columns [lo, hi) a path has touched in each row */
     long *fl, *fh; /* (rows,): a run of columns [fl, fh) covered whole (pass 1) */
     long by0, rows, w;
@@ -52,6 +53,21 @@ static int capsule_interval(double px, double vx, double vy, double dy, double r
         }
     }
     return *hi >= *lo;
+}
+
+/* Where the pixel at (dx, dy) from p, nearest the segment at t, falls on a brush image laid along the path:
+ * u the arc length (0 to 1), v the signed distance across over the radius there (-1 to 1). */
+static void brush_point(path_buffer *buf, long row, long px, const double *p, const double *q, double t, double dx,
+                        double dy, double vx, double vy)
+{
+    if (!buf->uv)
+        return;
+    double len = sqrt(vx * vx + vy * vy), radius = p[V_RADIUS] + t * (q[V_RADIUS] - p[V_RADIUS]);
+    double ex = dx - t * vx, ey = dy - t * vy, across = len > 1e-12 ? (dx * vy - dy * vx) / len : 0.0;
+    double v = radius > 1e-9 ? copysign(sqrt(ex * ex + ey * ey), across) / radius : 0.0;
+    float *uv = buf->uv + (row * buf->w + px) * 2;
+    uv[0] = (float)(p[V_U] + t * (q[V_U] - p[V_U]));
+    uv[1] = (float)(v < -1.0 ? -1.0 : (v > 1.0 ? 1.0 : v));
 }
 
 static long clamp_column(double x, long x0, long x1) { return x < x0 ? x0 : (x > x1 ? x1 : (long)x); }
@@ -98,6 +114,7 @@ static void fill_segment(path_buffer *buf, const double *p, const double *q, lon
             cov[px] = 1.0f;
             for (int k = 0; k < 4; k++)
                 rgba[4 * px + k] = (float)(p[V_RED + k] + t * (q[V_RED + k] - p[V_RED + k]));
+            brush_point(buf, row, px, p, q, t, dx, dy, vx, vy);
         }
         touch(buf, row, a, b);
         if (fh <= fl || joins) {
@@ -108,7 +125,7 @@ static void fill_segment(path_buffer *buf, const double *p, const double *q, lon
 }
 
 static void cover_segment(path_buffer *buf, const double *p0, const double *q0, double sx, double sy, long x0,
-                          long x1, long y0, long y1)
+                          long x1, long y0, long y1, int textured)
 {
     double p[V_COUNT], q[V_COUNT]; /* the points in the window's pixels */
     memcpy(p, p0, sizeof p);
@@ -137,7 +154,7 @@ static void cover_segment(path_buffer *buf, const double *p0, const double *q0, 
                 px = fh - 1;
                 continue;
             }
-            if (cov[px] >= 1.0f) /* covered whole by an earlier segment: it keeps that one's colour */
+            if (cov[px] >= 1.0f && !textured) /* covered whole by an earlier segment: it keeps that one's colour */
                 continue;
             double dx = px + 0.5 - p[V_X];
             double t = (dx * vx + dy * vy) * inv;
@@ -145,12 +162,13 @@ static void cover_segment(path_buffer *buf, const double *p0, const double *q0, 
             double ex = dx - t * vx, ey = dy - t * vy;
             double radius = p[V_RADIUS] + t * (q[V_RADIUS] - p[V_RADIUS]);
             double c = 0.5 - (sqrt(ex * ex + ey * ey) - radius);
-            c = c < 1.0 ? c : 1.0;
+            c = c < 1.0 || textured ? c : 1.0; /* a brush image takes the nearest segment's (u, v): unclamped */
             if (c <= cov[px])
                 continue;
             cov[px] = (float)c;
             for (int k = 0; k < 4; k++)
                 rgba[4 * px + k] = (float)(p[V_RED + k] + t * (q[V_RED + k] - p[V_RED + k]));
+            brush_point(buf, row, px, p, q, t, dx, dy, vx, vy);
         }
     }
 }
@@ -163,20 +181,46 @@ static void local_point(const path_job *job, long k, double *out)
     out[V_Y] -= job->shift_y;
 }
 
+/* The brush image ``texture`` at (u, v) of a path (bilinear, zero outside): its alpha, and for an RGBA brush
+ * the colour it tints ``ink`` by (as the texture stamps do, strokefmt/render/stamp_texture.py). */
+static void brush_ink(const path_job *job, long texture, const float *uv, double *ink)
+{
+    long th = job->sizes[3 * texture], tw = job->sizes[3 * texture + 1];
+    double u = uv[0] * tw - 0.5, v = (0.5 - uv[1] / 2) * th - 0.5;
+    long u0 = (long)floor(u), v0 = (long)floor(v);
+    double fu = u - u0, fv = v - v0, sample[4] = {0, 0, 0, 0};
+    for (int du = 0; du < 2; du++)
+        for (int dv = 0; dv < 2; dv++) {
+            long uu = u0 + du, vv = v0 + dv;
+            if (uu < 0 || uu >= tw || vv < 0 || vv >= th)
+                continue;
+            double wgt = (du ? fu : 1.0 - fu) * (dv ? fv : 1.0 - fv);
+            const float *px = job->images + ((texture * job->ih + vv) * job->iw + uu) * 4;
+            for (int k = 0; k < 4; k++)
+                sample[k] += px[k] * wgt;
+        }
+    ink[3] = sample[3];
+    if (!job->sizes[3 * texture + 2]) /* an RGBA brush tints the stroke's colour */
+        for (int k = 0; k < 3; k++)
+            ink[k] *= sample[k];
+}
+
 static void draw_path(const path_job *job, path_buffer *buf, const double *head)
 {
     long x0 = (long)head[H_X0] > 0 ? (long)head[H_X0] : 0, x1 = (long)head[H_X1] < job->w ? (long)head[H_X1] : job->w;
     long y0 = (long)head[H_Y0] > buf->by0 ? (long)head[H_Y0] : buf->by0;
     long y1 = (long)head[H_Y1] < buf->by0 + buf->rows ? (long)head[H_Y1] : buf->by0 + buf->rows;
-    long start = (long)head[H_START], end = (long)head[H_END];
+    long start = (long)head[H_START], end = (long)head[H_END], texture = (long)head[H_TEXTURE];
     if (x1 <= x0 || y1 <= y0 || start < 0 || end > job->m || end - start < 2)
         return;
+    if (texture >= job->k || (texture >= 0 && (job->sizes[3 * texture] > job->ih || job->sizes[3 * texture + 1] > job->iw)))
+        texture = -1;
     for (long py = y0; py < y1; py++) {
         buf->lo[py - buf->by0] = x1;
         buf->hi[py - buf->by0] = x0;
         buf->fl[py - buf->by0] = buf->fh[py - buf->by0] = 0;
     }
-    for (long k = start; k + 1 < end; k++) {
+    for (long k = start; k + 1 < end && texture < 0; k++) {
         double p[V_COUNT], q[V_COUNT];
         local_point(job, k, p);
         local_point(job, k + 1, q);
@@ -184,7 +228,7 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head)
     }
     for (long k = start; k + 1 < end; k++)
         cover_segment(buf, job->points + k * V_COUNT, job->points + (k + 1) * V_COUNT, job->shift_x, job->shift_y,
-                      x0, x1, y0, y1);
+                      x0, x1, y0, y1, texture >= 0);
     for (long py = y0; py < y1; py++) {
         long r = py - buf->by0;
         float *cov = buf->cov + r * buf->w;
@@ -194,10 +238,13 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head)
             if (cov[px] <= 0.0f)
                 continue;
             const float *c = rgba + 4 * px;
-            double alpha = (double)cov[px] * c[3], keep = 1.0 - alpha;
+            double ink[4] = {c[0], c[1], c[2], 1.0};
+            if (texture >= 0)
+                brush_ink(job, texture, buf->uv + (r * buf->w + px) * 2, ink);
+            double alpha = (cov[px] < 1.0f ? (double)cov[px] : 1.0) * c[3] * ink[3], keep = 1.0 - alpha;
             float *out = row + px * 4;
             for (int k = 0; k < 3; k++)
-                out[k] = (float)(c[k] * alpha + out[k] * keep);
+                out[k] = (float)(ink[k] * alpha + out[k] * keep);
             out[3] = (float)(alpha + out[3] * keep);
         }
         if (buf->hi[r] > buf->lo[r]) /* clean for the next path */
@@ -215,14 +262,16 @@ void path_band(void *arg, long band)
     buf.lo = malloc(sizeof(long) * (size_t)buf.rows);
     buf.hi = malloc(sizeof(long) * (size_t)buf.rows);
     buf.fl = malloc(sizeof(long) * (size_t)buf.rows);
+    buf.uv = job->k > 0 ? malloc(sizeof(float) * 2 * (size_t)(buf.rows * job->w)) : NULL;
     buf.fh = malloc(sizeof(long) * (size_t)buf.rows);
-    if (buf.cov && buf.rgba && buf.lo && buf.hi && buf.fl && buf.fh)
+    if (buf.cov && buf.rgba && buf.lo && buf.hi && buf.fl && buf.fh && (buf.uv || job->k == 0))
         for (long m = job->bins.start[band]; m < job->bins.start[band + 1]; m++)
             draw_path(job, &buf, job->heads + job->bins.items[m] * H_COUNT);
     free(buf.cov);
     free(buf.rgba);
     free(buf.lo);
     free(buf.hi);
+    free(buf.uv);
     free(buf.fl);
     free(buf.fh);
 }
