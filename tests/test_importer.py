@@ -98,3 +98,53 @@ def test_bad_files_get_one_line_naming_the_file(tmp_path, text, message):
     assert str(path) in result.stderr and message in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
     assert not (tmp_path / "o.strokes").exists()
+
+
+def learning_to_paint_draw(f, width=128):
+    """Learning to Paint's baseline/Renderer/stroke_gen.py draw(), with numpy discs for cv2.circle: the
+    stroke's opacity map on a width x width canvas (1 - its return value)."""
+    x0, y0, x1, y1, x2, y2, z0, z2, w0, w2 = f
+    x1, y1 = x0 + (x2 - x0) * x1, y0 + (y2 - y0) * y1
+
+    def normal(v, w):
+        return int(v * (w - 1) + 0.5)
+    x0, x1, x2, y0, y1, y2 = (normal(v, width * 2) for v in (x0, x1, x2, y0, y1, y2))
+    z0, z2 = int(1 + z0 * width // 2), int(1 + z2 * width // 2)
+    canvas = np.zeros((width * 2, width * 2))
+    rows, cols = np.mgrid[0:width * 2, 0:width * 2]
+    for i in range(100):
+        t = i / 100
+        x = int((1 - t) * (1 - t) * x0 + 2 * t * (1 - t) * x1 + t * t * x2)
+        y = int((1 - t) * (1 - t) * y0 + 2 * t * (1 - t) * y1 + t * t * y2)
+        z = int((1 - t) * z0 + t * z2)
+        disc = (rows - x) ** 2 + (cols - y) ** 2 <= z * z  # cv2.circle(canvas, (y, x), ...): column y, row x
+        canvas[disc] = (1 - t) * w0 + t * w2
+    return canvas.reshape(width, 2, width, 2).mean(axis=(1, 3))
+
+
+def test_learning_to_paint_strokes_land_where_its_renderer_puts_them(tmp_path):
+    from strokefmt import Painting
+    from strokefmt.interop.neural import learning_to_paint
+    f = np.array([0.2, 0.1, 0.3, 0.8, 0.7, 0.9, 0.1, 0.25, 1.0, 1.0])
+    p = learning_to_paint(np.concatenate([f, [0.0, 0.0, 0.0]])[None], 128, 128)
+    ours = 1 - render(Painting(p.header, p.strokes), 128, 128, blend="srgb", background=(1, 1, 1, 1))[..., 0]
+    theirs = learning_to_paint_draw(f)
+    inked, inked_theirs = ours > 0.5, theirs > 0.5
+    # measured: intersection over union 0.93 (their discs are whole pixels at double size, then averaged)
+    assert (inked & inked_theirs).sum() / (inked | inked_theirs).sum() > 0.88
+    path = tmp_path / "actions.txt"
+    path.write_text(" ".join(map(str, [*f, 0.1, 0.2, 0.9])) + "\n")
+    result = CliRunner().invoke(main, [str(path), "--from", "learning-to-paint", "--canvas", "128x128", "-o",
+                                       str(tmp_path / "p.strokes")])
+    assert result.exit_code == 0, result.stderr
+    h, s = decode((tmp_path / "p.strokes").read_bytes())
+    assert (s["r"][0], s["g"][0], s["b"][0]) == pytest.approx((0.9, 0.2, 0.1))  # the file's B, G, R
+    h, s = imported(tmp_path, "learning-to-paint.npy", "--canvas", "256x256")
+    assert len(runs(s)[0]) == 40
+
+
+def test_a_npy_shorter_than_its_header_is_refused(tmp_path):
+    data = (DATA / "learning-to-paint.npy").read_bytes()
+    (tmp_path / "cut.npy").write_bytes(data[:-100])
+    result = CliRunner().invoke(main, [str(tmp_path / "cut.npy"), "-o", str(tmp_path / "o.strokes")])
+    assert result.exit_code == 1 and "shorter than its header says" in result.stderr

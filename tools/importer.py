@@ -11,20 +11,25 @@ NAME = "strokes-import"
 strokes-import shapes.svg -o painting.strokes                  # primitive's or Geometrize's SVG
 strokes-import shapes.json --canvas 1024x768 | strokes-render -o poster.png --width 8000
 strokes-import shapes.svg | strokes-noise --position 2 | strokes-render -o wobbly.png
+strokes-import actions.npy --canvas 512x512 -o painting.strokes   # Learning to Paint's strokes
 """)
 @click.argument("input", metavar="FILE")
-@click.option("--from", "kind", type=click.Choice(["auto", "svg", "geometrize-json"]), default="auto",
-              show_default=True, help="The file's layout [default: from its extension, then its first byte].")
+@click.option("--from", "kind", type=click.Choice(["auto", "svg", "geometrize-json", "learning-to-paint"]),
+              default="auto", show_default=True,
+              help="The file's layout [default: from its extension (.svg, .json, .npy), then its first byte].")
 @click.option("--canvas", default=None, metavar="WxH",
-              help="Canvas of a Geometrize JSON file in pixels (the JSON does not say) [default: the shapes' "
-                   "extent].")
+              help="Canvas in pixels of a file that does not say (Geometrize JSON [default: the shapes' extent], "
+                   "Learning to Paint's actions [default: 512x512]).")
+@click.option("--rgb", is_flag=True,
+              help="learning-to-paint: the colours are R, G, B (the program's own are B, G, R, as OpenCV reads).")
 @output_option
 @text_option
-def main(input, kind, canvas, output, as_text):
-    """Read FILE, written by primitive (github.com/fogleman/primitive) or Geometrize (its SVG or JSON
-    export), and write it as a stroke stream: rectangles and ellipses, rotated or not, and circles become
-    stamps of the same brushes; triangles and polygons become `fill` path strokes; lines, polylines and
-    quadratic Beziers become path strokes (format 1.2).  docs/INTEROP.md gives every mapping.
+def main(input, kind, canvas, rgb, output, as_text):
+    """Read FILE, written by primitive (github.com/fogleman/primitive), Geometrize (its SVG or JSON
+    export) or Learning to Paint (its actions, a .npy of shape (n, 13)), and write it as a stroke stream:
+    rectangles and ellipses, rotated or not, and circles become stamps of the same brushes; triangles and
+    polygons become `fill` path strokes; lines, polylines and quadratic Beziers become path strokes (format
+    1.2).  docs/INTEROP.md gives every mapping.
     """
     from strokefmt.format.errors import StrokeError
     from strokefmt.interop.geometrize_json import read_geometrize_json
@@ -41,16 +46,28 @@ def main(input, kind, canvas, output, as_text):
         except OSError as exc:
             raise StrokeError("io", exc.strerror or str(exc), input) from None
     if kind == "auto":
-        lower = input.lower()
-        kind = ("svg" if lower.endswith(".svg") else "geometrize-json" if lower.endswith(".json")
-                else "geometrize-json" if data.lstrip()[:1] in (b"{", b"[") else "svg")
+        kind = guess_kind(input, data)
+    w, h = parse_pair(canvas, "--canvas", sep="x") if canvas else (None, None)
+    if canvas and not (0 < w <= 1e7 and 0 < h <= 1e7):
+        raise click.BadParameter(f"{canvas!r}: sides in (0, 1e7]", param_hint="--canvas")
     if kind == "svg":
         painting = read_svg(data, input)
+    elif kind == "learning-to-paint":
+        from strokefmt.interop.neural import learning_to_paint, read_actions
+        painting = learning_to_paint(read_actions(data, input), w or 512.0, h or 512.0, bgr=not rgb)
     else:
-        w, h = parse_pair(canvas, "--canvas", sep="x") if canvas else (None, None)
-        if canvas and not (w > 0 and h > 0):
-            raise click.BadParameter(f"{canvas!r}: both sides must be positive", param_hint="--canvas")
         painting = read_geometrize_json(data, input, w, h)
     painting.header.meta["source"] = input
     painting.header.add_history(history_line(NAME))
     write_painting(painting, output, as_text)
+
+
+def guess_kind(name: str, data: bytes) -> str:
+    lower = name.lower()
+    if lower.endswith(".svg"):
+        return "svg"
+    if lower.endswith(".json"):
+        return "geometrize-json"
+    if lower.endswith(".npy") or data[:6] == b"\x93NUMPY":
+        return "learning-to-paint"
+    return "geometrize-json" if data.lstrip()[:1] in (b"{", b"[") else "svg"
