@@ -38,6 +38,7 @@ bench: $(STAMP)
 	$(PY) bench/algorithmic.py
 	$(PY) bench/animation.py
 	$(PY) bench/example.py
+	$(PY) bench/hertzmann.py
 
 # Fuzz the readers for FUZZ_SECONDS (atheris is installed here, not as a test extra).
 FUZZ_SECONDS ?= 60

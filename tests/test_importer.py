@@ -130,7 +130,7 @@ def test_learning_to_paint_strokes_land_where_its_renderer_puts_them(tmp_path):
     ours = 1 - render(Painting(p.header, p.strokes), 128, 128, blend="srgb", background=(1, 1, 1, 1))[..., 0]
     theirs = learning_to_paint_draw(f)
     inked, inked_theirs = ours > 0.5, theirs > 0.5
-    # measured: intersection over union 0.93 (their discs are whole pixels at double size, then averaged)
+    # measured: intersection over union 0.92 (their discs are whole pixels at double size, then averaged)
     assert (inked & inked_theirs).sum() / (inked | inked_theirs).sum() > 0.88
     path = tmp_path / "actions.txt"
     path.write_text(" ".join(map(str, [*f, 0.1, 0.2, 0.9])) + "\n")
