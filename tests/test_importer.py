@@ -148,3 +148,30 @@ def test_a_npy_shorter_than_its_header_is_refused(tmp_path):
     (tmp_path / "cut.npy").write_bytes(data[:-100])
     result = CliRunner().invoke(main, [str(tmp_path / "cut.npy"), "-o", str(tmp_path / "o.strokes")])
     assert result.exit_code == 1 and "shorter than its header says" in result.stderr
+
+
+def test_stylized_neural_painting_oil_strokes_follow_its_brush_transform():
+    from strokefmt.interop.neural import stylized_neural_painting
+    # a brush 0.1 x 0.3 of a 200-pixel canvas at (0.5, 0.25), not turned: upright, red at the top, blue below
+    ctt = np.array([[0.5, 0.25, 0.1, 0.3, 0.0], [0.5, 0.5, 0.1, 0.3, 0.5]])
+    colour = np.array([[1, 0, 0, 0, 0, 1], [0, 1, 0, 0, 1, 0]], float)
+    p = stylized_neural_painting(ctt, colour, np.ones((2, 1)), "oilpaintbrush", 200, 200)
+    s = p.strokes
+    w, h = 1 + 0.1 * 200, 1 + 0.3 * 200
+    assert (s["x"][0], s["y"][0], s["x"][1], s["y"][1]) == pytest.approx((100, 50 - (h - w) / 2, 100, 50 + (h - w) / 2))
+    assert s["size"][:2] == pytest.approx(w)
+    assert (s["r"][0], s["b"][0], s["r"][1], s["b"][1]) == (1, 0, 0, 1)
+    # theta 0.5 is a quarter turn clockwise as displayed: the brush's top (red) goes to the right
+    assert (s["x"][2], s["y"][2], s["x"][3]) == pytest.approx((100 + (h - w) / 2, 100, 100 - (h - w) / 2))
+
+
+def test_paint_transformer_and_snp_files_are_read(tmp_path):
+    h, s = imported(tmp_path, "paint-transformer.npy", "--canvas", "256x256")
+    assert len(runs(s)[0]) == 30 and (h.width, h.height) == (256, 256)
+    from strokefmt.interop.neural import paint_transformer
+    p = paint_transformer(np.array([[0.5, 0.5, 0.4, 0.1, 0.0, 1, 0.5, 0]]), 100, 100)
+    assert (p.strokes["x"][0], p.strokes["x"][1], p.strokes["y"][0]) == pytest.approx((35, 65, 50))
+    assert p.strokes["size"][0] == pytest.approx(10)
+    for name, points in (("snp-oilpaintbrush_strokes.npz", 60), ("snp-markerpen_strokes.npz", 150)):
+        h, s = imported(tmp_path, name, "--canvas", "256x256")
+        assert len(runs(s)[0]) == 30 and len(s) == points

@@ -12,11 +12,14 @@ strokes-import shapes.svg -o painting.strokes                  # primitive's or 
 strokes-import shapes.json --canvas 1024x768 | strokes-render -o poster.png --width 8000
 strokes-import shapes.svg | strokes-noise --position 2 | strokes-render -o wobbly.png
 strokes-import actions.npy --canvas 512x512 -o painting.strokes   # Learning to Paint's strokes
+strokes-import photo_strokes.npz --canvas 512x512 | strokes-render -o oil.png  # Stylized Neural Painting
 """)
 @click.argument("input", metavar="FILE")
-@click.option("--from", "kind", type=click.Choice(["auto", "svg", "geometrize-json", "learning-to-paint"]),
+@click.option("--from", "kind", type=click.Choice(["auto", "svg", "geometrize-json", "learning-to-paint",
+                                                  "stylized-neural-painting", "paint-transformer"]),
               default="auto", show_default=True,
-              help="The file's layout [default: from its extension (.svg, .json, .npy), then its first byte].")
+              help="The file's layout [default: from its extension (.svg, .json, .npy, .npz), then its first "
+                   "byte; a .npy of 8 columns is paint-transformer's].")
 @click.option("--canvas", default=None, metavar="WxH",
               help="Canvas in pixels of a file that does not say (Geometrize JSON [default: the shapes' extent], "
                    "Learning to Paint's actions [default: 512x512]).")
@@ -26,7 +29,9 @@ strokes-import actions.npy --canvas 512x512 -o painting.strokes   # Learning to 
 @text_option
 def main(input, kind, canvas, rgb, output, as_text):
     """Read FILE, written by primitive (github.com/fogleman/primitive), Geometrize (its SVG or JSON
-    export) or Learning to Paint (its actions, a .npy of shape (n, 13)), and write it as a stroke stream:
+    export), Learning to Paint (its actions, a .npy of shape (n, 13)), Stylized Neural Painting (its
+    _strokes.npz) or Paint Transformer (param2stroke's rows, a .npy of shape (n, 8)), and write it as a
+    stroke stream:
     rectangles and ellipses, rotated or not, and circles become stamps of the same brushes; triangles and
     polygons become `fill` path strokes; lines, polylines and quadratic Beziers become path strokes (format
     1.2).  docs/INTEROP.md gives every mapping.
@@ -52,14 +57,24 @@ def main(input, kind, canvas, rgb, output, as_text):
         raise click.BadParameter(f"{canvas!r}: sides in (0, 1e7]", param_hint="--canvas")
     if kind == "svg":
         painting = read_svg(data, input)
-    elif kind == "learning-to-paint":
-        from strokefmt.interop.neural import learning_to_paint, read_actions
-        painting = learning_to_paint(read_actions(data, input), w or 512.0, h or 512.0, bgr=not rgb)
+    elif kind in ("learning-to-paint", "stylized-neural-painting", "paint-transformer"):
+        painting = _neural(kind, data, input, w or 512.0, h or 512.0, rgb)
     else:
         painting = read_geometrize_json(data, input, w, h)
     painting.header.meta["source"] = input
     painting.header.add_history(history_line(NAME))
     write_painting(painting, output, as_text)
+
+
+def _neural(kind, data, name, w, h, rgb):
+    from strokefmt.interop import neural
+    if kind == "learning-to-paint":
+        if neural.npy_columns(data) == 8:  # a .npy of (n, 8): Paint Transformer's
+            return neural.paint_transformer(neural.read_actions(data, name, 8), w, h)
+        return neural.learning_to_paint(neural.read_actions(data, name), w, h, bgr=not rgb)
+    if kind == "paint-transformer":
+        return neural.paint_transformer(neural.read_actions(data, name, 8), w, h)
+    return neural.stylized_neural_painting(*neural.read_snp(data, name), w, h)
 
 
 def guess_kind(name: str, data: bytes) -> str:
@@ -68,6 +83,8 @@ def guess_kind(name: str, data: bytes) -> str:
         return "svg"
     if lower.endswith(".json"):
         return "geometrize-json"
+    if lower.endswith(".npz") or data[:4] == b"PK\x03\x04":
+        return "stylized-neural-painting"
     if lower.endswith(".npy") or data[:6] == b"\x93NUMPY":
         return "learning-to-paint"
     return "geometrize-json" if data.lstrip()[:1] in (b"{", b"[") else "svg"

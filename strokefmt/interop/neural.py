@@ -25,9 +25,23 @@ MAX_STROKES = 1_000_000
 RENDER_WIDTH = 128
 
 
-def read_actions(data: bytes, name: str) -> np.ndarray:
-    """The (n, 13) actions of a ``.npy`` file or of text, checked: finite, in 0..1 (a little beyond is
-    clipped), the size the file pays for."""
+def npy_columns(data: bytes) -> int | None:
+    """The number of columns a ``.npy`` file's header declares (None for other data)."""
+    if data[:6] != b"\x93NUMPY":
+        return None
+    f = io.BytesIO(data)
+    major, _ = np.lib.format.read_magic(f)
+    read_header = np.lib.format.read_array_header_1_0 if major == 1 else np.lib.format.read_array_header_2_0
+    try:
+        shape = read_header(f)[0]
+    except ValueError:
+        return None
+    return shape[1] if len(shape) == 2 else None
+
+
+def read_actions(data: bytes, name: str, columns: int = COLUMNS) -> np.ndarray:
+    """The (n, ``columns``) rows of a ``.npy`` file or of text (a stroke a line), checked: finite, in 0..1 (a
+    little beyond is clipped), the size the file pays for."""
     if data[:6] == b"\x93NUMPY":
         f = io.BytesIO(data)
         major, _ = np.lib.format.read_magic(f)
@@ -36,10 +50,10 @@ def read_actions(data: bytes, name: str) -> np.ndarray:
             shape, fortran, dtype = read_header(f)
         except ValueError as exc:
             raise StrokeError("syntax", f"not a .npy array: {exc}", name) from None
-        if len(shape) != 2 or shape[1] != COLUMNS or dtype.kind != "f" or shape[0] > MAX_STROKES:
-            raise StrokeError("value", f"an array of shape (n, {COLUMNS}) floats is needed, not {shape} {dtype}",
+        if len(shape) != 2 or shape[1] != columns or dtype.kind != "f" or shape[0] > MAX_STROKES:
+            raise StrokeError("value", f"an array of shape (n, {columns}) floats is needed, not {shape} {dtype}",
                               name)
-        if len(data) - f.tell() < shape[0] * COLUMNS * dtype.itemsize:
+        if len(data) - f.tell() < shape[0] * columns * dtype.itemsize:
             raise StrokeError("corrupt", "the array is shorter than its header says", name)
         actions = np.load(io.BytesIO(data), allow_pickle=False)
     else:
@@ -48,12 +62,12 @@ def read_actions(data: bytes, name: str) -> np.ndarray:
                     if line.strip() and not line.lstrip().startswith("#")]
         except (UnicodeDecodeError, ValueError) as exc:
             raise StrokeError("syntax", f"not a list of numbers: {exc}", name) from None
-        bad = next((i for i, r in enumerate(rows) if len(r) != COLUMNS), None)
+        bad = next((i for i, r in enumerate(rows) if len(r) != columns), None)
         if bad is not None:
-            raise StrokeError("value", f"stroke {bad}: {len(rows[bad])} numbers, not {COLUMNS}", name)
+            raise StrokeError("value", f"stroke {bad}: {len(rows[bad])} numbers, not {columns}", name)
         if len(rows) > MAX_STROKES:
             raise StrokeError("limit", f"more than {MAX_STROKES} strokes", name)
-        actions = np.array(rows, np.float64).reshape(-1, COLUMNS)
+        actions = np.array(rows, np.float64).reshape(-1, columns)
     if not np.isfinite(actions).all():
         raise StrokeError("value", "the actions must be finite numbers", name)
     return np.clip(actions.astype(np.float64), 0, 1)
@@ -73,4 +87,101 @@ def learning_to_paint(actions: np.ndarray, width: float, height: float, *, bgr: 
             record["size"] = 2 * (width * ((1 - t) * z0 + t * z2) / 4 + width / (2 * RENDER_WIDTH))
             record["a"] = (1 - t) * w0 + t * w2
         records.extend(run)
+    return shapes.to_painting(records, width, height, (0.0, 0.0, 0.0, 1.0))
+
+
+# Stylized Neural Painting (Zou et al., CVPR 2021): painter.py _save_stroke_params writes <name>_strokes.npz with
+# x_ctt (1, n, d_shape), x_color (1, n, d_color) and x_alpha (1, n, 1), normalized to the whole canvas; the
+# renderer (renderer.py) is told by the sizes: oilpaintbrush (5, 6), markerpen (8, 3), rectangle (5, 3).
+SNP_RENDERERS = {(5, 6): "oilpaintbrush", (8, 3): "markerpen", (5, 3): "rectangle"}
+MAX_NPZ_BYTES = 256 << 20
+
+
+def read_snp(data: bytes, name: str):
+    """The (x_ctt, x_color, x_alpha, renderer) of a Stylized Neural Painting ``_strokes.npz``."""
+    import zipfile
+    try:
+        members = zipfile.ZipFile(io.BytesIO(data)).infolist()
+    except zipfile.BadZipFile as exc:
+        raise StrokeError("syntax", f"not an .npz archive: {exc}", name) from None
+    if sum(m.file_size for m in members) > MAX_NPZ_BYTES:
+        raise StrokeError("limit", f"the archive unpacks to more than {MAX_NPZ_BYTES >> 20} MiB", name)
+    try:
+        with np.load(io.BytesIO(data), allow_pickle=False) as z:
+            arrays = [np.asarray(z[k], np.float64).reshape(-1, np.asarray(z[k]).shape[-1])
+                      for k in ("x_ctt", "x_color", "x_alpha")]
+    except (KeyError, ValueError, OSError) as exc:
+        raise StrokeError("value", f"expected x_ctt, x_color and x_alpha arrays: {exc}", name) from None
+    ctt, colour, alpha = arrays
+    renderer = SNP_RENDERERS.get((ctt.shape[1], colour.shape[1]))
+    if renderer is None or not len(ctt) == len(colour) == len(alpha) or len(ctt) > MAX_STROKES:
+        raise StrokeError("value", f"shapes {ctt.shape}, {colour.shape}, {alpha.shape} are none of the renderers "
+                                   f"oilpaintbrush, markerpen, rectangle", name)
+    if not all(np.isfinite(a).all() for a in arrays):
+        raise StrokeError("value", "the strokes must be finite numbers", name)
+    return ctt, colour, alpha, renderer
+
+
+def stylized_neural_painting(ctt, colour, alpha, renderer: str, width: float, height: float):
+    """Stylized Neural Painting's strokes on a ``width`` x ``height`` canvas.
+
+    oilpaintbrush: a brush image w x h (1 + w W pixels), turned by pi theta clockwise as displayed
+    (``create_transformed_brush``), its colour going from (R0, G0, B0) to (R2, G2, B2) down its height, opaque:
+    a path stroke along its long side, as wide as the short one (the colour's gradient kept when it runs along
+    the stroke, its mean otherwise).  markerpen: a Bezier (x the column), radius 1 + r W / 4, colour and alpha.
+    rectangle: half sides 1 + w W / 4 and 1 + h W / 4, turned by pi theta counter-clockwise (``rotate_pt``).
+    """
+    records = []
+    for shape, rgb, (a,) in zip(ctt, np.clip(colour, 0, 1), np.clip(alpha, 0, 1)):
+        if renderer == "oilpaintbrush":
+            records.extend(_oil_stroke(shape, rgb, width, height))
+        elif renderer == "markerpen":
+            x0, y0, x1, y1, x2, y2, radius, _ = shape
+            mid = (x0 + (x2 - x0) * x1, y0 + (y2 - y0) * y1)
+            ends = [(x0 * width, y0 * height), (mid[0] * width, mid[1] * height), (x2 * width, y2 * height)]
+            records.extend(shapes.quadratic(*ends, 2 * (1 + radius * width / 4),
+                                            dict(r=rgb[0], g=rgb[1], b=rgb[2], a=a)))
+        else:
+            xc, yc, w, h, theta = shape
+            t = np.pi * theta
+            hw, hh = 1 + w * width / 4, 1 + h * width / 4
+            records.extend(shapes.oriented("rect", (xc * width, yc * height), (hw * np.cos(t), -hw * np.sin(t)),
+                                           (hh * np.sin(t), hh * np.cos(t)), dict(r=rgb[0], g=rgb[1], b=rgb[2], a=a)))
+    return shapes.to_painting(records, width, height, (0.0, 0.0, 0.0, 1.0))
+
+
+def _oil_stroke(shape, rgb, width: float, height: float) -> list:
+    xc, yc, w, h, theta = shape
+    t = np.pi * theta
+    w_px, h_px = 1 + w * width, 1 + h * width
+    along_h = np.array([-np.sin(t), np.cos(t)])  # the brush's height direction on the canvas, turned clockwise
+    along_w = np.array([np.cos(t), np.sin(t)])
+    centre = np.array([xc * width, yc * height])
+    c0, c2 = rgb[:3], rgb[3:]
+    if h_px >= w_px:  # the colour runs along the stroke, from its top to its bottom
+        axis, length, breadth, colours = along_h, h_px, w_px, (c0, c2)
+    else:
+        axis, length, breadth, colours = along_w, w_px, h_px, ((c0 + c2) / 2, (c0 + c2) / 2)
+    half = max(length - breadth, 0) / 2  # round caps make up the rest of the length
+    ends = [tuple(centre - half * axis), tuple(centre + half * axis)]
+    run = shapes.polyline(ends, breadth, dict(r=colours[0][0], g=colours[0][1], b=colours[0][2], a=1.0))
+    run[1].update(r=colours[1][0], g=colours[1][1], b=colours[1][2])
+    return run
+
+
+def paint_transformer(params: np.ndarray, width: float, height: float):
+    """Paint Transformer's strokes (Liu et al., ICCV 2021): ``inference.py`` ``param2stroke`` takes, a stroke a
+    row, x_center, y_center, width, height, theta, R, G, B in 0..1 of the canvas; the brush is stretched to
+    width W x height H pixels and turned by pi theta clockwise as displayed, opaque.  As with the oil brush,
+    a path stroke along the long side, as wide as the short one, of the stroke's colour."""
+    records = []
+    for x0, y0, w, h, theta, r, g, b in np.clip(params, 0, 1):
+        t = np.pi * theta
+        w_px, h_px = w * width, h * height
+        axis = np.array([-np.sin(t), np.cos(t)]) if h_px > w_px else np.array([np.cos(t), np.sin(t)])
+        length, breadth = max(w_px, h_px), min(w_px, h_px)
+        centre = np.array([x0 * width, y0 * height])
+        half = max(length - breadth, 0) / 2
+        records.extend(shapes.polyline([tuple(centre - half * axis), tuple(centre + half * axis)], breadth,
+                                       dict(r=r, g=g, b=b, a=1.0)))
     return shapes.to_painting(records, width, height, (0.0, 0.0, 0.0, 1.0))
