@@ -215,3 +215,18 @@ def test_a_texture_brush_is_laid_along_the_whole_path(tmp_path):
     ink = 1 - compiled[20, :, 0]
     # painted from the start of the path (x = 10, less the cap) to its middle (x = 55), not beyond
     assert ink[12:50].min() > 0.9 and ink[60:].max() < 0.05
+
+
+def test_xform_moves_every_point_and_crops_whole_paths():
+    from strokefmt.ops.xform import Transform, transform
+    p = path_painting(n_paths=20, points=6, seed=5)
+    moved = transform(p, Transform(rotate=90, translate=(3.0, -2.0)))
+    assert len(moved.strokes) == len(p.strokes) and (moved.strokes["vertex"] == p.strokes["vertex"]).all()
+    # distances between a path's points are kept: each path moves rigidly
+    for a, n in zip(*runs(p.strokes)):
+        d0 = np.hypot(np.diff(p.strokes["x"][a:a + n]), np.diff(p.strokes["y"][a:a + n]))
+        d1 = np.hypot(np.diff(moved.strokes["x"][a:a + n]), np.diff(moved.strokes["y"][a:a + n]))
+        assert np.allclose(d0, d1, atol=1e-3)
+    cropped = transform(p, Transform(crop=(0.0, 0.0, 100.0, 75.0)))
+    encode(cropped.header, cropped.strokes)  # still valid: no path cut
+    assert set(np.diff(np.append(runs(cropped.strokes)[0], len(cropped.strokes)))) <= {1, 6}

@@ -120,7 +120,7 @@ def transform(painting, t: Transform):
         if not t.keep_all:
             keep = ((s["x"] + half >= x0) & (s["x"] - half <= x0 + w)
                     & (s["y"] + half >= y0) & (s["y"] - half <= y0 + h))
-            s = compress(s, keep)
+            s = compress(s, _whole_paths(s, keep))
         for n in xs:
             s[n] = s[n] - x0
         for n in ys:
@@ -134,6 +134,15 @@ def transform(painting, t: Transform):
     header.width, header.height = tidy_number(float(header.width)), tidy_number(float(header.height))
     header.validate()
     return Painting(header, s)
+
+
+def _whole_paths(s, keep: np.ndarray) -> np.ndarray:
+    """``keep`` for whole path strokes (spec 1.7): a path any point of which is kept is kept whole."""
+    from strokefmt.format.paths import VERTEX, runs
+    if VERTEX not in s.dtype.names or not len(s):
+        return keep
+    starts, lengths = runs(s)
+    return np.repeat(np.maximum.reduceat(keep.astype(np.int8), starts) > 0, lengths)
 
 
 def _flip(s, header, flip: str, xs, ys) -> None:
