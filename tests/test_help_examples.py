@@ -65,6 +65,8 @@ def workspace(tmp_path_factory):
     (d / "sketch.svg").write_text('<svg xmlns="http://www.w3.org/2000/svg"><path d="M 5 5 Q 40 60 90 10"/></svg>')
     shutil.copy(ROOT / "tests" / "data" / "interop" / "primitive.svg", d / "shapes.svg")
     shutil.copy(ROOT / "tests" / "data" / "interop" / "geometrize.json", d / "shapes.json")
+    shutil.copy(ROOT / "tests" / "data" / "interop" / "learning-to-paint.npy", d / "actions.npy")
+    shutil.copy(ROOT / "tests" / "data" / "interop" / "snp-oilpaintbrush_strokes.npz", d / "photo_strokes.npz")
     for folder in ("png", "strokes"):
         (d / folder).mkdir()
     setup = [
