@@ -37,3 +37,33 @@ def test_where_limits_the_strokes_and_missing_thinness_is_an_error():
     no_class = Painting.empty(10, 10, n=2, extra_columns=("thinness",))
     result = CliRunner().invoke(main, [], input=encode(no_class.header, no_class.strokes))
     assert result.exit_code == 1 and "class" in result.stderr  # the default --where names a column it lacks
+
+
+def curvature_lengths(painting):
+    """|A x length| of each stroke drawn with the curved brush (Kasao Equations 7-8): above 5, a needle."""
+    import numpy as np
+
+    from strokefmt.render.colour import stroke_colours
+    from strokefmt.render.geometry import brush_kinds, to_pixels
+    from strokefmt.render.partition import curvature
+    ps = to_pixels(painting.strokes, 1, 1, stroke_colours(painting.header, painting.strokes),
+                   brush_kinds(painting.header, "curved"))
+    return np.abs(ps.bend * curvature(ps) * ps.length)
+
+
+def test_the_flow_turns_each_strokes_parts_with_it_so_no_needle_appears():
+    # the styles issue: turning directions but not the part centroids folded the parabola into needles
+    # (measured on the astronaut: 397 of 2268 strokes above 5 after the flow, 1 without it; now 1)
+    import numpy as np
+    from skimage import data, transform
+
+    from strokefmt.methods.kasao.painter import AlgorithmicOptions, paint
+    from strokefmt.methods.kasao.styles import flow
+    photo = transform.resize(data.astronaut() / 255, (160, 160), anti_aliasing=True)
+    p = paint(photo, AlgorithmicOptions(ta=150, units="all"))
+    homogeneous = p.strokes["class"] == 2
+    flowed = flow(p, homogeneous, iterations=100, neighbours=4)
+    assert (flowed.strokes["direction"] != p.strokes["direction"]).mean() > 0.2  # the flow did turn strokes
+    before, after = curvature_lengths(p), curvature_lengths(flowed)
+    assert (after > 5).sum() <= (before > 5).sum()
+    assert np.abs(after - before).max() < 1e-4  # the bend in each stroke's own frame is kept (float32 parts)

@@ -80,3 +80,23 @@ def test_bad_values(args, message):
     result = CliRunner().invoke(main, args, input=encode(p.header, p.strokes))
     assert result.exit_code == 2
     assert message in result.stderr
+
+
+def test_turning_or_scaling_strokes_turns_and_scales_their_curvature_parts():
+    import numpy as np
+
+    from strokefmt.format.painting import Painting
+    from strokefmt.ops.noise import NoiseAmounts, Noiser
+    from strokefmt.ops.xform import Transform, transform
+    p = Painting.empty(100, 100, n=1, extra_columns=("xa", "ya", "xb", "yb", "xc", "yc"))
+    s = p.strokes
+    s["x"], s["y"], s["size"], s["direction"] = 50, 50, 20, 0
+    s["xa"], s["ya"], s["xb"], s["yb"], s["xc"], s["yc"] = 42, 48, 50, 50, 58, 48  # bent upwards
+    turned = transform(p, Transform(direction=90, stroke_scale=2)).strokes
+    # a quarter turn counter-clockwise as displayed, twice the size: A goes below and C above the centre
+    assert (turned["xa"][0], turned["ya"][0], turned["xc"][0], turned["yc"][0]) == pytest.approx((46, 66, 46, 34))
+    moved = Noiser(p.header, NoiseAmounts(position=5), seed=1)(p.strokes)
+    offset = moved["x"][0] - s["x"][0], moved["y"][0] - s["y"][0]
+    assert offset != (0, 0)
+    assert (moved["xb"][0] - s["xb"][0], moved["yb"][0] - s["yb"][0]) == pytest.approx(offset)
+    assert np.isfinite(moved["xa"]).all()

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.parts import follow, shift_parts
 from strokefmt.format.paths import WholeStrokes, has_paths
 from strokefmt.format.schema import colour_range
 
@@ -82,21 +83,26 @@ class Noiser:
         """
         a = self.amounts
         out = records if in_place else records.copy()
+        direction_before, size_before = records["direction"].copy(), records["size"].copy()
         if a.direction:
             turn = self._draw("direction", records, a.direction)
             if self.paths:
                 self._turn_paths(out, records, turn)
             out["direction"] = records["direction"] + turn
+        if a.size:
+            out["size"] = records["size"] * np.maximum(0.0, 1.0 + self._draw("size", records, a.size))
+        if a.direction or a.size:
+            follow(out, direction_before, size_before)  # curvature parts turn and scale with their stroke
         if a.position:
-            out["x"] = out["x"] + self._draw("x", records, a.position)
-            out["y"] = out["y"] + self._draw("y", records, a.position)
+            dx, dy = self._draw("x", records, a.position), self._draw("y", records, a.position)
+            out["x"] = out["x"] + dx
+            out["y"] = out["y"] + dy
+            shift_parts(out, dx, dy)
         if a.color:
             for key, (lo, hi) in zip("rgb", self.ranges):
                 out[key] = np.clip(records[key] + self._draw(key, records, a.color), lo, hi)
         if a.alpha:
             out["a"] = np.clip(records["a"] + self._draw("alpha", records, a.alpha), 0.0, 1.0)
-        if a.size:
-            out["size"] = records["size"] * np.maximum(0.0, 1.0 + self._draw("size", records, a.size))
         return out
 
     def _turn_paths(self, out, records, turn) -> None:

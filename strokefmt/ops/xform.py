@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.parts import follow
 from strokefmt.format.values import tidy_number
 from strokefmt.ops.rows import compress
 
@@ -95,10 +96,12 @@ def transform(painting, t: Transform):
     s = painting.strokes.copy()
     xs = [n for n in _XS if n in names]
     ys = [n for n in _YS if n in names]
+    direction_before, size_before = s["direction"].copy(), s["size"].copy()
     if t.stroke_scale != 1.0:
         s["size"] = s["size"] * t.stroke_scale
     if t.direction:
         s["direction"] = s["direction"] + t.direction
+    follow(s, direction_before, size_before)  # each stroke's curvature parts turn and scale with it
     if t.flip:
         _flip(s, header, t.flip, xs, ys)
     if t.rotate:

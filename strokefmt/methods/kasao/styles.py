@@ -7,6 +7,7 @@ import numpy as np
 
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.painting import Painting
+from strokefmt.format.parts import follow
 
 
 def flow(painting: Painting, mask: np.ndarray, *, iterations: int = 100, neighbours: int = 8,
@@ -69,7 +70,9 @@ def flow(painting: Painting, mask: np.ndarray, *, iterations: int = 100, neighbo
         direction = np.where(processed, direction + 0.5 * own * turn, direction)
     if carry_thinness:
         s["thinness"][idx] = thin
+    before = s["direction"].copy()
     s["direction"][idx] = direction
+    follow(s, before, s["size"])  # the parts turn with the stroke: no needles (issue of the styles)
     return Painting(painting.header, s)
 
 
