@@ -15,9 +15,15 @@ $(STAMP): pyproject.toml setup.py $(wildcard strokefmt/kernels/csrc/*.c strokefm
 	$(PY) -m pip install --quiet -e '.[test]'
 	touch $@
 
-test: $(STAMP)
+# The browser tests of strokes-paint drive Debian's Chromium (installed here when missing; CI runs as root).
+BROWSER ?= /usr/bin/chromium
+$(BROWSER):
+	command -v apt-get >/dev/null && (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null) \
+	  || (echo "strokes-paint's browser tests need Chromium at $(BROWSER): install it (Debian: apt-get install chromium)" && false)
+
+test: $(STAMP) $(BROWSER)
 	$(VENV)/bin/ruff check .
-	$(PY) -m pytest -q -n 2 tests
+	STROKEFMT_BROWSER=$(BROWSER) $(PY) -m pytest -q -n 2 tests
 
 # Paints the built-in sample (scikit-image's astronaut) to out/demo.png, and shows the
 # same painting as Dirichlet domains (cones) and at twice the size.

@@ -7,6 +7,7 @@ names a cluster nobody runs (tcp://farm:8786) must fail with the error that name
 
 import importlib
 import os
+import re
 import shutil
 import struct
 import subprocess
@@ -66,6 +67,8 @@ def workspace(tmp_path_factory):
     shutil.copy(ROOT / "tests" / "data" / "interop" / "primitive.svg", d / "shapes.svg")
     shutil.copy(ROOT / "tests" / "data" / "interop" / "geometrize.json", d / "shapes.json")
     shutil.copy(ROOT / "tests" / "data" / "interop" / "learning-to-paint.npy", d / "actions.npy")
+    (d / "events.json").write_text('[{"type": "down", "x": 10, "y": 10, "t": 0, "button": 0}, '
+                                   '{"type": "move", "x": 40, "y": 30, "t": 0.1}, {"type": "up", "x": 40, "y": 30}]')
     shutil.copy(ROOT / "tests" / "data" / "interop" / "snp-oilpaintbrush_strokes.npz", d / "photo_strokes.npz")
     for folder in ("png", "strokes"):
         (d / folder).mkdir()
@@ -88,10 +91,28 @@ def workspace(tmp_path_factory):
     return d
 
 
+def serve_until_interrupted(line, cwd):
+    """An example that serves (strokes-paint): it must say where it paints, then save and exit when stopped."""
+    import signal
+    env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}", BROWSER="true")
+    line = line.replace("strokes-paint ", "exec strokes-paint --port 0 ")  # any free port: tests run side by side
+    proc = subprocess.Popen(["bash", "-c", line], cwd=cwd, env=env, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL)
+    first = proc.stderr.readline().decode()  # (a hang here is a failure: the test has a timeout below)
+    assert "painting at http://127.0.0.1:" in first, first
+    proc.send_signal(signal.SIGTERM)  # (SIGINT may be ignored in a test runner's children)
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=60) == 0, err
+    return err
+
+
 @pytest.mark.parametrize("tool, line", examples(), ids=lambda v: v if " " not in v else None)
 def test_help_example_runs(workspace, tmp_path, tool, line):
     here = tmp_path / "w"
     shutil.copytree(workspace, here, symlinks=True)
+    if tool == "strokes-paint" and "--replay" not in line:
+        assert re.search(r"saved \d+ strokes", serve_until_interrupted(line, here))
+        assert (here / "painting.strokes").exists()
+        return
     result = sh(line, here)
     err = result.stderr.decode(errors="replace")
     expected = next((msg for key, msg in EXPECTED_FAILURES.items() if key in line), None)
