@@ -155,11 +155,22 @@ def test_painting_in_the_browser_saves_what_the_page_shows(server, tmp_path):
         page.mouse.down()
         page.mouse.move(box["x"] + 220 * scale, box["y"] + 120 * scale, steps=6)  # fast, up and to the right
         page.mouse.up()
+        page.select_option("#size_mode", "keys")  # the arrow keys set the size
+        page.wait_for_timeout(100)
+        keyed = app.session.settings.key_size
+        page.keyboard.press("ArrowUp")
+        page.keyboard.press("ArrowUp")
+        page.wait_for_timeout(200)
+        assert app.session.settings.key_size == pytest.approx(keyed * 1.25 ** 2)
+        page.select_option("#size_mode", "speed")
         page.keyboard.press("Control+s")
         page.wait_for_function("document.getElementById('status').textContent.startsWith('saved')")
         page.wait_for_timeout(300)
         shot = page.locator("#canvas").screenshot()
         browser.close()
+    from strokefmt_tools.info import main as info
+    checked = CliRunner().invoke(info, ["--validate", str(out)])
+    assert checked.exit_code == 0 and "ok (" in checked.output
     header, strokes = decode(out.read_bytes())
     slow = strokes["y"] < 120
     assert slow.sum() > 10 and (~slow).sum() > 5
