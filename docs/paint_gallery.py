@@ -8,7 +8,6 @@ slow ones over the face for detail), and the same file re-rendered at four times
 import subprocess
 import sys
 import tempfile
-import threading
 from pathlib import Path
 
 import numpy as np
@@ -28,7 +27,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "page.strokes"
         app = PaintServer(Session(photo, seed=7), lambda p, e: out.write_bytes(encode(p.header, p.strokes)))
-        threading.Thread(target=app.serve, daemon=True).start()
+        app.start()
         with sync_playwright() as p:
             browser = p.chromium.launch(executable_path="/usr/bin/chromium", headless=True, args=["--no-sandbox"])
             page = browser.new_page(viewport={"width": 800, "height": 700})

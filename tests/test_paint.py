@@ -4,7 +4,6 @@ installed by `make test`; driven by Playwright), and its session and server with
 import http.client
 import json
 import os
-import threading
 
 import numpy as np
 import pytest
@@ -96,8 +95,7 @@ def server(photo, tmp_path):
         (tmp_path / "out.strokes").write_bytes(encode(painting.header, painting.strokes))
         saved["events"] = events
     app = PaintServer(Session(photo, seed=3), save, port=0)
-    thread = threading.Thread(target=app.serve, daemon=True)
-    thread.start()
+    app.start()
     yield app, tmp_path / "out.strokes"
     app.close()
 

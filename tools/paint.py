@@ -81,6 +81,7 @@ def _serve(session, save, port, open_browser):
         raise StrokeError("io", f"cannot listen on 127.0.0.1:{port}: {exc.strerror or exc}") from None
     url = f"http://127.0.0.1:{server.port}/"
     signal.signal(signal.SIGTERM, _interrupt)  # a kill saves too, as Ctrl+C does
+    server.start()
     try:
         if open_browser:
             import webbrowser

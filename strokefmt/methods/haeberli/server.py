@@ -66,11 +66,22 @@ class PaintServer:
         self.saved = len(painting.strokes)
         return self.saved
 
+    def start(self) -> None:
+        """Serve on a thread of its own (so the caller's thread is free to take a Ctrl+C at any moment)."""
+        self.thread = threading.Thread(target=self.httpd.serve_forever, kwargs={"poll_interval": 0.2}, daemon=True)
+        self.thread.start()
+
     def serve(self) -> None:
-        self.httpd.serve_forever(poll_interval=0.2)
+        """Serve until interrupted (KeyboardInterrupt reaches the caller)."""
+        if getattr(self, "thread", None) is None:
+            self.start()
+        while self.thread.is_alive():
+            self.thread.join(0.2)
 
     def close(self) -> None:
-        self.httpd.shutdown()
+        if getattr(self, "thread", None) is not None:
+            self.httpd.shutdown()
+            self.thread.join()
         self.httpd.server_close()
 
 
