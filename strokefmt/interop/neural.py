@@ -25,35 +25,38 @@ MAX_STROKES = 1_000_000
 RENDER_WIDTH = 128
 
 
-def npy_columns(data: bytes) -> int | None:
-    """The number of columns a ``.npy`` file's header declares (None for other data)."""
+def _npy_header(data: bytes):
+    """(shape, dtype, where the data start) of a ``.npy`` file; None for other data."""
     if data[:6] != b"\x93NUMPY":
         return None
     f = io.BytesIO(data)
     major, _ = np.lib.format.read_magic(f)
     read_header = np.lib.format.read_array_header_1_0 if major == 1 else np.lib.format.read_array_header_2_0
+    shape, _, dtype = read_header(f)
+    return shape, dtype, f.tell()
+
+
+def npy_columns(data: bytes) -> int | None:
+    """The number of columns a ``.npy`` file's header declares (None for other data)."""
     try:
-        shape = read_header(f)[0]
+        header = _npy_header(data)
     except ValueError:
         return None
-    return shape[1] if len(shape) == 2 else None
+    return header[0][1] if header and len(header[0]) == 2 else None
 
 
 def read_actions(data: bytes, name: str, columns: int = COLUMNS) -> np.ndarray:
     """The (n, ``columns``) rows of a ``.npy`` file or of text (a stroke a line), checked: finite, in 0..1 (a
     little beyond is clipped), the size the file pays for."""
     if data[:6] == b"\x93NUMPY":
-        f = io.BytesIO(data)
-        major, _ = np.lib.format.read_magic(f)
-        read_header = np.lib.format.read_array_header_1_0 if major == 1 else np.lib.format.read_array_header_2_0
         try:
-            shape, fortran, dtype = read_header(f)
+            shape, dtype, start = _npy_header(data)
         except ValueError as exc:
             raise StrokeError("syntax", f"not a .npy array: {exc}", name) from None
         if len(shape) != 2 or shape[1] != columns or dtype.kind != "f" or shape[0] > MAX_STROKES:
             raise StrokeError("value", f"an array of shape (n, {columns}) floats is needed, not {shape} {dtype}",
                               name)
-        if len(data) - f.tell() < shape[0] * columns * dtype.itemsize:
+        if len(data) - start < shape[0] * columns * dtype.itemsize:
             raise StrokeError("corrupt", "the array is shorter than its header says", name)
         actions = np.load(io.BytesIO(data), allow_pickle=False)
     else:

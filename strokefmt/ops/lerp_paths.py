@@ -52,8 +52,8 @@ def paired_runs(sa, sb, ia, ib, starts_a, lengths_a, starts_b, lengths_b):
         ra = sa[starts_a[i]:starts_a[i] + lengths_a[i]]
         rb = sb[starts_b[j]:starts_b[j] + lengths_b[j]]
         n = max(len(ra), len(rb))
-        out_a.append(resample(ra, n) if len(ra) != n or n > 1 else ra)
-        out_b.append(resample(rb, n) if len(rb) != n or n > 1 else rb)
+        out_a.append(ra if len(ra) == n else resample(ra, n))  # equal counts move point by point as they are
+        out_b.append(rb if len(rb) == n else resample(rb, n))
         counts.append(n)
     empty = sa[:0]
     return (np.concatenate(out_a) if out_a else empty, np.concatenate(out_b) if out_b else sb[:0],

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
-from strokefmt.format.parts import follow
+from strokefmt.format.parts import PARTS, follow
 from strokefmt.format.paths import WholeStrokes
 from strokefmt.format.schema import FLOAT_TYPES, TYPES, default_type
 from strokefmt.format.values import check_values
@@ -111,7 +111,7 @@ class Mapper:
             out[name] = value
             env.set(name, out[name].astype(np.float64))
         assigned = {name for name, _ in self.assignments}
-        if not assigned & {"xa", "ya", "xb", "yb", "xc", "yc"} and assigned & {"direction", "size"}:
+        if not assigned & {name for pair in PARTS for name in pair} and assigned & {"direction", "size"}:
             follow(out, records["direction"], records["size"])  # curvature parts turn and scale with a stroke
         try:
             check_values(out, self.header, self.offset)

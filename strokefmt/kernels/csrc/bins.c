@@ -4,7 +4,17 @@
 
 #include "kernels.h"
 
-static long first_band(double y0, long band_rows) { return y0 <= 0 ? 0 : (long)y0 / band_rows; }
+/* The bands [*b0, *b1] that the rows [y0, y1) of row ``r`` reach; 0 when it has no rows. */
+static int bands_of(const double *r, int y0_col, int y1_col, long band_rows, long nbands, long *b0, long *b1)
+{
+    if (r[y1_col] <= r[y0_col])
+        return 0;
+    *b0 = r[y0_col] <= 0 ? 0 : (long)r[y0_col] / band_rows;
+    *b1 = (long)(r[y1_col] - 1) / band_rows;
+    if (*b1 >= nbands)
+        *b1 = nbands - 1;
+    return 1;
+}
 
 int make_bins(const double *rows, long stride, long n, int y0_col, int y1_col, long band_rows, long nbands,
               band_bins *out)
@@ -13,14 +23,11 @@ int make_bins(const double *rows, long stride, long n, int y0_col, int y1_col, l
     out->items = NULL;
     if (!out->start)
         return 0;
-    for (long j = 0; j < n; j++) {
-        const double *r = rows + j * stride;
-        if (r[y1_col] <= r[y0_col])
-            continue;
-        long b1 = (long)(r[y1_col] - 1) / band_rows;
-        for (long b = first_band(r[y0_col], band_rows); b <= b1 && b < nbands; b++)
-            out->start[b + 1]++;
-    }
+    long b0, b1;
+    for (long j = 0; j < n; j++)
+        if (bands_of(rows + j * stride, y0_col, y1_col, band_rows, nbands, &b0, &b1))
+            for (long b = b0; b <= b1; b++)
+                out->start[b + 1]++;
     for (long b = 0; b < nbands; b++)
         out->start[b + 1] += out->start[b];
     out->items = malloc(((size_t)out->start[nbands] + 1) * sizeof(long));
@@ -32,14 +39,10 @@ int make_bins(const double *rows, long stride, long n, int y0_col, int y1_col, l
     }
     for (long b = 0; b < nbands; b++)
         fill[b] = out->start[b];
-    for (long j = 0; j < n; j++) {
-        const double *r = rows + j * stride;
-        if (r[y1_col] <= r[y0_col])
-            continue;
-        long b1 = (long)(r[y1_col] - 1) / band_rows;
-        for (long b = first_band(r[y0_col], band_rows); b <= b1 && b < nbands; b++)
-            out->items[fill[b]++] = j;
-    }
+    for (long j = 0; j < n; j++)
+        if (bands_of(rows + j * stride, y0_col, y1_col, band_rows, nbands, &b0, &b1))
+            for (long b = b0; b <= b1; b++)
+                out->items[fill[b]++] = j;
     free(fill);
     return 1;
 }

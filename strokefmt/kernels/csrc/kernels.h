@@ -8,7 +8,28 @@
 #ifndef STROKEFMT_KERNELS_H
 #define STROKEFMT_KERNELS_H
 
+#include <math.h>
 #include <stdint.h>
+
+/* Bilinear sample of brush image t of an atlas (k, ih, iw, 4) at (u, v) in its pixels (th x tw of it), zero
+ * outside the image: the four channels into out.  The texture stamps and the textures along paths share it. */
+static inline void brush_sample(const float *images, long ih, long iw, long t, long th, long tw, double u, double v,
+                                double out[4])
+{
+    long u0 = (long)floor(u), v0 = (long)floor(v);
+    double fu = u - u0, fv = v - v0;
+    out[0] = out[1] = out[2] = out[3] = 0.0;
+    for (int du = 0; du < 2; du++)
+        for (int dv = 0; dv < 2; dv++) {
+            long uu = u0 + du, vv = v0 + dv;
+            if (uu < 0 || uu >= tw || vv < 0 || vv >= th)
+                continue;
+            double wgt = (du ? fu : 1.0 - fu) * (dv ? fv : 1.0 - fv);
+            const float *px = images + ((t * ih + vv) * iw + uu) * 4;
+            for (int k = 0; k < 4; k++)
+                out[k] += px[k] * wgt;
+        }
+}
 
 typedef void (*band_fn)(void *ctx, long band);
 

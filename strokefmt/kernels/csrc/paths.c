@@ -186,19 +186,9 @@ static void local_point(const path_job *job, long k, double *out)
 static void brush_ink(const path_job *job, long texture, const float *uv, double *ink)
 {
     long th = job->sizes[3 * texture], tw = job->sizes[3 * texture + 1];
-    double u = uv[0] * tw - 0.5, v = (0.5 - uv[1] / 2) * th - 0.5;
-    long u0 = (long)floor(u), v0 = (long)floor(v);
-    double fu = u - u0, fv = v - v0, sample[4] = {0, 0, 0, 0};
-    for (int du = 0; du < 2; du++)
-        for (int dv = 0; dv < 2; dv++) {
-            long uu = u0 + du, vv = v0 + dv;
-            if (uu < 0 || uu >= tw || vv < 0 || vv >= th)
-                continue;
-            double wgt = (du ? fu : 1.0 - fu) * (dv ? fv : 1.0 - fv);
-            const float *px = job->images + ((texture * job->ih + vv) * job->iw + uu) * 4;
-            for (int k = 0; k < 4; k++)
-                sample[k] += px[k] * wgt;
-        }
+    double sample[4];
+    brush_sample(job->images, job->ih, job->iw, texture, th, tw, uv[0] * tw - 0.5, (0.5 - uv[1] / 2) * th - 0.5,
+                 sample);
     ink[3] = sample[3];
     if (!job->sizes[3 * texture + 2]) /* an RGBA brush tints the stroke's colour */
         for (int k = 0; k < 3; k++)

@@ -187,22 +187,6 @@ void stamp_band(void *arg, long band)
     free(cov);
 }
 
-/* Bilinear sample of channel c of brush image t at (u, v) in its pixels, zero outside it. */
-static double bilinear(const stamp_job *job, long t, long th, long tw, int c, double u, double v)
-{
-    long u0 = (long)floor(u), v0 = (long)floor(v);
-    double fu = u - u0, fv = v - v0, out = 0.0;
-    for (int du = 0; du < 2; du++)
-        for (int dv = 0; dv < 2; dv++) {
-            long uu = u0 + du, vv = v0 + dv;
-            if (uu < 0 || uu >= tw || vv < 0 || vv >= th)
-                continue;
-            double wgt = (du ? fu : 1.0 - fu) * (dv ? fv : 1.0 - fv);
-            out += job->images[((t * job->ih + vv) * job->iw + uu) * 4 + c] * wgt;
-        }
-    return out;
-}
-
 void texture_band(void *arg, long band)
 {
     const stamp_job *job = arg;
@@ -228,14 +212,15 @@ void texture_band(void *arg, long band)
                 double u = (along / p[P_A] + 0.5) * tw - 0.5, v = (0.5 - across / p[P_B]) * th - 0.5;
                 if (u <= -1.0 || u >= tw || v <= -1.0 || v >= th)
                     continue;
-                double cov = bilinear(job, t, th, tw, 3, u, v);
-                if (cov <= 0.0)
+                double sample[4];
+                brush_sample(job->images, job->ih, job->iw, t, th, tw, u, v, sample);
+                if (sample[3] <= 0.0)
                     continue;
                 double rgb[3] = {p[P_RED], p[P_GREEN], p[P_BLUE]};
                 if (!grey) /* an RGBA brush tints the stroke's colour */
                     for (int c = 0; c < 3; c++)
-                        rgb[c] *= bilinear(job, t, th, tw, c, u, v);
-                over(row + px * 4, rgb[0], rgb[1], rgb[2], cov * p[P_ALPHA]);
+                        rgb[c] *= sample[c];
+                over(row + px * 4, rgb[0], rgb[1], rgb[2], sample[3] * p[P_ALPHA]);
             }
         }
     }
