@@ -11,7 +11,7 @@ LAYERS = {"format": 0, "kernels": 0, "interop": 1, "imaging": 1, "ops": 1, "rend
 #: What each layer may import besides itself.
 ALLOWED = {"format": set(), "kernels": set(), "interop": {"format"}, "imaging": {"format", "kernels"}, "ops": {"format"},
            "render": {"format", "imaging", "kernels"},
-           "methods": {"format", "kernels", "imaging", "ops", "render"}}
+           "methods": {"format", "kernels", "imaging", "ops", "render", "interop"}}
 MAX_MODULE_LINES = 400
 MAX_FUNCTION_LINES = 60
 

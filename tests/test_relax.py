@@ -1,6 +1,7 @@
-"""strokes-relax: approximation by relaxation."""
+"""strokes-relax: the tool's options, outputs and errors (the search itself: test_relax_search.py)."""
 
 import numpy as np
+import pytest
 from click.testing import CliRunner
 
 from strokefmt import decode
@@ -19,49 +20,101 @@ def target():
     return img
 
 
-def test_rmse_falls_monotonically_with_iterations():
-    history = []
-    p = approximate(target(), RelaxOptions(count=12, iterations=400, candidates=20, climbs=1, age=10,
-                                           work_size=60, seed=2), history=history)
-    assert len(p) == 12
-    assert len(history) > 10
-    assert all(b <= a for a, b in zip(history, history[1:]))
-    assert history[-1] < history[0]
-
-
-def test_more_iterations_never_worse():
-    def rmse(iterations):
-        h = []
-        approximate(target(), RelaxOptions(count=8, iterations=iterations, candidates=10, climbs=1, age=5,
-                                           work_size=60, seed=4), history=h)
-        return h[-1] if h else None
-    a, b = rmse(50), rmse(500)
-    assert b <= a
-
-
-def test_cli_seeded_runs_are_byte_identical(tmp_path):
+@pytest.fixture
+def photo(tmp_path):
     path = tmp_path / "t.png"
     write_image(str(path), np.dstack([target(), np.ones((40, 60, 1), np.float32)]), blend="srgb")
-    args = [str(path), "--count", "6", "--iterations", "200", "--candidates", "10", "--climbs", "1",
-            "--work-size", "60"]
-    a = CliRunner().invoke(main, args + ["--seed", "1"])
-    b = CliRunner().invoke(main, args + ["--seed", "1"])
-    c = CliRunner().invoke(main, args + ["--seed", "2"])
+    return str(path)
+
+
+def run(*args):
+    return CliRunner().invoke(main, [str(a) for a in args])
+
+
+def test_seeded_runs_are_byte_identical(photo):
+    args = [photo, "--count", "6", "--iterations", "200", "--candidates", "10", "--climbs", "2"]
+    a, b, c = run(*args, "--seed", "1"), run(*args, "--seed", "1"), run(*args, "--seed", "2")
     assert a.exit_code == 0, a.stderr
     assert a.stdout_bytes == b.stdout_bytes != c.stdout_bytes
     h, r = decode(a.stdout_bytes)
     assert len(r) == 6 and (h.width, h.height) == (60, 40)
     assert {h.brush_names[s] for s in r["shape"]} == {"rect"} and (r["a"] == 0.5).all()
-    # relax the painting further, starting from the file
+    assert h.meta["blend"] == "srgb" and 0 < h.meta["rmse"] < 0.3 and h.meta["source"] == photo
+
+
+def test_the_default_budget_needs_no_option(photo):
+    """Neither --iterations nor --seconds: 50 relaxation rounds a shape, reproducible."""
+    a, b = run(photo, "--count", "5"), run(photo, "--count", "5")
+    assert a.exit_code == 0, a.stderr
+    assert a.stdout_bytes == b.stdout_bytes and len(decode(a.stdout_bytes)[1]) == 5
+
+
+@pytest.mark.parametrize("shape, brushes", [
+    ("triangle", {"fill"}), ("rotated-ellipse", {"ellipse", "circle"}), ("line", {"circle"}),
+    ("bezier", {"circle"}), ("polygon", {"fill"}), ("circle", {"circle"})])
+def test_each_shape_becomes_its_strokes(photo, shape, brushes):
+    result = run(photo, "--shape", shape, "--count", "4", "--iterations", "50", "--candidates", "10")
+    assert result.exit_code == 0, result.stderr
+    h, r = decode(result.stdout_bytes)
+    assert {h.brush_names[s] for s in r["shape"]} <= brushes
+    heads = (r["vertex"] == 0).sum() if "vertex" in r.dtype.names else len(r)
+    assert heads == 4
+
+
+def test_a_mix_of_shapes_and_alpha_auto(photo):
+    result = run(photo, "--shape", "triangle,circle", "--shape", "rectangle", "--alpha", "auto", "--count", "30",
+                 "--iterations", "100", "--candidates", "20")
+    assert result.exit_code == 0, result.stderr
+    h, r = decode(result.stdout_bytes)
+    assert len({h.brush_names[s] for s in r["shape"]}) >= 2
+    assert len(set(np.round(r["a"], 3))) > 3
+
+
+def test_frames_out_keeps_every_nth_step(photo, tmp_path):
+    """One frame every 2 shapes (3 of 6; the relaxation's one chunk of rounds is not a second one), and the
+    last: each frame holds the shapes grown so far, the last is the painting written."""
+    pattern = str(tmp_path / "step-%03d.strokes")
+    result = run(photo, "--count", "6", "--iterations", "100", "--candidates", "10", "--frames-out", pattern,
+                 "--frames-every", "2", "-o", tmp_path / "final.strokes")
+    assert result.exit_code == 0, result.stderr
+    frames = sorted(tmp_path.glob("step-*.strokes"))
+    assert [f.name for f in frames] == [f"step-{k:03d}.strokes" for k in range(4)]
+    counts = [len(decode(f.read_bytes())[1]) for f in frames]
+    assert counts == [2, 4, 6, 6]
+    assert decode(frames[-1].read_bytes())[1].tobytes() == decode((tmp_path / "final.strokes").read_bytes())[1].tobytes()
+    assert [decode(f.read_bytes())[0].meta["frame"] for f in frames] == list(range(4))
+
+
+def test_relaxing_a_given_painting_keeps_its_strokes(photo, tmp_path):
     start = tmp_path / "start.strokes"
-    start.write_bytes(a.stdout_bytes)
-    d = CliRunner().invoke(main, [str(path), str(start), "--iterations", "100", "--work-size", "60"])
-    assert d.exit_code == 0, d.stderr
-    assert len(decode(d.stdout_bytes)[1]) == 6
+    start.write_bytes(run(photo, "--count", "6", "--iterations", "10", "--candidates", "10").stdout_bytes)
+    result = run(photo, start, "--iterations", "100", "--work-size", "60")
+    assert result.exit_code == 0, result.stderr
+    h, r = decode(result.stdout_bytes)
+    h0, r0 = decode(start.read_bytes())
+    assert len(r) == 6 and h.brush_names == h0.brush_names and (r["shape"] == r0["shape"]).all()
+    assert h.history[:-1] == h0.history
 
 
-def test_needs_a_budget(tmp_path):
-    path = tmp_path / "t.png"
-    write_image(str(path), np.dstack([target(), np.ones((40, 60, 1), np.float32)]), blend="srgb")
-    result = CliRunner().invoke(main, [str(path)])
-    assert result.exit_code == 2 and "give --iterations N or --seconds S" in result.stderr
+def test_the_library_rmse_falls_with_more_rounds():
+    def rmse(rounds):
+        return approximate(target(), RelaxOptions(count=8, iterations=rounds, candidates=10, climbs=1, age=5,
+                                                  seed=4)).header.meta["rmse"]
+    assert rmse(2000) < rmse(0)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--shape", "hexagon"], "hexagon: use triangle"),
+    (["--alpha", "2"], "--alpha"),
+    (["--frames-out", "frames.strokes"], "--frames-out"),
+    (["--seconds", "0"], "--seconds"),
+])
+def test_bad_options_are_one_line_errors(photo, args, message):
+    result = run(photo, *args)
+    assert result.exit_code == 2
+    assert message in result.stderr and "Traceback" not in result.stderr
+
+
+def test_a_missing_target_names_the_file(tmp_path):
+    result = run(tmp_path / "nope.png")
+    assert result.exit_code != 0 and "nope.png" in result.stderr and "Traceback" not in result.stderr

@@ -362,3 +362,21 @@ def test_png_level_changes_size_not_pixels(tmp_path):
         sizes[level] = path.stat().st_size
     assert sizes[9] < sizes[1]
     assert (read_image(str(tmp_path / "l1.png")) == read_image(str(tmp_path / "l9.png"))).all()
+
+
+def test_the_paintings_meta_blend_is_the_default(tmp_path):
+    """A painting that says meta blend srgb (strokes-relax, strokes-import) renders as --blend srgb renders it,
+    unless --blend says otherwise; without the key, linear light (spec 1.6)."""
+    p = one_stroke("circle", size=30, colour=(0.1, 0.6, 0.9, 0.5))
+    plain = tmp_path / "plain.strokes"
+    plain.write_bytes(encode(p.header, p.strokes))
+    p.header.meta["blend"] = "srgb"
+    marked = tmp_path / "marked.strokes"
+    marked.write_bytes(encode(p.header, p.strokes))
+    out = {}
+    for name, path, extra in [("marked", marked, []), ("srgb", plain, ["--blend", "srgb"]),
+                              ("linear", plain, []), ("forced", marked, ["--blend", "linear"])]:
+        result = CliRunner().invoke(main, [str(path), "-o", str(tmp_path / f"{name}.png"), *extra])
+        assert result.exit_code == 0, result.stderr
+        out[name] = (tmp_path / f"{name}.png").read_bytes()
+    assert out["marked"] == out["srgb"] != out["linear"] == out["forced"]

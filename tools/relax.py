@@ -1,57 +1,140 @@
-"""strokes-relax: approximate an image by relaxation (Haeberli, Figure 10)."""
+"""strokes-relax: approximate an image by relaxation (Haeberli, Figure 10), grown as primitive grows."""
+
+import sys
 
 import click
+
+from strokefmt.methods.haeberli.relax_shapes import SHAPES as NAMES
 
 from ._common import Number, history_line, output_option, read_whole, seed_option, text_option, tool, write_painting
 
 NAME = "strokes-relax"
+SHAPES = (*NAMES, "all")
+
+
+class Alpha(Number):
+    """An opacity in (0, 1], or ``auto`` (each shape searches its own)."""
+
+    name = "alpha"
+
+    def convert(self, value, param, ctx):
+        if value is None or value == "auto":
+            return None
+        return super().convert(value, param, ctx)
+
+
+def _shapes(ctx, param, value):
+    names = [n.strip() for v in value for n in v.split(",") if n.strip()]
+    unknown = [n for n in names if n not in SHAPES]
+    if unknown or not names:
+        raise click.BadParameter(f"{', '.join(unknown) or 'none'}: use {', '.join(SHAPES)} (or a comma list)")
+    return tuple(names)
 
 
 @tool(NAME, examples="""
-strokes-relax photo.png --count 100 --seconds 20 > relaxed.strokes
-strokes-relax photo.png --count 100 --iterations 20000 --seed 3 | strokes-render -o relaxed.png --width 1024
+strokes-relax photo.png > relaxed.strokes                         # 100 rotated rectangles
+strokes-relax photo.png --count 200 --shape triangle --seconds 5 | strokes-render -o tri.png --width 1024
+strokes-relax photo.png --shape ellipse,rotated-ellipse --alpha auto --seed 3 > ellipses.strokes
+strokes-relax photo.png --shape all --count 50 --frames-out 'step-%04d.strokes'   # every step, to animate
 strokes-relax photo.png start.strokes --iterations 5000 > better.strokes   # relax an existing painting
 """)
 @click.argument("target", metavar="TARGET")
 @click.argument("input", metavar="[IN]", required=False)
 @click.option("--count", type=click.IntRange(min=1), default=100, show_default=True,
-              help="Strokes to grow when there is no IN painting.")
+              help="Shapes to grow when there is no IN painting (always reached).")
+@click.option("--shape", "shapes", multiple=True, default=("rotated-rectangle",), show_default=True,
+              callback=_shapes, help=f"Shape to grow (repeatable, or a comma list; a mix picks at random): "
+                                     f"{', '.join(SHAPES)}.")
+@click.option("--alpha", type=Alpha(0.01, 1), default="0.5", show_default=True,
+              help="Opacity of every shape, or auto: each shape's own, searched with it.")
 @click.option("--iterations", type=click.IntRange(min=0), default=None,
-              help="Relaxation steps after growing (reproducible with --seed).")
+              help="Relaxation rounds after growing [default: 50 a shape, or as many as --seconds allows].")
 @click.option("--seconds", type=Number(min=0, min_open=True), default=None,
-              help="Time budget for growing and relaxing (not reproducible: it depends on the machine).")
-@click.option("--alpha", type=Number(0.01, 1), default=0.5, show_default=True, help="Stroke opacity.")
-@click.option("--work-size", type=click.IntRange(min=8), default=96, show_default=True,
+              help="Time budget: growth takes at most 40 % (with less search when it must), relaxation the "
+                   "rest (not reproducible: it depends on the machine).")
+@click.option("--work-size", type=click.IntRange(min=8, max=8192), default=256, show_default=True,
               help="Longest side of the working resolution (strokes stay in the target's pixels).")
-@click.option("--candidates", type=click.IntRange(min=1), default=100, show_default=True,
-              help="Random candidates per hill climb when growing.")
-@click.option("--climbs", type=click.IntRange(min=1), default=4, show_default=True, help="Hill climbs per stroke.")
+@click.option("--candidates", type=click.IntRange(min=1), default=200, show_default=True,
+              help="Random shapes each hill climb starts from.")
+@click.option("--climbs", type=click.IntRange(1, 4096), default=4, show_default=True,
+              help="Hill climbs a shape, run on every core.")
+@click.option("--age", type=click.IntRange(min=1), default=100, show_default=True,
+              help="Failed mutations in a row that end a climb.")
+@click.option("--frames-out", default=None, metavar="PATTERN",
+              help="Also write the painting as it grows: a pattern with one %d ('step-%04d.strokes'), "
+                   "numbered from 0, for strokes-render to animate.")
+@click.option("--frames-every", type=click.IntRange(min=1), default=1, show_default=True,
+              help="A frame every N shapes grown (and every N chunks of 256 relaxation rounds), and the last.")
 @seed_option
 @output_option
 @text_option
-def main(target, input, count, iterations, seconds, alpha, work_size, candidates, climbs, seed, output, as_text):
-    """Paint TARGET with a few strokes by stochastic relaxation.
+def main(target, input, count, shapes, alpha, iterations, seconds, work_size, candidates, climbs, age, frames_out,
+         frames_every, seed, output, as_text):
+    """Paint TARGET with a few shapes: grown as primitive and Geometrize grow them, then relaxed.
 
-    Strokes are grown one at a time (each the best of random candidates,
-    hill-climbed, its colour solved from the pixels it covers, as primitive
-    does), then the whole painting is relaxed: a random stroke is perturbed
-    and the change kept if the RMS difference to TARGET falls (Haeberli).
-    With IN, that painting is relaxed instead.  Give --iterations or
-    --seconds (or both: whichever ends first).
+    Each shape is the best of --climbs hill climbs (on every core), each from
+    the best of --candidates random shapes, its colour solved in closed form
+    from the pixels it covers.  Then the whole painting is relaxed
+    (Haeberli): a random stroke is perturbed and the change kept if the RMS
+    difference to TARGET falls, its colour re-solved for what lies under and
+    over it.  The painting records meta blend srgb (strokes-render blends so)
+    and its working rmse.  With IN, that painting is relaxed instead, its
+    brushes and count kept.  Same seed and budget of rounds: same bytes.
     """
-    from strokefmt.format.errors import StrokeError
+    from strokefmt.format.sequence import check_pattern
     from strokefmt.imaging.imageio import load_image
     from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
 
-    if iterations is None and seconds is None:
-        raise StrokeError("usage", "give --iterations N or --seconds S")
+    if frames_out is not None:
+        check_pattern(frames_out, "--frames-out")
     image = load_image(target, 400_000_000)[..., :3]
     start = read_whole(input) if input else None
-    options = RelaxOptions(count=count, iterations=iterations, seconds=seconds, alpha=alpha, work_size=work_size,
-                           candidates=candidates, climbs=climbs, seed=seed)
-    painting = approximate(image, options, start=start)
+    frames = _Frames(frames_out, target) if frames_out else None
+    with _progress() as on_step:
+        options = RelaxOptions(count=count, shapes=shapes, alpha=alpha, iterations=iterations, seconds=seconds,
+                               candidates=candidates, climbs=climbs, age=age, work_size=work_size, seed=seed,
+                               frames_every=frames_every, on_step=on_step, on_frame=frames)
+        painting = approximate(image, options, start=start)
     painting.header.meta["source"] = target
     if start is not None:
         painting.header.history = list(start.header.history)
     painting.header.add_history(history_line(NAME))
     write_painting(painting, output, as_text)
+
+
+class _Frames:
+    """Writes each frame the search hands over to the next number of the pattern, atomically."""
+
+    def __init__(self, pattern: str, target: str):
+        self.pattern, self.target, self.number = pattern, target, 0
+
+    def __call__(self, painting) -> None:
+        painting.header.meta["source"] = self.target
+        painting.header.meta["frame"] = self.number
+        painting.header.add_history(history_line(NAME))
+        write_painting(painting, self.pattern % self.number, as_text=False)
+        self.number += 1
+
+
+class _progress:
+    """``on_step(fraction, rmse)`` drawing a bar with the current RMSE on a terminal's stderr, else None."""
+
+    def __enter__(self):
+        if not sys.stderr.isatty():
+            self.bar = None
+            return None
+        self.bar = click.progressbar(length=1000, label=NAME, file=sys.stderr,
+                                     item_show_func=lambda rmse: None if rmse is None else f"RMSE {rmse:.4f}")
+        self.bar.__enter__()
+        self.done = 0
+
+        def on_step(fraction, rmse):
+            target = int(fraction * 1000)
+            self.bar.update(max(0, target - self.done), rmse)
+            self.done = max(self.done, target)
+        return on_step
+
+    def __exit__(self, *exc):
+        if self.bar is not None:
+            self.bar.__exit__(*exc)
+        return False

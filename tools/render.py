@@ -73,8 +73,9 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
 @click.option("--fuse-soften", type=Number(min=0), default=None, metavar="PIXELS",
               help="Melt the small steps between the photo's cluster means with a Gaussian of this many photo "
                    "pixels; 0 keeps the hard cluster means [default: 1 % of the photo's diagonal].")
-@click.option("--blend", type=click.Choice(["linear", "srgb"]), default="linear", show_default=True,
-              help="Blend in linear light, or on sRGB values as paint programs do.")
+@click.option("--blend", type=click.Choice(["linear", "srgb"]), default=None,
+              help="Blend in linear light, or on sRGB values as paint programs do [default: the painting's meta "
+                   "blend (strokes-relax and strokes-import record srgb), else linear].")
 @click.option("--backend", type=click.Choice(["auto", "compiled", "skia", "numpy"]), default="auto",
               show_default=True, help="Rasterizer of the stamp brushes: the compiled C kernels, skia, numpy.")
 @click.option("--brushes", "brush_folders", multiple=True, metavar="DIR",

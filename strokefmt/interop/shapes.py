@@ -71,7 +71,8 @@ def _path(points, widths, brush: str, colour) -> list:
 
 def to_painting(records: list, width: float, height: float, background=(1.0, 1.0, 1.0, 1.0)):
     """A painting of ``records`` (the makers' dicts, in painter's order) on a ``width`` x ``height`` px canvas;
-    the ``vertex`` column only when a path is among them."""
+    the ``vertex`` column only when a path is among them.  Every program read here mixes colours on their sRGB
+    values, so the painting says so (meta ``blend``, spec 1.6) and renders as its maker showed it."""
     import numpy as np
 
     from strokefmt.format.painting import Painting
@@ -84,6 +85,7 @@ def to_painting(records: list, width: float, height: float, background=(1.0, 1.0
     for name in ("x", "y", "r", "g", "b", "a", "size", "direction", *extra):
         strokes[name] = [r.get(name, 0) for r in records]
     strokes["shape"] = [header.brush_index(r["shape"], add=True) for r in records]
+    header.meta["blend"] = "srgb"
     return Painting(header, strokes)
 
 

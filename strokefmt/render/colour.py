@@ -7,6 +7,16 @@ import numpy as np
 
 from strokefmt.format.colorspace import linear_to_srgb, srgb_to_linear
 
+#: The blending spaces; a painting may name the one it was made for in ``meta`` (spec 1.6, key ``blend``).
+BLENDS = ("linear", "srgb")
+
+
+def painting_blend(header) -> str:
+    """The blending a painting was made for: its ``meta`` ``blend`` when that names one of :data:`BLENDS`
+    (strokes-relax and strokes-import record ``srgb``, as their peers blend), else ``linear``."""
+    asked = header.meta.get("blend")
+    return asked if asked in BLENDS else "linear"
+
 
 def stroke_colours(header, strokes, *, blend: str = "linear") -> np.ndarray:
     """(n, 4) straight-alpha colours in the blending space.

@@ -58,7 +58,7 @@ class RenderJob:
     dpi_asked: bool = False
     brush: str | None = None
     background: tuple | None = None
-    blend: str = "linear"
+    blend: str | None = None  # None: the painting's (strokefmt.render.colour.painting_blend)
     backend: str = "auto"
     brush_folders: list = field(default_factory=list)
     ground: str | None = None
@@ -111,7 +111,11 @@ def run(job: RenderJob, input: str, read: Callable) -> None:
 
 def read_for(job: RenderJob, path: str, read: Callable):
     """The painting at ``path``, through the job's ``prepare``."""
+    from strokefmt.render.colour import painting_blend
+
     painting = read(path)
+    if job.blend is None:
+        job.blend = painting_blend(painting.header)
     return painting if job.prepare is None else job.prepare(painting)
 
 

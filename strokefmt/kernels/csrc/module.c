@@ -9,37 +9,9 @@
 
 #include "kernels.h"
 
-#define MAX_BUFFERS 12
+#include "bindings.h"
 
-typedef struct {
-    Py_buffer views[MAX_BUFFERS];
-    int held;
-} buffers;
-
-/* Take obj's buffer, which must hold at least count items of itemsize bytes. */
-static void *take(buffers *b, PyObject *obj, Py_ssize_t itemsize, Py_ssize_t count, int writable, const char *name)
-{
-    Py_buffer *view = &b->views[b->held];
-    int flags = PyBUF_C_CONTIGUOUS | (writable ? PyBUF_WRITABLE : 0);
-    if (PyObject_GetBuffer(obj, view, flags) < 0)
-        return NULL;
-    b->held++;
-    if (view->itemsize != itemsize || count < 0 || view->len < count * itemsize) {
-        PyErr_Format(PyExc_ValueError, "%s: expected %zd items of %zd bytes, got %zd bytes of %zd-byte items",
-                     name, count, itemsize, view->len, view->itemsize);
-        return NULL;
-    }
-    return view->buf;
-}
-
-static void release(buffers *b)
-{
-    for (int i = 0; i < b->held; i++)
-        PyBuffer_Release(&b->views[i]);
-    b->held = 0;
-}
-
-static PyObject *done(buffers *b, int ok)
+PyObject *done(buffers *b, int ok)
 {
     release(b);
     if (!ok)
@@ -57,7 +29,7 @@ static PyObject *done_binned(buffers *b, int ok, int nomemory)
     return done(b, ok);
 }
 
-static int positive_sizes(long a, long b, long c)
+int positive_sizes(long a, long b, long c)
 {
     if (a < 0 || b < 0 || c < 0) {
         PyErr_SetString(PyExc_ValueError, "negative size");
@@ -328,6 +300,13 @@ static PyMethodDef methods[] = {
     {"paths", py_paths, METH_VARARGS, "paths(canvas, h, w, heads, n, points, m, shift_x, shift_y, images, k, ih, iw, sizes, threads)"},
     {"polygons", py_polygons, METH_VARARGS, "polygons(canvas, h, w, heads, n, points, m, shift_x, shift_y, images, k, ih, iw, sizes, threads)"},
     {"yuv420p", py_yuv420p, METH_VARARGS, "yuv420p(rgb, out, h, w, threads)"},
+    {"relax_grow", py_relax_grow, METH_VARARGS,
+     "relax_grow(target, current, prefix, h, w, scale, kinds, nkinds, alpha, candidates, climbs, age, seed, index, "
+     "threads, out) -> change of squared error"},
+    {"relax_rounds", py_relax_rounds, METH_VARARGS,
+     "relax_rounds(target, current, prefix, h, w, scale, background, rows, n, rounds, proposals, step, alpha_free, "
+     "seed, round0, threads) -> rounds kept"},
+    {"relax_paint", py_relax_paint, METH_VARARGS, "relax_paint(target, current, prefix, h, w, scale, background, rows, n)"},
     {NULL, NULL, 0, NULL},
 };
 

@@ -1,37 +1,42 @@
-"""Approximating an image by relaxation (Haeberli 1990, Figure 10).
+"""Approximating an image by relaxation (Haeberli 1990, Figure 10), grown as primitive and Geometrize grow.
 
 "These two paintings were created by stochastically perturbing the
 attributes of the brush strokes, while minimizing the root mean squared
 difference between the original image and the painted representation."
 
-Two phases, at a reduced working resolution (strokes stay in canvas units):
+Two phases, at a working resolution (strokes stay in canvas units), in
+compiled code on every core (strokefmt/kernels/csrc/relax_*.c):
 
-1. Growth, as primitive (fogleman/primitive) does it: strokes are added one
-   at a time, each the best of random candidates refined by hill climbing,
-   its colour solved in closed form from the pixels it covers.
-2. Relaxation, Haeberli's: a random stroke of the whole painting is
-   perturbed (position, size, direction, width, colour) and the change kept
-   if the RMS difference of the recomposited region falls.  Unlike growth,
-   this revisits early strokes once later ones have changed what they need
-   to do.
+1. Growth, primitive's search: each new shape is the best of ``climbs`` hill
+   climbs, each from the best of ``candidates`` random shapes, mutated until
+   ``age`` mutations in a row fail; a shape is scored over its own spans with
+   its best colour in closed form.
+2. Relaxation, Haeberli's, which neither peer has: a random stroke of the
+   whole painting is perturbed (``proposals`` ways at once) and the best
+   change kept if the RMS difference falls.  The moved stroke takes the
+   colour that is best for what lies under and over it, so early strokes are
+   revisited once later ones have changed what they need to do.
 
-The working rasterizer is a hard-edged rotated rectangle (as primitive's),
-drawn with one alpha, blended in linear light as strokes-render blends by
-default; the painting renders with strokes-render's anti-aliased ``rect``.
+The error is measured on sRGB values blended as paint programs blend, as every
+peer measures it; the painting records ``meta blend srgb`` so that
+strokes-render draws it so.
 """
 
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from strokefmt.format.colorspace import linear_to_srgb, srgb_to_linear
-from strokefmt.format.errors import StrokeError
 from strokefmt.format.painting import Painting
-from strokefmt.format.schema import Header, default_columns
-from strokefmt.format.values import thinness_for
+from strokefmt.kernels import _native, threads
+from strokefmt.methods.haeberli.relax_shapes import ROW, kinds, painting_of
+
+#: Relaxation rounds a shape when neither --iterations nor --seconds bounds them.
+ROUNDS_PER_STROKE = 50
+#: Rounds between two looks at the clock, the progress bar and the frames.
+CHUNK = 256
 
 
 @dataclass
@@ -41,20 +46,23 @@ class RelaxOptions:
     Attributes
     ----------
     count : int
-        Strokes to grow (when not starting from a painting).
+        Shapes to grow (always reached).
+    shapes : tuple of str
+        Shapes to grow from (relax_shapes.SHAPES, or ``all``); a mix picks one at random for each candidate.
+    alpha : float or None
+        Opacity of every shape; None searches each shape's own (``--alpha auto``).
     iterations : int or None
-        Relaxation steps after growth.
+        Relaxation rounds after growth [default: ROUNDS_PER_STROKE a shape, unless ``seconds`` is given].
     seconds : float or None
-        Time budget for everything; growth takes ``growth_share`` of it.
+        Time budget for everything: growth takes at most ``growth_share`` of it (fewer candidates and shorter
+        climbs when it must), relaxation the rest.
     candidates, climbs, age : int
-        Growth search: random candidates per climb, climbs per stroke,
-        failed mutations before a climb stops (primitive's n, m, age).
-    alpha : float
-        Opacity of every stroke (primitive's default is 128/255).
+        Growth: random shapes a climb starts from, climbs a shape (run in parallel), failed mutations before
+        a climb stops (primitive's n, m and age).
+    proposals : int
+        Relaxation: mutations of the picked stroke tried at once (in parallel); the best is kept.
     work_size : int
-        Longest side of the working resolution.
-    growth_share : float
-        Part of ``seconds`` spent growing.
+        Longest side of the working resolution (primitive's default, 256).
     seed : int
 
     References
@@ -64,271 +72,155 @@ class RelaxOptions:
     """
 
     count: int = 100
+    shapes: tuple = ("rotated-rectangle",)
+    alpha: float | None = 0.5
     iterations: int | None = None
     seconds: float | None = None
-    candidates: int = 100
+    candidates: int = 200
     climbs: int = 4
-    age: int = 30
-    alpha: float = 0.5
-    work_size: int = 96
-    growth_share: float = 0.5
+    age: int = 100
+    proposals: int = 4
+    work_size: int = 256
+    growth_share: float = 0.4
     seed: int = 0
+    frames_every: int = 1
+    on_step: object = field(default=None, repr=False)
+    on_frame: object = field(default=None, repr=False)
 
 
-class Canvas:
-    """The working image, the target, and hard-edged rect strokes on them.
+class Search:
+    """The working model of the compiled search: the target, the current image, their per-row prefix sums.
 
     References
     ----------
-    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "Operations on Paintings",
-    Figure 10 (relaxation); M. Fogleman, primitive (growth).
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, Figure 10; M. Fogleman,
+    primitive.
     """
 
-    def __init__(self, target: np.ndarray, alpha: float):
-        self.target = target.astype(np.float64)
-        self.h, self.w = target.shape[:2]
-        self.alpha = alpha
-        self.background = self.target.reshape(-1, 3).mean(axis=0)
+    def __init__(self, target: np.ndarray, background: np.ndarray):
+        self.target = np.ascontiguousarray(target, np.float32)
+        self.h, self.w = self.target.shape[:2]
+        self.scale = max(self.w, self.h) / 256.0
+        self.background = np.ascontiguousarray(background, np.float64)
         self.current = np.empty_like(self.target)
-        self.current[:] = self.background
+        self.prefix = np.zeros((self.h, self.w + 1, 12), np.float64)
+        self.threads = threads()
+        self.paint(np.zeros((0, ROW)))
 
-    def mask(self, s):
-        """(y0, x0, boolean mask) of stroke ``s`` = (cx, cy, length, width, angle_deg)."""
-        cx, cy, length, width, angle = s
-        t = np.radians(angle)
-        ux, uy = np.cos(t), -np.sin(t)
-        hl, hw = length / 2, width / 2
-        ex = abs(hl * ux) + abs(hw * uy)
-        ey = abs(hl * uy) + abs(hw * ux)
-        x0, x1 = max(int(cx - ex), 0), min(int(cx + ex) + 2, self.w)
-        y0, y1 = max(int(cy - ey), 0), min(int(cy + ey) + 2, self.h)
-        if x1 <= x0 or y1 <= y0:
-            return y0, x0, np.zeros((0, 0), bool)
-        xs = np.arange(x0, x1) + 0.5 - cx
-        ys = np.arange(y0, y1) + 0.5 - cy
-        along = xs[None, :] * ux + ys[:, None] * uy
-        across = xs[None, :] * uy - ys[:, None] * ux
-        return y0, x0, (np.abs(along) <= hl) & (np.abs(across) <= hw)
+    def _model(self):
+        return self.target, self.current, self.prefix, self.h, self.w, self.scale
 
-    def best_colour_and_gain(self, s, base=None):
-        """Closed-form colour of stroke ``s`` over ``base`` and the fall in squared error it gives."""
-        base = self.current if base is None else base
-        y0, x0, m = self.mask(s)
-        if not m.any():
-            return None, 0.0
-        sl = (slice(y0, y0 + m.shape[0]), slice(x0, x0 + m.shape[1]))
-        t, c = self.target[sl][m], base[sl][m]
-        a = self.alpha
-        colour = np.clip(((t - c * (1 - a)) / a).mean(axis=0), 0, 1)
-        new = c * (1 - a) + colour * a
-        gain = float(((t - c) ** 2).sum() - ((t - new) ** 2).sum())
-        return colour, gain
+    def paint(self, rows: np.ndarray) -> None:
+        """The current image anew: the background, then ``rows``."""
+        _native.relax_paint(*self._model(), self.background, np.ascontiguousarray(rows, np.float64), len(rows))
 
-    def draw(self, s, colour, image=None):
-        image = self.current if image is None else image
-        y0, x0, m = self.mask(s)
-        if m.any():
-            region = image[y0:y0 + m.shape[0], x0:x0 + m.shape[1]]
-            region[m] = region[m] * (1 - self.alpha) + colour * self.alpha
+    def grow(self, shape_kinds, alpha, candidates, climbs, age, seed, index) -> np.ndarray:
+        """Grow, draw and return one shape's row."""
+        row = np.zeros(ROW)
+        _native.relax_grow(*self._model(), shape_kinds, len(shape_kinds), -1.0 if alpha is None else alpha,
+                           candidates, climbs, age, seed, index, self.threads, row)
+        return row
 
-    def rmse(self, image=None):
-        image = self.current if image is None else image
-        return float(np.sqrt(((image - self.target) ** 2).mean()))
+    def relax(self, rows: np.ndarray, rounds, proposals, step, alpha_free, seed, round0) -> int:
+        """``rounds`` rounds of relaxation of ``rows`` (changed in place); the rounds that kept a change."""
+        return _native.relax_rounds(*self._model(), self.background, rows, len(rows), rounds, proposals, step,
+                                    int(alpha_free), seed, round0, self.threads)
+
+    def rmse(self) -> float:
+        return float(np.sqrt(np.mean((self.current - self.target) ** 2, dtype=np.float64)))
 
 
-def _random_stroke(rng, w, h):
-    size = rng.uniform(2, max(w, h) / 2)
-    return np.array([rng.uniform(0, w), rng.uniform(0, h), size, size * rng.uniform(0.1, 1.0),
-                     rng.uniform(0, 180)])
+class _Reporter:
+    """Progress (``on_step(fraction, rmse)``) and frames (``on_frame(painting)``) as the painting is made."""
+
+    def __init__(self, o: RelaxOptions, search: Search, size, rounds, deadline, started):
+        self.o, self.search, self.size, self.rounds = o, search, size, rounds
+        self.deadline, self.started, self.frames = deadline, started, 0
+
+    def fraction(self, grown: int, relaxed: int) -> float:
+        if self.deadline is not None:
+            by_time = (time.perf_counter() - self.started) / max(self.deadline - self.started, 1e-9)
+            if self.rounds is None:
+                return min(1.0, by_time)
+        steps = self.o.count + (self.rounds or 0)
+        return min(1.0, (grown + relaxed) / max(steps, 1))
+
+    def __call__(self, rows, grown: int, relaxed: int, step: int, last: bool = False) -> None:
+        o = self.o
+        if o.on_step is not None:
+            o.on_step(self.fraction(grown, relaxed), self.search.rmse())
+        if o.on_frame is not None and (last or step % o.frames_every == 0):
+            o.on_frame(self.painting(rows))
+            self.frames += 1
+
+    def painting(self, rows) -> Painting:
+        W, H = self.size
+        painting = painting_of(rows, W, H, W / self.search.w, self.search.background)
+        painting.header.meta["rmse"] = round(self.search.rmse(), 6)
+        return painting
 
 
-def _mutate(s, rng, w, h, scale=1.0):
-    """One random change of position, length, width or direction (primitive's
-    steps: 16 pixels and 32 degrees at 256 pixels, here times ``scale``)."""
-    s = s.copy()
-    k = rng.integers(0, 4)
-    step = 16 * max(w, h) / 256 * scale
-    if k == 0:
-        s[0] = np.clip(s[0] + rng.normal(0, step), 0, w)
-        s[1] = np.clip(s[1] + rng.normal(0, step), 0, h)
-    elif k == 1:
-        s[2] = np.clip(s[2] + rng.normal(0, step), 1, 2 * max(w, h))
-        s[3] = min(s[3], s[2])
-    elif k == 2:
-        s[3] = np.clip(s[3] + rng.normal(0, step), 1, s[2])
-    else:
-        s[4] = (s[4] + rng.normal(0, 32 * scale)) % 180
-    return s
-
-
-def grow(canvas: Canvas, options: RelaxOptions, rng, deadline: float | None, strokes=None, colours=None):
-    """Add strokes one at a time, primitive's way, until there are ``options.count``; returns (strokes, colours).
-
-    The count is always reached: a deadline shapes the effort per stroke
-    (fewer candidates and shorter climbs when the strokes so far took more
-    than their share of the time), it never cuts the painting short.
+def grow(search: Search, o: RelaxOptions, deadline: float | None, report) -> np.ndarray:
+    """Grow ``o.count`` shapes, primitive's way; a deadline shapes the effort per shape (fewer candidates and
+    shorter climbs when the shapes so far took more than their share of the time), never the count.
 
     References
     ----------
-    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "Operations on Paintings",
-    Figure 10 (relaxation); M. Fogleman, primitive (growth).
+    M. Fogleman, primitive (github.com/fogleman/primitive), model.go and worker.go; Haeberli 1990, Figure 10.
     """
-    strokes = [] if strokes is None else strokes
-    colours = [] if colours is None else colours
+    shape_kinds = kinds(o.shapes)
+    rows = np.zeros((o.count, ROW))
     effort = 1.0
-    while len(strokes) < options.count:
+    for i in range(o.count):
         started = time.perf_counter()
-        best, colour = _grow_one(canvas, options, rng, effort)
-        if best is None:
-            break
-        canvas.draw(best, colour)
-        strokes.append(best)
-        colours.append(colour)
+        rows[i] = search.grow(shape_kinds, o.alpha, max(1, round(o.candidates * effort)), o.climbs,
+                              max(1, round(o.age * effort)), o.seed, i)
+        report(rows[:i + 1], i + 1, 0, i + 1)
         if deadline is not None:
-            share = (deadline - time.perf_counter()) / max(1, options.count - len(strokes))
-            took = time.perf_counter() - started
-            effort = float(np.clip(effort * np.sqrt(max(share, 0.0) / max(took, 1e-6)), 0.02, 1.0))
-    return strokes, colours
+            now = time.perf_counter()
+            share = (deadline - now) / max(1, o.count - i - 1)
+            effort = float(np.clip(effort * np.sqrt(max(share, 0.0) / max(now - started, 1e-6)), 0.02, 1.0))
+    return rows
 
 
-def _grow_one(canvas: Canvas, options: RelaxOptions, rng, effort: float):
-    """The best stroke of ``climbs`` hill climbs from random candidates, with its colour; ``effort`` in
-    (0, 1] scales the candidates, climbs and age down."""
-    w, h = canvas.w, canvas.h
-    candidates = max(4, int(options.candidates * effort))
-    climbs = max(1, int(round(options.climbs * effort)))
-    age = max(4, int(options.age * effort))
-    best, best_gain, best_colour = None, -np.inf, None
-    for _ in range(climbs):
-        cands = [_random_stroke(rng, w, h) for _ in range(candidates)]
-        gains = [canvas.best_colour_and_gain(c)[1] for c in cands]
-        s = cands[int(np.argmax(gains))]
-        colour, gain = canvas.best_colour_and_gain(s)
-        failures = 0
-        while failures < age:
-            t = _mutate(s, rng, w, h)
-            c2, g2 = canvas.best_colour_and_gain(t)
-            if g2 > gain:
-                s, colour, gain, failures = t, c2, g2, 0
-            else:
-                failures += 1
-        if gain > best_gain:
-            best, best_gain, best_colour = s, gain, colour
-    return best, best_colour
-
-
-def relax(canvas: Canvas, strokes, colours, options: RelaxOptions, rng, deadline: float | None,
-          iterations: int | None, history=None):
-    """Haeberli's relaxation: perturb one stroke at a time, keep what lowers the RMS error.
+def relax(search: Search, rows: np.ndarray, o: RelaxOptions, rounds: int | None, deadline: float | None, report,
+          history=None) -> int:
+    """Haeberli's relaxation of ``rows`` (in place) for ``rounds`` rounds or until ``deadline``; the rounds run.
 
     References
     ----------
     Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "Operations on Paintings",
-    Figure 10 (relaxation); M. Fogleman, primitive (growth).
+    Figure 10.
     """
-    n = len(strokes)
-    if n == 0:
-        return
-    w, h = canvas.w, canvas.h
-    boxes = [_box(canvas, s) for s in strokes]
-    step = 0
-    while True:
-        if iterations is not None and step >= iterations:
-            break
-        if deadline is not None and time.perf_counter() > deadline:
-            break
-        step += 1
-        i = int(rng.integers(0, n))
-        s = _mutate(strokes[i], rng, w, h, scale=0.5)
-        old_box, new_box = boxes[i], _box(canvas, s)
-        box = _union(old_box, new_box)
-        if box is None:
-            continue
-        y0, y1, x0, x1 = box
-        t = canvas.target[y0:y1, x0:x1]
-        before = canvas.current[y0:y1, x0:x1]
-        # what lies under stroke i, then its best colour there (as if nothing covered it)
-        below = _recomposite(canvas, strokes[:i], colours[:i], boxes[:i], box)
-        colour = _closed_form_colour(canvas, s, below, box)
-        if colour is None:
-            continue
-        saved = strokes[i], colours[i], boxes[i]
-        strokes[i], colours[i], boxes[i] = s, colour, new_box
-        after = _recomposite(canvas, strokes[i:], colours[i:], boxes[i:], box, start=below)
-        if ((after - t) ** 2).sum() < ((before - t) ** 2).sum():
-            canvas.current[y0:y1, x0:x1] = after
-            if history is not None:
-                history.append(canvas.rmse())
-        else:
-            strokes[i], colours[i], boxes[i] = saved
-
-
-def _closed_form_colour(canvas, s, below, box):
-    y0, _, x0, _ = box
-    sy, sx, m = canvas.mask(s)
-    if not m.any():
-        return None
-    ry, rx = sy - y0, sx - x0
-    t = canvas.target[sy:sy + m.shape[0], sx:sx + m.shape[1]][m]
-    c = below[ry:ry + m.shape[0], rx:rx + m.shape[1]][m]
-    a = canvas.alpha
-    return np.clip(((t - c * (1 - a)) / a).mean(axis=0), 0, 1)
-
-
-def _box(canvas, s):
-    y0, x0, m = canvas.mask(s)
-    if m.size == 0:
-        return None
-    return (y0, y0 + m.shape[0], x0, x0 + m.shape[1])
-
-
-def _union(a, b):
-    boxes = [x for x in (a, b) if x is not None]
-    if not boxes:
-        return None
-    return (min(x[0] for x in boxes), max(x[1] for x in boxes), min(x[2] for x in boxes), max(x[3] for x in boxes))
-
-
-def _recomposite(canvas, strokes, colours, boxes, box, start=None):
-    """The region ``box`` painted with every stroke that touches it, over the
-    background (or over ``start``, a region already painted)."""
-    y0, y1, x0, x1 = box
-    if start is None:
-        region = np.empty((y1 - y0, x1 - x0, 3))
-        region[:] = canvas.background
-    else:
-        region = start.copy()
-    for s, c, b in zip(strokes, colours, boxes):
-        if b is None or b[0] >= y1 or b[1] <= y0 or b[2] >= x1 or b[3] <= x0:
-            continue
-        sy, sx, m = canvas.mask(s)
-        # the part of the stroke's mask inside the region
-        ys0, xs0 = max(sy, y0), max(sx, x0)
-        ys1, xs1 = min(sy + m.shape[0], y1), min(sx + m.shape[1], x1)
-        sub = m[ys0 - sy:ys1 - sy, xs0 - sx:xs1 - sx]
-        r = region[ys0 - y0:ys1 - y0, xs0 - x0:xs1 - x0]
-        r[sub] = r[sub] * (1 - canvas.alpha) + c * canvas.alpha
-    return region
+    done, chunk = 0, 0
+    while (rounds is None or done < rounds) and (deadline is None or time.perf_counter() < deadline):
+        n = CHUNK if rounds is None else min(CHUNK, rounds - done)
+        search.relax(rows, n, o.proposals, 0.5, o.alpha is None, o.seed, done)
+        done, chunk = done + n, chunk + 1
+        if history is not None:
+            history.append(search.rmse())
+        report(rows, o.count, done, chunk)
+    return done
 
 
 def approximate(target: np.ndarray, options: RelaxOptions = RelaxOptions(), start: Painting | None = None,
                 history=None) -> Painting:
-    """Paint ``target`` (h, w, 3 floats in [0, 1], sRGB) with ``options.count`` strokes.
+    """Paint ``target`` (h, w, 3 floats in [0, 1], sRGB) with ``options.count`` shapes.
 
     Parameters
     ----------
     target : array
     options : RelaxOptions
     start : Painting, optional
-        Relax this painting instead of growing one: its brushes, count and
-        columns are kept (strokefmt.methods.haeberli.relax_given).
+        Relax this painting instead of growing one: its brushes, count and columns are kept
+        (strokefmt.methods.haeberli.relax_given).
     history : list, optional
-        Gets the working RMSE after every accepted relaxation step.
+        Gets the working RMSE after every chunk of relaxation rounds.
 
     Returns
     -------
     Painting
-        Canvas = the target's size in px; ``rect`` strokes with ``thinness``.
+        Canvas = the target's size in px, meta ``blend srgb`` and ``rmse`` (at the working size).
 
     References
     ----------
@@ -336,49 +228,43 @@ def approximate(target: np.ndarray, options: RelaxOptions = RelaxOptions(), star
     Figure 10 (relaxation); M. Fogleman, primitive (growth).
     """
     o = options
-    if o.iterations is None and o.seconds is None:
-        raise StrokeError("usage", "give a number of iterations or a time budget", option="iterations")
-    img = np.asarray(target, np.float64)[..., :3]
+    img = np.clip(np.asarray(target, np.float64)[..., :3], 0, 1)
     H, W = img.shape[:2]
-    scale = min(1.0, o.work_size / max(H, W))
-    target_small = np.clip(_downsample(img, scale), 0, 1)
-    rng = np.random.default_rng(o.seed)
-    t0 = time.perf_counter()
-    deadline = t0 + o.seconds if o.seconds is not None else None
+    small = working_target(img, o.work_size)
+    started = time.perf_counter()
+    deadline = None if o.seconds is None else started + o.seconds
+    rounds = o.iterations
     if start is not None:
         from strokefmt.methods.haeberli.relax_given import relax_given
-        return relax_given(target_small, start, iterations=o.iterations, deadline=deadline, rng=rng,
+        if rounds is None and deadline is None:
+            rounds = ROUNDS_PER_STROKE * len(start)
+        return relax_given(small, start, iterations=rounds, deadline=deadline, rng=np.random.default_rng(o.seed),
                            history=history)
-    small = srgb_to_linear(target_small).astype(np.float64)
-    canvas = Canvas(small, o.alpha)
-    grow_deadline = t0 + o.seconds * o.growth_share if o.seconds is not None else None
-    strokes, colours = grow(canvas, o, rng, grow_deadline)
-    relax(canvas, strokes, colours, o, rng, deadline, o.iterations, history)
-    return _to_painting(strokes, colours, W, H, small.shape[1] / W, o.alpha, canvas.background)
+    if rounds is None and deadline is None:
+        rounds = ROUNDS_PER_STROKE * o.count
+    search = Search(small, small.reshape(-1, 3).mean(axis=0))
+    report = _Reporter(o, search, (W, H), rounds, deadline, started)
+    growth_deadline = None if deadline is None else started + o.seconds * o.growth_share
+    rows = grow(search, o, growth_deadline, report)
+    relax(search, rows, o, rounds, deadline, report, history)
+    report(rows, o.count, rounds or 0, 0, last=True)
+    return report.painting(rows)
 
 
-def _downsample(img, scale):
-    if scale >= 1:
-        return img.copy()
-    from skimage.transform import resize
+def working_target(img: np.ndarray, work_size: int) -> np.ndarray:
+    """``img`` with its long side brought down to ``work_size`` (anti-aliased), or as it is when smaller
+    (primitive's -r 256: the search works at a size where a shape costs little).
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, Figure 10; M. Fogleman,
+    primitive.
+    """
     h, w = img.shape[:2]
-    return resize(img, (max(1, round(h * scale)), max(1, round(w * scale))), anti_aliasing=True)
+    scale = work_size / max(h, w)
+    if scale >= 1:
+        return np.ascontiguousarray(img, np.float32)
+    from skimage.transform import resize
+    small = resize(img, (max(1, round(h * scale)), max(1, round(w * scale))), anti_aliasing=True)
+    return np.ascontiguousarray(np.clip(small, 0, 1), np.float32)
 
-
-def _to_painting(strokes, colours, W, H, scale, alpha, background) -> Painting:
-    header = Header(columns=default_columns(["thinness"]), width=W, height=H,
-                    background=tuple(float(v) for v in np.round(linear_to_srgb(background), 6)) + (1.0,))
-    header.validate()
-    rec = np.zeros(len(strokes), header.dtype)
-    if strokes:
-        s = np.array(strokes)
-        c = np.array(colours)
-        rec["x"], rec["y"] = s[:, 0] / scale, s[:, 1] / scale
-        rec["size"] = s[:, 2] / scale
-        ratio = np.clip(s[:, 3] / np.maximum(s[:, 2], 1e-9), 1e-3, 1.0)
-        rec["thinness"] = thinness_for(ratio)
-        rec["direction"] = s[:, 4]
-        rec["r"], rec["g"], rec["b"] = linear_to_srgb(c).T
-        rec["a"] = alpha
-        rec["shape"] = header.brush_index("rect")
-    return Painting(header, rec)

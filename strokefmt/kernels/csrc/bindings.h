@@ -1,0 +1,25 @@
+/* The buffers a Python call hands the kernels: taken with their lengths checked, released once done. */
+#ifndef STROKEFMT_BINDINGS_H
+#define STROKEFMT_BINDINGS_H
+
+#include <Python.h>
+
+#define MAX_BUFFERS 12
+
+typedef struct {
+    Py_buffer views[MAX_BUFFERS];
+    int held;
+} buffers;
+
+/* obj's buffer, which must hold at least count items of itemsize bytes; NULL with a ValueError if not. */
+void *take(buffers *b, PyObject *obj, Py_ssize_t itemsize, Py_ssize_t count, int writable, const char *name);
+void release(buffers *b);
+/* release(b), then None, or NULL when !ok (the error already set). */
+PyObject *done(buffers *b, int ok);
+int positive_sizes(long a, long b, long c);
+
+PyObject *py_relax_grow(PyObject *self, PyObject *args);
+PyObject *py_relax_rounds(PyObject *self, PyObject *args);
+PyObject *py_relax_paint(PyObject *self, PyObject *args);
+
+#endif
