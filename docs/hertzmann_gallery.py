@@ -6,30 +6,18 @@ the tools the way a user runs them, with each layer's RMSE and the time each pai
 
 import json
 import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
+from gallery_tools import BIN, HERE, OUT, run, tile
 from PIL import Image
 from skimage import data, io
 
-HERE = Path(__file__).resolve().parent
-OUT = HERE / "gallery"
-BIN = Path(sys.executable).parent
 STYLES = ("impressionist", "expressionist", "colorist-wash", "pointillist")
 PHOTOS = {"portrait": data.astronaut, "still-life": data.coffee, "landscape": data.rocket}
 TILE = 360
-
-
-def run(*cmd):
-    subprocess.run([str(c) for c in cmd], check=True)
-
-
-def tile(path):
-    img = Image.open(path).convert("RGB")
-    return np.asarray(img.resize((TILE, round(img.height * TILE / img.width)), Image.LANCZOS))
 
 
 def main():
@@ -39,7 +27,7 @@ def main():
         for name, load in PHOTOS.items():
             photo = tmp / f"{name}.png"
             io.imsave(photo, load())
-            tiles = [tile(photo)]
+            tiles = [tile(photo, TILE)]
             for style in STYLES:
                 strokes, png = tmp / f"{name}-{style}.strokes", tmp / f"{name}-{style}.png"
                 t = time.perf_counter()
@@ -49,7 +37,7 @@ def main():
                 info = json.loads(subprocess.run([BIN / "strokes-info", "--json", strokes], check=True,
                                                  capture_output=True, text=True).stdout)
                 rows.append((name, style, info["count"], info["records"], info["meta"]["rmse"], seconds))
-                tiles.append(tile(png))
+                tiles.append(tile(png, TILE))
             Image.fromarray(np.concatenate(tiles, axis=1)).save(OUT / f"hertzmann-{name}.jpg", quality=88)
     write_page(rows)
 

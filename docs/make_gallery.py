@@ -23,8 +23,9 @@ ITEMS = [
      "Spice before painting: pushed edges, saturation, noise and a ten-colour palette, with ellipses."),
     ("textures", "img2strokes --spacing 6 | strokes-render -o {out} --brush texture:bristle",
      "Every stroke drawn with the built-in bristle texture brush (Haeberli, Figure 8)."),
-    ("relax", "strokes-relax {photo256} --count 100 --seconds 15 | strokes-render -o {out} --width 512",
-     "100 rotated rectangles found by relaxation (Haeberli, Figure 10)."),
+    ("relax", "strokes-relax {photo256} --count 100 | strokes-render -o {out} --width 512",
+     "100 rotated rectangles grown as primitive grows them, then relaxed (Haeberli, Figure 10); more shapes and "
+     "the comparison with Geometrize in [RELAX.md](RELAX.md)."),
     ("segments", "img2strokes --method kasao --units unconnected | strokes-render -o {out} --brush curved",
      "The Algorithmic Painter's unconnected segments drawn as curved strokes (Kasao and Miyata, Equations 5-9)."),
     ("classes", "img2strokes --method kasao --units unconnected | strokes-render -o {out} --debug class",
