@@ -181,3 +181,15 @@ def test_wrong_buffers_are_refused():
     with pytest.raises(ValueError, match="prefix"):
         _native.relax_grow(search.target, search.current, np.zeros(10), search.h, search.w, search.scale,
                            kinds(["circle"]), 1, 0.5, 10, 1, 10, 0, 0, 1, np.zeros(ROW))
+
+
+def test_progress_reports_rise_to_the_end_with_the_current_rmse():
+    """on_step (the tool's bar) gets fractions that never fall and end at 1, and the working RMSE, which ends as
+    the painting's meta rmse."""
+    seen = []
+    p = approximate(photo(), RelaxOptions(count=10, iterations=600, candidates=20, seed=3,
+                                          on_step=lambda fraction, rmse: seen.append((fraction, rmse))))
+    fractions = [f for f, _ in seen]
+    assert len(seen) == 10 + 3 + 1  # a shape each, a chunk of 256 rounds each (600 -> 3), the end
+    assert fractions == sorted(fractions) and fractions[-1] == 1.0 and fractions[0] == pytest.approx(30 / 900)
+    assert seen[-1][1] == pytest.approx(p.header.meta["rmse"], abs=1e-6) and seen[-1][1] < seen[0][1]

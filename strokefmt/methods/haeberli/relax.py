@@ -35,6 +35,8 @@ from strokefmt.methods.haeberli.relax_shapes import ROW, kinds, painting_of
 
 #: Relaxation rounds a shape when neither --iterations nor --seconds bounds them.
 ROUNDS_PER_STROKE = 50
+#: About the time of growing one shape with the defaults, in relaxation rounds (for the progress bar).
+SHAPE_ROUNDS = 30
 #: Rounds between two looks at the clock, the progress bar and the frames.
 CHUNK = 256
 
@@ -142,8 +144,8 @@ class _Reporter:
             by_time = (time.perf_counter() - self.started) / max(self.deadline - self.started, 1e-9)
             if self.rounds is None:
                 return min(1.0, by_time)
-        steps = self.o.count + (self.rounds or 0)
-        return min(1.0, (grown + relaxed) / max(steps, 1))
+        steps = SHAPE_ROUNDS * self.o.count + (self.rounds or 0)
+        return min(1.0, (SHAPE_ROUNDS * grown + relaxed) / max(steps, 1))
 
     def __call__(self, rows, grown: int, relaxed: int, step: int, last: bool = False) -> None:
         o = self.o
