@@ -63,10 +63,12 @@ def stroke_starts(difference: np.ndarray, radius: float, style: Style):
     return cx * g + k % g, cy * g + k // g
 
 
-def grow(ref: np.ndarray, canvas: np.ndarray, x0, y0, radius: float, style: Style):
+def grow(ref: np.ndarray, canvas: np.ndarray, x0, y0, radius: float, style: Style, field=None):
     """Every stroke of a layer at once: the control points (n, max_length + 1, 2) and how many each has
     (section 2.2, ``makeSplineStroke``; the gradient is normalized before the curvature filter, and a stroke
-    also ends where its next point would leave the canvas).
+    also ends where its next point would leave the canvas).  ``field`` (h, w, 2), when given, is the
+    direction to follow at each pixel (a line: its sign does not matter) in place of the gradient's normal,
+    as another painter's direction field (Kasao's flow for the Van Gogh style).
 
     References
     ----------
@@ -74,8 +76,11 @@ def grow(ref: np.ndarray, canvas: np.ndarray, x0, y0, radius: float, style: Styl
     section 2.2 (``makeSplineStroke``).
     """
     h, w = ref.shape[:2]
-    luminance = ref @ np.asarray(LUMA_WEIGHTS)
-    gx, gy = ndimage.sobel(luminance, axis=1), ndimage.sobel(luminance, axis=0)
+    if field is None:
+        luminance = ref @ np.asarray(LUMA_WEIGHTS)
+        gx, gy = ndimage.sobel(luminance, axis=1), ndimage.sobel(luminance, axis=0)
+    else:  # the gradient whose normal is the field's direction
+        gx, gy = field[..., 1], -field[..., 0]
     n = len(x0)
     points = np.zeros((n, style.max_length + 1, 2))
     points[:, 0] = np.column_stack([x0, y0]) + 0.5
@@ -108,7 +113,7 @@ def grow(ref: np.ndarray, canvas: np.ndarray, x0, y0, radius: float, style: Styl
     return points, count, colour
 
 
-def paint(photo: np.ndarray, style: Style, *, seed: int = 0, render=None) -> Painting:
+def paint(photo: np.ndarray, style: Style, *, seed: int = 0, render=None, field=None) -> Painting:
     """Hertzmann's painting of ``photo`` (h, w, 3 or 4, floats in 0..1).
 
     Parameters
@@ -120,6 +125,8 @@ def paint(photo: np.ndarray, style: Style, *, seed: int = 0, render=None) -> Pai
     render : callable, optional
         ``render(painting, w, h)`` giving the canvas as sRGB (h, w, 3) in 0..1; the default is strokes-render's
         (the canvas each layer is compared with is the render of the strokes so far).
+    field : numpy.ndarray, optional
+        (h, w, 2) directions the strokes follow instead of the gradient's normal (:func:`grow`).
 
     Returns
     -------
@@ -146,7 +153,7 @@ def paint(photo: np.ndarray, style: Style, *, seed: int = 0, render=None) -> Pai
         difference = np.full((h, w), np.inf) if canvas is None else np.linalg.norm(ref - canvas, axis=2)
         x0, y0 = stroke_starts(difference, radius, style)
         points, count, colour = grow(ref, np.full_like(ref, np.inf) if canvas is None else canvas, x0, y0, radius,
-                                     style)
+                                     style, field)
         order = rng.permutation(len(x0))
         colour = jittered_colours(colour[order] / 255, style, rng)
         layers.append(layer_records(header, points[order], count[order], colour, radius, style.opacity, layer))

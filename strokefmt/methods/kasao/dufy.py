@@ -1,0 +1,180 @@
+"""Dufy (Kasao and Miyata 4.4.3): "contours of objects are expressed with curved lines, and are freely painted
+with light colors".
+
+The paper's strokes come from merged segments (Ta = 160, without the adaptive condition); its rendering draws
+the centre lines of segments in deep colours and their neighbours light.  Drawn so, on photos the painting
+reads as embossed tin (the dark uniform turned to light-grey wedges).  What "Le Paddock" shows, and what this
+builds, is two things apart:
+
+1. **washes**: the merged areas' strokes in lighter colours (dark ones barely lightened), as a partition laid
+   a little off the drawing (Dufy's colour that does not stop at the contours), and the large areas again as
+   loose, half-transparent ellipses over it;
+2. **contours**: the outlines of the merged areas, smoothed into curves and drawn over the washes as path
+   strokes (spec 1.7) in deep colours, each boundary once.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+
+from strokefmt.format.painting import Painting
+from strokefmt.methods.kasao.layers import as_layer, deeper, layered_header, lighter, painting
+
+#: The colour's offset from the drawing, as a fraction of the canvas diagonal, and its direction (degrees).
+OFFSET, OFFSET_ANGLE = 0.005, -35.0
+#: Smallest area outlined, as a fraction of the canvas; the lines' width as a fraction of the diagonal.
+MIN_AREA, LINE_WIDTH = 0.001, 0.007
+#: The lines are never thinner than this (pixels): a brush line, not a crack.
+LEAST_WIDTH = 4.5
+#: A contour is drawn where the photo changes by at least this ΔE across it (over 4 pixels), and in runs of
+#: at least MIN_RUN of the diagonal: Dufy draws the objects' outlines, not every change of tone.
+MIN_CONTRAST, MIN_RUN = 11.0, 0.02
+
+
+def areas(rgb: np.ndarray, ta: float = 160.0) -> tuple:
+    """The merged areas the paper's Dufy strokes come from, as a label image (h, w), their mean L*a*b*
+    colours (n, 3) (each homogeneous area one label, every other segment its own), and the photo in L*a*b*.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, sections 3.4 and 4.4.3.
+    """
+    from strokefmt.imaging.moments import vectorize
+    from strokefmt.methods.kasao.classify import HOMOGENEOUS, ClassifyOptions, classify
+    from strokefmt.methods.kasao.segment import segment
+
+    labels, lab = segment(rgb)
+    _, base = vectorize(labels, lab)
+    klass, _, group = classify(labels, lab, base, ClassifyOptions(ta=ta, adaptive=False))
+    n = len(base)
+    region = np.where(klass == HOMOGENEOUS, group, int(group.max(initial=0)) + 1 + np.arange(n))
+    _, region = np.unique(region, return_inverse=True)
+    merged = region[labels]
+    count = int(merged.max()) + 1
+    colour = np.stack([ndimage.mean(lab[..., k], merged, np.arange(count)) for k in range(3)], axis=1)
+    return merged, colour, lab
+
+
+def contrast(lab: np.ndarray, sigma: float) -> np.ndarray:
+    """About the ΔE across 4 pixels at each pixel: the L*a*b* gradient's magnitude (Gaussian of ``sigma``)."""
+    return 4.0 * np.sqrt(sum(ndimage.gaussian_gradient_magnitude(lab[..., k], sigma) ** 2 for k in range(3)))
+
+
+def contours(merged: np.ndarray, colour: np.ndarray, lab: np.ndarray, seed: int = 0) -> list:
+    """The outlines of the areas where the photo changes, largest area first, each boundary traced once: a
+    list of ((m, 2) points x, y, L*a*b* colour, width) for path strokes.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.3.
+    """
+    from skimage.measure import approximate_polygon, find_contours
+
+    h, w = merged.shape
+    diagonal = float(np.hypot(w, h))
+    sizes = np.bincount(merged.ravel())
+    smoothing = max(1.5, 0.004 * diagonal)
+    dull = contrast(lab, smoothing) < MIN_CONTRAST
+    drawn = np.zeros((h, w), bool)
+    least = max(3, int(MIN_RUN * diagonal / 4))
+    rng = np.random.default_rng(seed)
+    width = max(LEAST_WIDTH, LINE_WIDTH * diagonal)
+    lines = []
+    for area in np.argsort(-sizes, kind="stable"):
+        if sizes[area] < MIN_AREA * h * w:
+            break
+        smooth = ndimage.gaussian_filter((merged == area).astype(np.float64), smoothing)
+        new = []
+        for contour in find_contours(smooth, 0.5):
+            dense = contour[::2, ::-1] + 0.5  # a point every two pixels or so, x then y
+            for run in _undrawn_runs(dense, dull, drawn, least):
+                run = approximate_polygon(run, 1.0)
+                new.append((run, deeper(colour[area][None])[0], width * rng.uniform(1.0, 1.3)))
+        if new:
+            drawn |= ndimage.binary_dilation(_rasterized(new, h, w), iterations=2)
+        lines.extend(new)
+    return lines
+
+
+def _undrawn_runs(points: np.ndarray, dull: np.ndarray, drawn: np.ndarray, least: int = 3, gap: int = 4) -> list:
+    """The runs of ``points`` (x, y) where the photo has contrast (not ``dull``) and no line was ``drawn``
+    yet, of at least ``least`` points; lulls of contrast of up to ``gap`` points are bridged (a line flows on
+    over them), lines already drawn never."""
+    h, w = drawn.shape
+    xi = np.clip(points[:, 0].astype(np.int64), 0, w - 1)
+    yi = np.clip(points[:, 1].astype(np.int64), 0, h - 1)
+    sharp = ~dull[yi, xi]
+    if gap and len(sharp) > 2 * gap:
+        sharp = ndimage.binary_closing(sharp, np.ones(2 * gap + 1, bool), border_value=1) | sharp
+    free = sharp & ~drawn[yi, xi]
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], free.astype(np.int8), [0]])))
+    return [points[a:b] for a, b in zip(edges[::2], edges[1::2]) if b - a >= least]
+
+
+def _rasterized(lines: list, h: int, w: int) -> np.ndarray:
+    """The pixels under the lines (each polyline one pixel wide)."""
+    from skimage.draw import line
+
+    out = np.zeros((h, w), bool)
+    for points, _, _ in lines:
+        p = np.clip(points.astype(np.int64), 0, [w - 1, h - 1])
+        for (x0, y0), (x1, y1) in zip(p[:-1], p[1:]):
+            rr, cc = line(y0, x0, y1, x1)
+            out[rr, cc] = True
+    return out
+
+
+def line_records(header, lines: list, layer: int) -> np.ndarray:
+    """The contour lines as path strokes of the round brush: one record a point.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.3.
+    """
+    total = sum(len(p) for p, _, _ in lines)
+    out = np.zeros(total, header.dtype)
+    at = 0
+    for points, colour, width in lines:
+        k = len(points)
+        block = out[at:at + k]
+        block["x"], block["y"] = points[:, 0], points[:, 1]
+        block["r"], block["g"], block["b"], block["a"] = colour[0], colour[1], colour[2], 1.0
+        block["size"] = width
+        block["vertex"] = np.arange(k)
+        at += k
+    out["shape"] = header.brush_index("circle")
+    out["layer"] = layer
+    return out
+
+
+def dufy(photo: np.ndarray, *, seed: int = 0) -> Painting:
+    """Dufy (4.4.3): light washes laid off the drawing, and the contours over them in deep curved lines.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.3.
+    """
+    from strokefmt.methods.kasao.painter import AlgorithmicOptions
+    from strokefmt.methods.kasao.painter import paint as analyse
+
+    rgb = np.asarray(photo, np.float64)[..., :3]
+    analysis = analyse(rgb, AlgorithmicOptions(ta=160, adaptive=False, units="figure10"))
+    header = layered_header(analysis)
+    rng = np.random.default_rng(seed)
+    washes = lighter(analysis.strokes, 0.15)
+    diagonal = float(np.hypot(header.width, header.height))
+    t = np.radians(OFFSET_ANGLE)
+    shifted = washes.copy()
+    shifted["x"] += OFFSET * diagonal * (np.cos(t) + 0.3 * rng.standard_normal(len(washes)))
+    shifted["y"] -= OFFSET * diagonal * (np.sin(t) + 0.3 * rng.standard_normal(len(washes)))
+    large = washes[washes["unit"] == 1]
+    loose = large.copy()
+    loose["size"] *= 1.15
+    loose["a"] = 0.35
+    merged, colour, lab = areas(rgb)
+    layers = [as_layer(header, shifted, 0, "legacy"), as_layer(header, loose, 1, "ellipse"),
+              line_records(header, contours(merged, colour, lab, seed), 2)]
+    result = painting(header, layers)
+    result.header.meta["painter"] = "dufy"
+    return result
