@@ -2,6 +2,8 @@
 
 import click
 
+from strokefmt.methods.painters import PAINTERS
+
 from ._common import (
     FINITE,
     POSITIVE,
@@ -29,6 +31,7 @@ img2strokes photo.jpg --push 15,0.8 --saturate 1.4 --image-noise 0.04 --palette 
 img2strokes photo.jpg --direction constant --angle 45 --shape rect   # Haeberli's diagonal strokes
 img2strokes photo.jpg --direction normal --direction-image normals.png  # ray-painting
 img2strokes photo.jpg --method kasao | strokes-render -o segments.png --brush curved
+img2strokes photo.jpg --method kasao --painter vangogh | strokes-render -o vangogh.png   # also renoir, dufy
 img2strokes photo.jpg --method hertzmann --style expressionist | strokes-render -o p.png --width 4000
 img2strokes photo.jpg --method hertzmann --radii 16,8,4,2 --curvature-filter 0.5 -o curved.strokes
 strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method guo --example starry_night.jpg \
@@ -71,6 +74,10 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method gu
               help="kasao: Ta of Equation 3 (merging threshold Tc = (Cmax - Cmin) / Ta); the paper's best is 150.")
 @click.option("--adaptive/--no-adaptive", default=True, show_default=True,
               help="kasao: the adaptive condition (c1) of the merging.")
+@click.option("--painter", type=click.Choice(PAINTERS), default=None,
+              help="kasao: the whole painting in a painter's style of section 4.4: vangogh (long curved strokes "
+                   "along the flow and the contours), renoir (rough areas in duplicated dabs, important parts "
+                   "fine), dufy (light washes off the drawing, deep curved contours).")
 @click.option("--units", type=click.Choice(["figure10", "figure11", "unconnected", "merged", "connected", "all"]),
               default="figure11", show_default=True,
               help="kasao: which units to write: Figure 11's combination (fine segments for edges and "
@@ -108,7 +115,7 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method gu
 @output_option
 @text_option
 def main(image, method, example_path, library, curves_path, labels_path, ground_out, layers, layer_specs, segments,
-         compactness, ta, adaptive, units, min_fill, spacing, count, jitter, size, size_by_detail, detail, focus_path,
+         compactness, ta, adaptive, painter, units, min_fill, spacing, count, jitter, size, size_by_detail, detail, focus_path,
          direction, angle,
          direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, background, style,
          threshold, radii, curvature_filter, blur_factor, opacity, grid_factor, min_length, max_length, jitter_hsv,
@@ -133,7 +140,7 @@ def main(image, method, example_path, library, curves_path, labels_path, ground_
                                noise=image_noise, palette=palette, background=background, seed=seed),
         kasao=AlgorithmicOptions(segments=segments, compactness=compactness, ta=ta, adaptive=adaptive, units=units,
                                  min_fill=min_fill),
-        kasao_shape=None if shape == "rect" else shape,  # rect is the sampler's default; segments have their own
+        kasao_shape=None if shape == "rect" else shape, painter=painter,  # rect is the sampler's default; segments have their own
         guo=ExampleOptions(layers=layers, spacing=spacing, seed=seed,
                            layer_settings=tuple(Layer.parse(t) for t in layer_specs)),
         hertzmann=(style_from(style, threshold, radii, curvature_filter, blur_factor, opacity, grid_factor,

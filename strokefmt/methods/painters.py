@@ -9,15 +9,13 @@
 - ``renoir`` (4.4.2): kasao/renoir.py.
 - ``dufy`` (4.4.3): kasao/dufy.py.
 
-This module sits above the method folders because Van Gogh's strokes need two of them.
+This module sits above the method folders because Van Gogh's strokes need two of them (importing it loads
+no numpy: img2strokes --help reads the painters' names).
 """
 
 from __future__ import annotations
 
-import numpy as np
-
 from strokefmt.format.errors import StrokeError
-from strokefmt.format.painting import Painting
 
 PAINTERS = ("vangogh", "renoir", "dufy")
 #: The Van Gogh strokes at 512 pixels (scaled with the photo): Hertzmann's expressionist style with brushes of
@@ -27,7 +25,7 @@ VANGOGH = dict(radii=(10.0, 5.0, 2.5), threshold=60.0, curvature=0.5, opacity=0.
                jitter_value=0.15)
 
 
-def paint_painter(photo: np.ndarray, name: str, *, seed: int = 0) -> Painting:
+def paint_painter(photo, name: str, *, seed: int = 0):
     """``photo`` (h, w, 3 in [0, 1]) painted in the style of painter ``name`` (one of :data:`PAINTERS`).
 
     References
@@ -45,7 +43,7 @@ def paint_painter(photo: np.ndarray, name: str, *, seed: int = 0) -> Painting:
     raise StrokeError("usage", f"painter {name!r}: use one of {', '.join(PAINTERS)}", option="painter")
 
 
-def vangogh(photo: np.ndarray, *, seed: int = 0) -> Painting:
+def vangogh(photo, *, seed: int = 0):
     """Van Gogh (4.4.1): long curved strokes along the flow of the conspicuous segments and the contours.
 
     References
@@ -53,7 +51,10 @@ def vangogh(photo: np.ndarray, *, seed: int = 0) -> Painting:
     Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.1; Hertzmann,
     "Painterly Rendering with Curved Brush Strokes of Multiple Sizes", SIGGRAPH 1998, section 2.
     """
+    import numpy as np
+
     from strokefmt.format.colorspace import LUMA_WEIGHTS
+    from strokefmt.format.painting import Painting
     from strokefmt.methods.hertzmann.painter import paint
     from strokefmt.methods.hertzmann.styles import STYLES
     from strokefmt.methods.kasao.field import flow_field

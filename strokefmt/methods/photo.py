@@ -65,7 +65,8 @@ class Images:
 @dataclass
 class PhotoJob:
     """A method and its options: ``haeberli`` a SampleOptions, ``kasao`` an AlgorithmicOptions (and the brush
-    its strokes get, None for its own), ``guo`` an ExampleOptions, ``hertzmann`` a (Style, seed) pair.
+    its strokes get, None for its own; ``painter`` one of methods.painters.PAINTERS instead), ``guo`` an
+    ExampleOptions, ``hertzmann`` a (Style, seed) pair.
 
     References
     ----------
@@ -78,6 +79,7 @@ class PhotoJob:
     haeberli: object = None
     kasao: object = None
     kasao_shape: str | None = None
+    painter: str | None = None
     guo: object = None
     hertzmann: object = None
     images: Images = field(default_factory=Images)
@@ -123,6 +125,10 @@ def _paint_haeberli(job, pixels):
 
 def _paint_kasao(job, pixels):
     from strokefmt.methods.kasao.painter import AlgorithmicOptions, paint
+
+    if job.painter is not None:
+        from strokefmt.methods.painters import paint_painter
+        return paint_painter(pixels[..., :3], job.painter, seed=job.haeberli.seed if job.haeberli else 0)
 
     painting = paint(pixels[..., :3], job.kasao or AlgorithmicOptions())
     if job.kasao_shape is not None:
