@@ -28,41 +28,27 @@ dufy: $(OUT)/dufy.png
 $(OUT):
 	mkdir -p $@
 
-# The analysis every style starts from: segments, Table 1, classes, all three units.
-$(OUT)/analysis.strokes: $(PHOTO) | $(OUT)
-	$(BIN)img2strokes $< --method kasao --ta 150 --units all -o $@
+# Each style is one command (strokefmt/methods/painters.py; docs/STYLES.md shows them on three photos):
+#
+# Van Gogh (4.4.1): the segments' directions carried from the most conspicuous ones through the homogeneous
+# areas (the flow: 100 iterations, F > 0.9 dropped), spread into a field that also follows the contours,
+# painted as long curved strokes along it, from a large brush to a fine one.
+$(OUT)/vangogh.strokes: $(PHOTO) | $(OUT)
+	$(BIN)img2strokes $< --method kasao --painter vangogh -o $@
 
-# Van Gogh (4.4.1): the fine segments for edges and contrast, connected segments elsewhere; their
-# directions carried from the most conspicuous strokes (100 iterations, dropping F > 0.9);
-# A_user = 1.6 on the homogeneous areas; brighter toward the boundary where F > 0.93, lit above
-# and shaded below where 0.85 < F < 0.93.
-$(OUT)/vangogh.strokes: $(OUT)/analysis.strokes
-	$(BIN)strokes-select '(unit == 0 and class != 2) or unit == 2' $< \
-	  | $(BIN)strokes-flow --where 'class == 2' --iterations 100 --neighbours 4 --max-thinness 0.9 \
-	  | $(BIN)strokes-map --where 'class == 2' 'bend = 1.6' \
-	  | $(BIN)strokes-map 'shade = where(thinness > 0.93, 1, where(thinness > 0.85, 2, 0))' -o $@
+# Renoir (4.4.2): rough areas as connected segments duplicated along their secondary axis, drawn as dabs;
+# the first-level homogeneous areas (the earliest fixed: sky, shirt) as round strokes; edges, contrast and
+# faces as fine single segments; colours faded toward white the longer the stroke.
+$(OUT)/renoir.strokes: $(PHOTO) | $(OUT)
+	$(BIN)img2strokes $< --method kasao --painter renoir -o $@
 
-# Renoir (4.4.2): rough areas as connected segments duplicated along their secondary axis;
-# the first-level homogeneous areas (sky, shirt) as round single segments; edges and contrast
-# as single segments; colours faded toward white the longer the stroke.
-$(OUT)/renoir.strokes: $(OUT)/analysis.strokes
-	$(BIN)strokes-select '(unit == 0 and (class != 2 or level == 1)) or (unit == 2 and level > 1)' $< \
-	  | $(BIN)strokes-map --where 'unit == 0 and class == 2' 'thinness = 0' \
-	  | $(BIN)strokes-duplicate --where 'unit == 2' --copies 2 \
-	  | $(BIN)strokes-map 'r = r + (100 - r) * clip(size / 400, 0, 0.4)' \
-	      'g = g * (1 - clip(size / 400, 0, 0.4))' 'b = b * (1 - clip(size / 400, 0, 0.4))' -o $@
-
-# Dufy (4.4.3): single large strokes from merged segments, merged without the adaptive
-# condition at Ta = 160; centre lines in deep colours, their neighbours light.
+# Dufy (4.4.3): the merged segments (Ta = 160, no adaptive condition) as light washes laid a little off the
+# drawing, and the contours of the merged areas over them in deep curved lines.
 $(OUT)/dufy.strokes: $(PHOTO) | $(OUT)
-	$(BIN)img2strokes $< --method kasao --ta 160 --no-adaptive --units figure10 \
-	  | $(BIN)strokes-map 'shade = 4' -o $@
+	$(BIN)img2strokes $< --method kasao --painter dufy -o $@
 
-$(OUT)/vangogh.png $(OUT)/dufy.png: $(OUT)/%.png: $(OUT)/%.strokes
-	$(BIN)strokes-render $< -o $@ --brush curved
-
-$(OUT)/renoir.png: $(OUT)/renoir.strokes
-	$(BIN)strokes-render $< -o $@ --brush legacy
+$(OUT)/vangogh.png $(OUT)/renoir.png $(OUT)/dufy.png: $(OUT)/%.png: $(OUT)/%.strokes
+	$(BIN)strokes-render $< -o $@
 
 # -- production ------------------------------------------------------------------------------
 # STYLES: sample (Haeberli's strokes), ellipses (the same, as ellipses), segments (the

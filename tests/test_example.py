@@ -165,3 +165,59 @@ def test_direction_synthesis_copies_the_sample_structure():
     grid = np.array([[0.0, 20.0], [40.0, 60.0]])
     at = idw(grid, (0, 0), 10.0, np.array([[5.0, 5.0], [10.0, 5.0]]))
     assert at[0] == pytest.approx(0, abs=1e-6) and 0 < at[1] < 20
+
+
+def _fused_flat_painting(photo, labels, soften=None):
+    """The fusion of a flat mid-grey painting with ``photo``: what the photo's cluster means become."""
+    painted = np.full_like(photo, 0.5)
+    f = fusion.Fusion(photo, labels, painted, soften=soften)
+    h, w = labels.shape
+    return f.apply(painted, 0, 0, w, h)
+
+
+def test_fusion_leaves_no_seam_where_clusters_cut_a_smooth_gradient():
+    """A sky that brightens left to right, cut into six clusters: with the hard cluster means (soften 0) the
+    fused image steps at each cut; smoothed along the photo's edges (3 % of the diagonal) it does not."""
+    h, w = 150, 300
+    photo = np.dstack([np.tile(np.linspace(0.3, 0.7, w), (h, 1))] * 3)
+    labels = (np.arange(w)[None, :] // 50).astype(np.int64).repeat(h, 0)  # six bands, as mean shift cuts a sky
+    hard = _fused_flat_painting(photo, labels, soften=0)
+    soft = _fused_flat_painting(photo, labels)
+    step = lambda img: float(np.abs(np.diff(img[:, 10:-10, 0], axis=1)).max())  # noqa: E731
+    assert step(hard) > 0.04
+    assert step(soft) < 0.01
+
+
+def test_fusion_casts_no_halo_around_a_small_bright_spot():
+    """A bright star (its own cluster) on a dark sky: the sky a few pixels from the star keeps the sky's mean
+    (a Gaussian blur of the means lifted a ring around it: the bull's-eye halos), and the star stays bright."""
+    h = w = 81
+    photo = np.full((h, w, 3), 0.08)
+    yy, xx = np.mgrid[0:h, 0:w]
+    star = (yy - 40) ** 2 + (xx - 40) ** 2 <= 4
+    photo[star] = 0.95
+    labels = star.astype(np.int64)
+    fused = _fused_flat_painting(photo, labels, soften=6)
+    ring = ((yy - 40) ** 2 + (xx - 40) ** 2 >= 16) & ((yy - 40) ** 2 + (xx - 40) ** 2 <= 64)
+    far = _fused_flat_painting(photo, labels, soften=0)[0, 0, 0]
+    assert np.abs(fused[ring][:, 0] - far).max() < 0.02
+    assert fused[40, 40, 0] > 0.8
+
+
+def test_grounding_shows_no_blocks_in_a_flat_sky():
+    """A nearly flat sample with slow shading across it (a brightening of 0.1) and fine grain: quilted over a
+    large region, the result has the grain but no shading at the scale of the blocks (what showed their
+    rectangles), and no step along the block grid."""
+    from scipy import ndimage
+
+    from strokefmt.methods.guo.ground import quilt
+    rng = np.random.default_rng(0)
+    yy, xx = np.mgrid[0:48, 0:48] / 48
+    sample = 0.5 + 0.1 * (xx + yy) / 2
+    sample = np.dstack([sample] * 3) + rng.normal(0, 0.02, (48, 48, 3))
+    out = quilt(sample, 200, 200, block=24, seed=1)
+    assert out.std() > 0.01  # the grain is there
+    slow = ndimage.gaussian_filter(out[..., 0], 6)
+    assert slow.std() < 0.0015  # measured 0.0005; quilting the sample itself, with feathered overlaps: 0.0035
+    profile = np.abs(np.diff(slow.mean(axis=0)))
+    assert profile.max() < 0.0002  # measured 0.00006; before: 0.00065

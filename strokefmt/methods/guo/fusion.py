@@ -19,13 +19,14 @@ subset of [0, 255].  Beyond that bound (a white stroke in a cluster painted
 black on average) Y could leave the range by up to 10 % of u, so the
 deviation is clipped to the bound first (tests/test_example.py checks every
 case).  Cb and Cr are convex combinations of values in [0, 255], so they stay
-in it.  The cluster means are laid out as an image and softened by a Gaussian of
-``soften`` pixels where that changes them by less than ``STEP`` levels: the
-steps between clusters that cut a smooth gradient (a sky) melt, while the edge
-of a pylon against that sky, a large step, stays sharp (by default 1 % of the
-photo's diagonal; 0 keeps the paper's hard cluster means); a weighted mean of values in range stays in range, so the proof
-holds.  YCbCr is the full-range BT.601 of JPEG; converting back to RGB can
-still leave the RGB cube for saturated colours, and is clipped there.
+in it.  The cluster means are laid out as an image and smoothed over ``soften``
+pixels along the photo's own edges (:func:`melted`, a guided filter): the steps
+between clusters that cut a smooth gradient (a sky) melt, while the edge of a
+pylon against that sky stays sharp and a small bright star casts no halo (by
+default 3 % of the photo's diagonal; 0 keeps the paper's hard cluster means).
+The smoothed means are clipped to [0, 255], so the proof holds.  YCbCr is the
+full-range BT.601 of JPEG; converting back to RGB can still leave the RGB cube
+for saturated colours, and is clipped there.
 """
 
 from __future__ import annotations
@@ -34,7 +35,10 @@ import numpy as np
 
 K = 0.7
 CHROMA = 0.2
-STEP = 8.0
+#: The cluster means are smoothed over this fraction of the photo's diagonal by default.
+SOFTEN = 0.03
+#: The guided filter's edge: luminance differences (0..255) well above it are kept as edges.
+EDGE = 6.0
 
 
 def rgb_to_ycbcr(rgb):
@@ -131,6 +135,23 @@ def fuse(painted_rgb, photo_rgb, labels, k: float = K, chroma: float = CHROMA):
     return ycbcr_to_rgb(fuse_ycbcr(pe, photo_mean, painted_mean, k, chroma))
 
 
+def melted(means: np.ndarray, guide: np.ndarray, radius: float) -> np.ndarray:
+    """The cluster means laid out as an image (h, w, c), smoothed over ``radius`` pixels along the photo's
+    luminance ``guide`` (the guided filter, imaging/guided.py): a boundary between clusters that cuts a
+    smooth gradient of the photo (a sky) melts away, an edge of the photo stays sharp, and a small bright spot
+    casts no ring on what surrounds it (a Gaussian blur of the means did: bull's-eye halos).
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Fusion with
+    image"; He, Sun and Tang, "Guided Image Filtering", ECCV 2010.
+    """
+    from strokefmt.imaging.guided import guided_filter
+
+    smooth = guided_filter(guide, means, max(1, int(round(radius))), EDGE ** 2)
+    return np.clip(smooth, 0, 255)
+
+
 class Fusion:
     """Fusion of rendered rows of any size with a photo, cluster by cluster.
 
@@ -148,19 +169,16 @@ class Fusion:
 
     def __init__(self, photo, labels, painted_small, k: float = K, chroma: float = CHROMA,
                  soften: float | None = None):
-        from scipy import ndimage
 
         self.labels = labels
         self.k, self.chroma = k, chroma
         photo_mean = cluster_means(rgb_to_ycbcr(np.asarray(photo, np.float64)), labels)[labels]
         painted_mean = cluster_means(rgb_to_ycbcr(np.asarray(painted_small, np.float64))[..., :1], labels)[labels]
-        sigma = 0.01 * float(np.hypot(*labels.shape)) if soften is None else soften
+        sigma = SOFTEN * float(np.hypot(*labels.shape)) if soften is None else soften
         if sigma > 0:
-            def melt(means):
-                soft = ndimage.gaussian_filter(means, (sigma, sigma, 0), mode="nearest")
-                small = (np.abs(soft - means) < STEP).all(axis=-1, keepdims=True)
-                return np.where(small, soft, means)
-            photo_mean, painted_mean = melt(photo_mean), melt(painted_mean)
+            guide = rgb_to_ycbcr(np.asarray(photo, np.float64))[..., 0]
+            photo_mean = melted(photo_mean, guide, sigma)
+            painted_mean = melted(painted_mean, guide, sigma)
         self.photo_mean, self.painted_mean = photo_mean, painted_mean[..., 0]
 
     def apply(self, rgb, y0: int, x0: int, width: int, height: int):

@@ -5,9 +5,10 @@ window of least gradient energy inside the example region of the same
 class; low-passed when even that one has texture) is grown over the region
 by patch-based texture synthesis: image quilting (Efros and Freeman 2001)
 with blocks chosen, among random candidates, for the least squared
-difference over their overlap with what is already laid, and the overlaps
-feathered (a linear ramp instead of quilting's minimum-error cut: on a
-nearly flat sample the seams are invisible either way).
+difference over their overlap with what is already laid, joined along the
+minimum-error boundary cut, the sample's mean laid flat and only its detail
+quilted (the slow shading inside a patch is what showed the blocks'
+rectangles in flat skies).
 """
 
 from __future__ import annotations
@@ -46,44 +47,77 @@ def flattest_patch(img, mask, size: int, *, flat: float = 0.02):
 
 
 def quilt(sample, h: int, w: int, *, block: int | None = None, candidates: int = 24, seed: int = 0):
-    """An (h, w, 3) texture grown from ``sample`` by image quilting with feathered overlaps.
+    """An (h, w, 3) texture grown from ``sample`` by image quilting with minimum-error boundary cuts.
+
+    The sample's mean colour is laid flat and only its detail (the sample less its blur at a quarter of a
+    block) is quilted: a nearly flat ground still has slow shading across a patch, and blocks of it side by
+    side showed their rectangles in flat skies, whatever the seams.  Each block is the best of ``candidates``
+    over its overlap with what is laid, and meets it along the cut of least squared difference (Efros and
+    Freeman's dynamic programme), softened by a pixel.
 
     References
     ----------
     Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Grounding layer
-    synthesis"; Efros and Freeman, "Image Quilting", SIGGRAPH 2001.
+    synthesis"; Efros and Freeman, "Image Quilting", SIGGRAPH 2001, section 2.1.
     """
+    from scipy import ndimage
+
     rng = np.random.default_rng(seed)
+    sample = np.asarray(sample, np.float64)
     sh, sw = sample.shape[:2]
-    block = int(block or max(4, min(sh, sw) // 2))
-    block = min(block, sh, sw)
-    overlap = max(1, block // 4)
-    step = block - overlap
+    block = min(int(block or max(4, min(sh, sw) // 2)), sh, sw)
+    overlap = max(2, block // 4)
+    mean = sample.reshape(-1, 3).mean(axis=0)
+    detail = sample - ndimage.gaussian_filter(sample, (block / 4, block / 4, 0), mode="reflect")
     out = np.zeros((h + block, w + block, 3))
     laid = np.zeros((h + block, w + block), bool)
-    ramp = np.linspace(0, 1, overlap + 2)[1:-1]
+    step = block - overlap
     for y in range(0, h, step):
         for x in range(0, w, step):
-            ys = rng.integers(0, sh - block + 1, candidates)
-            xs = rng.integers(0, sw - block + 1, candidates)
-            region = out[y:y + block, x:x + block]
-            known = laid[y:y + block, x:x + block]
-            if known.any():
-                costs = [(((sample[a:a + block, b:b + block] - region) ** 2).sum(axis=2) * known).sum()
-                         for a, b in zip(ys, xs)]
-                k = int(np.argmin(costs))
-            else:
-                k = 0
-            piece = sample[ys[k]:ys[k] + block, xs[k]:xs[k] + block]
-            weight = np.ones((block, block))
-            if y > 0:
-                weight[:overlap] *= ramp[:, None]
-            if x > 0:
-                weight[:, :overlap] *= ramp[None, :]
-            weight = np.where(known, weight, 1.0)[..., None]
+            region, known = out[y:y + block, x:x + block], laid[y:y + block, x:x + block]
+            ys, xs = rng.integers(0, sh - block + 1, candidates), rng.integers(0, sw - block + 1, candidates)
+            costs = [(((detail[a:a + block, b:b + block] - region) ** 2).sum(axis=2) * known).sum()
+                     for a, b in zip(ys, xs)]
+            k = int(np.argmin(costs)) if known.any() else 0
+            piece = detail[ys[k]:ys[k] + block, xs[k]:xs[k] + block]
+            keep = _cut_mask(((piece - region) ** 2).sum(axis=2), overlap, x > 0, y > 0) & known
+            weight = ndimage.uniform_filter(np.where(keep, 0.0, 1.0), 3, mode="nearest")[..., None]
+            weight = np.where(known[..., None], weight, 1.0)
             out[y:y + block, x:x + block] = weight * piece + (1 - weight) * region
             laid[y:y + block, x:x + block] = True
-    return out[:h, :w]
+    return mean + out[:h, :w]
+
+
+def _min_cut(error: np.ndarray) -> np.ndarray:
+    """For an (rows, cols) error, the column of the least-error path from top to bottom, one a row, each
+    step moving at most one column (the minimum-error boundary cut)."""
+    cost = error.copy()
+    for r in range(1, len(cost)):
+        left = np.concatenate([[np.inf], cost[r - 1, :-1]])
+        right = np.concatenate([cost[r - 1, 1:], [np.inf]])
+        cost[r] += np.minimum(np.minimum(left, cost[r - 1]), right)
+    path = np.empty(len(cost), np.int64)
+    path[-1] = int(np.argmin(cost[-1]))
+    for r in range(len(cost) - 2, -1, -1):
+        c = path[r + 1]
+        lo, hi = max(0, c - 1), min(cost.shape[1], c + 2)
+        path[r] = lo + int(np.argmin(cost[r, lo:hi]))
+    return path
+
+
+def _cut_mask(error: np.ndarray, overlap: int, left: bool, top: bool) -> np.ndarray:
+    """Where a new block keeps what was laid before: left of the cut through its left overlap, above the cut
+    through its top overlap."""
+    n = error.shape[0]
+    keep = np.zeros(error.shape, bool)
+    cols = np.arange(error.shape[1])
+    if left:
+        path = _min_cut(error[:, :overlap])
+        keep |= cols[None, :] < path[:, None]
+    if top:
+        path = _min_cut(error[:overlap, :].T)
+        keep |= np.arange(n)[:, None] < path[None, :]
+    return keep
 
 
 def grounding(shape, regions, region_class, example, example_classes, *, patch: int = 48, block: int = 24,

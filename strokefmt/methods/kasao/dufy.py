@@ -89,8 +89,8 @@ def contours(merged: np.ndarray, colour: np.ndarray, lab: np.ndarray, seed: int 
         for contour in find_contours(smooth, 0.5):
             dense = contour[::2, ::-1] + 0.5  # a point every two pixels or so, x then y
             for run in _undrawn_runs(dense, dull, drawn, least):
-                run = approximate_polygon(run, 1.0)
-                new.append((run, deeper(colour[area][None])[0], width * rng.uniform(1.0, 1.3)))
+                for piece in _unfolded(approximate_polygon(run, 1.0)):
+                    new.append((piece, deeper(colour[area][None])[0], width * rng.uniform(1.0, 1.3)))
         if new:
             drawn |= ndimage.binary_dilation(_rasterized(new, h, w), iterations=2)
         lines.extend(new)
@@ -110,6 +110,16 @@ def _undrawn_runs(points: np.ndarray, dull: np.ndarray, drawn: np.ndarray, least
     free = sharp & ~drawn[yi, xi]
     edges = np.flatnonzero(np.diff(np.concatenate([[0], free.astype(np.int8), [0]])))
     return [points[a:b] for a, b in zip(edges[::2], edges[1::2]) if b - a >= least]
+
+
+def _unfolded(points: np.ndarray, sharpest: float = -0.5) -> list:
+    """``points`` cut where the line turns by more than 120 degrees (cosine below ``sharpest``): a hairpin
+    drawn as one stroke folds onto itself; as two strokes it is a corner."""
+    d = np.diff(points, axis=0)
+    u = d / np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-12)[:, None]
+    cuts = np.flatnonzero((u[1:] * u[:-1]).sum(axis=1) < sharpest) + 1
+    bounds = [0, *cuts, len(points) - 1]
+    return [points[a:b + 1] for a, b in zip(bounds[:-1], bounds[1:]) if b > a]  # the corner in both pieces
 
 
 def _rasterized(lines: list, h: int, w: int) -> np.ndarray:
