@@ -57,7 +57,13 @@ def areas(rgb: np.ndarray, ta: float = 160.0) -> tuple:
 
 
 def contrast(lab: np.ndarray, sigma: float) -> np.ndarray:
-    """About the ΔE across 4 pixels at each pixel: the L*a*b* gradient's magnitude (Gaussian of ``sigma``)."""
+    """About the ΔE across 4 pixels at each pixel: the L*a*b* gradient's magnitude (Gaussian of ``sigma``),
+    which decides where an outline is drawn.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.3.
+    """
     return 4.0 * np.sqrt(sum(ndimage.gaussian_gradient_magnitude(lab[..., k], sigma) ** 2 for k in range(3)))
 
 
