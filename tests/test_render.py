@@ -309,6 +309,22 @@ def test_shading_modes(brush):
     assert line[32, 32, 0] == pytest.approx(0.12, abs=0.02) and line[24, 32, 0] > 0.2  # deep on the axis
 
 
+@pytest.mark.parametrize("mode", [1, 2, 3, 4])
+def test_shading_keeps_dark_colours_dark(mode):
+    """A near-black stroke (sRGB 0.03) shaded by any mode stays below sRGB 0.12 everywhere (unscaled, its rim
+    went to 0.7, and the Dufy style's black uniform turned light grey); a light one (0.7) still lightens."""
+    p = one_stroke("rect", size=40, colour=(0.03, 0.03, 0.03, 1), extra=("shade", "thinness"))
+    p.strokes["shade"], p.strokes["thinness"] = mode, 0.5
+    from strokefmt.format.colorspace import linear_to_srgb
+    p.header.background = (0.0, 0.0, 0.0, 0.0)  # nothing under the stroke: its pixels are where alpha is 1
+    dark = render(p, 64, 64)
+    inside = dark[..., 3] > 0.999
+    assert inside.sum() > 300 and linear_to_srgb(dark[..., :3][inside]).max() < 0.12
+    p.strokes["r"] = p.strokes["g"] = p.strokes["b"] = 0.7
+    light = render(p, 64, 64)
+    assert linear_to_srgb(light[..., :3][inside]).max() > 0.74  # lighter than its flat 0.7
+
+
 def test_shade_column_writes_format_1_1():
     from strokefmt import decode
     p = one_stroke("rect", extra=("shade",))

@@ -22,7 +22,11 @@ value  name         what it does (u, v: the pixel's place along and across the
 =====  ===========  ==========================================================
 
 Shading works in the blending space (linear light by default), on the
-stroke's straight colour; alpha is untouched.
+stroke's straight colour; alpha is untouched.  Every move towards white is
+scaled by the colour's largest channel over MID_GREY (capped at 1): from
+mid-grey up a colour lightens as the table says, a darker one in proportion
+to its own light, so a dark one barely (dark stays dark: unscaled, the
+rims of a black uniform turned light grey, L* 40 where the photo had 7).
 """
 
 from __future__ import annotations
@@ -30,6 +34,8 @@ from __future__ import annotations
 import numpy as np
 
 FLAT, RIM, RELIEF, FADE, LINE = range(5)
+#: Mid-grey in linear light (L* 50): colours at least this light are shaded in full.
+MID_GREY = 0.18
 NAMES = ("flat", "rim", "relief", "fade", "line")
 
 
@@ -39,7 +45,7 @@ def shade(rgb: np.ndarray, mode: np.ndarray, u, v, h) -> np.ndarray:
     mode = np.asarray(mode)
     out = rgb.copy()
     u, v, h = (np.clip(np.asarray(x, np.float32), -1, 1)[..., None] for x in (u, v, h))
-    white = 1.0 - rgb
+    white = (1.0 - rgb) * np.clip(rgb.max(axis=-1, keepdims=True) / MID_GREY, 0.0, 1.0)
     m = mode[..., None] if mode.ndim else mode
     rho2 = np.minimum(u * u + v * v, 1.0)
     out = np.where(m == RIM, rgb + white * 0.5 * rho2, out)

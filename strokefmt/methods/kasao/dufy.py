@@ -23,6 +23,8 @@ from strokefmt.methods.kasao.layers import as_layer, deeper, layered_header, lig
 
 #: The colour's offset from the drawing, as a fraction of the canvas diagonal, and its direction (degrees).
 OFFSET, OFFSET_ANGLE = 0.005, -35.0
+#: The loose washes are laid over merged areas shorter than this fraction of the diagonal.
+LOOSE_MOST = 0.25
 #: Smallest area outlined, as a fraction of the canvas; the lines' width as a fraction of the diagonal.
 MIN_AREA, LINE_WIDTH = 0.001, 0.007
 #: The lines are never thinner than this (pixels): a brush line, not a crack.
@@ -91,31 +93,46 @@ def contours(merged: np.ndarray, colour: np.ndarray, lab: np.ndarray, seed: int 
         if sizes[area] < MIN_AREA * h * w:
             break
         smooth = ndimage.gaussian_filter((merged == area).astype(np.float64), smoothing)
-        new = []
         for contour in find_contours(smooth, 0.5):
             dense = contour[::2, ::-1] + 0.5  # a point every two pixels or so, x then y
-            for run in _undrawn_runs(dense, dull, drawn, least):
+            for run in _undrawn_runs(dense, dull, drawn, least, keep_off=int(np.ceil(width)) + 2):
                 for piece in _unfolded(approximate_polygon(run, 1.0)):
-                    new.append((piece, deeper(colour[area][None])[0], width * rng.uniform(1.0, 1.3)))
-        if new:
-            drawn |= ndimage.binary_dilation(_rasterized(new, h, w), iterations=2)
-        lines.extend(new)
+                    lines.append((piece, deeper(colour[area][None])[0], width * rng.uniform(1.0, 1.3)))
     return lines
 
 
-def _undrawn_runs(points: np.ndarray, dull: np.ndarray, drawn: np.ndarray, least: int = 3, gap: int = 4) -> list:
-    """The runs of ``points`` (x, y) where the photo has contrast (not ``dull``) and no line was ``drawn``
-    yet, of at least ``least`` points; lulls of contrast of up to ``gap`` points are bridged (a line flows on
-    over them), lines already drawn never."""
+def _undrawn_runs(points: np.ndarray, dull: np.ndarray, drawn: np.ndarray, least: int = 3, gap: int = 8,
+                  keep_off: int = 6) -> list:
+    """The runs of ``points`` (x, y) where the photo has contrast (not ``dull``) and no line was drawn yet, of
+    at least ``least`` points; lulls of contrast of up to ``gap`` points are bridged (a line flows on over
+    them).  The points taken are marked in ``drawn`` (a disc of ``keep_off`` pixels) as the walk goes on, a
+    few points behind it: no later line, and no later part of this one (the other side of a thin area), runs
+    within ``keep_off`` of a line, where the sliver between two lines would be a hairline."""
     h, w = drawn.shape
     xi = np.clip(points[:, 0].astype(np.int64), 0, w - 1)
     yi = np.clip(points[:, 1].astype(np.int64), 0, h - 1)
     sharp = ~dull[yi, xi]
     if gap and len(sharp) > 2 * gap:
         sharp = ndimage.binary_closing(sharp, np.ones(2 * gap + 1, bool), border_value=1) | sharp
-    free = sharp & ~drawn[yi, xi]
+    yy, xx = np.mgrid[-keep_off:keep_off + 1, -keep_off:keep_off + 1]
+    disc = yy ** 2 + xx ** 2 <= keep_off ** 2
+    lag = keep_off // 2 + 2  # points are about two pixels apart: those just behind do not block
+    free = np.zeros(len(points), bool)
+    for i in range(len(points) + lag):
+        if i < len(points):
+            free[i] = sharp[i] and not drawn[yi[i], xi[i]]
+        j = i - lag
+        if 0 <= j < len(points) and free[j]:
+            _stamp(drawn, xi[j], yi[j], disc, keep_off)
     edges = np.flatnonzero(np.diff(np.concatenate([[0], free.astype(np.int8), [0]])))
     return [points[a:b] for a, b in zip(edges[::2], edges[1::2]) if b - a >= least]
+
+
+def _stamp(mask: np.ndarray, x: int, y: int, disc: np.ndarray, r: int) -> None:
+    """Set ``disc`` (of radius ``r``) into ``mask`` about (x, y), clipped to the mask."""
+    h, w = mask.shape
+    y0, y1, x0, x1 = max(0, y - r), min(h, y + r + 1), max(0, x - r), min(w, x + r + 1)
+    mask[y0:y1, x0:x1] |= disc[y0 - y + r:y1 - y + r, x0 - x + r:x1 - x + r]
 
 
 def _unfolded(points: np.ndarray, sharpest: float = -0.5) -> list:
@@ -126,19 +143,6 @@ def _unfolded(points: np.ndarray, sharpest: float = -0.5) -> list:
     cuts = np.flatnonzero((u[1:] * u[:-1]).sum(axis=1) < sharpest) + 1
     bounds = [0, *cuts, len(points) - 1]
     return [points[a:b + 1] for a, b in zip(bounds[:-1], bounds[1:]) if b > a]  # the corner in both pieces
-
-
-def _rasterized(lines: list, h: int, w: int) -> np.ndarray:
-    """The pixels under the lines (each polyline one pixel wide)."""
-    from skimage.draw import line
-
-    out = np.zeros((h, w), bool)
-    for points, _, _ in lines:
-        p = np.clip(points.astype(np.int64), 0, [w - 1, h - 1])
-        for (x0, y0), (x1, y1) in zip(p[:-1], p[1:]):
-            rr, cc = line(y0, x0, y1, x1)
-            out[rr, cc] = True
-    return out
 
 
 def line_records(header, lines: list, layer: int) -> np.ndarray:
@@ -184,10 +188,11 @@ def dufy(photo: np.ndarray, *, seed: int = 0) -> Painting:
     shifted = washes.copy()
     shifted["x"] += OFFSET * diagonal * (np.cos(t) + 0.3 * rng.standard_normal(len(washes)))
     shifted["y"] -= OFFSET * diagonal * (np.sin(t) + 0.3 * rng.standard_normal(len(washes)))
-    large = washes[washes["unit"] == 1]
+    # the merged areas again as loose washes, but not the largest (a sky): their ellipses would show
+    large = washes[(washes["unit"] == 1) & (washes["size"] < LOOSE_MOST * diagonal)]
     loose = large.copy()
     loose["size"] *= 1.15
-    loose["a"] = 0.35
+    loose["a"] = 0.3
     merged, colour, lab = areas(rgb)
     layers = [as_layer(header, shifted, 0, "legacy"), as_layer(header, loose, 1, "ellipse"),
               line_records(header, contours(merged, colour, lab, seed), 2)]
