@@ -27,11 +27,13 @@ OFFSET, OFFSET_ANGLE = 0.005, -35.0
 LOOSE_MOST = 0.25
 #: Smallest area outlined, as a fraction of the canvas; the lines' width as a fraction of the diagonal.
 MIN_AREA, LINE_WIDTH = 0.001, 0.007
+#: How much of its L* a line's colour loses against its area's ("deep colors").
+LINE_DEPTH = 0.45
 #: The lines are never thinner than this (pixels): a brush line, not a crack.
 LEAST_WIDTH = 4.5
 #: A contour is drawn where the photo changes by at least this ΔE across it (over 4 pixels), and in runs of
 #: at least MIN_RUN of the diagonal: Dufy draws the objects' outlines, not every change of tone.
-MIN_CONTRAST, MIN_RUN = 11.0, 0.02
+MIN_CONTRAST, MIN_RUN = 11.0, 0.05
 
 
 def areas(rgb: np.ndarray, ta: float = 160.0) -> tuple:
@@ -83,9 +85,11 @@ def contours(merged: np.ndarray, colour: np.ndarray, lab: np.ndarray, seed: int 
     diagonal = float(np.hypot(w, h))
     sizes = np.bincount(merged.ravel())
     smoothing = max(1.5, 0.004 * diagonal)
-    dull = contrast(lab, smoothing) < MIN_CONTRAST
+    # dull: no change of the photo near (the smoothed outline may pass a few pixels beside the edge itself)
+    near = 2 * int(np.ceil(smoothing)) + 1
+    dull = ndimage.maximum_filter(contrast(lab, smoothing), near) < MIN_CONTRAST
     drawn = np.zeros((h, w), bool)
-    least = max(3, int(MIN_RUN * diagonal / 4))
+    least = max(3, int(MIN_RUN * diagonal / 2))  # dense points are about two pixels apart
     rng = np.random.default_rng(seed)
     width = max(LEAST_WIDTH, LINE_WIDTH * diagonal)
     lines = []
@@ -96,12 +100,12 @@ def contours(merged: np.ndarray, colour: np.ndarray, lab: np.ndarray, seed: int 
         for contour in find_contours(smooth, 0.5):
             dense = contour[::2, ::-1] + 0.5  # a point every two pixels or so, x then y
             for run in _undrawn_runs(dense, dull, drawn, least, keep_off=int(np.ceil(width)) + 2):
-                for piece in _unfolded(approximate_polygon(run, 1.0)):
-                    lines.append((piece, deeper(colour[area][None])[0], width * rng.uniform(1.0, 1.3)))
+                for piece in _unfolded(approximate_polygon(_smoothed(run), 1.0)):
+                    lines.append((piece, deeper(colour[area][None], LINE_DEPTH)[0], width * rng.uniform(1.0, 1.3)))
     return lines
 
 
-def _undrawn_runs(points: np.ndarray, dull: np.ndarray, drawn: np.ndarray, least: int = 3, gap: int = 8,
+def _undrawn_runs(points: np.ndarray, dull: np.ndarray, drawn: np.ndarray, least: int = 3, gap: int = 16,
                   keep_off: int = 6) -> list:
     """The runs of ``points`` (x, y) where the photo has contrast (not ``dull``) and no line was drawn yet, of
     at least ``least`` points; lulls of contrast of up to ``gap`` points are bridged (a line flows on over
@@ -116,13 +120,18 @@ def _undrawn_runs(points: np.ndarray, dull: np.ndarray, drawn: np.ndarray, least
         sharp = ndimage.binary_closing(sharp, np.ones(2 * gap + 1, bool), border_value=1) | sharp
     yy, xx = np.mgrid[-keep_off:keep_off + 1, -keep_off:keep_off + 1]
     disc = yy ** 2 + xx ** 2 <= keep_off ** 2
-    lag = keep_off // 2 + 2  # points are about two pixels apart: those just behind do not block
+    # a point marks the mask once the walk is 2 keep_off further along: the points just behind never block
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
     free = np.zeros(len(points), bool)
-    for i in range(len(points) + lag):
-        if i < len(points):
-            free[i] = sharp[i] and not drawn[yi[i], xi[i]]
-        j = i - lag
-        if 0 <= j < len(points) and free[j]:
+    marked = 0
+    for i in range(len(points)):
+        while marked < i and arc[i] - arc[marked] > 2 * keep_off:
+            if free[marked]:
+                _stamp(drawn, xi[marked], yi[marked], disc, keep_off)
+            marked += 1
+        free[i] = sharp[i] and not drawn[yi[i], xi[i]]
+    for j in range(marked, len(points)):
+        if free[j]:
             _stamp(drawn, xi[j], yi[j], disc, keep_off)
     edges = np.flatnonzero(np.diff(np.concatenate([[0], free.astype(np.int8), [0]])))
     return [points[a:b] for a, b in zip(edges[::2], edges[1::2]) if b - a >= least]
@@ -133,6 +142,16 @@ def _stamp(mask: np.ndarray, x: int, y: int, disc: np.ndarray, r: int) -> None:
     h, w = mask.shape
     y0, y1, x0, x1 = max(0, y - r), min(h, y + r + 1), max(0, x - r), min(w, x + r + 1)
     mask[y0:y1, x0:x1] |= disc[y0 - y + r:y1 - y + r, x0 - x + r:x1 - x + r]
+
+
+def _smoothed(points: np.ndarray, window: int = 7) -> np.ndarray:
+    """``points`` averaged over ``window`` neighbours along the line (its ends kept): the pixel staircase of a
+    traced boundary becomes a flowing curve, as a drawn line is."""
+    if len(points) <= window:
+        return points
+    out = ndimage.uniform_filter1d(points, window, axis=0, mode="nearest")
+    out[0], out[-1] = points[0], points[-1]
+    return out
 
 
 def _unfolded(points: np.ndarray, sharpest: float = -0.5) -> list:
