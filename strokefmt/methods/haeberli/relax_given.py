@@ -42,7 +42,8 @@ def relax_given(target_small: np.ndarray, painting: Painting, *, iterations: int
     -------
     Painting
         The same header, count, brushes and column values but for ``x``,
-        ``y``, ``size``, ``direction`` (and ``r``, ``g``, ``b`` for sRGB).
+        ``y``, ``size``, ``direction`` (and ``r``, ``g``, ``b`` for sRGB);
+        meta ``rmse`` the working RMSE reached.
 
     References
     ----------
@@ -66,23 +67,29 @@ def relax_given(target_small: np.ndarray, painting: Painting, *, iterations: int
                 history.append(float(np.sqrt(error / (w * h * 3))))
         else:
             strokes[i] = saved
-    return Painting(header.copy(), strokes)
+    result = Painting(header.copy(), strokes)
+    result.header.meta["rmse"] = round(float(np.sqrt(error / (w * h * 3))), 6)
+    return result
 
 
 def _error(header, strokes, w, h, target) -> float:
+    """The squared error of the painting as strokes-render draws it, blended as it says (meta ``blend``)."""
+    from strokefmt.render.colour import painting_blend
     from strokefmt.render.compose import render
 
-    pixels = render(Painting(header, strokes), w, h)
-    return float(((linear_to_srgb(pixels[..., :3]) - target) ** 2).sum())
+    blend = painting_blend(header)
+    pixels = render(Painting(header, strokes), w, h, blend=blend)[..., :3]
+    return float((((pixels if blend == "srgb" else linear_to_srgb(pixels)) - target) ** 2).sum())
 
 
 def _perturb(strokes, i, header, target, rng) -> None:
-    """Move stroke ``i`` a little: position by a tenth of its size, size by about 10 %, direction by about
-    15 degrees; in sRGB paintings, half the time the colour is taken from the target at the new position."""
+    """Move record ``i`` a little: position by a tenth of its size (at least a hundredth of the canvas: a
+    corner of a filled polygon has no size), size by about 10 %, direction by about 15 degrees; in sRGB
+    paintings, half the time the colour is taken from the target at the new position."""
     s = strokes[i]
-    size = max(float(s["size"]), 1e-3 * max(header.width, header.height))
-    s["x"] = np.clip(s["x"] + rng.normal(0, 0.1 * size), 0, header.width)
-    s["y"] = np.clip(s["y"] + rng.normal(0, 0.1 * size), 0, header.height)
+    step = max(0.1 * float(s["size"]), 0.01 * max(header.width, header.height))
+    s["x"] = np.clip(s["x"] + rng.normal(0, step), 0, header.width)
+    s["y"] = np.clip(s["y"] + rng.normal(0, step), 0, header.height)
     s["size"] = float(s["size"]) * np.exp(rng.normal(0, 0.1))
     s["direction"] = (float(s["direction"]) + rng.normal(0, 15.0)) % 360.0
     if header.colorspace != "srgb":
