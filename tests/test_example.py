@@ -177,7 +177,7 @@ def _fused_flat_painting(photo, labels, soften=None):
 
 def test_fusion_leaves_no_seam_where_clusters_cut_a_smooth_gradient():
     """A sky that brightens left to right, cut into six clusters: with the hard cluster means (soften 0) the
-    fused image steps at each cut; smoothed along the photo's edges (3 % of the diagonal) it does not."""
+    fused image steps at each cut; smoothed along the photo's edges (1.5 % of the diagonal) it does not."""
     h, w = 150, 300
     photo = np.dstack([np.tile(np.linspace(0.3, 0.7, w), (h, 1))] * 3)
     labels = (np.arange(w)[None, :] // 50).astype(np.int64).repeat(h, 0)  # six bands, as mean shift cuts a sky

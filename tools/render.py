@@ -72,7 +72,7 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
               help="m_cb = m_cr: the share of the brushes' own hue.")
 @click.option("--fuse-soften", type=Number(min=0), default=None, metavar="PIXELS",
               help="Melt the steps between the photo's cluster means over this many photo pixels, along the "
-                   "photo's own edges; 0 keeps the hard cluster means [default: 3 % of the photo's diagonal].")
+                   "photo's own edges; 0 keeps the hard cluster means [default: 1.5 % of the photo's diagonal].")
 @click.option("--blend", type=click.Choice(["linear", "srgb"]), default=None,
               help="Blend in linear light, or on sRGB values as paint programs do [default: the painting's meta "
                    "blend (strokes-relax and strokes-import record srgb), else linear].")

@@ -23,7 +23,7 @@ in it.  The cluster means are laid out as an image and smoothed over ``soften``
 pixels along the photo's own edges (:func:`melted`, a guided filter): the steps
 between clusters that cut a smooth gradient (a sky) melt, while the edge of a
 pylon against that sky stays sharp and a small bright star casts no halo (by
-default 3 % of the photo's diagonal; 0 keeps the paper's hard cluster means).
+default 1.5 % of the photo's diagonal; 0 keeps the paper's hard cluster means).
 The smoothed means are clipped to [0, 255], so the proof holds.  YCbCr is the
 full-range BT.601 of JPEG; converting back to RGB can still leave the RGB cube
 for saturated colours, and is clipped there.
@@ -36,7 +36,7 @@ import numpy as np
 K = 0.7
 CHROMA = 0.2
 #: The cluster means are smoothed over this fraction of the photo's diagonal by default.
-SOFTEN = 0.03
+SOFTEN = 0.015
 #: The guided filter's edge: luminance differences (0..255) well above it are kept as edges.
 EDGE = 6.0
 
