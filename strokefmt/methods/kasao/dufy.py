@@ -36,28 +36,23 @@ LEAST_WIDTH = 4.5
 MIN_CONTRAST, MIN_RUN = 11.0, 0.05
 
 
-def areas(rgb: np.ndarray, ta: float = 160.0) -> tuple:
-    """The merged areas the paper's Dufy strokes come from, as a label image (h, w), their mean L*a*b*
-    colours (n, 3) (each homogeneous area one label, every other segment its own), and the photo in L*a*b*.
+def areas(analysis) -> tuple:
+    """The merged areas the paper's Dufy strokes come from, from the painter's ``analysis``: a label image
+    (h, w) and their mean L*a*b* colours (n, 3), each homogeneous area one label, every other segment its own.
 
     References
     ----------
     Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, sections 3.4 and 4.4.3.
     """
-    from strokefmt.imaging.moments import vectorize
-    from strokefmt.methods.kasao.classify import HOMOGENEOUS, ClassifyOptions, classify
-    from strokefmt.methods.kasao.segment import segment
+    from strokefmt.methods.kasao.classify import HOMOGENEOUS
 
-    labels, lab = segment(rgb)
-    _, base = vectorize(labels, lab)
-    klass, _, group = classify(labels, lab, base, ClassifyOptions(ta=ta, adaptive=False))
-    n = len(base)
+    klass, group, n = analysis.klass, analysis.group, len(analysis.klass)
     region = np.where(klass == HOMOGENEOUS, group, int(group.max(initial=0)) + 1 + np.arange(n))
     _, region = np.unique(region, return_inverse=True)
-    merged = region[labels]
+    merged = region[analysis.labels]
     count = int(merged.max()) + 1
-    colour = np.stack([ndimage.mean(lab[..., k], merged, np.arange(count)) for k in range(3)], axis=1)
-    return merged, colour, lab
+    colour = np.stack([ndimage.mean(analysis.lab[..., k], merged, np.arange(count)) for k in range(3)], axis=1)
+    return merged, colour
 
 
 def contrast(lab: np.ndarray, sigma: float) -> np.ndarray:
@@ -93,12 +88,13 @@ def contours(merged: np.ndarray, colour: np.ndarray, lab: np.ndarray, seed: int 
     rng = np.random.default_rng(seed)
     width = max(LEAST_WIDTH, LINE_WIDTH * diagonal)
     lines = []
+    boxes = ndimage.find_objects(merged + 1)
     for area in np.argsort(-sizes, kind="stable"):
         if sizes[area] < MIN_AREA * h * w:
             break
-        smooth = ndimage.gaussian_filter((merged == area).astype(np.float64), smoothing)
+        y0, x0, smooth = _smoothed_mask(merged, area, boxes[area], smoothing)
         for contour in find_contours(smooth, 0.5):
-            dense = contour[::2, ::-1] + 0.5  # a point every two pixels or so, x then y
+            dense = contour[::2, ::-1] + (x0 + 0.5, y0 + 0.5)  # a point every two pixels or so, x then y
             for run in _undrawn_runs(dense, dull, drawn, least, keep_off=int(np.ceil(width)) + 2):
                 for piece in _unfolded(approximate_polygon(_smoothed(run), 1.0)):
                     lines.append((piece, deeper(colour[area][None], LINE_DEPTH)[0], width * rng.uniform(1.0, 1.3)))
@@ -142,6 +138,17 @@ def _stamp(mask: np.ndarray, x: int, y: int, disc: np.ndarray, r: int) -> None:
     h, w = mask.shape
     y0, y1, x0, x1 = max(0, y - r), min(h, y + r + 1), max(0, x - r), min(w, x + r + 1)
     mask[y0:y1, x0:x1] |= disc[y0 - y + r:y1 - y + r, x0 - x + r:x1 - x + r]
+
+
+def _smoothed_mask(merged: np.ndarray, area: int, box, sigma: float):
+    """The area's mask blurred by ``sigma``, within its bounding box and a margin of 3 sigma (and a pixel
+    beyond the canvas, so an outline closes at its edge): (top row, left column, the blurred crop)."""
+    h, w = merged.shape
+    margin = int(np.ceil(3 * sigma)) + 1
+    y0, y1 = max(0, box[0].start - margin), min(h, box[0].stop + margin)
+    x0, x1 = max(0, box[1].start - margin), min(w, box[1].stop + margin)
+    crop = (merged[y0:y1, x0:x1] == area).astype(np.float64)
+    return y0, x0, ndimage.gaussian_filter(crop, sigma, mode="nearest")
 
 
 def _smoothed(points: np.ndarray, window: int = 7) -> np.ndarray:
@@ -194,11 +201,11 @@ def dufy(photo: np.ndarray, *, seed: int = 0) -> Painting:
     ----------
     Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.3.
     """
-    from strokefmt.methods.kasao.painter import AlgorithmicOptions
-    from strokefmt.methods.kasao.painter import paint as analyse
+    from strokefmt.methods.kasao.painter import AlgorithmicOptions, analyse
 
     rgb = np.asarray(photo, np.float64)[..., :3]
-    analysis = analyse(rgb, AlgorithmicOptions(ta=160, adaptive=False, units="figure10"))
+    found = analyse(rgb, AlgorithmicOptions(ta=160, adaptive=False, units="figure10"))
+    analysis = found.painting
     header = layered_header(analysis)
     rng = np.random.default_rng(seed)
     washes = lighter(analysis.strokes, 0.15)
@@ -212,9 +219,9 @@ def dufy(photo: np.ndarray, *, seed: int = 0) -> Painting:
     loose = large.copy()
     loose["size"] *= 1.15
     loose["a"] = 0.3
-    merged, colour, lab = areas(rgb)
+    merged, colour = areas(found)
     layers = [as_layer(header, shifted, 0, "legacy"), as_layer(header, loose, 1, "ellipse"),
-              line_records(header, contours(merged, colour, lab, seed), 2)]
+              line_records(header, contours(merged, colour, found.lab, seed), 2)]
     result = painting(header, layers)
     result.header.meta["painter"] = "dufy"
     return result

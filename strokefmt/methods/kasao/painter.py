@@ -47,8 +47,34 @@ class AlgorithmicOptions:
     min_fill: float = MIN_FILL
 
 
+@dataclass
+class Analysis:
+    """What the Algorithmic Painter found: the strokes, and the segments they come from (``labels`` (h, w),
+    the image in L*a*b*, each segment's class and merged ``group``), for the styles that need the areas.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, sections 3.2-3.4.
+    """
+    painting: Painting
+    labels: np.ndarray
+    lab: np.ndarray
+    klass: np.ndarray
+    group: np.ndarray
+
+
 def paint(rgb: np.ndarray, o: AlgorithmicOptions = AlgorithmicOptions()) -> Painting:
     """Segment, vectorize, classify and connect ``rgb`` (h, w, 3 in [0, 1]) into strokes.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, sections 3.1-3.6.
+    """
+    return analyse(rgb, o).painting
+
+
+def analyse(rgb: np.ndarray, o: AlgorithmicOptions = AlgorithmicOptions()) -> Analysis:
+    """:func:`paint`, with the segments the strokes come from.
 
     References
     ----------
@@ -98,7 +124,7 @@ def paint(rgb: np.ndarray, o: AlgorithmicOptions = AlgorithmicOptions()) -> Pain
     strokes["bend"] = o.bend
     # big strokes first: with partition brushes order only breaks ties, with stamps it matters
     strokes = strokes[np.argsort(-strokes["area"].astype(np.int64), kind="stable")]
-    return Painting(header, strokes)
+    return Analysis(Painting(header, strokes), labels, lab, klass, group)
 
 
 def _first_member(mapping, ids):
