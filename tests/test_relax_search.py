@@ -193,3 +193,47 @@ def test_progress_reports_rise_to_the_end_with_the_current_rmse():
     assert len(seen) == 10 + 3 + 1  # a shape each, a chunk of 256 rounds each (600 -> 3), the end
     assert fractions == sorted(fractions) and fractions[-1] == 1.0 and fractions[0] == pytest.approx(30 / 900)
     assert seen[-1][1] == pytest.approx(p.header.meta["rmse"], abs=1e-6) and seen[-1][1] < seen[0][1]
+
+
+def test_a_painting_of_the_shapes_reads_back_as_the_same_shapes():
+    """rows_of inverts painting_of: every shape's stroke read back paints the same working image (float32
+    rounding of the stroke columns aside), at a canvas twice the working size."""
+    from strokefmt.methods.haeberli.relax_shapes import rows_of
+    target = photo()
+    search = Search(target, target.reshape(-1, 3).mean(0))
+    rows = np.array([search.grow(kinds(["all"]), None, 30, 2, 20, 11, i) for i in range(40)])
+    assert len(set(rows[:, 0])) >= 6
+    h, w = target.shape[:2]
+    painting = painting_of(rows, 2 * w, 2 * h, 2.0, search.background)
+    back = rows_of(painting, 2.0)
+    assert back is not None and len(back) == 40
+    a, b = Search(target, search.background), Search(target, search.background)
+    a.paint(rows)
+    b.paint(back)
+    assert np.abs(a.current - b.current).mean() < 2e-3
+
+
+def test_relaxing_a_painting_of_the_shapes_runs_compiled_and_keeps_them(tmp_path):
+    """A strokes-relax painting given back is relaxed by the compiled relaxation: same count and brushes, its
+    meta kept, the error lower; a painting with a column the shapes do not hold goes to the renderer's
+    relaxation, which keeps the column."""
+    target = photo()
+    start = approximate(target, RelaxOptions(count=12, shapes=("triangle", "rotated-ellipse"), iterations=0,
+                                             candidates=20, seed=1))
+    start.header.meta["title"] = "kept"
+    relaxed = approximate(target, RelaxOptions(iterations=2000, seed=2), start=start)
+    names = lambda p: [p.header.brush_names[k] for k in p.strokes["shape"]]  # noqa: E731
+    assert len(relaxed) == len(start) and names(relaxed) == names(start)
+    assert relaxed.header.meta["title"] == "kept"
+    assert relaxed.header.meta["rmse"] < start.header.meta["rmse"]
+    from strokefmt.format.painting import Painting
+    from strokefmt.format.schema import Header, default_columns
+    header = Header(columns=default_columns(["thinness", "vertex", "id"]), width=start.header.width,
+                    height=start.header.height, background=start.header.background)
+    header.brushes = start.header.brushes
+    strokes = np.zeros(len(start), header.dtype)
+    for name in start.strokes.dtype.names:
+        strokes[name] = start.strokes[name]
+    strokes["id"] = np.arange(len(strokes)) + 100
+    other = approximate(target, RelaxOptions(iterations=20, seed=2), start=Painting(header, strokes))
+    assert (other.strokes["id"] == strokes["id"]).all()

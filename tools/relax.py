@@ -79,7 +79,8 @@ def main(target, input, count, shapes, alpha, iterations, seconds, work_size, ca
     difference to TARGET falls, its colour re-solved for what lies under and
     over it.  The painting records meta blend srgb (strokes-render blends so)
     and its working rmse.  With IN, that painting is relaxed instead, its
-    brushes and count kept.  Same seed and budget of rounds: same bytes.
+    strokes and count kept (compiled when it is made of these shapes, else
+    by the renderer).  Same seed and budget of rounds: same bytes.
     """
     from strokefmt.format.sequence import check_pattern
     from strokefmt.imaging.imageio import load_image

@@ -25,7 +25,7 @@ strokes-render draws it so.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -237,11 +237,7 @@ def approximate(target: np.ndarray, options: RelaxOptions = RelaxOptions(), star
     deadline = None if o.seconds is None else started + o.seconds
     rounds = o.iterations
     if start is not None:
-        from strokefmt.methods.haeberli.relax_given import relax_given
-        if rounds is None and deadline is None:
-            rounds = ROUNDS_PER_STROKE * len(start)
-        return relax_given(small, start, iterations=rounds, deadline=deadline, rng=np.random.default_rng(o.seed),
-                           history=history)
+        return _relax_start(small, start, o, rounds, deadline, started, history)
     if rounds is None and deadline is None:
         rounds = ROUNDS_PER_STROKE * o.count
     search = Search(small, small.reshape(-1, 3).mean(axis=0))
@@ -251,6 +247,30 @@ def approximate(target: np.ndarray, options: RelaxOptions = RelaxOptions(), star
     relax(search, rows, o, rounds, deadline, report, history)
     report(rows, o.count, rounds or 0, 0, last=True)
     return report.painting(rows)
+
+
+def _relax_start(small, start: Painting, o: RelaxOptions, rounds, deadline, started, history) -> Painting:
+    """Relax the painting ``start``: by the compiled relaxation when it is made of strokes-relax's shapes on an
+    opaque background (its strokes, count and meta kept), else by the renderer (relax_given: any brush)."""
+    from strokefmt.methods.haeberli.relax_shapes import rows_of
+
+    h = start.header
+    k = h.width / small.shape[1]
+    rows = rows_of(start, k) if h.background[3] >= 1 else None
+    if rounds is None and deadline is None:
+        rounds = ROUNDS_PER_STROKE * (len(rows) if rows is not None else len(start))
+    if rows is None:
+        from strokefmt.methods.haeberli.relax_given import relax_given
+        return relax_given(small, start, iterations=rounds, deadline=deadline, rng=np.random.default_rng(o.seed),
+                           history=history)
+    search = Search(small, np.asarray(h.background[:3], np.float64))
+    search.paint(rows)
+    alpha_free = o.alpha is None or len(set(np.round(rows[:, 9], 6))) > 1  # each shape's own alpha kept
+    relax(search, rows, replace(o, alpha=None if alpha_free else o.alpha), rounds, deadline,
+          lambda *a, **kw: None, history)
+    painting = painting_of(rows, h.width, h.height, k, search.background)
+    painting.header.meta = {**h.meta, "blend": "srgb", "rmse": round(search.rmse(), 6)}
+    return painting
 
 
 def working_target(img: np.ndarray, work_size: int) -> np.ndarray:

@@ -34,6 +34,8 @@ SHAPES = ("triangle", "rectangle", "rotated-rectangle", "ellipse", "rotated-elli
           "polygon")
 #: Doubles in a row: kind, 8 geometry parameters, alpha, r, g, b.
 ROW = 13
+#: The points of a Bezier's path stroke (interop.shapes.BEZIER_POINTS).
+BEZIER_POINTS_OF_PATH = makers.BEZIER_POINTS
 #: What ``--shape all`` means: every shape (primitive's "combo" is triangles, rectangles, ellipses, circles,
 #: rotated rectangles, Beziers, rotated ellipses and polygons; Geometrize adds lines).
 ALL = SHAPES
@@ -104,3 +106,67 @@ def painting_of(rows, width: float, height: float, k: float, background):
     """
     records = [r for row in rows for r in records_of(row, k)]
     return makers.to_painting(records, width, height, background=(*map(float, background), 1.0))
+
+
+def rows_of(painting, k: float):
+    """The rows of a painting made of these shapes' strokes (as :func:`records_of` makes them), in working
+    pixels (``k`` canvas units a pixel); None when a stroke is of another kind or a column would be lost, so
+    the painting is relaxed by the renderer instead (strokefmt.methods.haeberli.relax_given).
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, Figure 10; M. Fogleman,
+    primitive; Geometrize (github.com/Tw1ddle/geometrize-lib), shapemutator.cpp.
+    """
+    import numpy as np
+
+    from strokefmt.format.paths import runs
+    from strokefmt.format.values import stroke_width
+
+    h, s = painting.header, painting.strokes
+    known = {"x", "y", "r", "g", "b", "a", "size", "direction", "shape", "thinness", "vertex"}
+    if h.colorspace != "srgb" or not set(h.names) <= known or len(s) == 0:
+        return None
+    names = h.brush_names
+    thin = s["thinness"].astype(np.float64) if "thinness" in h.names else np.zeros(len(s))
+    starts, lengths = runs(s) if "vertex" in h.names else (np.arange(len(s)), np.ones(len(s), np.int64))
+    rows = np.zeros((len(starts), ROW))
+    for i, (at, n) in enumerate(zip(starts, lengths)):
+        row = _row_of(s[at:at + n], names[int(s["shape"][at])], float(thin[at]), stroke_width)
+        if row is None:
+            return None
+        rows[i] = row
+    rows[:, 1:9] /= k
+    for kind in ("rotated-rectangle", "rotated-ellipse"):  # angles are not lengths
+        rows[rows[:, 0] == SHAPES.index(kind), 5] *= k
+    return rows
+
+
+def _row_of(records, brush: str, thinness: float, stroke_width):
+    """One stroke's row (geometry in canvas units), or None when it is none of the shapes."""
+    import numpy as np
+
+    r0 = records[0]
+    row = np.zeros(ROW)
+    row[9:13] = r0["a"], r0["r"], r0["g"], r0["b"]
+    xy = np.column_stack([records["x"], records["y"]]).astype(np.float64)
+    n = len(records)
+    if brush == "fill" and n in (3, 4):
+        row[0] = SHAPES.index("triangle" if n == 3 else "polygon")
+        row[1:1 + 2 * n] = xy.ravel()
+    elif brush in ("rect", "ellipse") and n == 1:
+        row[0] = SHAPES.index("rotated-rectangle" if brush == "rect" else "rotated-ellipse")
+        row[1:6] = xy[0, 0], xy[0, 1], r0["size"] / 2, stroke_width(r0["size"], thinness) / 2, r0["direction"]
+    elif brush == "circle" and n == 1:
+        row[0] = SHAPES.index("circle")
+        row[1:4] = xy[0, 0], xy[0, 1], r0["size"] / 2
+    elif brush == "circle" and n == 2:
+        row[0] = SHAPES.index("line")
+        row[1:6] = *xy.ravel(), r0["size"]
+    elif brush == "circle" and n == BEZIER_POINTS_OF_PATH:
+        row[0] = SHAPES.index("bezier")
+        control = 2 * xy[n // 2] - (xy[0] + xy[-1]) / 2  # B(1/2) = (p0 + 2c + p2) / 4
+        row[1:8] = *xy[0], *control, *xy[-1], r0["size"]
+    else:
+        return None
+    return row
