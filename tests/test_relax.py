@@ -108,6 +108,8 @@ def test_the_library_rmse_falls_with_more_rounds():
     (["--alpha", "2"], "--alpha"),
     (["--frames-out", "frames.strokes"], "--frames-out"),
     (["--seconds", "0"], "--seconds"),
+    (["--count", "2000000"], "--count"),
+    (["--work-size", "9000"], "--work-size"),
 ])
 def test_bad_options_are_one_line_errors(photo, args, message):
     result = run(photo, *args)

@@ -40,7 +40,7 @@ strokes-relax photo.png start.strokes --iterations 5000 > better.strokes   # rel
 """)
 @click.argument("target", metavar="TARGET")
 @click.argument("input", metavar="[IN]", required=False)
-@click.option("--count", type=click.IntRange(min=1), default=100, show_default=True,
+@click.option("--count", type=click.IntRange(1, 1_000_000), default=100, show_default=True,
               help="Shapes to grow when there is no IN painting (always reached).")
 @click.option("--shape", "shapes", multiple=True, default=("rotated-rectangle",), show_default=True,
               callback=_shapes, help=f"Shape to grow (repeatable, or a comma list; a mix picks at random): "
@@ -52,8 +52,9 @@ strokes-relax photo.png start.strokes --iterations 5000 > better.strokes   # rel
 @click.option("--seconds", type=Number(min=0, min_open=True), default=None,
               help="Time budget: growth takes at most 40 % (with less search when it must), relaxation the "
                    "rest (not reproducible: it depends on the machine).")
-@click.option("--work-size", type=click.IntRange(min=8, max=8192), default=256, show_default=True,
-              help="Longest side of the working resolution (strokes stay in the target's pixels).")
+@click.option("--work-size", type=click.IntRange(min=8, max=2048), default=256, show_default=True,
+              help="Longest side of the working resolution (strokes stay in the target's pixels; the search "
+                   "keeps about 100 bytes a working pixel).")
 @click.option("--candidates", type=click.IntRange(min=1), default=200, show_default=True,
               help="Random shapes each hill climb starts from.")
 @click.option("--climbs", type=click.IntRange(1, 4096), default=4, show_default=True,
