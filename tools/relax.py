@@ -57,7 +57,7 @@ strokes-relax photo.png start.strokes --iterations 5000 > better.strokes   # rel
                    "keeps about 100 bytes a working pixel).")
 @click.option("--candidates", type=click.IntRange(min=1), default=200, show_default=True,
               help="Random shapes each hill climb starts from.")
-@click.option("--climbs", type=click.IntRange(1, 4096), default=4, show_default=True,
+@click.option("--climbs", type=click.IntRange(1, 256), default=4, show_default=True,
               help="Hill climbs a shape, run on every core.")
 @click.option("--age", type=click.IntRange(min=1), default=100, show_default=True,
               help="Failed mutations in a row that end a climb.")
