@@ -98,10 +98,11 @@ def test_renoirs_first_level_areas_select_something(paintings):
 
 
 def test_dufys_contours_are_dark_lines_over_the_washes(paintings):
-    """Dufy's last layer is path strokes of the round brush, darker than the washes under them, and the
-    washes are laid off the drawing (shifted from where the analysis put them)."""
+    """Dufy's last layer is path strokes of the round brush, darker than the washes under them; the washes are
+    laid twice, the second print half transparent."""
     p = paintings["portrait"][2]["dufy"]
     layer, s = p.strokes["layer"], p.strokes
-    lines = s[layer == 2]
+    lines = s[layer == layer.max()]
+    assert (layer == 0).sum() == (layer == 1).sum() and (s["a"][layer == 1] == 0.5).all()
     assert len(path_runs(lines)) > 10 and (lines["vertex"] > 0).mean() > 0.5
     assert np.median(lines["r"]) < np.median(s["r"][layer == 0]) - 20  # L*: deep lines over light washes

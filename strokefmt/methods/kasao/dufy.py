@@ -7,8 +7,8 @@ reads as embossed tin (the dark uniform turned to light-grey wedges).  What "Le 
 builds, is two things apart:
 
 1. **washes**: the merged areas' strokes in lighter colours (dark ones barely lightened), as a partition laid
-   a little off the drawing (Dufy's colour that does not stop at the contours), and the large areas again as
-   loose, half-transparent ellipses over it;
+   a little off the drawing (Dufy's colour that does not stop at the contours), again half transparent and off
+   the other way (the two prints blend their edges), and the smaller areas once more as loose ellipses;
 2. **contours**: the outlines of the merged areas, smoothed into curves and drawn over the washes as path
    strokes (spec 1.7) in deep colours, each boundary once.
 """
@@ -219,9 +219,15 @@ def dufy(photo: np.ndarray, *, seed: int = 0) -> Painting:
     loose = large.copy()
     loose["size"] *= 1.15
     loose["a"] = 0.3
+    # the washes once more, laid the other way off and half transparent: two prints of the colour, whose
+    # edges blend, so the areas of a smooth sky do not show as blocks
+    again = washes.copy()
+    again["x"] -= OFFSET * diagonal * (np.cos(t) + 0.3 * rng.standard_normal(len(washes)))
+    again["y"] += OFFSET * diagonal * (np.sin(t) + 0.3 * rng.standard_normal(len(washes)))
+    again["a"] = 0.5
     merged, colour = areas(found)
-    layers = [as_layer(header, shifted, 0, "legacy"), as_layer(header, loose, 1, "ellipse"),
-              line_records(header, contours(merged, colour, found.lab, seed), 2)]
+    layers = [as_layer(header, shifted, 0, "legacy"), as_layer(header, again, 1, "legacy"),
+              as_layer(header, loose, 2, "ellipse"), line_records(header, contours(merged, colour, found.lab, seed), 3)]
     result = painting(header, layers)
     result.header.meta["painter"] = "dufy"
     return result
