@@ -135,3 +135,26 @@ def test_cli_bad_images(tmp_path):
     assert result.exit_code == 2 and "more than the limit of 5000" in result.stderr
 
 
+
+
+@pytest.mark.parametrize("painter", ["vangogh", "renoir", "dufy"])
+def test_painter_styles(tmp_path, painter):
+    """--method kasao --painter NAME: a painting that records its painter, the same bytes for the same seed."""
+    from skimage import data, transform
+
+    from strokefmt import decode
+    from strokefmt.imaging.imageio import write_image
+    photo = tmp_path / "p.png"
+    img = transform.resize(data.astronaut() / 255.0, (96, 96), anti_aliasing=True).astype(np.float32)
+    write_image(str(photo), np.dstack([img, np.ones((96, 96), np.float32)]), blend="srgb")
+    args = [str(photo), "--method", "kasao", "--painter", painter, "--seed", "3"]
+    a, b = CliRunner().invoke(main, args), CliRunner().invoke(main, args)
+    assert a.exit_code == 0, a.stderr
+    assert a.stdout_bytes == b.stdout_bytes
+    header, strokes = decode(a.stdout_bytes)
+    assert header.meta["painter"] == painter and len(strokes) > 50 and (header.width, header.height) == (96, 96)
+
+
+def test_painter_needs_the_kasao_method():
+    result = CliRunner().invoke(main, ["--painter", "dufy"])
+    assert result.exit_code == 2 and "--painter dufy paints with --method kasao" in result.stderr

@@ -131,6 +131,8 @@ def main(image, method, example_path, library, curves_path, labels_path, ground_
     from strokefmt.methods.kasao.painter import AlgorithmicOptions
     from strokefmt.methods.photo import Images, PhotoJob, paint_photo
 
+    if painter is not None and method not in ("kasao", "algorithmic"):
+        raise click.UsageError(f"--painter {painter} paints with --method kasao (section 4.4), not {method}")
     radius, amount = push if push else (9.0, 0.0)
     job = PhotoJob(
         method=method, max_pixels=max_pixels,
