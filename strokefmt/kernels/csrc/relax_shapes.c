@@ -54,6 +54,9 @@ double rng_normal(rng_t *r)
 static double between(rng_t *r, double lo, double hi) { return lo + (hi - lo) * rng_uniform(r); }
 static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
 
+/* The widest a line or a Bezier may grow, in pixels at 256 px (Geometrize's are 1 px; these are strokes). */
+#define LINE_WIDTH 8.0
+
 /* Number of geometry parameters of each kind, and which of them are points (x at even index) or lengths. */
 static const int PARAMS[SH_KINDS] = {6, 4, 5, 4, 5, 3, 5, 7, 8};
 
@@ -129,7 +132,9 @@ void shape_mutate(shape_t *s, rng_t *r, const frame_t *f, double step, int alpha
         p[2 * c + 1] = clampd(p[2 * c + 1] + move * rng_normal(r), -0.1 * h, 1.1 * h);
     } else if (c < points + lengths) {
         int at = 2 * points + (c - points);
-        p[at] = clampd(p[at] + move * rng_normal(r), 0.5, most);
+        int width = k == SH_LINE || k == SH_BEZIER; /* a line stays a line: at most LINE_WIDTH at 256 px */
+        p[at] = clampd(p[at] + (width ? 0.25 : 1.0) * move * rng_normal(r), width ? 1.0 : 0.5,
+                       width ? LINE_WIDTH * f->scale : most);
     } else if (c < choices - (alpha_free != 0)) {
         p[4] = fmod(p[4] + 32.0 * step * rng_normal(r) + 360.0, 180.0);
     } else {
