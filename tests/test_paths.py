@@ -230,3 +230,48 @@ def test_xform_moves_every_point_and_crops_whole_paths():
     cropped = transform(p, Transform(crop=(0.0, 0.0, 100.0, 75.0)))
     encode(cropped.header, cropped.strokes)  # still valid: no path cut
     assert set(np.diff(np.append(runs(cropped.strokes)[0], len(cropped.strokes)))) <= {1, 6}
+
+
+def _shaded_path(mode, colour=(0.3, 0.5, 0.8)):
+    """A wavy horizontal path 16 px wide with shading ``mode`` (the shade column of its first record)."""
+    from strokefmt.format.schema import Header, default_columns
+    from strokefmt.interop import shapes
+    plain = shapes.to_painting(shapes.polyline([(10, 40), (40, 36), (80, 44), (110, 40)], 16.0,
+                                               dict(r=colour[0], g=colour[1], b=colour[2], a=1)), 128, 80)
+    header = Header(columns=default_columns(["thinness", "vertex", "shade"]), width=128, height=80)
+    header.brushes = plain.header.brushes
+    strokes = np.zeros(len(plain.strokes), header.dtype)
+    for name in plain.strokes.dtype.names:
+        strokes[name] = plain.strokes[name]
+    strokes["shade"] = mode
+    return Painting(header, strokes)
+
+
+@pytest.mark.parametrize("mode", [1, 2, 3, 4])
+def test_a_path_is_shaded_along_and_across_it_as_the_stamps_are(mode):
+    """The shade column shades a path stroke (u along the whole path, v across it, h above its centre line):
+    the compiled kernel gives its numpy twin's pixels, and each mode does what it says where it should."""
+    p = _shaded_path(mode)
+    a = render(p, 128, 80, backend="compiled", blend="srgb")
+    b = render(p, 128, 80, backend="numpy", blend="srgb")
+    assert np.abs(a - b).max() < 1e-6
+    flat = render(_shaded_path(0), 128, 80, blend="srgb")
+    inside = flat[..., 0] < 0.35  # the stroke's own pixels (over the white ground)
+    assert inside.sum() > 1000 and not np.allclose(a[inside], flat[inside], atol=1e-3)
+    red = a[..., 0]
+    centre, above, below = red[40, 60], red[33, 60], red[47, 60]
+    if mode == 1:
+        assert above > centre + 0.05 and below > centre + 0.05  # lighter towards the rim
+    elif mode == 2:
+        assert above > centre > below  # lit above, shaded below
+    elif mode == 3:
+        assert red[40, 100] > red[40, 20] + 0.1  # towards white along the path
+    else:
+        assert centre < 0.25 < above  # deep on the axis
+
+
+def test_a_dark_path_stays_dark_when_shaded():
+    for mode in (1, 2, 3, 4):
+        p = _shaded_path(mode, colour=(0.03, 0.03, 0.03))
+        img = render(p, 128, 80, blend="srgb")
+        assert img[36:44, 30:90, :3].max() < 0.12  # sRGB 0.03, as the stamps (test_render)

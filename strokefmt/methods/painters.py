@@ -72,5 +72,45 @@ def vangogh(photo, *, seed: int = 0):
     scale = max(rgb.shape[:2]) / 512.0
     settings = dict(VANGOGH, radii=tuple(r * scale for r in VANGOGH["radii"]))
     painting = paint(rgb, STYLES["expressionist"].with_changes(**settings), seed=seed, field=field)
+    painting = shaded_by_thinness(painting, flowed.strokes)
     painting.header.meta["painter"] = "vangogh"
     return painting
+
+
+#: Van Gogh's three renderings (4.4.1): rim where the segment under a stroke has F above RIM, relief where it is
+#: above RELIEF, flat otherwise.
+RIM, RELIEF = 0.93, 0.85
+
+
+def shaded_by_thinness(painting, segments):
+    """``painting`` (path strokes) with a ``shade`` column: each stroke takes the rendering of 4.4.1 that the
+    thinness F of the segment nearest its first point calls for: "(1) pixel brightness is raised gradually as
+    we move toward the boundary of the region, when 0.93 < F_j; (2) the upper part of the region is
+    highlighted and the lower part is shaded, when 0.85 < F_j < 0.93; (3) the ordinal rendering process is
+    applied for other cases".
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.1.
+    """
+    import numpy as np
+    from scipy.spatial import cKDTree
+
+    from strokefmt.format.painting import Painting
+    from strokefmt.format.paths import owner, runs
+    from strokefmt.format.schema import Header, default_columns
+
+    src = painting.header
+    header = Header(columns=default_columns(("layer", "vertex", "shade")), width=src.width, height=src.height,
+                    background=src.background, meta=dict(src.meta))
+    header.brushes = list(src.brushes)
+    strokes = np.zeros(len(painting.strokes), header.dtype)
+    for name in painting.strokes.dtype.names:
+        strokes[name] = painting.strokes[name]
+    starts, _ = runs(strokes)
+    _, nearest = cKDTree(np.column_stack([segments["x"], segments["y"]])).query(
+        np.column_stack([strokes["x"][starts], strokes["y"][starts]]))
+    f = segments["thinness"][nearest]
+    mode = np.where(f > RIM, 1, np.where(f > RELIEF, 2, 0))
+    strokes["shade"] = mode[owner(strokes)]
+    return Painting(header, strokes)

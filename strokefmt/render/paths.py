@@ -195,8 +195,10 @@ def _draw_run(canvas: np.ndarray, ps, compiled: bool, filled: bool, atlas) -> No
     h, w = canvas.shape[:2]
     box = geometry.boxes[index] - np.array([geometry.shift[0], geometry.shift[0], geometry.shift[1],
                                             geometry.shift[1]])
+    shade = ps.shade if ps.shade is not None else np.zeros(len(ps))
     heads = np.column_stack([np.clip(np.floor(box[:, :2]), 0, w), np.clip(np.floor(box[:, 2:]), 0, h),
-                             geometry.starts[index], geometry.starts[index + 1], texture]).astype(np.float64)
+                             geometry.starts[index], geometry.starts[index + 1], texture,
+                             shade]).astype(np.float64)
     heads[:, 1] = np.clip(np.ceil(box[:, 1]), 0, w)
     heads[:, 3] = np.clip(np.ceil(box[:, 3]), 0, h)
     if compiled:
@@ -213,19 +215,20 @@ def _draw_run(canvas: np.ndarray, ps, compiled: bool, filled: bool, atlas) -> No
             _draw_polygon_numpy(canvas, run, box)
         else:
             brush = (images[int(head[6])], sizes[int(head[6])]) if head[6] >= 0 else None
-            _draw_path_numpy(canvas, run, box, brush)
+            _draw_path_numpy(canvas, run, box, brush, int(head[7]))
 
 
-def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None) -> None:
+def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, shade: int = 0) -> None:
     """The compiled kernel's path in numpy: pass 1 fills, segment by segment, the pixels a segment covers whole
     (centre within its smaller radius less half a pixel) with its colour where none did before; pass 2 gives
-    the rest the largest coverage of any segment, with that segment's colour."""
+    the rest the largest coverage of any segment, with that segment's colour (and, for a brush image or a
+    shading mode, its place on the path)."""
     x0, x1, y0, y1 = (int(v) for v in box)
     if x1 <= x0 or y1 <= y0:
         return
     cov = np.zeros((y1 - y0, x1 - x0), np.float32)  # as the compiled kernel keeps it
     rgba = np.zeros((y1 - y0, x1 - x0, 4))
-    uv = np.zeros((y1 - y0, x1 - x0, 2))
+    uv = np.zeros((y1 - y0, x1 - x0, 3))
     for whole in ((False,) if brush is not None else (True, False)):  # a brush image: the nearest segment's
         for p, q in zip(points[:-1], points[1:]):
             reach = min(p[RADIUS], q[RADIUS]) - 0.5 if whole else max(p[RADIUS], q[RADIUS]) + 1
@@ -255,9 +258,12 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None) ->
             cov[window] = np.where(better, c, cov[window]).astype(np.float32)
             colour = p[RED:ALPHA + 1] + t[..., None] * (q[RED:ALPHA + 1] - p[RED:ALPHA + 1])
             rgba[window] = np.where(better[..., None], colour, rgba[window])
-            if brush is not None:
+            if brush is not None or shade:
                 uv[window] = np.where(better[..., None], _brush_point(p, q, t, dx, dy, distance), uv[window])
     ink = rgba[..., :3]
+    if shade:
+        from strokefmt.render.shading import shade as shaded
+        ink = shaded(ink, np.int64(shade), 2 * uv[..., 0] - 1, uv[..., 1], uv[..., 2]).astype(np.float64)
     alpha = np.minimum(cov, 1) * rgba[..., 3]
     if brush is not None:
         sample = _bilinear(*brush, uv)
@@ -270,13 +276,15 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None) ->
 
 
 def _brush_point(p, q, t, dx, dy, distance) -> np.ndarray:
-    """(u, v) on a brush laid along the path: arc length, and signed distance across over the radius."""
+    """(u, v, h) on a brush laid along the path: arc length, signed distance across over the radius, and that
+    times the upward part of the across direction (the height above the centre line as displayed)."""
     vx, vy = q[X] - p[X], q[Y] - p[Y]
     length = np.hypot(vx, vy)
     across = (dx * vy - dy * vx) / length if length > 1e-12 else np.zeros(dx.shape)
     radius = p[RADIUS] + t * (q[RADIUS] - p[RADIUS])
-    v = np.where(radius > 1e-9, np.copysign(distance, across) / np.maximum(radius, 1e-9), 0)
-    return np.stack([p[U] + t * (q[U] - p[U]), np.clip(v, -1, 1)], axis=-1)
+    v = np.clip(np.where(radius > 1e-9, np.copysign(distance, across) / np.maximum(radius, 1e-9), 0), -1, 1)
+    up = vx / length if length > 1e-12 else 0.0
+    return np.stack([p[U] + t * (q[U] - p[U]), v, v * up], axis=-1)
 
 
 def _bilinear(image: np.ndarray, size, uv: np.ndarray) -> np.ndarray:

@@ -143,7 +143,30 @@ void encode_band(void *job, long band);
 #define ENCODE_BAND_ROWS 32
 
 /* One path stroke: a row of H_COUNT doubles (its pixel box and its run of polyline points). */
-enum { H_X0, H_X1, H_Y0, H_Y1, H_START, H_END, H_TEXTURE, H_COUNT }; /* H_TEXTURE: brush image, -1 none */
+enum { H_X0, H_X1, H_Y0, H_Y1, H_START, H_END, H_TEXTURE, H_SHADE, H_COUNT }; /* H_TEXTURE: brush image, -1 none;
+                                                                                 H_SHADE: shading mode */
+
+/* The shading modes of strokefmt/render/shading.py (the `shade` column), on a straight colour in the blending
+ * space, at u along (-1..1), v across (-1..1) and h above the centre as displayed (-1..1): its twin, exactly.
+ * Every move towards white is scaled by the colour's largest channel over mid-grey (dark stays dark). */
+static inline void shade_colour(double rgb[3], int mode, double u, double v, double h)
+{
+    const double mid_grey = 0.18;
+    double most = fmax(rgb[0], fmax(rgb[1], rgb[2])), light = most / mid_grey;
+    light = light < 0.0 ? 0.0 : (light > 1.0 ? 1.0 : light);
+    u = u < -1 ? -1 : (u > 1 ? 1 : u), v = v < -1 ? -1 : (v > 1 ? 1 : v), h = h < -1 ? -1 : (h > 1 ? 1 : h);
+    double rho2 = fmin(u * u + v * v, 1.0), s = fabs(v);
+    for (int k = 0; k < 3; k++) {
+        double c = rgb[k], white = (1.0 - c) * light;
+        switch (mode) {
+        case 1: rgb[k] = c + white * 0.5 * rho2; break;                            /* rim */
+        case 2: rgb[k] = h > 0 ? c + white * 0.35 * h : c * (1 + 0.35 * h); break; /* relief */
+        case 3: rgb[k] = c + white * 0.6 * (u + 1) / 2; break;                    /* fade */
+        case 4: rgb[k] = (c * 0.6) * (1 - s) + (c + white * 0.3) * s; break;      /* line */
+        default: break;
+        }
+    }
+}
 /* One point of a path's polyline: a row of V_COUNT doubles (radius: half the width there; colour straight). */
 enum { V_X, V_Y, V_RADIUS, V_RED, V_GREEN, V_BLUE, V_ALPHA, V_U, V_COUNT };
 

@@ -13,7 +13,8 @@
 typedef struct {
     float *cov;   /* (rows, w), zero outside the spans being drawn */
     float *rgba;  /* (rows, w, 4) */
-    float *uv;    /* (rows, w, 2): where a pixel falls on the brush image: along the path, across it */
+    float *uv;    /* (rows, w, 3): where a pixel falls on the path: along it (0..1), across it (-1..1), and
+                     how far above its centre line as displayed (-1..1), for brush images and shading */
     long *lo, *hi; /* (rows,): the columns [lo, hi) a path has touched in each row */
     long *fl, *fh; /* (rows,): a run of columns [fl, fh) covered whole (pass 1) */
     long by0, rows, w;
@@ -56,7 +57,8 @@ static int capsule_interval(double px, double vx, double vy, double dy, double r
 }
 
 /* Where the pixel at (dx, dy) from p, nearest the segment at t, falls on a brush image laid along the path:
- * u the arc length (0 to 1), v the signed distance across over the radius there (-1 to 1). */
+ * u the arc length (0 to 1), v the signed distance across over the radius there (-1 to 1), and h = v times
+ * the upward part of the across direction (the height above the centre line as displayed, for relief). */
 static void brush_point(path_buffer *buf, long row, long px, const double *p, const double *q, double t, double dx,
                         double dy, double vx, double vy)
 {
@@ -65,9 +67,11 @@ static void brush_point(path_buffer *buf, long row, long px, const double *p, co
     double len = sqrt(vx * vx + vy * vy), radius = p[V_RADIUS] + t * (q[V_RADIUS] - p[V_RADIUS]);
     double ex = dx - t * vx, ey = dy - t * vy, across = len > 1e-12 ? (dx * vy - dy * vx) / len : 0.0;
     double v = radius > 1e-9 ? copysign(sqrt(ex * ex + ey * ey), across) / radius : 0.0;
-    float *uv = buf->uv + (row * buf->w + px) * 2;
+    float *uv = buf->uv + (row * buf->w + px) * 3;
+    v = v < -1.0 ? -1.0 : (v > 1.0 ? 1.0 : v);
     uv[0] = (float)(p[V_U] + t * (q[V_U] - p[V_U]));
-    uv[1] = (float)(v < -1.0 ? -1.0 : (v > 1.0 ? 1.0 : v));
+    uv[1] = (float)v;
+    uv[2] = (float)(len > 1e-12 ? v * vx / len : 0.0);
 }
 
 static long clamp_column(double x, long x0, long x1) { return x < x0 ? x0 : (x > x1 ? x1 : (long)x); }
@@ -201,6 +205,7 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head)
     long y0 = (long)head[H_Y0] > buf->by0 ? (long)head[H_Y0] : buf->by0;
     long y1 = (long)head[H_Y1] < buf->by0 + buf->rows ? (long)head[H_Y1] : buf->by0 + buf->rows;
     long start = (long)head[H_START], end = (long)head[H_END], texture = (long)head[H_TEXTURE];
+    int shade = buf->uv ? (int)head[H_SHADE] : 0;
     if (x1 <= x0 || y1 <= y0 || start < 0 || end > job->m || end - start < 2)
         return;
     if (texture >= job->k || (texture >= 0 && (job->sizes[3 * texture] > job->ih || job->sizes[3 * texture + 1] > job->iw)))
@@ -229,8 +234,11 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head)
                 continue;
             const float *c = rgba + 4 * px;
             double ink[4] = {c[0], c[1], c[2], 1.0};
+            const float *uv = buf->uv ? buf->uv + (r * buf->w + px) * 3 : NULL;
+            if (shade)
+                shade_colour(ink, shade, 2.0 * uv[0] - 1.0, uv[1], uv[2]);
             if (texture >= 0)
-                brush_ink(job, texture, buf->uv + (r * buf->w + px) * 2, ink);
+                brush_ink(job, texture, uv, ink);
             double alpha = (cov[px] < 1.0f ? (double)cov[px] : 1.0) * c[3] * ink[3], keep = 1.0 - alpha;
             float *out = row + px * 4;
             for (int k = 0; k < 3; k++)
@@ -252,9 +260,12 @@ void path_band(void *arg, long band)
     buf.lo = malloc(sizeof(long) * (size_t)buf.rows);
     buf.hi = malloc(sizeof(long) * (size_t)buf.rows);
     buf.fl = malloc(sizeof(long) * (size_t)buf.rows);
-    buf.uv = job->k > 0 ? malloc(sizeof(float) * 2 * (size_t)(buf.rows * job->w)) : NULL;
+    int shaded = 0; /* where a path is shaded or textured, each pixel keeps its place on the path */
+    for (long m = job->bins.start[band]; m < job->bins.start[band + 1] && !shaded; m++)
+        shaded = job->heads[job->bins.items[m] * H_COUNT + H_SHADE] != 0;
+    buf.uv = job->k > 0 || shaded ? malloc(sizeof(float) * 3 * (size_t)(buf.rows * job->w)) : NULL;
     buf.fh = malloc(sizeof(long) * (size_t)buf.rows);
-    if (buf.cov && buf.rgba && buf.lo && buf.hi && buf.fl && buf.fh && (buf.uv || job->k == 0))
+    if (buf.cov && buf.rgba && buf.lo && buf.hi && buf.fl && buf.fh && (buf.uv || (job->k == 0 && !shaded)))
         for (long m = job->bins.start[band]; m < job->bins.start[band + 1]; m++)
             draw_path(job, &buf, job->heads + job->bins.items[m] * H_COUNT);
     free(buf.cov);
