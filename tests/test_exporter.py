@@ -73,3 +73,27 @@ def test_geometrize_needs_srgb(tmp_path, colorspace):
     path.write_bytes(encode(p.header, p.strokes))
     result = CliRunner().invoke(export_main, [str(path), "-o", str(tmp_path / "s.json")])
     assert result.exit_code == 2 and "sRGB" in result.stderr
+
+
+def test_a_four_cornered_polygon_goes_to_geometrize_as_two_triangles(tmp_path):
+    """strokes-relax's polygons: one that does not cross itself becomes the two triangles either side of its
+    diagonal, and renders as it did (to the rim of the shared edge); a crossed one is left out and counted."""
+    from strokefmt import encode
+    from strokefmt.interop import shapes
+    colour = dict(r=0.2, g=0.4, b=0.8, a=1.0)
+    simple = shapes.polygon([(20, 20), (150, 30), (170, 90), (40, 80)], colour)
+    crossed = shapes.polygon([(20, 20), (150, 80), (150, 20), (20, 80)], colour)
+    p = shapes.to_painting(simple + crossed, 200, 100)
+    path = tmp_path / "p.strokes"
+    path.write_bytes(encode(p.header, p.strokes))
+    out = tmp_path / "s.json"
+    result = CliRunner().invoke(export_main, [str(path), "-o", str(out)])
+    assert result.exit_code == 0 and "1 strokes of brushes Geometrize has no shape for were left out" in result.stderr
+    assert [e["type"] for e in json.loads(out.read_text())["shapes"]] == [4, 4]
+    back = tmp_path / "back.strokes"
+    assert CliRunner().invoke(import_main, [str(out), "--canvas", "200x100", "-o", str(back)]).exit_code == 0
+    one = shapes.to_painting(simple, 200, 100)
+    pb = Painting(*decode(back.read_bytes()))
+    pb.header.background = one.header.background
+    diff = np.abs(render(one, 200, 100, blend="srgb") - render(pb, 200, 100, blend="srgb"))
+    assert diff.mean() < 0.002

@@ -19,8 +19,9 @@ strokes-relax photo.png --count 100 --iterations 2000 | strokes-export -o shapes
               show_default=True, help="The layout [default: from the output's extension].")
 def main(input, output, kind):
     """Write the painting FILE (stdin by default) for other programs: Geometrize's JSON (rects as rotated
-    rectangles, ellipses as rotated ellipses, circles, three-cornered fill strokes as triangles, path strokes
-    as polylines; strokes of other brushes are left out, and counted on stderr), or SVG.
+    rectangles, ellipses as rotated ellipses, circles, three-cornered fill strokes as triangles, four-cornered
+    ones that do not cross themselves as two triangles, path strokes as polylines; strokes of other brushes
+    are left out, and counted on stderr), or SVG.
     """
     from strokefmt.format.atomic import AtomicOutput
     from strokefmt.format.errors import StrokeError

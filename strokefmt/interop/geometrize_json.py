@@ -116,10 +116,25 @@ def _entry(entry) -> list:
     return entry_records(kind, d, colour)
 
 
+def _simple(corners) -> bool:
+    """Whether the quadrilateral through ``corners`` does not cross itself (its two pairs of opposite edges do
+    not meet), so that it is the two triangles either side of its diagonal 0-2, and is convex at 0 and 2."""
+    def side(a, b, c):
+        return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+
+    def cross(a, b, c, d):
+        return side(a, b, c) * side(a, b, d) < 0 and side(c, d, a) * side(c, d, b) < 0
+    p0, p1, p2, p3 = corners
+    # simple, and the diagonal 0-2 inside it: 1 and 3 on opposite sides of it
+    return not cross(p0, p1, p2, p3) and not cross(p1, p2, p3, p0) and side(p0, p2, p1) * side(p0, p2, p3) < 0
+
+
 def write_geometrize_json(painting) -> tuple:
     """Geometrize's JSON of ``painting`` (sRGB): rects as rotated rectangles, ellipses as rotated ellipses,
-    circles, three-cornered ``fill`` strokes as triangles, path strokes as polylines (Geometrize's are one pixel
-    wide).  Returns the document's bytes and how many strokes it could not hold (other brushes), left out."""
+    circles, three-cornered ``fill`` strokes as triangles, four-cornered ones as the two triangles either side
+    of a diagonal (when the polygon does not cross itself), path strokes as polylines (Geometrize's are one
+    pixel wide).  Returns the document's bytes and how many strokes it could not hold (other brushes, a
+    crossed four-cornered polygon), left out."""
     from strokefmt.format.paths import runs
     from strokefmt.format.values import DEFAULT_THINNESS, stroke_width
 
@@ -140,6 +155,10 @@ def write_geometrize_json(painting) -> tuple:
             pts = s[start:start + n]
             if brush == "fill" and n == 3:
                 entry = (4, [float(v) for p in pts for v in (p["x"], p["y"])])
+            elif brush == "fill" and n == 4 and _simple([(float(p["x"]), float(p["y"])) for p in pts]):
+                corners = [float(v) for p in pts for v in (p["x"], p["y"])]  # two triangles, split at 0-2
+                out.append({"type": 4, "data": [round(v, 4) for v in corners[:6]], "color": colour, "score": 0})
+                entry = (4, corners[:2] + corners[4:])
             elif brush == "fill":
                 skipped += 1
                 continue
