@@ -175,13 +175,17 @@ static void row_to_shape(const double *row, shape_t *s)
         s->p[k] = row[1 + k];
 }
 
+/* The proposals of a round move the stroke by steps of different sizes (times the round's step): fine moves
+ * polish a stroke in place, coarse ones carry it to where it is needed more. */
+static const double STEP_SCALE[4] = {0.5, 1.0, 2.0, 0.25};
+
 static void propose(void *ctx, long j)
 {
     relax_job *job = ctx;
     rng_t r;
     rng_seed(&r, job->seed, 0x5245ULL + job->round, (uint64_t)j);
     row_to_shape(job->rows + job->stroke * SHAPE_ROW, &job->trial[j]);
-    shape_mutate(&job->trial[j], &r, &job->m->f, job->step, job->alpha_free);
+    shape_mutate(&job->trial[j], &r, &job->m->f, job->step * STEP_SCALE[j % 4], job->alpha_free);
     span_t *scratch = job->scratch + j * SPANS_PER_ROW * ((long)job->m->f.h + 1);
     if (!cover(&job->trial[j], &job->m->f, &job->trial_cover[j], scratch)) {
         job->failed[j] = 1, job->delta[j] = INFINITY;
