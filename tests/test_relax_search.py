@@ -178,6 +178,9 @@ def test_wrong_buffers_are_refused():
     with pytest.raises(ValueError, match="unknown shape kind"):
         _native.relax_paint(search.target, search.current, search.prefix, search.h, search.w, search.scale,
                             search.background, np.full((1, ROW), 99.0), 1)
+    with pytest.raises(ValueError, match="climbs must be 1 to 4096, not 0"):
+        _native.relax_grow(search.target, search.current, search.prefix, search.h, search.w, search.scale,
+                           kinds(["circle"]), 1, 0.5, 10, 0, 10, 0, 0, 1, np.zeros(ROW))
     with pytest.raises(ValueError, match="prefix"):
         _native.relax_grow(search.target, search.current, np.zeros(10), search.h, search.w, search.scale,
                            kinds(["circle"]), 1, 0.5, 10, 1, 10, 0, 0, 1, np.zeros(ROW))

@@ -54,3 +54,14 @@ void free_bins(band_bins *bins)
     bins->start = NULL;
     bins->items = NULL;
 }
+
+int run_binned(const double *rows, long stride, long n, int y0_col, int y1_col, long band_rows, long h, int threads,
+               band_fn fn, void *job, band_bins *bins)
+{
+    long nbands = (h + band_rows - 1) / band_rows;
+    if (!make_bins(rows, stride, n, y0_col, y1_col, band_rows, nbands, bins))
+        return 0;
+    run_parallel(nbands, threads, fn, job);
+    free_bins(bins);
+    return 1;
+}

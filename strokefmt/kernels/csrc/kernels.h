@@ -56,6 +56,10 @@ typedef struct {
 int make_bins(const double *rows, long stride, long n, int y0_col, int y1_col, long band_rows, long nbands,
               band_bins *out);
 void free_bins(band_bins *bins);
+/* Bin the n rows by band of band_rows rows over h rows, run fn on every band with job (whose band_bins is
+ * *bins) on `threads` threads, and free the bins; 0 when out of memory (nothing was run). */
+int run_binned(const double *rows, long stride, long n, int y0_col, int y1_col, long band_rows, long h, int threads,
+               band_fn fn, void *job, band_bins *bins);
 
 /* One stamp stroke: a row of P_COUNT doubles. */
 enum { P_CX, P_CY, P_UX, P_UY, P_A, P_B, P_KIND, P_SIDES, P_X0, P_X1, P_Y0, P_Y1,

@@ -57,13 +57,8 @@ static PyObject *py_stamps(PyObject *self, PyObject *args)
           && (job.curve = take(&b, curve, 8, n * ncurve * 2, 0, "curve"));
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
-        long nbands = (h + STAMP_BAND_ROWS - 1) / STAMP_BAND_ROWS;
-        if (make_bins(job.p, P_COUNT, n, P_Y0, P_Y1, STAMP_BAND_ROWS, nbands, &job.bins)) {
-            run_parallel(nbands, threads, stamp_band, &job);
-            free_bins(&job.bins);
-        } else {
-            nomemory = 1;
-        }
+        nomemory = !run_binned(job.p, P_COUNT, n, P_Y0, P_Y1, STAMP_BAND_ROWS, h, threads,
+                               stamp_band, &job, &job.bins);
         Py_END_ALLOW_THREADS
     }
     return done_binned(&b, ok, nomemory);
@@ -88,13 +83,8 @@ static PyObject *py_textures(PyObject *self, PyObject *args)
           && (job.sizes = take(&b, sizes, 8, k * 3, 0, "sizes"));
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
-        long nbands = (h + STAMP_BAND_ROWS - 1) / STAMP_BAND_ROWS;
-        if (make_bins(job.p, P_COUNT, n, P_Y0, P_Y1, STAMP_BAND_ROWS, nbands, &job.bins)) {
-            run_parallel(nbands, threads, texture_band, &job);
-            free_bins(&job.bins);
-        } else {
-            nomemory = 1;
-        }
+        nomemory = !run_binned(job.p, P_COUNT, n, P_Y0, P_Y1, STAMP_BAND_ROWS, h, threads,
+                               texture_band, &job, &job.bins);
         Py_END_ALLOW_THREADS
     }
     return done_binned(&b, ok, nomemory);
@@ -120,13 +110,8 @@ static PyObject *py_partition(PyObject *self, PyObject *args)
           && (job.fixed = take(&b, fixed, 1, h * w, 0, "fixed"));
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
-        long nbands = (h + PARTITION_BAND_ROWS - 1) / PARTITION_BAND_ROWS;
-        if (make_bins(job.q, Q_COUNT, n, Q_Y0, Q_Y1, PARTITION_BAND_ROWS, nbands, &job.bins)) {
-            run_parallel(nbands, threads, partition_band, &job);
-            free_bins(&job.bins);
-        } else {
-            nomemory = 1;
-        }
+        nomemory = !run_binned(job.q, Q_COUNT, n, Q_Y0, Q_Y1, PARTITION_BAND_ROWS, h, threads,
+                               partition_band, &job, &job.bins);
         Py_END_ALLOW_THREADS
     }
     return done_binned(&b, ok, nomemory);
@@ -249,13 +234,7 @@ static PyObject *paths_or_polygons(PyObject *args, band_fn fn)
           && (job.sizes = take(&b, sizes, 8, k * 3, 0, "sizes"));
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
-        long nbands = (h + PATH_BAND_ROWS - 1) / PATH_BAND_ROWS;
-        if (make_bins(job.heads, H_COUNT, n, H_Y0, H_Y1, PATH_BAND_ROWS, nbands, &job.bins)) {
-            run_parallel(nbands, threads, fn, &job);
-            free_bins(&job.bins);
-        } else {
-            nomemory = 1;
-        }
+        nomemory = !run_binned(job.heads, H_COUNT, n, H_Y0, H_Y1, PATH_BAND_ROWS, h, threads, fn, &job, &job.bins);
         Py_END_ALLOW_THREADS
     }
     return done_binned(&b, ok, nomemory);

@@ -20,6 +20,15 @@ static int take_model(buffers *b, PyObject *target, PyObject *current, PyObject 
         && (m->prefix = take(b, prefix, 8, h * (w + 1) * PREFIX_TERMS, 1, "prefix"));
 }
 
+/* 1 when 1 <= count <= 4096 (climbs, proposals: each has buffers of its own), else 0 with a ValueError. */
+static int in_range(long count, const char *name)
+{
+    if (count >= 1 && count <= 4096)
+        return 1;
+    PyErr_Format(PyExc_ValueError, "relax: %s must be 1 to 4096, not %ld", name, count);
+    return 0;
+}
+
 static int valid_kinds(const int *kinds, long n)
 {
     for (long k = 0; k < n; k++)
@@ -54,12 +63,10 @@ PyObject *py_relax_grow(PyObject *self, PyObject *args)
         return NULL;
     const int *kinds = NULL;
     double *out = NULL;
-    int ok = positive_sizes(candidates, climbs, age) && climbs > 0 && climbs <= 4096
+    int ok = positive_sizes(candidates, climbs, age) && in_range(climbs, "climbs")
           && take_model(&b, target, current, prefix, h, w, scale, &m)
           && (kinds = take(&b, kinds_obj, 4, nkinds, 0, "kinds")) && valid_kinds(kinds, nkinds)
           && (out = take(&b, out_obj, 8, SHAPE_ROW, 1, "out"));
-    if (ok && climbs <= 0)
-        PyErr_SetString(PyExc_ValueError, "relax: climbs"), ok = 0;
     int grown = 0;
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
@@ -88,11 +95,10 @@ PyObject *py_relax_rounds(PyObject *self, PyObject *args)
         return NULL;
     const double *background = NULL;
     double *rows = NULL;
-    int ok = positive_sizes(n, rounds, proposals) && take_model(&b, target, current, prefix, h, w, scale, &m)
+    int ok = positive_sizes(n, rounds, proposals) && in_range(proposals, "proposals")
+          && take_model(&b, target, current, prefix, h, w, scale, &m)
           && (background = take(&b, background_obj, 8, 3, 0, "background"))
           && (rows = take(&b, rows_obj, 8, n * SHAPE_ROW, 1, "rows")) && valid_rows(rows, n);
-    if (ok && (proposals < 1 || proposals > 4096))
-        PyErr_SetString(PyExc_ValueError, "relax: proposals"), ok = 0;
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
         kept = relax_rounds(&m, background, rows, n, rounds, proposals, step, alpha_free, seed, round0, threads);

@@ -93,11 +93,12 @@ def contours(merged: np.ndarray, colour: np.ndarray, lab: np.ndarray, seed: int 
         if sizes[area] < MIN_AREA * h * w:
             break
         y0, x0, smooth = _smoothed_mask(merged, area, boxes[area], smoothing)
+        deep = deeper(colour[area][None], LINE_DEPTH)[0]
         for contour in find_contours(smooth, 0.5):
             dense = contour[::2, ::-1] + (x0 + 0.5, y0 + 0.5)  # a point every two pixels or so, x then y
             for run in _undrawn_runs(dense, dull, drawn, least, keep_off=int(np.ceil(width)) + 2):
                 for piece in _unfolded(approximate_polygon(_smoothed(run), 1.0)):
-                    lines.append((piece, deeper(colour[area][None], LINE_DEPTH)[0], width * rng.uniform(1.0, 1.3)))
+                    lines.append((piece, deep, width * rng.uniform(1.0, 1.3)))
     return lines
 
 
@@ -194,6 +195,16 @@ def line_records(header, lines: list, layer: int) -> np.ndarray:
     return out
 
 
+def _laid_off(washes: np.ndarray, sign: float, distance: float, rng) -> np.ndarray:
+    """The washes moved ``distance`` towards OFFSET_ANGLE (``sign`` -1: away from it), each jittered by 0.3 of
+    that: a copy."""
+    t = np.radians(OFFSET_ANGLE)
+    out = washes.copy()
+    out["x"] += sign * distance * (np.cos(t) + 0.3 * rng.standard_normal(len(washes)))
+    out["y"] -= sign * distance * (np.sin(t) + 0.3 * rng.standard_normal(len(washes)))
+    return out
+
+
 def dufy(photo: np.ndarray, *, seed: int = 0) -> Painting:
     """Dufy (4.4.3): light washes laid off the drawing, and the contours over them in deep curved lines.
 
@@ -210,10 +221,7 @@ def dufy(photo: np.ndarray, *, seed: int = 0) -> Painting:
     rng = np.random.default_rng(seed)
     washes = lighter(analysis.strokes, 0.15)
     diagonal = float(np.hypot(header.width, header.height))
-    t = np.radians(OFFSET_ANGLE)
-    shifted = washes.copy()
-    shifted["x"] += OFFSET * diagonal * (np.cos(t) + 0.3 * rng.standard_normal(len(washes)))
-    shifted["y"] -= OFFSET * diagonal * (np.sin(t) + 0.3 * rng.standard_normal(len(washes)))
+    shifted = _laid_off(washes, 1.0, OFFSET * diagonal, rng)
     # the merged areas again as loose washes, but not the largest (a sky): their ellipses would show
     large = washes[(washes["unit"] == 1) & (washes["size"] < LOOSE_MOST * diagonal)]
     loose = large.copy()
@@ -221,9 +229,7 @@ def dufy(photo: np.ndarray, *, seed: int = 0) -> Painting:
     loose["a"] = 0.3
     # the washes once more, laid the other way off and half transparent: two prints of the colour, whose
     # edges blend, so the areas of a smooth sky do not show as blocks
-    again = washes.copy()
-    again["x"] -= OFFSET * diagonal * (np.cos(t) + 0.3 * rng.standard_normal(len(washes)))
-    again["y"] += OFFSET * diagonal * (np.sin(t) + 0.3 * rng.standard_normal(len(washes)))
+    again = _laid_off(washes, -1.0, OFFSET * diagonal, rng)
     again["a"] = 0.5
     merged, colour = areas(found)
     layers = [as_layer(header, shifted, 0, "legacy"), as_layer(header, again, 1, "legacy"),

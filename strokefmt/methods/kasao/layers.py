@@ -44,8 +44,9 @@ def as_layer(header: Header, strokes: np.ndarray, layer: int, brush: str | None 
     return out
 
 
-def lighter(strokes: np.ndarray, amount: float) -> np.ndarray:
-    """The strokes with L* raised by ``amount`` of the way to white, times L* / 100: light colours stay
+def lighter(strokes: np.ndarray, amount) -> np.ndarray:
+    """The strokes with L* raised by ``amount`` (one, or one a stroke) of the way to white, times L* / 100:
+    light colours stay
     light, mid-tones lighten most, and dark ones barely move (dark stays dark).
 
     References

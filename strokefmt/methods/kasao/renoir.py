@@ -53,8 +53,7 @@ def faded(strokes: np.ndarray, diagonal: float) -> np.ndarray:
     Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.2.
     """
     amount = np.clip(strokes["size"].astype(np.float64) / (diagonal / 3), 0, 1) * FADE
-    out = lighter(strokes, 1.0)  # the L* of full fading, blended in by amount below
-    out["r"] = strokes["r"] + amount * (out["r"] - strokes["r"])
+    out = lighter(strokes, amount)
     out["g"] = strokes["g"] * (1 - 0.5 * amount)
     out["b"] = strokes["b"] * (1 - 0.5 * amount)
     return out
@@ -68,12 +67,11 @@ def renoir(photo: np.ndarray, *, seed: int = 0) -> Painting:
     Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.2.
     """
     from strokefmt.imaging.faces import face_boxes, in_boxes
-    from strokefmt.methods.kasao.painter import AlgorithmicOptions
-    from strokefmt.methods.kasao.painter import paint as analyse
+    from strokefmt.methods.kasao.painter import AlgorithmicOptions, paint
     from strokefmt.methods.kasao.styles import duplicate
 
     rgb = np.asarray(photo, np.float64)[..., :3]
-    analysis = analyse(rgb, AlgorithmicOptions(ta=150, units="all"))
+    analysis = paint(rgb, AlgorithmicOptions(ta=150, units="all"))
     s = faded(analysis.strokes, float(np.hypot(analysis.header.width, analysis.header.height)))
     first = first_levels(s)
     faces = in_boxes(face_boxes(rgb), s["x"], s["y"])  # faces are important parts, drawn in detail too
