@@ -363,7 +363,12 @@ def test_table_encoding_is_the_formula_exactly():
     img = rng.random((300, 500, 4), dtype=np.float32)
     img[..., :3] *= img[..., 3:]
     img[::3, ::7, 3] = 0
-    assert (encode_srgb8(img, 4) == _quantize(encode_pixels(img, "linear", "uint8"), "uint8")).all()
+    alpha = img[..., 3:]
+    straight = np.where(alpha > 0, img[..., :3] / np.maximum(alpha, np.float32(1e-12)), 0).astype(np.float32)
+    formula = np.concatenate([exact_levels(straight), _quantize(np.clip(alpha, 0, 1), "uint8")], axis=-1)
+    assert (encode_srgb8(img, 4) == formula).all()
+    # encode_pixels (numpy's float32 power) is the same but where a value lies within an ulp of a half level
+    assert (encode_srgb8(img, 4) == _quantize(encode_pixels(img, "linear", "uint8"), "uint8")).mean() > 0.99999
 
 
 def test_png_level_changes_size_not_pixels(tmp_path):

@@ -2,6 +2,8 @@
 
 import click
 
+from strokefmt.render.backends import NAMES as BACKEND_NAMES
+
 from ._common import Number, colour_callback, input_argument, parse_pair, progress_bar, read_whole, tool
 
 NAME = "strokes-render"
@@ -36,6 +38,8 @@ strokes-render painting.strokes -o print.tif --paper A2 --dpi 300   # 4961 x 701
 strokes-render painting.strokes -o cells.png --brush cone        # the same painting as Dirichlet domains
 strokes-render painting.strokes -o linear.exr --depth float
 strokes-render painting.strokes -o painting.svg                # vector shapes, for Inkscape
+strokes-render painting.strokes -o print.png --scale 8 --medium oil   # oil paint: bristles, impasto
+strokes-render painting.strokes -o print.png --scale 8 --medium oil,weave=0.6   # ... on a linen canvas
 img2strokes photo.jpg | strokes-render -o - > painting.png
 strokes-render huge.strokes -o tile.png --width 40000 --region 0,0,100,100   # a tile (canvas units)
 strokes-render 'frame-%04d.strokes' -o anim.mp4 --fps 25      # a sequence to H.264 (.webm: VP9, .gif)
@@ -76,8 +80,12 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
 @click.option("--blend", type=click.Choice(["linear", "srgb"]), default=None,
               help="Blend in linear light, or on sRGB values as paint programs do [default: the painting's meta "
                    "blend (strokes-relax and strokes-import record srgb), else linear].")
-@click.option("--backend", type=click.Choice(["auto", "compiled", "skia", "numpy"]), default="auto",
+@click.option("--backend", type=click.Choice(BACKEND_NAMES), default="auto",
               show_default=True, help="Rasterizer of the stamp brushes: the compiled C kernels, skia, numpy.")
+@click.option("--medium", default=None, metavar="NAME[,KEY=V...]",
+              help="Paint the strokes are made of: oil (bristle streaks, a dry tail, impasto lit from the upper "
+                   "left), with parameters such as oil,weave=0.5,light=90; none for flat colour [default: the "
+                   "painting's meta medium, else none].  SVG output stays flat.")
 @click.option("--brushes", "brush_folders", multiple=True, metavar="DIR",
               help="Folder of texture brushes (repeatable); the stroke file's folder is searched too.")
 @click.option("--depth", type=click.Choice(["8", "16", "half", "float"]), default=None,
@@ -106,7 +114,7 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
 @click.option("--max-pixels", type=click.IntRange(min=1), default=1_000_000_000, show_default=True,
               help="Refuse larger images (a canvas can ask for any size; this is what you allow).")
 def main(input, output, width, height, scale, fit, paper, dpi, brush, background, ground_path, fuse_path,
-         fuse_labels, fuse_k, fuse_chroma, fuse_soften, blend, backend, brush_folders,
+         fuse_labels, fuse_k, fuse_chroma, fuse_soften, blend, backend, medium, brush_folders,
          depth, region, band_rows, debug, fps, start, workers, scheduler, retries, png_level, max_pixels):
     """Render the painting in FILE (stdin by default) to an image.
 
@@ -138,7 +146,7 @@ def main(input, output, width, height, scale, fit, paper, dpi, brush, background
                     dpi_asked=dpi_asked, brush=brush, background=background, blend=blend, backend=backend,
                     brush_folders=list(brush_folders), ground=ground_path, depth=depth, region=region,
                     band_rows=band_rows, fps=fps, start=start, farm=farm, max_pixels=max_pixels, png_level=png_level,
-                    progress=progress_bar(NAME))
+                    medium=medium, progress=progress_bar(NAME))
     if debug == "class":
         from strokefmt.methods.kasao.debug import classes_as_colours
         job.prepare = classes_as_colours

@@ -26,8 +26,14 @@ _table = None
 
 
 def exact_levels(v: np.ndarray) -> np.ndarray:
-    """The formula: ``round(255 * srgb(v))`` for linear values, as uint8 (values clipped to [0, 1])."""
-    return np.round(np.clip(linear_to_srgb(v), 0, 1) * 255).astype(np.uint8)
+    """The formula: ``round(255 * srgb(v))`` for linear values, as uint8 (values clipped to [0, 1]), in float32
+    as csrc/encode.c computes it, the power correctly rounded to float32 (numpy's own float32 power differs
+    from C's powf by an ulp between releases, which moves a level where a value lies on a half)."""
+    v = np.clip(np.asarray(v, np.float32), 0, 1)
+    power = (np.maximum(v, np.float32(0.0031308)).astype(np.float64) ** np.float64(np.float32(1 / 2.4)))
+    curve = np.float32(1.055) * power.astype(np.float32) - np.float32(0.055)
+    srgb = np.where(v <= np.float32(0.0031308), v * np.float32(12.92), curve)
+    return np.round(np.clip(srgb, 0, 1) * np.float32(255)).astype(np.uint8)
 
 
 def _levels_table() -> np.ndarray:

@@ -4,85 +4,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from strokefmt.format.errors import StrokeError
+from strokefmt.render.backends import Backend, resolve
 from strokefmt.render.colour import background_colour, stroke_colours
 from strokefmt.render.geometry import FILL, PARTITION_KINDS, PATH, TEXTURE, brush_kinds, to_pixels
+from strokefmt.render.options import RenderOptions
+from strokefmt.render.sizing import check_pixels, output_size  # noqa: F401  (output_size: strokefmt.render's)
 
-#: Largest image rendered without --max-pixels (16 bytes a pixel while rendering).
+#: Largest image rendered by render() unless told otherwise (16 bytes a pixel while rendering).
 MAX_PIXELS = 100_000_000
-BACKENDS = ("auto", "compiled", "skia", "numpy")
 
 
-#: Paper sizes in millimetres (ISO 216 and US), portrait.
-PAPER = {"A0": (841, 1189), "A1": (594, 841), "A2": (420, 594), "A3": (297, 420), "A4": (210, 297),
-         "A5": (148, 210), "letter": (215.9, 279.4), "legal": (215.9, 355.6), "tabloid": (279.4, 431.8)}
-
-
-def paper_box(name: str, dpi: float):
-    """The pixel box of a paper size at ``dpi`` (portrait)."""
-    key = {k.lower(): k for k in PAPER}.get(name.lower())
-    if key is None:
-        raise StrokeError("usage", f"paper {name!r}: use one of {', '.join(PAPER)}")
-    w_mm, h_mm = PAPER[key]
-    return int(round(w_mm / 25.4 * dpi)), int(round(h_mm / 25.4 * dpi))
-
-
-#: Canvas units per inch, for the physical units.
-UNITS_PER_INCH = {"mm": 25.4, "cm": 2.54, "in": 1.0, "pt": 72.0}
-
-
-def print_resolution(header, pixel_width: int, dpi: float, *, dpi_asked: bool) -> float | None:
-    """Dots per inch to record in a render of ``pixel_width`` pixels, or None when nothing says.
-
-    A physical canvas (mm, cm, in, pt) prints at its own size, so its
-    resolution is the pixels over its width in inches, whatever size was
-    asked for; otherwise the ``dpi`` the user gave (--dpi, --paper).
-    """
-    per_inch = UNITS_PER_INCH.get(header.units)
-    if per_inch is not None:
-        return pixel_width / (header.width / per_inch)
-    return dpi if dpi_asked else None
-
-
-def output_size(header, *, width=None, height=None, scale=None, dpi: float = 150.0, fit=None):
-    """Pixel size of a render: the canvas's aspect at the requested size.
-
-    With none of ``width``, ``height``, ``scale``, ``fit``: one pixel per
-    canvas unit for ``px`` canvases, ``dpi`` for physical units, 1000 pixels
-    on the long side for unitless ones.  ``fit`` = (w, h): as large as fits
-    in that box turned to the canvas's orientation (a sheet of paper).
-    """
-    given = [v is not None for v in (width, height, scale, fit)]
-    if sum(given) > 1:
-        raise StrokeError("usage", "give at most one of a width, a height, a scale, a box to fit or a paper size")
-    per_unit = {"px": 1.0, "mm": dpi / 25.4, "cm": dpi / 2.54, "in": dpi, "pt": dpi / 72.0}
-    base = per_unit.get(header.units, 1000.0 / max(header.width, header.height))
-    if fit is not None:
-        bw, bh = fit
-        if (header.width >= header.height) != (bw >= bh):
-            bw, bh = bh, bw
-        factor = min(bw / header.width, bh / header.height)
-    elif width is not None:
-        factor = width / header.width
-    elif height is not None:
-        factor = height / header.height
-    else:
-        factor = base * (scale if scale is not None else 1.0)
-    w = max(1, int(round(header.width * factor)))
-    h = max(1, int(round(header.height * factor)))
-    return w, h
-
-
-def check_pixels(w: int, h: int, limit: int) -> None:
-    """Refuse a render of more than ``limit`` pixels (the tool's hint names its option)."""
-    if w * h > limit:
-        raise StrokeError("usage", f"{w} x {h} is {w * h} pixels, more than the limit of {limit}",
-                          option="max-pixels")
-
-
-def render(painting, width: int, height: int, *, backend: str = "auto", brush: str | None = None,
-           background=None, blend: str = "linear", brush_folders=(), ground=None,
-           max_pixels: int = MAX_PIXELS) -> np.ndarray:
+def render(painting, width: int, height: int, options: RenderOptions | None = None, *,
+           max_pixels: int = MAX_PIXELS, **fields) -> np.ndarray:
     """Render ``painting`` to a premultiplied RGBA float32 image (height, width, 4).
 
     Parameters
@@ -90,43 +23,28 @@ def render(painting, width: int, height: int, *, backend: str = "auto", brush: s
     painting : Painting
     width, height : int
         Output size in pixels; the canvas is mapped onto it.
-    backend : {'auto', 'compiled', 'skia', 'numpy'}
-        Who draws the stamp brushes: the compiled C kernels, skia, or numpy; 'auto'
-        is the compiled kernel, or skia, or numpy, whichever imports first.
-    brush : str, optional
-        Draw every stroke with this brush, whatever the file says.
-    background : 4 floats, optional
-        Replaces the header's background wash (r, g, b, a in sRGB).
-    blend : {'linear', 'srgb'}
-        Blend in linear light, or on sRGB-encoded values like paint programs.
-    brush_folders : sequence of str
-        Where texture brushes are looked for.
-    ground : (h, w, 3 or 4) array, optional
-        An image under the strokes, stretched over the canvas.
+    options : RenderOptions, optional
+        How to draw; ``fields`` (backend=, blend=, ...) make one instead, or change the one given.
+    max_pixels : int
+        Refuse larger images.
 
     Returns
     -------
     numpy.ndarray
         Colour premultiplied by alpha, in the blending space.
     """
+    options = (options or RenderOptions()).with_(**fields) if fields else (options or RenderOptions())
     check_pixels(width, height, max_pixels)
     out = []
-    render_bands(painting, width, height, lambda y, rows: out.append(rows), band_rows=height, backend=backend,
-                 brush=brush, background=background, blend=blend, brush_folders=brush_folders, ground=ground)
+    render_bands(painting, width, height, lambda y, rows: out.append(rows), options, band_rows=height)
     return out[0]
 
 
-def _check_options(backend: str, blend: str) -> None:
-    if backend not in BACKENDS:
-        raise StrokeError("usage", f"backend {backend!r}: use one of {', '.join(BACKENDS)}")
-    if blend not in ("linear", "srgb"):
-        raise StrokeError("usage", f"blend {blend!r}: use linear or srgb")
-
-
-def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", background=None,
-                  blend="linear", row0: int = 0, col0: int = 0, textures=None, ground=None):
+def render_pixels(header, ps, strokes, width, height, options: RenderOptions, backend: Backend, *,
+                  row0: int = 0, col0: int = 0, textures=None, ground=None, medium=None):
     """Render strokes already in pixel space over the pixel window starting at
-    (``col0``, ``row0``) (band and tile rendering)."""
+    (``col0``, ``row0``) (band and tile rendering); ``medium`` is the paint's state for the window
+    (strokefmt.render.medium), or None for flat colour."""
     if row0 or col0:
         ps = ps.select(slice(None))
         ps.cy = ps.cy - row0
@@ -137,9 +55,8 @@ def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", 
             ps.parts[:, 0::2] -= col0
         if ps.paths is not None:
             ps.paths = ps.paths.shifted(col0, row0)
-    draw = _stamp_backend(backend)
     canvas = np.empty((height, width, 4), np.float32)
-    canvas[:] = background_colour(header, background, blend=blend)
+    canvas[:] = background_colour(header, options.background, blend=options.blend)
     if ground is not None:
         # the ground image over the wash: its window of rows and columns
         g = ground(row0, col0, height, width)
@@ -156,7 +73,7 @@ def render_pixels(header, ps, kinds, strokes, width, height, *, backend="auto", 
             draw_partition(canvas, ps.select(in_layer & is_partition))
         stamps = ps.select(in_layer & ~is_partition)
         if len(stamps):
-            _draw_stamps(canvas, stamps, draw, textures)
+            _draw_stamps(canvas, stamps, backend, textures, medium)
     return canvas
 
 
@@ -167,69 +84,39 @@ def distinct(values: np.ndarray) -> np.ndarray:
 
 
 def resolve_backend(backend: str) -> str:
-    """The backend that draws: 'auto' is the compiled kernels, or skia, or numpy, whichever imports first."""
-    if backend in ("auto", "compiled"):
-        try:
-            from strokefmt.render import stamp_compiled  # noqa: F401
-            return "compiled"
-        except ImportError:
-            if backend == "compiled":
-                raise StrokeError("usage", "the compiled backend was not built with this installation "
-                                           "(strokefmt.kernels): reinstall with a C compiler") from None
-    if backend in ("auto", "skia"):
-        try:
-            import skia  # noqa: F401
-            return "skia"
-        except ImportError:
-            if backend == "skia":
-                raise StrokeError("usage", "the skia backend needs skia-python, which cannot be imported") from None
-    return "numpy"
+    """The name of the backend that draws for ``backend`` ('auto': the first that imports)."""
+    return resolve(backend).name
 
 
-def _stamp_backend(backend: str):
-    """A function ``draw(canvas, ps)`` compositing stamps in order, or None for numpy."""
-    chosen = resolve_backend(backend)
-    if chosen == "compiled":
-        from strokefmt.render.stamp_compiled import draw
-        return draw
-    if chosen == "skia":
-        from strokefmt.render.stamp_skia import draw_layer
-
-        def draw(canvas, ps):
-            layer = draw_layer(ps, canvas.shape[0], canvas.shape[1])
-            canvas *= 1 - layer[..., 3:4]
-            canvas += layer
-        return draw
-    return None
-
-
-def _draw_stamps(canvas, ps, draw, textures):
-    """Draw stamps in order: runs of plain shapes by the backend, per-pixel ones by numpy."""
+def _draw_stamps(canvas, ps, backend: Backend, textures, medium=None):
+    """Draw stamps in order: runs of plain shapes by the backend, per-pixel ones by numpy (or, under the
+    compiled backend, textures and paths by their kernels); ``medium`` the window's paint layer or None."""
     from strokefmt.render.stamp_numpy import draw_stamps
 
+    draw = backend.draw()
     if draw is None and not np.isin(ps.kind, (PATH, FILL)).any():
-        draw_stamps(canvas, ps, textures)
+        draw_stamps(canvas, ps, textures, medium)
         return
     # runs of path strokes by the compiled path kernel (or numpy), of plain shapes by the backend, of
     # unshaded textures by the compiled texture kernel (with the compiled backend), of shaded stamps by numpy
     is_path = (ps.kind == PATH) | (ps.kind == FILL)
     group = np.where(is_path, 3, np.where(ps.shade != 0, 2, np.where(ps.kind == TEXTURE, 1, 0)))
-    compiled = getattr(draw, "__module__", "").endswith("stamp_compiled")
     edges = np.flatnonzero(np.diff(group)) + 1
+    painted = {} if medium is None else {"medium": medium}
     for run in np.split(np.arange(len(ps)), edges):
         if not len(run):
             continue
         part = ps.select(run)
         if group[run[0]] == 3:
             from strokefmt.render.paths import draw_paths
-            draw_paths(canvas, part, compiled, textures)
+            draw_paths(canvas, part, backend.compiled, textures, medium)
         elif group[run[0]] == 0 and draw is not None:
-            draw(canvas, part)
-        elif group[run[0]] == 1 and compiled:
+            draw(canvas, part, **painted)
+        elif group[run[0]] == 1 and backend.compiled:
             from strokefmt.render.stamp_texture import draw as draw_textures
-            draw_textures(canvas, part, textures)
+            draw_textures(canvas, part, textures, medium)
         else:
-            draw_stamps(canvas, part, textures)
+            draw_stamps(canvas, part, textures, medium)
 
 
 def _touches_rows(ps, height, width=None):
@@ -242,15 +129,8 @@ def _touches_rows(ps, height, width=None):
     return inside
 
 
-#: Rows (and columns) skia draws beyond a band's or tile's edge, so that a stamp
-#: crossing it is rasterized whole, as in a single pass (skia's anti-aliasing
-#: depends on where a shape is clipped).  The compiled and numpy rasterizers
-#: give each pixel from its own distances, so they draw no margin.
-MARGIN = 256
-
-
-def render_bands(painting, width: int, height: int, write_rows, *, band_rows: int = 256, progress=None,
-                 window=None, **options):
+def render_bands(painting, width: int, height: int, write_rows, options: RenderOptions | None = None, *,
+                 band_rows: int = 256, progress=None, window=None):
     """Render in bands of ``band_rows`` rows, calling ``write_rows(y, rows)`` for each.
 
     Parameters
@@ -260,44 +140,62 @@ def render_bands(painting, width: int, height: int, write_rows, *, band_rows: in
         Size of the whole image the canvas maps onto.
     write_rows : callable
         Gets the first row (relative to the window) and the band's pixels.
+    options : RenderOptions
     window : (x0, y0, w, h), optional
         Only this pixel rectangle of the whole image (a tile).
 
     Memory holds the strokes and one band; each band (and tile) is drawn with
     margins inside the whole image, so its pixels equal a single pass's.
     """
+    options = options or RenderOptions()
     header, strokes = painting.header, painting.strokes
-    kinds = brush_kinds(header, options.get("brush"))
-    blend = options.get("blend", "linear")
-    _check_options(options.get("backend", "auto"), blend)
-    colours = stroke_colours(header, strokes, blend=blend)
+    backend = resolve(options.backend, medium=options.medium is not None)
+    kinds = brush_kinds(header, options.brush)
+    colours = stroke_colours(header, strokes, blend=options.blend)
     ps = to_pixels(strokes, width / header.width, height / header.height, colours, kinds)
+    if options.medium is not None:
+        from strokefmt.render.medium import stroke_seeds
+        ps.seed = stroke_seeds(strokes)
     from strokefmt.render.paths import path_strokes
     ps, strokes, _ = path_strokes(ps, strokes)
     textures = None
     if any(k[0] == TEXTURE for k in kinds):
         from strokefmt.render.textures import Textures
-        textures = Textures(kinds, folders=options.get("brush_folders", ()), blend=blend)
+        textures = Textures(kinds, folders=options.brush_folders, blend=options.blend)
     wx, wy, ww, wh = window if window is not None else (0, 0, width, height)
-    ground = options.get("ground")
-    ground_at = None
-    if ground is not None:
-        ground_at = _ground_sampler(ground, width, height, blend)
-    from strokefmt.render.geometry import extent
-    stamps = ~np.isin(ps.kind, PARTITION_KINDS)
-    reach = int(min(MARGIN, np.ceil(extent(ps)[stamps].max()) + 1)) if stamps.any() else 0
-    if resolve_backend(options.get("backend", "auto")) != "skia":
-        reach = 0
+    ground_at = None if options.ground is None else _ground_sampler(options.ground, width, height, options.blend)
+    reach = _margin(ps, backend, options.medium is not None)
     left, right = min(reach, wx), min(reach, width - wx - ww)
     bands = range(0, wh, band_rows)
     for y in (progress(bands) if progress else bands):
         rows = min(band_rows, wh - y)
         top, bottom = min(reach, wy + y), min(reach, height - (wy + y + rows))
-        band = render_pixels(header, ps, kinds, strokes, ww + left + right, rows + top + bottom,
-                             row0=wy + y - top, col0=wx - left, textures=textures,
-                             backend=options.get("backend", "auto"), background=options.get("background"),
-                             blend=blend, ground=ground_at)
+        origin = (wx - left, wy + y - top)
+        layer = _paint_layer(options.medium, header, rows + top + bottom, ww + left + right, origin, width)
+        band = render_pixels(header, ps, strokes, ww + left + right, rows + top + bottom, options, backend,
+                             row0=origin[1], col0=origin[0], textures=textures, ground=ground_at, medium=layer)
+        if layer is not None:
+            from strokefmt.render.impasto import finish
+            finish(band, layer)
         write_rows(y, band[top:top + rows, left:left + ww])
+
+
+def _margin(ps, backend: Backend, medium: bool) -> int:
+    """Rows and columns drawn beyond each band's and tile's edges: the backend's (skia's anti-aliasing
+    depends on where a shape is clipped), and one for the slopes of a medium's relief."""
+    from strokefmt.render.geometry import extent
+    stamps = ~np.isin(ps.kind, PARTITION_KINDS)
+    reach = int(min(backend.margin, np.ceil(extent(ps)[stamps].max()) + 1)) if stamps.any() else 0
+    return max(reach, 1 if medium else 0)
+
+
+def _paint_layer(medium, header, rows: int, cols: int, origin, full_width: int):
+    """A band's paint layer, or None without a medium."""
+    if medium is None:
+        return None
+    from strokefmt.render.impasto import PaintLayer
+    scale = full_width / header.width
+    return PaintLayer.over(medium, rows, cols, origin, scale, max(header.width, header.height))
 
 
 def _ground_sampler(image: np.ndarray, width: int, height: int, blend: str):

@@ -16,7 +16,7 @@ import numpy as np
 from strokefmt.format.errors import StrokeError
 
 
-def render_window(data, full_w: int, full_h: int, window, options: dict) -> np.ndarray:
+def render_window(data, full_w: int, full_h: int, window, options) -> np.ndarray:
     """Premultiplied RGBA of ``window`` (x0, y0, w, h; None: all) of the painting ``data`` (a Painting, or
     its stroke-file bytes as the farm sends them)."""
     from strokefmt.format.painting import Painting
@@ -30,7 +30,7 @@ def render_window(data, full_w: int, full_h: int, window, options: dict) -> np.n
     def write_rows(y, rows):
         out[y:y + rows.shape[0]] = rows
 
-    render_bands(painting, full_w, full_h, write_rows, band_rows=max(h, 1), window=window, **options)
+    render_bands(painting, full_w, full_h, write_rows, options, band_rows=max(h, 1), window=window)
     return out
 
 

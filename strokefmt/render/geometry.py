@@ -76,6 +76,7 @@ class PixelStrokes:
     reach: np.ndarray | None = None   # a path stroke's reach from its first point (render/paths.py)
     paths: object = None              # the path strokes' polylines (render.paths.PathGeometry)
     texture: np.ndarray | None = None  # a path stroke's texture brush (brush-table index), -1 none
+    seed: np.ndarray | None = None     # each stroke's grain in a paint medium (render/medium.py)
 
     def __len__(self):
         return len(self.cx)

@@ -72,22 +72,32 @@ class RenderJob:
     farm: tuple | None = None
     max_pixels: int = MAX_RENDER_PIXELS
     png_level: int = 3
+    medium: str | None = None  # --medium's text; None: the painting's meta medium
+    painting_medium: object = None  # the medium read from the first painting's meta (read_for)
     progress: Callable = lambda items, label: contextlib.nullcontext(items)
 
     def size(self) -> dict:
         """The output-size arguments of strokefmt.render.output_size (--paper made a box)."""
         fit = self.fit
         if self.paper is not None:
-            from strokefmt.render.compose import paper_box
+            from strokefmt.render.sizing import paper_box
             if fit is not None:
                 raise StrokeError("usage", "give a box to fit or a paper size, not both")
             fit = paper_box(self.paper, self.dpi)
         return dict(width=self.width, height=self.height, scale=self.scale, dpi=self.dpi, fit=fit)
 
-    def options(self, folders, ground) -> dict:
-        """The keyword arguments every renderer call takes."""
-        return dict(backend=self.backend, brush=self.brush, background=self.background, blend=self.blend,
-                    brush_folders=list(folders), ground=ground)
+    def options(self, folders, ground):
+        """The RenderOptions of every renderer call."""
+        from strokefmt.render.options import RenderOptions
+        return RenderOptions(backend=self.backend, brush=self.brush, background=self.background, blend=self.blend,
+                             brush_folders=tuple(folders), ground=ground, medium=self.chosen_medium())
+
+    def chosen_medium(self):
+        """The medium asked for: --medium, else the painting's meta medium, else none."""
+        from strokefmt.render.medium import parse_option
+        if self.medium is not None:
+            return parse_option(self.medium)
+        return self.painting_medium
 
 
 def run(job: RenderJob, input: str, read: Callable) -> None:
@@ -113,9 +123,13 @@ def read_for(job: RenderJob, path: str, read: Callable):
     """The painting at ``path``, through the job's ``prepare``."""
     from strokefmt.render.colour import painting_blend
 
+    from strokefmt.render.medium import medium_from
+
     painting = read(path)
     if job.blend is None:
         job.blend = painting_blend(painting.header)
+    if job.medium is None and job.painting_medium is None and "medium" in painting.header.meta:
+        job.painting_medium = medium_from(painting.header.meta["medium"])
     return painting if job.prepare is None else job.prepare(painting)
 
 
@@ -150,7 +164,8 @@ def pixel_window(header, full_w: int, full_h: int, region):
 
 def render_image(job: RenderJob, painting, folders) -> None:
     """One painting to one image file (PNG, TIFF, EXR, JPEG or SVG), or to its bands on the farm."""
-    from strokefmt.render.compose import check_pixels, output_size, print_resolution, render_bands
+    from strokefmt.render.compose import render_bands
+    from strokefmt.render.sizing import check_pixels, output_size, print_resolution
 
     full_w, full_h = output_size(painting.header, **job.size())
     window = pixel_window(painting.header, full_w, full_h, job.region)
@@ -178,8 +193,8 @@ def render_image(job: RenderJob, painting, folders) -> None:
         def progress(bands):
             with job.progress(bands, f"{w} x {h}") as bar:
                 yield from bar
-        render_bands(painting, full_w, full_h, write_rows, band_rows=rows, progress=progress if h > rows else None,
-                     window=window, **options)
+        render_bands(painting, full_w, full_h, write_rows, options, band_rows=rows,
+                     progress=progress if h > rows else None, window=window)
 
 
 def write_svg(job: RenderJob, painting, w: int, h: int, folders, ground) -> None:

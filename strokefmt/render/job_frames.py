@@ -26,7 +26,7 @@ def sequence_fps(header, name) -> float:
 def render_frames(job, input: str, sequence: bool, read) -> None:
     """Render a frame pattern (or one painting) to a video or an image pattern."""
     from strokefmt.format.sequence import frame_files, is_pattern, output_names
-    from strokefmt.render.compose import check_pixels, output_size
+    from strokefmt.render.sizing import check_pixels, output_size
     from strokefmt.render.job import load_ground, read_for
     from strokefmt.render.video import is_video
 
@@ -91,9 +91,7 @@ def _unchanged(a, b, options_a, options_b) -> bool:
     """Whether two frames' paintings and render options are the same (the second renders as the first)."""
     if a.header != b.header or a.strokes.dtype != b.strokes.dtype or a.strokes.tobytes() != b.strokes.tobytes():
         return False
-    return options_a.keys() == options_b.keys() and all(
-        options_a[k] is options_b[k] or (not hasattr(options_a[k], "shape") and options_a[k] == options_b[k])
-        for k in options_a)
+    return options_a.same_as(options_b)
 
 
 def _write_video(job, results, full_w, full_h, fps, label):

@@ -164,16 +164,17 @@ def _boxes(points: np.ndarray, offsets: np.ndarray) -> np.ndarray:
                             np.minimum.reduceat(points[:, Y], first) - r, np.maximum.reduceat(points[:, Y], first) + r])
 
 
-def draw_paths(canvas: np.ndarray, ps, compiled: bool, textures=None) -> None:
+def draw_paths(canvas: np.ndarray, ps, compiled: bool, textures=None, medium=None) -> None:
     """Composite the path strokes of ``ps`` (all of kind PATH or FILL) over ``canvas``, in order; a path of a
-    texture brush has the brush image laid along it (its width across, its length along the whole path)."""
+    texture brush has the brush image laid along it (its width across, its length along the whole path).
+    In ``medium``'s paint when given (strokefmt.render.impasto.PaintLayer; filled polygons stay flat)."""
     from strokefmt.render.geometry import FILL
 
     atlas = _atlas(textures)
     edges = np.flatnonzero(np.diff(ps.kind)) + 1
     for run in np.split(np.arange(len(ps)), edges):
         if len(run):
-            _draw_run(canvas, ps.select(run), compiled, ps.kind[run[0]] == FILL, atlas)
+            _draw_run(canvas, ps.select(run), compiled, ps.kind[run[0]] == FILL, atlas, medium)
 
 
 def _atlas(textures):
@@ -186,7 +187,18 @@ def _atlas(textures):
     return textures.atlas
 
 
-def _draw_run(canvas: np.ndarray, ps, compiled: bool, filled: bool, atlas) -> None:
+def path_marks(ps, index: np.ndarray) -> np.ndarray:
+    """Each path's (seed, length, width) in pixels for a medium: its polyline's arc length and twice its
+    largest radius."""
+    geometry = ps.paths
+    out = np.zeros((len(index), 3))
+    for k, i in enumerate(index):
+        run = geometry.points[geometry.starts[i]:geometry.starts[i + 1]]
+        out[k] = ps.seed[k], np.hypot(*np.diff(run[:, :2], axis=0).T).sum(), 2 * run[:, RADIUS].max(initial=0)
+    return out
+
+
+def _draw_run(canvas: np.ndarray, ps, compiled: bool, filled: bool, atlas, medium=None) -> None:
     images, sizes, lookup = atlas
     texture = ps.texture if ps.texture is not None else np.full(len(ps), -1)
     texture = np.where(texture >= 0, lookup[np.maximum(texture, 0)] if len(lookup) else -1, -1)
@@ -201,24 +213,27 @@ def _draw_run(canvas: np.ndarray, ps, compiled: bool, filled: bool, atlas) -> No
                              shade]).astype(np.float64)
     heads[:, 1] = np.clip(np.ceil(box[:, 1]), 0, w)
     heads[:, 3] = np.clip(np.ceil(box[:, 3]), 0, h)
+    marks = path_marks(ps, index) if medium is not None and not filled else None
     if compiled:
         from strokefmt.kernels import _native, threads
         kernel = _native.polygons if filled else _native.paths
         k, ih, iw = images.shape[:3]
+        painted = () if marks is None else (medium.height, marks, medium.params)
         kernel(canvas, h, w, heads, len(heads), geometry.points, len(geometry.points), *geometry.shift, images, k,
-               ih, iw, sizes, threads())
+               ih, iw, sizes, threads(), *painted)
         return
     points = geometry.local_points()
-    for head in heads:
+    for j, head in enumerate(heads):
         run, box = points[int(head[4]):int(head[5])], head[:4].astype(np.int64)
         if filled:
             _draw_polygon_numpy(canvas, run, box)
         else:
             brush = (images[int(head[6])], sizes[int(head[6])]) if head[6] >= 0 else None
-            _draw_path_numpy(canvas, run, box, brush, int(head[7]))
+            paint = None if marks is None else (medium, marks[j])
+            _draw_path_numpy(canvas, run, box, brush, int(head[7]), paint)
 
 
-def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, shade: int = 0) -> None:
+def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, shade: int = 0, paint=None) -> None:
     """The compiled kernel's path in numpy: pass 1 fills, segment by segment, the pixels a segment covers whole
     (centre within its smaller radius less half a pixel) with its colour where none did before; pass 2 gives
     the rest the largest coverage of any segment, with that segment's colour (and, for a brush image or a
@@ -258,7 +273,7 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, sh
             cov[window] = np.where(better, c, cov[window]).astype(np.float32)
             colour = p[RED:ALPHA + 1] + t[..., None] * (q[RED:ALPHA + 1] - p[RED:ALPHA + 1])
             rgba[window] = np.where(better[..., None], colour, rgba[window])
-            if brush is not None or shade:
+            if brush is not None or shade or paint is not None:
                 uv[window] = np.where(better[..., None], _brush_point(p, q, t, dx, dy, distance), uv[window])
     ink = rgba[..., :3]
     if shade:
@@ -269,10 +284,26 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, sh
         sample = _bilinear(*brush, uv)
         alpha = alpha * sample[..., 3]
         ink = ink * (sample[..., :3] if not brush[1][2] else 1)
+    if paint is not None:
+        ink, alpha = _painted_path(paint, y0, y1, x0, x1, cov, uv, ink, alpha)
     alpha = alpha[..., None]
     target = canvas[y0:y1, x0:x1]
     target[..., :3] = ink * alpha + target[..., :3] * (1 - alpha)
     target[..., 3:] = alpha + target[..., 3:] * (1 - alpha)
+
+
+def _painted_path(paint, y0, y1, x0, x1, cov, uv, ink, alpha):
+    """A path's pixels in the medium (csrc/paths.c, draw_path): u along the whole path, v across it."""
+    from strokefmt.render.medium import paint as medium_paint
+    medium, (seed, length, width) = paint
+    covered = cov > 0
+    ink, alpha = np.array(ink, np.float64), np.array(alpha, np.float64)
+    height = medium.height[y0:y1, x0:x1]
+    laid = height[covered]
+    ink[covered], alpha[covered] = medium_paint(medium.params, seed, length, width, uv[..., 0][covered],
+                                                uv[..., 1][covered], ink[covered], alpha[covered], laid)
+    height[covered] = laid
+    return ink, alpha
 
 
 def _brush_point(p, q, t, dx, dy, distance) -> np.ndarray:

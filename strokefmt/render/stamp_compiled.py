@@ -29,8 +29,18 @@ def _curve_polylines(ps, is_curve) -> np.ndarray:
     return pts
 
 
-def draw(canvas: np.ndarray, ps) -> None:
-    """Composite the stamps of ``ps`` (no textures, no shading) over ``canvas`` in order."""
+def medium_args(ps, medium) -> tuple:
+    """The kernels' trailing medium arguments (height, marks, parameters) for the stamps of ``ps``; none
+    without a medium."""
+    if medium is None:
+        return ()
+    marks = np.ascontiguousarray(np.column_stack([ps.seed, ps.length, ps.width]), np.float64)
+    return medium.height, marks, medium.params
+
+
+def draw(canvas: np.ndarray, ps, medium=None) -> None:
+    """Composite the stamps of ``ps`` (no textures, no shading) over ``canvas`` in order, in ``medium``'s
+    paint when given (strokefmt.render.impasto.PaintLayer)."""
     n = len(ps)
     if n == 0:
         return
@@ -46,4 +56,5 @@ def draw(canvas: np.ndarray, ps) -> None:
     if is_points.any():
         dots[is_points] = points_offsets(ps.index[is_points], a[is_points])
     curve = _curve_polylines(ps, is_curve) if is_curve.any() else np.zeros((n, 0, 2))
-    _kernels.stamps(canvas_buffer(canvas), h, w, params, n, dots, dots.shape[1], curve, curve.shape[1], threads())
+    _kernels.stamps(canvas_buffer(canvas), h, w, params, n, dots, dots.shape[1], curve, curve.shape[1], threads(),
+                    *medium_args(ps, medium))

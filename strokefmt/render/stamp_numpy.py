@@ -98,8 +98,9 @@ def stamp_coverage(ps, i, x0, y0, x1, y1):
     return np.clip(0.5 - d, 0.0, 1.0).astype(np.float32)
 
 
-def draw_stamps(canvas: np.ndarray, ps, textures=None) -> None:
-    """Composite every stroke of ``ps`` over ``canvas`` (H, W, 4 premultiplied), in order."""
+def draw_stamps(canvas: np.ndarray, ps, textures=None, medium=None) -> None:
+    """Composite every stroke of ``ps`` over ``canvas`` (H, W, 4 premultiplied), in order; in ``medium``'s
+    paint when given (strokefmt.render.impasto.PaintLayer)."""
     h, w = canvas.shape[:2]
     r = extent(ps)
     x0s = np.maximum(np.floor(ps.cx - r), 0).astype(np.int64)
@@ -117,8 +118,31 @@ def draw_stamps(canvas: np.ndarray, ps, textures=None) -> None:
         rgb = ps.colour[i, :3] if tint is None else tint
         if ps.shade[i]:
             rgb = _shaded(ps, i, x0, y0, x1, y1, rgb)
+        if medium is not None:
+            rgb, alpha = _painted(ps, i, x0, y0, x1, y1, rgb, alpha, medium)
         region[..., :3] = rgb * alpha[..., None] + region[..., :3] * (1 - alpha[..., None])
         region[..., 3] = alpha + region[..., 3] * (1 - alpha)
+
+
+def _painted(ps, i, x0, y0, x1, y1, rgb, alpha, medium):
+    """Stamp ``i``'s colours and alpha in the medium (csrc/stamps.c, medium_pixel), its paint laid on the
+    layer's height; only the pixels it covers are touched."""
+    from strokefmt.render.medium import paint
+    xs = np.arange(x0, x1) + 0.5 - ps.cx[i]
+    ys = np.arange(y0, y1) + 0.5 - ps.cy[i]
+    dx, dy = np.meshgrid(xs, ys)
+    along, across = local_coordinates(dx, dy, ps.ux[i], ps.uy[i])
+    length, width = max(ps.length[i], 1e-9), max(ps.width[i], 1e-9)
+    covered = alpha > 0
+    rgb = np.array(np.broadcast_to(np.asarray(rgb, np.float64), dx.shape + (3,)))
+    alpha = np.asarray(alpha, np.float64).copy()
+    height = medium.height[y0:y1, x0:x1]
+    laid = height[covered]
+    rgb[covered], alpha[covered] = paint(medium.params, ps.seed[i], ps.length[i], ps.width[i],
+                                         along[covered] / length + 0.5, 2 * across[covered] / width, rgb[covered],
+                                         alpha[covered], laid)
+    height[covered] = laid
+    return rgb, alpha
 
 
 def _shaded(ps, i, x0, y0, x1, y1, rgb):

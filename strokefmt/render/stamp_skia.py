@@ -73,3 +73,10 @@ def draw_layer(ps, h: int, w: int) -> np.ndarray:
             path.quadTo(x + ctrl * uy[i], y - ctrl * ux[i], x + a * ux[i], y + a * uy[i])
             canvas.drawPath(path, paint)
     return surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_F32_ColorType, alphaType=skia.kPremul_AlphaType)
+
+
+def draw(canvas: np.ndarray, ps) -> None:
+    """Composite the stamps of ``ps`` over ``canvas`` (premultiplied), drawn on a layer of their own by skia."""
+    layer = draw_layer(ps, canvas.shape[0], canvas.shape[1])
+    canvas *= 1 - layer[..., 3:4]
+    canvas += layer

@@ -10,6 +10,7 @@ import numpy as np
 from strokefmt.kernels import STAMP_COLUMNS, canvas_buffer, rows, threads
 from strokefmt.kernels import _native as _kernels
 from strokefmt.render.geometry import pixel_boxes
+from strokefmt.render.stamp_compiled import medium_args
 
 
 def atlas(textures):
@@ -31,8 +32,9 @@ def atlas(textures):
     return out, size, lookup
 
 
-def draw(canvas: np.ndarray, ps, textures) -> None:
-    """Composite the texture stamps of ``ps`` (all of kind TEXTURE, no shading) over ``canvas`` in order."""
+def draw(canvas: np.ndarray, ps, textures, medium=None) -> None:
+    """Composite the texture stamps of ``ps`` (all of kind TEXTURE, no shading) over ``canvas`` in order (in
+    ``medium``'s paint when given)."""
     n = len(ps)
     if n == 0:
         return
@@ -47,4 +49,5 @@ def draw(canvas: np.ndarray, ps, textures) -> None:
                   y0=y0, y1=y1, r=colour[:, 0], g=colour[:, 1], b_=colour[:, 2], alpha=colour[:, 3])
     h, w = canvas.shape[:2]
     k, ih, iw = images.shape[:3]
-    _kernels.textures(canvas_buffer(canvas), h, w, params, n, images, k, ih, iw, size, threads())
+    _kernels.textures(canvas_buffer(canvas), h, w, params, n, images, k, ih, iw, size, threads(),
+                      *medium_args(ps, medium))

@@ -11,6 +11,8 @@
 #include <math.h>
 #include <stdint.h>
 
+#include "medium.h"
+
 /* Bilinear sample of brush image t of an atlas (k, ih, iw, 4) at (u, v) in its pixels (th x tw of it), zero
  * outside the image: the four channels into out.  The texture stamps and the textures along paths share it. */
 static inline void brush_sample(const float *images, long ih, long iw, long t, long th, long tw, double u, double v,
@@ -81,6 +83,7 @@ typedef struct {
     const float *images;     /* (k, ih, iw, 4) */
     const int64_t *sizes;    /* (k, 3): height, width, 1 for a grey brush */
     long k, ih, iw;
+    medium_job medium;       /* a paint medium, when medium.height is set */
     band_bins bins;
 } stamp_job;
 
@@ -185,6 +188,7 @@ typedef struct {
     const float *images;     /* texture brushes along paths: (k, ih, iw, 4), as stamp_job's */
     const int64_t *sizes;
     long k, ih, iw;
+    medium_job medium;       /* a paint medium, when medium.height is set: marks are per path */
     band_bins bins;
 } path_job;
 

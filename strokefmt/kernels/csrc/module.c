@@ -38,15 +38,32 @@ int positive_sizes(long a, long b, long c)
     return 1;
 }
 
+/* The optional medium of a call (height (h, w) float32, marks (n, 3), parameters M_COUNT): none when height is
+ * None or missing. */
+static int take_medium(buffers *b, PyObject *height, PyObject *marks, PyObject *params, long h, long w, long n,
+                       medium_job *out)
+{
+    if (height == NULL || height == Py_None)
+        return 1;
+    if (marks == NULL || params == NULL) {
+        PyErr_SetString(PyExc_ValueError, "a medium needs its height, marks and parameters");
+        return 0;
+    }
+    return (out->height = take(b, height, 4, h * w, 1, "height"))
+        && (out->marks = take(b, marks, 8, n * 3, 0, "marks"))
+        && (out->m = take(b, params, 8, M_COUNT, 0, "medium"));
+}
+
 static PyObject *py_stamps(PyObject *self, PyObject *args)
 {
-    PyObject *canvas, *params, *dots, *curve;
+    PyObject *canvas, *params, *dots, *curve, *height = NULL, *marks = NULL, *medium = NULL;
     long h, w, n, ndots, ncurve;
     int threads;
     buffers b = {.held = 0};
     int nomemory = 0;
     stamp_job job = {0};
-    if (!PyArg_ParseTuple(args, "OllOlOlOli", &canvas, &h, &w, &params, &n, &dots, &ndots, &curve, &ncurve, &threads))
+    if (!PyArg_ParseTuple(args, "OllOlOlOli|OOO", &canvas, &h, &w, &params, &n, &dots, &ndots, &curve, &ncurve,
+                          &threads, &height, &marks, &medium))
         return NULL;
     if (!positive_sizes(h, w, n) || !positive_sizes(ndots, ncurve, 0))
         return NULL;
@@ -54,7 +71,8 @@ static PyObject *py_stamps(PyObject *self, PyObject *args)
     int ok = (job.canvas = take(&b, canvas, 4, h * w * 4, 1, "canvas"))
           && (job.p = take(&b, params, 8, n * P_COUNT, 0, "params"))
           && (job.dots = take(&b, dots, 8, n * ndots * 2, 0, "dots"))
-          && (job.curve = take(&b, curve, 8, n * ncurve * 2, 0, "curve"));
+          && (job.curve = take(&b, curve, 8, n * ncurve * 2, 0, "curve"))
+          && take_medium(&b, height, marks, medium, h, w, n, &job.medium);
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
         nomemory = !run_binned(job.p, P_COUNT, n, P_Y0, P_Y1, STAMP_BAND_ROWS, h, threads,
@@ -66,13 +84,14 @@ static PyObject *py_stamps(PyObject *self, PyObject *args)
 
 static PyObject *py_textures(PyObject *self, PyObject *args)
 {
-    PyObject *canvas, *params, *images, *sizes;
+    PyObject *canvas, *params, *images, *sizes, *height = NULL, *marks = NULL, *medium = NULL;
     long h, w, n, k, ih, iw;
     int threads;
     buffers b = {.held = 0};
     int nomemory = 0;
     stamp_job job = {0};
-    if (!PyArg_ParseTuple(args, "OllOlOlllOi", &canvas, &h, &w, &params, &n, &images, &k, &ih, &iw, &sizes, &threads))
+    if (!PyArg_ParseTuple(args, "OllOlOlllOi|OOO", &canvas, &h, &w, &params, &n, &images, &k, &ih, &iw, &sizes,
+                          &threads, &height, &marks, &medium))
         return NULL;
     if (!positive_sizes(h, w, n) || !positive_sizes(k, ih, iw))
         return NULL;
@@ -80,7 +99,8 @@ static PyObject *py_textures(PyObject *self, PyObject *args)
     int ok = (job.canvas = take(&b, canvas, 4, h * w * 4, 1, "canvas"))
           && (job.p = take(&b, params, 8, n * P_COUNT, 0, "params"))
           && (job.images = take(&b, images, 4, k * ih * iw * 4, 0, "images"))
-          && (job.sizes = take(&b, sizes, 8, k * 3, 0, "sizes"));
+          && (job.sizes = take(&b, sizes, 8, k * 3, 0, "sizes"))
+          && take_medium(&b, height, marks, medium, h, w, n, &job.medium);
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
         nomemory = !run_binned(job.p, P_COUNT, n, P_Y0, P_Y1, STAMP_BAND_ROWS, h, threads,
@@ -214,14 +234,14 @@ static PyObject *py_encode(PyObject *self, PyObject *args)
 
 static PyObject *paths_or_polygons(PyObject *args, band_fn fn)
 {
-    PyObject *canvas, *heads, *points, *images, *sizes;
+    PyObject *canvas, *heads, *points, *images, *sizes, *height = NULL, *marks = NULL, *medium = NULL;
     long h, w, n, m, k, ih, iw;
     double shift_x, shift_y;
     int threads, nomemory = 0;
     buffers b = {.held = 0};
     path_job job = {0};
-    if (!PyArg_ParseTuple(args, "OllOlOlddOlllOi", &canvas, &h, &w, &heads, &n, &points, &m, &shift_x, &shift_y,
-                          &images, &k, &ih, &iw, &sizes, &threads))
+    if (!PyArg_ParseTuple(args, "OllOlOlddOlllOi|OOO", &canvas, &h, &w, &heads, &n, &points, &m, &shift_x,
+                          &shift_y, &images, &k, &ih, &iw, &sizes, &threads, &height, &marks, &medium))
         return NULL;
     if (!positive_sizes(h, w, n) || !positive_sizes(m, k, 0) || !positive_sizes(ih, iw, 0))
         return NULL;
@@ -231,7 +251,8 @@ static PyObject *paths_or_polygons(PyObject *args, band_fn fn)
           && (job.heads = take(&b, heads, 8, n * H_COUNT, 0, "heads"))
           && (job.points = take(&b, points, 8, m * V_COUNT, 0, "points"))
           && (job.images = take(&b, images, 4, k * ih * iw * 4, 0, "images"))
-          && (job.sizes = take(&b, sizes, 8, k * 3, 0, "sizes"));
+          && (job.sizes = take(&b, sizes, 8, k * 3, 0, "sizes"))
+          && take_medium(&b, height, marks, medium, h, w, n, &job.medium);
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
         nomemory = !run_binned(job.heads, H_COUNT, n, H_Y0, H_Y1, PATH_BAND_ROWS, h, threads, fn, &job, &job.bins);
@@ -268,15 +289,15 @@ static PyObject *py_yuv420p(PyObject *self, PyObject *args)
 }
 
 static PyMethodDef methods[] = {
-    {"stamps", py_stamps, METH_VARARGS, "stamps(canvas, h, w, params, n, dots, ndots, curve, ncurve, threads)"},
-    {"textures", py_textures, METH_VARARGS, "textures(canvas, h, w, params, n, images, k, ih, iw, sizes, threads)"},
+    {"stamps", py_stamps, METH_VARARGS, "stamps(canvas, h, w, params, n, dots, ndots, curve, ncurve, threads[, height, marks, medium])"},
+    {"textures", py_textures, METH_VARARGS, "textures(canvas, h, w, params, n, images, k, ih, iw, sizes, threads[, height, marks, medium])"},
     {"partition", py_partition, METH_VARARGS, "partition(h, w, params, n, zbuf, owner, fixed, max_distance2, threads)"},
     {"nearest", py_nearest, METH_VARARGS,
      "nearest(px, py, out, count, order, starts, ncx, ncy, cell, params, n, threads)"},
     {"composite", py_composite, METH_VARARGS, "composite(canvas, h, w, owner, colour, n, threads)"},
     {"encode", py_encode, METH_VARARGS,
      "encode(pixels, out, h, w, channels, table, table_size, shift, ambiguous, over_black, linear, threads)"},
-    {"paths", py_paths, METH_VARARGS, "paths(canvas, h, w, heads, n, points, m, shift_x, shift_y, images, k, ih, iw, sizes, threads)"},
+    {"paths", py_paths, METH_VARARGS, "paths(canvas, h, w, heads, n, points, m, shift_x, shift_y, images, k, ih, iw, sizes, threads[, height, marks, medium])"},
     {"polygons", py_polygons, METH_VARARGS, "polygons(canvas, h, w, heads, n, points, m, shift_x, shift_y, images, k, ih, iw, sizes, threads)"},
     {"yuv420p", py_yuv420p, METH_VARARGS, "yuv420p(rgb, out, h, w, threads)"},
     {"relax_grow", py_relax_grow, METH_VARARGS,

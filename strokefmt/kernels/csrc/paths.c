@@ -199,8 +199,9 @@ static void brush_ink(const path_job *job, long texture, const float *uv, double
             ink[k] *= sample[k];
 }
 
-static void draw_path(const path_job *job, path_buffer *buf, const double *head)
+static void draw_path(const path_job *job, path_buffer *buf, const double *head, long j)
 {
+    const double *mark = job->medium.height ? job->medium.marks + 3 * j : NULL;
     long x0 = (long)head[H_X0] > 0 ? (long)head[H_X0] : 0, x1 = (long)head[H_X1] < job->w ? (long)head[H_X1] : job->w;
     long y0 = (long)head[H_Y0] > buf->by0 ? (long)head[H_Y0] : buf->by0;
     long y1 = (long)head[H_Y1] < buf->by0 + buf->rows ? (long)head[H_Y1] : buf->by0 + buf->rows;
@@ -239,7 +240,11 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head)
                 shade_colour(ink, shade, 2.0 * uv[0] - 1.0, uv[1], uv[2]);
             if (texture >= 0)
                 brush_ink(job, texture, uv, ink);
-            double alpha = (cov[px] < 1.0f ? (double)cov[px] : 1.0) * c[3] * ink[3], keep = 1.0 - alpha;
+            double alpha = (cov[px] < 1.0f ? (double)cov[px] : 1.0) * c[3] * ink[3], keep;
+            if (job->medium.height)
+                medium_paint(job->medium.m, mark[0], mark[1], mark[2], uv[0], uv[1], ink, &alpha,
+                             job->medium.height + py * job->w + px);
+            keep = 1.0 - alpha;
             float *out = row + px * 4;
             for (int k = 0; k < 3; k++)
                 out[k] = (float)(ink[k] * alpha + out[k] * keep);
@@ -260,14 +265,15 @@ void path_band(void *arg, long band)
     buf.lo = malloc(sizeof(long) * (size_t)buf.rows);
     buf.hi = malloc(sizeof(long) * (size_t)buf.rows);
     buf.fl = malloc(sizeof(long) * (size_t)buf.rows);
-    int shaded = 0; /* where a path is shaded or textured, each pixel keeps its place on the path */
+    int shaded = job->medium.height != NULL; /* where a path is shaded, textured or painted in a medium, each
+                                                  pixel keeps its place on the path */
     for (long m = job->bins.start[band]; m < job->bins.start[band + 1] && !shaded; m++)
         shaded = job->heads[job->bins.items[m] * H_COUNT + H_SHADE] != 0;
     buf.uv = job->k > 0 || shaded ? malloc(sizeof(float) * 3 * (size_t)(buf.rows * job->w)) : NULL;
     buf.fh = malloc(sizeof(long) * (size_t)buf.rows);
     if (buf.cov && buf.rgba && buf.lo && buf.hi && buf.fl && buf.fh && (buf.uv || (job->k == 0 && !shaded)))
         for (long m = job->bins.start[band]; m < job->bins.start[band + 1]; m++)
-            draw_path(job, &buf, job->heads + job->bins.items[m] * H_COUNT);
+            draw_path(job, &buf, job->heads + job->bins.items[m] * H_COUNT, job->bins.items[m]);
     free(buf.cov);
     free(buf.rgba);
     free(buf.lo);

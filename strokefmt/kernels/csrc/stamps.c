@@ -116,6 +116,33 @@ static inline void over(float *px, double r, double g, double b, double alpha)
     px[3] = (float)(alpha + px[3] * keep);
 }
 
+/* The pixel at (dx, dy) from stamp p's centre painted in the medium: u along from the stamp's start (its
+ * back, against its direction) to its end, v across, and the medium's streaks, dry tail and paint. */
+static void medium_pixel(const stamp_job *job, long j, const double *p, double dx, double dy, double rgb[3],
+                         double *alpha, float *height)
+{
+    const double *mark = job->medium.marks + 3 * j;
+    double along = dx * p[P_UX] + dy * p[P_UY], across = dx * p[P_UY] - dy * p[P_UX];
+    double length = mark[1] > 1e-9 ? mark[1] : 1e-9, width = mark[2] > 1e-9 ? mark[2] : 1e-9;
+    medium_paint(job->medium.m, mark[0], mark[1], mark[2], along / length + 0.5, 2.0 * across / width, rgb, alpha,
+                 height);
+}
+
+/* A row of a plain stamp in the medium: coverage cov over the columns [x0, x1). */
+static void paint_row(const stamp_job *job, long j, const double *p, long py, double dy, long x0, long x1,
+                      const double *cov)
+{
+    float *row = job->canvas + py * job->w * 4, *height = job->medium.height + py * job->w;
+    for (long px = x0; px < x1; px++) {
+        double c = cov[px - x0];
+        if (c <= 0.0)
+            continue;
+        double rgb[3] = {p[P_RED], p[P_GREEN], p[P_BLUE]}, alpha = (c < 1.0 ? c : 1.0) * p[P_ALPHA];
+        medium_pixel(job, j, p, px + 0.5 - p[P_CX], dy, rgb, &alpha, height + px);
+        over(row + px * 4, rgb[0], rgb[1], rgb[2], alpha);
+    }
+}
+
 /* Coverage of the pixels [x0, x1) of one row by a rect (or line), circle or ellipse, in closed loops the
  * compiler can vectorize; along and across step by ux and uy from pixel to pixel. */
 static void cover_row(int kind, const double *p, double dx0, double dy, long count, double *cov)
@@ -159,6 +186,10 @@ static void stamp_row(const stamp_job *job, long j, const double *p, const reach
         for (long px = x0; px < x1; px++)
             cov[px - x0] = 0.5 - signed_distance(job, j, p, px + 0.5 - p[P_CX], dy);
     float *row = job->canvas + py * job->w * 4;
+    if (job->medium.height) {
+        paint_row(job, j, p, py, dy, x0, x1, cov);
+        return;
+    }
     for (long px = x0; px < x1; px++) {
         double c = cov[px - x0];
         if (c <= 0.0)
@@ -220,7 +251,10 @@ void texture_band(void *arg, long band)
                 if (!grey) /* an RGBA brush tints the stroke's colour */
                     for (int c = 0; c < 3; c++)
                         rgb[c] *= sample[c];
-                over(row + px * 4, rgb[0], rgb[1], rgb[2], sample[3] * p[P_ALPHA]);
+                double alpha = sample[3] * p[P_ALPHA];
+                if (job->medium.height)
+                    medium_pixel(job, j, p, dx, dy, rgb, &alpha, job->medium.height + py * job->w + px);
+                over(row + px * 4, rgb[0], rgb[1], rgb[2], alpha);
             }
         }
     }

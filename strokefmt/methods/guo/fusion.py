@@ -218,8 +218,8 @@ def fused_writer(photo_path: str, labels_path: str | None = None, k: float = 0.7
         else:
             from strokefmt.methods.guo.segment import mean_shift_clusters
             labels, _ = mean_shift_clusters(photo)
-        blend = options["blend"]
-        small = encode_pixels(render(painting, pw, ph, **options), blend, "uint8")[..., :3]
+        blend = options.blend
+        small = encode_pixels(render(painting, pw, ph, options), blend, "uint8")[..., :3]
         fusion = Fusion(photo, labels, small, k, chroma, soften)
         x0, y0 = window[0], window[1]
 

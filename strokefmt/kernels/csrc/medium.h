@@ -1,0 +1,88 @@
+/* A paint medium (strokefmt/render/medium.py): each stroke's colour streaked by its bristles, thinned at its
+ * tail where the brush runs dry, and its paint laid down as a height field.  The twin of medium.py's
+ * `paint`, to float rounding: both take the same hashes, noise and constants.
+ *
+ * The bristles are fixed to the stroke: a value noise over (across, along) in the stroke's own coordinates,
+ * seeded by the stroke, so a render at twice the size shows the same brushwork, finer.  Each octave fades
+ * out when its bristles come closer than about two pixels, so a small render is the large one's average
+ * and does not alias. */
+#ifndef STROKEFMT_MEDIUM_H
+#define STROKEFMT_MEDIUM_H
+
+#include <math.h>
+#include <stdint.h>
+
+/* The medium's parameters, a row of M_COUNT doubles. */
+enum { M_STREAK, M_THICKNESS, M_COVER, M_DRY, M_COUNT };
+/* Bristle clumps and bristles across a stroke (the two octaves of the streaks). */
+#define MEDIUM_CLUMPS 5.0
+#define MEDIUM_BRISTLES 17.0
+
+typedef struct {
+    float *height;        /* (h, w) paint height in pixels, or NULL: flat colour */
+    const double *marks;  /* (n, 3): each stroke's seed, length and width in pixels */
+    const double *m;      /* M_COUNT parameters */
+} medium_job;
+
+static inline uint32_t medium_mix(uint32_t x)
+{
+    x ^= x >> 16;
+    x *= 0x7feb352dU;
+    x ^= x >> 15;
+    x *= 0x846ca68bU;
+    x ^= x >> 16;
+    return x;
+}
+
+/* A value in [0, 1) for lattice point (i, j) of a stroke's noise. */
+static inline double medium_cell(uint32_t seed, int64_t i, int64_t j)
+{
+    uint32_t a = medium_mix((uint32_t)i * 0x9E3779B1U + 0x632BE5ABU), b = medium_mix((uint32_t)j * 0x85EBCA77U + a);
+    return medium_mix(seed ^ b) * (1.0 / 4294967296.0);
+}
+
+static inline double medium_smooth(double t) { return t * t * (3.0 - 2.0 * t); }
+
+static inline double medium_step(double lo, double hi, double x)
+{
+    double t = (x - lo) / (hi - lo);
+    return medium_smooth(t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t));
+}
+
+/* Value noise in [0, 1): the lattice values blended by smoothstep in both directions. */
+static inline double medium_noise(uint32_t seed, double x, double y)
+{
+    double fx = floor(x), fy = floor(y), sx = medium_smooth(x - fx), sy = medium_smooth(y - fy);
+    int64_t i = (int64_t)fx, j = (int64_t)fy;
+    double a = medium_cell(seed, i, j), b = medium_cell(seed, i + 1, j);
+    double c = medium_cell(seed, i, j + 1), d = medium_cell(seed, i + 1, j + 1);
+    double top = a + (b - a) * sx, bottom = c + (d - c) * sx;
+    return top + (bottom - top) * sy;
+}
+
+/* Paint one pixel of a stroke: u along it from its start (0) to its end (1), v across it (-1..1); length and
+ * width its size in pixels.  Streaks rgb (straight, the blending space), thins *alpha (coverage times the
+ * stroke's alpha) at the dry tail, and lays the paint over *height. */
+static inline void medium_paint(const double *m, double seed, double length, double width, double u, double v,
+                                double rgb[3], double *alpha, float *height)
+{
+    u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+    v = v < -1.0 ? -1.0 : (v > 1.0 ? 1.0 : v);
+    uint32_t s = (uint32_t)seed;
+    double across = (v + 1.0) * 0.5, along = u * length / (width > 1e-9 ? width : 1e-9);
+    double wc = medium_step(0.8, 2.5, width / MEDIUM_CLUMPS), wf = medium_step(0.8, 2.5, width / MEDIUM_BRISTLES);
+    double nc = medium_noise(s, across * MEDIUM_CLUMPS, along * 0.5);
+    double nf = medium_noise(s ^ 0x5bd1e995U, across * MEDIUM_BRISTLES, along * 1.5);
+    double streak = wc * (2.0 * nc - 1.0) * 0.6 + wf * (2.0 * nf - 1.0) * 0.4;
+    double tone = 1.0 + m[M_STREAK] * streak;
+    for (int k = 0; k < 3; k++)
+        rgb[k] *= tone;
+    double dry = u > 0.7 ? (u - 0.7) / 0.3 * m[M_DRY] : 0.0;
+    *alpha *= medium_step(dry - 0.12, dry + 0.12, 0.5 + 0.5 * streak);
+    double load = (1.0 - 0.5 * u * u) * (1.0 + 0.35 * exp(-u / 0.08)), v2 = v * v;
+    double profile = (1.0 - v2 * v2 * v2) * (0.8 + 0.35 * v2);
+    double paint = m[M_THICKNESS] * width * load * profile * (1.0 + 0.5 * streak);
+    *height = (float)(*height * (1.0 - *alpha * m[M_COVER]) + *alpha * paint);
+}
+
+#endif

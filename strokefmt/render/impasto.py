@@ -1,0 +1,93 @@
+"""The paint of a window as it is lit: the height field the medium laid down, the canvas weave under it, and
+one light (strokefmt/render/medium.py tells the model).
+
+The light is Lambert's, normalised by its value on flat paint, so flat paint keeps its colour exactly and only
+the slopes (stroke edges, ridges, bristle grooves, the weave) turn lighter or darker; the gloss is a
+Blinn-Phong highlight less its value on flat paint, so it too lives on slopes only.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from strokefmt.render.medium import WEAVE_PERIOD, Medium, _step
+
+#: Light's elevation above the canvas (degrees) and the gloss's Blinn-Phong exponent.
+ELEVATION = 40.0
+SHININESS = 24.0
+
+
+@dataclass
+class PaintLayer:
+    """The medium's state over a window of the render: ``height`` (h, w) float32 in pixels, drawn on by the
+    kernels; ``origin`` the window's first column and row in the whole image; ``scale`` pixels per canvas unit;
+    ``canvas_side`` the canvas's longer side in canvas units (the weave's period follows it)."""
+
+    medium: Medium
+    height: np.ndarray
+    origin: tuple
+    scale: float
+    canvas_side: float
+
+    @classmethod
+    def over(cls, medium: Medium, rows: int, cols: int, origin, scale: float, canvas_side: float) -> "PaintLayer":
+        return cls(medium, np.zeros((rows, cols), np.float32), origin, scale, canvas_side)
+
+    @property
+    def params(self) -> np.ndarray:
+        return self.medium.kernel_params()
+
+
+def weave(layer: PaintLayer) -> np.ndarray:
+    """The canvas weave's height (pixels) over the window: two sets of threads crossing over and under,
+    faded out when its period falls under four pixels (it would only alias)."""
+    rows, cols = layer.height.shape
+    period = WEAVE_PERIOD * layer.canvas_side * layer.scale
+    amplitude = layer.medium.weave * period * 0.25 * float(_step(2.0, 4.0, period))
+    if amplitude <= 0:
+        return np.zeros((rows, cols), np.float32)
+    x = (np.arange(cols) + layer.origin[0] + 0.5) * (2 * np.pi / period)
+    y = (np.arange(rows) + layer.origin[1] + 0.5) * (2 * np.pi / period)
+    warp, weft = np.sin(x)[None, :], np.sin(y)[:, None]
+    # a thread rises where it passes over the other: the sign of the product alternates the crossings
+    over_under = np.cos(x / 2)[None, :] * np.cos(y / 2)[:, None]
+    return (amplitude * (np.abs(warp) * (over_under > 0) + np.abs(weft) * (over_under <= 0))).astype(np.float32)
+
+
+def surface(layer: PaintLayer) -> np.ndarray:
+    """The height that is lit: the paint, and the weave where the paint is thin (gone under a tenth of a
+    stroke-width's thickness)."""
+    thread = weave(layer)
+    if not thread.any():
+        return layer.height
+    period = WEAVE_PERIOD * layer.canvas_side * layer.scale
+    showing = np.clip(1.0 - layer.height / max(0.5 * period, 1e-6), 0.0, 1.0)
+    return layer.height + thread * showing
+
+
+def finish(canvas: np.ndarray, layer: PaintLayer) -> None:
+    """Light the paint of ``canvas`` (h, w, 4 premultiplied, in place) by its height field.
+
+    The slopes are central differences, one-sided at the window's edges (which a band places one row inside
+    the image, or on the image's own edge), so bands give the pixels of a single pass.
+    """
+    m = layer.medium
+    if m.relief <= 0 and not m.weave:
+        return
+    h = np.pad(surface(layer).astype(np.float64), 1, mode="edge")
+    gx = (h[1:-1, 2:] - h[1:-1, :-2]) * 0.5 * m.relief
+    gy = (h[2:, 1:-1] - h[:-2, 1:-1]) * 0.5 * m.relief
+    norm = np.sqrt(gx * gx + gy * gy + 1.0)
+    az, el = np.radians(m.light), np.radians(ELEVATION)
+    lx, ly, lz = np.cos(el) * np.cos(az), -np.cos(el) * np.sin(az), np.sin(el)
+    facing = (-gx * lx - gy * ly + lz) / norm
+    light = np.clip(facing / lz, 0.0, 2.0)
+    hx, hy, hz = lx, ly, lz + 1.0
+    hn = np.sqrt(hx * hx + hy * hy + hz * hz)
+    hx, hy, hz = hx / hn, hy / hn, hz / hn
+    shine = np.clip((-gx * hx - gy * hy + hz) / norm, 0.0, 1.0) ** SHININESS - hz ** SHININESS
+    gloss = m.gloss * np.maximum(shine, 0.0)
+    alpha = canvas[..., 3]
+    canvas[..., :3] = canvas[..., :3] * light[..., None] + (gloss * alpha)[..., None]
