@@ -122,7 +122,6 @@ def run(job: RenderJob, input: str, read: Callable) -> None:
 def read_for(job: RenderJob, path: str, read: Callable):
     """The painting at ``path``, through the job's ``prepare``."""
     from strokefmt.render.colour import painting_blend
-
     from strokefmt.render.medium import medium_from
 
     painting = read(path)

@@ -26,8 +26,8 @@ def sequence_fps(header, name) -> float:
 def render_frames(job, input: str, sequence: bool, read) -> None:
     """Render a frame pattern (or one painting) to a video or an image pattern."""
     from strokefmt.format.sequence import frame_files, is_pattern, output_names
-    from strokefmt.render.sizing import check_pixels, output_size
     from strokefmt.render.job import load_ground, read_for
+    from strokefmt.render.sizing import check_pixels, output_size
     from strokefmt.render.video import is_video
 
     files = frame_files(input, job.start) if sequence else [input]
