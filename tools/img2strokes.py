@@ -3,6 +3,7 @@
 import click
 
 from strokefmt.methods.painters import PAINTERS
+from strokefmt.methods.photo import ALIASES, METHODS
 
 from ._common import (
     FINITE,
@@ -33,20 +34,25 @@ img2strokes photo.jpg --direction normal --direction-image normals.png  # ray-pa
 img2strokes photo.jpg --method kasao | strokes-render -o segments.png --brush curved
 img2strokes photo.jpg --method kasao --painter vangogh | strokes-render -o vangogh.png   # also renoir, dufy
 img2strokes photo.jpg --method hertzmann --style expressionist | strokes-render -o p.png --width 4000
+img2strokes photo.jpg --method tong --fineness 4 | strokes-render -o oil.png --scale 8   # Im2Oil, in oil paint
 img2strokes photo.jpg --method hertzmann --radii 16,8,4,2 --curvature-filter 0.5 -o curved.strokes
 strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method guo --example starry_night.jpg \
   --library starry/ --ground-out ground.png | strokes-render -o p.png --brushes starry/ --ground ground.png --fuse photo.jpg
 """)
 @click.argument("image", metavar="[IMAGE]", required=False)
-@click.option("--method", type=click.Choice(["haeberli", "kasao", "guo", "hertzmann", "sample", "algorithmic",
-                                            "example"]),
+@click.option("--method", type=click.Choice([*METHODS, *ALIASES]),
               default="haeberli",
               show_default=True,
               help="haeberli: the sampling painter (Haeberli 1990); kasao: the Algorithmic Painter (Kasao and "
                    "Miyata 2006: segments with their Table 1 fields, classes, merged and connected units); guo: "
                    "example-based painting (Guo et al. 2006: brushes from a library, a direction field, layers); "
                    "hertzmann: long curved strokes of several sizes (Hertzmann 1998, path strokes of format "
-                   "1.2). The names sample, algorithmic and example still work.")
+                   "1.2); tong: Im2Oil (Tong et al. 2022: anchors where the detail is, straight strokes searched "
+                   "along the edge flow, rendered in oil paint). The names sample, algorithmic and example still "
+                   "work.")
+@click.option("--fineness", type=Number(min=1, max=10_000), default=4.0, show_default=True,
+              help="tong: P, the reciprocal of the largest sampling rate; the stroke count is linear in 1/P "
+                   "(4 fine, 36 coarse).")
 @click.option("--example", "example_path", default=None, metavar="PAINTING",
               help="guo: the example painting: its brush directions are synthesized over the photo's "
                    "regions and its flattest patches make the ground.")
@@ -114,7 +120,7 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method gu
               help="Refuse larger images.")
 @output_option
 @text_option
-def main(image, method, example_path, library, curves_path, labels_path, ground_out, layers, layer_specs, segments,
+def main(image, method, fineness, example_path, library, curves_path, labels_path, ground_out, layers, layer_specs, segments,
          compactness, ta, adaptive, painter, units, min_fill, spacing, count, jitter, size, size_by_detail, detail, focus_path,
          direction, angle,
          direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, background, style,
@@ -130,6 +136,7 @@ def main(image, method, example_path, library, curves_path, labels_path, ground_
     from strokefmt.methods.haeberli.sample import SampleOptions
     from strokefmt.methods.kasao.painter import AlgorithmicOptions
     from strokefmt.methods.photo import Images, PhotoJob, paint_photo
+    from strokefmt.methods.tong.painter import TongOptions
 
     if painter is not None and method not in ("kasao", "algorithmic"):
         raise click.UsageError(f"--painter {painter} paints with --method kasao (section 4.4), not {method}")
@@ -147,6 +154,7 @@ def main(image, method, example_path, library, curves_path, labels_path, ground_
                            layer_settings=tuple(Layer.parse(t) for t in layer_specs)),
         hertzmann=(style_from(style, threshold, radii, curvature_filter, blur_factor, opacity, grid_factor,
                               min_length, max_length, jitter_hsv, jitter_rgb), seed),
+        tong=TongOptions(fineness=fineness, seed=seed),
         images=Images(focus=focus_path, direction=direction_image, example=example_path, library=library,
                       curves=curves_path, labels=labels_path, ground_out=ground_out))
     painting = paint_photo(job, image)

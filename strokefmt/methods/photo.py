@@ -12,21 +12,21 @@ from dataclasses import dataclass, field
 from strokefmt.format.errors import StrokeError
 
 #: The methods, by their papers' first authors, and the names they had before.
-METHODS = ("haeberli", "kasao", "guo", "hertzmann")
+METHODS = ("haeberli", "kasao", "guo", "hertzmann", "tong")
 ALIASES = {"sample": "haeberli", "algorithmic": "kasao", "example": "guo"}
 #: What the painting's meta says when no photo was given.
 BUILTIN_SOURCE = "skimage.data.astronaut"
 
 
 def method_name(name: str) -> str:
-    """The method's name (``haeberli``, ``kasao``, ``guo``, ``hertzmann``) from it or its former name.
+    """The method's name (``haeberli``, ``kasao``, ``guo``, ``hertzmann``, ``tong``) from it or its former name.
 
     References
     ----------
     Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990; Kasao and Miyata,
     "Algorithmic Painter", The Visual Computer 22(1), 2006; Guo et al., "Example based painting generation",
     J. Zhejiang Univ. SCIENCE A 7(7), 2006; Hertzmann, "Painterly Rendering with Curved Brush Strokes of
-    Multiple Sizes", SIGGRAPH 1998.
+    Multiple Sizes", SIGGRAPH 1998; Tong et al., "Im2Oil", ACM Multimedia 2022.
     """
     canonical = ALIASES.get(name, name)
     if canonical not in METHODS:
@@ -66,7 +66,7 @@ class Images:
 class PhotoJob:
     """A method and its options: ``haeberli`` a SampleOptions, ``kasao`` an AlgorithmicOptions (and the brush
     its strokes get, None for its own; ``painter`` one of methods.painters.PAINTERS instead), ``guo`` an
-    ExampleOptions, ``hertzmann`` a (Style, seed) pair.
+    ExampleOptions, ``hertzmann`` a (Style, seed) pair, ``tong`` a TongOptions.
 
     References
     ----------
@@ -82,6 +82,7 @@ class PhotoJob:
     painter: str | None = None
     guo: object = None
     hertzmann: object = None
+    tong: object = None
     images: Images = field(default_factory=Images)
     max_pixels: int = 200_000_000
 
@@ -108,6 +109,9 @@ def paint_photo(job: PhotoJob, photo: str | None):
         painting = paint(pixels[..., :3], style, seed=seed)
     elif method == "kasao":
         painting = _paint_kasao(job, pixels)
+    elif method == "tong":
+        from strokefmt.methods.tong.painter import TongOptions, paint
+        painting = paint(pixels[..., :3], job.tong or TongOptions())
     else:
         painting = _paint_haeberli(job, pixels)
     painting.header.meta["source"] = photo or BUILTIN_SOURCE

@@ -16,7 +16,7 @@ from strokefmt.render.medium import WEAVE_PERIOD, Medium, _step
 
 #: Light's elevation above the canvas (degrees) and the gloss's Blinn-Phong exponent.
 ELEVATION = 40.0
-SHININESS = 24.0
+SHININESS = 40.0
 
 
 @dataclass

@@ -7,9 +7,10 @@
   shows the same brushwork, finer, and reordering a painting keeps its brushwork.  Two octaves, clumps and
   bristles; each fades out when its bristles come closer than about two pixels, so a small render is the
   large one's average instead of its alias;
-- **a dry tail**: past 70 % of its length the brush runs out and the low bristles leave gaps;
+- **a dry tail and frayed edges**: past 70 % of its length the brush runs out and the low bristles leave
+  gaps, as the outer bristles do along its sides;
 - **paint as a height field**: a thickness proportional to the stroke's width, thickest where the brush
-  first touched, ridged at the edges, thinning to the tail; each stroke covers most of the relief under it
+  first touched, rounded across, thinning to the tail; each stroke covers most of the relief under it
   and adds its own, so paint piles where strokes overlap and is thin where one stroke lies alone;
 - **impasto light**: the height field lit from one direction (the upper left by default), a diffuse term
   normalised so that flat paint keeps its colour, and a gloss that only slopes catch;
@@ -71,7 +72,7 @@ class Medium:
     cover: float = 0.7
     dry: float = 0.55
     relief: float = 1.0
-    gloss: float = 0.25
+    gloss: float = 0.04
     weave: float = 0.0
     light: float = 135.0
 
@@ -212,15 +213,19 @@ def paint(params: np.ndarray, seed: float, length: float, width: float, u, v, rg
     s = np.uint32(int(seed))
     across, along = (v + 1.0) * 0.5, u * length / max(width, 1e-9)
     wc, wf = float(_step(0.8, 2.5, width / CLUMPS)), float(_step(0.8, 2.5, width / BRISTLES))
-    nc = _noise(s, across * CLUMPS, along * 0.5)
-    nf = _noise(s ^ np.uint32(0x5BD1E995), across * BRISTLES, along * 1.5)
+    nc = _noise(s, across * CLUMPS, along * 0.15)
+    nf = _noise(s ^ np.uint32(0x5BD1E995), across * BRISTLES, along * 0.35)
     streak = wc * (2.0 * nc - 1.0) * 0.6 + wf * (2.0 * nf - 1.0) * 0.4
     rgb = rgb * (1.0 + streak_k * streak)[..., None]
+    # the bristles run dry past 70 % of the length, and the outer ones leave a frayed edge
     dry = np.where(u > 0.7, (u - 0.7) / 0.3 * dry_k, 0.0)
+    edge = np.where(np.abs(v) > 0.8, (np.abs(v) - 0.8) * 2.5, 0.0)
+    dry = np.maximum(dry, 0.6 * edge * dry_k)
     alpha = alpha * _step(dry - 0.12, dry + 0.12, 0.5 + 0.5 * streak)
-    v2 = v * v
-    load = (1.0 - 0.5 * u * u) * (1.0 + 0.35 * np.exp(-u / 0.08))
-    profile = (1.0 - v2 * v2 * v2) * (0.8 + 0.35 * v2)
+    # a rounded bead of paint, thickest where the brush first touched, thinning to the tail
+    taper, profile = _step(0.0, 0.12, u) * (1.0 - 0.85 * _step(0.8, 1.0, u)), 1.0 - v * v
+    load = (1.0 - 0.5 * u * u) * (1.0 + 0.3 * np.exp(-u / 0.1)) * taper
     laid = thickness * width * load * profile * (1.0 + 0.5 * streak)
-    height[...] = (height * (1.0 - alpha * cover) + alpha * laid).astype(np.float32)
+    covered = alpha * cover * profile * taper  # the relief under it goes as smoothly
+    height[...] = (height * (1.0 - covered) + alpha * laid).astype(np.float32)
     return rgb, alpha

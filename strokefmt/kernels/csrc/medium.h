@@ -61,8 +61,8 @@ static inline double medium_noise(uint32_t seed, double x, double y)
 }
 
 /* Paint one pixel of a stroke: u along it from its start (0) to its end (1), v across it (-1..1); length and
- * width its size in pixels.  Streaks rgb (straight, the blending space), thins *alpha (coverage times the
- * stroke's alpha) at the dry tail, and lays the paint over *height. */
+ * width its size in pixels.  Streaks rgb (straight, the blending space), frays *alpha (coverage times the
+ * stroke's alpha) at the stroke's edges and dry tail, and lays the paint over *height. */
 static inline void medium_paint(const double *m, double seed, double length, double width, double u, double v,
                                 double rgb[3], double *alpha, float *height)
 {
@@ -71,18 +71,22 @@ static inline void medium_paint(const double *m, double seed, double length, dou
     uint32_t s = (uint32_t)seed;
     double across = (v + 1.0) * 0.5, along = u * length / (width > 1e-9 ? width : 1e-9);
     double wc = medium_step(0.8, 2.5, width / MEDIUM_CLUMPS), wf = medium_step(0.8, 2.5, width / MEDIUM_BRISTLES);
-    double nc = medium_noise(s, across * MEDIUM_CLUMPS, along * 0.5);
-    double nf = medium_noise(s ^ 0x5bd1e995U, across * MEDIUM_BRISTLES, along * 1.5);
+    double nc = medium_noise(s, across * MEDIUM_CLUMPS, along * 0.15);
+    double nf = medium_noise(s ^ 0x5bd1e995U, across * MEDIUM_BRISTLES, along * 0.35);
     double streak = wc * (2.0 * nc - 1.0) * 0.6 + wf * (2.0 * nf - 1.0) * 0.4;
     double tone = 1.0 + m[M_STREAK] * streak;
     for (int k = 0; k < 3; k++)
         rgb[k] *= tone;
-    double dry = u > 0.7 ? (u - 0.7) / 0.3 * m[M_DRY] : 0.0;
+    /* the bristles run dry past 70 % of the length, and the outer ones leave a frayed edge */
+    double dry = u > 0.7 ? (u - 0.7) / 0.3 * m[M_DRY] : 0.0, edge = fabs(v) > 0.8 ? (fabs(v) - 0.8) * 2.5 : 0.0;
+    dry = dry > 0.6 * edge * m[M_DRY] ? dry : 0.6 * edge * m[M_DRY];
     *alpha *= medium_step(dry - 0.12, dry + 0.12, 0.5 + 0.5 * streak);
-    double load = (1.0 - 0.5 * u * u) * (1.0 + 0.35 * exp(-u / 0.08)), v2 = v * v;
-    double profile = (1.0 - v2 * v2 * v2) * (0.8 + 0.35 * v2);
+    /* a rounded bead of paint, thickest where the brush first touched, thinning to the tail */
+    double taper = medium_step(0.0, 0.12, u) * (1.0 - 0.85 * medium_step(0.8, 1.0, u)), profile = 1.0 - v * v;
+    double load = (1.0 - 0.5 * u * u) * (1.0 + 0.3 * exp(-u / 0.1)) * taper;
     double paint = m[M_THICKNESS] * width * load * profile * (1.0 + 0.5 * streak);
-    *height = (float)(*height * (1.0 - *alpha * m[M_COVER]) + *alpha * paint);
+    double covered = *alpha * m[M_COVER] * profile * taper; /* the relief under it goes as smoothly */
+    *height = (float)(*height * (1.0 - covered) + *alpha * paint);
 }
 
 #endif

@@ -1,0 +1,151 @@
+"""Im2Oil's painter: anchors from a probability map of detail, a stroke searched from each, the strokes
+drawn large to small over the holes' strokes, in the oil medium.
+
+References
+----------
+Tong et al., "Im2Oil: Stroke-Based Oil Painting Rendering with Linearly Controllable Fineness Via Adaptive
+Sampling", ACM MM 2022, sections 3.1-3.3; Im2Oil's Oil-Painting.py.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import ndimage
+
+from strokefmt.format.errors import StrokeError
+from strokefmt.format.painting import Painting
+from strokefmt.format.schema import Header, default_columns
+from strokefmt.format.values import thinness_for
+from strokefmt.imaging.directions import directions_at
+from strokefmt.imaging.sampling import sample_rgb
+from strokefmt.methods.tong.sampling import anchors, density_map, grey
+from strokefmt.methods.tong.search import Limits, search
+
+#: Points along a stroke's axis whose mean colour it takes.
+COLOUR_SAMPLES = 5
+#: Rounds of hole filling (Im2Oil's padding loop, which stops when no hole is left).
+HOLE_ROUNDS = 2
+
+
+@dataclass(frozen=True)
+class TongOptions:
+    """``img2strokes --method tong`` (``--fineness``, ``--seed``).
+
+    Parameters
+    ----------
+    fineness : float
+        P, the reciprocal of the largest sampling rate: the stroke count is linear in 1 / P (4 fine, 36
+        coarse; Im2Oil's --p).
+    seed : int
+        The anchors' random draw and the order of equal strokes.
+    medium : str or None
+        The medium the painting asks strokes-render for (``meta medium``).
+    """
+
+    fineness: float = 4.0
+    seed: int = 0
+    medium: str | None = "oil"
+
+
+def paint(photo: np.ndarray, options: TongOptions = TongOptions()) -> Painting:
+    """Paint ``photo`` (h, w, 3 sRGB in 0..1) as Im2Oil does.
+
+    Anchors: ``sum(density)`` points drawn from the density map and relaxed by Lloyd's algorithm.  Each
+    anchor's stroke runs straight along the edge tangent flow (here the structure tensor's orientation of the
+    luma, the same smoothed tangent field Kang's ETF iterates towards), as long and as wide as the colour
+    stays within the thresholds and the sampling rate allows.  Its colour is the photo's mean along its axis.
+    Strokes are drawn largest first; the pixels no stroke covers get strokes of their own, searched from
+    each hole's centre and drawn first, under the rest (Im2Oil's padding, which composites them only where
+    the painting is bare).
+    """
+    img = np.asarray(photo, np.float64)[..., :3]
+    if img.ndim != 3 or min(img.shape[:2]) < 2:
+        raise StrokeError("usage", f"image of shape {img.shape} cannot be painted (need at least 2x2 pixels)")
+    if not options.fineness >= 1:
+        raise StrokeError("usage", f"fineness {options.fineness!r}: use a number of at least 1 (4 is fine, 36 coarse)",
+                          option="fineness")
+    from skimage.color import rgb2hsv
+
+    rng = np.random.default_rng(options.seed)
+    lum = grey(img)
+    density = density_map(lum, options.fineness)
+    hsv = rgb2hsv(np.clip(img, 0, 1))
+    limits = Limits.for_fineness(options.fineness)
+    strokes = _strokes(img, hsv, lum, density, anchors(density, rng), limits, rng)
+    order = np.argsort(-strokes["importance"], kind="stable")
+    strokes = {k: v[order] for k, v in strokes.items()}
+    for _ in range(HOLE_ROUNDS):
+        holes = _holes(strokes, img.shape[:2])
+        if not len(holes):
+            break
+        extra = _strokes(img, hsv, lum, density, holes, limits, rng)
+        extra_order = np.argsort(-extra["importance"], kind="stable")
+        strokes = {k: np.concatenate([extra[k][extra_order], strokes[k]]) for k in strokes}
+    return _painting(img, strokes, options)
+
+
+def _strokes(img, hsv, lum, density, points, limits, rng) -> dict:
+    theta = directions_at(lum / 255.0, points[:, 0], points[:, 1], "gradient", blur=2.0)
+    found = search(hsv, density, points, theta, limits, rng)
+    found["colour"] = _axis_colour(img, found)
+    return found
+
+
+def _axis_colour(img, s) -> np.ndarray:
+    """The photo's mean colour at COLOUR_SAMPLES points along each stroke's axis, its middle half."""
+    rad = np.radians(s["direction"])
+    tx, ty = np.cos(rad), -np.sin(rad)
+    total = np.zeros((len(s["x"]), 3))
+    for t in np.linspace(-0.25, 0.25, COLOUR_SAMPLES):
+        total += sample_rgb(img, s["x"] + t * s["length"] * tx, s["y"] + t * s["length"] * ty)
+    return total / COLOUR_SAMPLES
+
+
+def _holes(s: dict, shape) -> np.ndarray:
+    """The centres (x, y) of the connected areas of pixels whose centre no stroke's rectangle covers."""
+    h, w = shape
+    covered = np.zeros(shape, bool)
+    rad = np.radians(s["direction"])
+    ux, uy = np.cos(rad), -np.sin(rad)
+    for i in range(len(s["x"])):
+        half_l, half_w = s["length"][i] / 2, s["width"][i] / 2
+        r = np.hypot(half_l, half_w)
+        x0, x1 = max(int(s["x"][i] - r), 0), min(int(s["x"][i] + r) + 2, w)
+        y0, y1 = max(int(s["y"][i] - r), 0), min(int(s["y"][i] + r) + 2, h)
+        if x1 <= x0 or y1 <= y0:
+            continue
+        dx = np.arange(x0, x1) + 0.5 - s["x"][i]
+        dy = (np.arange(y0, y1) + 0.5 - s["y"][i])[:, None]
+        inside = (np.abs(dx * ux[i] + dy * uy[i]) <= half_l) & (np.abs(dx * uy[i] - dy * ux[i]) <= half_w)
+        covered[y0:y1, x0:x1] |= inside
+    labels, count = ndimage.label(~covered, structure=np.ones((3, 3)))
+    if count == 0:
+        return np.zeros((0, 2))
+    centres = ndimage.center_of_mass(np.ones(shape), labels, np.arange(1, count + 1))
+    return np.array([(cx + 0.5, cy + 0.5) for cy, cx in centres])
+
+
+def _painting(img, s: dict, options: TongOptions) -> Painting:
+    h, w = img.shape[:2]
+    header = Header(columns=default_columns(("thinness",)), width=w, height=h)
+    length, width, direction = s["length"], s["width"], s["direction"]
+    wide = width > length  # the format's size is along the direction: turn a wide stroke a quarter
+    length, width = np.where(wide, width, length), np.where(wide, length, width)
+    direction = np.mod(np.where(wide, direction + 90.0, direction), 360.0)
+    strokes = np.zeros(len(length), header.dtype)
+    strokes["x"], strokes["y"] = s["x"], s["y"]
+    strokes["r"], strokes["g"], strokes["b"] = np.clip(s["colour"], 0, 1).T
+    strokes["a"] = 1.0
+    strokes["size"] = length
+    strokes["thinness"] = thinness_for(width / length)
+    strokes["direction"] = direction
+    strokes["shape"] = header.brush_index("rect")
+    mean = img.reshape(-1, 3).mean(axis=0)
+    header.background = tuple(float(v) for v in np.round(0.5 + 0.5 * mean, 4)) + (1.0,)
+    header.meta["method"] = {"name": "tong", "fineness": options.fineness}
+    if options.medium:
+        header.meta["medium"] = options.medium
+    header.validate()
+    return Painting(header, strokes)
