@@ -1,9 +1,11 @@
 """The paint of a window as it is lit: the height field the medium laid down, the canvas weave under it, and
 one light (strokefmt/render/medium.py tells the model).
 
-The light is Lambert's, normalised by its value on flat paint, so flat paint keeps its colour exactly and only
-the slopes (stroke edges, ridges, bristle grooves, the weave) turn lighter or darker; the gloss is a
-Blinn-Phong highlight less its value on flat paint, so it too lives on slopes only.
+The light is Lambert's to first order in the slope, over its value on flat paint: flat paint keeps its colour
+exactly, the slopes (stroke edges, beads, bristle grooves, the weave) turn lighter or darker, and since the term
+is linear in the height, opposite slopes cancel, so a print averaged down keeps the flat render's colours (the
+full Lambert term darkens every slope, a groove as much as a ridge).  The gloss is a Blinn-Phong highlight less
+its value on flat paint, so it too lives on slopes only.
 """
 
 from __future__ import annotations
@@ -37,7 +39,8 @@ class PaintLayer:
 
     @property
     def params(self) -> np.ndarray:
-        return self.medium.kernel_params()
+        from strokefmt.render.medium import BRISTLE
+        return self.medium.kernel_params(BRISTLE * self.canvas_side * self.scale)
 
 
 def weave(layer: PaintLayer) -> np.ndarray:
@@ -82,8 +85,9 @@ def finish(canvas: np.ndarray, layer: PaintLayer) -> None:
     norm = np.sqrt(gx * gx + gy * gy + 1.0)
     az, el = np.radians(m.light), np.radians(ELEVATION)
     lx, ly, lz = np.cos(el) * np.cos(az), -np.cos(el) * np.sin(az), np.sin(el)
-    facing = (-gx * lx - gy * ly + lz) / norm
-    light = np.clip(facing / lz, 0.0, 2.0)
+    # Lambert's term to first order in the slope, over its value on flat paint: linear in the height, so a
+    # slope and its opposite cancel and a render averaged down keeps the flat colours
+    light = np.clip(1.0 + (-gx * lx - gy * ly) / lz, 0.0, 2.0)
     hx, hy, hz = lx, ly, lz + 1.0
     hn = np.sqrt(hx * hx + hy * hy + hz * hz)
     hx, hy, hz = hx / hn, hy / hn, hz / hn

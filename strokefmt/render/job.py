@@ -128,7 +128,7 @@ def read_for(job: RenderJob, path: str, read: Callable):
     if job.blend is None:
         job.blend = painting_blend(painting.header)
     if job.medium is None and job.painting_medium is None and "medium" in painting.header.meta:
-        job.painting_medium = medium_from(painting.header.meta["medium"])
+        job.painting_medium = medium_from(painting.header.meta["medium"], name=path)
     return painting if job.prepare is None else job.prepare(painting)
 
 

@@ -34,8 +34,16 @@ import numpy as np
 
 from strokefmt.format.errors import StrokeError
 
-#: Bristle clumps and bristles across a stroke (csrc/medium.h, MEDIUM_CLUMPS and MEDIUM_BRISTLES).
-CLUMPS, BRISTLES = 5.0, 17.0
+#: Bristle clumps across a stroke, and the fewest and most bristles (csrc/medium.h, MEDIUM_CLUMPS, MEDIUM_BRISTLES_*).
+CLUMPS, BRISTLES_MIN, BRISTLES_MAX = 5.0, 6.0, 400.0
+#: A bristle's width as a fraction of the canvas's longer side (1 mm on a 1 m canvas).
+BRISTLE = 1 / 2000
+#: Depth of the grooves the bristles leave, over the paint's thickness (csrc/medium.h, GROOVE).
+GROOVE = 0.3
+#: How far a footprint's rim wanders in, over its half size (csrc/medium.h, RAGGED).
+RAGGED = 0.08
+#: Of the streaks, the clumps' share (the rest the bristles'; csrc/medium.h, CLUMP_SHARE).
+CLUMP_SHARE = 0.3
 #: The weave's period as a fraction of the canvas's longer side (a fine linen: 0.8 mm threads on 1 m).
 WEAVE_PERIOD = 1 / 360
 
@@ -67,18 +75,18 @@ class Medium:
     """
 
     name: str = "oil"
-    streak: float = 0.16
-    thickness: float = 0.06
+    streak: float = 0.1
+    thickness: float = 0.01
     cover: float = 0.7
-    dry: float = 0.55
-    relief: float = 1.0
+    dry: float = 0.3
+    relief: float = 0.3
     gloss: float = 0.04
     weave: float = 0.0
     light: float = 135.0
 
-    def kernel_params(self) -> np.ndarray:
-        """The M_* row of csrc/medium.h."""
-        return np.array([self.streak, self.thickness, self.cover, self.dry], np.float64)
+    def kernel_params(self, pitch: float) -> np.ndarray:
+        """The M_* row of csrc/medium.h, for bristles ``pitch`` pixels wide."""
+        return np.array([self.streak, self.thickness, self.cover, self.dry, pitch], np.float64)
 
     def as_meta(self) -> dict:
         """The ``meta medium`` object that gives this medium back (only what differs from the defaults)."""
@@ -92,9 +100,9 @@ RANGES = {"streak": (0, 1), "thickness": (0, 1), "cover": (0, 1), "dry": (0, 1),
           "gloss": (0, 4), "weave": (0, 1), "light": (-360, 360)}
 
 
-def medium_from(value, source: str = "meta medium") -> Medium | None:
+def medium_from(value, source: str = "meta medium", name: str | None = None) -> Medium | None:
     """The medium a painting's ``meta medium`` or a ``--medium`` value names: 'oil', 'none', or an object
-    ``{"name": "oil", "weave": 0.3, ...}``; None for 'none'.
+    ``{"name": "oil", "weave": 0.3, ...}``; None for 'none'.  ``name`` is the stroke file the errors name.
 
     Raises
     ------
@@ -106,22 +114,23 @@ def medium_from(value, source: str = "meta medium") -> Medium | None:
     if isinstance(value, str):
         value = {"name": value}
     if not isinstance(value, dict) or not isinstance(value.get("name"), str):
-        raise StrokeError("value", f"{source}: {value!r} is not a medium name nor an object with a name")
-    name = value["name"]
-    if name not in MEDIA:
-        raise StrokeError("value", f"{source}: unknown medium {name!r}: use {', '.join(MEDIA)} or none")
+        raise StrokeError("value", f"{source}: {value!r} is not a medium name nor an object with a name", name)
+    medium = value["name"]
+    if medium not in MEDIA:
+        raise StrokeError("value", f"{source}: unknown medium {medium!r}: use {', '.join(MEDIA)} or none", name)
     known = {f.name for f in fields(Medium)} - {"name"}
     changes = {}
     for key, number in value.items():
         if key == "name":
             continue
         if key not in known:
-            raise StrokeError("value", f"{source}: {name} has no parameter {key!r} (it has {', '.join(sorted(known))})")
+            raise StrokeError("value", f"{source}: {medium} has no parameter {key!r} "
+                                       f"(it has {', '.join(sorted(known))})", name)
         lo, hi = RANGES[key]
         if isinstance(number, bool) or not isinstance(number, (int, float)) or not lo <= number <= hi:
-            raise StrokeError("value", f"{source}: {key} {number!r} is not a number in [{lo}, {hi}]")
+            raise StrokeError("value", f"{source}: {key} {number!r} is not a number in [{lo}, {hi}]", name)
         changes[key] = float(number)
-    return Medium(**{**asdict(MEDIA[name]), **changes})
+    return Medium(**{**asdict(MEDIA[medium]), **changes})
 
 
 def parse_option(text: str) -> Medium | None:
@@ -190,7 +199,7 @@ def paint(params: np.ndarray, seed: float, length: float, width: float, u, v, rg
 
     Parameters
     ----------
-    params : (4,) float64
+    params : (5,) float64
         Medium.kernel_params().
     seed, length, width : float
         The stroke's seed, and its length and width in pixels.
@@ -208,24 +217,32 @@ def paint(params: np.ndarray, seed: float, length: float, width: float, u, v, rg
     (rgb, alpha)
         The streaked colours and the alpha left by the dry tail.
     """
-    streak_k, thickness, cover, dry_k = (float(x) for x in params)
+    streak_k, thickness, cover, dry_k, pitch = (float(x) for x in params)
     u, v = np.clip(u, 0.0, 1.0), np.clip(v, -1.0, 1.0)
     s = np.uint32(int(seed))
     across, along = (v + 1.0) * 0.5, u * length / max(width, 1e-9)
-    wc, wf = float(_step(0.8, 2.5, width / CLUMPS)), float(_step(0.8, 2.5, width / BRISTLES))
+    bristles = min(max(width / pitch, BRISTLES_MIN), BRISTLES_MAX)
+    wc, wf = float(_step(0.8, 2.5, width / CLUMPS)), float(_step(0.8, 2.5, width / bristles))
     nc = _noise(s, across * CLUMPS, along * 0.15)
-    nf = _noise(s ^ np.uint32(0x5BD1E995), across * BRISTLES, along * 0.35)
-    streak = wc * (2.0 * nc - 1.0) * 0.6 + wf * (2.0 * nf - 1.0) * 0.4
+    nf = _noise(s ^ np.uint32(0x5BD1E995), across * bristles, along * 0.35 * bristles / 17.0)
+    streak = wc * (2.0 * nc - 1.0) * CLUMP_SHARE + wf * (2.0 * nf - 1.0) * (1.0 - CLUMP_SHARE)
     rgb = rgb * (1.0 + streak_k * streak)[..., None]
     # the bristles run dry past 70 % of the length, and the outer ones leave a frayed edge
     dry = np.where(u > 0.7, (u - 0.7) / 0.3 * dry_k, 0.0)
     edge = np.where(np.abs(v) > 0.8, (np.abs(v) - 0.8) * 2.5, 0.0)
     dry = np.maximum(dry, 0.6 * edge * dry_k)
     alpha = alpha * _step(dry - 0.12, dry + 0.12, 0.5 + 0.5 * streak)
+    # a brush's footprint has no corners: a superellipse |2u - 1|^4 + v^4 <= 1 with a ragged rim
+    t = np.abs(2.0 * u - 1.0)
+    r = np.sqrt(np.sqrt(t * t * t * t + v * v * v * v))
+    rim = 1.0 - RAGGED * _noise(s ^ np.uint32(0x27D4EB2D), u * 6.0, (v + 1.0) * 3.0)
+    alpha = alpha * np.clip(0.5 - (r - rim) * 0.5 * min(length, width), 0.0, 1.0)
     # a rounded bead of paint, thickest where the brush first touched, thinning to the tail
-    taper, profile = _step(0.0, 0.12, u) * (1.0 - 0.85 * _step(0.8, 1.0, u)), 1.0 - v * v
+    taper, v2 = _step(0.0, 0.12, u) * (1.0 - 0.85 * _step(0.8, 1.0, u)), v * v
+    profile = 1.0 - v2
     load = (1.0 - 0.5 * u * u) * (1.0 + 0.3 * np.exp(-u / 0.1)) * taper
-    laid = thickness * width * load * profile * (1.0 + 0.5 * streak)
+    groove = wf * (2.0 * nf - 1.0)  # the grooves the bristles leave: fine, so a print shows them, its average not
+    laid = thickness * width * load * profile * (1.0 + GROOVE * groove)
     covered = alpha * cover * profile * taper  # the relief under it goes as smoothly
     height[...] = (height * (1.0 - covered) + alpha * laid).astype(np.float32)
     return rgb, alpha

@@ -13,10 +13,15 @@
 #include <stdint.h>
 
 /* The medium's parameters, a row of M_COUNT doubles. */
-enum { M_STREAK, M_THICKNESS, M_COVER, M_DRY, M_COUNT };
-/* Bristle clumps and bristles across a stroke (the two octaves of the streaks). */
+enum { M_STREAK, M_THICKNESS, M_COVER, M_DRY, M_PITCH, M_COUNT }; /* M_PITCH: a bristle's width in pixels */
+/* Bristle clumps across a stroke (the coarse octave of the streaks); the bristles (the fine octave) are of one
+ * width on the canvas, M_PITCH, so a broad brush has more of them, between MEDIUM_BRISTLES_MIN and _MAX. */
 #define MEDIUM_CLUMPS 5.0
-#define MEDIUM_BRISTLES 17.0
+#define GROOVE 0.3
+#define RAGGED 0.08 /* how far a footprint's rim wanders in, over its half size */
+#define CLUMP_SHARE 0.3 /* of the streaks, the clumps' (the rest the bristles') */
+#define MEDIUM_BRISTLES_MIN 6.0
+#define MEDIUM_BRISTLES_MAX 400.0
 
 typedef struct {
     float *height;        /* (h, w) paint height in pixels, or NULL: flat colour */
@@ -70,10 +75,12 @@ static inline void medium_paint(const double *m, double seed, double length, dou
     v = v < -1.0 ? -1.0 : (v > 1.0 ? 1.0 : v);
     uint32_t s = (uint32_t)seed;
     double across = (v + 1.0) * 0.5, along = u * length / (width > 1e-9 ? width : 1e-9);
-    double wc = medium_step(0.8, 2.5, width / MEDIUM_CLUMPS), wf = medium_step(0.8, 2.5, width / MEDIUM_BRISTLES);
+    double bristles = width / m[M_PITCH];
+    bristles = bristles < MEDIUM_BRISTLES_MIN ? MEDIUM_BRISTLES_MIN : (bristles > MEDIUM_BRISTLES_MAX ? MEDIUM_BRISTLES_MAX : bristles);
+    double wc = medium_step(0.8, 2.5, width / MEDIUM_CLUMPS), wf = medium_step(0.8, 2.5, width / bristles);
     double nc = medium_noise(s, across * MEDIUM_CLUMPS, along * 0.15);
-    double nf = medium_noise(s ^ 0x5bd1e995U, across * MEDIUM_BRISTLES, along * 0.35);
-    double streak = wc * (2.0 * nc - 1.0) * 0.6 + wf * (2.0 * nf - 1.0) * 0.4;
+    double nf = medium_noise(s ^ 0x5bd1e995U, across * bristles, along * 0.35 * bristles / 17.0);
+    double streak = wc * (2.0 * nc - 1.0) * CLUMP_SHARE + wf * (2.0 * nf - 1.0) * (1.0 - CLUMP_SHARE);
     double tone = 1.0 + m[M_STREAK] * streak;
     for (int k = 0; k < 3; k++)
         rgb[k] *= tone;
@@ -81,10 +88,19 @@ static inline void medium_paint(const double *m, double seed, double length, dou
     double dry = u > 0.7 ? (u - 0.7) / 0.3 * m[M_DRY] : 0.0, edge = fabs(v) > 0.8 ? (fabs(v) - 0.8) * 2.5 : 0.0;
     dry = dry > 0.6 * edge * m[M_DRY] ? dry : 0.6 * edge * m[M_DRY];
     *alpha *= medium_step(dry - 0.12, dry + 0.12, 0.5 + 0.5 * streak);
+    /* a brush's footprint has no corners: a superellipse |2u - 1|^4 + v^4 <= 1 with a ragged rim, its edge
+     * anti-aliased over a pixel like the brushes' own */
+    double t = fabs(2.0 * u - 1.0), r = sqrt(sqrt(t * t * t * t + v * v * v * v));
+    double rim = 1.0 - RAGGED * medium_noise(s ^ 0x27d4eb2dU, u * 6.0, (v + 1.0) * 3.0);
+    double inside = 0.5 - (r - rim) * 0.5 * (length < width ? length : width);
+    *alpha *= inside < 0.0 ? 0.0 : (inside > 1.0 ? 1.0 : inside);
     /* a rounded bead of paint, thickest where the brush first touched, thinning to the tail */
-    double taper = medium_step(0.0, 0.12, u) * (1.0 - 0.85 * medium_step(0.8, 1.0, u)), profile = 1.0 - v * v;
+    double taper = medium_step(0.0, 0.12, u) * (1.0 - 0.85 * medium_step(0.8, 1.0, u)), v2 = v * v;
+    double profile = 1.0 - v2;
     double load = (1.0 - 0.5 * u * u) * (1.0 + 0.3 * exp(-u / 0.1)) * taper;
-    double paint = m[M_THICKNESS] * width * load * profile * (1.0 + 0.5 * streak);
+    /* the grooves the bristles leave: fine, so a print shows them and its average does not */
+    double groove = wf * (2.0 * nf - 1.0);
+    double paint = m[M_THICKNESS] * width * load * profile * (1.0 + GROOVE * groove);
     double covered = *alpha * m[M_COVER] * profile * taper; /* the relief under it goes as smoothly */
     *height = (float)(*height * (1.0 - covered) + *alpha * paint);
 }
