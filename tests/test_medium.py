@@ -179,3 +179,15 @@ def test_im2oil_paints_in_oil_with_the_same_bytes_for_the_same_seed(tmp_path):
     assert painting.header.meta["medium"] == "oil" and painting.header.meta["method"]["name"] == "tong"
     result = CliRunner().invoke(paint_main, [str(photo), "--method", "tong", "--fineness", "0.5"])
     assert result.exit_code == 2 and "fineness" in result.stderr
+
+
+def test_the_compiled_light_gives_the_numpy_pixels():
+    rng = np.random.default_rng(2)
+    canvas = rng.random((300, 200, 4)).astype(np.float32)
+    layer = PaintLayer.over(Medium(weave=0.7, relief=2.0, gloss=1.0), 300, 200, (5, 7), 40.0, 100.0)
+    layer.height[:] = np.cumsum(rng.normal(0, 0.3, (300, 200)), axis=1).astype(np.float32)
+    fast, slow = canvas.copy(), canvas.copy()
+    finish(fast, layer)
+    finish(slow, layer, compiled=False)
+    assert np.abs(fast - slow).max() < 1e-5
+    assert np.abs(fast - canvas).mean() > 0.05

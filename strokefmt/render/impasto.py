@@ -70,28 +70,58 @@ def surface(layer: PaintLayer) -> np.ndarray:
     return layer.height + thread * showing
 
 
-def finish(canvas: np.ndarray, layer: PaintLayer) -> None:
+def light_params(medium: Medium) -> np.ndarray:
+    """The L_* row of csrc/kernels.h: the slope gain, the light's direction, the half vector, the gloss."""
+    az, el = np.radians(medium.light), np.radians(ELEVATION)
+    lx, ly, lz = np.cos(el) * np.cos(az), -np.cos(el) * np.sin(az), np.sin(el)
+    half = np.array([lx, ly, lz + 1.0])
+    hx, hy, hz = half / np.linalg.norm(half)
+    return np.array([medium.relief, lx, ly, lz, hx, hy, hz, SHININESS, hz ** SHININESS, medium.gloss], np.float64)
+
+
+def finish(canvas: np.ndarray, layer: PaintLayer, *, compiled: bool = True) -> None:
     """Light the paint of ``canvas`` (h, w, 4 premultiplied, in place) by its height field.
 
     The slopes are central differences, one-sided at the window's edges (which a band places one row inside
-    the image, or on the image's own edge), so bands give the pixels of a single pass.
+    the image, or on the image's own edge), so bands give the pixels of a single pass.  ``compiled``: by the
+    kernel (csrc/light.c) when it is built, else by :func:`light_numpy`, its twin.
     """
     m = layer.medium
     if m.relief <= 0 and not m.weave:
         return
-    h = np.pad(surface(layer).astype(np.float64), 1, mode="edge")
-    gx = (h[1:-1, 2:] - h[1:-1, :-2]) * 0.5 * m.relief
-    gy = (h[2:, 1:-1] - h[:-2, 1:-1]) * 0.5 * m.relief
-    norm = np.sqrt(gx * gx + gy * gy + 1.0)
-    az, el = np.radians(m.light), np.radians(ELEVATION)
-    lx, ly, lz = np.cos(el) * np.cos(az), -np.cos(el) * np.sin(az), np.sin(el)
-    # Lambert's term to first order in the slope, over its value on flat paint: linear in the height, so a
-    # slope and its opposite cancel and a render averaged down keeps the flat colours
+    height = np.ascontiguousarray(surface(layer), np.float32)
+    params = light_params(m)
+    if compiled:
+        try:
+            from strokefmt.kernels import _native, canvas_buffer, threads
+        except ImportError:
+            compiled = False
+    if compiled:
+        _native.light(canvas_buffer(canvas), height, canvas.shape[0], canvas.shape[1], params, threads())
+        return
+    for row0 in range(0, canvas.shape[0], LIGHT_ROWS):  # a block of rows at a time: memory bounded by it
+        light_numpy(canvas, height, params, row0, min(row0 + LIGHT_ROWS, canvas.shape[0]))
+
+
+#: Rows the numpy light works on at once.
+LIGHT_ROWS = 256
+
+
+def light_numpy(canvas: np.ndarray, height: np.ndarray, q: np.ndarray, row0: int, row1: int) -> None:
+    """csrc/light.c for the rows [row0, row1) of ``canvas``, in place."""
+    relief, lx, ly, lz, hx, hy, hz, shininess, flat_shine, gloss_k = (float(v) for v in q)
+    h = height.shape[0]
+    rows = np.arange(row0, row1)
+    hr = height[rows].astype(np.float64)
+    hu = height[np.maximum(rows - 1, 0)].astype(np.float64)
+    hd = height[np.minimum(rows + 1, h - 1)].astype(np.float64)
+    padded = np.pad(hr, ((0, 0), (1, 1)), mode="edge")
+    gx = (padded[:, 2:] - padded[:, :-2]) * 0.5 * relief
+    gy = (hd - hu) * 0.5 * relief
     light = np.clip(1.0 + (-gx * lx - gy * ly) / lz, 0.0, 2.0)
-    hx, hy, hz = lx, ly, lz + 1.0
-    hn = np.sqrt(hx * hx + hy * hy + hz * hz)
-    hx, hy, hz = hx / hn, hy / hn, hz / hn
-    shine = np.clip((-gx * hx - gy * hy + hz) / norm, 0.0, 1.0) ** SHININESS - hz ** SHININESS
-    gloss = m.gloss * np.maximum(shine, 0.0)
-    alpha = canvas[..., 3]
-    canvas[..., :3] = canvas[..., :3] * light[..., None] + (gloss * alpha)[..., None]
+    norm = np.sqrt(gx * gx + gy * gy + 1.0)
+    facing = np.clip((-gx * hx - gy * hy + hz) / norm, 0.0, 1.0)
+    shine = np.maximum(facing ** shininess - flat_shine, 0.0)
+    block = canvas[row0:row1]
+    gloss = gloss_k * shine * block[..., 3]
+    block[..., :3] = (block[..., :3] * light[..., None] + gloss[..., None]).astype(np.float32)

@@ -41,7 +41,7 @@ BRISTLE = 1 / 2000
 #: Depth of the grooves the bristles leave, over the paint's thickness (csrc/medium.h, GROOVE).
 GROOVE = 0.3
 #: How far a footprint's rim wanders in, over its half size (csrc/medium.h, RAGGED).
-RAGGED = 0.08
+RAGGED = 0.03
 #: Of the streaks, the clumps' share (the rest the bristles'; csrc/medium.h, CLUMP_SHARE).
 CLUMP_SHARE = 0.3
 #: The weave's period as a fraction of the canvas's longer side (a fine linen: 0.8 mm threads on 1 m).
@@ -171,9 +171,8 @@ def _mix(x: np.ndarray) -> np.ndarray:
 
 
 def _cell(seed: np.uint32, i: np.ndarray, j: np.ndarray) -> np.ndarray:
-    a = _mix(i.astype(np.uint32) * np.uint32(0x9E3779B1) + np.uint32(0x632BE5AB))
-    b = _mix(j.astype(np.uint32) * np.uint32(0x85EBCA77) + a)
-    return _mix(seed ^ b) * (1.0 / 4294967296.0)
+    mixed = i.astype(np.uint32) * np.uint32(0x9E3779B1) + j.astype(np.uint32) * np.uint32(0x85EBCA77)
+    return _mix(seed ^ (mixed + np.uint32(0x632BE5AB))) * (1.0 / 4294967296.0)
 
 
 def _smooth(t):
@@ -232,9 +231,10 @@ def paint(params: np.ndarray, seed: float, length: float, width: float, u, v, rg
     edge = np.where(np.abs(v) > 0.8, (np.abs(v) - 0.8) * 2.5, 0.0)
     dry = np.maximum(dry, 0.6 * edge * dry_k)
     alpha = alpha * _step(dry - 0.12, dry + 0.12, 0.5 + 0.5 * streak)
-    # a brush's footprint has no corners: a superellipse |2u - 1|^4 + v^4 <= 1 with a ragged rim
-    t = np.abs(2.0 * u - 1.0)
-    r = np.sqrt(np.sqrt(t * t * t * t + v * v * v * v))
+    # a brush's footprint has no corners: a superellipse |2u - 1|^8 + v^8 <= 1 with a ragged rim
+    t2 = (2.0 * u - 1.0) * (2.0 * u - 1.0)
+    t4, v4 = t2 * t2, v * v * v * v
+    r = np.sqrt(np.sqrt(np.sqrt(t4 * t4 + v4 * v4)))
     rim = 1.0 - RAGGED * _noise(s ^ np.uint32(0x27D4EB2D), u * 6.0, (v + 1.0) * 3.0)
     alpha = alpha * np.clip(0.5 - (r - rim) * 0.5 * min(length, width), 0.0, 1.0)
     # a rounded bead of paint, thickest where the brush first touched, thinning to the tail

@@ -199,6 +199,19 @@ void path_band(void *job, long band);
 void polygon_band(void *job, long band);
 #define PATH_BAND_ROWS 16
 
+/* The light on a medium's paint: a row of L_COUNT doubles (render/impasto.py). */
+enum { L_RELIEF, L_LX, L_LY, L_LZ, L_HX, L_HY, L_HZ, L_SHININESS, L_FLAT_SHINE, L_GLOSS, L_COUNT };
+
+typedef struct {
+    float *canvas;           /* (h, w, 4) premultiplied */
+    const float *height;     /* (h, w) the surface lit */
+    long h, w;
+    const double *q;         /* L_COUNT */
+} light_job;
+
+/* Light one row of the canvas by the height field's slopes. */
+void light_band(void *job, long row);
+
 typedef struct {
     const uint8_t *rgb;      /* (h, w, 3) sRGB, h and w even */
     uint8_t *out;            /* (h * 3 / 2, w): the Y plane, then Cb and Cr, each (h / 2, w / 2) */

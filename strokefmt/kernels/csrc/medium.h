@@ -18,7 +18,7 @@ enum { M_STREAK, M_THICKNESS, M_COVER, M_DRY, M_PITCH, M_COUNT }; /* M_PITCH: a 
  * width on the canvas, M_PITCH, so a broad brush has more of them, between MEDIUM_BRISTLES_MIN and _MAX. */
 #define MEDIUM_CLUMPS 5.0
 #define GROOVE 0.3
-#define RAGGED 0.08 /* how far a footprint's rim wanders in, over its half size */
+#define RAGGED 0.03 /* how far a footprint's rim wanders in, over its half size */
 #define CLUMP_SHARE 0.3 /* of the streaks, the clumps' (the rest the bristles') */
 #define MEDIUM_BRISTLES_MIN 6.0
 #define MEDIUM_BRISTLES_MAX 400.0
@@ -42,8 +42,8 @@ static inline uint32_t medium_mix(uint32_t x)
 /* A value in [0, 1) for lattice point (i, j) of a stroke's noise. */
 static inline double medium_cell(uint32_t seed, int64_t i, int64_t j)
 {
-    uint32_t a = medium_mix((uint32_t)i * 0x9E3779B1U + 0x632BE5ABU), b = medium_mix((uint32_t)j * 0x85EBCA77U + a);
-    return medium_mix(seed ^ b) * (1.0 / 4294967296.0);
+    return medium_mix(seed ^ ((uint32_t)i * 0x9E3779B1U + (uint32_t)j * 0x85EBCA77U + 0x632BE5ABU))
+           * (1.0 / 4294967296.0);
 }
 
 static inline double medium_smooth(double t) { return t * t * (3.0 - 2.0 * t); }
@@ -78,8 +78,9 @@ static inline void medium_paint(const double *m, double seed, double length, dou
     double bristles = width / m[M_PITCH];
     bristles = bristles < MEDIUM_BRISTLES_MIN ? MEDIUM_BRISTLES_MIN : (bristles > MEDIUM_BRISTLES_MAX ? MEDIUM_BRISTLES_MAX : bristles);
     double wc = medium_step(0.8, 2.5, width / MEDIUM_CLUMPS), wf = medium_step(0.8, 2.5, width / bristles);
-    double nc = medium_noise(s, across * MEDIUM_CLUMPS, along * 0.15);
-    double nf = medium_noise(s ^ 0x5bd1e995U, across * bristles, along * 0.35 * bristles / 17.0);
+    /* an octave faded out is not computed (its weight is 0: the same as any value) */
+    double nc = wc > 0.0 ? medium_noise(s, across * MEDIUM_CLUMPS, along * 0.15) : 0.5;
+    double nf = wf > 0.0 ? medium_noise(s ^ 0x5bd1e995U, across * bristles, along * 0.35 * bristles / 17.0) : 0.5;
     double streak = wc * (2.0 * nc - 1.0) * CLUMP_SHARE + wf * (2.0 * nf - 1.0) * (1.0 - CLUMP_SHARE);
     double tone = 1.0 + m[M_STREAK] * streak;
     for (int k = 0; k < 3; k++)
@@ -88,9 +89,10 @@ static inline void medium_paint(const double *m, double seed, double length, dou
     double dry = u > 0.7 ? (u - 0.7) / 0.3 * m[M_DRY] : 0.0, edge = fabs(v) > 0.8 ? (fabs(v) - 0.8) * 2.5 : 0.0;
     dry = dry > 0.6 * edge * m[M_DRY] ? dry : 0.6 * edge * m[M_DRY];
     *alpha *= medium_step(dry - 0.12, dry + 0.12, 0.5 + 0.5 * streak);
-    /* a brush's footprint has no corners: a superellipse |2u - 1|^4 + v^4 <= 1 with a ragged rim, its edge
+    /* a brush's footprint has no corners: a superellipse |2u - 1|^8 + v^8 <= 1 with a ragged rim, its edge
      * anti-aliased over a pixel like the brushes' own */
-    double t = fabs(2.0 * u - 1.0), r = sqrt(sqrt(t * t * t * t + v * v * v * v));
+    double t2 = (2.0 * u - 1.0) * (2.0 * u - 1.0), t4 = t2 * t2, v4 = v * v * v * v;
+    double r = sqrt(sqrt(sqrt(t4 * t4 + v4 * v4)));
     double rim = 1.0 - RAGGED * medium_noise(s ^ 0x27d4eb2dU, u * 6.0, (v + 1.0) * 3.0);
     double inside = 0.5 - (r - rim) * 0.5 * (length < width ? length : width);
     *alpha *= inside < 0.0 ? 0.0 : (inside > 1.0 ? 1.0 : inside);

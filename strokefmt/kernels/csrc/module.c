@@ -265,6 +265,29 @@ static PyObject *py_paths(PyObject *self, PyObject *args) { return paths_or_poly
 
 static PyObject *py_polygons(PyObject *self, PyObject *args) { return paths_or_polygons(args, polygon_band); }
 
+static PyObject *py_light(PyObject *self, PyObject *args)
+{
+    PyObject *canvas, *height, *params;
+    long h, w;
+    int threads;
+    buffers b = {.held = 0};
+    light_job job = {0};
+    if (!PyArg_ParseTuple(args, "OOllOi", &canvas, &height, &h, &w, &params, &threads))
+        return NULL;
+    if (!positive_sizes(h, w, 0))
+        return NULL;
+    job = (light_job){.h = h, .w = w};
+    int ok = (job.canvas = take(&b, canvas, 4, h * w * 4, 1, "canvas"))
+          && (job.height = take(&b, height, 4, h * w, 0, "height"))
+          && (job.q = take(&b, params, 8, L_COUNT, 0, "params"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        run_parallel(h, threads, light_band, &job);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, ok);
+}
+
 static PyObject *py_yuv420p(PyObject *self, PyObject *args)
 {
     PyObject *rgb, *out;
@@ -300,6 +323,7 @@ static PyMethodDef methods[] = {
     {"paths", py_paths, METH_VARARGS, "paths(canvas, h, w, heads, n, points, m, shift_x, shift_y, images, k, ih, iw, sizes, threads[, height, marks, medium])"},
     {"polygons", py_polygons, METH_VARARGS, "polygons(canvas, h, w, heads, n, points, m, shift_x, shift_y, images, k, ih, iw, sizes, threads)"},
     {"yuv420p", py_yuv420p, METH_VARARGS, "yuv420p(rgb, out, h, w, threads)"},
+    {"light", py_light, METH_VARARGS, "light(canvas, height, h, w, params, threads)"},
     {"relax_grow", py_relax_grow, METH_VARARGS,
      "relax_grow(target, current, prefix, h, w, scale, kinds, nkinds, alpha, candidates, climbs, age, seed, index, "
      "threads, out) -> change of squared error"},

@@ -23,7 +23,7 @@ from strokefmt.imaging.sampling import sample_rgb
 from strokefmt.methods.tong.sampling import anchors, density_map, grey
 from strokefmt.methods.tong.search import Limits, search
 
-#: Points along a stroke's axis whose mean colour it takes.
+#: Points along a stroke's axis (at three places across) whose mean colour it takes.
 COLOUR_SAMPLES = 5
 #: Rounds of hole filling (Im2Oil's padding loop, which stops when no hole is left).
 HOLE_ROUNDS = 2
@@ -55,7 +55,7 @@ def paint(photo: np.ndarray, options: TongOptions = TongOptions()) -> Painting:
     Anchors: ``sum(density)`` points drawn from the density map and relaxed by Lloyd's algorithm.  Each
     anchor's stroke runs straight along the edge tangent flow (here the structure tensor's orientation of the
     luma, the same smoothed tangent field Kang's ETF iterates towards), as long and as wide as the colour
-    stays within the thresholds and the sampling rate allows.  Its colour is the photo's mean along its axis.
+    stays within the thresholds and the sampling rate allows.  Its colour is the photo's mean over its core.
     Strokes are drawn largest first; the pixels no stroke covers get strokes of their own, searched from
     each hole's centre and drawn first, under the rest (Im2Oil's padding, which composites them only where
     the painting is bare).
@@ -94,13 +94,17 @@ def _strokes(img, hsv, lum, density, points, limits, rng) -> dict:
 
 
 def _axis_colour(img, s) -> np.ndarray:
-    """The photo's mean colour at COLOUR_SAMPLES points along each stroke's axis, its middle half."""
+    """The photo's mean colour over each stroke's core: COLOUR_SAMPLES points along its middle 60 % at three
+    places across its middle 40 % (about the least-squares colour of what it covers, where nothing covers it;
+    Im2Oil takes the anchor's colour alone)."""
     rad = np.radians(s["direction"])
     tx, ty = np.cos(rad), -np.sin(rad)
     total = np.zeros((len(s["x"]), 3))
-    for t in np.linspace(-0.25, 0.25, COLOUR_SAMPLES):
-        total += sample_rgb(img, s["x"] + t * s["length"] * tx, s["y"] + t * s["length"] * ty)
-    return total / COLOUR_SAMPLES
+    spots = [(t, c) for t in np.linspace(-0.3, 0.3, COLOUR_SAMPLES) for c in (-0.2, 0.0, 0.2)]
+    for t, c in spots:
+        along, across = t * s["length"], c * s["width"]
+        total += sample_rgb(img, s["x"] + along * tx - across * ty, s["y"] + along * ty + across * tx)
+    return total / len(spots)
 
 
 def _holes(s: dict, shape) -> np.ndarray:
