@@ -57,12 +57,13 @@ def test_bands_and_tiles_in_a_medium_give_the_pixels_of_one_pass():
 
 def test_a_twice_as_large_render_is_the_same_brushwork_finer():
     p = mixed(n=60, width=120, height=90)
-    small = render(p, 1600, 1200, medium=OIL)[..., :3]  # bristles of 1/2000 of the canvas: 0.8 px, faded out
+    # the footprints, clumps and dry tails: a render twice as large, averaged down, is the smaller one, far
+    # closer than the medium is to flat paint (bristles of 1/2000 of the canvas are faded out at both sizes)
+    small = render(p, 600, 450, medium=OIL)[..., :3]
+    down = render(p, 1200, 900, medium=OIL)[..., :3].reshape(450, 2, 600, 2, 3).mean(axis=(1, 3))
+    assert np.abs(down - small).mean() < 0.3 * np.abs(small - render(p, 600, 450)[..., :3]).mean()
+    small = render(p, 1600, 1200, medium=OIL)[..., :3]  # bristles of 0.8 px: faded out
     large = render(p, 3200, 2400, medium=OIL, max_pixels=10**8)[..., :3]  # 1.6 px: showing
-    down = large.reshape(1200, 2, 1600, 2, 3).mean(axis=(1, 3))
-    flat_small = render(p, 1600, 1200)[..., :3]
-    # the large render averaged down is the small one, far closer than the medium is to flat paint
-    assert np.abs(down - small).mean() < 0.5 * np.abs(small - flat_small).mean()
 
     def high_pass(img):  # absolute high-pass of the luminance, as issue 23 measures paint texture
         from scipy import ndimage
