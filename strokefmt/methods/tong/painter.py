@@ -42,6 +42,11 @@ class TongOptions:
         The anchors' random draw and the order of equal strokes.
     medium : str or None
         The medium the painting asks strokes-render for (``meta medium``).
+
+    References
+    ----------
+    Tong et al., "Im2Oil: Stroke-Based Oil Painting Rendering with Linearly Controllable Fineness Via Adaptive
+    Sampling", ACM MM 2022, sections 3.1-3.3.
     """
 
     fineness: float = 4.0
@@ -59,6 +64,11 @@ def paint(photo: np.ndarray, options: TongOptions = TongOptions()) -> Painting:
     Strokes are drawn largest first; the pixels no stroke covers get strokes of their own, searched from
     each hole's centre and drawn first, under the rest (Im2Oil's padding, which composites them only where
     the painting is bare).
+
+    References
+    ----------
+    Tong et al., "Im2Oil: Stroke-Based Oil Painting Rendering with Linearly Controllable Fineness Via Adaptive
+    Sampling", ACM MM 2022, sections 3.1-3.3.
     """
     img = np.asarray(photo, np.float64)[..., :3]
     if img.ndim != 3 or min(img.shape[:2]) < 2:

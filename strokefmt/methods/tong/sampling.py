@@ -20,12 +20,24 @@ LLOYD_MAX_PIXELS = 1_000_000
 
 
 def grey(photo: np.ndarray) -> np.ndarray:
-    """Luma 0..255 (OpenCV's BGR2GRAY weights) of an sRGB photo in 0..1."""
+    """Luma 0..255 (OpenCV's BGR2GRAY weights) of an sRGB photo in 0..1.
+
+    References
+    ----------
+    Tong et al., "Im2Oil: Stroke-Based Oil Painting Rendering with Linearly Controllable Fineness Via Adaptive
+    Sampling", ACM MM 2022, section 3.1.
+    """
     return (photo[..., :3] @ np.array([0.299, 0.587, 0.114])) * 255.0
 
 
 def gradient_magnitude(lum: np.ndarray) -> np.ndarray:
-    """|grad| of the 0..255 luma by the 5x5 Sobel, the border replicated."""
+    """|grad| of the 0..255 luma by the 5x5 Sobel, the border replicated.
+
+    References
+    ----------
+    Tong et al., "Im2Oil: Stroke-Based Oil Painting Rendering with Linearly Controllable Fineness Via Adaptive
+    Sampling", ACM MM 2022, section 3.1.
+    """
     gx = ndimage.correlate1d(ndimage.correlate1d(lum, SOBEL5_DERIVATIVE, axis=1, mode="nearest"),
                              SOBEL5_SMOOTH, axis=0, mode="nearest")
     gy = ndimage.correlate1d(ndimage.correlate1d(lum, SOBEL5_DERIVATIVE, axis=0, mode="nearest"),
@@ -38,6 +50,11 @@ def density_map(lum: np.ndarray, fineness: float) -> np.ndarray:
     linearly onto [p_max / 100, p_max] with p_max = 1 / P (section 3.1; Im2Oil's K_Means_Sampler).
 
     The expected number of anchors is the map's sum, so it is linear in 1 / P by construction.
+
+    References
+    ----------
+    Tong et al., "Im2Oil: Stroke-Based Oil Painting Rendering with Linearly Controllable Fineness Via Adaptive
+    Sampling", ACM MM 2022, section 3.1.
     """
     p_max = 1.0 / fineness
     p_min = p_max / 100.0
@@ -51,7 +68,13 @@ def density_map(lum: np.ndarray, fineness: float) -> np.ndarray:
 def anchors(density: np.ndarray, rng: np.random.Generator, iterations: int = LLOYD_ITERATIONS) -> np.ndarray:
     """``round(sum(density))`` anchors (n, 2) as (x, y) pixel positions: drawn with probability proportional
     to the density, then moved ``iterations`` times to the density-weighted centroid of their Voronoi cell
-    (Lloyd's algorithm, i.e. weighted K-means over the pixels)."""
+    (Lloyd's algorithm, i.e. weighted K-means over the pixels).
+
+    References
+    ----------
+    Tong et al., "Im2Oil: Stroke-Based Oil Painting Rendering with Linearly Controllable Fineness Via Adaptive
+    Sampling", ACM MM 2022, section 3.1.
+    """
     from scipy.spatial import cKDTree
 
     h, w = density.shape

@@ -22,7 +22,13 @@ RATIO = 3.0
 
 @dataclass
 class Limits:
-    """The stroke sizes fineness P allows (pixels): Im2Oil's auto parameters."""
+    """The stroke sizes fineness P allows (pixels): Im2Oil's auto parameters.
+
+    References
+    ----------
+    Tong et al., "Im2Oil: Stroke-Based Oil Painting Rendering with Linearly Controllable Fineness Via Adaptive
+    Sampling", ACM MM 2022, section 3.2.
+    """
 
     min_width: float
     max_width: float
@@ -48,7 +54,13 @@ def _matches(hsv0: np.ndarray, hsv: np.ndarray) -> np.ndarray:
 def reach(hsv: np.ndarray, x: np.ndarray, y: np.ndarray, dx: np.ndarray, dy: np.ndarray, least: float,
           most: int) -> np.ndarray:
     """How many unit steps each anchor (x, y) can take along (dx, dy) (pixels): the first ``least`` always,
-    then while the pixel stepped on matches the anchor's colour, at most ``most``; never off the image."""
+    then while the pixel stepped on matches the anchor's colour, at most ``most``; never off the image.
+
+    References
+    ----------
+    Tong et al., "Im2Oil: Stroke-Based Oil Painting Rendering with Linearly Controllable Fineness Via Adaptive
+    Sampling", ACM MM 2022, section 3.2.
+    """
     h, w = hsv.shape[:2]
     ix, iy = np.clip(np.rint(x), 0, w - 1).astype(np.int64), np.clip(np.rint(y), 0, h - 1).astype(np.int64)
     hsv0 = hsv[iy, ix]
@@ -75,6 +87,11 @@ def search(hsv: np.ndarray, density: np.ndarray, points: np.ndarray, theta: np.n
 
     The length is searched along ``theta``, the width across it; each is then clipped to [min, what the
     anchor's sampling rate leaves it]: a width of at most 1 / sqrt(density), a length of RATIO times that.
+
+    References
+    ----------
+    Tong et al., "Im2Oil: Stroke-Based Oil Painting Rendering with Linearly Controllable Fineness Via Adaptive
+    Sampling", ACM MM 2022, section 3.2.
     """
     h, w = density.shape
     x = np.clip(np.rint(points[:, 0]), 0, w - 1)
