@@ -106,3 +106,24 @@ def test_dufys_contours_are_dark_lines_over_the_washes(paintings):
     assert (layer == 0).sum() == (layer == 1).sum() and (s["a"][layer == 1] == 0.5).all()
     assert len(path_runs(lines)) > 10 and (lines["vertex"] > 0).mean() > 0.5
     assert np.median(lines["r"]) < np.median(s["r"][layer == 0]) - 20  # L*: deep lines over light washes
+
+
+@pytest.mark.parametrize("photo_name", PHOTOS)
+def test_dufys_lines_lie_on_the_photos_outlines(paintings, photo_name):
+    """At least 85 % of the pixels Dufy's lines paint lie within 4 px of the photo's outlines (Canny at sigma 3,
+    issue 23's measure; before the lines were snapped to them 54 % on the portrait, 37 % on the still life), and
+    there are lines enough to draw the objects (measured: 16441 and 9740 pixels at 512 px)."""
+    from scipy import ndimage
+    from skimage.color import rgb2gray
+    from skimage.feature import canny
+
+    from strokefmt import Painting
+    photo, _, styles = paintings[photo_name]
+    p = styles["dufy"]
+    h, w = photo.shape[:2]
+    lines = Painting(p.header, p.strokes[p.strokes["layer"] == p.strokes["layer"].max()])
+    painted = render(lines, w, h, background=(0, 0, 0, 0))[..., 3] > 0.5
+    distance = ndimage.distance_transform_edt(~canny(rgb2gray(photo), sigma=3))
+    assert painted.sum() > 4000
+    assert (distance[painted] <= 4).mean() >= 0.85
+

@@ -34,6 +34,9 @@ LEAST_WIDTH = 4.5
 #: A contour is drawn where the photo changes by at least this ΔE across it (over 4 pixels), and in runs of
 #: at least MIN_RUN of the diagonal: Dufy draws the objects' outlines, not every change of tone.
 MIN_CONTRAST, MIN_RUN = 11.0, 0.05
+#: The photo's outlines are Canny's edges at this sigma (pixels); a contour is drawn where it runs within SNAP
+#: pixels of one, and moved onto it.
+OUTLINE_SIGMA, SNAP = 3.0, 3.0
 
 
 def areas(analysis) -> tuple:
@@ -66,9 +69,32 @@ def contrast(lab: np.ndarray, sigma: float) -> np.ndarray:
     return 4.0 * np.sqrt(sum(ndimage.gaussian_gradient_magnitude(lab[..., k], sigma) ** 2 for k in range(3)))
 
 
-def contours(merged: np.ndarray, colour: np.ndarray, lab: np.ndarray, seed: int = 0) -> list:
-    """The outlines of the areas where the photo changes, largest area first, each boundary traced once: a
-    list of ((m, 2) points x, y, L*a*b* colour, width) for path strokes.
+def outlines(grey: np.ndarray):
+    """The photo's outlines (Canny's edges of its grey, 0..1, at sigma OUTLINE_SIGMA): each pixel's distance to
+    the nearest (pixels) and that edge pixel's row and column.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.3 ("contours of
+    objects are expressed with curved lines").
+    """
+    from skimage.feature import canny
+
+    edges = canny(grey, sigma=OUTLINE_SIGMA)
+    if not edges.any():
+        h, w = edges.shape
+        return np.full((h, w), np.inf), np.zeros((2, h, w), np.int64)
+    distance, nearest = ndimage.distance_transform_edt(~edges, return_indices=True)
+    return distance, nearest
+
+
+def contours(merged: np.ndarray, colour: np.ndarray, lab: np.ndarray, grey: np.ndarray, seed: int = 0) -> list:
+    """The outlines of the areas where the photo has its outlines, largest area first, each boundary traced
+    once: a list of ((m, 2) points x, y, L*a*b* colour, width) for path strokes.
+
+    An area's smoothed boundary is kept where it runs within SNAP pixels of one of the photo's outlines (and
+    the photo changes across it), and each point kept moves onto that outline, so the line lies on the object's
+    contour, not on a wrinkle or a shading step the segmentation happened to cut along.
 
     References
     ----------
@@ -80,9 +106,10 @@ def contours(merged: np.ndarray, colour: np.ndarray, lab: np.ndarray, seed: int 
     diagonal = float(np.hypot(w, h))
     sizes = np.bincount(merged.ravel())
     smoothing = max(1.5, 0.004 * diagonal)
-    # dull: no change of the photo near (the smoothed outline may pass a few pixels beside the edge itself)
     near = 2 * int(np.ceil(smoothing)) + 1
-    dull = ndimage.maximum_filter(contrast(lab, smoothing), near) < MIN_CONTRAST
+    distance, nearest = outlines(grey)
+    # dull: far from the photo's outlines, or no change of the photo near
+    dull = (distance > SNAP) | (ndimage.maximum_filter(contrast(lab, smoothing), near) < MIN_CONTRAST)
     drawn = np.zeros((h, w), bool)
     least = max(3, int(MIN_RUN * diagonal / 2))  # dense points are about two pixels apart
     rng = np.random.default_rng(seed)
@@ -96,10 +123,18 @@ def contours(merged: np.ndarray, colour: np.ndarray, lab: np.ndarray, seed: int 
         deep = deeper(colour[area][None], LINE_DEPTH)[0]
         for contour in find_contours(smooth, 0.5):
             dense = contour[::2, ::-1] + (x0 + 0.5, y0 + 0.5)  # a point every two pixels or so, x then y
-            for run in _undrawn_runs(dense, dull, drawn, least, keep_off=int(np.ceil(width)) + 2):
-                for piece in _unfolded(approximate_polygon(_smoothed(run), 1.0)):
+            for run in _undrawn_runs(dense, dull, drawn, least, gap=2, keep_off=int(np.ceil(width)) + 2):
+                for piece in _unfolded(approximate_polygon(_smoothed(_snapped(run, nearest), 5), 1.0)):
                     lines.append((piece, deep, width * rng.uniform(1.0, 1.3)))
     return lines
+
+
+def _snapped(points: np.ndarray, nearest: np.ndarray) -> np.ndarray:
+    """Each point (x, y) moved to the centre of the outline pixel nearest it."""
+    h, w = nearest.shape[1:]
+    xi = np.clip(points[:, 0].astype(np.int64), 0, w - 1)
+    yi = np.clip(points[:, 1].astype(np.int64), 0, h - 1)
+    return np.column_stack([nearest[1, yi, xi] + 0.5, nearest[0, yi, xi] + 0.5]).astype(np.float64)
 
 
 def _undrawn_runs(points: np.ndarray, dull: np.ndarray, drawn: np.ndarray, least: int = 3, gap: int = 16,
@@ -212,6 +247,8 @@ def dufy(photo: np.ndarray, *, seed: int = 0) -> Painting:
     ----------
     Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.3.
     """
+    from skimage.color import rgb2gray
+
     from strokefmt.methods.kasao.painter import AlgorithmicOptions, analyse
 
     rgb = np.asarray(photo, np.float64)[..., :3]
@@ -232,8 +269,9 @@ def dufy(photo: np.ndarray, *, seed: int = 0) -> Painting:
     again = _laid_off(washes, -1.0, OFFSET * diagonal, rng)
     again["a"] = 0.5
     merged, colour = areas(found)
+    lines = contours(merged, colour, found.lab, rgb2gray(rgb), seed)
     layers = [as_layer(header, shifted, 0, "legacy"), as_layer(header, again, 1, "legacy"),
-              as_layer(header, loose, 2, "ellipse"), line_records(header, contours(merged, colour, found.lab, seed), 3)]
+              as_layer(header, loose, 2, "ellipse"), line_records(header, lines, 3)]
     result = painting(header, layers)
     result.header.meta["painter"] = "dufy"
     return result
