@@ -221,3 +221,42 @@ def test_grounding_shows_no_blocks_in_a_flat_sky():
     assert slow.std() < 0.0015  # measured 0.0005; quilting the sample itself, with feathered overlaps: 0.0035
     profile = np.abs(np.diff(slow.mean(axis=0)))
     assert profile.max() < 0.0002  # measured 0.00006; before: 0.00065
+
+
+def test_fusion_for_a_clusters_own_spread_keeps_the_range_and_is_the_papers_at_the_bound():
+    rng = np.random.default_rng(4)
+    yp, ye, ybe = rng.uniform(0, 255, (3, 200_000))
+    spread = rng.uniform(0.5, 300, 200_000)
+    painted = np.stack([ye, np.zeros_like(ye), np.full_like(ye, 255)], axis=-1)
+    photo_mean = np.stack([yp, np.full_like(yp, 255), np.zeros_like(yp)], axis=-1)
+    out = fusion.fuse_ycbcr(painted, photo_mean, ybe, spread=spread)
+    assert out[..., 0].min() >= 0 and out[..., 0].max() <= 255
+    paper = fusion.fuse_ycbcr(painted, photo_mean, ybe)
+    at_bound = fusion.fuse_ycbcr(painted, photo_mean, ybe, spread=np.full_like(yp, fusion.deviation_bound()))
+    assert np.allclose(paper, at_bound)
+
+
+def _dark_sky(flecks: bool):
+    """A flat dark sky (Y about 15) painted with brush texture of RMS about 20 levels, and a few white flecks."""
+    rng = np.random.default_rng(1)
+    h, w = 80, 120
+    photo = np.full((h, w, 3), 0.06)
+    painted = np.clip(0.3 + rng.normal(0, 0.08, (h, w, 1)) * np.ones(3), 0, 1)
+    if flecks:
+        painted[rng.random((h, w)) < 0.002] = 1.0
+    return photo, np.zeros((h, w), np.int64), painted
+
+
+def test_a_dark_sky_shows_its_brushwork_and_no_snow():
+    """The paper's gain on a sky at Y = 15 is k sin(pi/2 15/255) = 0.065: the brushwork all but vanishes.  Fused
+    for its own brushes' spread it shows several times as strongly, and a white fleck of the painting stays
+    within SNOW_MARGIN of the lightest the photo has near it."""
+    photo, labels, painted = _dark_sky(flecks=True)
+    h, w = labels.shape
+    ours = fusion.Fusion(photo, labels, painted).apply(painted, 0, 0, w, h)
+    y = fusion.rgb_to_ycbcr(ours)[..., 0]
+    pe, pp = fusion.rgb_to_ycbcr(painted), fusion.rgb_to_ycbcr(photo)
+    mean = fusion.cluster_means(pe[..., :1], labels)[labels][..., 0]
+    paper = fusion.fuse_ycbcr(pe, fusion.cluster_means(pp, labels)[labels], mean)[..., 0]
+    assert y.std() > 3 * paper.std()
+    assert y.max() <= pp[..., 0].max() + fusion.SNOW_MARGIN + 0.6  # (+ the 8-bit rounding of the RGB)

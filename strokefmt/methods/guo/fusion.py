@@ -39,6 +39,12 @@ CHROMA = 0.2
 SOFTEN = 0.015
 #: The guided filter's edge: luminance differences (0..255) well above it are kept as edges.
 EDGE = 6.0
+#: A cluster is fused for deviations of its brushes up to this many times their RMS (about the 98th percentile
+#: of a normal spread).
+SPREAD = 2.3
+#: No fused pixel is lighter than the photo's lightest within SNOW_RADIUS photo pixels by more than SNOW_MARGIN
+#: (0..255): a light brush mark on a dark sky would be a fleck of snow the photo does not have.
+SNOW_RADIUS, SNOW_MARGIN = 7, 6.0
 
 
 def rgb_to_ycbcr(rgb):
@@ -82,7 +88,7 @@ def deviation_bound(k: float = K) -> float:
     return 255.0 if k * np.pi / 2 <= 1 else 255.0 / (k * np.pi / 2)
 
 
-def fuse_ycbcr(painted, photo_mean, painted_mean, k: float = K, chroma: float = CHROMA):
+def fuse_ycbcr(painted, photo_mean, painted_mean, k: float = K, chroma: float = CHROMA, spread=None):
     """The fused Y'CbCr (..., 3) of painting values ``painted`` (Y'CbCr) given the cluster means.
 
     Parameters
@@ -90,6 +96,13 @@ def fuse_ycbcr(painted, photo_mean, painted_mean, k: float = K, chroma: float = 
     painted : (..., 3) Y_e, Cb_e, Cr_e
     photo_mean : (..., 3) Ybar_p, Cbbar_p, Crbar_p of each pixel's cluster
     painted_mean : (...,) Ybar_e of each pixel's cluster
+    spread : (...,) or None
+        The brushes' deviations |Y_e - Ybar_e| each cluster is fused for (:func:`cluster_spread`); None: the
+        paper's, :func:`deviation_bound`.  The gain is m_e = k sin(pi/2 min(1, u / (k pi/2 spread))) with
+        u = min(Ybar_p, 255 - Ybar_p), the deviation clipped to the spread: the paper's m_e exactly when the
+        spread is the bound, and the same guarantee (Y in [Ybar_p - u, Ybar_p + u], since sin x <= x) for a
+        cluster whose brushes deviate less, which then shows them as strongly as its light allows (a dark
+        sky's brushwork instead of a twelfth of it).
 
     References
     ----------
@@ -97,13 +110,31 @@ def fuse_ycbcr(painted, photo_mean, painted_mean, k: float = K, chroma: float = 
     image" (the YCbCr equations).
     """
     yp = photo_mean[..., 0]
-    m_e = k * np.sin(np.pi / 2 * np.minimum(yp, 255 - yp) / 255)
-    bound = deviation_bound(k)
-    deviation = np.clip(painted[..., 0] - painted_mean, -bound, bound)
+    headroom = np.minimum(yp, 255 - yp)
+    if spread is None:
+        spread = deviation_bound(k)
+    spread = np.maximum(spread, 1e-6)
+    m_e = k * np.sin(np.pi / 2 * np.minimum(1.0, headroom / (k * np.pi / 2 * spread)))
+    deviation = np.clip(painted[..., 0] - painted_mean, -spread, spread)
     y = m_e * deviation + yp
     cb = chroma * painted[..., 1] + (1 - chroma) * photo_mean[..., 1]
     cr = chroma * painted[..., 2] + (1 - chroma) * photo_mean[..., 2]
     return np.stack([y, cb, cr], axis=-1)
+
+
+def cluster_spread(painted_y, labels, painted_mean):
+    """How far the brushes' luminance strays in each cluster: SPREAD times the RMS of Y_e - Ybar_e over it (the
+    rare brighter flecks beyond it are clipped, so they do not fall on a dark sky as snow), at most the paper's
+    bound; (n,).
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Fusion with
+    image" (the YCbCr equations).
+    """
+    squares = (painted_y - painted_mean) ** 2
+    rms = np.sqrt(cluster_means(squares[..., None], labels)[:, 0])
+    return np.clip(SPREAD * rms, 1.0, deviation_bound())
 
 
 def cluster_means(values, labels):
@@ -173,13 +204,19 @@ class Fusion:
         self.labels = labels
         self.k, self.chroma = k, chroma
         photo_mean = cluster_means(rgb_to_ycbcr(np.asarray(photo, np.float64)), labels)[labels]
-        painted_mean = cluster_means(rgb_to_ycbcr(np.asarray(painted_small, np.float64))[..., :1], labels)[labels]
+        painted_y = rgb_to_ycbcr(np.asarray(painted_small, np.float64))[..., 0]
+        painted_mean = cluster_means(painted_y[..., None], labels)[labels]
+        spread = cluster_spread(painted_y, labels, painted_mean[..., 0])[labels][..., None]
         sigma = SOFTEN * float(np.hypot(*labels.shape)) if soften is None else soften
         if sigma > 0:
             guide = rgb_to_ycbcr(np.asarray(photo, np.float64))[..., 0]
             photo_mean = melted(photo_mean, guide, sigma)
             painted_mean = melted(painted_mean, guide, sigma)
-        self.photo_mean, self.painted_mean = photo_mean, painted_mean[..., 0]
+            spread = np.maximum(melted(spread, guide, sigma), 1.0)
+        self.photo_mean, self.painted_mean, self.spread = photo_mean, painted_mean[..., 0], spread[..., 0]
+        from scipy import ndimage
+        photo_y = rgb_to_ycbcr(np.asarray(photo, np.float64))[..., 0]
+        self.lightest = ndimage.maximum_filter(photo_y, 2 * SNOW_RADIUS + 1, mode="nearest") + SNOW_MARGIN
 
     def apply(self, rgb, y0: int, x0: int, width: int, height: int):
         """Fuse rows ``rgb`` (rows, cols, 3 sRGB) that start at (x0, y0) of a width x height image."""
@@ -189,7 +226,8 @@ class Fusion:
         px = np.minimum(((np.arange(x0, x0 + cols) + 0.5) * pw / width).astype(np.int64), pw - 1)
         at = (py[:, None], px[None, :])
         fused = fuse_ycbcr(rgb_to_ycbcr(np.asarray(rgb, np.float64)), self.photo_mean[at], self.painted_mean[at],
-                           self.k, self.chroma)
+                           self.k, self.chroma, self.spread[at])
+        fused[..., 0] = np.minimum(fused[..., 0], self.lightest[at])
         return ycbcr_to_rgb(fused)
 
 
