@@ -75,10 +75,10 @@ class Medium:
     """
 
     name: str = "oil"
-    streak: float = 0.1
+    streak: float = 0.13
     thickness: float = 0.01
     cover: float = 0.7
-    dry: float = 0.3
+    dry: float = 0.15
     relief: float = 0.3
     gloss: float = 0.04
     weave: float = 0.0
@@ -148,6 +148,16 @@ def parse_option(text: str) -> Medium | None:
     if name == "none" and pairs:
         raise StrokeError("usage", "--medium none takes no parameters")
     return medium_from(value if name != "none" else "none", "--medium")
+
+
+def footprint_scale() -> float:
+    """How much longer and wider a stroke must be for its oil footprint to cover the area of its rectangle:
+    the superellipse |x|^8 + |y|^8 <= 1 holds 4 G(1 + 1/8)^2 / G(1 + 2/8) of the square's 4 (97.8 %), and its
+    rim wanders in by RAGGED / 2 of the half size on average (a painter that searched a rectangle of paint
+    draws it this much larger in oil)."""
+    from math import gamma, sqrt
+    area = gamma(1 + 1 / 8) ** 2 / gamma(1 + 2 / 8) * (1 - RAGGED / 2) ** 2
+    return 1 / sqrt(area)
 
 
 def stroke_seeds(strokes) -> np.ndarray:

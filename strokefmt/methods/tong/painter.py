@@ -21,6 +21,7 @@ from strokefmt.format.values import thinness_for
 from strokefmt.imaging.directions import directions_at
 from strokefmt.imaging.sampling import sample_rgb
 from strokefmt.methods.tong.sampling import anchors, density_map, grey
+from strokefmt.render.medium import footprint_scale
 from strokefmt.methods.tong.search import Limits, search
 
 #: Points along a stroke's axis (at three places across) whose mean colour it takes.
@@ -152,7 +153,8 @@ def _painting(img, s: dict, options: TongOptions) -> Painting:
     strokes["x"], strokes["y"] = s["x"], s["y"]
     strokes["r"], strokes["g"], strokes["b"] = np.clip(s["colour"], 0, 1).T
     strokes["a"] = 1.0
-    strokes["size"] = length
+    # the oil footprint has no corners: drawn a little larger, it covers the rectangle's area
+    strokes["size"] = length * (footprint_scale() if options.medium == "oil" else 1.0)
     strokes["thinness"] = thinness_for(width / length)
     strokes["direction"] = direction
     strokes["shape"] = header.brush_index("rect")
