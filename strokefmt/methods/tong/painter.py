@@ -21,8 +21,8 @@ from strokefmt.format.values import thinness_for
 from strokefmt.imaging.directions import directions_at
 from strokefmt.imaging.sampling import sample_rgb
 from strokefmt.methods.tong.sampling import anchors, density_map, grey
-from strokefmt.render.medium import footprint_scale
 from strokefmt.methods.tong.search import Limits, search
+from strokefmt.render.medium import footprint_scale
 
 #: Points along a stroke's axis (at three places across) whose mean colour it takes.
 COLOUR_SAMPLES = 5
