@@ -110,3 +110,24 @@ def test_one_test_file_per_tool():
     """Each tool has tests/test_<tool>.py (the shared behaviour is tested over every tool in test_tools_common)."""
     tools = {p.stem for p in (ROOT / "tools").glob("*.py") if not p.name.startswith("_")}
     assert {t for t in tools if not (ROOT / "tests" / f"test_{t}.py").exists()} == set()
+
+
+#: The tools that work in pipes, and the libraries none of them may load on import (each costs tens to hundreds
+#: of milliseconds of start-up, paid by every tool in a pipe).
+PLUMBING = ("cat", "sort", "noise", "lerp", "xform", "grid", "info", "select", "map")
+HEAVY = ("scipy", "skimage", "OpenImageIO", "skia", "av", "dask", "numba", "sklearn", "PIL")
+
+
+def test_importing_a_plumbing_tool_loads_no_heavy_library():
+    import subprocess
+    import sys
+
+    def loaded(extra: str = "") -> str:
+        probe = ("import sys, importlib\n"
+                 f"for tool in {PLUMBING!r}:\n"
+                 "    importlib.import_module('strokefmt_tools.' + tool)\n"
+                 f"{extra}\n"
+                 f"print(sorted(m for m in {HEAVY!r} if m in sys.modules))\n")
+        return subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True).stdout.strip()
+    assert loaded() == "[]"
+    assert loaded("import scipy.ndimage") == "['scipy']"  # the probe sees a heavy library when one is loaded
