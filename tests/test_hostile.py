@@ -228,6 +228,9 @@ def test_many_key_points_are_thinned(tmp_path):
 HOSTILE_HEADERS = {
     "deep-json": ("#types", "#meta deep " + "[" * 50_000 + "]" * 50_000 + "\n#types"),
     "huge-number": ("#canvas 40 30 px", "#canvas 1e400 30 px"),
+    "huge-integer": ("#canvas 40 30 px", "#canvas 1" + "0" * 400 + " 30 px"),  # an int with no float
+    "huge-background": ("#background 1 1 1 1", "#background 1" + "0" * 400 + " 1 1 1"),
+    "lone-surrogate": ("#types", '#meta note "\\ud800"\n#types'),  # no UTF-8 writer can write it back
     "sides-string": ("#brush polygon", '#brush polygon {"sides":"6"}'),
     "sides-float": ("#brush polygon", '#brush polygon {"sides":6.5}'),
     "path-number": ("#brush curved", '#brush curved\n#brush texture:x {"path":5}'),
@@ -352,3 +355,35 @@ def test_tiny_chunks_are_read_together_and_long_lines_refused(tmp_path):
     code, err = run(["strokes-info", write_text(tmp_path / "long.txt", long_line)])
     assert_one_line_error(code, err, 1)
     assert "longer than" in err
+
+
+@pytest.mark.parametrize("expr, column_type", [("id = 2**63", "i64"), ("id = 2**64", "u64"), ("id = -5", "u64"),
+                                               ("id = 2**63 + 4096", "i64")])
+def test_strokes_map_refuses_an_integer_its_column_cannot_hold(tmp_path, expr, column_type):
+    """2**63 is float(2**63 - 1), so a check against the type's largest value let it wrap to -2**63."""
+    p = grid(20, 20, 10, ids=True)
+    text = encode(p.header, p.strokes, text=True).decode().replace(" i64\n", f" {column_type}\n")
+    r = subprocess.run([tool_path("strokes-map"), expr], input=text.encode(), capture_output=True)
+    err = r.stderr.decode()
+    assert_one_line_error(r.returncode, err, 1)
+    assert f"does not fit the column's type {column_type}" in err
+    assert b"DONE" not in r.stdout  # the stream it began has no end marker: the next tool reports it
+
+
+@pytest.mark.parametrize("value, fits", [("-5", False), ("18446744073709551615", True),
+                                         ("18446744073709551616", False), ("1" + "0" * 30, False), ("0", True)])
+def test_a_text_u64_value_out_of_range_is_refused_not_wrapped(tmp_path, value, fits):
+    p = grid(20, 20, 10, ids=True)
+    text = encode(p.header, p.strokes, text=True).decode().replace(" i64\n", " u64\n")
+    lines = text.split("\n")
+    first = next(i for i, line in enumerate(lines) if line and not line.startswith("#"))
+    lines[first] = lines[first].rsplit(" ", 1)[0] + " " + value
+    src = write_text(tmp_path / "u.txt", "\n".join(lines))
+    r = subprocess.run([tool_path("strokes-cat"), "--text", src], capture_output=True)
+    if fits:
+        assert r.returncode == 0 and f" {value}\n".encode() in r.stdout
+    else:
+        err = r.stderr.decode()
+        assert_one_line_error(r.returncode, err, 1)
+        assert f"line {first + 1}: id = " in err and "does not fit u64" in err and "u.txt" in err
+

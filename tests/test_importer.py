@@ -175,3 +175,26 @@ def test_paint_transformer_and_snp_files_are_read(tmp_path):
     for name, points in (("snp-oilpaintbrush_strokes.npz", 60), ("snp-markerpen_strokes.npz", 150)):
         h, s = imported(tmp_path, name, "--canvas", "256x256")
         assert len(runs(s)[0]) == 30 and len(s) == points
+
+
+@pytest.mark.parametrize("corner, reached, canvas", [((256, 300), 255, (256, 300)),   # the C++ command line
+                                                      ((255, 299), 255, (256, 300)),   # the Haxe and web ports
+                                                      ((256, 300), 200, (256, 300))])
+def test_geometrize_json_takes_its_canvas_from_the_background(tmp_path, corner, reached, canvas):
+    """Every Geometrize front end writes first the opaque background rectangle over the image; the canvas is
+    read from it (the shapes' extent gave 309 x 393 for a 256 x 300 image), and it becomes the background."""
+    import json
+    shapes = [{"type": 1, "data": [0, 0, *corner], "color": [10, 20, 30, 255], "score": 0},
+              {"type": 4, "data": [0, 0, reached, 40, 100, 299], "color": [200, 10, 10, 128], "score": 0},
+              {"type": 32, "data": [128, 150, 250], "color": [0, 0, 200, 128], "score": 0}]
+    (tmp_path / "g.json").write_text(json.dumps({"shapes": shapes}))
+    result = CliRunner().invoke(main, [str(tmp_path / "g.json"), "-o", str(tmp_path / "o.strokes")])
+    assert result.exit_code == 0, result.stderr
+    from strokefmt.format.painting import read_painting
+    p = read_painting(str(tmp_path / "o.strokes"))
+    assert (p.header.width, p.header.height) == canvas
+    assert p.header.background[:3] == pytest.approx((10 / 255, 20 / 255, 30 / 255))
+    # no background rectangle: the shapes' extent, as before
+    (tmp_path / "n.json").write_text(json.dumps({"shapes": shapes[1:]}))
+    result = CliRunner().invoke(main, [str(tmp_path / "n.json"), "-o", str(tmp_path / "n.strokes")])
+    assert result.exit_code == 0 and read_painting(str(tmp_path / "n.strokes")).header.width > 256

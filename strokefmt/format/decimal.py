@@ -188,6 +188,10 @@ def finish_numbers(values, plain, fraction, items, dtype: np.dtype) -> np.ndarra
         if bad.any():
             raise ValueError(f"{get(int(np.argmax(bad)))!r} is not an integer")
         safe = np.where(plain, values, 0.0)
+        lo, hi = (0.0, 2.0 ** 64) if dtype == np.uint64 else (-(2.0 ** 63), 2.0 ** 63)
+        out_of_range = (safe < lo) | (safe >= hi)  # the cast would wrap: -5 into u64 is 2**64 - 5
+        if out_of_range.any():
+            raise OverflowError(f"{get(int(np.argmax(out_of_range))).decode(errors='replace')} does not fit {dtype}")
         out = safe.astype(np.int64) if dtype != np.uint64 else safe.astype(np.uint64)
         for i in np.flatnonzero(~plain):
             out[i] = int(get(i))

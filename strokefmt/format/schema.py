@@ -8,7 +8,6 @@ serialise the :class:`Header` defined here.
 from __future__ import annotations
 
 import json
-import math
 import re
 from dataclasses import dataclass, field
 
@@ -24,6 +23,7 @@ from strokefmt.format.columns import (  # noqa: F401 - the data model's names, i
     ColumnSpec,
 )
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.jsontext import canonical_json, finite_number, read_json, shown
 
 #: Format version: the newest this library reads and writes.  Writers write
 #: the oldest minor version that holds what they write (see Header.write_minor).
@@ -258,13 +258,11 @@ class Header:
             "history": self.history,
         }
         obj.update(self.extra)
-        from strokefmt.format.values import canonical_json
         return canonical_json(obj).encode("utf-8")
 
     @classmethod
     def from_json_bytes(cls, data: bytes, minor: int) -> "Header":
         try:
-            from strokefmt.format.values import read_json
             obj = read_json(data.decode("utf-8"))
         except (UnicodeDecodeError, ValueError) as exc:
             raise StrokeError("header", f"header is not valid UTF-8 JSON ({exc})") from None
@@ -303,16 +301,16 @@ class Header:
     def validate(self) -> None:
         """Raise :class:`StrokeError` if the header breaks a MUST of the spec."""
         for name, value in (("width", self.width), ("height", self.height)):
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
-                raise StrokeError("header", f"canvas {name} must be a positive number, not {value!r}")
+            if not finite_number(value) or value <= 0:
+                raise StrokeError("header", f"canvas {name} must be a positive number, not {shown(value)}")
         if self.units not in UNITS:
             raise StrokeError("header", f"canvas units {self.units!r} unknown; use one of {', '.join(UNITS)}")
         if self.colorspace not in COLORSPACES:
             raise StrokeError("header", f"colour space {self.colorspace!r} unknown; use one of {', '.join(COLORSPACES)}")
         bg = self.background
-        if (len(bg) != 4 or not all(isinstance(v, (int, float)) and not isinstance(v, bool)
-                                    and math.isfinite(v) for v in bg)):
-            raise StrokeError("header", f"background must be 4 finite numbers (r g b a), not {list(bg)!r}")
+        if len(bg) != 4 or not all(finite_number(v) for v in bg):
+            raise StrokeError("header", f"background must be 4 finite numbers (r g b a), not "
+                                        f"[{', '.join(shown(v) for v in bg)}]")
         if not isinstance(self.meta, dict):
             raise StrokeError("header", "meta must be an object")
         for key in self.meta:

@@ -71,7 +71,9 @@ class _DataParser:
                         raise StrokeError("value", f"line {self._line_of(block, first_line, i)}: {name} = "
                                                    f"{token(i).decode()} does not fit {typ}", self.name)
                     records[name] = wide
-            except (ValueError, OverflowError):
+            except OverflowError:
+                self._too_large([token(i) for i in range(n)], j, typ, block, first_line)
+            except ValueError:
                 self._bad_token([token(i) for i in range(n)], j, typ, block, first_line)
         return records
 
@@ -85,6 +87,20 @@ class _DataParser:
                                        f"{col[i].decode(errors='replace')!r} is not in the brush table "
                                        f"({', '.join(self.header.brush_names)})", self.name)
         return self.order[pos]
+
+    def _too_large(self, tokens, j, typ, block, first_line):
+        """The first integer token of column ``j`` that its type cannot hold, as a 'value' error."""
+        name = self.header.columns[j][0]
+        info = np.iinfo(TYPES[typ])
+        for i, token in enumerate(tokens):
+            try:
+                fits = info.min <= int(token) <= info.max
+            except ValueError:
+                continue
+            if not fits:
+                raise StrokeError("value", f"line {self._line_of(block, first_line, i)}: {name} = "
+                                           f"{shown_token(token)} does not fit {typ}", self.name)
+        self._bad_token(tokens, j, typ, block, first_line)
 
     def _bad_token(self, tokens, j, typ, block, first_line):
         name = self.header.columns[j][0]
@@ -107,6 +123,12 @@ class _DataParser:
                 if k == i:
                     return lineno
         return first_line
+
+
+def shown_token(token: bytes) -> str:
+    """A token as an error shows it: cut to its first characters when long."""
+    text = token.decode(errors="replace")
+    return text if len(text) <= 24 else f"{text[:12]}... ({len(text)} characters)"
 
 
 def _frames(src, first_line: int):

@@ -5,18 +5,20 @@ numbers (2.1, 3).
 
 from __future__ import annotations
 
-import json
-import math
-import re
-
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.jsontext import (  # noqa: F401 - the value rules' JSON half, importable from here
+    INTEGRAL_LIMIT,
+    MAX_JSON_DEPTH,
+    canonical_json,
+    finite_number,
+    read_json,
+    shown,
+    tidy_number,
+)
 from strokefmt.format.paths import VERTEX, broken_vertex
 from strokefmt.format.schema import COLOUR_BOUNDS, FLOAT_TYPES, STANDARD_COLUMNS, Header
-
-#: Integral floats below this magnitude are written as integers (spec 2.1): 640.0 is written 640.
-INTEGRAL_LIMIT = 2 ** 53
 
 #: Value a column takes in strokes that come from a painting without it (spec 1.3); 0 for the others.
 FILL = {"group": -1, "pair": -1, "bend": 1, "a": 1}
@@ -24,44 +26,6 @@ FILL = {"group": -1, "pair": -1, "bend": 1, "a": 1}
 #: Thinness of the elongated brushes when a painting has no thinness column: a stroke a third as wide as
 #: long, sqrt((1 - 0.8) / 1.8) = 1/3.
 DEFAULT_THINNESS = 0.8
-
-
-#: Deepest nesting of arrays and objects a header's JSON may have (spec 12): Python's parser recurses per level.
-MAX_JSON_DEPTH = 64
-_JSON_STRING = re.compile(r'"(?:[^"\\]|\\.)*"')
-
-
-def read_json(text: str):
-    """A JSON value of a header (spec 2.1, 3): numbers finite, no NaN or Infinity, nesting at most
-    :data:`MAX_JSON_DEPTH` deep.
-
-    Raises
-    ------
-    ValueError
-        With what is wrong.
-    """
-    outside = _JSON_STRING.sub("", text)
-    if outside.count("[") + outside.count("{") > MAX_JSON_DEPTH:
-        depth = np.cumsum(_depth_steps(outside))
-        if depth.size and depth.max() > MAX_JSON_DEPTH:
-            raise ValueError(f"arrays and objects nested more than {MAX_JSON_DEPTH} deep")
-    return json.loads(text, parse_float=_finite_float, parse_constant=_reject_constant)
-
-
-def _depth_steps(text: str) -> np.ndarray:
-    codes = np.frombuffer(text.encode("utf-8", "replace"), np.uint8)
-    return ((codes == 91) | (codes == 123)).astype(np.int16) - ((codes == 93) | (codes == 125)).astype(np.int16)
-
-
-def _finite_float(text: str) -> float:
-    value = float(text)
-    if not math.isfinite(value):
-        raise ValueError(f"{text} is beyond the range of a float")
-    return value
-
-
-def _reject_constant(name):
-    raise ValueError(f"{name} is not allowed")
 
 
 def fill_value(name: str):
@@ -83,29 +47,6 @@ def thinness_for(width_over_size):
     """The thinness F whose stroke is ``width_over_size`` times as wide as long: the inverse of stroke_width."""
     q = np.asarray(width_over_size, np.float64) ** 2
     return np.clip((1 - q) / (1 + q), 0.0, 0.999)
-
-
-def tidy_number(value):
-    """``value`` as an int if it is a whole number below :data:`INTEGRAL_LIMIT` (so 640.0 is written 640)."""
-    if isinstance(value, float) and value.is_integer() and abs(value) < INTEGRAL_LIMIT:
-        return int(value)
-    return value
-
-
-def canonical_json(obj) -> str:
-    """JSON as the spec's canonical form (2.1): no spaces, UTF-8, integral numbers below 2**53 as integers,
-    other numbers in their shortest form."""
-    return json.dumps(_integral_as_int(obj), separators=(",", ":"), ensure_ascii=False, allow_nan=False)
-
-
-def _integral_as_int(obj):
-    if isinstance(obj, float):
-        return tidy_number(obj)
-    if isinstance(obj, dict):
-        return {k: _integral_as_int(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_integral_as_int(v) for v in obj]
-    return obj
 
 
 def check_values(records: np.ndarray, header: Header, offset: int = 0, *, starts_stream: bool | None = None) -> None:

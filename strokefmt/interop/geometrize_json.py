@@ -94,10 +94,32 @@ def read_geometrize_json(data: bytes, name: str, width: float | None = None, hei
         except StrokeError as exc:
             raise StrokeError(exc.code, f"shape {i}: {exc.message}", name) from None
     if width is None or height is None:
-        width = max([r["x"] + r["size"] / 2 for r in records] + [1.0])
-        height = max([r["y"] + r["size"] / 2 for r in records] + [1.0])
+        width, height = canvas_of(entries) or (max([r["x"] + r["size"] / 2 for r in records] + [1.0]),
+                                               max([r["y"] + r["size"] / 2 for r in records] + [1.0]))
     background, records = shapes.split_background(records, width, height)
     return shapes.to_painting(records, width, height, background)
+
+
+def canvas_of(entries: list):
+    """The canvas (w, h) Geometrize's background says, or None: every front end writes first an opaque
+    rectangle of the image's average colour from (0, 0) over the whole image, its far corner (w, h) in the C++
+    command line and (w - 1, h - 1) in the Haxe and JavaScript ones, whose shapes then reach that corner too
+    (theirs stay within pixels 0..w - 1, as the C++ one's do)."""
+    first = entries[0] if entries else None
+    if not isinstance(first, dict) or not isinstance(first.get("data"), list) or len(first["data"]) < 4:
+        return None
+    kind = kind_of(first.get("type"), first["data"])
+    d = first["data"]
+    level = kind == "rectangle" or (kind == "rotated rectangle" and len(d) == 5 and d[4] % 180 == 0)
+    color = first.get("color")
+    if not level or d[0] != 0 or d[1] != 0 or not isinstance(color, list) or len(color) != 4 or color[3] < 255:
+        return None
+    x2, y2 = d[2], d[3]
+    if not all(isinstance(v, (int, float)) and math.isfinite(v) and v >= 1 for v in (x2, y2)):
+        return None
+    reached = any(isinstance(e, dict) and isinstance(e.get("data"), list)
+                  and any(isinstance(v, (int, float)) and v in (x2, y2) for v in e["data"]) for e in entries[1:])
+    return (x2 + 1, y2 + 1) if reached and float(x2).is_integer() and float(y2).is_integer() else (x2, y2)
 
 
 def _entry(entry) -> list:

@@ -123,7 +123,8 @@ class Mapper:
     def _to_integer(self, name, typ, value):
         info = np.iinfo(TYPES[typ])
         rounded = np.rint(value)
-        bad = ~np.isfinite(rounded) | (rounded < info.min) | (rounded > info.max)
+        # float(info.max) + 1 is 2**bits exactly: for 64-bit types float(info.max) already rounds up to it
+        bad = ~np.isfinite(rounded) | (rounded < info.min) | (rounded >= float(info.max) + 1)
         if bad.any():
             i = int(np.argmax(bad))
             raise StrokeError("value", f"stroke {self.offset + i}: {name} = {float(value[i])!r} does not fit the "
