@@ -260,3 +260,23 @@ def test_a_dark_sky_shows_its_brushwork_and_no_snow():
     paper = fusion.fuse_ycbcr(pe, fusion.cluster_means(pp, labels)[labels], mean)[..., 0]
     assert y.std() > 3 * paper.std()
     assert y.max() <= pp[..., 0].max() + fusion.SNOW_MARGIN + 0.6  # (+ the 8-bit rounding of the RGB)
+
+
+def test_a_star_merged_into_the_skys_cluster_keeps_its_light():
+    """Mean shift merges small stars into the night sky's cluster, whose mean replaced them; a pixel far beyond
+    its cluster's spread keeps its own light (fusion.outliers), the sky's ordinary pixels take the brushes'."""
+    rng = np.random.default_rng(3)
+    h, w = 60, 90
+    photo = np.clip(0.06 + rng.normal(0, 0.005, (h, w, 1)) * np.ones(3), 0, 1)
+    stars = [(10, 20), (30, 70), (50, 45)]
+    for y, x in stars:
+        photo[y, x] = 0.9
+    labels = np.zeros((h, w), np.int64)  # the stars in the sky's cluster
+    fused = _fused_flat_painting(photo, labels, soften=0)
+    for y, x in stars:
+        assert fused[y, x].mean() > 0.8
+    sky = np.ones((h, w), bool)
+    for y, x in stars:
+        sky[y, x] = False
+    assert abs(fused[sky].mean() - photo[sky].mean()) < 0.01
+    assert (fusion.outliers(fusion.rgb_to_ycbcr(photo)[..., 0], labels)[sky] == 0).mean() > 0.95

@@ -45,6 +45,9 @@ SPREAD = 2.3
 #: No fused pixel is lighter than the photo's lightest within SNOW_RADIUS photo pixels by more than SNOW_MARGIN
 #: (0..255): a light brush mark on a dark sky would be a fleck of snow the photo does not have.
 SNOW_RADIUS, SNOW_MARGIN = 7, 6.0
+#: A pixel of the photo further from its cluster's mean than this many times the cluster's RMS difference keeps
+#: its own light (:func:`outliers`).
+OUTLIER_FROM = 2.0
 
 
 def rgb_to_ycbcr(rgb):
@@ -183,6 +186,25 @@ def melted(means: np.ndarray, guide: np.ndarray, radius: float) -> np.ndarray:
     return np.clip(smooth, 0, 255)
 
 
+def outliers(photo_y: np.ndarray, labels: np.ndarray) -> np.ndarray:
+    """What of the photo's luminance its cluster's mean cannot stand for: each pixel's difference from its
+    cluster's mean, kept where it lies beyond OUTLIER_FROM times the cluster's RMS difference (in full beyond
+    twice that), else 0.  A star the mean shift merged into the night sky's cluster, a glint on a cup, stays in
+    the fused painting; the cluster's ordinary texture gives way to the brushes', as the paper's fusion does.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Fusion with
+    image" (the YCbCr equations).
+    """
+    mean = cluster_means(photo_y[..., None], labels)[:, 0]
+    residual = photo_y - mean[labels]
+    rms = np.sqrt(cluster_means((residual ** 2)[..., None], labels)[:, 0])[labels]
+    lo = np.maximum(OUTLIER_FROM * rms, 1.0)
+    weight = np.clip((np.abs(residual) - lo) / lo, 0.0, 1.0)
+    return weight * weight * (3 - 2 * weight) * residual
+
+
 class Fusion:
     """Fusion of rendered rows of any size with a photo, cluster by cluster.
 
@@ -217,6 +239,7 @@ class Fusion:
         from scipy import ndimage
         photo_y = rgb_to_ycbcr(np.asarray(photo, np.float64))[..., 0]
         self.lightest = ndimage.maximum_filter(photo_y, 2 * SNOW_RADIUS + 1, mode="nearest") + SNOW_MARGIN
+        self.outliers = outliers(photo_y, labels)
 
     def apply(self, rgb, y0: int, x0: int, width: int, height: int):
         """Fuse rows ``rgb`` (rows, cols, 3 sRGB) that start at (x0, y0) of a width x height image."""
@@ -227,7 +250,7 @@ class Fusion:
         at = (py[:, None], px[None, :])
         fused = fuse_ycbcr(rgb_to_ycbcr(np.asarray(rgb, np.float64)), self.photo_mean[at], self.painted_mean[at],
                            self.k, self.chroma, self.spread[at])
-        fused[..., 0] = np.minimum(fused[..., 0], self.lightest[at])
+        fused[..., 0] = np.clip(np.minimum(fused[..., 0] + self.outliers[at], self.lightest[at]), 0, 255)
         return ycbcr_to_rgb(fused)
 
 
