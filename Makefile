@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
 OUT    ?= out
 
-.PHONY: all test demo bench fuzz conformance clean
+.PHONY: all test demo bench fuzz sanitize conformance clean
 
 all: test
 
@@ -23,6 +23,7 @@ $(BROWSER):
 
 test: $(STAMP) $(BROWSER)
 	$(VENV)/bin/ruff check .
+	$(PY) tests/sanitize/run.py --short
 	STROKEFMT_BROWSER=$(BROWSER) $(PY) -m pytest -q -n 2 tests
 
 # Paints the built-in sample (scikit-image's astronaut) to out/demo.png, and shows the
@@ -55,6 +56,18 @@ fuzz: $(STAMP)
 	mkdir -p $(OUT)/fuzz-render $(OUT)/fuzz-options
 	$(PY) tests/fuzz/fuzz_render.py $(OUT)/fuzz-render -max_total_time=$(FUZZ_SECONDS) -timeout=20 -rss_limit_mb=2048
 	$(PY) tests/fuzz/fuzz_options.py $(OUT)/fuzz-options -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=1024
+
+# The compiled kernels under AddressSanitizer and UndefinedBehaviorSanitizer (gcc's, preloaded into Python):
+# the fuzzers grow their corpora for SANITIZE_SECONDS each (without the sanitizers, which would take over
+# libFuzzer's coverage hooks), then the kernel tests, the conformance suite and every corpus file run through the
+# sanitized kernels.  Any report fails it (tests/sanitize/run.py).
+SANITIZE_SECONDS ?= 30
+sanitize: $(STAMP)
+	$(PY) -m pip install --quiet atheris
+	mkdir -p $(OUT)/fuzz-corpus $(OUT)/fuzz-render
+	$(PY) tests/fuzz/fuzz_reader.py $(OUT)/fuzz-corpus -max_total_time=$(SANITIZE_SECONDS) -timeout=10 -rss_limit_mb=1024
+	$(PY) tests/fuzz/fuzz_render.py $(OUT)/fuzz-render -max_total_time=$(SANITIZE_SECONDS) -timeout=20 -rss_limit_mb=2048
+	$(PY) tests/sanitize/run.py $(OUT)/fuzz-corpus $(OUT)/fuzz-render
 
 # Regenerate the conformance files that are not gold (gold/ is never regenerated).
 conformance: $(STAMP)

@@ -13,7 +13,23 @@ import os
 
 import numpy as np
 
-from strokefmt.kernels import _native  # noqa: F401  (an ImportError here: the extension was not built)
+
+def _load_build(path: str) -> None:
+    """Load the kernels from the extension at ``path`` (STROKEFMT_NATIVE: a build of them for ``make sanitize``,
+    with AddressSanitizer and UndefinedBehaviorSanitizer) in place of the installed one."""
+    import importlib.util
+    import sys
+
+    spec = importlib.util.spec_from_file_location("strokefmt.kernels._native", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    sys.modules["strokefmt.kernels._native"] = module
+
+
+if os.environ.get("STROKEFMT_NATIVE"):
+    _load_build(os.environ["STROKEFMT_NATIVE"])
+
+from strokefmt.kernels import _native  # noqa: E402, F401  (an ImportError here: the extension was not built)
 
 #: Layout of a stamp stroke's row of parameters (csrc/kernels.h, P_*).
 STAMP_COLUMNS = ("cx", "cy", "ux", "uy", "a", "b", "kind", "sides", "x0", "x1", "y0", "y1", "r", "g", "b_", "alpha")

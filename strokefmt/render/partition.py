@@ -110,8 +110,9 @@ def partition(ps, h: int, w: int):
         # Pixels no neighbourhood reached: the least distant of the eight strokes whose centres
         # are nearest (a compiled search in a grid of cells; few such pixels).
         cell = max(8.0, float(np.sqrt(h * w / max(n, 1))) * 2)
-        gx = np.clip((ox // cell).astype(np.int64), 0, int(w // cell) + 1)
-        gy = np.clip((oy // cell).astype(np.int64), 0, int(h // cell) + 1)
+        # clipped before the cast: a stroke far off the canvas (1e30 px) has no int64 cell
+        gx = np.clip(np.nan_to_num(ox // cell), 0, int(w // cell) + 1).astype(np.int64)
+        gy = np.clip(np.nan_to_num(oy // cell), 0, int(h // cell) + 1).astype(np.int64)
         ncx, ncy = int(gx.max()) + 1, int(gy.max()) + 1
         key = gy * ncx + gx
         order = np.argsort(key, kind="stable")

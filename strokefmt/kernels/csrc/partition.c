@@ -2,6 +2,7 @@
  * distance, as strokefmt/render/partition.py describes (Haeberli's z-buffered
  * cones; Kasao & Miyata Equations 4 and 5-9). */
 #include <math.h>
+#include <stdlib.h>
 
 #include "kernels.h"
 

@@ -1,0 +1,80 @@
+"""Run the compiled kernels over hostile and conformance input, for `make sanitize` (the kernels built with
+AddressSanitizer and UndefinedBehaviorSanitizer, loaded through STROKEFMT_NATIVE): any report aborts the
+process, so a clean exit is the check.
+
+Every file of the conformance suite and of the fuzzers' corpora (FOLDER arguments) that decodes is rendered
+flat and in the oil medium, to PNG-sized pixels and in bands; strokes-relax's bindings get shapes, counts and
+sizes at and past their limits.  StrokeError and ValueError are the refusals the bindings promise; anything
+else is a bug and exits 1.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+
+def files(folders):
+    for folder in folders:
+        for path in sorted(Path(folder).rglob("*")):
+            if path.is_file() and path.stat().st_size < 2_000_000:
+                yield path
+
+
+def render_all(paths) -> int:
+    from strokefmt.format.errors import StrokeError
+    from strokefmt.format.painting import Painting
+    from strokefmt.format.stream import decode
+    from strokefmt.render.compose import render, render_bands
+    from strokefmt.render.medium import MEDIA
+
+    drawn = 0
+    for path in paths:
+        try:
+            header, strokes = decode(path.read_bytes())
+        except (StrokeError, ValueError, UnicodeDecodeError):
+            continue
+        painting = Painting(header, strokes[:5000])
+        for medium in (None, MEDIA["oil"]):
+            try:
+                render(painting, 48, 32, max_pixels=100_000, medium=medium)
+                render_bands(painting, 64, 40, lambda y, rows: None, band_rows=7,
+                             window=(5, 3, 40, 30)) if medium is None else None
+                drawn += 1
+            except StrokeError:
+                pass
+    return drawn
+
+
+def relax_hostile() -> int:
+    from strokefmt.format.errors import StrokeError
+    from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
+
+    rng = np.random.default_rng(0)
+    cases = 0
+    for h, w in ((1, 1), (1, 300), (300, 1), (3, 5), (40, 60)):
+        target = rng.random((h, w, 3))
+        for shapes in (("triangle",), ("rotated-ellipse",), ("line",), ("bezier",), ("polygon",), ("all",)):
+            for count in (1, 7):
+                try:
+                    approximate(target, RelaxOptions(count=count, shapes=shapes, seed=cases, iterations=3))
+                    cases += 1
+                except (StrokeError, ValueError):
+                    pass
+    return cases
+
+
+def main(folders) -> None:
+    corpus = [ROOT / "spec" / "conformance", *map(Path, folders)]
+    drawn = render_all(files(corpus))
+    cases = relax_hostile()
+    print(f"sanitize: {drawn} renders of the corpora, {cases} relaxations, no report")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
