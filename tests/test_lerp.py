@@ -202,3 +202,27 @@ def test_round_brushes_do_not_turn_and_mixed_pairs_take_the_shaped_period():
     early, late = lerp(pa, pb, 0.4).strokes["direction"], lerp(pa, pb, 0.6).strokes["direction"]
     assert (early[0], late[0]) == (10, 80)          # a circle never turns: it steps halfway
     assert early[1] == pytest.approx(170 + 0.4 * 10)  # circle -> rect: the rect's period of 180
+
+
+def test_the_frame_writer_numbers_checks_and_writes_each_frame_whole(tmp_path):
+    """One FrameWriter for strokes-lerp, video2strokes and strokes-relax: names from 0, a folder that is not
+    there or a name without one %d refused before anything is written, meta set per frame."""
+    from conftest import make_painting
+
+    from strokefmt.format.errors import StrokeError
+    from strokefmt.format.painting import read_painting
+    from strokefmt.format.sequence import FrameWriter
+
+    writer = FrameWriter(str(tmp_path / "f-%03d.strokes"), 3, text=True)
+    for k in range(3):
+        assert writer.write(make_painting(5, seed=k), frame=k).endswith(f"f-{k:03d}.strokes")
+    assert read_painting(str(tmp_path / "f-002.strokes")).header.meta["frame"] == 2
+    assert (tmp_path / "f-001.strokes").read_bytes().startswith(b"#strokes")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f-000.strokes", "f-001.strokes", "f-002.strokes"]
+    with pytest.raises(StrokeError, match="no such folder"):
+        FrameWriter(str(tmp_path / "missing" / "f-%d.strokes"), 2)
+    with pytest.raises(StrokeError, match="--frames-out 'frames.strokes' is not a pattern with one %d"):
+        FrameWriter("frames.strokes", what="--frames-out")
+    open_ended = FrameWriter(str(tmp_path / "g-%d.strokes"))
+    open_ended.write(make_painting(2))
+    assert open_ended.number == 1 and (tmp_path / "g-0.strokes").exists()

@@ -191,15 +191,37 @@ def spice_options(func):
 
 
 # -- what the library leaves to the tools ------------------------------------------
-def progress_bar(name: str):
-    """A job's ``progress(items, label)``: a bar on stderr when it is a terminal, else nothing."""
+def progress(name: str, items=None, *, label: str = "", length: int | None = None, show=None):
+    """The one progress display of the tools: a bar on stderr when it is a terminal, else nothing.
+
+    A context manager: over ``items`` it gives the items to iterate; with ``length`` it gives
+    ``update(done, item)``, ``done`` out of ``length``, ``show(item)`` the text beside the bar, or None when
+    nothing is shown (so a caller skips the work of measuring its progress).
+    """
     import contextlib
 
-    def progress(items, label):
+    @contextlib.contextmanager
+    def bar():
         if not sys.stderr.isatty():
-            return contextlib.nullcontext(items)
-        return click.progressbar(items, label=f"{name}: {label}", file=sys.stderr)
-    return progress
+            yield items if length is None else None
+            return
+        title = f"{name}: {label}" if label else name
+        with click.progressbar(items, length=length, label=title, file=sys.stderr, item_show_func=show) as b:
+            if length is None:
+                yield b
+                return
+            state = {"done": 0}
+
+            def update(done, item=None):
+                b.update(max(0, int(done) - state["done"]), item)
+                state["done"] = max(state["done"], int(done))
+            yield update
+    return bar()
+
+
+def progress_bar(name: str):
+    """A render job's ``progress(items, label)`` (strokefmt.render.job): :func:`progress` over the items."""
+    return lambda items, label: progress(name, items, label=label)
 
 
 # -- input and output ------------------------------------------------------------

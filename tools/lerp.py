@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import FINITE, Output, history_line, read_whole, text_option, tool
+from ._common import FINITE, history_line, read_whole, text_option, tool, write_painting
 
 NAME = "strokes-lerp"
 
@@ -44,32 +44,24 @@ def main(a, b, t, frames, t0, t1, ease, method, output, as_text):
     reads one of them from stdin.
     """
     from strokefmt.format.errors import StrokeError
-    from strokefmt.format.stream import StrokeWriter
+    from strokefmt.format.sequence import FrameWriter
     from strokefmt.ops.lerp import Tween, frame_times
 
     if (t is None) == (frames is None):
         raise click.UsageError("give exactly one of --t T or --frames N")
     if a == "-" and b == "-":
         raise StrokeError("usage", "stdin ('-') can be read only once")
+    if frames is not None and output == "-":
+        raise click.UsageError("--frames needs -o PATTERN, e.g. -o 'frame-%04d.strokes'")
+    writer = FrameWriter(output, frames, text=as_text) if frames is not None else None
     pa, pb = read_whole(a), read_whole(b)
     line = history_line(NAME)
-    if frames is None:
-        targets = [(t, output)]
-    else:
-        if output == "-":
-            raise click.UsageError("--frames needs -o PATTERN, e.g. -o 'frame-%04d.strokes'")
-        try:
-            names = [output % i for i in range(frames)]
-        except (TypeError, ValueError):
-            raise click.BadParameter(f"{output!r} is not a pattern with one %d (e.g. 'frame-%04d.strokes')",
-                                     param_hint="-o") from None
-        if len(set(names)) != frames:
-            raise click.BadParameter(f"{output!r} gives the same name to several frames", param_hint="-o")
-        targets = list(zip(frame_times(frames, t0, t1, ease), names))
     tween = Tween(pa, pb, method)
-    for value, path in targets:
+    if writer is None:
+        painting = tween.at(float(t))
+        painting.header.add_history(line)
+        return write_painting(painting, output, as_text)
+    for value in frame_times(frames, t0, t1, ease):
         painting = tween.at(float(value))
-        painting.header.add_history(line if frames is None else f"{line}  # frame t={float(value)!r}")
-        with Output(path, binary=not as_text) as f:
-            with StrokeWriter(f, painting.header, text=as_text) as writer:
-                writer.write(painting.strokes)
+        painting.header.add_history(f"{line}  # frame t={float(value)!r}")
+        writer.write(painting)

@@ -1,12 +1,21 @@
 """strokes-relax: approximate an image by relaxation (Haeberli, Figure 10), grown as primitive grows."""
 
-import sys
 
 import click
 
 from strokefmt.methods.haeberli.relax_shapes import SHAPES as NAMES
 
-from ._common import Number, history_line, output_option, read_whole, seed_option, text_option, tool, write_painting
+from ._common import (
+    Number,
+    history_line,
+    output_option,
+    progress,
+    read_whole,
+    seed_option,
+    text_option,
+    tool,
+    write_painting,
+)
 
 NAME = "strokes-relax"
 SHAPES = (*NAMES, "all")
@@ -83,60 +92,28 @@ def main(target, input, count, shapes, alpha, iterations, seconds, work_size, ca
     strokes and count kept (compiled when it is made of these shapes, else
     by the renderer).  Same seed and budget of rounds: same bytes.
     """
-    from strokefmt.format.sequence import check_pattern
+    from strokefmt.format.sequence import FrameWriter
     from strokefmt.imaging.imageio import load_image
     from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
 
-    if frames_out is not None:
-        check_pattern(frames_out, "--frames-out")
+    frames = FrameWriter(frames_out, what="--frames-out") if frames_out is not None else None
     image = load_image(target, 400_000_000)[..., :3]
     start = read_whole(input) if input else None
-    frames = _Frames(frames_out, target) if frames_out else None
-    with _progress() as on_step:
+
+    def on_frame(painting):
+        painting.header.add_history(history_line(NAME))
+        frames.write(painting, source=target, frame=frames.number)
+
+    show = lambda rmse: None if rmse is None else f"RMSE {rmse:.4f}"
+    with progress(NAME, length=1000, show=show) as update:
         options = RelaxOptions(count=count, shapes=shapes, alpha=alpha, iterations=iterations, seconds=seconds,
                                candidates=candidates, climbs=climbs, age=age, work_size=work_size, seed=seed,
-                               frames_every=frames_every, on_step=on_step, on_frame=frames)
+                               frames_every=frames_every,
+                               on_step=None if update is None else lambda fraction, rmse: update(fraction * 1000, rmse),
+                               on_frame=on_frame if frames is not None else None)
         painting = approximate(image, options, start=start)
     painting.header.meta["source"] = target
     if start is not None:
         painting.header.history = list(start.header.history)
     painting.header.add_history(history_line(NAME))
     write_painting(painting, output, as_text)
-
-
-class _Frames:
-    """Writes each frame the search hands over to the next number of the pattern, atomically."""
-
-    def __init__(self, pattern: str, target: str):
-        self.pattern, self.target, self.number = pattern, target, 0
-
-    def __call__(self, painting) -> None:
-        painting.header.meta["source"] = self.target
-        painting.header.meta["frame"] = self.number
-        painting.header.add_history(history_line(NAME))
-        write_painting(painting, self.pattern % self.number, as_text=False)
-        self.number += 1
-
-
-class _progress:
-    """``on_step(fraction, rmse)`` drawing a bar with the current RMSE on a terminal's stderr, else None."""
-
-    def __enter__(self):
-        if not sys.stderr.isatty():
-            self.bar = None
-            return None
-        self.bar = click.progressbar(length=1000, label=NAME, file=sys.stderr,
-                                     item_show_func=lambda rmse: None if rmse is None else f"RMSE {rmse:.4f}")
-        self.bar.__enter__()
-        self.done = 0
-
-        def on_step(fraction, rmse):
-            target = int(fraction * 1000)
-            self.bar.update(max(0, target - self.done), rmse)
-            self.done = max(self.done, target)
-        return on_step
-
-    def __exit__(self, *exc):
-        if self.bar is not None:
-            self.bar.__exit__(*exc)
-        return False

@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import FINITE, Number, Output, history_line, seed_option, shape_option, text_option, tool
+from ._common import FINITE, Number, history_line, progress, seed_option, shape_option, text_option, tool
 
 NAME = "video2strokes"
 
@@ -52,10 +52,7 @@ def main(video, output, spacing, count, size, jitter, detail, shape, direction, 
     column) from frame to frame, so the painted video does not flicker.
     Writes one stroke file per frame, numbered from 0.
     """
-    import sys
-
-    from strokefmt.format.sequence import check_pattern
-    from strokefmt.format.stream import StrokeWriter
+    from strokefmt.format.sequence import FrameWriter, check_pattern
     from strokefmt.methods.haeberli.sample import SampleOptions
     from strokefmt.methods.litwinowicz.coherent import CoherentOptions, CoherentPainter
     from strokefmt.render.video import read_frames
@@ -72,7 +69,7 @@ def main(video, output, spacing, count, size, jitter, detail, shape, direction, 
     frames = read_frames(video)
     fps = next(frames)
     line = history_line(NAME)
-    names = set()
+    writer = FrameWriter(output, text=as_text)
 
     def painted():
         for index, rgb in enumerate(frames):
@@ -80,21 +77,11 @@ def main(video, output, spacing, count, size, jitter, detail, shape, direction, 
                 return
             yield index, rgb
 
-    items = painted()
-    bar = click.progressbar(items, label=f"{NAME}: {video}", file=sys.stderr) if sys.stderr.isatty() else None
-    for index, rgb in (bar if bar is not None else items):
-        painting = painter.paint(rgb.astype("float32") / 255)
-        painting.header.meta.update(source=video, frame=index, fps=fps)
-        painting.header.add_history(line)
-        path = output % index
-        if path in names:
-            raise click.BadParameter(f"{output!r} gives the same name to several frames", param_hint="-o")
-        names.add(path)
-        with Output(path, binary=not as_text) as f:
-            with StrokeWriter(f, painting.header, text=as_text) as writer:
-                writer.write(painting.strokes)
-    if bar is not None:
-        bar.render_finish()
-    if not names:
+    with progress(NAME, painted(), label=video) as items:
+        for index, rgb in items:
+            painting = painter.paint(rgb.astype("float32") / 255)
+            painting.header.add_history(line)
+            writer.write(painting, source=video, frame=index, fps=fps)
+    if writer.number == 0:
         from strokefmt.format.errors import StrokeError
         raise StrokeError("io", "no frame could be decoded", video)

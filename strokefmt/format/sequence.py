@@ -9,7 +9,9 @@ import glob
 import os
 import re
 
+from strokefmt.format.atomic import AtomicOutput
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.painting import write_painting
 
 _FIELD = re.compile(r"%(0?\d*)d")
 
@@ -68,3 +70,53 @@ def output_names(pattern: str, count: int) -> list[str]:
     if not os.path.isdir(folder):
         raise StrokeError("io", "cannot write here: no such folder", names[0])
     return names
+
+
+class FrameWriter:
+    """Writes the frames of an animation to the names of a printf ``pattern``, numbered from 0, each file
+    whole or not at all (AtomicOutput): what strokes-lerp --frames, video2strokes and strokes-relax
+    --frames-out write, and the names strokes-render gives an image sequence.
+
+    Parameters
+    ----------
+    pattern : str
+        One ``%d`` field ('frame-%04d.strokes').
+    count : int, optional
+        How many frames will come, when known: the names are checked all at once, before any is written.
+    text : bool
+        Stroke files in the text encoding.
+    what : str
+        What the errors call the pattern (``--frames-out``).
+
+    Raises
+    ------
+    StrokeError
+        'usage' for a pattern without one ``%d`` or one that gives two frames the same name; 'io' when the
+        folder does not exist.
+    """
+
+    def __init__(self, pattern: str, count: int | None = None, *, text: bool = False, what: str = "output"):
+        check_pattern(pattern, what)
+        self.pattern, self.text, self.number, self.written = pattern, text, 0, set()
+        self.names = output_names(pattern, count) if count is not None else None
+
+    def next_name(self) -> str:
+        """The name of the next frame (and the number moves on)."""
+        name = self.names[self.number] if self.names is not None and self.number < len(self.names) else \
+            self.pattern % self.number
+        if name in self.written:
+            raise StrokeError("usage", f"{self.pattern!r} gives the same name to several frames")
+        folder = os.path.dirname(os.path.abspath(name))
+        if not os.path.isdir(folder):
+            raise StrokeError("io", "cannot write here: no such folder", name)
+        self.written.add(name)
+        self.number += 1
+        return name
+
+    def write(self, painting, **meta) -> str:
+        """Write ``painting`` (its meta updated with ``meta``, e.g. frame=, source=) as the next frame."""
+        painting.header.meta.update(meta)
+        name = self.next_name()
+        with AtomicOutput(name) as f:
+            write_painting(painting, f, text=self.text)
+        return name
