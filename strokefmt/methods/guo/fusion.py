@@ -101,11 +101,11 @@ def fuse_ycbcr(painted, photo_mean, painted_mean, k: float = K, chroma: float = 
     painted_mean : (...,) Ybar_e of each pixel's cluster
     spread : (...,) or None
         The brushes' deviations |Y_e - Ybar_e| each cluster is fused for (:func:`cluster_spread`); None: the
-        paper's, :func:`deviation_bound`.  The gain is m_e = k sin(pi/2 min(1, u / (k pi/2 spread))) with
+        paper's, :func:`deviation_bound`.  The gain is m_e = k sin(pi/2 min(1/2, u / (k pi/2 spread))) with
         u = min(Ybar_p, 255 - Ybar_p), the deviation clipped to the spread: the paper's m_e exactly when the
         spread is the bound, and the same guarantee (Y in [Ybar_p - u, Ybar_p + u], since sin x <= x) for a
         cluster whose brushes deviate less, which then shows them as strongly as its light allows (a dark
-        sky's brushwork instead of a twelfth of it).
+        sky's brushwork instead of a twelfth of it), up to the paper's own gain at mid-grey, k sin(pi/4).
 
     References
     ----------
@@ -117,7 +117,8 @@ def fuse_ycbcr(painted, photo_mean, painted_mean, k: float = K, chroma: float = 
     if spread is None:
         spread = deviation_bound(k)
     spread = np.maximum(spread, 1e-6)
-    m_e = k * np.sin(np.pi / 2 * np.minimum(1.0, headroom / (k * np.pi / 2 * spread)))
+    # never above the paper's gain at mid-grey, its largest: a light or mid-toned photo fuses as the paper's
+    m_e = k * np.sin(np.pi / 2 * np.minimum(0.5, headroom / (k * np.pi / 2 * spread)))
     deviation = np.clip(painted[..., 0] - painted_mean, -spread, spread)
     y = m_e * deviation + yp
     cb = chroma * painted[..., 1] + (1 - chroma) * photo_mean[..., 1]
