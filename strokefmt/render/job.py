@@ -173,6 +173,9 @@ def render_image(job: RenderJob, painting, folders) -> None:
     ground = load_ground(job.ground)
     if job.output.lower().endswith(".svg"):
         return write_svg(job, painting, w, h, folders, ground)
+    from strokefmt.render.layered import is_layered
+    if is_layered(job.output):
+        return write_layered(job, painting, w, h, folders)
     options = job.options(folders, ground)
     if job.farm is not None:
         if job.rows_filter is not None:
@@ -208,5 +211,20 @@ def write_svg(job: RenderJob, painting, w: int, h: int, folders, ground) -> None
         sys.stdout.buffer.write(data)
         sys.stdout.buffer.flush()
         return
+    with AtomicOutput(job.output) as out:
+        out.write(data)
+
+
+def write_layered(job: RenderJob, painting, w: int, h: int, folders) -> None:
+    """The painting as an OpenRaster or PSD file, a layer a value of its layer column, written atomically."""
+    from strokefmt.format.atomic import AtomicOutput
+    from strokefmt.render.layered import layered_bytes
+
+    if job.region is not None or job.ground is not None or job.rows_filter is not None or job.farm is not None:
+        raise StrokeError("usage", "a region, a ground image, fusion and the farm are for flat images, not layered "
+                                   "files (.ora, .psd)")
+    if job.output == "-":
+        raise StrokeError("usage", "a layered file (.ora, .psd) is written to a file, not stdout")
+    data = layered_bytes(job.output, painting, w, h, job.options(folders, None))
     with AtomicOutput(job.output) as out:
         out.write(data)
