@@ -21,10 +21,16 @@ $(BROWSER):
 	command -v apt-get >/dev/null && (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null) \
 	  || (echo "strokes-paint's browser tests need Chromium at $(BROWSER): install it (Debian: apt-get install chromium)" && false)
 
-test: $(STAMP) $(BROWSER)
+# strokes-export --to lottie is tested by lottie-web (the npm registry's) playing the file in Chromium.
+LOTTIE_WEB := $(OUT)/npm/node_modules/lottie-web/build/player/lottie_canvas.min.js
+$(LOTTIE_WEB):
+	mkdir -p $(OUT)/npm
+	cd $(OUT)/npm && npm install --no-audit --no-fund --silent lottie-web@5.13.0
+
+test: $(STAMP) $(BROWSER) $(LOTTIE_WEB)
 	$(VENV)/bin/ruff check .
 	$(PY) tests/sanitize/run.py --short
-	STROKEFMT_BROWSER=$(BROWSER) $(PY) -m pytest -q -n 2 tests
+	STROKEFMT_BROWSER=$(BROWSER) STROKEFMT_LOTTIE_WEB=$(abspath $(LOTTIE_WEB)) $(PY) -m pytest -q -n 2 tests
 
 # Paints the built-in sample (scikit-image's astronaut) to out/demo.png, and shows the
 # same painting as Dirichlet domains (cones) and at twice the size.

@@ -1,8 +1,8 @@
-"""strokes-export: stroke files as other programs' shapes (Geometrize's JSON) or as SVG."""
+"""strokes-export: stroke files as other programs' shapes (Geometrize's JSON), as SVG, or as a Lottie animation."""
 
 import click
 
-from ._common import input_argument, read_whole, tool
+from ._common import Number, input_argument, read_whole, tool
 
 NAME = "strokes-export"
 
@@ -10,15 +10,24 @@ NAME = "strokes-export"
 @tool(NAME, examples="""
 strokes-export painting.strokes -o shapes.json        # Geometrize's JSON shape list
 strokes-export painting.strokes -o painting.svg       # SVG at the canvas's size
+strokes-export painting.strokes --to lottie -o paint.json --seconds 8   # laid down stroke by stroke
 strokes-relax photo.png --count 100 --iterations 2000 | strokes-export -o shapes.json
 """)
 @input_argument
 @click.option("-o", "--output", required=True, metavar="FILE",
               help="Where to write: .json (Geometrize's shape list) or .svg; '-' for stdout with --to.")
-@click.option("--to", "kind", type=click.Choice(["auto", "geometrize-json", "svg"]), default="auto",
-              show_default=True, help="The layout [default: from the output's extension].")
-def main(input, output, kind):
-    """Write the painting FILE (stdin by default) for other programs: Geometrize's JSON (rects as rotated
+@click.option("--to", "kind", type=click.Choice(["auto", "geometrize-json", "svg", "lottie"]), default="auto",
+              show_default=True, help="The layout [default: from the output's extension; .json is Geometrize's].")
+@click.option("--seconds", type=Number(min=0, max=3600, min_open=True), default=5.0, show_default=True,
+              help="lottie: how long the painting takes to lay down.")
+@click.option("--fps", type=Number(min=0, max=120, min_open=True), default=25.0, show_default=True,
+              help="lottie: frames a second.")
+@click.option("--hold", type=Number(min=0, max=3600), default=1.0, show_default=True,
+              help="lottie: seconds the finished painting stays.")
+def main(input, output, kind, seconds, fps, hold):
+    """Write the painting FILE (stdin by default) for other programs: a Lottie animation of it laid down
+    stroke by stroke in painter's order (--to lottie: lottie-web, the iOS and Android players, After Effects;
+    textures drawn as their strokes' rectangles, partitions as ellipses); Geometrize's JSON (rects as rotated
     rectangles, ellipses as rotated ellipses, circles, three-cornered fill strokes as triangles, four-cornered
     ones that do not cross themselves as two triangles, path strokes as polylines; strokes of other brushes
     are left out, and counted on stderr), or SVG.
@@ -33,14 +42,17 @@ def main(input, output, kind):
         if kind is None:
             raise StrokeError("usage", f"cannot tell the layout from {output!r}: give --to or a .json or .svg name",
                               option="to")
-    if kind == "svg":
+    if kind == "lottie":
+        from strokefmt.interop.lottie import painting_to_lottie
+        data, skipped = painting_to_lottie(painting, seconds=seconds, fps=fps, hold=hold), 0
+    elif kind == "svg":
         from strokefmt.render.svg import painting_to_svg
         w, h = (max(1, round(v)) for v in (painting.header.width, painting.header.height))
         data, skipped = painting_to_svg(painting, w, h), 0
     else:
         from strokefmt.interop.geometrize_json import write_geometrize_json
         data, skipped = write_geometrize_json(painting)
-    if skipped:
+    if skipped and kind == "geometrize-json":
         click.echo(f"{NAME}: {skipped} strokes of brushes Geometrize has no shape for were left out", err=True)
     if output == "-":
         click.get_binary_stream("stdout").write(data)
