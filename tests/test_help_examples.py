@@ -52,7 +52,7 @@ def workspace(tmp_path_factory):
     from strokefmt.imaging.imageio import write_image
     d = tmp_path_factory.mktemp("examples")
     photo = transform.resize(data.coffee() / 255, (64, 96), anti_aliasing=True)
-    for name in ("photo.jpg", "photo.png", "frame.png", "mask.png", "normals.png"):
+    for name in ("photo.jpg", "photo.png", "frame.png", "mask.png", "normals.png", "depth.png"):
         write_image(str(d / name), np.dstack([photo, np.ones((64, 96))]).astype(np.float32), blend="srgb")
     example, _ = stamped_painting(n=12)
     example = np.tile(example, (2, 2, 1))

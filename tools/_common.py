@@ -190,6 +190,15 @@ def spice_options(func):
     return func
 
 
+def depth_options(func):
+    """Haeberli's depth cue: ``--depth-cue DEPTH`` and ``--depth-amount`` (img2strokes, img-spice)."""
+    func = click.option("--depth-amount", type=click.FloatRange(min=0, max=10), default=1.0, show_default=True,
+                        help="Strength of the depth cue (1: a shift of 14 in a*b* at the nearest and farthest).")(func)
+    return click.option("--depth-cue", default=None, metavar="DEPTH",
+                        help="A grey depth image (white near, black far; stretched over the photo): near colours "
+                             "warmer, far ones cooler, lightness kept (Haeberli's depth cue).")(func)
+
+
 # -- what the library leaves to the tools ------------------------------------------
 def progress(name: str, items=None, *, label: str = "", length: int | None = None, show=None):
     """The one progress display of the tools: a bar on stderr when it is a terminal, else nothing.

@@ -10,6 +10,7 @@ from ._common import (
     POSITIVE,
     Number,
     colour_callback,
+    depth_options,
     history_line,
     output_option,
     seed_option,
@@ -112,6 +113,7 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method gu
 @shape_option("rect")
 @click.option("--area-colour", is_flag=True, help="Average colours over each stroke instead of point sampling.")
 @spice_options
+@depth_options
 @click.option("--background", callback=colour_callback, default=None, metavar="COLOUR",
               help="Wash colour of the canvas (CSS name, #rrggbb[aa], or 0..1 numbers) [default: from the image].")
 @hertzmann_options
@@ -123,7 +125,8 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method gu
 def main(image, method, fineness, example_path, library, curves_path, labels_path, ground_out, layers, layer_specs, segments,
          compactness, ta, adaptive, painter, units, min_fill, spacing, count, jitter, size, size_by_detail, detail, focus_path,
          direction, angle,
-         direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, background, style,
+         direction_image, blur, shape, area_colour, push, saturate, image_noise, palette, depth_cue, depth_amount,
+         background, style,
          threshold, radii, curvature_filter, blur_factor, opacity, grid_factor, min_length, max_length, jitter_hsv,
          jitter_rgb, seed, max_pixels, output, as_text):
     """Paint IMAGE (any format OpenImageIO reads; default: scikit-image's
@@ -154,8 +157,8 @@ def main(image, method, fineness, example_path, library, curves_path, labels_pat
                            layer_settings=tuple(Layer.parse(t) for t in layer_specs)),
         hertzmann=(style_from(style, threshold, radii, curvature_filter, blur_factor, opacity, grid_factor,
                               min_length, max_length, jitter_hsv, jitter_rgb), seed),
-        tong=TongOptions(fineness=fineness, seed=seed),
-        images=Images(focus=focus_path, direction=direction_image, example=example_path, library=library,
+        tong=TongOptions(fineness=fineness, seed=seed), depth_amount=depth_amount,
+        images=Images(focus=focus_path, direction=direction_image, depth=depth_cue, example=example_path, library=library,
                       curves=curves_path, labels=labels_path, ground_out=ground_out))
     painting = paint_photo(job, image)
     painting.header.add_history(history_line(NAME))

@@ -42,6 +42,8 @@ class Images:
     ----------
     focus, direction : str
         Haeberli: where detail goes (bright: more), and the image whose hue or normals give directions.
+    depth : str
+        Haeberli's depth cue, for every method: white near (warmer), black far (cooler).
     example, library, curves, labels, ground_out : str
         Guo: the example painting, a brush library folder, key curves, a label image of the photo's regions,
         and where to write the grounding layer.
@@ -55,6 +57,7 @@ class Images:
 
     focus: str | None = None
     direction: str | None = None
+    depth: str | None = None
     example: str | None = None
     library: str | None = None
     curves: str | None = None
@@ -84,6 +87,7 @@ class PhotoJob:
     hertzmann: object = None
     tong: object = None
     images: Images = field(default_factory=Images)
+    depth_amount: float = 1.0
     max_pixels: int = 200_000_000
 
 
@@ -99,6 +103,11 @@ def paint_photo(job: PhotoJob, photo: str | None):
     from strokefmt.imaging.imageio import load_photo
 
     pixels = load_photo(photo, job.max_pixels)
+    if job.images.depth:
+        from strokefmt.imaging.spice import depth_cue, depth_for
+        depth = depth_for(load_photo(job.images.depth, job.max_pixels), pixels.shape)
+        pixels = pixels.copy()
+        pixels[..., :3] = depth_cue(pixels[..., :3], depth, job.depth_amount)
     method = method_name(job.method)
     if method == "guo":
         painting = _paint_guo(job, pixels)
