@@ -27,10 +27,17 @@ $(LOTTIE_WEB):
 	mkdir -p $(OUT)/npm
 	cd $(OUT)/npm && npm install --no-audit --no-fund --silent lottie-web@5.13.0
 
-test: $(STAMP) $(BROWSER) $(LOTTIE_WEB)
+# Layered PSD output is read back by Debian's GIMP in batch mode (installed here when missing).
+GIMP ?= /usr/bin/gimp-console
+$(GIMP):
+	command -v apt-get >/dev/null && (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq gimp >/dev/null) \
+	  || (echo "the layered-file tests need GIMP's gimp-console at $(GIMP): install it (Debian: apt-get install gimp)" && false)
+
+test: $(STAMP) $(BROWSER) $(LOTTIE_WEB) $(GIMP)
 	$(VENV)/bin/ruff check .
 	$(PY) tests/sanitize/run.py --short
-	STROKEFMT_BROWSER=$(BROWSER) STROKEFMT_LOTTIE_WEB=$(abspath $(LOTTIE_WEB)) $(PY) -m pytest -q -n 2 tests
+	STROKEFMT_BROWSER=$(BROWSER) STROKEFMT_LOTTIE_WEB=$(abspath $(LOTTIE_WEB)) STROKEFMT_GIMP=$(GIMP) \
+	  $(PY) -m pytest -q -n 2 tests
 
 # Paints the built-in sample (scikit-image's astronaut) to out/demo.png, and shows the
 # same painting as Dirichlet domains (cones) and at twice the size.

@@ -83,3 +83,23 @@ def test_layered_files_refuse_what_only_flat_images_do(tmp_path, args, message):
     (tmp_path / "x.png").write_bytes(b"")
     result = CliRunner().invoke(main, [str(src), "-o", str(tmp_path / "o.psd"), *args])
     assert result.exit_code == 2 and message in result.stderr and not (tmp_path / "o.psd").exists()
+
+
+def test_gimp_opens_the_psd_and_flattens_it_to_the_flat_render(tmp_path):
+    """Debian's GIMP (2.10, batch mode) loads the PSD, flattens its layers and saves a PNG: the flat render.
+    (GIMP 2.10 as Debian ships it has no OpenRaster loader, a Python plug-in there; GIMP 3 reads it in C.)"""
+    import os
+    import subprocess
+
+    gimp = os.environ.get("STROKEFMT_GIMP", "/usr/bin/gimp-console")
+    p = painting_in_layers()
+    psd = render_to(tmp_path, p, "p.psd")
+    out = tmp_path / "gimp.png"
+    script = (f'(let* ((image (car (gimp-file-load RUN-NONINTERACTIVE "{psd}" "{psd}")))'
+              f' (drawable (car (gimp-image-flatten image))))'
+              f' (file-png-save RUN-NONINTERACTIVE image drawable "{out}" "{out}" 0 9 0 0 0 0 0) (gimp-quit 0))')
+    subprocess.run([gimp, "-i", "-d", "-f", "-b", script], capture_output=True, timeout=120, check=True,
+                   env={**os.environ, "HOME": str(tmp_path)})
+    flattened = np.asarray(Image.open(out).convert("RGB")) / 255.0
+    flat = flat_srgb(tmp_path, p)
+    assert np.abs(flattened - flat).mean() < 0.003 and np.abs(flattened - flat).max() < 0.03

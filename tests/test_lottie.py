@@ -104,3 +104,34 @@ def test_lottie_refuses_what_it_cannot_hold(tmp_path):
 @pytest.fixture(autouse=True, scope="module")
 def _lottie_web_is_there():
     assert Path(LOTTIE).exists(), f"lottie-web is missing at {LOTTIE}: make test installs it (npm install lottie-web)"
+
+
+def test_a_frame_sequence_is_one_animation_of_its_strokes_moving(tmp_path):
+    """strokes-lerp's frames exported as one Lottie: every stroke one group held at each frame's place, turn,
+    size and colour; lottie-web's frame k is strokes-render's image of frame k."""
+    from strokefmt_tools.lerp import main as lerp
+
+    a = make_painting(30, seed=1, width=120, height=90)
+    b = make_painting(30, seed=2, width=120, height=90)
+    for p in (a, b):
+        p.strokes["shape"] = np.arange(30) % 3  # circles, ellipses, rects
+        p.strokes["size"] = np.maximum(p.strokes["size"], 6)
+    for name, p in (("a", a), ("b", b)):
+        (tmp_path / f"{name}.strokes").write_bytes(encode(p.header, p.strokes))
+    result = CliRunner().invoke(lerp, [str(tmp_path / "a.strokes"), str(tmp_path / "b.strokes"), "--frames", "3",
+                                       "-o", str(tmp_path / "f-%02d.strokes")])
+    assert result.exit_code == 0, result.stderr
+    result = CliRunner().invoke(export_main, [str(tmp_path / "f-%02d.strokes"), "--to", "lottie", "-o",
+                                              str(tmp_path / "m.json"), "--fps", "5"])
+    assert result.exit_code == 0, result.stderr
+    doc = json.loads((tmp_path / "m.json").read_text())
+    assert (doc["op"], doc["fr"], len(doc["layers"])) == (3, 5, 2)
+    assert len(doc["layers"][0]["shapes"]) == 30  # one group a stroke, not one a stroke a frame
+    for k in (0, 2):
+        result = CliRunner().invoke(render_main, [str(tmp_path / f"f-{k:02d}.strokes"), "-o", str(tmp_path / "r.png"),
+                                                  "--blend", "srgb"])
+        assert result.exit_code == 0, result.stderr
+        diff = np.abs(play(doc, k) - read_image(str(tmp_path / "r.png"))[..., :3]).max(axis=2)
+        assert diff.mean() < 0.03 and (diff > 0.25).mean() < 0.03
+    frames = [play(doc, k) for k in (0, 2)]
+    assert np.abs(frames[0] - frames[1]).mean() > 0.02  # and the strokes did move

@@ -11,6 +11,7 @@ NAME = "strokes-export"
 strokes-export painting.strokes -o shapes.json        # Geometrize's JSON shape list
 strokes-export painting.strokes -o painting.svg       # SVG at the canvas's size
 strokes-export painting.strokes --to lottie -o paint.json --seconds 8   # laid down stroke by stroke
+strokes-export 'frame-%04d.strokes' --to lottie -o moving.json          # a sequence: its strokes moving
 strokes-relax photo.png --count 100 --iterations 2000 | strokes-export -o shapes.json
 """)
 @input_argument
@@ -21,7 +22,7 @@ strokes-relax photo.png --count 100 --iterations 2000 | strokes-export -o shapes
 @click.option("--seconds", type=Number(min=0, max=3600, min_open=True), default=5.0, show_default=True,
               help="lottie: how long the painting takes to lay down.")
 @click.option("--fps", type=Number(min=0, max=120, min_open=True), default=25.0, show_default=True,
-              help="lottie: frames a second.")
+              help="lottie: frames a second [a sequence: its first frame's meta fps, else 25].")
 @click.option("--hold", type=Number(min=0, max=3600), default=1.0, show_default=True,
               help="lottie: seconds the finished painting stays.")
 def main(input, output, kind, seconds, fps, hold):
@@ -32,9 +33,16 @@ def main(input, output, kind, seconds, fps, hold):
     ones that do not cross themselves as two triangles, path strokes as polylines; strokes of other brushes
     are left out, and counted on stderr), or SVG.
     """
-    from strokefmt.format.atomic import AtomicOutput
     from strokefmt.format.errors import StrokeError
+    from strokefmt.format.sequence import frame_files, is_pattern
 
+    if input not in (None, "-") and is_pattern(input):
+        if kind not in ("lottie", "auto"):
+            raise StrokeError("usage", "a frame sequence exports to Lottie only (--to lottie)", option="to")
+        from strokefmt.interop.lottie import sequence_to_lottie
+        frames = [read_whole(path) for path in frame_files(input)]
+        told = click.get_current_context().get_parameter_source("fps").name != "DEFAULT"
+        return _write(output, sequence_to_lottie(frames, fps if told else frames_fps(frames[0], fps)))
     painting = read_whole(input)
     if kind == "auto":
         kind = "svg" if output.lower().endswith(".svg") else "geometrize-json" if output.lower().endswith(
@@ -54,6 +62,18 @@ def main(input, output, kind, seconds, fps, hold):
         data, skipped = write_geometrize_json(painting)
     if skipped and kind == "geometrize-json":
         click.echo(f"{NAME}: {skipped} strokes of brushes Geometrize has no shape for were left out", err=True)
+    _write(output, data)
+
+
+def frames_fps(first, default: float) -> float:
+    """A sequence's frame rate: its first frame's meta fps (video2strokes records it), else ``default``."""
+    from strokefmt.render.job_frames import sequence_fps
+    return sequence_fps(first.header, "frame 0") if "fps" in first.header.meta else default
+
+
+def _write(output: str, data: bytes) -> None:
+    from strokefmt.format.atomic import AtomicOutput
+
     if output == "-":
         click.get_binary_stream("stdout").write(data)
         return

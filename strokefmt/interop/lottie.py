@@ -141,3 +141,81 @@ def painting_to_lottie(painting, *, seconds: float = 5.0, fps: float = 25.0, hol
     doc = {"v": VERSION, "fr": fps, "ip": 0, "op": end, "w": int(round(w)), "h": int(round(h)), "nm": "strokefmt",
            "ddd": 0, "assets": [], "layers": layers}
     return json.dumps(doc, separators=(",", ":")).encode("utf-8")
+
+
+def _held(values: list) -> dict:
+    """An animated property held at each frame's value (Lottie's hold keyframes): exact at every frame."""
+    if all(v == values[0] for v in values):
+        return _static(values[0])
+    return {"a": 1, "k": [{"t": t, "s": v if isinstance(v, list) else [v], "h": 1} for t, v in enumerate(values)]}
+
+
+def _tracks(frames: list) -> tuple:
+    """Each stroke's row in every frame (-1 where it is absent), matched by the ``id`` column when every frame
+    has one, else by position when every frame has as many strokes; and the tracks in drawing order."""
+    if all("id" in f.header.names for f in frames):
+        ids = np.unique(np.concatenate([f.strokes["id"] for f in frames]))
+        rows = np.full((len(ids), len(frames)), -1, np.int64)
+        for k, f in enumerate(frames):
+            rows[np.searchsorted(ids, f.strokes["id"]), k] = np.arange(len(f.strokes))
+    elif len({len(f.strokes) for f in frames}) == 1:
+        rows = np.tile(np.arange(len(frames[0].strokes))[:, None], (1, len(frames)))
+    else:
+        raise StrokeError("usage", "the frames hold different strokes and no id column: animate frames with an "
+                                   "id column (video2strokes writes one) or as many strokes each")
+    # the drawing order of a track: its mean place among each frame's strokes (Lottie cannot reorder in time)
+    place = np.where(rows >= 0, rows / np.maximum([len(f.strokes) for f in frames], 1), np.nan)
+    return rows, np.argsort(np.nanmean(place, axis=1), kind="stable")
+
+
+def sequence_to_lottie(frames: list, fps: float) -> bytes:
+    """One Lottie animation (JSON bytes) of a frame sequence: every stroke a group whose place, turn, size,
+    colour and opacity are held at each frame's values, at opacity 0 in the frames it is absent from."""
+    from strokefmt.format.values import DEFAULT_THINNESS, stroke_width
+
+    first = frames[0].header
+    for f in frames:
+        if f.header.colorspace != "srgb":
+            raise StrokeError("usage", "Lottie's colours are sRGB; convert the frames first (strokes-cat --colorspace srgb)")
+        if (f.header.width, f.header.height) != (first.width, first.height):
+            raise StrokeError("mismatch", "the frames' canvases differ")
+    if any("vertex" in f.header.names and (f.strokes["vertex"] > 0).any() for f in frames):
+        raise StrokeError("usage", "path strokes do not move in a Lottie sequence yet: export one frame, or frames "
+                                   "of stamps")
+    rows, order = _tracks(frames)
+    items = []
+    for track in order[::-1]:  # Lottie draws the first item on top
+        values = {key: [] for key in ("p", "r", "s", "c", "o")}
+        kind = "rect"
+        for k, f in enumerate(frames):
+            i = rows[track, k]
+            if i < 0:
+                for key, v in values.items():
+                    v.append(v[-1] if v else ([0, 0] if key in ("p", "s") else ([0, 0, 0, 1] if key == "c" else 0)))
+                values["o"][-1] = 0
+                continue
+            rec = f.strokes[i]
+            name = f.header.brush_names[int(rec["shape"])]
+            kind = "ellipse" if name in ("ellipse", "circle", *PARTITIONS) else "rect"
+            size = float(rec["size"])
+            thin = float(rec["thinness"]) if "thinness" in f.header.names else DEFAULT_THINNESS
+            width = size if name == "circle" else (max(size / 12, 1.0) if name == "line" else
+                                                   float(stroke_width(size, thin)))
+            values["p"].append(_rounded([rec["x"], rec["y"]]))
+            values["r"].append(round(-float(rec["direction"]), 3))
+            values["s"].append(_rounded([max(size, 1e-3), max(width, 1e-3)]))
+            values["c"].append(_rounded([rec["r"], rec["g"], rec["b"], 1.0], 4))
+            values["o"].append(round(float(rec["a"]) * 100, 2))
+        shape = ({"ty": "el", "p": _static([0, 0]), "s": _held(values["s"]), "d": 1} if kind == "ellipse" else
+                 {"ty": "rc", "p": _static([0, 0]), "s": _held(values["s"]), "r": _static(0), "d": 1})
+        fill = {"ty": "fl", "c": _held(values["c"]), "o": _held(values["o"]), "r": 1}
+        move = {"ty": "tr", "p": _held(values["p"]), "a": _static([0, 0]), "s": _static([100, 100]),
+                "r": _held(values["r"]), "o": _static(100), "sk": _static(0), "sa": _static(0)}
+        items.append({"ty": "gr", "it": [shape, fill, move]})
+    end = len(frames)
+    w, h = first.width, first.height
+    layers = [_layer(1, "strokes", items, 0, end),
+              _layer(2, "background", [_stamp("rect", w / 2, h / 2, w, h, 0.0, list(first.background))], 0, end)]
+    doc = {"v": VERSION, "fr": fps, "ip": 0, "op": end, "w": int(round(w)), "h": int(round(h)), "nm": "strokefmt",
+           "ddd": 0, "assets": [], "layers": layers}
+    return json.dumps(doc, separators=(",", ":")).encode("utf-8")
