@@ -103,3 +103,15 @@ def test_gimp_opens_the_psd_and_flattens_it_to_the_flat_render(tmp_path):
     flattened = np.asarray(Image.open(out).convert("RGB")) / 255.0
     flat = flat_srgb(tmp_path, p)
     assert np.abs(flattened - flat).mean() < 0.003 and np.abs(flattened - flat).max() < 0.03
+
+
+def test_pyora_composites_the_openraster_layers_to_the_flat_render(tmp_path):
+    """pyora (a reader we did not write) stacks the layers of stack.xml itself (not mergedimage.png)."""
+    from pyora import Project
+
+    p = painting_in_layers()
+    project = Project.load(str(render_to(tmp_path, p, "p.ora")))
+    assert [layer.name for layer in project.children] == ["layer 2", "layer 1", "layer 0", "background"]
+    stacked = np.asarray(project.get_image_data(use_original=False).convert("RGB")) / 255.0
+    flat = flat_srgb(tmp_path, p)
+    assert np.abs(stacked - flat).mean() < 0.003 and np.abs(stacked - flat).max() < 0.03
