@@ -39,9 +39,10 @@ CHROMA = 0.2
 SOFTEN = 0.015
 #: The guided filter's edge: luminance differences (0..255) well above it are kept as edges.
 EDGE = 6.0
-#: A cluster is fused for deviations of its brushes up to this many times their RMS (about the 98th percentile
-#: of a normal spread).
-SPREAD = 2.3
+#: A cluster is fused for deviations of its brushes up to this many times their RMS: the brush marks' own light
+#: shows in full up to there and is held beyond it (2.3, about the 98th percentile, left a star field's sky at
+#: 1.06x the photo's high-pass; 1.2 gives 1.21x, the strongest marks flat-topped).
+SPREAD = 1.2
 #: No fused pixel is lighter than the photo's lightest within SNOW_RADIUS photo pixels by more than SNOW_MARGIN
 #: (0..255): a light brush mark on a dark sky would be a fleck of snow the photo does not have.
 SNOW_RADIUS, SNOW_MARGIN = 7, 6.0
@@ -128,8 +129,7 @@ def fuse_ycbcr(painted, photo_mean, painted_mean, k: float = K, chroma: float = 
 
 def cluster_spread(painted_y, labels, painted_mean):
     """How far the brushes' luminance strays in each cluster: SPREAD times the RMS of Y_e - Ybar_e over it (the
-    rare brighter flecks beyond it are clipped, so they do not fall on a dark sky as snow), at most the paper's
-    bound; (n,).
+    marks beyond it are held at it), at most the paper's bound; (n,).
 
     References
     ----------
