@@ -11,12 +11,13 @@ job's ``prepare`` and ``rows_filter``, so this layer imports no method.
 from __future__ import annotations
 
 import contextlib
-import os
 import sys
 from dataclasses import dataclass, field
 from typing import Callable
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.render.job_frames import render_bands_on_farm, render_frames
+from strokefmt.render.job_inputs import load_ground, read_for, stream_folder
 
 #: Renders above this many pixels are drawn and written in bands of at most BAND_PIXELS pixels (16 bytes each
 #: while drawn): memory is bounded by the band's area, so a canvas very wide and low is cut as finely as a tall one.
@@ -113,36 +114,9 @@ def run(job: RenderJob, input: str, read: Callable) -> None:
     if sequence or is_video(job.output) or is_pattern(job.output):
         if job.region is not None:
             raise StrokeError("usage", "a region is for one image, not a sequence or video")
-        from strokefmt.render.job_frames import render_frames
         return render_frames(job, input, sequence, read)
     painting = read_for(job, input, read)
     render_image(job, painting, [*job.brush_folders, *stream_folder(input)])
-
-
-def read_for(job: RenderJob, path: str, read: Callable):
-    """The painting at ``path``, through the job's ``prepare``."""
-    from strokefmt.render.colour import painting_blend
-    from strokefmt.render.medium import medium_from
-
-    painting = read(path)
-    if job.blend is None:
-        job.blend = painting_blend(painting.header)
-    if job.medium is None and job.painting_medium is None and "medium" in painting.header.meta:
-        job.painting_medium = medium_from(painting.header.meta["medium"], name=path)
-    return painting if job.prepare is None else job.prepare(painting)
-
-
-def stream_folder(path: str) -> list:
-    """The stroke file's own folder, a brush folder of its painting (none for stdin)."""
-    return [] if path in (None, "-") else [os.path.dirname(os.path.abspath(path))]
-
-
-def load_ground(path):
-    """The --ground image, or None."""
-    if path is None:
-        return None
-    from strokefmt.imaging.imageio import load_image
-    return load_image(path, 1_000_000_000)
 
 
 def pixel_window(header, full_w: int, full_h: int, region):
@@ -180,7 +154,6 @@ def render_image(job: RenderJob, painting, folders) -> None:
     if job.farm is not None:
         if job.rows_filter is not None:
             raise StrokeError("usage", "fusion with a photo is not done on the farm yet: render locally")
-        from strokefmt.render.job_frames import render_bands_on_farm
         return render_bands_on_farm(job, painting, full_w, full_h, window or (0, 0, w, h), options)
     from strokefmt.imaging.imageio import ImageWriter
 

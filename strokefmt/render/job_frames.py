@@ -26,7 +26,7 @@ def sequence_fps(header, name) -> float:
 def render_frames(job, input: str, sequence: bool, read) -> None:
     """Render a frame pattern (or one painting) to a video or an image pattern."""
     from strokefmt.format.sequence import frame_files, is_pattern, output_names
-    from strokefmt.render.job import load_ground, read_for
+    from strokefmt.render.job_inputs import load_ground, read_for
     from strokefmt.render.sizing import check_pixels, output_size
     from strokefmt.render.video import is_video
 
@@ -53,7 +53,7 @@ def render_frames(job, input: str, sequence: bool, read) -> None:
 def _frames(job, files, first, read, ground):
     """``(painting or its bytes, options)`` of each frame: bytes for the farm (no shared disk needed)."""
     from strokefmt.format.stream import encode
-    from strokefmt.render.job import read_for, stream_folder
+    from strokefmt.render.job_inputs import read_for, stream_folder
 
     canvas = (first.header.width, first.header.height, first.header.units)
     for i, path in enumerate(files):
