@@ -178,3 +178,20 @@ def test_fuzz_arbitrary_bytes(data):
             decode(prefix + data)
         except StrokeError:
             pass
+
+
+def test_the_formats_lab_conversions_agree_with_scikit_image():
+    """format/colorspace.py's CIE L*a*b* (D65, the sRGB primaries) and scikit-image's rgb2lab / lab2rgb, which the
+    methods use on images, are the same conversion: to 0.01 in L*a*b* over the sRGB cube (measured 0.0048: the
+    two round D65's white differently, scikit-image's white has a* = -0.0025), a hundredth of a just noticeable
+    difference, and back to 1e-4 in sRGB."""
+    from skimage.color import lab2rgb, rgb2lab
+
+    from strokefmt.format.colorspace import lab_to_linear, linear_to_lab, linear_to_srgb, srgb_to_linear
+    rng = np.random.default_rng(0)
+    srgb = np.concatenate([rng.random((5000, 3)), np.eye(3), np.zeros((1, 3)), np.ones((1, 3))])
+    ours = linear_to_lab(srgb_to_linear(srgb, np.float64))
+    theirs = rgb2lab(srgb[None])[0]
+    assert np.abs(ours - theirs).max() < 0.01 and np.abs(ours[:, 0] - theirs[:, 0]).max() < 0.002
+    back = linear_to_srgb(np.clip(lab_to_linear(theirs), 0, 1), np.float64)
+    assert np.abs(back - lab2rgb(theirs[None])[0]).max() < 1e-4
