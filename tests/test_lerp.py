@@ -226,3 +226,20 @@ def test_the_frame_writer_numbers_checks_and_writes_each_frame_whole(tmp_path):
     open_ended = FrameWriter(str(tmp_path / "g-%d.strokes"))
     open_ended.write(make_painting(2))
     assert open_ended.number == 1 and (tmp_path / "g-0.strokes").exists()
+
+
+def test_tracks_follow_strokes_through_a_sequence_by_id_place_or_matching():
+    from conftest import make_painting
+
+    from strokefmt import Painting
+    from strokefmt.ops.match import tracks
+
+    a = make_painting(3, seed=1, width=200, height=200)
+    a.strokes["x"], a.strokes["y"] = [20, 100, 180], [20, 100, 180]
+    b = Painting(a.header, a.strokes[[2, 0, 1, 1]].copy())
+    b.strokes["x"] = [182, 21, 100, 60]  # a's strokes reordered, two moved a little, and a new one at (60, 140)
+    b.strokes["y"] = [181, 22, 100, 140]
+    rows = tracks([a, b])  # counts differ: matched frame to frame
+    assert sorted(map(tuple, rows.tolist())) == [(-1, 3), (0, 1), (1, 2), (2, 0)]
+    same = tracks([a, Painting(a.header, a.strokes.copy())])
+    assert (same == np.array([[0, 0], [1, 1], [2, 2]])).all()

@@ -40,9 +40,11 @@ def main(input, output, kind, seconds, fps, hold):
         if kind not in ("lottie", "auto"):
             raise StrokeError("usage", "a frame sequence exports to Lottie only (--to lottie)", option="to")
         from strokefmt.interop.lottie import sequence_to_lottie
+        from strokefmt.ops.match import tracks
         frames = [read_whole(path) for path in frame_files(input)]
         told = click.get_current_context().get_parameter_source("fps").name != "DEFAULT"
-        return _write(output, sequence_to_lottie(frames, fps if told else frames_fps(frames[0], fps)))
+        rate = fps if told else frames_fps(frames[0], fps)
+        return _write(output, sequence_to_lottie(frames, rate, tracks(frames)))
     painting = read_whole(input)
     if kind == "auto":
         kind = "svg" if output.lower().endswith(".svg") else "geometrize-json" if output.lower().endswith(

@@ -150,27 +150,20 @@ def _held(values: list) -> dict:
     return {"a": 1, "k": [{"t": t, "s": v if isinstance(v, list) else [v], "h": 1} for t, v in enumerate(values)]}
 
 
-def _tracks(frames: list) -> tuple:
-    """Each stroke's row in every frame (-1 where it is absent), matched by the ``id`` column when every frame
-    has one, else by position when every frame has as many strokes; and the tracks in drawing order."""
-    if all("id" in f.header.names for f in frames):
-        ids = np.unique(np.concatenate([f.strokes["id"] for f in frames]))
-        rows = np.full((len(ids), len(frames)), -1, np.int64)
-        for k, f in enumerate(frames):
-            rows[np.searchsorted(ids, f.strokes["id"]), k] = np.arange(len(f.strokes))
-    elif len({len(f.strokes) for f in frames}) == 1:
-        rows = np.tile(np.arange(len(frames[0].strokes))[:, None], (1, len(frames)))
-    else:
-        raise StrokeError("usage", "the frames hold different strokes and no id column: animate frames with an "
-                                   "id column (video2strokes writes one) or as many strokes each")
-    # the drawing order of a track: its mean place among each frame's strokes (Lottie cannot reorder in time)
-    place = np.where(rows >= 0, rows / np.maximum([len(f.strokes) for f in frames], 1), np.nan)
-    return rows, np.argsort(np.nanmean(place, axis=1), kind="stable")
+def _drawing_order(rows: np.ndarray, frames: list) -> np.ndarray:
+    """The tracks in drawing order: each one's mean place among its frames' strokes (Lottie cannot reorder in
+    time)."""
+    counts = np.maximum([len(f.strokes) for f in frames], 1)
+    place = np.where(rows >= 0, rows / counts, np.nan)
+    return np.argsort(np.nanmean(place, axis=1), kind="stable")
 
 
-def sequence_to_lottie(frames: list, fps: float) -> bytes:
+def sequence_to_lottie(frames: list, fps: float, rows: np.ndarray) -> bytes:
     """One Lottie animation (JSON bytes) of a frame sequence: every stroke a group whose place, turn, size,
-    colour and opacity are held at each frame's values, at opacity 0 in the frames it is absent from."""
+    colour and opacity are held at each frame's values, at opacity 0 in the frames it is absent from.
+
+    ``rows`` (tracks, frames) is each stroke's record in every frame, -1 where it is absent
+    (strokefmt.ops.match.tracks)."""
     from strokefmt.format.values import DEFAULT_THINNESS, stroke_width
 
     first = frames[0].header
@@ -182,7 +175,7 @@ def sequence_to_lottie(frames: list, fps: float) -> bytes:
     if any("vertex" in f.header.names and (f.strokes["vertex"] > 0).any() for f in frames):
         raise StrokeError("usage", "path strokes do not move in a Lottie sequence yet: export one frame, or frames "
                                    "of stamps")
-    rows, order = _tracks(frames)
+    order = _drawing_order(rows, frames)
     items = []
     for track in order[::-1]:  # Lottie draws the first item on top
         values = {key: [] for key in ("p", "r", "s", "c", "o")}

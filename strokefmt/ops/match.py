@@ -155,3 +155,34 @@ def _greedy(fa, fb):
     """Pairs by rank along x, for a remainder too large to assign (rare: strokes far from any partner)."""
     k = min(len(fa), len(fb))
     return np.argsort(fa[:, 0], kind="stable")[:k], np.argsort(fb[:, 0], kind="stable")[:k]
+
+
+def tracks(frames: list) -> np.ndarray:
+    """Each stroke's record in every frame of a sequence, (tracks, frames), -1 where it is absent: by the ``id``
+    column when every frame has one, by place when every frame has as many strokes, else by matching each frame
+    with the one before (:func:`match`), a stroke left unmatched starting a track of its own."""
+    if all("id" in f.header.names for f in frames):
+        ids = np.unique(np.concatenate([f.strokes["id"] for f in frames]))
+        rows = np.full((len(ids), len(frames)), -1, np.int64)
+        for k, f in enumerate(frames):
+            rows[np.searchsorted(ids, f.strokes["id"]), k] = np.arange(len(f.strokes))
+        return rows
+    if len({len(f.strokes) for f in frames}) == 1:
+        return np.tile(np.arange(len(frames[0].strokes))[:, None], (1, len(frames)))
+    owner = np.arange(len(frames[0].strokes))  # the track of each stroke of the frame before
+    columns = [owner.copy()]
+    count = len(owner)
+    for before, after in zip(frames, frames[1:]):
+        m = match(before, after)
+        now = np.full(len(after.strokes), -1, np.int64)
+        now[m.ib] = owner[m.ia]
+        fresh = now < 0
+        now[fresh] = count + np.arange(fresh.sum())
+        count += int(fresh.sum())
+        columns.append(now)
+        owner = now
+    rows = np.full((count, len(frames)), -1, np.int64)
+    for k, track_of in enumerate(columns):
+        rows[track_of, k] = np.arange(len(track_of))
+    return rows
+
