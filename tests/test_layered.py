@@ -75,7 +75,8 @@ def test_an_openraster_file_follows_the_format_and_stacks_to_the_flat_render(tmp
 
 
 @pytest.mark.parametrize("args, message", [(["--region", "0,0,10,10"], "not layered files"),
-                                           (["--fuse", "x.png"], "not layered files")])
+                                           (["--fuse", "x.png"], "not layered files"),
+                                           (["--medium", "oil"], "not drawn into layered files")])
 def test_layered_files_refuse_what_only_flat_images_do(tmp_path, args, message):
     p = painting_in_layers()
     src = tmp_path / "p.strokes"

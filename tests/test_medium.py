@@ -108,8 +108,9 @@ def test_media_from_meta_and_options_and_their_errors():
         medium_from("watercolour")
     with pytest.raises(StrokeError, match=r"weave 2 is not a number in \[0, 1\]"):
         medium_from({"name": "oil", "weave": 2})
-    with pytest.raises(StrokeError, match="oil has no parameter 'sparkle'"):
+    with pytest.raises(StrokeError, match="oil has no parameter 'sparkle'") as bad:
         parse_option("oil,sparkle=1")
+    assert bad.value.code == "usage"  # an option, not data: exit 2
     with pytest.raises(StrokeError, match="'weave' is not KEY=NUMBER"):
         parse_option("oil,weave")
 

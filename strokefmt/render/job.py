@@ -198,6 +198,9 @@ def write_layered(job: RenderJob, painting, w: int, h: int, folders) -> None:
                                    "files (.ora, .psd)")
     if job.output == "-":
         raise StrokeError("usage", "a layered file (.ora, .psd) is written to a file, not stdout")
+    if job.medium not in (None, "none"):
+        raise StrokeError("usage", "a medium lights all the layers together and is not drawn into layered files: "
+                                   "render it to a flat image, or leave out --medium")
     data = layered_bytes(job.output, painting, w, h, job.options(folders, None))
     with AtomicOutput(job.output) as out:
         out.write(data)

@@ -147,7 +147,10 @@ def parse_option(text: str) -> Medium | None:
             raise StrokeError("usage", f"--medium: {pair!r} is not KEY=NUMBER")
     if name == "none" and pairs:
         raise StrokeError("usage", "--medium none takes no parameters")
-    return medium_from(value if name != "none" else "none", "--medium")
+    try:
+        return medium_from(value if name != "none" else "none", "--medium")
+    except StrokeError as exc:  # a bad option is a usage error, not bad data
+        raise StrokeError("usage", exc.message) from None
 
 
 def footprint_scale() -> float:
