@@ -59,6 +59,7 @@ bench: $(STAMP)
 	$(PY) bench/animation.py
 	$(PY) bench/example.py
 	$(PY) bench/hertzmann.py
+	$(PY) bench/tong.py --quick
 
 # Fuzz the readers for FUZZ_SECONDS (atheris is installed here, not as a test extra).
 FUZZ_SECONDS ?= 60
