@@ -13,6 +13,7 @@ import numpy as np
 
 from strokefmt.format.decimal import finish_numbers, parse_decimals, tokenize
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.jsontext import shown
 from strokefmt.format.schema import FLOAT_TYPES, TYPES, Header
 from strokefmt.format.values import check_values
 
@@ -99,7 +100,7 @@ class _DataParser:
                 continue
             if not fits:
                 raise StrokeError("value", f"line {self._line_of(block, first_line, i)}: {name} = "
-                                           f"{shown_token(token)} does not fit {typ}", self.name)
+                                           f"{shown(int(token))} does not fit {typ}", self.name)
         self._bad_token(tokens, j, typ, block, first_line)
 
     def _bad_token(self, tokens, j, typ, block, first_line):
@@ -123,12 +124,6 @@ class _DataParser:
                 if k == i:
                     return lineno
         return first_line
-
-
-def shown_token(token: bytes) -> str:
-    """A token as an error shows it: cut to its first characters when long."""
-    text = token.decode(errors="replace")
-    return text if len(text) <= 24 else f"{text[:12]}... ({len(text)} characters)"
 
 
 def _frames(src, first_line: int):

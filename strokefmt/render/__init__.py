@@ -10,4 +10,13 @@ Kasao and Miyata's Equations 4-9), so no pixel stays unpainted.
 Only this subpackage imports the heavy libraries, and only when used.
 """
 
-from strokefmt.render.compose import output_size, render  # noqa: F401
+__all__ = ["output_size", "render"]
+
+
+def __getattr__(name: str):
+    """``render`` and ``output_size`` loaded on first use: importing a light module of this package (the backend
+    registry strokes-render's options list) loads no numpy."""
+    if name in __all__:
+        from strokefmt.render import compose
+        return getattr(compose, name)
+    raise AttributeError(f"module 'strokefmt.render' has no attribute {name!r}")

@@ -259,3 +259,17 @@ def paint(params: np.ndarray, seed: float, length: float, width: float, u, v, rg
     covered = alpha * cover * profile * taper  # the relief under it goes as smoothly
     height[...] = (height * (1.0 - covered) + alpha * laid).astype(np.float32)
     return rgb, alpha
+
+
+def paint_window(params: np.ndarray, mark, u, v, rgb, alpha, height: np.ndarray):
+    """:func:`paint` on the pixels of a stamp's or path's window that it covers (``alpha > 0``), ``mark`` its
+    (seed, length, width); ``height`` the layer's window, updated in place.  Returns the window's colours and
+    alpha, as the kernels leave them."""
+    covered = alpha > 0
+    rgb = np.array(np.broadcast_to(np.asarray(rgb, np.float64), np.shape(alpha) + (3,)))
+    alpha = np.asarray(alpha, np.float64).copy()
+    laid = height[covered]
+    rgb[covered], alpha[covered] = paint(params, *mark, u[covered], v[covered], rgb[covered], alpha[covered], laid)
+    height[covered] = laid
+    return rgb, alpha
+

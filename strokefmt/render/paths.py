@@ -294,16 +294,9 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, sh
 
 def _painted_path(paint, y0, y1, x0, x1, cov, uv, ink, alpha):
     """A path's pixels in the medium (csrc/paths.c, draw_path): u along the whole path, v across it."""
-    from strokefmt.render.medium import paint as medium_paint
-    medium, (seed, length, width) = paint
-    covered = cov > 0
-    ink, alpha = np.array(ink, np.float64), np.array(alpha, np.float64)
-    height = medium.height[y0:y1, x0:x1]
-    laid = height[covered]
-    ink[covered], alpha[covered] = medium_paint(medium.params, seed, length, width, uv[..., 0][covered],
-                                                uv[..., 1][covered], ink[covered], alpha[covered], laid)
-    height[covered] = laid
-    return ink, alpha
+    from strokefmt.render.medium import paint_window
+    medium, mark = paint
+    return paint_window(medium.params, mark, uv[..., 0], uv[..., 1], ink, alpha, medium.height[y0:y1, x0:x1])
 
 
 def _brush_point(p, q, t, dx, dy, distance) -> np.ndarray:

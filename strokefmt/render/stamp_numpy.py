@@ -127,22 +127,14 @@ def draw_stamps(canvas: np.ndarray, ps, textures=None, medium=None) -> None:
 def _painted(ps, i, x0, y0, x1, y1, rgb, alpha, medium):
     """Stamp ``i``'s colours and alpha in the medium (csrc/stamps.c, medium_pixel), its paint laid on the
     layer's height; only the pixels it covers are touched."""
-    from strokefmt.render.medium import paint
+    from strokefmt.render.medium import paint_window
     xs = np.arange(x0, x1) + 0.5 - ps.cx[i]
     ys = np.arange(y0, y1) + 0.5 - ps.cy[i]
     dx, dy = np.meshgrid(xs, ys)
     along, across = local_coordinates(dx, dy, ps.ux[i], ps.uy[i])
     length, width = max(ps.length[i], 1e-9), max(ps.width[i], 1e-9)
-    covered = alpha > 0
-    rgb = np.array(np.broadcast_to(np.asarray(rgb, np.float64), dx.shape + (3,)))
-    alpha = np.asarray(alpha, np.float64).copy()
-    height = medium.height[y0:y1, x0:x1]
-    laid = height[covered]
-    rgb[covered], alpha[covered] = paint(medium.params, ps.seed[i], ps.length[i], ps.width[i],
-                                         along[covered] / length + 0.5, 2 * across[covered] / width, rgb[covered],
-                                         alpha[covered], laid)
-    height[covered] = laid
-    return rgb, alpha
+    return paint_window(medium.params, (ps.seed[i], ps.length[i], ps.width[i]), along / length + 0.5,
+                        2 * across / width, rgb, alpha, medium.height[y0:y1, x0:x1])
 
 
 def _shaded(ps, i, x0, y0, x1, y1, rgb):
