@@ -23,7 +23,7 @@ strokes-duplicate --copies 4 --spacing 0.8 --shrink 0.9 analysed.strokes
 """)
 @input_argument
 @where_option("class == 2", "The strokes to duplicate.")
-@click.option("--copies", type=click.IntRange(min=0), default=2, show_default=True, help="Copies of each stroke.")
+@click.option("--copies", type=click.IntRange(0, 1000), default=2, show_default=True, help="Copies of each stroke.")
 @click.option("--spacing", type=FINITE, default=1.0, show_default=True,
               help="Distance between copies, in stroke widths, across the stroke (its secondary axis).")
 @click.option("--shrink", type=FINITE, default=0.85, show_default=True, help="Size factor of each farther copy.")

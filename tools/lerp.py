@@ -17,7 +17,7 @@ strokes-lerp a.strokes b.strokes --match order --t 0.5     # i-th stroke to i-th
 @click.argument("a", metavar="A")
 @click.argument("b", metavar="B")
 @click.option("--t", "t", type=FINITE, default=None, help="0 gives A, 1 gives B; below 0 or above 1 extrapolates.")
-@click.option("--frames", type=click.IntRange(min=1), default=None,
+@click.option("--frames", type=click.IntRange(1, 100_000), default=None,
               help="Write N frames from --from to --to; -o is then a printf pattern ('frame-%04d.strokes').")
 @click.option("--from", "t0", type=FINITE, default=0.0, show_default=True, help="t of the first frame.")
 @click.option("--to", "t1", type=FINITE, default=1.0, show_default=True, help="t of the last frame.")

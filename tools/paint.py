@@ -35,9 +35,8 @@ def main(photo, base, output, port, open_browser, record, replay, seed):
     """
     import json
 
-    from strokefmt.format.errors import StrokeError
     from strokefmt.imaging.imageio import load_photo
-    from strokefmt.methods.haeberli.interactive import Session
+    from strokefmt.methods.haeberli.interactive import Session, read_events
     from strokefmt.methods.haeberli.interactive import replay as replay_events
 
     pixels = load_photo(photo, 200_000_000)[..., :3]
@@ -56,14 +55,8 @@ def main(photo, base, output, port, open_browser, record, replay, seed):
                 f.write(json.dumps(events).encode())
 
     if replay:
-        try:
-            with open(replay, "rb") as f:
-                events = json.loads(f.read())
-        except (OSError, ValueError) as exc:
-            raise StrokeError("io", f"cannot read the events: {exc}", replay) from None
-        if not isinstance(events, list):
-            raise StrokeError("value", "the events must be a JSON list", replay)
-        session = replay_events(pixels, events, seed=seed, base=base_painting)
+        events = read_events(replay)
+        session = replay_events(pixels, events, seed=seed, base=base_painting, name=replay)
         save(session.painting(), session.events)
         return
     _serve(Session(pixels, seed=seed, base=base_painting), save, port, open_browser)

@@ -1,5 +1,6 @@
 """strokes-relax: approximate an image by relaxation (Haeberli, Figure 10), grown as primitive grows."""
 
+import time
 
 import click
 
@@ -58,17 +59,17 @@ strokes-relax photo.png start.strokes --iterations 5000 > better.strokes   # rel
               help="Opacity of every shape, or auto: each shape's own, searched with it.")
 @click.option("--iterations", type=click.IntRange(min=0), default=None,
               help="Relaxation rounds after growing [default: 50 a shape, or as many as --seconds allows].")
-@click.option("--seconds", type=Number(min=0, min_open=True), default=None,
+@click.option("--seconds", type=Number(min=0, min_open=True, max=86400), default=None,
               help="Time budget: growth takes at most 40 % (with less search when it must), relaxation the "
                    "rest (not reproducible: it depends on the machine).")
 @click.option("--work-size", type=click.IntRange(min=8, max=2048), default=256, show_default=True,
               help="Longest side of the working resolution (strokes stay in the target's pixels; the search "
                    "keeps about 100 bytes a working pixel).")
-@click.option("--candidates", type=click.IntRange(min=1), default=200, show_default=True,
+@click.option("--candidates", type=click.IntRange(1, 100_000), default=200, show_default=True,
               help="Random shapes each hill climb starts from.")
 @click.option("--climbs", type=click.IntRange(1, 256), default=4, show_default=True,
               help="Hill climbs a shape, run on every core.")
-@click.option("--age", type=click.IntRange(min=1), default=100, show_default=True,
+@click.option("--age", type=click.IntRange(1, 100_000), default=100, show_default=True,
               help="Failed mutations in a row that end a climb.")
 @click.option("--frames-out", default=None, metavar="PATTERN",
               help="Also write the painting as it grows: a pattern with one %d ('step-%04d.strokes'), "
@@ -111,7 +112,13 @@ def main(target, input, count, shapes, alpha, iterations, seconds, work_size, ca
                                frames_every=frames_every,
                                on_step=None if update is None else lambda fraction, rmse: update(fraction * 1000, rmse),
                                on_frame=on_frame if frames is not None else None)
+        began = time.perf_counter()
         painting = approximate(image, options, start=start)
+    overrun = time.perf_counter() - began
+    if seconds is not None and overrun > 2 * seconds + 1:
+        click.echo(f"{NAME}: warning: {len(painting.strokes)} shapes took "
+                   f"{overrun:.1f} s, past --seconds {seconds:g}: the budget shortens the search, never the count",
+                   err=True)
     painting.header.meta["source"] = target
     if start is not None:
         painting.header.history = list(start.header.history)

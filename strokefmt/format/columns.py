@@ -14,6 +14,8 @@ TYPES = {
 }
 FLOAT_TYPES = frozenset({"f32", "f64"})
 UNSIGNED_TYPES = frozenset({"u8", "u16", "u32", "u64"})
+#: The largest finite f32 (FLT_MAX): a value past it does not fit the core columns.
+FLOAT32_MAX = 3.4028234663852886e38
 
 #: The columns every stroke has, in their canonical order.
 CORE_COLUMNS = ("x", "y", "r", "g", "b", "a", "size", "direction", "shape")

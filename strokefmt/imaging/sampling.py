@@ -7,14 +7,22 @@ painted video and by the example-based painter's seeds.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from scipy import ndimage
+
+from strokefmt.format.errors import StrokeError
+from strokefmt.format.limits import MAX_GRID_STROKES
 
 
 def jittered_grid(w, h, spacing, jitter, rng):
     """Centres of the ``spacing`` cells of a ``w`` x ``h`` image, each moved by up to ``jitter`` / 2 spacings
     (points pushed off the image are dropped)."""
-    nx, ny = max(1, int(np.ceil(w / spacing))), max(1, int(np.ceil(h / spacing)))
+    nx, ny = max(1, math.ceil(w / spacing)), max(1, math.ceil(h / spacing))
+    if nx * ny > MAX_GRID_STROKES:
+        raise StrokeError("usage", f"spacing {spacing:g} gives {nx} x {ny} strokes, more than the limit of "
+                                   f"{MAX_GRID_STROKES}")
     gy, gx = np.divmod(np.arange(nx * ny), nx)
     x = (gx + 0.5) * spacing + rng.uniform(-0.5, 0.5, nx * ny) * jitter * spacing
     y = (gy + 0.5) * spacing + rng.uniform(-0.5, 0.5, nx * ny) * jitter * spacing

@@ -25,15 +25,16 @@ from __future__ import annotations
 import json
 import math
 
+from strokefmt.format.columns import FLOAT32_MAX
 from strokefmt.format.errors import StrokeError
 from strokefmt.interop import shapes
+from strokefmt.interop.shapes import MAX_SHAPES
 
 FLAGS = {1: "rectangle", 2: "rotated rectangle", 4: "triangle", 8: "ellipse", 16: "rotated ellipse", 32: "circle",
          64: "line", 128: "quadratic", 256: "polyline"}
 ORDER = list(FLAGS.values())
 LENGTHS = {"rectangle": 4, "rotated rectangle": 5, "triangle": 6, "ellipse": 4, "rotated ellipse": 5, "circle": 3,
            "line": 4, "quadratic": 6}
-MAX_SHAPES = 1_000_000
 
 
 def kind_of(entry_type, data) -> str:
@@ -130,6 +131,10 @@ def _entry(entry) -> list:
         raise StrokeError("value", "data and color must be finite numbers")
     if len(c) != 4:
         raise StrokeError("value", f"color has {len(c)} values, not r, g, b, a")
+    if not all(0 <= v <= 255 for v in c):
+        raise StrokeError("value", f"color {c}: each value must be in 0..255")
+    if not all(abs(v) <= FLOAT32_MAX for v in d):
+        raise StrokeError("value", f"data {max(d, key=abs):g}: beyond a 32-bit float's range")
     kind = kind_of(entry.get("type"), d)
     if kind in LENGTHS and len(d) != LENGTHS[kind]:
         raise StrokeError("value", f"a {kind} has {LENGTHS[kind]} data values, not {len(d)}")

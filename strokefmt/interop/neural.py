@@ -52,7 +52,8 @@ def read_actions(data: bytes, name: str, columns: int = COLUMNS) -> np.ndarray:
         try:
             shape, dtype, start = _npy_header(data)
         except ValueError as exc:
-            raise StrokeError("syntax", f"not a .npy array: {exc}", name) from None
+            reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__  # numpy's run to three lines
+            raise StrokeError("syntax", f"not a .npy array: {reason}", name) from None
         if len(shape) != 2 or shape[1] != columns or dtype.kind != "f" or shape[0] > MAX_STROKES:
             raise StrokeError("value", f"an array of shape (n, {columns}) floats is needed, not {shape} {dtype}",
                               name)

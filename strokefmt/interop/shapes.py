@@ -15,6 +15,8 @@ import math
 #: Points a quadratic Bezier is given by in its path stroke (the Catmull-Rom spline through them stays within
 #: a few thousandths of its length of the Bezier).
 BEZIER_POINTS = 5
+#: Most shapes one imported file may give (primitive and Geometrize write thousands; this bounds a hostile file).
+MAX_SHAPES = 1_000_000
 
 
 def _direction(vx: float, vy: float) -> float:

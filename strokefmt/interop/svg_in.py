@@ -16,9 +16,10 @@ import xml.etree.ElementTree as ET
 
 from strokefmt.format.errors import StrokeError
 from strokefmt.interop import shapes
+from strokefmt.interop.shapes import MAX_SHAPES
 
-#: Most shapes one file may give (primitive and Geometrize write thousands; this bounds a hostile file).
-MAX_SHAPES = 1_000_000
+#: Deepest nesting of groups read (the writers nest one or two; the walk recurses once a level).
+MAX_DEPTH = 256
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 IDENTITY = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)  # a, b, c, d, e, f of SVG's matrix(a b c d e f)
 
@@ -26,7 +27,8 @@ IDENTITY = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)  # a, b, c, d, e, f of SVG's matrix(a 
 def numbers(text: str, name: str, count: int | None = None) -> list:
     values = [float(v) for v in _NUMBER.findall(text or "")]
     if (count is not None and len(values) != count) or not all(math.isfinite(v) for v in values):
-        raise StrokeError("value", f"{name}: {text!r} is not {count or 'a list of'} finite numbers")
+        wanted = "a list of" if count is None else ("a" if count == 1 else str(count))
+        raise StrokeError("value", f"{name}: {text!r} is not {wanted} finite number{'' if count == 1 else 's'}")
     return values
 
 
@@ -153,18 +155,20 @@ def shape_records(element, m, inherited: dict) -> list:
 INHERITED = ("fill", "fill-opacity", "stroke", "stroke-opacity", "stroke-width")
 
 
-def walk(element, m, inherited, out: list, name: str) -> None:
+def walk(element, m, inherited, out: list, depth: int = 0) -> None:
     """Every shape under ``element``, in document order, into ``out``."""
+    if depth > MAX_DEPTH:
+        raise StrokeError("limit", f"groups nested more than {MAX_DEPTH} deep")
     for child in element:
         tag = _tag(child)
         here = compose(m, parse_transform(child.get("transform", "")))
         attrs = {**inherited, **{k: child.get(k) for k in INHERITED if child.get(k) is not None}}
         if tag == "g":
-            walk(child, here, attrs, out, name)
+            walk(child, here, attrs, out, depth + 1)
         else:
             out.extend(shape_records(child, here, inherited))
         if len(out) > MAX_SHAPES:
-            raise StrokeError("limit", f"more than {MAX_SHAPES} shapes", name)
+            raise StrokeError("limit", f"more than {MAX_SHAPES} shapes")
 
 
 def read_svg(data: bytes, name: str):
@@ -175,6 +179,13 @@ def read_svg(data: bytes, name: str):
         raise StrokeError("syntax", f"not an SVG document: {exc}", name) from None
     if _tag(root) != "svg":
         raise StrokeError("syntax", f"the root element is <{_tag(root)}>, not <svg>", name)
+    try:
+        return _painting(root)
+    except StrokeError as exc:
+        raise StrokeError(exc.code, exc.message, name) from None
+
+
+def _painting(root):
     m = IDENTITY
     view = root.get("viewBox")
     if view:
@@ -183,11 +194,8 @@ def read_svg(data: bytes, name: str):
     else:
         w, h = _length(root, "width"), _length(root, "height")
     if not (w > 0 and h > 0):
-        raise StrokeError("value", f"canvas {w} x {h}: both sides must be positive", name)
+        raise StrokeError("value", f"canvas {w} x {h}: both sides must be positive")
     records: list = []
-    try:
-        walk(root, m, {}, records, name)
-    except StrokeError as exc:
-        raise StrokeError(exc.code, exc.message, name) from None
+    walk(root, m, {}, records)
     background, records = shapes.split_background(records, w, h)
     return shapes.to_painting(records, w, h, background)

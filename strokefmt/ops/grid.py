@@ -9,6 +9,7 @@ import math
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.limits import MAX_GRID_STROKES
 from strokefmt.format.schema import Header, default_columns
 from strokefmt.format.values import tidy_number
 
@@ -51,7 +52,7 @@ def grid(width: float, height: float, spacing: float, *, jitter: float = 0.0, se
     if not 0 <= jitter <= 10 or not math.isfinite(jitter):
         raise StrokeError("usage", f"jitter must be between 0 and 10, not {jitter}")
     nx, ny = math.ceil(width / spacing - 1e-9), math.ceil(height / spacing - 1e-9)
-    if nx * ny > 200_000_000:
+    if nx * ny > MAX_GRID_STROKES:
         raise StrokeError("usage", f"{nx} x {ny} strokes is too many; use a larger spacing")
     header = Header(columns=default_columns(("id",) if ids else ()), width=tidy_number(float(width)),
                     height=tidy_number(float(height)), units=units)

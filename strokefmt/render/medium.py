@@ -36,6 +36,9 @@ from strokefmt.format.errors import StrokeError
 
 #: Bristle clumps across a stroke, and the fewest and most bristles (csrc/medium.h, MEDIUM_CLUMPS, MEDIUM_BRISTLES_*).
 CLUMPS, BRISTLES_MIN, BRISTLES_MAX = 5.0, 6.0, 400.0
+#: Widths (pixels) past which paint is no thicker, and length over width past which a stroke streaks no
+#: longer (csrc/medium.h, MEDIUM_MAX_BODY, MEDIUM_MAX_ALONG): past them a height or a lattice index overflows.
+MAX_BODY, MAX_ALONG = 65536.0, 1.0e6
 #: A bristle's width as a fraction of the canvas's longer side (1 mm on a 1 m canvas).
 BRISTLE = 1 / 2000
 #: Depth of the grooves the bristles leave, over the paint's thickness (csrc/medium.h, GROOVE).
@@ -232,7 +235,7 @@ def paint(params: np.ndarray, seed: float, length: float, width: float, u, v, rg
     streak_k, thickness, cover, dry_k, pitch = (float(x) for x in params)
     u, v = np.clip(u, 0.0, 1.0), np.clip(v, -1.0, 1.0)
     s = np.uint32(int(seed))
-    across, along = (v + 1.0) * 0.5, u * length / max(width, 1e-9)
+    across, along = (v + 1.0) * 0.5, u * min(length / max(width, 1e-9), MAX_ALONG)
     bristles = min(max(width / pitch, BRISTLES_MIN), BRISTLES_MAX)
     wc, wf = float(_step(0.8, 2.5, width / CLUMPS)), float(_step(0.8, 2.5, width / bristles))
     nc = _noise(s, across * CLUMPS, along * 0.15)
@@ -255,7 +258,7 @@ def paint(params: np.ndarray, seed: float, length: float, width: float, u, v, rg
     profile = 1.0 - v2
     load = (1.0 - 0.5 * u * u) * (1.0 + 0.3 * np.exp(-u / 0.1)) * taper
     groove = wf * (2.0 * nf - 1.0)  # the grooves the bristles leave: fine, so a print shows them, its average not
-    laid = thickness * width * load * profile * (1.0 + GROOVE * groove)
+    laid = thickness * min(width, MAX_BODY) * load * profile * (1.0 + GROOVE * groove)
     covered = alpha * cover * profile * taper  # the relief under it goes as smoothly
     height[...] = (height * (1.0 - covered) + alpha * laid).astype(np.float32)
     return rgb, alpha

@@ -175,7 +175,7 @@ def read_frames(path: str):
     except FileNotFoundError:
         raise StrokeError("io", "no such file", path) from None
     except Exception as exc:
-        raise StrokeError("io", f"cannot decode video: {exc}", path) from None
+        raise StrokeError("io", f"cannot decode video: {_reason(exc)}", path) from None
     with container:
         if not container.streams.video:
             raise StrokeError("io", "no video stream in this file", path)
@@ -186,4 +186,9 @@ def read_frames(path: str):
             for frame in container.decode(stream):
                 yield frame.to_ndarray(format="rgb24")
         except Exception as exc:
-            raise StrokeError("io", f"cannot decode video: {exc}", path) from None
+            raise StrokeError("io", f"cannot decode video: {_reason(exc)}", path) from None
+
+
+def _reason(exc) -> str:
+    """FFmpeg's words for a PyAV error, without its errno and the call it came from."""
+    return getattr(exc, "strerror", None) or str(exc)

@@ -51,6 +51,55 @@ def render_all(paths) -> int:
     return drawn
 
 
+def extreme_paintings():
+    """Paintings of degenerate geometry: sizes and positions near the float limit, zero and needle sizes,
+    thousands of strokes on one point, paths at their point limit, canvases of 1e-30 and 3e38."""
+    from strokefmt.format.painting import Painting
+    from strokefmt.format.schema import Header
+    from strokefmt.ops.grid import grid
+
+    for shape in ("rect", "ellipse", "polygon", "curved", "circle"):
+        for cols in ({"size": 3e38}, {"x": 3e38, "y": -3e38}, {"size": 1e-38}, {"size": 0.0}, {"direction": 3e38},
+                     {"x": 20.0, "y": 15.0}, {"size": 1e6}):
+            p = grid(40, 30, 1 if "x" in cols and cols["x"] == 20.0 else 5, shape=shape)
+            for name, value in cols.items():
+                p.strokes[name] = value
+            yield p
+    for width, height in ((1e-30, 1e-30), (3e38, 3e38), (1e9, 1e-3)):
+        p = grid(40, 30, 5)
+        p.header.width, p.header.height = width, height
+        yield p
+    base = grid(40, 30, 5, shape="curved").header
+    header = Header(columns=base.columns + [("vertex", "u16")], width=40, height=30, brushes=base.brushes)
+    records = np.zeros(65536, header.dtype)
+    t = np.linspace(0, 1, len(records))
+    records["x"], records["y"], records["a"], records["size"] = 2 + 36 * t, 15 + 10 * np.sin(40 * t), 1, 2
+    records["shape"] = [b.name for b in base.brushes].index("curved")
+    records["vertex"] = np.arange(len(records))
+    for cols in ({}, {"x": 20.0, "y": 15.0}, {"size": 3e38}, {"x": 3e38}):
+        path = records.copy()
+        for name, value in cols.items():
+            path[name] = value
+        yield Painting(header, path)
+
+
+def render_extremes() -> int:
+    from strokefmt.format.errors import StrokeError
+    from strokefmt.render.compose import render, render_bands
+    from strokefmt.render.medium import MEDIA
+
+    drawn = 0
+    for painting in extreme_paintings():
+        for medium in (None, MEDIA["oil"]):
+            try:
+                render(painting, 48, 32, max_pixels=100_000, medium=medium)
+                render_bands(painting, 64, 40, lambda y, rows: None, band_rows=7, window=(5, 3, 40, 30))
+                drawn += 1
+            except StrokeError:
+                pass
+    return drawn
+
+
 def relax_hostile() -> int:
     from strokefmt.format.errors import StrokeError
     from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
@@ -66,12 +115,20 @@ def relax_hostile() -> int:
                     cases += 1
                 except (StrokeError, ValueError):
                     pass
+    for painting in extreme_paintings():
+        if "vertex" in painting.header.names:
+            continue
+        try:
+            approximate(rng.random((12, 16, 3)), RelaxOptions(iterations=2, seed=cases), start=painting)
+            cases += 1
+        except (StrokeError, ValueError):
+            pass
     return cases
 
 
 def main(folders) -> None:
     corpus = [ROOT / "spec" / "conformance", *map(Path, folders)]
-    drawn = render_all(files(corpus))
+    drawn = render_all(files(corpus)) + render_extremes()
     cases = relax_hostile()
     print(f"sanitize: {drawn} renders of the corpora, {cases} relaxations, no report")
 

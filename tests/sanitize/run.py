@@ -26,7 +26,9 @@ import sysconfig
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-FLAGS = ["-fsanitize=address,undefined", "-fno-omit-frame-pointer", "-fno-sanitize-recover=undefined", "-g"]
+# float-cast-overflow is not part of gcc's "undefined": a double past the range of a long, cast, is how a
+# huge coordinate becomes a loop of 2**63 rows
+FLAGS = ["-fsanitize=address,undefined,float-cast-overflow", "-fno-omit-frame-pointer", "-fno-sanitize-recover=undefined", "-g"]
 WARNINGS = ["-Wall", "-Wextra", "-Wno-unused-parameter", "-Wno-missing-field-initializers", "-Werror"]
 KERNEL_TESTS = ["tests/test_kernels.py", "tests/test_texture_kernel.py", "tests/test_paths.py",
                 "tests/test_medium.py", "tests/test_relax_search.py"]

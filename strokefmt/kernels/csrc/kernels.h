@@ -11,6 +11,7 @@
 #include <math.h>
 #include <stdint.h>
 
+#include "clamp.h"
 #include "medium.h"
 
 /* Bilinear sample of brush image t of an atlas (k, ih, iw, 4) at (u, v) in its pixels (th x tw of it), zero
@@ -18,7 +19,7 @@
 static inline void brush_sample(const float *images, long ih, long iw, long t, long th, long tw, double u, double v,
                                 double out[4])
 {
-    long u0 = (long)floor(u), v0 = (long)floor(v);
+    long u0 = clamp_long(floor(u), -2, tw + 1), v0 = clamp_long(floor(v), -2, th + 1); /* past: weight 0 */
     double fu = u - u0, fv = v - v0;
     out[0] = out[1] = out[2] = out[3] = 0.0;
     for (int du = 0; du < 2; du++)

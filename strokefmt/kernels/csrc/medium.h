@@ -22,6 +22,10 @@ enum { M_STREAK, M_THICKNESS, M_COVER, M_DRY, M_PITCH, M_COUNT }; /* M_PITCH: a 
 #define CLUMP_SHARE 0.3 /* of the streaks, the clumps' (the rest the bristles') */
 #define MEDIUM_BRISTLES_MIN 6.0
 #define MEDIUM_BRISTLES_MAX 400.0
+/* Widths (pixels) past which paint is no thicker, and lengths past which a stroke streaks no longer: no
+ * stroke on a printable canvas comes near them, and past them a height or a noise lattice index overflows. */
+#define MEDIUM_MAX_BODY 65536.0
+#define MEDIUM_MAX_ALONG 1.0e6
 
 typedef struct {
     float *height;        /* (h, w) paint height in pixels, or NULL: flat colour */
@@ -74,7 +78,8 @@ static inline void medium_paint(const double *m, double seed, double length, dou
     u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
     v = v < -1.0 ? -1.0 : (v > 1.0 ? 1.0 : v);
     uint32_t s = (uint32_t)seed;
-    double across = (v + 1.0) * 0.5, along = u * length / (width > 1e-9 ? width : 1e-9);
+    double aspect = length / (width > 1e-9 ? width : 1e-9);
+    double across = (v + 1.0) * 0.5, along = u * (aspect < MEDIUM_MAX_ALONG ? aspect : MEDIUM_MAX_ALONG);
     double bristles = width / m[M_PITCH];
     bristles = bristles < MEDIUM_BRISTLES_MIN ? MEDIUM_BRISTLES_MIN : (bristles > MEDIUM_BRISTLES_MAX ? MEDIUM_BRISTLES_MAX : bristles);
     double wc = medium_step(0.8, 2.5, width / MEDIUM_CLUMPS), wf = medium_step(0.8, 2.5, width / bristles);
@@ -102,7 +107,7 @@ static inline void medium_paint(const double *m, double seed, double length, dou
     double load = (1.0 - 0.5 * u * u) * (1.0 + 0.3 * exp(-u / 0.1)) * taper;
     /* the grooves the bristles leave: fine, so a print shows them and its average does not */
     double groove = wf * (2.0 * nf - 1.0);
-    double paint = m[M_THICKNESS] * width * load * profile * (1.0 + GROOVE * groove);
+    double paint = m[M_THICKNESS] * (width < MEDIUM_MAX_BODY ? width : MEDIUM_MAX_BODY) * load * profile * (1.0 + GROOVE * groove);
     double covered = *alpha * m[M_COVER] * profile * taper; /* the relief under it goes as smoothly */
     *height = (float)(*height * (1.0 - covered) + *alpha * paint);
 }

@@ -121,10 +121,8 @@ static void keep_nearest(double *near_d, long *near_j, int k, int *count, double
 static int nearest_centres(const nearest_job *job, double x, double y, double *near_d, long *near_j)
 {
     const int k = 8;
-    long cx = (long)floor(x / job->cell), cy = (long)floor(y / job->cell);
+    long cx = clamp_long(floor(x / job->cell), 0, job->ncx - 1), cy = clamp_long(floor(y / job->cell), 0, job->ncy - 1);
     int count = 0;
-    cx = cx < 0 ? 0 : (cx >= job->ncx ? job->ncx - 1 : cx);
-    cy = cy < 0 ? 0 : (cy >= job->ncy ? job->ncy - 1 : cy);
     for (long ring = 0;; ring++) {
         for (long yy = cy - ring; yy <= cy + ring; yy++)
             for (long xx = cx - ring; xx <= cx + ring; xx++) {

@@ -74,7 +74,6 @@ static void brush_point(path_buffer *buf, long row, long px, const double *p, co
     uv[2] = (float)(len > 1e-12 ? v * vx / len : 0.0);
 }
 
-static long clamp_column(double x, long x0, long x1) { return x < x0 ? x0 : (x > x1 ? x1 : (long)x); }
 
 static void touch(path_buffer *buf, long row, long a, long b)
 {
@@ -93,14 +92,14 @@ static void fill_segment(path_buffer *buf, const double *p, const double *q, lon
     double inv = len2 > 1e-12 ? 1.0 / len2 : 0.0, reach = fmin(p[V_RADIUS], q[V_RADIUS]) - 0.5;
     if (reach <= 0)
         return;
-    long sy0 = (long)floor(fmin(p[V_Y], q[V_Y]) - reach), sy1 = (long)ceil(fmax(p[V_Y], q[V_Y]) + reach) + 1;
-    sy0 = sy0 > y0 ? sy0 : y0, sy1 = sy1 < y1 ? sy1 : y1;
+    long sy0 = clamp_long(floor(fmin(p[V_Y], q[V_Y]) - reach), y0, y1);
+    long sy1 = clamp_long(ceil(fmax(p[V_Y], q[V_Y]) + reach) + 1, y0, y1);
     for (long py = sy0; py < sy1; py++) {
         double dy = py + 0.5 - p[V_Y], lo, hi;
         if (!capsule_interval(p[V_X], vx, vy, dy, reach, &lo, &hi))
             continue;
         /* the pixels whose centre px + 0.5 lies in [lo, hi] */
-        long a = clamp_column(ceil(lo - 0.5), x0, x1), b = clamp_column(floor(hi - 0.5) + 1, x0, x1);
+        long a = clamp_long(ceil(lo - 0.5), x0, x1), b = clamp_long(floor(hi - 0.5) + 1, x0, x1);
         if (b <= a)
             continue;
         long row = py - buf->by0, fl = buf->fl[row], fh = buf->fh[row];
@@ -137,16 +136,17 @@ static void cover_segment(path_buffer *buf, const double *p0, const double *q0, 
     p[V_X] -= sx, p[V_Y] -= sy, q[V_X] -= sx, q[V_Y] -= sy;
     double vx = q[V_X] - p[V_X], vy = q[V_Y] - p[V_Y], len2 = vx * vx + vy * vy;
     double inv = len2 > 1e-12 ? 1.0 / len2 : 0.0, reach = fmax(p[V_RADIUS], q[V_RADIUS]) + 1.0;
-    long sx0 = (long)floor(fmin(p[V_X], q[V_X]) - reach), sx1 = (long)ceil(fmax(p[V_X], q[V_X]) + reach);
-    long sy0 = (long)floor(fmin(p[V_Y], q[V_Y]) - reach), sy1 = (long)ceil(fmax(p[V_Y], q[V_Y]) + reach);
-    sx0 = sx0 > x0 ? sx0 : x0, sx1 = sx1 < x1 ? sx1 : x1, sy0 = sy0 > y0 ? sy0 : y0, sy1 = sy1 < y1 ? sy1 : y1;
+    long sx0 = clamp_long(floor(fmin(p[V_X], q[V_X]) - reach), x0, x1);
+    long sx1 = clamp_long(ceil(fmax(p[V_X], q[V_X]) + reach), x0, x1);
+    long sy0 = clamp_long(floor(fmin(p[V_Y], q[V_Y]) - reach), y0, y1);
+    long sy1 = clamp_long(ceil(fmax(p[V_Y], q[V_Y]) + reach), y0, y1);
     for (long py = sy0; py < sy1; py++) {
         double dy = py + 0.5 - p[V_Y];
         long row = py - buf->by0;
         double lo, hi;
         if (!capsule_interval(p[V_X], vx, vy, dy, reach, &lo, &hi))
             continue;
-        long rx0 = clamp_column(floor(lo - 0.5), sx0, sx1), rx1 = clamp_column(ceil(hi - 0.5) + 1, sx0, sx1);
+        long rx0 = clamp_long(floor(lo - 0.5), sx0, sx1), rx1 = clamp_long(ceil(hi - 0.5) + 1, sx0, sx1);
         if (rx1 <= rx0)
             continue;
         float *cov = buf->cov + row * buf->w;

@@ -162,7 +162,7 @@ long shape_spans(const shape_t *s, const frame_t *f, span_t *out)
     outline o;
     make_outline(s, &o);
     double lo[BEZIER_SEGMENTS], hi[BEZIER_SEGMENTS];
-    long n = 0, ya = (long)fmax(0.0, ceil(o.ymin - 0.5)), yb = (long)fmin(f->h - 1.0, floor(o.ymax - 0.5));
+    long n = 0, ya = clamp_long(ceil(o.ymin - 0.5), 0, f->h), yb = clamp_long(floor(o.ymax - 0.5), -1, f->h - 1);
     for (long y = ya; y <= yb; y++) {
         int m = row_intervals(&o, y + 0.5, lo, hi);
         for (int k = 0; k < m && k < SPANS_PER_ROW; k++) {

@@ -34,6 +34,8 @@ BRUSHES = ("circle", "ellipse", "rect", "line", "points", "polygon", "curve")
 #: of the canvas's long side.
 SPEED_PER_SIZE = 25.0
 MIN_SIZE, MAX_SIZE = 0.004, 0.12
+#: Largest events file replayed (an hour's session records a few MiB).
+MAX_EVENT_BYTES = 64 << 20
 
 
 @dataclass
@@ -303,7 +305,28 @@ def _over(base: Painting, painted: Painting) -> Painting:
     return Painting(header, strokes)
 
 
-def replay(photo: np.ndarray, events: list, *, seed: int = 0, base: Painting | None = None) -> Session:
+def read_events(path: str) -> list:
+    """The events of a file ``--record`` wrote: a JSON list, at most :data:`MAX_EVENT_BYTES` and nested as
+    deep as the format's JSON may be (strokefmt.format.jsontext)."""
+    from strokefmt.format.jsontext import read_json
+    try:
+        with open(path, "rb") as f:
+            data = f.read(MAX_EVENT_BYTES + 1)
+    except OSError as exc:
+        raise StrokeError("io", f"cannot read the events: {exc.strerror or exc}", path) from None
+    if len(data) > MAX_EVENT_BYTES:
+        raise StrokeError("limit", f"more than {MAX_EVENT_BYTES >> 20} MiB of events", path)
+    try:
+        events = read_json(data.decode("utf-8"))
+    except (UnicodeDecodeError, ValueError) as exc:
+        raise StrokeError("syntax", f"the events are not JSON: {exc}", path) from None
+    if not isinstance(events, list):
+        raise StrokeError("value", "the events must be a JSON list", path)
+    return events
+
+
+def replay(photo: np.ndarray, events: list, *, seed: int = 0, base: Painting | None = None,
+           name: str | None = None) -> Session:
     """A session that received ``events`` (as recorded): the same strokes as the page made with this seed.
 
     References
@@ -315,7 +338,7 @@ def replay(photo: np.ndarray, events: list, *, seed: int = 0, base: Painting | N
         try:
             session.handle(event)
         except StrokeError as exc:
-            raise StrokeError(exc.code, f"event {i}: {exc.message}") from None
+            raise StrokeError(exc.code, f"event {i}: {exc.message}", name) from None
     return session
 
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.limits import MAX_RESULT_STROKES
 from strokefmt.format.painting import Painting
 from strokefmt.format.parts import follow
 
@@ -91,6 +92,10 @@ def duplicate(painting: Painting, mask: np.ndarray, *, copies: int = 2, spacing:
     """
     if copies < 0:
         raise StrokeError("usage", f"copies must be >= 0, not {copies}")
+    made = len(painting.strokes) + copies * int(np.count_nonzero(mask))
+    if made > MAX_RESULT_STROKES:
+        raise StrokeError("usage", f"{copies} copies would make {made} strokes, more than the limit of "
+                                   f"{MAX_RESULT_STROKES}")
     from strokefmt.format.values import DEFAULT_THINNESS, stroke_width
     s = painting.strokes
     n = len(s)
