@@ -4,6 +4,8 @@ back, and a vectorised reader of plain decimals that rounds as a correct ``strto
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 
@@ -194,10 +196,23 @@ def finish_numbers(values, plain, fraction, items, dtype: np.dtype) -> np.ndarra
             raise OverflowError(f"{get(int(np.argmax(out_of_range))).decode(errors='replace')} does not fit {dtype}")
         out = safe.astype(np.int64) if dtype != np.uint64 else safe.astype(np.uint64)
         for i in np.flatnonzero(~plain):
-            out[i] = int(get(i))
+            out[i] = int(_checked(get(i), INTEGER))
         return out
     out = values.astype(dtype)
     rest = np.flatnonzero(~plain)
     if len(rest):
-        out[rest] = np.array([float(get(i)) for i in rest], np.float64).astype(dtype)
+        out[rest] = np.array([float(_checked(get(i), FLOAT)) for i in rest], np.float64).astype(dtype)
     return out
+
+
+#: The number syntax of the text encoding (spec 3): Python's int() and float() take more (``1_000``, ``0x``
+#: is refused by them but ``１`` full-width digits and underscores are not), so tokens are matched first.
+#: ``nan`` and ``inf`` are numbers here, refused afterwards as values that are not finite.
+INTEGER = re.compile(rb"[+-]?[0-9]+")
+FLOAT = re.compile(rb"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?|[+-]?(?:nan|inf|infinity)", re.IGNORECASE)
+
+
+def _checked(token: bytes, pattern) -> bytes:
+    if not pattern.fullmatch(token):
+        raise ValueError(f"{token!r} is not a number")
+    return token

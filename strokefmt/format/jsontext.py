@@ -17,9 +17,12 @@ MAX_JSON_DEPTH = 64
 _JSON_STRING = re.compile(r'"(?:[^"\\]|\\.)*"')
 
 
-def read_json(text: str):
-    """A JSON value of a header (spec 2.1, 3): numbers finite, no NaN or Infinity, nesting at most
-    :data:`MAX_JSON_DEPTH` deep, strings of Unicode characters (no lone surrogate).
+def read_json(text: str, depth: int = MAX_JSON_DEPTH):
+    """A JSON value of a header (spec 2.1, 3): numbers finite binary64 values, no NaN or Infinity, no member
+    name twice in an object, nesting at most ``depth`` deep, strings of Unicode characters (no lone surrogate).
+
+    ``depth`` is the binary header's limit less the levels above the value there: a text header's values are
+    held to the limit of the binary header that encodes them (spec 7).
 
     Raises
     ------
@@ -27,13 +30,33 @@ def read_json(text: str):
         With what is wrong.
     """
     outside = _JSON_STRING.sub("", text)
-    if outside.count("[") + outside.count("{") > MAX_JSON_DEPTH:
-        depth = np.cumsum(_depth_steps(outside))
-        if depth.size and depth.max() > MAX_JSON_DEPTH:
-            raise ValueError(f"arrays and objects nested more than {MAX_JSON_DEPTH} deep")
-    value = json.loads(text, parse_float=_finite_float, parse_constant=_reject_constant)
+    if outside.count("[") + outside.count("{") > depth:
+        levels = np.cumsum(_depth_steps(outside))
+        if levels.size and levels.max() > depth:
+            raise ValueError(f"arrays and objects nested more than {depth} deep"
+                             + (f" here ({MAX_JSON_DEPTH} in a binary header)" if depth != MAX_JSON_DEPTH else ""))
+    value = json.loads(text, parse_float=_finite_float, parse_int=_binary64_int, parse_constant=_reject_constant,
+                       object_pairs_hook=_unique_members)
     _check_strings(value)
     return value
+
+
+def _unique_members(pairs) -> dict:
+    out = dict(pairs)
+    if len(out) != len(pairs):
+        seen = set()
+        twice = next(k for k, _ in pairs if k in seen or seen.add(k))
+        raise ValueError(f"member {twice!r} appears twice in an object")
+    return out
+
+
+def _binary64_int(text: str):
+    """An integer literal as the number every JSON reader agrees on: exact below 2**53, else the nearest
+    binary64 (spec 2.1: a header's numbers are binary64 values)."""
+    value = int(text)
+    if abs(value) < INTEGRAL_LIMIT:
+        return value
+    return _finite_float(text)
 
 
 def _check_strings(value) -> None:
@@ -101,6 +124,8 @@ def canonical_json(obj) -> str:
 
 
 def _integral_as_int(obj):
+    if isinstance(obj, int) and not isinstance(obj, bool) and abs(obj) >= INTEGRAL_LIMIT:
+        obj = float(obj)  # a header's numbers are binary64 values (spec 2.1)
     if isinstance(obj, float):
         return tidy_number(obj)
     if isinstance(obj, dict):

@@ -311,6 +311,12 @@ class Header:
         if len(bg) != 4 or not all(finite_number(v) for v in bg):
             raise StrokeError("header", f"background must be 4 finite numbers (r g b a), not "
                                         f"[{', '.join(shown(v) for v in bg)}]")
+        bounds = [*colour_range(self.colorspace), (0.0, 1.0)]
+        for channel, value, (lo, hi) in zip("rgba", bg, bounds):
+            if (lo is not None and value < lo) or (hi is not None and value > hi):
+                where = "" if channel == "a" else f"in {self.colorspace} "
+                rule = f"in [{lo:g}, {hi:g}]" if hi is not None else f">= {lo:g}"
+                raise StrokeError("value", f"background {channel} is {shown(value)}; {where}it must be {rule}")
         if not isinstance(self.meta, dict):
             raise StrokeError("header", "meta must be an object")
         for key in self.meta:

@@ -35,7 +35,7 @@ from strokefmt.format.schema import (
     default_type,
 )
 from strokefmt.format.text_data import _END_RE, MAX_LINE, iter_chunks  # noqa: F401 - iter_chunks: the reader's half, for stream.py
-from strokefmt.format.values import canonical_json, read_json
+from strokefmt.format.values import MAX_JSON_DEPTH, canonical_json, read_json
 
 MAGIC = b"#strokes"
 
@@ -44,10 +44,16 @@ _KEYWORD_RE = re.compile(r"^#([a-z][a-z0-9_-]*)(?:[ \t](.*))?$")
 
 
 # -- numbers --------------------------------------------------------------------
-def parse_json(text: str, what: str):
+#: How deep a header line's JSON may nest: the binary header's limit less the levels above the value there
+#: (the header object; for meta also the meta object; for a brush also the brush list, the parameters being
+#: members of the brush's object), so that every text header has a binary twin (spec 7).
+DEPTH_OF = {"meta": MAX_JSON_DEPTH - 2, "brush": MAX_JSON_DEPTH - 2, "field": MAX_JSON_DEPTH - 1}
+
+
+def parse_json(text: str, what: str, depth: int = MAX_JSON_DEPTH):
     """Parse a JSON value of a header line (numbers must be finite)."""
     try:
-        return read_json(text)
+        return read_json(text, depth)
     except ValueError as exc:
         shown = text if len(text) <= 80 else text[:77] + "..."
         raise StrokeError("header", f"{what}: {shown!r} is not valid JSON ({exc})") from None
@@ -163,11 +169,16 @@ def read_header(src) -> Header:
                                            "it cut or its writer killed?", src.name)
         if peek != b"#":
             break
-        line = src.readline(MAX_LINE)
+        line = src.readline(MAX_LINE + 2)
         if _END_RE.match(line.rstrip(b"\n")):
             src.unread(line)
             break
         lineno += 1
+        if len(line.rstrip(b"\n")) > MAX_LINE:
+            raise StrokeError("limit", f"line {lineno} is longer than {MAX_LINE} bytes", src.name)
+        if re.match(rb"#end(?:[ \t\r\n]|$)", line):
+            raise StrokeError("syntax", f"line {lineno}: {line[:40].decode(errors='replace').rstrip()!r}: the "
+                                        "count of '#end' is decimal digits", src.name)
         total += len(line)
         if total > 16 * 1024 * 1024:
             raise StrokeError("limit", "text header exceeds 16 MiB", src.name)
@@ -237,13 +248,15 @@ def _header_keyword(key, rest, text, where, fields, brushes, meta, history, extr
         fields["background"] = tuple(_number(p, where) for p in parts)
     elif key == "brush":
         name, _, params = rest.strip().partition(" ")
-        params = parse_json(params, where) if params.strip() else {}
+        params = parse_json(params, where, DEPTH_OF["brush"]) if params.strip() else {}
         if not isinstance(params, dict):
             raise StrokeError("header", f"{where}: brush parameters must be a JSON object")
         brushes.append(Brush(name, params))
     elif key == "meta":
         mkey, _, value = rest.partition(" ")
-        meta[mkey] = parse_json(value, where)
+        if mkey in meta:
+            raise StrokeError("header", f"{where}: meta key {mkey!r} appears twice")
+        meta[mkey] = parse_json(value, where, DEPTH_OF["meta"])
     elif key == "history":
         history.append(rest)
     elif key == "types":
@@ -253,7 +266,7 @@ def _header_keyword(key, rest, text, where, fields, brushes, meta, history, extr
     else:
         if key in extra:
             raise StrokeError("header", f"{where}: #{key} appears twice")
-        extra[key] = parse_json(rest, where)
+        extra[key] = parse_json(rest, where, DEPTH_OF["field"])
     return None
 
 

@@ -158,6 +158,8 @@ def _frames(src, first_line: int):
                 src.unread(block + more)
                 continue
             data, rest = block[:cut], block[cut:]
+        if len(data) > MAX_LINE:
+            _check_line_lengths(data, lineno, src.name)
         if data:
             yield data, lineno
             lineno += data.count(b"\n")
@@ -172,6 +174,16 @@ def _frames(src, first_line: int):
                 raise StrokeError("syntax", f"line {lineno}: {line[:40].decode(errors='replace').rstrip()!r}: "
                                             "only '#end' may follow the data", src.name)
             return (None if m.group(1) is None else int(m.group(1))), lineno
+
+
+def _check_line_lengths(data: bytes, lineno: int, name) -> None:
+    """Refuse a line of more than MAX_LINE bytes before its LF (spec 7) in a block of whole lines."""
+    ends = np.flatnonzero(np.frombuffer(data, np.uint8) == 10)
+    lengths = np.diff(np.concatenate([[-1], ends])) - 1
+    if lengths.size and lengths.max() > MAX_LINE:
+        k = int(np.argmax(lengths > MAX_LINE))
+        raise StrokeError("limit", f"line {lineno + k} is longer than {MAX_LINE} bytes: not a line of strokes",
+                          name)
 
 
 #: Blocks parsed at once: numpy releases the GIL in its loops, so two threads

@@ -307,7 +307,12 @@ def _over(base: Painting, painted: Painting) -> Painting:
 
 def read_events(path: str) -> list:
     """The events of a file ``--record`` wrote: a JSON list, at most :data:`MAX_EVENT_BYTES` and nested as
-    deep as the format's JSON may be (strokefmt.format.jsontext)."""
+    deep as the format's JSON may be (strokefmt.format.jsontext).
+
+    References
+    ----------
+    Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "A Simple Painting Technique".
+    """
     from strokefmt.format.jsontext import read_json
     try:
         with open(path, "rb") as f:
