@@ -74,7 +74,8 @@ def test_valid_files_round_trip(name):
     assert encode(*decode(as_text)) == as_binary
     assert encode(*decode(as_binary), text=True) == as_text
     canonical_single_member = not any(k in name for k in ("handwritten", "crlf", "concatenated", "mixed",
-                                                          "multichunk"))
+                                                          "multichunk", "number-forms", "default-units",
+                                                          "same-by-value", "longest-line"))
     if canonical_single_member:
         assert data == (as_text if name.endswith(".txt") else as_binary)
 

@@ -186,6 +186,51 @@ def valid_cases():
                                 b"#end\n"), HANDWRITTEN
     yield "v-crlf.txt", (b"#strokes 1.0\r\n#canvas 100 100 px\r\n# x y r g b a size direction shape\r\n"
                          b"1 2 0.5 0.5 0.5 1 3 4 ellipse\r\n#end 1\r\n"), CRLF
+    yield from settled_valid_cases()
+
+
+def settled_valid_cases():
+    """Valid streams of what spec 1.2 left open and 1.3 settles (spec/CHANGES.md)."""
+    hn = header(columns=default_columns(["class"]) + [("x_n", "i16")])
+    rn = np.zeros(3, hn.dtype)
+    rn[0] = (5, 0.5, 1, 0.1, 1, 0, 100, 0.001, 0, 2, 5)
+    rn[1] = (5, 0.5, -0.0, -0.0, 0, 0.25, 1, 0, 1, 0, -7)
+    rn[2] = (0, 0, 0, 0, 0, 1, 0, 0, 2, 3, 0)
+    # every number form a reader must take: signs, bare points, exponents; tabs, trailing blanks, a bare '#'
+    yield "v-number-forms.txt", (b"#strokes 1.0\n#canvas 640 400\n#\n#types f32 f32 f32 f32 f32 f32 f32 f32 u16 u8 i16\n"
+                                 b"# x y r g b a size direction shape class x_n\n"
+                                 b"+5 .5 1. 1e-1 1E+0 0e0 1e2 1e-3 circle +2 +5\n"
+                                 b"5.0\t0.50 -0 -.0 0.0e5 2.5E-1 1. 0 ellipse 0 -7 \t\n"
+                                 b"0 0 0 0 0 1 0 0 rect 3 -0\n#end  3\n"), rn
+    # a binary canvas without units is in px, as a text one is
+    body = json.dumps({"canvas": {"width": 640, "height": 400}, "columns": default_columns()},
+                      separators=(",", ":")).encode()
+    empty = np.zeros(0, header().dtype)
+    yield "v-binary-default-units.strokes", binary_prefix(1, 0, body) + done(0), empty
+    # members are "the same" by value: 640 and 640.0, brush parameters in any member order
+    a = (b"#strokes 1.0\n#canvas 640 400 px\n#brush polygon {\"sides\":6,\"x_k\":1}\n"
+         b"# x y r g b a size direction shape\n1 1 0 0 0 1 1 0 polygon\n#end 1\n")
+    b = (b"#strokes 1.0\n#canvas 640.0 4e2\n#brush polygon {\"x_k\":1.0,\"sides\":6}\n"
+         b"# x y r g b a size direction shape\n2 2 0 0 0 1 1 0 polygon\n#end 1\n")
+    hm = header(brushes=[Brush("polygon", {"sides": 6, "x_k": 1})])
+    rm = np.zeros(2, hm.dtype)
+    rm[0] = (1, 1, 0, 0, 0, 1, 1, 0, 0)
+    rm[1] = (2, 2, 0, 0, 0, 1, 1, 0, 0)
+    yield "v-members-same-by-value.txt", a + b, rm
+    # a standard column of another type keeps its rule (class 0..3 as f64), lambda2 above lambda1 is allowed
+    hs = header(columns=default_columns() + [("class", "f64"), ("lambda1", "f32"), ("lambda2", "f32")])
+    rs = strokes(hs, 3, 13)
+    rs["class"], rs["lambda1"], rs["lambda2"] = [0, 1.5, 3], [1, 2, 3], [2, 1, 4]
+    yield "v-standard-column-type.txt", encode(hs, rs, text=True), rs
+    # JSON nested to the limit: 64 levels in the binary header, so a meta value of 62 in either encoding
+    deep = json.loads("[" * 62 + "]" * 62)
+    hd = header(meta={"deep": deep})
+    yield "v-nesting-limit.strokes", encode(hd, empty), empty
+    yield "v-nesting-limit.txt", encode(hd, empty, text=True), empty
+    # a data line of exactly 1 MiB before its LF
+    line = b"1 1 0 0 0 1 1 0 circle"
+    yield "v-longest-line.txt", (b"#strokes 1.0\n#canvas 10 10\n# x y r g b a size direction shape\n" + line
+                                 + b" " * ((1 << 20) - len(line)) + b"\n#end 1\n"), _core([(1, 1, 0, 0, 0, 1, 1, 0, 0)])
 
 
 def invalid_cases():
@@ -272,6 +317,83 @@ def invalid_cases():
     yield "x-syntax-header-in-data.txt", text.replace(b"#end 5", b"#meta late 1\n#end 5")
     other = header(width=320)
     yield "x-member-mismatch.strokes", good + encode(other, strokes(other, 2))
+    yield from settled_invalid_cases()
+
+
+TEXT_HEAD = b"#strokes 1.0\n#canvas 10 10\n"
+COLUMN_LINE = b"# x y r g b a size direction shape"
+ONE = b"1 1 0 0 0 1 1 0 circle"
+
+
+def _text(extra_header: bytes = b"", columns: bytes = b"", line: bytes = ONE, types: bytes = b"",
+          version: bytes = b"1.0") -> bytes:
+    types_line = b"#types f32 f32 f32 f32 f32 f32 f32 f32 u16 " + types + b"\n" if types else b""
+    count = b"1" if line else b""
+    body = line + b"\n" if line else b""
+    return (b"#strokes " + version + b"\n#canvas 10 10\n" + extra_header + types_line + COLUMN_LINE + columns
+            + b"\n" + body + b"#end " + count + b"\n").replace(b"#end \n", b"#end\n")
+
+
+def settled_invalid_cases():
+    """An invalid file for every MUST of the spec that had none, and for what 1.3 settles (spec/CHANGES.md)."""
+    # value ranges of the colour spaces and of the standard columns
+    yield "x-value-linear-negative.txt", _text(b"#colorspace linear-srgb\n", line=b"1 1 -0.5 0 0 1 1 0 circle")
+    yield "x-value-lab-lightness.txt", _text(b"#colorspace lab\n#background 50 0 0 1\n",
+                                             line=b"1 1 100.5 0 0 1 1 0 circle")
+    for name, typ, value, version in (("class", b"u8", b"4", b"1.0"), ("unit", b"u8", b"3", b"1.1"),
+                                      ("shade", b"u8", b"5", b"1.1"), ("bend", b"f32", b"-1", b"1.0"),
+                                      ("lambda1", b"f32", b"-0.5", b"1.0"), ("thinness", b"f32", b"-0.1", b"1.0")):
+        yield f"x-value-{name}.txt", _text(columns=b" " + name.encode(), line=ONE + b" " + value, types=typ,
+                                            version=version)
+    yield "x-value-background.txt", _text(b"#background 1 1 1.5 1\n", line=b"")
+    yield "x-value-background-alpha.txt", _text(b"#background 1 1 1 -1\n", line=b"")
+    yield "x-value-integer-overflow.txt", _text(columns=b" x_n", line=ONE + b" 256", types=b"u8")
+    yield "x-value-f32-overflow.txt", _text(line=b"1e39 1 0 0 0 1 1 0 circle")
+    yield "x-value-member-inside-path.txt", (_text(columns=b" vertex", line=ONE + b" 0", types=b"u16", version=b"1.2")
+                                             + _text(columns=b" vertex", line=ONE + b" 1", types=b"u16",
+                                                     version=b"1.2"))
+    hv = header(columns=default_columns(["vertex"]))
+    rv = strokes(hv, 4, 14)
+    rv["vertex"] = [0, 1, 5, 6]  # the break falls exactly between two chunks
+    yield "x-value-vertex-chunk-boundary.strokes", (binary_prefix(1, 2, hv.to_json_bytes()) + chunk(rv[:2])
+                                                    + chunk(rv[2:]) + done(4))
+    # limits
+    yield "x-limit-columns.txt", _text(columns=b"".join(b" c%d" % i for i in range(1016)), line=b"")
+    yield "x-limit-line.txt", _text(line=ONE + b" " * ((1 << 20) - len(ONE) + 1))
+    yield "x-limit-header-line.txt", _text(b"#meta note \"" + b"a" * (1 << 20) + b"\"\n", line=b"")
+    yield "x-column-brushes-for-shape-type.txt", (TEXT_HEAD + b"".join(b"#brush b%d\n" % i for i in range(257))
+                                                  + b"#types f32 f32 f32 f32 f32 f32 f32 f32 u8\n" + COLUMN_LINE
+                                                  + b"\n#end\n")
+    deep = b"[" * 63 + b"]" * 63
+    yield "x-header-nesting.txt", _text(b"#meta deep " + deep + b"\n", line=b"")
+    body = json.dumps({"canvas": {"width": 10, "height": 10}, "columns": default_columns()},
+                      separators=(",", ":")).encode()[:-1] + b',"meta":{"deep":' + deep + b"}}"
+    yield "x-header-nesting.strokes", binary_prefix(1, 0, body) + done(0)
+    # the header's own rules
+    yield "x-header-duplicate-brush.txt", _text(b"#brush circle\n#brush circle\n", line=b"")
+    yield "x-header-meta-key.txt", _text(b"#meta Title 1\n", line=b"")
+    yield "x-header-duplicate-meta-key.txt", _text(b"#meta k 1\n#meta k 2\n", line=b"")
+    yield "x-header-duplicate-member.strokes", binary_prefix(1, 0, body.replace(b',"meta":', b',"meta":{},"meta":')) + done(0)
+    yield "x-header-short.strokes", binary_prefix(1, 0, b"{") + done(0)
+    yield "x-header-types-count.txt", _text(columns=b" x_n", line=b"", types=b"")[:0] + (
+        TEXT_HEAD + b"#types f32 f32 f32 f32 f32 f32 f32 f32 u16\n" + COLUMN_LINE + b" x_n\n#end\n")
+    yield "x-header-field-not-json.txt", _text(b"#x-later hello world\n", line=b"")
+    yield "x-header-blank-line.txt", _text(b"\n", line=b"")
+    yield "x-header-history-control.txt", _text(b"#history made\tby hand\n", line=b"")
+    yield "x-header-brush-qualifier.txt", _text(b"#brush texture: {\"path\":\"a.png\"}\n", line=b"")
+    # the number syntax
+    yield "x-syntax-number-underscore.txt", _text(line=b"1_000 1 0 0 0 1 1 0 circle")
+    yield "x-syntax-number-hex.txt", _text(line=b"0x10 1 0 0 0 1 1 0 circle")
+    yield "x-syntax-integer-fraction.txt", _text(columns=b" x_n", line=ONE + b" 5.0", types=b"u8")
+    yield "x-syntax-integer-exponent.txt", _text(columns=b" x_n", line=ONE + b" 1e2", types=b"u8")
+    yield "x-syntax-end-count.txt", _text(line=b"").replace(b"#end\n", b"#end -1\n")
+    yield "x-syntax-trailing-comment.txt", _text(line=ONE + b" # a comment")
+    # where a stream starts and ends
+    yield "x-truncated-partial-magic.txt", b"#stro"
+    yield "x-truncated-partial-magic.strokes", MAGIC[:3]
+    yield "x-truncated-end-without-lf.txt", _text()[:-1]
+    yield "x-bad-magic-leading-space.txt", b" " + _text()
+    yield "x-bad-magic-byte-order-mark.txt", b"\xef\xbb\xbf" + _text()
 
 
 def encode_unchecked_text(h: Header, rec: np.ndarray) -> bytes:

@@ -108,21 +108,29 @@ class Source:
                                            "was it cut or its writer killed?", self.name)
 
     def readline(self, limit: int) -> bytes:
-        """Read one line (with its newline) of at most ``limit`` bytes."""
-        while True:
-            i = self._pending.find(b"\n")
-            if i >= 0:
-                line, self._pending = self._pending[:i + 1], self._pending[i + 1:]
-                self.offset += len(line)
-                return line
-            if len(self._pending) > limit:
+        """Read one line (with its newline) of at most ``limit`` bytes before it; the pieces are joined once, so
+        a long line that arrives a few bytes at a time costs its length, not its square."""
+        i = self._pending.find(b"\n")
+        if i < 0:
+            pieces, size = [self._pending], len(self._pending)
+            while size <= limit:
+                more = self.raw.read(65536)
+                if not more:
+                    break
+                pieces.append(more)
+                size += len(more)
+                j = more.find(b"\n")
+                if j >= 0:
+                    i = size - len(more) + j
+                    break
+            self._pending = b"".join(pieces)
+            if i < 0 and size > limit:
                 raise StrokeError("limit", f"a line longer than {limit} bytes at byte {self.offset}", self.name)
-            more = self.raw.read(65536)
-            if not more:
-                line, self._pending = self._pending, b""
-                self.offset += len(line)
-                return line
-            self._pending += more
+            if i < 0:
+                i = len(self._pending) - 1
+        line, self._pending = self._pending[:i + 1], self._pending[i + 1:]
+        self.offset += len(line)
+        return line
 
     def read_block(self, n: int) -> bytes:
         """Read what is buffered plus up to ``n`` more bytes; b"" only at EOF."""

@@ -169,7 +169,7 @@ def read_header(src) -> Header:
                                            "it cut or its writer killed?", src.name)
         if peek != b"#":
             break
-        line = src.readline(MAX_LINE + 2)
+        line = src.readline(MAX_LINE)
         if _END_RE.match(line.rstrip(b"\n")):
             src.unread(line)
             break

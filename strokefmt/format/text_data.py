@@ -148,14 +148,7 @@ def _frames(src, first_line: int):
         else:
             cut = block.rfind(b"\n") + 1
             if cut == 0:
-                if len(block) > MAX_LINE:
-                    raise StrokeError("limit", f"line {lineno} is longer than {MAX_LINE} bytes: not a line of "
-                                               "strokes", src.name)
-                more = src.read_block(BLOCK)
-                if not more:
-                    raise StrokeError("truncated", f"line {lineno}: stream ends inside a line (no '#end')",
-                                      src.name)
-                src.unread(block + more)
+                src.unread(_whole_line(src, block, lineno))
                 continue
             data, rest = block[:cut], block[cut:]
         if len(data) > MAX_LINE:
@@ -174,6 +167,23 @@ def _frames(src, first_line: int):
                 raise StrokeError("syntax", f"line {lineno}: {line[:40].decode(errors='replace').rstrip()!r}: "
                                             "only '#end' may follow the data", src.name)
             return (None if m.group(1) is None else int(m.group(1))), lineno
+
+
+def _whole_line(src, block: bytes, lineno: int) -> bytes:
+    """``block`` (no LF in it) and what follows up to a piece with an LF, joined once: a long line that arrives
+    a few bytes at a time costs its length, not its square."""
+    pieces, size = [block], len(block)
+    while True:
+        if size > MAX_LINE:
+            raise StrokeError("limit", f"line {lineno} is longer than {MAX_LINE} bytes: not a line of strokes",
+                              src.name)
+        more = src.read_block(BLOCK)
+        if not more:
+            raise StrokeError("truncated", f"line {lineno}: stream ends inside a line (no '#end')", src.name)
+        pieces.append(more)
+        size += len(more)
+        if b"\n" in more:
+            return b"".join(pieces)
 
 
 def _check_line_lengths(data: bytes, lineno: int, name) -> None:
