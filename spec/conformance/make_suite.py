@@ -375,6 +375,7 @@ def settled_invalid_cases():
     yield "x-header-duplicate-meta-key.txt", _text(b"#meta k 1\n#meta k 2\n", line=b"")
     yield "x-header-duplicate-member.strokes", binary_prefix(1, 0, body.replace(b',"meta":', b',"meta":{},"meta":')) + done(0)
     yield "x-header-short.strokes", binary_prefix(1, 0, b"{") + done(0)
+    yield "x-header-field-name.strokes", binary_prefix(1, 0, body.replace(b',"meta":', b',"Later field":1,"meta":')) + done(0)
     yield "x-header-types-count.txt", _text(columns=b" x_n", line=b"", types=b"")[:0] + (
         TEXT_HEAD + b"#types f32 f32 f32 f32 f32 f32 f32 f32 u16\n" + COLUMN_LINE + b" x_n\n#end\n")
     yield "x-header-field-not-json.txt", _text(b"#x-later hello world\n", line=b"")
