@@ -65,3 +65,27 @@ def test_it_agrees_with_the_reference_reader_on_damaged_files(seed):
         except FormatError:
             second = None
         assert reference == second, data[:200]
+
+
+def test_a_writer_from_the_spec_writes_the_reference_writers_floats():
+    import numpy as np
+    from canonical import f32_text, f64_text
+
+    from strokefmt.format.decimal import format_float64
+    from strokefmt.format.text import format_records
+    from strokefmt.ops.grid import grid
+
+    rng = np.random.default_rng(3)
+    bits = rng.integers(0, 2 ** 32, 20_000, dtype=np.uint64).astype(np.uint32).view(np.float32)
+    wide = (rng.standard_normal(20_000) * 10.0 ** rng.integers(-15, 15, 20_000)).astype(np.float32)
+    special = np.array([360, -720, 1e9, 1e-30, 2 ** -149, 3.4e38, 0.447, 12345678, -0.0, 1e-5, 1.5e-12],
+                       np.float32)
+    values = np.concatenate([bits[np.isfinite(bits)], wide, special])
+    p = grid(len(values), 1, 1)
+    p.strokes = np.zeros(len(values), p.header.dtype)
+    p.strokes["x"] = values
+    written = [line.split(" ", 1)[0] for line in format_records(p.strokes, p.header).splitlines()]
+    assert written == [f32_text(v) for v in values]
+    doubles = np.concatenate([rng.standard_normal(5000) * 10.0 ** rng.integers(-300, 300, 5000),
+                              [100.0, 12345678.0, -0.0, 0.1 + 0.2, 2.0 ** 53, 1e16, 1e-5]])
+    assert [format_float64(v) for v in doubles.tolist()] == [f64_text(v) for v in doubles.tolist()]

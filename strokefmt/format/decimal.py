@@ -50,6 +50,10 @@ def float32_precisions(values: np.ndarray) -> np.ndarray:
             hi_b = np.where(ok, mid, hi_b)
             lo_b = np.where(active & ~ok, mid + 1, lo_b)
         p[idx] = hi_b
+        # past k = 12 the scaled test is inexact: where the exact range had no answer, print and read back
+        for i in idx[~ok_hi & (hi < 9)]:
+            p[i] = next((q for q in range(int(np.minimum(9, e[i] + 13)) + 1, 10)
+                         if np.float32(float("%.*g" % (q, x[i]))) == x32[i]), 9)
     return p
 
 
