@@ -53,6 +53,7 @@ demo: $(STAMP)
 bench: $(STAMP)
 	$(PY) bench/run.py
 	$(PY) bench/render.py
+	$(PY) bench/compress.py
 	$(PY) bench/img2strokes.py
 	$(PY) bench/relax.py
 	$(PY) bench/algorithmic.py

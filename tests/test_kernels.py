@@ -107,10 +107,10 @@ def test_video_frames_over_black_and_their_yuv_follow_the_numpy_reference():
     assert diff.max() <= 1 and (diff == 0).mean() > 0.9999
 
 
-def written(writer_class, image, cuts, **options):
+def written(writer_class, image, cuts, level=3, **options):
     f = io.BytesIO()
     h, w, c = image.shape
-    writer = writer_class(f, w, h, c, level=3, threads=2, **options)
+    writer = writer_class(f, w, h, c, level=level, threads=2, **options)
     for start, end in zip([0, *cuts], [*cuts, h]):
         writer.write_rows(image[start:end])
     writer.close()
@@ -135,6 +135,18 @@ def test_png_pieces_decode_to_the_image_and_do_not_depend_on_the_bands(channels)
     assert decoded.info["dpi"] == pytest.approx((300, 300), abs=0.01)
     assert np.array_equal(np.asarray(decoded), image)
     assert zlib.decompress(b"".join(_chunks(whole, b"IDAT")))[0] == 2  # the "up" filter
+
+
+@pytest.mark.parametrize("writer", [PngWriter, TiffWriter])
+def test_every_level_decodes_to_the_image_by_isal_or_zlib(writer):
+    from strokefmt.imaging.deflate import codec
+    image = painted_image(700, 1200, 3, seed=2)  # past two deflate pieces
+    files = {level: written(writer, image, [350], level=level) for level in (0, 1, 2, 3, 6, 9)}
+    for level, data in files.items():
+        assert np.array_equal(np.asarray(Image.open(io.BytesIO(data))), image), level
+    assert [codec(level)[0].__name__ for level in (0, 1, 3, 4, 9)] == ["zlib", "isal.isal_zlib",
+                                                                       "isal.isal_zlib", "zlib", "zlib"]
+    assert len(files[0]) > image.size > len(files[3]) and len(files[9]) <= len(files[6])
 
 
 def _chunks(data, kind):

@@ -111,8 +111,8 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
 @click.option("--retries", type=click.IntRange(min=0), default=2, show_default=True,
               help="Farm: how often a failed task is tried again before the render fails.")
 @click.option("--png-level", type=click.IntRange(0, 9), default=3, show_default=True,
-              help="zlib level of 8-bit PNG and TIFF output: 1 fastest, 9 smallest (a few % smaller than 3, "
-                   "about three times slower).")
+              help="Deflate level of 8-bit PNG and TIFF output: 1-3 by ISA-L (4-5 times zlib's speed), 4-9 "
+                   "by zlib (9 a few % smaller than 3, about ten times slower), 0 stored.")
 @click.option("--max-pixels", type=click.IntRange(min=1), default=1_000_000_000, show_default=True,
               help="Refuse larger images (a canvas can ask for any size; this is what you allow).")
 def main(input, output, width, height, scale, fit, paper, dpi, brush, background, ground_path, fuse_path,

@@ -25,8 +25,8 @@ FORMATS = {
     ".jpeg": ("uint8", ("uint8",)),
 }
 DEPTHS = {"8": "uint8", "16": "uint16", "half": "half", "float": "float"}
-#: zlib level of PNG files: 3 writes a 1080p render in 70 % of level 6's time (OpenImageIO's default) for a
-#: file 3 % larger; 9 is 0.4 % smaller than 6 in twice its time (bench/render.py, encoding()).
+#: Deflate level of PNG and TIFF files: 3 is ISA-L's level 2, 4.6 times zlib level 3's speed on a print's rows
+#: and 2 % smaller (bench/compress.py); 4-9 are zlib's, 9 is 0.4 % smaller than 6 in twice its time.
 PNG_LEVEL = 3
 
 
