@@ -59,6 +59,7 @@ bench: $(STAMP)
 	$(PY) bench/algorithmic.py
 	$(PY) bench/animation.py
 	$(PY) bench/example.py
+	$(PY) bench/guo.py
 	$(PY) bench/hertzmann.py
 	$(PY) bench/tong.py --quick
 

@@ -25,7 +25,9 @@ def clock(func, *args, **kwargs):
 
 def main():
     from skimage import color, data, segmentation, transform
+    t_import = time.perf_counter()
     from sklearn.cluster import MeanShift
+    t_import = time.perf_counter() - t_import
 
     from strokefmt.imaging.imageio import encode_pixels, load_image
     from strokefmt.methods.guo import brushes, direction, segment
@@ -51,8 +53,11 @@ def main():
     feats = np.column_stack([small.reshape(-1, 3) / o.colour, xx.ravel() / 12, yy.ravel() / 12])
     seeds = np.unique(np.round(feats / 2) * 2, axis=0)
     t_ms, _ = clock(MeanShift(bandwidth=1.0, seeds=seeds).fit, feats)
+    from strokefmt.methods.guo.meanshift import mean_shift_modes
+    t_ours, _ = clock(mean_shift_modes, feats, seeds, 1.0)
     print(f"- segmentation ({clusters.max() + 1} clusters, {regions.max() + 1} regions): {t_seg:.2f} s; "
-          f"the MeanShift fit alone: {t_ms:.2f} s")
+          f"its compiled mean shift {t_ours:.2f} s, scikit-learn's MeanShift fit of the same seeds {t_ms:.2f} s "
+          f"(and {t_import:.2f} s to import it)")
 
     lab_ex = color.rgb2lab(example)
     t_compass, (angles, _) = clock(direction.compass, lab_ex, (0, 0, 160, 160), 16)

@@ -71,6 +71,22 @@ def test_mean_shift_then_merging_finds_the_regions():
         segment(img, user_labels=user[:45])
 
 
+@pytest.mark.parametrize("name", ["astronaut", "coffee", "hubble_deep_field"])
+def test_compiled_mean_shift_finds_scikit_learns_modes(name):
+    from skimage import color, data, transform
+    from sklearn.cluster import MeanShift
+
+    from strokefmt.methods.guo.meanshift import mean_shift_modes
+    small = color.rgb2lab(transform.resize(getattr(data, name)()[..., :3] / 255, (96, 96), anti_aliasing=True))
+    yy, xx = np.mgrid[0:96, 0:96]
+    features = np.column_stack([small.reshape(-1, 3) / 8.0, xx.ravel() / 12.0, yy.ravel() / 12.0])
+    seeds = np.unique(np.round(features / 2.0) * 2.0, axis=0)  # as segment.mean_shift_clusters seeds it
+    expected = MeanShift(bandwidth=1.0, seeds=seeds, cluster_all=True).fit(features).cluster_centers_
+    modes = mean_shift_modes(features, seeds, 1.0)
+    assert modes.shape == expected.shape and len(modes) > 30  # the same modes, strongest first
+    assert np.abs(modes - expected).max() < 1e-12  # summed in another order
+
+
 def test_render_fuse_option(tmp_path):
     from strokefmt import encode
     from strokefmt.imaging.imageio import read_image, write_image

@@ -13,6 +13,7 @@ rectangles in flat skies).
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
 
@@ -72,12 +73,14 @@ def quilt(sample, h: int, w: int, *, block: int | None = None, candidates: int =
     out = np.zeros((h + block, w + block, 3))
     laid = np.zeros((h + block, w + block), bool)
     step = block - overlap
+    iy, ix = np.mgrid[0:block, 0:block]
     for y in range(0, h, step):
         for x in range(0, w, step):
             region, known = out[y:y + block, x:x + block], laid[y:y + block, x:x + block]
             ys, xs = rng.integers(0, sh - block + 1, candidates), rng.integers(0, sw - block + 1, candidates)
-            costs = [(((detail[a:a + block, b:b + block] - region) ** 2).sum(axis=2) * known).sum()
-                     for a, b in zip(ys, xs)]
+            # every candidate's overlap error at once: the same sums, in the same order, as one at a time
+            windows = detail[ys[:, None, None] + iy, xs[:, None, None] + ix]
+            costs = (((windows - region) ** 2).sum(axis=3) * known).sum(axis=(1, 2))
             k = int(np.argmin(costs)) if known.any() else 0
             piece = detail[ys[k]:ys[k] + block, xs[k]:xs[k] + block]
             keep = _cut_mask(((piece - region) ** 2).sum(axis=2), overlap, x > 0, y > 0) & known
@@ -88,20 +91,27 @@ def quilt(sample, h: int, w: int, *, block: int | None = None, candidates: int =
     return mean + out[:h, :w]
 
 
+@numba.njit(cache=True)
 def _min_cut(error: np.ndarray) -> np.ndarray:
     """For an (rows, cols) error, the column of the least-error path from top to bottom, one a row, each
-    step moving at most one column (the minimum-error boundary cut)."""
+    step moving at most one column (the minimum-error boundary cut; Efros and Freeman's dynamic programme,
+    compiled: it ran 13,000 times a megapixel in Python loops)."""
+    rows, cols = error.shape
     cost = error.copy()
-    for r in range(1, len(cost)):
-        left = np.concatenate([[np.inf], cost[r - 1, :-1]])
-        right = np.concatenate([cost[r - 1, 1:], [np.inf]])
-        cost[r] += np.minimum(np.minimum(left, cost[r - 1]), right)
-    path = np.empty(len(cost), np.int64)
-    path[-1] = int(np.argmin(cost[-1]))
-    for r in range(len(cost) - 2, -1, -1):
+    for r in range(1, rows):
+        for c in range(cols):
+            best = cost[r - 1, c]
+            if c > 0 and cost[r - 1, c - 1] < best:
+                best = cost[r - 1, c - 1]
+            if c + 1 < cols and cost[r - 1, c + 1] < best:
+                best = cost[r - 1, c + 1]
+            cost[r, c] += best
+    path = np.empty(rows, np.int64)
+    path[-1] = np.argmin(cost[-1])
+    for r in range(rows - 2, -1, -1):
         c = path[r + 1]
-        lo, hi = max(0, c - 1), min(cost.shape[1], c + 2)
-        path[r] = lo + int(np.argmin(cost[r, lo:hi]))
+        lo, hi = max(0, c - 1), min(cols, c + 2)
+        path[r] = lo + np.argmin(cost[r, lo:hi])
     return path
 
 
@@ -115,7 +125,7 @@ def _cut_mask(error: np.ndarray, overlap: int, left: bool, top: bool) -> np.ndar
         path = _min_cut(error[:, :overlap])
         keep |= cols[None, :] < path[:, None]
     if top:
-        path = _min_cut(error[:overlap, :].T)
+        path = _min_cut(np.ascontiguousarray(error[:overlap, :].T))
         keep |= np.arange(n)[:, None] < path[None, :]
     return keep
 

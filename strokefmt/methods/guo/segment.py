@@ -1,8 +1,8 @@
 """Region segmentation by mean shift, then automatic merging (Guo et al., "Region segmentation").
 
-Mean shift (scikit-learn's MeanShift, Comaniciu and Meer's joint spatial-range
-form: features L*a*b* / h_r and x, y / h_s, one bandwidth) runs on a copy of
-the photo scaled to ``work_size`` pixels on its long side, as the paper does;
+Mean shift (strokefmt.methods.guo.meanshift: compiled, as scikit-learn runs
+it; Comaniciu and Meer's joint spatial-range form: features L*a*b* / h_r and
+x, y / h_s, one bandwidth) runs on a copy of the photo scaled to ``work_size`` pixels on its long side, as the paper does;
 every pixel of the full image then goes to the nearest mode in the same
 feature space.  These are the clusters C_j.  The paper pieces the clusters
 into regions R_i by hand; here, in two automatic steps: clusters smaller than
@@ -45,7 +45,8 @@ def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions = SegmentOptions()):
     segmentation"; Comaniciu and Meer, "Mean Shift", IEEE PAMI 24(5), 2002.
     """
     from skimage import color, transform
-    from sklearn.cluster import MeanShift
+
+    from strokefmt.methods.guo.meanshift import mean_shift_modes
 
     img = np.asarray(rgb, np.float32)[..., :3]
     h, w = img.shape[:2]
@@ -59,9 +60,7 @@ def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions = SegmentOptions()):
     # seeds: one per occupied cell of twice the bandwidth (sklearn's bin seeding uses cells of one
     # bandwidth; twice as wide finds the same large modes from a third of the seeds, in a third of the time)
     seeds = np.unique(np.round(features / 2.0) * 2.0, axis=0)
-    ms = MeanShift(bandwidth=1.0, seeds=seeds, cluster_all=True)
-    ms.fit(features)
-    centres = ms.cluster_centers_.astype(np.float32)
+    centres = mean_shift_modes(features, seeds, 1.0).astype(np.float32)
     # every full-resolution pixel to its nearest mode, in the same feature space
     labels = np.empty((h, w), np.int32)
     c2 = (centres ** 2).sum(axis=1)
