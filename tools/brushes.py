@@ -2,6 +2,8 @@
 
 import click
 
+from strokefmt.format.limits import MAX_IMAGE_PIXELS
+
 from ._common import seed_option, tool
 
 NAME = "strokes-brushes"
@@ -68,11 +70,11 @@ def main(painting, output, builtin, gimp_files, list_folder, per_class, max_clas
         library = lib.Library(found, classes)
     else:
         from strokefmt.imaging.imageio import load_image
-        img = load_image(painting, 100_000_000)[..., :3]
+        img = load_image(painting, MAX_IMAGE_PIXELS)[..., :3]
         classes = None
         if labels is not None:
             from strokefmt.imaging.imageio import load_labels
-            classes = load_labels(labels, 100_000_000, img.shape[:2])
+            classes = load_labels(labels, MAX_IMAGE_PIXELS, img.shape[:2])
         try:
             library = lib.extract(img, per_class=per_class, max_classes=max_classes, seed=seed, classes=classes)
         except StrokeError as exc:

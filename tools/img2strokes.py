@@ -2,6 +2,7 @@
 
 import click
 
+from strokefmt.format.limits import MAX_PHOTO_PIXELS
 from strokefmt.methods.painters import PAINTERS
 from strokefmt.methods.photo import ALIASES, METHODS
 
@@ -118,7 +119,7 @@ strokes-brushes starry_night.jpg -o starry/ && img2strokes photo.jpg --method gu
               help="Wash colour of the canvas (CSS name, #rrggbb[aa], or 0..1 numbers) [default: from the image].")
 @hertzmann_options
 @seed_option
-@click.option("--max-pixels", type=click.IntRange(min=1), default=200_000_000, show_default=True,
+@click.option("--max-pixels", type=click.IntRange(min=1), default=MAX_PHOTO_PIXELS, show_default=True,
               help="Refuse larger images.")
 @output_option
 @text_option

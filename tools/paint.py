@@ -2,6 +2,8 @@
 
 import click
 
+from strokefmt.format.limits import MAX_PHOTO_PIXELS
+
 from ._common import history_line, read_whole, seed_option, tool
 
 NAME = "strokes-paint"
@@ -39,7 +41,7 @@ def main(photo, base, output, port, open_browser, record, replay, seed):
     from strokefmt.methods.haeberli.interactive import Session, read_events
     from strokefmt.methods.haeberli.interactive import replay as replay_events
 
-    pixels = load_photo(photo, 200_000_000)[..., :3]
+    pixels = load_photo(photo, MAX_PHOTO_PIXELS)[..., :3]
     base_painting = read_whole(base) if base else None
     line = history_line(NAME)
 

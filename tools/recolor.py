@@ -2,6 +2,8 @@
 
 import click
 
+from strokefmt.format.limits import MAX_IMAGE_PIXELS
+
 from ._common import (
     Number,
     colour_callback,
@@ -57,7 +59,7 @@ def main(image, input, colour, alpha, size_channel, size_range, direction, blur,
 
     lo, hi = parse_pair(size_range, "--size-range")
     reader = open_reader(input)
-    pixels = load_image(image, 400_000_000)
+    pixels = load_image(image, MAX_IMAGE_PIXELS)
     recolor = Recolorer(reader.header, pixels, colour=colour, size_channel=size_channel, size_range=(lo, hi),
                         direction=direction, alpha=alpha, blur=blur)
     header = reader.header

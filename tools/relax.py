@@ -4,6 +4,7 @@ import time
 
 import click
 
+from strokefmt.format.limits import MAX_IMAGE_PIXELS
 from strokefmt.methods.haeberli.relax_shapes import SHAPES as NAMES
 
 from ._common import (
@@ -98,7 +99,7 @@ def main(target, input, count, shapes, alpha, iterations, seconds, work_size, ca
     from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
 
     frames = FrameWriter(frames_out, what="--frames-out") if frames_out is not None else None
-    image = load_image(target, 400_000_000)[..., :3]
+    image = load_image(target, MAX_IMAGE_PIXELS)[..., :3]
     start = read_whole(input) if input else None
 
     def on_frame(painting):

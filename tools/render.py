@@ -2,6 +2,7 @@
 
 import click
 
+from strokefmt.format.limits import MAX_RENDER_PIXELS
 from strokefmt.render.backends import NAMES as BACKEND_NAMES
 
 from ._common import Number, colour_callback, input_argument, parse_pair, progress_bar, read_whole, tool
@@ -113,7 +114,7 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
 @click.option("--png-level", type=click.IntRange(0, 9), default=3, show_default=True,
               help="Deflate level of 8-bit PNG and TIFF output: 1-3 by ISA-L (4-5 times zlib's speed), 4-9 "
                    "by zlib (9 a few % smaller than 3, about ten times slower), 0 stored.")
-@click.option("--max-pixels", type=click.IntRange(min=1), default=1_000_000_000, show_default=True,
+@click.option("--max-pixels", type=click.IntRange(min=1), default=MAX_RENDER_PIXELS, show_default=True,
               help="Refuse larger images (a canvas can ask for any size; this is what you allow).")
 def main(input, output, width, height, scale, fit, paper, dpi, brush, background, ground_path, fuse_path,
          fuse_labels, fuse_k, fuse_chroma, fuse_soften, blend, backend, medium, brush_folders,

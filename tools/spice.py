@@ -2,6 +2,8 @@
 
 import click
 
+from strokefmt.format.limits import MAX_IMAGE_PIXELS
+
 from ._common import depth_options, seed_option, spice_options, tool
 
 NAME = "img-spice"
@@ -26,8 +28,8 @@ def main(source, target, push, saturate, image_noise, palette, depth_cue, depth_
     from strokefmt.imaging.imageio import load_image, write_image
     from strokefmt.imaging.spice import depth_for, spice_image
 
-    image = load_image(source, 400_000_000)
-    depth = depth_for(load_image(depth_cue, 400_000_000), image.shape) if depth_cue else None
+    image = load_image(source, MAX_IMAGE_PIXELS)
+    depth = depth_for(load_image(depth_cue, MAX_IMAGE_PIXELS), image.shape) if depth_cue else None
     spiced = spice_image(image, push=push if push else (9.0, 0.0), saturation=saturate, noise=image_noise,
                          palette=palette, seed=seed, depth=depth, depth_amount=depth_amount)
     # sRGB values as they are: "blended in sRGB" tells the writer not to re-encode them

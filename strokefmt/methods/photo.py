@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.limits import MAX_PHOTO_PIXELS
 
 #: The methods, by their papers' first authors, and the names they had before.
 METHODS = ("haeberli", "kasao", "guo", "hertzmann", "tong")
@@ -88,7 +89,7 @@ class PhotoJob:
     tong: object = None
     images: Images = field(default_factory=Images)
     depth_amount: float = 1.0
-    max_pixels: int = 200_000_000
+    max_pixels: int = MAX_PHOTO_PIXELS
 
 
 def paint_photo(job: PhotoJob, photo: str | None):

@@ -4,18 +4,16 @@ from __future__ import annotations
 
 import numpy as np
 
+from strokefmt.format.limits import MAX_WHOLE_RENDER_PIXELS
 from strokefmt.render.backends import Backend, resolve
 from strokefmt.render.colour import background_colour, stroke_colours
 from strokefmt.render.geometry import FILL, PARTITION_KINDS, PATH, TEXTURE, brush_kinds, to_pixels
 from strokefmt.render.options import RenderOptions
 from strokefmt.render.sizing import check_pixels, output_size  # noqa: F401  (output_size: strokefmt.render's)
 
-#: Largest image rendered by render() unless told otherwise (16 bytes a pixel while rendering).
-MAX_PIXELS = 100_000_000
-
 
 def render(painting, width: int, height: int, options: RenderOptions | None = None, *,
-           max_pixels: int = MAX_PIXELS, **fields) -> np.ndarray:
+           max_pixels: int = MAX_WHOLE_RENDER_PIXELS, **fields) -> np.ndarray:
     """Render ``painting`` to a premultiplied RGBA float32 image (height, width, 4).
 
     Parameters

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.limits import MAX_RENDER_PIXELS
 from strokefmt.render.job_frames import render_bands_on_farm, render_frames
 from strokefmt.render.job_inputs import load_ground, read_for, stream_folder
 
@@ -24,7 +25,6 @@ from strokefmt.render.job_inputs import load_ground, read_for, stream_folder
 BAND_THRESHOLD = 16_000_000
 BAND_PIXELS = 4_000_000
 #: The default limit of a render's pixels (strokes-render --max-pixels; README and spec/FORMAT.md section 12).
-MAX_RENDER_PIXELS = 1_000_000_000
 
 
 def band_rows(w: int, h: int, asked: int | None = None) -> int:

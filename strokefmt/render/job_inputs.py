@@ -7,6 +7,8 @@ from __future__ import annotations
 import os
 from typing import Callable
 
+from strokefmt.format.limits import MAX_RENDER_PIXELS
+
 
 def read_for(job, path: str, read: Callable):
     """The painting at ``path`` (``read(path)``), through the render job's ``prepare``; the job takes its blend and
@@ -32,4 +34,4 @@ def load_ground(path):
     if path is None:
         return None
     from strokefmt.imaging.imageio import load_image
-    return load_image(path, 1_000_000_000)
+    return load_image(path, MAX_RENDER_PIXELS)

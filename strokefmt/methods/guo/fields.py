@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from strokefmt.format.limits import MAX_IMAGE_PIXELS
 from strokefmt.methods.guo import direction as fields
 
 
@@ -38,7 +39,7 @@ def directions_from_example(painting, example_path: str, *, rect=None, cell: int
     from strokefmt.imaging.imageio import load_image
 
     s, h = painting.strokes, painting.header
-    img = load_image(example_path, 400_000_000)[..., :3]
+    img = load_image(example_path, MAX_IMAGE_PIXELS)[..., :3]
     eh, ew = img.shape[:2]
     if rect is None:
         side = min(10 * cell, eh, ew)

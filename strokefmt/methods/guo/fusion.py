@@ -33,6 +33,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from strokefmt.format.limits import MAX_PHOTO_PIXELS
+
 K = 0.7
 CHROMA = 0.2
 #: The cluster means are smoothed over this fraction of the photo's diagonal by default.
@@ -273,10 +275,10 @@ def fused_writer(photo_path: str, labels_path: str | None = None, k: float = 0.7
         from strokefmt.imaging.imageio import encode_pixels, load_image, load_labels
         from strokefmt.render import render
 
-        photo = load_image(photo_path, 200_000_000)[..., :3]
+        photo = load_image(photo_path, MAX_PHOTO_PIXELS)[..., :3]
         ph, pw = photo.shape[:2]
         if labels_path is not None:
-            labels = load_labels(labels_path, 200_000_000, (ph, pw))
+            labels = load_labels(labels_path, MAX_PHOTO_PIXELS, (ph, pw))
         else:
             from strokefmt.methods.guo.segment import mean_shift_clusters
             labels, _ = mean_shift_clusters(photo)
