@@ -131,3 +131,11 @@ def test_importing_a_plumbing_tool_loads_no_heavy_library():
         return subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True).stdout.strip()
     assert loaded() == "[]"
     assert loaded("import scipy.ndimage") == "['scipy']"  # the probe sees a heavy library when one is loaded
+
+
+def test_images_go_to_lab_in_one_place():
+    # every method's analysis in L*a*b* is strokefmt.imaging.lab's (scikit-image's rgb2lab); stroke colours
+    # are the format's (strokefmt.format.colorspace)
+    calls = [f"{path.relative_to(ROOT)}" for path in sorted((ROOT / "strokefmt").rglob("*.py"))
+             if path.name != "lab.py" and ("rgb2lab" in path.read_text() or "lab2rgb" in path.read_text())]
+    assert calls == []

@@ -19,8 +19,8 @@ HAIRLINE_CONTRAST, HAIRLINE_SIDES = 25.0, 10.0
 
 def lab(rgb: np.ndarray) -> np.ndarray:
     """CIE L*a*b* (D65) of sRGB values in [0, 1]."""
-    from skimage.color import rgb2lab
-    return rgb2lab(np.clip(np.asarray(rgb, np.float64)[..., :3], 0, 1))
+    from strokefmt.imaging.lab import image_lab
+    return image_lab(np.clip(np.asarray(rgb, np.float64)[..., :3], 0, 1))
 
 
 def _same_size(painting: np.ndarray, photo: np.ndarray) -> np.ndarray:

@@ -95,7 +95,9 @@ def mark_candidates(img, *, scale: float = 30.0, min_pixels: int = 60, max_pixel
     Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
     construction".
     """
-    from skimage import color, feature, segmentation
+    from skimage import feature, segmentation
+
+    from strokefmt.imaging.lab import image_lab
 
     seg = segmentation.felzenszwalb(img, scale=scale, sigma=0.8, min_size=min(min_pixels, 40))
     seg = np.unique(seg, return_inverse=True)[1].reshape(seg.shape)
@@ -109,7 +111,7 @@ def mark_candidates(img, *, scale: float = 30.0, min_pixels: int = 60, max_pixel
 
     # the segments' shapes as the Algorithmic Painter's Table 1 has them (PCA of their pixels)
     from strokefmt.imaging.moments import vectorize
-    lab = color.rgb2lab(img)
+    lab = image_lab(img)
     _, shape = vectorize(seg, lab)
     mx, my = shape["x"].astype(np.float64), shape["y"].astype(np.float64)
     l1, l2 = shape["lambda1"].astype(np.float64), np.maximum(shape["lambda2"].astype(np.float64), 1e-6)
@@ -212,8 +214,8 @@ def extract(img, *, per_class: int = 24, max_classes: int = 5, work_size: int = 
     counts = np.bincount(classes.ravel())
     keep = np.argsort(-counts, kind="stable")[:max_classes]
     keep = keep[counts[keep] > 0]
-    from skimage import color
-    lab = color.rgb2lab(img)
+    from strokefmt.imaging.lab import image_lab
+    lab = image_lab(img)
     class_lab = np.array([lab[classes == k].mean(axis=0) for k in keep])
     mark_class = classes[np.clip(marks["y"].round().astype(int), 0, img.shape[0] - 1),
                          np.clip(marks["x"].round().astype(int), 0, img.shape[1] - 1)]

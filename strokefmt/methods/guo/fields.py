@@ -34,9 +34,8 @@ def directions_from_example(painting, example_path: str, *, rect=None, cell: int
     ----------
     Guo et al., "Example based painting generation", 2006, section 4.2 (direction synthesis).
     """
-    from skimage import color
-
     from strokefmt.imaging.imageio import load_image
+    from strokefmt.imaging.lab import image_lab
 
     s, h = painting.strokes, painting.header
     img = load_image(example_path, MAX_IMAGE_PIXELS)[..., :3]
@@ -44,7 +43,7 @@ def directions_from_example(painting, example_path: str, *, rect=None, cell: int
     if rect is None:
         side = min(10 * cell, eh, ew)
         rect = ((ew - side) // 2, (eh - side) // 2, side, side)
-    angles, _ = fields.compass(color.rgb2lab(img), rect, cell)
+    angles, _ = fields.compass(image_lab(img), rect, cell)
     # the canvas in cells of the example's pixels, one canvas unit one pixel
     rows = max(1, int(np.ceil(h.height / cell)))
     cols = max(1, int(np.ceil(h.width / cell)))

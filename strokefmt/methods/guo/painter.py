@@ -311,8 +311,8 @@ def _direction_field(photo, lab, regions, klass, example, ex_classes, curves, o)
             c = int(klass[reg])
             if c not in grids:
                 if example_lab is None:  # once, for every class
-                    from skimage import color
-                    example_lab = color.rgb2lab(np.asarray(example, np.float32)[..., :3])
+                    from strokefmt.imaging.lab import image_lab
+                    example_lab = image_lab(np.asarray(example, np.float32)[..., :3])
                 grids[c] = _class_sample(example_lab, ex_classes == c, o)
             y0, x0 = ys.min(), xs.min()
             rows = max(1, -(-(ys.max() + 1 - y0) // o.cell))

@@ -44,16 +44,17 @@ def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions = SegmentOptions()):
     Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Region
     segmentation"; Comaniciu and Meer, "Mean Shift", IEEE PAMI 24(5), 2002.
     """
-    from skimage import color, transform
+    from skimage import transform
 
+    from strokefmt.imaging.lab import image_lab
     from strokefmt.methods.guo.meanshift import mean_shift_modes
 
     img = np.asarray(rgb, np.float32)[..., :3]
     h, w = img.shape[:2]
-    lab = color.rgb2lab(img).astype(np.float32)
+    lab = image_lab(img).astype(np.float32)
     scale = min(1.0, o.work_size / max(h, w))
     sh, sw = max(2, round(h * scale)), max(2, round(w * scale))
-    small = color.rgb2lab(transform.resize(img, (sh, sw), anti_aliasing=scale < 1)).astype(np.float32)
+    small = image_lab(transform.resize(img, (sh, sw), anti_aliasing=scale < 1)).astype(np.float32)
     hs = o.spatial * max(sh, sw)
     yy, xx = np.mgrid[0:sh, 0:sw]
     features = np.column_stack([small.reshape(-1, 3) / o.colour, xx.ravel() / hs, yy.ravel() / hs])

@@ -95,8 +95,8 @@ def _to_colourspace(rgb, colorspace):
         from strokefmt.format.colorspace import srgb_to_linear
         return srgb_to_linear(rgb)
     if colorspace == "lab":
-        from skimage.color import rgb2lab
-        return rgb2lab(rgb[None])[0]
+        from strokefmt.imaging.lab import image_lab
+        return image_lab(rgb[None])[0]
     return rgb
 
 

@@ -33,15 +33,16 @@ def segment(rgb: np.ndarray, *, n_segments: int | None = None, compactness: floa
     Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 3.2 (image
     segmentation).
     """
-    from skimage.color import rgb2lab
     from skimage.segmentation import relabel_sequential, slic
+
+    from strokefmt.imaging.lab import image_lab
 
     img = np.asarray(rgb, np.float64)[..., :3]
     h, w = img.shape[:2]
     if h < 2 or w < 2:
         raise StrokeError("usage", f"image of {w} x {h} pixels is too small to segment (need 2 x 2)")
     n = n_segments or max(1, min(h * w // PIXELS_PER_SEGMENT, MAX_SEGMENTS))
-    lab = rgb2lab(img)
+    lab = image_lab(img)
     # (slic converts to L*a*b* itself; given L*a*b* values it weighs colour far less, giving a square grid)
     labels = slic(img, n_segments=n, compactness=compactness, sigma=sigma, convert2lab=True, start_label=0,
                   enforce_connectivity=True, channel_axis=-1)
