@@ -98,7 +98,7 @@ def compare(name: str, kind: str, driver, work: Path) -> None:
         goal = base_rmse
     mine, mine_time = ours(target8, kind)
     line += f" | strokes-relax defaults {mine:.4f} in {mine_time:4.2f} s |"
-    for share in (0.25, 0.5, 1.0):
+    for share in (0.25, 0.5, 1.0, 3.0, 6.0):  # the anytime curve: more time must keep lowering the error
         rmse, _ = ours(target8, kind, seconds=share * budget)
         line += f" {share:g}x time: {rmse:.4f} ({(goal - rmse) / goal:+.0%})"
     print(line, flush=True)

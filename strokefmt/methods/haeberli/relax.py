@@ -39,6 +39,9 @@ ROUNDS_PER_STROKE = 50
 SHAPE_ROUNDS = 30
 #: Rounds between two looks at the clock, the progress bar and the frames.
 CHUNK = 256
+#: Most effort a shape's search may take under a time budget, as a multiple of the options' candidates and
+#: age: a budget that leaves time spends it on better shapes, not only on relaxation, which flattens out.
+MAX_EFFORT = 16.0
 
 
 @dataclass
@@ -181,7 +184,7 @@ def grow(search: Search, o: RelaxOptions, deadline: float | None, report) -> np.
         if deadline is not None:
             now = time.perf_counter()
             share = (deadline - now) / max(1, o.count - i - 1)
-            effort = float(np.clip(effort * np.sqrt(max(share, 0.0) / max(now - started, 1e-6)), 0.02, 1.0))
+            effort = float(np.clip(effort * np.sqrt(max(share, 0.0) / max(now - started, 1e-6)), 0.02, MAX_EFFORT))
     return rows
 
 
