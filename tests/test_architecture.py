@@ -139,3 +139,19 @@ def test_images_go_to_lab_in_one_place():
     calls = [f"{path.relative_to(ROOT)}" for path in sorted((ROOT / "strokefmt").rglob("*.py"))
              if path.name != "lab.py" and ("rgb2lab" in path.read_text() or "lab2rgb" in path.read_text())]
     assert calls == []
+
+
+def test_no_function_takes_a_shared_options_instance_or_an_unused_seed():
+    import ast
+    found = []
+    for path in sorted((ROOT / "strokefmt").rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if not isinstance(node, ast.FunctionDef):
+                continue
+            defaults = node.args.defaults + [d for d in node.args.kw_defaults if d is not None]
+            if any(isinstance(d, ast.Call) for d in defaults):  # one instance shared by every call
+                found.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.name}: a default built once")
+            names = {a.arg for a in node.args.args + node.args.kwonlyargs}
+            if "seed" in names and not any(isinstance(n, ast.Name) and n.id == "seed" for n in ast.walk(node)):
+                found.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.name}: a seed it never uses")
+    assert found == []

@@ -76,7 +76,7 @@ def main(painting, output, builtin, gimp_files, list_folder, per_class, max_clas
             from strokefmt.imaging.imageio import load_labels
             classes = load_labels(labels, MAX_IMAGE_PIXELS, img.shape[:2])
         try:
-            library = lib.extract(img, per_class=per_class, max_classes=max_classes, seed=seed, classes=classes)
+            library = lib.extract(img, per_class=per_class, max_classes=max_classes, classes=classes)
         except StrokeError as exc:
             raise StrokeError(exc.code, exc.message, exc.source or painting) from None
     if variants and not gimp_files:

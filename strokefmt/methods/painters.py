@@ -36,7 +36,7 @@ def paint_painter(photo, name: str, *, seed: int = 0):
         return vangogh(photo, seed=seed)
     if name == "renoir":
         from strokefmt.methods.kasao.renoir import renoir
-        return renoir(photo, seed=seed)
+        return renoir(photo)  # deterministic: no seed
     if name == "dufy":
         from strokefmt.methods.kasao.dufy import dufy
         return dufy(photo, seed=seed)

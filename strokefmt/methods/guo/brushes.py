@@ -169,8 +169,7 @@ def cut_out(img, seg, label: int, angle: float, length: int = 64) -> np.ndarray:
     return np.dstack([np.clip(straight, 0, 1), a]).astype(np.float32)
 
 
-def extract(img, *, per_class: int = 24, max_classes: int = 5, work_size: int = 1024, seed: int = 0,
-            classes=None) -> Library:
+def extract(img, *, per_class: int = 24, max_classes: int = 5, work_size: int = 1024, classes=None) -> Library:
     """A brush library from an example painting ``img`` (h, w, 3 sRGB in [0, 1]).
 
     Parameters

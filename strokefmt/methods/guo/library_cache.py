@@ -68,7 +68,7 @@ def library_for_example(example_path: str, image, seed: int = 0):
     folder = os.path.join(libraries_folder(), key)
     if not os.path.isfile(os.path.join(folder, "index.json")):
         try:
-            library = brushes.with_variants(brushes.extract(image, seed=seed), 2, seed)
+            library = brushes.with_variants(brushes.extract(image), 2, seed)
         except StrokeError as exc:
             raise StrokeError(exc.code, exc.message + " (give a brush library, or make one with "
                                                       "strokes-brushes)", exc.source or example_path) from None

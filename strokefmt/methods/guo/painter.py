@@ -122,7 +122,7 @@ def region_classes(lab, regions, library: Library) -> np.ndarray:
 
 
 def paint(photo, library: Library, *, example=None, curves=None, labels=None,
-          options: ExampleOptions = ExampleOptions()):
+          options: ExampleOptions | None = None):
     """Paint ``photo`` (h, w, 3 sRGB in [0, 1]) with ``library``.
 
     Parameters
@@ -145,6 +145,7 @@ def paint(photo, library: Library, *, example=None, curves=None, labels=None,
     ----------
     Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush painting".
     """
+    options = ExampleOptions() if options is None else options
     o = options
     photo = np.asarray(photo, np.float32)[..., :3]
     h, w = photo.shape[:2]

@@ -36,7 +36,7 @@ class SegmentOptions:
     merge: float = 14.0
 
 
-def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions = SegmentOptions()):
+def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions | None = None):
     """Cluster labels (h, w) 0..m-1 of the full image, and the image in L*a*b*.
 
     References
@@ -44,6 +44,7 @@ def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions = SegmentOptions()):
     Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Region
     segmentation"; Comaniciu and Meer, "Mean Shift", IEEE PAMI 24(5), 2002.
     """
+    o = SegmentOptions() if o is None else o
     from skimage import transform
 
     from strokefmt.imaging.lab import image_lab
@@ -76,7 +77,7 @@ def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions = SegmentOptions()):
     return labels.reshape(h, w).astype(np.int32), lab
 
 
-def merge_clusters(labels: np.ndarray, lab: np.ndarray, o: SegmentOptions = SegmentOptions()) -> np.ndarray:
+def merge_clusters(labels: np.ndarray, lab: np.ndarray, o: SegmentOptions | None = None) -> np.ndarray:
     """Regions R_i (h, w) 0..n-1 from clusters: small ones absorbed, similar neighbours merged.
 
     References
@@ -84,6 +85,7 @@ def merge_clusters(labels: np.ndarray, lab: np.ndarray, o: SegmentOptions = Segm
     Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Region
     segmentation"; Comaniciu and Meer, "Mean Shift", IEEE PAMI 24(5), 2002.
     """
+    o = SegmentOptions() if o is None else o
     labels = _absorb_small(labels, lab, max(1, int(o.min_share * labels.size)))
     if o.merge > 0 and labels.max() > 0:
         labels = _merge_similar(labels, lab, o.merge)
@@ -95,7 +97,7 @@ def merge_clusters(labels: np.ndarray, lab: np.ndarray, o: SegmentOptions = Segm
     return labels.reshape(lab.shape[:2]).astype(np.int32)
 
 
-def segment(rgb: np.ndarray, o: SegmentOptions = SegmentOptions(), user_labels=None):
+def segment(rgb: np.ndarray, o: SegmentOptions | None = None, user_labels=None):
     """``(regions, clusters, lab)``: the final regions R_i, the mean-shift clusters C_j, L*a*b*.
 
     ``user_labels`` (h, w) integers replaces the merging (its distinct values are the regions).
@@ -105,6 +107,7 @@ def segment(rgb: np.ndarray, o: SegmentOptions = SegmentOptions(), user_labels=N
     Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Region
     segmentation"; Comaniciu and Meer, "Mean Shift", IEEE PAMI 24(5), 2002.
     """
+    o = SegmentOptions() if o is None else o
     clusters, lab = mean_shift_clusters(rgb, o)
     if user_labels is not None:
         user = np.asarray(user_labels)

@@ -208,7 +208,7 @@ def relax(search: Search, rows: np.ndarray, o: RelaxOptions, rounds: int | None,
     return done
 
 
-def approximate(target: np.ndarray, options: RelaxOptions = RelaxOptions(), start: Painting | None = None,
+def approximate(target: np.ndarray, options: RelaxOptions | None = None, start: Painting | None = None,
                 history=None) -> Painting:
     """Paint ``target`` (h, w, 3 floats in [0, 1], sRGB) with ``options.count`` shapes.
 
@@ -232,6 +232,7 @@ def approximate(target: np.ndarray, options: RelaxOptions = RelaxOptions(), star
     Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "Operations on Paintings",
     Figure 10 (relaxation); M. Fogleman, primitive (growth).
     """
+    options = RelaxOptions() if options is None else options
     o = options
     img = np.clip(np.asarray(target, np.float64)[..., :3], 0, 1)
     H, W = img.shape[:2]

@@ -89,7 +89,7 @@ class SampleOptions:
     seed: int = 0
 
 
-def paint(image: np.ndarray, options: SampleOptions = SampleOptions(), *, focus=None, direction_image=None) -> Painting:
+def paint(image: np.ndarray, options: SampleOptions | None = None, *, focus=None, direction_image=None) -> Painting:
     """Paint ``image`` (h, w, 3 or 4, floats in [0, 1]) into strokes.
 
     Returns
@@ -103,6 +103,7 @@ def paint(image: np.ndarray, options: SampleOptions = SampleOptions(), *, focus=
     Haeberli, "Paint By Numbers: Abstract Image Representations", SIGGRAPH 1990, "A Simple Painting Technique"
     and Figures 4-9.
     """
+    options = SampleOptions() if options is None else options
     o = options
     img = np.asarray(image, np.float32)
     if img.ndim != 3 or img.shape[2] not in (3, 4) or min(img.shape[:2]) < 2:

@@ -61,7 +61,7 @@ def colour_threshold(lab: np.ndarray, ta: float) -> float:
     return float(np.linalg.norm(brightest - darkest)) / ta
 
 
-def classify(labels: np.ndarray, lab: np.ndarray, strokes: np.ndarray, options: ClassifyOptions = ClassifyOptions()):
+def classify(labels: np.ndarray, lab: np.ndarray, strokes: np.ndarray, options: ClassifyOptions | None = None):
     """``(class, level, group)`` arrays, one value per segment (stroke).
 
     Parameters
@@ -75,6 +75,7 @@ def classify(labels: np.ndarray, lab: np.ndarray, strokes: np.ndarray, options: 
     Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 3.4 (segment
     classification by merging), Equation 3.
     """
+    options = ClassifyOptions() if options is None else options
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 

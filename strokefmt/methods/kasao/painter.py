@@ -63,23 +63,25 @@ class Analysis:
     group: np.ndarray
 
 
-def paint(rgb: np.ndarray, o: AlgorithmicOptions = AlgorithmicOptions()) -> Painting:
+def paint(rgb: np.ndarray, o: AlgorithmicOptions | None = None) -> Painting:
     """Segment, vectorize, classify and connect ``rgb`` (h, w, 3 in [0, 1]) into strokes.
 
     References
     ----------
     Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, sections 3.1-3.6.
     """
+    o = AlgorithmicOptions() if o is None else o
     return analyse(rgb, o).painting
 
 
-def analyse(rgb: np.ndarray, o: AlgorithmicOptions = AlgorithmicOptions()) -> Analysis:
+def analyse(rgb: np.ndarray, o: AlgorithmicOptions | None = None) -> Analysis:
     """:func:`paint`, with the segments the strokes come from.
 
     References
     ----------
     Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, sections 3.1-3.6.
     """
+    o = AlgorithmicOptions() if o is None else o
     if o.units not in SELECTIONS:
         raise StrokeError("usage", f"units {o.units!r}: use one of {', '.join(SELECTIONS)}")
     labels, lab = segment(rgb, n_segments=o.segments, compactness=o.compactness)

@@ -59,7 +59,7 @@ def faded(strokes: np.ndarray, diagonal: float) -> np.ndarray:
     return out
 
 
-def renoir(photo: np.ndarray, *, seed: int = 0) -> Painting:
+def renoir(photo: np.ndarray) -> Painting:
     """Renoir (4.4.2): rough areas as duplicated dabs, the first-level areas round, the important parts fine.
 
     References

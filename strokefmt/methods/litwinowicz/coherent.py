@@ -76,7 +76,8 @@ class CoherentPainter:
     Litwinowicz, "Processing Images and Video for an Impressionist Effect", SIGGRAPH 1997, sections 3-4.
     """
 
-    def __init__(self, first_frame: Callable, geometry: Callable, options: CoherentOptions = CoherentOptions()):
+    def __init__(self, first_frame: Callable, geometry: Callable, options: CoherentOptions | None = None):
+        options = CoherentOptions() if options is None else options
         if options.flow not in ("ilk", "tvl1"):
             raise StrokeError("usage", f"flow {options.flow!r}: use ilk or tvl1")
         self.o = options

@@ -55,7 +55,7 @@ class TongOptions:
     medium: str | None = "oil"
 
 
-def paint(photo: np.ndarray, options: TongOptions = TongOptions()) -> Painting:
+def paint(photo: np.ndarray, options: TongOptions | None = None) -> Painting:
     """Paint ``photo`` (h, w, 3 sRGB in 0..1) as Im2Oil does.
 
     Anchors: ``sum(density)`` points drawn from the density map and relaxed by Lloyd's algorithm.  Each
@@ -71,6 +71,7 @@ def paint(photo: np.ndarray, options: TongOptions = TongOptions()) -> Painting:
     Tong et al., "Im2Oil: Stroke-Based Oil Painting Rendering with Linearly Controllable Fineness Via Adaptive
     Sampling", ACM MM 2022, sections 3.1-3.3.
     """
+    options = TongOptions() if options is None else options
     img = np.asarray(photo, np.float64)[..., :3]
     if img.ndim != 3 or min(img.shape[:2]) < 2:
         raise StrokeError("usage", f"image of shape {img.shape} cannot be painted (need at least 2x2 pixels)")
