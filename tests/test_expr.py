@@ -82,6 +82,31 @@ def test_errors_are_clear(p, text, message):
     assert message in str(info.value)
 
 
+@pytest.mark.parametrize("text, message", [
+    ("size[0] > 1", "at column 5: unexpected character '['"),
+    ("(lambda: 1)()", "at column 8: unexpected character ':'"),
+    ("size if size > 1 else 0", "at column 6: unexpected 'if'"),
+    ("size in (1, 2)", "at column 6: unexpected 'in'"),
+    ("(1, 2) < size", "at column 1: '(1, 2)' is not part of the language (Tuple)"),
+    ("max(size, x=1)", "at column 1: 'max(size, x=1)' is not part of the language (Call)"),
+    ("0x10 > size", "at column 1: numbers are written 12, 0.5 or 1e-3"),
+    ("1_000 > size", "at column 1: numbers are written 12, 0.5 or 1e-3"),
+    ("True", "at column 1: 'True' is not part of the language (Constant)"),
+])
+def test_python_beyond_the_language_is_refused_by_name_and_column(p, text, message):
+    with pytest.raises(StrokeError) as info:
+        evaluate(text, p)
+    assert info.value.code == "expression" and message in str(info.value), str(info.value)
+
+
+def test_keyword_columns_and_long_chains(p):
+    # class is a Python keyword and a standard column; and/or chains fold left as before
+    assert evaluate("class == 1 and size > 1 and not size > 5", p).astype(int).tolist() == [0, 1, 0, 0, 0, 0]
+    assert evaluate("class == 0 or class == 3 or 1 < size < 3", p).astype(int).tolist() == [1, 1, 0, 0, 1, 0]
+    name, e = parse_assignment("class = class + 1")
+    assert name == "class" and e.names() == {"class"}
+
+
 def test_assignment_parses():
     name, e = parse_assignment("bend = 1.6")
     assert name == "bend" and e.evaluate(None) == 1.6

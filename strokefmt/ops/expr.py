@@ -1,11 +1,13 @@
 """A small expression language over stroke columns, evaluated with numpy.
 
 Used by ``strokes-select`` (keep strokes where an expression holds) and
-``strokes-map`` (assign columns).  User text is parsed by the recursive
-descent parser below into a tree of whitelisted operations; it is never
-given to Python's ``eval``.
+``strokes-map`` (assign columns).  User text is parsed by Python's own
+parser (``ast``, its expression grammar) and translated into a tree of
+whitelisted operations: any other node (attributes, subscripts, lambdas,
+comprehensions, keywords) is refused by name and column.  Nothing is given
+to Python's ``eval``.
 
-Grammar (lowest precedence first)::
+The language, a subset of Python's expressions (lowest precedence first)::
 
     assignment := NAME '=' expr
     expr       := or
@@ -33,6 +35,8 @@ seed, ``rand()`` (uniform in [0, 1)) and ``randn()`` (standard normal).
 
 from __future__ import annotations
 
+import ast
+import keyword
 import re
 
 import numpy as np
@@ -94,7 +98,18 @@ def _nesting(tokens) -> int:
     return deepest
 
 
+#: Python's operators that are this language's (the rest of Python's grammar is refused by name).
+_BINARY = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.FloorDiv: "//", ast.Mod: "%", ast.Pow: "**"}
+_COMPARISON = {ast.Eq: "==", ast.NotEq: "!=", ast.Lt: "<", ast.LtE: "<=", ast.Gt: ">", ast.GtE: ">="}
+_NUMBER_RE = re.compile(r"(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+_ENDS_VALUE, _STARTS_VALUE = {"number", "string", "name"}, {"number", "string", "name"}
+
+
 class _Parser:
+    """The text, scanned into tokens (for its characters, its size limits and the words of its errors), then
+    parsed by Python's own parser (``ast``) and translated, node type by node type from a whitelist, into the
+    tree :class:`Expression` evaluates."""
+
     def __init__(self, text: str):
         self.text = text
         self.tokens = []
@@ -110,142 +125,116 @@ class _Parser:
                     kind = "op"
                 self.tokens.append((kind, value, pos))
             pos = m.end()
-        self.tokens.append(("end", "", len(text)))
-        self.i = 0
-        if len(self.tokens) > MAX_TOKENS:
-            self.fail(0, f"an expression may have at most {MAX_TOKENS} tokens, this one has {len(self.tokens)}")
+        if len(self.tokens) + 1 > MAX_TOKENS:
+            self.fail(0, f"an expression may have at most {MAX_TOKENS} tokens, this one has {len(self.tokens) + 1}")
         depth = max(_nesting(self.tokens), 0)
         if depth > MAX_NESTING:
             self.fail(0, f"brackets nested {depth} deep; at most {MAX_NESTING}")
+        self.source, self.renamed = self._unkeyworded()
+
+    def _unkeyworded(self):
+        """The text with column names that are Python keywords (``class``) replaced by names of the same length
+        that no column can have (a capital first), so that Python parses it with the same columns."""
+        source, renamed = list(self.text), {}
+        for kind, value, pos in self.tokens:
+            if kind == "name" and keyword.iskeyword(value) and value not in _KEYWORDS and value.islower():
+                stand_in = next(k for k, v in renamed.items() if v == value) if value in renamed.values() else \
+                    "K" * (len(value) - 1) + str(len(renamed))
+                renamed[stand_in] = value
+                source[pos:pos + len(value)] = stand_in
+        return "".join(source), renamed
 
     def fail(self, pos, message):
         text = self.text if len(self.text) <= 80 else self.text[max(0, pos - 30):pos + 30]
         where = "" if text is self.text else " (near here)"
         raise StrokeError("expression", f"in {text!r}{where} at column {pos + 1}: {message}")
 
-    def peek(self):
-        return self.tokens[self.i]
+    def _syntax(self, exc: SyntaxError):
+        """Python's syntax error in this language's words, at the token it points to."""
+        offset = (exc.offset or 0) - 1
+        if "was never closed" in (exc.msg or ""):
+            self.fail(len(self.text), "expected ')', found 'the end'")
+        at = next((i for i, t in enumerate(self.tokens) if t[2] >= offset), None) if offset >= 0 else None
+        if at is None:
+            self.fail(len(self.text), "expected a value, found 'the end'")
+        kind, value, pos = self.tokens[at]
+        before = self.tokens[at - 1] if at else None
+        if before is not None and (before[0] in _ENDS_VALUE or before[1] == ")") and (kind in _STARTS_VALUE
+                                                                                      or value in ("(", ")")):
+            self.fail(pos, f"unexpected {value!r}")
+        self.fail(pos, f"expected a value, found {value!r}")
 
-    def take(self, value=None):
-        tok = self.tokens[self.i]
-        if value is not None and tok[1] != value:
-            self.fail(tok[2], f"expected {value!r}, found {tok[1] or 'the end'!r}")
-        self.i += 1
-        return tok
-
-    def at(self, *values):
-        kind, value, _ = self.peek()
-        return kind == "op" and value in values
+    def _parse(self, mode: str):
+        try:
+            return ast.parse(self.source, mode=mode)
+        except SyntaxError as exc:
+            if mode == "exec":
+                raise
+            self._syntax(exc)
 
     def parse_expression(self):
-        node = self.or_()
-        kind, value, pos = self.peek()
-        if kind != "end":
-            self.fail(pos, f"unexpected {value!r}")
-        return node
+        return self.node(self._parse("eval").body)
 
     def parse_assignment(self):
-        kind, name, pos = self.take()
-        if kind != "name":
+        kind, _, pos = self.tokens[0] if self.tokens else ("end", "", 0)
+        try:
+            module = self._parse("exec")
+        except SyntaxError as exc:
+            if kind != "name" or "assign" in (exc.msg or ""):
+                self.fail(pos, "an assignment starts with a column name ('size = size * 2')")
+            self._syntax(exc)
+        statement = module.body[0] if len(module.body) == 1 else None
+        if not (isinstance(statement, ast.Assign) and len(statement.targets) == 1
+                and isinstance(statement.targets[0], ast.Name)):
             self.fail(pos, "an assignment starts with a column name ('size = size * 2')")
-        self.take("=")
-        return name, self.parse_expression()
+        target = statement.targets[0].id
+        return self.renamed.get(target, target), self.node(statement.value)
 
-    def or_(self):
-        node = self.and_()
-        while self.at("or"):
-            self.take()
-            node = ("or", node, self.and_())
-        return node
+    def node(self, n):
+        """The evaluator's tree of an ``ast`` node; any node type not listed here is refused."""
+        pos = getattr(n, "col_offset", 0)
+        if isinstance(n, ast.Constant) and isinstance(n.value, (int, float)) and not isinstance(n.value, bool):
+            if not _NUMBER_RE.fullmatch(ast.get_source_segment(self.text, n) or ""):
+                self.fail(pos, "numbers are written 12, 0.5 or 1e-3")
+            return ("num", float(n.value))
+        if isinstance(n, ast.Constant) and isinstance(n.value, str):
+            return ("str", n.value, pos)
+        if isinstance(n, ast.Name):
+            return ("name", self.renamed.get(n.id, n.id), pos)
+        if isinstance(n, ast.UnaryOp) and isinstance(n.op, (ast.USub, ast.UAdd, ast.Not)):
+            inner = self.node(n.operand)
+            return inner if isinstance(n.op, ast.UAdd) else ("neg" if isinstance(n.op, ast.USub) else "not", inner)
+        if isinstance(n, ast.BinOp) and type(n.op) in _BINARY:
+            return ("arith", _BINARY[type(n.op)], self.node(n.left), self.node(n.right))
+        if isinstance(n, ast.BoolOp):
+            tag, values = ("and" if isinstance(n.op, ast.And) else "or"), [self.node(v) for v in n.values]
+            tree = values[0]
+            for value in values[1:]:
+                tree = (tag, tree, value)
+            return tree
+        if isinstance(n, ast.Compare) and all(type(op) in _COMPARISON for op in n.ops):
+            operands = [self.node(v) for v in [n.left, *n.comparators]]
+            terms = [("cmp", _COMPARISON[type(op)], a, b) for op, a, b in zip(n.ops, operands, operands[1:])]
+            tree = terms[0]
+            for term in terms[1:]:  # a < b < c: a < b and b < c
+                tree = ("and", tree, term)
+            return tree
+        if isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and not n.keywords:
+            return self._call(n, pos)
+        what = type(n).__name__
+        self.fail(pos, f"{ast.get_source_segment(self.text, n) or what!r} is not part of the language ({what})")
 
-    def and_(self):
-        node = self.not_()
-        while self.at("and"):
-            self.take()
-            node = ("and", node, self.not_())
-        return node
-
-    def not_(self):
-        if self.at("not"):
-            self.take()
-            return ("not", self.not_())
-        return self.comparison()
-
-    def comparison(self):
-        node = self.sum_()
-        terms = []
-        left = node
-        while self.at(*_COMPARE):
-            op = self.take()[1]
-            right = self.sum_()
-            terms.append(("cmp", op, left, right))
-            left = right
-        if not terms:
-            return node
-        node = terms[0]
-        for term in terms[1:]:
-            node = ("and", node, term)
-        return node
-
-    def sum_(self):
-        node = self.product()
-        while self.at("+", "-"):
-            op = self.take()[1]
-            node = ("arith", op, node, self.product())
-        return node
-
-    def product(self):
-        node = self.unary()
-        while self.at("*", "/", "//", "%"):
-            op = self.take()[1]
-            node = ("arith", op, node, self.unary())
-        return node
-
-    def unary(self):
-        if self.at("-"):
-            self.take()
-            return ("neg", self.unary())
-        if self.at("+"):
-            self.take()
-            return self.unary()
-        return self.power()
-
-    def power(self):
-        node = self.atom()
-        if self.at("**"):
-            self.take()
-            node = ("arith", "**", node, self.unary())
-        return node
-
-    def atom(self):
-        kind, value, pos = self.take()
-        if kind == "number":
-            return ("num", float(value))
-        if kind == "string":
-            return ("str", value[1:-1], pos)
-        if kind == "name":
-            if self.at("("):
-                if value not in FUNCTIONS:
-                    self.fail(pos, f"unknown function {value!r} (functions: {', '.join(sorted(FUNCTIONS))})")
-                self.take("(")
-                args = []
-                if not self.at(")"):
-                    args.append(self.or_())
-                    while self.at(","):
-                        self.take()
-                        args.append(self.or_())
-                self.take(")")
-                _, lo, hi = FUNCTIONS[value]
-                if not lo <= len(args) <= hi:
-                    want = lo if lo == hi else f"{lo} to {hi}"
-                    self.fail(pos, f"{value}() takes {want} argument(s), not {len(args)}")
-                return ("call", value, args, pos)
-            return ("name", value, pos)
-        if kind == "op" and value == "(":
-            node = self.or_()
-            self.take(")")
-            return node
-        self.fail(pos, f"expected a value, found {value or 'the end'!r}")
+    def _call(self, n, pos):
+        name = n.func.id
+        if name not in FUNCTIONS:
+            self.fail(pos, f"unknown function {name!r} (functions: {', '.join(sorted(FUNCTIONS))})")
+        if any(isinstance(a, ast.Starred) for a in n.args):
+            self.fail(pos, f"{name}() takes its arguments one by one")
+        _, lo, hi = FUNCTIONS[name]
+        if not lo <= len(n.args) <= hi:
+            want = lo if lo == hi else f"{lo} to {hi}"
+            self.fail(pos, f"{name}() takes {want} argument(s), not {len(n.args)}")
+        return ("call", name, [self.node(a) for a in n.args], pos)
 
 
 class Expression:
