@@ -20,6 +20,7 @@ import click
 
 from strokefmt._version import __version__
 from strokefmt.format.errors import StrokeError
+from strokefmt.format.files import Output, open_reader, read_whole  # noqa: F401 - the tools use them from here
 
 #: Exit statuses (README, "Exit status").
 EXIT_OK, EXIT_DATA, EXIT_USAGE, EXIT_PIPE, EXIT_INTERRUPT = 0, 1, 2, 141, 130
@@ -233,33 +234,7 @@ def progress_bar(name: str):
     return lambda items, label: progress(name, items, label=label)
 
 
-# -- input and output ------------------------------------------------------------
-def open_reader(path: str):
-    """A :class:`strokefmt.StrokeReader` on ``path`` (``-``: stdin)."""
-    from strokefmt.format.stream import StrokeReader, open_input
-
-    if path in (None, "-") and sys.stdin.isatty():
-        raise StrokeError("usage", "no input: give a FILE or pipe a stroke stream in")
-    f, label = open_input(path)
-    return StrokeReader(f, label)
-
-
-def read_whole(path: str):
-    """Read a whole painting from ``path`` (``-``: stdin)."""
-    from strokefmt.format.painting import Painting
-    from strokefmt.format.stream import StrokeReader, open_input
-
-    if path in (None, "-") and sys.stdin.isatty():
-        raise StrokeError("usage", "no input: give a FILE or pipe a stroke stream in")
-    f, label = open_input(path)
-    try:
-        reader = StrokeReader(f, label)
-        return Painting(reader.header, reader.read_all())
-    finally:
-        if f is not sys.stdin.buffer:
-            f.close()
-
-
+# -- input and output: strokefmt.format.files, with this command in the history ---------------------
 def history_line(name: str) -> str:
     """The command line that is running, for the header's history."""
     ctx = click.get_current_context(silent=True)
@@ -267,69 +242,19 @@ def history_line(name: str) -> str:
     return " ".join([name, *(shlex.quote(a) for a in argv)])
 
 
-class Output:
-    """Where a tool writes: stdout, or a file replaced atomically on success.
-
-    Use as a context manager; on an exception a file output is discarded and
-    the target left as it was.
-    """
-
-    def __init__(self, path: str, *, binary: bool = True):
-        from strokefmt.format.atomic import AtomicOutput
-
-        self.path = path
-        if path in (None, "-"):
-            if binary and sys.stdout.isatty():
-                raise StrokeError("usage", "refusing to write binary strokes to a terminal: "
-                                           "use --text, -o FILE, or a pipe")
-            self.file = sys.stdout.buffer
-            self.atomic = None
-        else:
-            try:
-                self.atomic = AtomicOutput(path)
-            except OSError as exc:
-                raise StrokeError("io", f"cannot write here: {exc.strerror}", path) from None
-            self.file = self.atomic
-
-    def __enter__(self):
-        return self.file
-
-    def __exit__(self, exc_type, exc, tb):
-        if self.atomic is None:
-            if exc_type is None:
-                self.file.flush()
-            return False
-        if exc_type is None:
-            try:
-                self.atomic.commit()
-            except OSError as err:
-                self.atomic.discard()
-                raise StrokeError("io", f"cannot write: {err.strerror}", self.path) from None
-        else:
-            self.atomic.discard()
-        return False
-
-
 def write_painting(painting, output: str, as_text: bool) -> None:
     """Write a whole painting to ``output`` (``-``: stdout)."""
-    from strokefmt.format.stream import StrokeWriter
-
-    with Output(output, binary=not as_text) as f:
-        with StrokeWriter(f, painting.header, text=as_text) as writer:
-            writer.write(painting.strokes)
+    from strokefmt.format.files import write_whole
+    write_whole(painting, output, as_text)
 
 
 def stream_through(name: str, reader, header, transform, output: str, as_text: bool) -> None:
-    """Write ``transform(chunk)`` for every chunk of ``reader`` under ``header``
-    (with this command appended to its history): the body of a streaming tool."""
-    from strokefmt.format.stream import StrokeWriter
-
+    """Write ``transform(chunk)`` for every chunk of ``reader`` under ``header``, with this command appended to
+    its history: the body of a streaming tool."""
+    from strokefmt.format.files import stream_chunks
     header = header.copy()
     header.add_history(history_line(name))
-    with Output(output, binary=not as_text) as f:
-        with StrokeWriter(f, header, text=as_text) as writer:
-            for chunk in reader:
-                writer.write(transform(chunk))
+    stream_chunks(reader, header, transform, output, as_text)
 
 
 def colour_callback(ctx, param, value):
