@@ -74,15 +74,7 @@ def test_index_counts_from_the_chunk_offset(p):
     ("size 2", "unexpected '2'"),
     ("__import__('os')", "unknown function '__import__'"),
     ("size.__class__", "unexpected character '.'"),
-])
-def test_errors_are_clear(p, text, message):
-    with pytest.raises(StrokeError) as info:
-        evaluate(text, p)
-    assert info.value.code == "expression"
-    assert message in str(info.value)
-
-
-@pytest.mark.parametrize("text, message", [
+    # Python's grammar beyond the language, refused by name and column
     ("size[0] > 1", "at column 5: unexpected character '['"),
     ("(lambda: 1)()", "at column 8: unexpected character ':'"),
     ("size if size > 1 else 0", "at column 6: unexpected 'if'"),
@@ -93,10 +85,11 @@ def test_errors_are_clear(p, text, message):
     ("1_000 > size", "at column 1: numbers are written 12, 0.5 or 1e-3"),
     ("True", "at column 1: 'True' is not part of the language (Constant)"),
 ])
-def test_python_beyond_the_language_is_refused_by_name_and_column(p, text, message):
+def test_errors_are_clear(p, text, message):
     with pytest.raises(StrokeError) as info:
         evaluate(text, p)
-    assert info.value.code == "expression" and message in str(info.value), str(info.value)
+    assert info.value.code == "expression"
+    assert message in str(info.value)
 
 
 def test_keyword_columns_and_long_chains(p):
