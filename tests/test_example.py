@@ -87,6 +87,22 @@ def test_compiled_mean_shift_finds_scikit_learns_modes(name):
     assert np.abs(modes - expected).max() < 1e-12  # summed in another order
 
 
+def test_nearest_modes_are_the_matrix_products_argmin():
+    from skimage import data, transform
+
+    from strokefmt.imaging.lab import image_lab
+    from strokefmt.methods.guo.meanshift import nearest_modes
+    lab = image_lab(transform.resize(data.chelsea() / 255, (300, 451)).astype(np.float32))
+    centres = np.random.default_rng(0).uniform([0, -8, -8, 0, 0], [12, 8, 8, 8, 6], (60, 5)).astype(np.float32)
+    scale, hs = 96 / 451, 12.0
+    ry, rx = np.mgrid[0:300, 0:451]
+    f = np.column_stack([lab.reshape(-1, 3) / 8.0, (rx.ravel() + 0.5) * scale / hs,
+                         (ry.ravel() + 0.5) * scale / hs]).astype(np.float32)
+    c2 = (centres ** 2).sum(axis=1)
+    expected = (c2[None, :] - 2 * f @ centres.T).argmin(axis=1).reshape(300, 451)
+    assert np.array_equal(nearest_modes(lab, centres, c2, np.float32(8.0), scale, hs), expected)
+
+
 def test_render_fuse_option(tmp_path):
     from strokefmt import encode
     from strokefmt.imaging.imageio import read_image, write_image

@@ -81,3 +81,27 @@ def mean_shift_modes(points: np.ndarray, seeds: np.ndarray, bandwidth: float) ->
             unique[near] = False
             unique[i] = True
     return centres[unique]
+
+
+@numba.njit(cache=True, parallel=True)
+def nearest_modes(lab, centres, c2, colour, scale, hs):
+    """Each pixel of an L*a*b* image (h, w, 3 float32) to its nearest mode in the features (L*a*b* / colour,
+    (x, y) + 0.5 times scale / hs), by ``c2`` (|c|^2, as numpy sums it) - 2 f.c in float32 as the matrix product
+    gave it, without the (pixels x modes) matrix it wrote (half a gigabyte at a megapixel and 140 modes)."""
+    h, w = lab.shape[0], lab.shape[1]
+    out = np.empty((h, w), np.int32)
+    m = len(centres)
+    for y in numba.prange(h):
+        fy = np.float32((y + 0.5) * scale / hs)
+        for x in range(w):
+            f0, f1, f2 = lab[y, x, 0] / colour, lab[y, x, 1] / colour, lab[y, x, 2] / colour
+            fx = np.float32((x + 0.5) * scale / hs)
+            best, nearest = np.inf, 0
+            for k in range(m):
+                dot = f0 * centres[k, 0] + f1 * centres[k, 1] + f2 * centres[k, 2] + fx * centres[k, 3] \
+                    + fy * centres[k, 4]
+                d = c2[k] - np.float32(2) * dot
+                if d < best:
+                    best, nearest = d, k
+            out[y, x] = nearest
+    return out

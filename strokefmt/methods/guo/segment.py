@@ -48,7 +48,7 @@ def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions | None = None):
     from skimage import transform
 
     from strokefmt.imaging.lab import image_lab
-    from strokefmt.methods.guo.meanshift import mean_shift_modes
+    from strokefmt.methods.guo.meanshift import mean_shift_modes, nearest_modes
 
     img = np.asarray(rgb, np.float32)[..., :3]
     h, w = img.shape[:2]
@@ -64,15 +64,8 @@ def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions | None = None):
     seeds = np.unique(np.round(features / 2.0) * 2.0, axis=0)
     centres = mean_shift_modes(features, seeds, 1.0).astype(np.float32)
     # every full-resolution pixel to its nearest mode, in the same feature space
-    labels = np.empty((h, w), np.int32)
-    c2 = (centres ** 2).sum(axis=1)
-    for y0 in range(0, h, 256):
-        rows = lab[y0:y0 + 256]
-        ry, rx = np.mgrid[y0:y0 + rows.shape[0], 0:w]
-        f = np.column_stack([rows.reshape(-1, 3) / o.colour, (rx.ravel() + 0.5) * scale / hs,
-                             (ry.ravel() + 0.5) * scale / hs]).astype(np.float32)
-        d = c2[None, :] - 2 * f @ centres.T
-        labels[y0:y0 + rows.shape[0]] = d.argmin(axis=1).reshape(rows.shape[:2])
+    labels = nearest_modes(np.ascontiguousarray(lab, np.float32), centres, (centres ** 2).sum(axis=1),
+                           np.float32(o.colour), scale, hs)
     _, labels = np.unique(labels, return_inverse=True)
     return labels.reshape(h, w).astype(np.int32), lab
 
