@@ -87,6 +87,15 @@ def test_compiled_mean_shift_finds_scikit_learns_modes(name):
     assert np.abs(modes - expected).max() < 1e-12  # summed in another order
 
 
+def test_structure_tensor_is_scikit_images():
+    from skimage import data, feature
+
+    from strokefmt.imaging.directions import structure_tensor
+    grey = data.camera()[::2, ::3] / 255.0
+    expected = feature.structure_tensor(grey, sigma=1.5, order="rc")
+    assert all(np.array_equal(a, b) for a, b in zip(structure_tensor(grey, 1.5), expected))
+
+
 def test_nearest_modes_are_the_matrix_products_argmin():
     from skimage import data, transform
 

@@ -14,6 +14,15 @@ from strokefmt.format.errors import StrokeError
 from strokefmt.imaging.sampling import sample_bilinear
 
 
+def structure_tensor(image: np.ndarray, sigma: float):
+    """(A_rr, A_rc, A_cc): the structure tensor of a grey image, Sobel derivatives smoothed by a Gaussian of
+    ``sigma``, zero outside, rows then columns: scikit-image's ``feature.structure_tensor(order="rc")``, the same
+    values, without the import of skimage.feature (it loads scipy.stats: half a second a process)."""
+    rows, cols = (ndimage.sobel(image, axis=axis, mode="constant", cval=0) for axis in (0, 1))
+    return [ndimage.gaussian_filter(a * b, sigma, mode="constant", cval=0, truncate=4.0)
+            for a, b in ((rows, rows), (rows, cols), (cols, cols))]
+
+
 def working_scale(lum, blur: float):
     """The luminance at a reduced scale for analysis, and the reduction factor.
 

@@ -95,8 +95,9 @@ def mark_candidates(img, *, scale: float = 30.0, min_pixels: int = 60, max_pixel
     Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
     construction".
     """
-    from skimage import feature, segmentation
+    from skimage import segmentation
 
+    from strokefmt.imaging.directions import structure_tensor
     from strokefmt.imaging.lab import image_lab
 
     seg = segmentation.felzenszwalb(img, scale=scale, sigma=0.8, min_size=min(min_pixels, 40))
@@ -121,7 +122,7 @@ def mark_candidates(img, *, scale: float = 30.0, min_pixels: int = 60, max_pixel
     std = np.sqrt(sum(np.maximum(mean(lab[..., c] ** 2) - mean(lab[..., c]) ** 2, 0) for c in range(3)))
     # texture orientation: the structure tensor's direction of least change, averaged as doubled angles
     grey = lab[..., 0]
-    arr, arc, acc = feature.structure_tensor(grey, sigma=1.5, order="rc")
+    arr, arc, acc = structure_tensor(grey, 1.5)
     texture = 0.5 * np.arctan2(2 * arc, acc - arr)  # gradient direction (rows down, cols right)
     along = texture + np.pi / 2
     vx, vy = np.cos(2 * along), np.sin(2 * along)
