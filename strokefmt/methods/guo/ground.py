@@ -47,14 +47,16 @@ def flattest_patch(img, mask, size: int, *, flat: float = 0.02):
     return patch
 
 
-def quilt(sample, h: int, w: int, *, block: int | None = None, candidates: int = 24, seed: int = 0):
+def quilt(sample, h: int, w: int, *, block: int | None = None, candidates: int = 24, seed: int = 0,
+          needed=None):
     """An (h, w, 3) texture grown from ``sample`` by image quilting with minimum-error boundary cuts.
 
     The sample's mean colour is laid flat and only its detail (the sample less its blur at a quarter of a
     block) is quilted: a nearly flat ground still has slow shading across a patch, and blocks of it side by
     side showed their rectangles in flat skies, whatever the seams.  Each block is the best of ``candidates``
     over its overlap with what is laid, and meets it along the cut of least squared difference (Efros and
-    Freeman's dynamic programme), softened by a pixel.
+    Freeman's dynamic programme), softened by a pixel.  With ``needed`` (h, w bool), blocks that cover none
+    of it are not laid (a region's bounding box is mostly other regions).
 
     References
     ----------
@@ -76,6 +78,8 @@ def quilt(sample, h: int, w: int, *, block: int | None = None, candidates: int =
     iy, ix = np.mgrid[0:block, 0:block]
     for y in range(0, h, step):
         for x in range(0, w, step):
+            if needed is not None and not needed[y:y + block, x:x + block].any():
+                continue
             region, known = out[y:y + block, x:x + block], laid[y:y + block, x:x + block]
             ys, xs = rng.integers(0, sh - block + 1, candidates), rng.integers(0, sw - block + 1, candidates)
             # every candidate's overlap error at once: the same sums, in the same order, as one at a time
@@ -157,7 +161,7 @@ def grounding(shape, regions, region_class, example, example_classes, *, patch: 
         if c not in samples:
             samples[c] = flattest_patch(example, example_classes == c, patch)
         y0, y1, x0, x1 = ys.min(), ys.max() + 1, xs.min(), xs.max() + 1
-        texture = quilt(samples[c], y1 - y0, x1 - x0, block=block, seed=seed + r)
         inside = regions[y0:y1, x0:x1] == r
+        texture = quilt(samples[c], y1 - y0, x1 - x0, block=block, seed=seed + r, needed=inside)
         out[y0:y1, x0:x1][inside] = texture[inside]
     return np.clip(out, 0, 1)
