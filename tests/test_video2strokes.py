@@ -100,3 +100,20 @@ def test_bad_input(tmp_path):
     result = CliRunner().invoke(main, [str(bad), "-o", str(tmp_path / "frames.strokes")])
     assert result.exit_code == 2 and "is not a pattern with one %d" in result.stderr
     assert sorted(os.listdir(tmp_path)) == ["bad.mp4"]
+
+
+def test_the_flow_is_scikit_images_ilk_with_closed_form_solves():
+    from scipy import ndimage
+    from skimage import data
+    from skimage.registration import optical_flow_ilk as reference_ilk
+
+    from strokefmt.imaging.flow import optical_flow_ilk
+    first = (data.camera()[::2, ::2] / 255.0).astype(np.float32)  # 256 x 256: a pyramid of four levels
+    second = ndimage.shift(first, (1.5, -2.25), order=1, mode="nearest").astype(np.float32)
+    ours = optical_flow_ilk(first, second, radius=7, warps=3)
+    theirs = reference_ilk(first, second, radius=7, num_warp=3)
+    assert ours.shape == theirs.shape == (2, 256, 256) and ours.dtype == np.float32
+    assert np.abs(ours - theirs).max() < 1e-3
+    inner = ours[:, 40:-40, 40:-40]
+    # the content moved 1.5 rows down and 2.25 columns left: each reference pixel is found there
+    assert np.median(inner[0]) == pytest.approx(1.5, abs=0.05) and np.median(inner[1]) == pytest.approx(-2.25, abs=0.05)

@@ -87,7 +87,13 @@ def mean_shift_modes(points: np.ndarray, seeds: np.ndarray, bandwidth: float) ->
 def nearest_modes(lab, centres, c2, colour, scale, hs):
     """Each pixel of an L*a*b* image (h, w, 3 float32) to its nearest mode in the features (L*a*b* / colour,
     (x, y) + 0.5 times scale / hs), by ``c2`` (|c|^2, as numpy sums it) - 2 f.c in float32 as the matrix product
-    gave it, without the (pixels x modes) matrix it wrote (half a gigabyte at a megapixel and 140 modes)."""
+    gave it, without the (pixels x modes) matrix it wrote (half a gigabyte at a megapixel and 140 modes).
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Region
+    segmentation" (every pixel to its cluster); Comaniciu and Meer, IEEE PAMI 24(5), 2002.
+    """
     h, w = lab.shape[0], lab.shape[1]
     out = np.empty((h, w), np.int32)
     m = len(centres)

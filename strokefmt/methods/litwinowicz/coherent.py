@@ -164,8 +164,11 @@ class CoherentPainter:
 
 
 def _cells(x, y, spacing, w):
+    # in float64: a float32 quotient rounds 82.999995 up to 83.0, which put a stroke in the cell below its own
+    # and left its own cell empty, unfilled
     columns = int(np.ceil(w / spacing))
-    return (np.floor(y / spacing).astype(np.int64) * columns + np.floor(x / spacing).astype(np.int64))
+    rows_of, columns_of = (np.floor(np.asarray(v, np.float64) / spacing).astype(np.int64) for v in (y, x))
+    return rows_of * columns + columns_of
 
 
 def _cell_count(w, h, spacing):
@@ -182,10 +185,10 @@ def _scaled(lum, width):
 
 def _flow(before, after, method):
     """(u, v): where each pixel of ``before`` went in ``after``, in pixels of the flow scale."""
-    from skimage.registration import optical_flow_ilk, optical_flow_tvl1
-
     if method == "ilk":
-        v, u = optical_flow_ilk(before, after, radius=7, num_warp=3)
+        from strokefmt.imaging.flow import optical_flow_ilk
+        v, u = optical_flow_ilk(before, after, radius=7, warps=3)
     else:
+        from skimage.registration import optical_flow_tvl1
         v, u = optical_flow_tvl1(before, after)
     return u.astype(np.float32), v.astype(np.float32)
