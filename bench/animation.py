@@ -102,10 +102,13 @@ def video(tmp):
         pair = [f.to_ndarray(format="gray").astype(np.float32) / 255 for _, f in zip(range(2), c.decode(video=0))]
     small = [_scaled(p, 400) for p in pair]
     t_flow = clock(optical_flow_ilk, small[0], small[1], radius=7, num_warp=3)[0]
+    from strokefmt.imaging.flow import optical_flow_ilk as ours
+    ours(small[0], small[1], radius=7, warps=3)  # warm
+    t_ours = clock(ours, small[0], small[1], radius=7, warps=3)[0]
     n = len([p for p in os.listdir(tmp) if p.endswith(".strokes")])
     print(f"- (making the test clip: {t_make:.1f} s)")
-    print(f"- video2strokes: {t_paint:.1f} s ({t_paint / n:.2f} s a frame); the flow call alone "
-          f"(skimage optical_flow_ilk at 400 px): {t_flow:.3f} s a frame")
+    print(f"- video2strokes: {t_paint:.1f} s ({t_paint / n:.2f} s a frame); its flow (closed-form 2x2 solves) "
+          f"{t_ours:.3f} s a frame, scikit-image's optical_flow_ilk at 400 px {t_flow:.3f} s")
     print(f"- strokes-render to MP4: {t_render:.1f} s ({t_render / n:.2f} s a frame)")
     print(f"- whole painted video: {t_paint + t_render:.1f} s; baseline, a plain decode + H.264 encode of the "
           f"same clip: {t_transcode:.1f} s")
