@@ -209,8 +209,8 @@ def finish_numbers(values, plain, fraction, items, dtype: np.dtype) -> np.ndarra
     return out
 
 
-#: The number syntax of the text encoding (spec 3): Python's int() and float() take more (``1_000``, ``0x``
-#: is refused by them but ``１`` full-width digits and underscores are not), so tokens are matched first.
+#: The number syntax of the text encoding (spec 3): Python's int() and float() take more than it does
+#: (underscores as in ``1_000``, digits of other scripts as in ``１``), so tokens are matched first.
 #: ``nan`` and ``inf`` are numbers here, refused afterwards as values that are not finite.
 INTEGER = re.compile(rb"[+-]?[0-9]+")
 FLOAT = re.compile(rb"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?|[+-]?(?:nan|inf|infinity)", re.IGNORECASE)
