@@ -21,6 +21,7 @@ import click
 from strokefmt._version import __version__
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.files import Output, open_reader, read_whole  # noqa: F401 - the tools use them from here
+from strokefmt.format.files import write_whole as write_painting  # noqa: F401
 
 #: Exit statuses (README, "Exit status").
 EXIT_OK, EXIT_DATA, EXIT_USAGE, EXIT_PIPE, EXIT_INTERRUPT = 0, 1, 2, 141, 130
@@ -240,12 +241,6 @@ def history_line(name: str) -> str:
     ctx = click.get_current_context(silent=True)
     argv = ctx.meta.get("strokefmt.argv", sys.argv[1:]) if ctx is not None else sys.argv[1:]
     return " ".join([name, *(shlex.quote(a) for a in argv)])
-
-
-def write_painting(painting, output: str, as_text: bool) -> None:
-    """Write a whole painting to ``output`` (``-``: stdout)."""
-    from strokefmt.format.files import write_whole
-    write_whole(painting, output, as_text)
 
 
 def stream_through(name: str, reader, header, transform, output: str, as_text: bool) -> None:

@@ -38,9 +38,9 @@ def float32_precisions(values: np.ndarray) -> np.ndarray:
         lo = np.maximum(1, es + 1).astype(np.int64)  # k = p - 1 - e must be >= 0
         hi = np.minimum(9, es + 13).astype(np.int64)  # and <= 12
         ok_hi = _roundtrips(xs, es, hi, target)
-        best = np.where(ok_hi, hi, 9)
-        lo_b, hi_b = lo.copy(), best.copy()
-        # binary search for the smallest p in [lo, best] that round-trips
+        # binary search for the smallest p in [lo, hi] that round-trips, where hi does (9 always does: only
+        # tiny values, hi < 9, can fail, and they are printed and read back below)
+        lo_b, hi_b = np.where(ok_hi, lo, 9), np.where(ok_hi, hi, 9)
         for _ in range(4):
             active = lo_b < hi_b
             if not active.any():
@@ -49,11 +49,11 @@ def float32_precisions(values: np.ndarray) -> np.ndarray:
             ok = _roundtrips(xs, es, mid, target) & active
             hi_b = np.where(ok, mid, hi_b)
             lo_b = np.where(active & ~ok, mid + 1, lo_b)
+        # past k = 12 the scaled test is inexact: where [lo, hi] held no answer, print and read back
+        for j in np.flatnonzero(~ok_hi):
+            hi_b[j] = next((q for q in range(int(hi[j]) + 1, 10)
+                            if np.float32(float("%.*g" % (q, xs[j]))) == target[j]), 9)
         p[idx] = hi_b
-        # past k = 12 the scaled test is inexact: where the exact range had no answer, print and read back
-        for i in idx[~ok_hi & (hi < 9)]:
-            p[i] = next((q for q in range(int(np.minimum(9, e[i] + 13)) + 1, 10)
-                         if np.float32(float("%.*g" % (q, x[i]))) == x32[i]), 9)
     return p
 
 

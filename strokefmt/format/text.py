@@ -41,6 +41,8 @@ MAGIC = b"#strokes"
 
 _VERSION_RE = re.compile(rb"^#strokes (\d{1,3})\.(\d{1,3})\s*$")
 _KEYWORD_RE = re.compile(r"^#([a-z][a-z0-9_-]*)(?:[ \t](.*))?$")
+#: A line that begins with the word #end: an end line (_END_RE), or a malformed one wherever it stands.
+_END_WORD_RE = re.compile(rb"#end(?:[ \t\r\n]|$)")
 
 
 # -- numbers --------------------------------------------------------------------
@@ -176,7 +178,7 @@ def read_header(src) -> Header:
         lineno += 1
         if len(line.rstrip(b"\n")) > MAX_LINE:
             raise StrokeError("limit", f"line {lineno} is longer than {MAX_LINE} bytes", src.name)
-        if re.match(rb"#end(?:[ \t\r\n]|$)", line):
+        if _END_WORD_RE.match(line):
             raise StrokeError("syntax", f"line {lineno}: {line[:40].decode(errors='replace').rstrip()!r}: the "
                                         "count of '#end' is decimal digits", src.name)
         total += len(line)

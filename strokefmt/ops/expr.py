@@ -102,7 +102,7 @@ def _nesting(tokens) -> int:
 _BINARY = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.FloorDiv: "//", ast.Mod: "%", ast.Pow: "**"}
 _COMPARISON = {ast.Eq: "==", ast.NotEq: "!=", ast.Lt: "<", ast.LtE: "<=", ast.Gt: ">", ast.GtE: ">="}
 _NUMBER_RE = re.compile(r"(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
-_ENDS_VALUE, _STARTS_VALUE = {"number", "string", "name"}, {"number", "string", "name"}
+_VALUE_TOKENS = {"number", "string", "name"}
 
 
 class _Parser:
@@ -135,14 +135,12 @@ class _Parser:
     def _unkeyworded(self):
         """The text with column names that are Python keywords (``class``) replaced by names of the same length
         that no column can have (a capital first), so that Python parses it with the same columns."""
-        source, renamed = list(self.text), {}
+        source, stand_ins = list(self.text), {}
         for kind, value, pos in self.tokens:
             if kind == "name" and keyword.iskeyword(value) and value not in _KEYWORDS and value.islower():
-                stand_in = next(k for k, v in renamed.items() if v == value) if value in renamed.values() else \
-                    "K" * (len(value) - 1) + str(len(renamed))
-                renamed[stand_in] = value
+                stand_in = stand_ins.setdefault(value, "K" * (len(value) - 1) + str(len(stand_ins)))
                 source[pos:pos + len(value)] = stand_in
-        return "".join(source), renamed
+        return "".join(source), {v: k for k, v in stand_ins.items()}
 
     def fail(self, pos, message):
         text = self.text if len(self.text) <= 80 else self.text[max(0, pos - 30):pos + 30]
@@ -159,8 +157,8 @@ class _Parser:
             self.fail(len(self.text), "expected a value, found 'the end'")
         kind, value, pos = self.tokens[at]
         before = self.tokens[at - 1] if at else None
-        if before is not None and (before[0] in _ENDS_VALUE or before[1] == ")") and (kind in _STARTS_VALUE
-                                                                                      or value in ("(", ")")):
+        if before is not None and (before[0] in _VALUE_TOKENS or before[1] == ")") and (kind in _VALUE_TOKENS
+                                                                                        or value in ("(", ")")):
             self.fail(pos, f"unexpected {value!r}")
         self.fail(pos, f"expected a value, found {value!r}")
 

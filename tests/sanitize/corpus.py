@@ -59,9 +59,10 @@ def extreme_paintings():
     from strokefmt.ops.grid import grid
 
     for shape in ("rect", "ellipse", "polygon", "curved", "circle"):
-        for cols in ({"size": 3e38}, {"x": 3e38, "y": -3e38}, {"size": 1e-38}, {"size": 0.0}, {"direction": 3e38},
-                     {"x": 20.0, "y": 15.0}, {"size": 1e6}):
-            p = grid(40, 30, 1 if "x" in cols and cols["x"] == 20.0 else 5, shape=shape)
+        for spacing, cols in ((5, {"size": 3e38}), (5, {"x": 3e38, "y": -3e38}), (5, {"size": 1e-38}),
+                              (5, {"size": 0.0}), (5, {"direction": 3e38}), (1, {"x": 20.0, "y": 15.0}),
+                              (5, {"size": 1e6})):  # spacing 1: 1,200 strokes on one point
+            p = grid(40, 30, spacing, shape=shape)
             for name, value in cols.items():
                 p.strokes[name] = value
             yield p
