@@ -29,14 +29,11 @@ import numpy as np
 
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.schema import Header, default_columns
+from strokefmt.kernels import _native
 
 #: Where the parts are cut: this many standard deviations from the centroid.
 PART_CUT = 0.8
 COLUMNS = ("thinness", "lambda1", "lambda2", "xa", "ya", "xb", "yb", "xc", "yc", "na", "nb", "nc", "area")
-
-
-def _sums(labels, n, weights):
-    return np.bincount(labels, weights=weights, minlength=n)
 
 
 def vectorize(labels: np.ndarray, lab: np.ndarray):
@@ -62,22 +59,19 @@ def vectorize(labels: np.ndarray, lab: np.ndarray):
     h, w = labels.shape
     if lab.shape[:2] != (h, w):
         raise StrokeError("usage", f"labels {labels.shape} and image {lab.shape[:2]} differ in size")
-    flat = labels.ravel().astype(np.int64)
+    flat = np.ascontiguousarray(labels.ravel(), np.int64)
     if flat.min() < 0:
         raise StrokeError("usage", "labels must be >= 0")
     n = int(flat.max()) + 1
-    yy, xx = np.divmod(np.arange(h * w, dtype=np.float64), w)
-    xx += 0.5  # pixel centres
-    yy += 0.5
-    count = _sums(flat, n, None).astype(np.float64)
+    sums = np.empty((n, 3))
+    _native.label_sums(flat, h, w, sums, n)
+    count = sums[:, 0]
     if (count == 0).any():
         raise StrokeError("usage", "labels must use every value from 0 to their maximum")
-    cx = _sums(flat, n, xx) / count
-    cy = _sums(flat, n, yy) / count
-    dx, dy = xx - cx[flat], yy - cy[flat]
-    sxx = _sums(flat, n, dx * dx) / count
-    syy = _sums(flat, n, dy * dy) / count
-    sxy = _sums(flat, n, dx * dy) / count
+    cx, cy = sums[:, 1] / count, sums[:, 2] / count
+    spread = np.empty((n, 6))
+    _native.label_spread(flat, h, w, cx, cy, np.ascontiguousarray(lab[..., :3], np.float64), spread, n)
+    sxx, syy, sxy = (spread[:, k] / count for k in range(3))
     # eigenvalues of the 2x2 covariance, l1 >= l2 (a one-pixel segment has the variance of a pixel, 1/12)
     sxx, syy = sxx + 1 / 12, syy + 1 / 12
     half_trace = (sxx + syy) / 2
@@ -89,9 +83,9 @@ def vectorize(labels: np.ndarray, lab: np.ndarray):
     thinness = (l1 - l2) / np.maximum(l1 + l2, 1e-12)  # Equation 1
     d = np.arctan(-w2 / np.where(np.abs(w1) < 1e-12, 1e-12, w1)) / np.pi + 0.5  # Equation 2
     direction = 180.0 * d - 90.0
-    colour = np.stack([_sums(flat, n, lab[..., c].ravel()) / count for c in range(3)], axis=1)
+    colour = spread[:, 3:] / count[:, None]
 
-    px, py, pc, ia, ic = _curvature_parts(flat, n, xx, yy, dx * w1[flat] + dy * w2[flat], l1, cx, cy)
+    px, py, pc, ia, ic = _curvature_parts(flat, (h, w), w1, w2, l1, cx, cy)
     rows = np.arange(n)
 
     header = Header(columns=default_columns(COLUMNS), width=w, height=h, colorspace="lab",
@@ -114,22 +108,16 @@ def vectorize(labels: np.ndarray, lab: np.ndarray):
     return header, rec
 
 
-def _curvature_parts(flat, n, xx, yy, t, l1, cx, cy):
-    """Parts A, B, C of every segment: cut by the lines across its primary axis at PART_CUT sqrt(l1) from the
-    centroid (``t`` is each pixel's coordinate along the axis).  Returns the parts' centroids ``px``, ``py`` and
-    counts ``pc`` (n, 3: positive end, middle, negative end) and which end is A (``ia``) and C (``ic``): A is
-    the longer end along the axis."""
-    cut = PART_CUT * np.sqrt(l1)[flat]
-    part = np.where(t > cut, 0, np.where(t < -cut, 2, 1))
-    key = flat * 3 + part
-    pc = _sums(key, 3 * n, None).reshape(n, 3)
-    px = (_sums(key, 3 * n, xx).reshape(n, 3)) / np.maximum(pc, 1)
-    py = (_sums(key, 3 * n, yy).reshape(n, 3)) / np.maximum(pc, 1)
-    tmax = np.full(3 * n, -np.inf)
-    tmin = np.full(3 * n, np.inf)
-    np.maximum.at(tmax, key, t)
-    np.minimum.at(tmin, key, t)
-    length = np.where(pc.ravel() > 0, tmax - tmin, 0.0).reshape(n, 3)
+def _curvature_parts(flat, shape, w1, w2, l1, cx, cy):
+    """Parts A, B, C of every segment: cut by the lines across its primary axis (w1, w2) at PART_CUT sqrt(l1)
+    from the centroid.  Returns the parts' centroids ``px``, ``py`` and counts ``pc`` (n, 3: positive end,
+    middle, negative end) and which end is A (``ia``) and C (``ic``): A is the longer end along the axis."""
+    n = len(cx)
+    parts = np.empty((n, 3, 5))
+    _native.label_parts(flat, *shape, cx, cy, w1, w2, PART_CUT * np.sqrt(l1), parts, n)
+    pc = parts[..., 0]
+    px, py = parts[..., 1] / np.maximum(pc, 1), parts[..., 2] / np.maximum(pc, 1)
+    length = np.where(pc > 0, parts[..., 3] - parts[..., 4], 0.0)
     for k in range(3):  # an empty part sits at the centroid of the whole segment
         empty = pc[:, k] == 0
         px[empty, k], py[empty, k] = cx[empty], cy[empty]

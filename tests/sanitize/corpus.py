@@ -127,11 +127,32 @@ def relax_hostile() -> int:
     return cases
 
 
+def segment_hostile() -> int:
+    """The photo analysis's kernels (Lab, SLIC, its blur, the segment moments) on images of 1 x 1 up, flat,
+    NaN-free noise and extreme values, and more centres than pixels."""
+    from strokefmt.imaging.lab import image_lab
+    from strokefmt.imaging.moments import vectorize
+    from strokefmt.imaging.slic import slic_lab
+
+    rng = np.random.default_rng(1)
+    cases = 0
+    for h, w in ((1, 1), (1, 40), (40, 1), (2, 3), (17, 33), (50, 70)):
+        for rgb in (np.zeros((h, w, 3)), rng.random((h, w, 3)), rng.uniform(-1e6, 1e6, (h, w, 3))):
+            lab = image_lab(rgb)
+            image_lab(rgb.astype(np.float32))
+            for n, sigma in ((1, 0.0), (max(1, h * w // 20), 0.5), (h * w * 4, 2.0)):
+                labels = slic_lab(lab, n, compactness=5.0, sigma=sigma)
+                vectorize(np.unique(labels, return_inverse=True)[1].reshape(h, w), lab)
+                cases += 1
+    return cases
+
+
 def main(folders) -> None:
     corpus = [ROOT / "spec" / "conformance", *map(Path, folders)]
     drawn = render_all(files(corpus)) + render_extremes()
     cases = relax_hostile()
-    print(f"sanitize: {drawn} renders of the corpora, {cases} relaxations, no report")
+    segmented = segment_hostile()
+    print(f"sanitize: {drawn} renders of the corpora, {cases} relaxations, {segmented} segmentations, no report")
 
 
 if __name__ == "__main__":

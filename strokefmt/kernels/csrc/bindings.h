@@ -22,4 +22,12 @@ PyObject *py_relax_grow(PyObject *self, PyObject *args);
 PyObject *py_relax_rounds(PyObject *self, PyObject *args);
 PyObject *py_relax_paint(PyObject *self, PyObject *args);
 
+PyObject *py_lab(PyObject *self, PyObject *args);
+PyObject *py_slic(PyObject *self, PyObject *args);
+PyObject *py_slic_connect(PyObject *self, PyObject *args);
+PyObject *py_blur_planes(PyObject *self, PyObject *args);
+PyObject *py_label_sums(PyObject *self, PyObject *args);
+PyObject *py_label_spread(PyObject *self, PyObject *args);
+PyObject *py_label_parts(PyObject *self, PyObject *args);
+
 #endif

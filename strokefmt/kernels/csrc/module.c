@@ -330,11 +330,18 @@ static PyMethodDef methods[] = {
     {"relax_rounds", py_relax_rounds, METH_VARARGS,
      "relax_rounds(target, current, prefix, h, w, scale, background, rows, n, rounds, proposals, step, alpha_free, "
      "seed, round0, threads) -> rounds kept"},
+    {"lab", py_lab, METH_VARARGS, "lab(rgb, out, n, is_double, threads): sRGB to L*a*b* (D65)"},
+    {"slic", py_slic, METH_VARARGS, "slic(planes, seg, labels, h, w, n, step_y, step_x, spatial_weight, threads)"},
+    {"blur_planes", py_blur_planes, METH_VARARGS, "blur_planes(lab, planes, h, w, weights, radius, scale, threads)"},
+    {"slic_connect", py_slic_connect, METH_VARARGS, "slic_connect(labels, out, h, w, min_size, max_size)"},
+    {"label_sums", py_label_sums, METH_VARARGS, "label_sums(labels, h, w, out, n)"},
+    {"label_spread", py_label_spread, METH_VARARGS, "label_spread(labels, h, w, cx, cy, colour, out, n)"},
+    {"label_parts", py_label_parts, METH_VARARGS, "label_parts(labels, h, w, cx, cy, u1, u2, cut, out, n)"},
     {"relax_paint", py_relax_paint, METH_VARARGS, "relax_paint(target, current, prefix, h, w, scale, background, rows, n)"},
     {NULL, NULL, 0, NULL},
 };
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_native",
-                                    "The renderer's compiled kernels (see strokefmt/render/native.py).", -1, methods};
+                                    "The compiled kernels of the renderer, strokes-relax and the photo analysis.", -1, methods};
 
 PyMODINIT_FUNC PyInit__native(void) { return PyModule_Create(&module); }

@@ -75,10 +75,11 @@ def vectorize_units(labels, lab, mapping):
     segments).
     """
     k = int(mapping.max()) + 1 if len(mapping) and mapping.max() >= 0 else 0
-    relabeled = np.where(mapping[labels] >= 0, mapping[labels], k)
-    used = np.unique(relabeled)
-    # vectorize() needs every label used: compact them, then put the units back in order
-    compact = np.searchsorted(used, relabeled)
+    unit_of = np.where(mapping >= 0, mapping, k)
+    # vectorize() needs every label used: compact the units' ids (every segment is in labels), then put the
+    # units back in order
+    used = np.unique(unit_of)
+    compact = np.searchsorted(used, unit_of)[labels]
     header, rec = vectorize(compact, lab)
     keep = used < k
     return header, rec[keep], used[keep]

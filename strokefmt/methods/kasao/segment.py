@@ -5,7 +5,7 @@ with texture directionality [their ref. 9].  SLIC (Achanta et al. 2012) is
 a divided K-means: the image is divided into a grid of cells, and each
 cluster centre competes only for the pixels of its neighbourhood, in a
 joint space of L*a*b* colour and position weighted by ``compactness``.  The
-texture directionality term of ref. 9 is not in SLIC; edges enter through
+texture directionality term of ref. 9 is not in SLIC (strokefmt/imaging/slic.py); edges enter through
 the colour distance (and an optional pre-blur, ``sigma``).  The default
 compactness, 5, is lower than scikit-image's 10: segments then follow edges
 closely enough that the merging keeps a face apart from the background around
@@ -33,9 +33,8 @@ def segment(rgb: np.ndarray, *, n_segments: int | None = None, compactness: floa
     Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 3.2 (image
     segmentation).
     """
-    from skimage.segmentation import relabel_sequential, slic
-
     from strokefmt.imaging.lab import image_lab
+    from strokefmt.imaging.slic import slic_lab
 
     img = np.asarray(rgb, np.float64)[..., :3]
     h, w = img.shape[:2]
@@ -43,8 +42,8 @@ def segment(rgb: np.ndarray, *, n_segments: int | None = None, compactness: floa
         raise StrokeError("usage", f"image of {w} x {h} pixels is too small to segment (need 2 x 2)")
     n = n_segments or max(1, min(h * w // PIXELS_PER_SEGMENT, MAX_SEGMENTS))
     lab = image_lab(img)
-    # (slic converts to L*a*b* itself; given L*a*b* values it weighs colour far less, giving a square grid)
-    labels = slic(img, n_segments=n, compactness=compactness, sigma=sigma, convert2lab=True, start_label=0,
-                  enforce_connectivity=True, channel_axis=-1)
-    labels, _, _ = relabel_sequential(labels)
-    return labels.astype(np.int64), lab
+    # SLIC segments the image stretched to fill [0, 1] (as scikit-image's slic does), in L*a*b*: colour
+    # weighs the same in a dark photo as in a bright one
+    low, high = float(img.min()), float(img.max())
+    stretched = lab if (low, high) == (0.0, 1.0) else image_lab((img - low) / (high - low if high > low else 1.0))
+    return slic_lab(stretched, n, compactness=compactness, sigma=sigma), lab

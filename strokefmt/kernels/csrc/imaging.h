@@ -1,0 +1,45 @@
+/* The compiled kernels of the photo analysis (strokefmt/imaging): CIE L*a*b* of an image, SLIC superpixels and
+ * the moments of a label image.  Plain C over flat arrays, no Python; imaging_module.c binds them. */
+#ifndef STROKEFMT_IMAGING_H
+#define STROKEFMT_IMAGING_H
+
+#include <stdint.h>
+
+/* sRGB (n x 3, float32 or float64) to L*a*b* (D65, 2 degrees) in the same type, on `threads` threads. */
+void lab_image(const void *rgb, void *lab, long n, int is_double, int threads);
+
+/* SLIC's pre-blur: lab (h x w x 3) blurred by the symmetric kernel weights[0 .. radius] (the centre's first)
+ * as scipy.ndimage blurs scikit-image's (1, h, w, 3) image, times scale, into planes (3 x h x w). */
+void blur_planes(const double *lab, double *planes, long h, long w, const double *weights, long radius,
+                 double scale, int threads);
+
+/* SLIC's k-means (lab.c's companion, slic.c): planes are the three colour planes (h x w, already divided by the
+ * compactness), seg the n centres (y, x, L, a, b), updated in place; labels (h x w) the nearest centre, -1 for a
+ * pixel no window ever reached.  0 when out of memory. */
+typedef struct {
+    const double *planes;
+    double *seg;
+    int64_t *labels;
+    long h, w, n, step_y, step_x, iterations;
+    double spatial_weight;
+} slic_args;
+
+int slic_kmeans(const slic_args *a, int threads);
+
+/* Relabel the connected components of labels (h x w) into out, components under min_size joined to a
+ * neighbour, as SLIC's post-processing does; returns the number of labels, or -1 when out of memory. */
+long slic_connect(const int64_t *labels, int64_t *out, long h, long w, long min_size, long max_size);
+
+/* Per label (0 .. n-1) of an h x w label image: count, sum of x and sum of y of the pixel centres into
+ * sums (n x 3), in raster order. */
+void label_sums(const int64_t *labels, long h, long w, long n, double *sums);
+/* Per label: the sums of dx^2, dy^2, dx dy about the centres (cx, cy) and of the three colour channels
+ * (colour h x w x 3) into out (n x 6). */
+void label_spread(const int64_t *labels, long h, long w, long n, const double *cx, const double *cy,
+                  const double *colour, double *out);
+/* Per label and part (0: t > cut, 1: between, 2: t < -cut, with t = dx u1 + dy u2 along the label's axis):
+ * count, sum x, sum y, max t, min t into out (3n x 5). */
+void label_parts(const int64_t *labels, long h, long w, long n, const double *cx, const double *cy,
+                 const double *u1, const double *u2, const double *cut, double *out);
+
+#endif

@@ -1,0 +1,162 @@
+/* The photo analysis's kernels (imaging.h) for Python: buffers checked against their sizes, the GIL released
+ * while they run. */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+
+#include "bindings.h"
+#include "imaging.h"
+
+PyObject *py_lab(PyObject *self, PyObject *args)
+{
+    PyObject *rgb, *out;
+    long n;
+    int is_double, threads;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OOlpi", &rgb, &out, &n, &is_double, &threads) || !positive_sizes(n, 0, 0))
+        return NULL;
+    Py_ssize_t size = is_double ? 8 : 4;
+    const void *src = take(&b, rgb, size, 3 * n, 0, "rgb");
+    void *dst = src ? take(&b, out, size, 3 * n, 1, "lab") : NULL;
+    if (dst) {
+        Py_BEGIN_ALLOW_THREADS
+        lab_image(src, dst, n, is_double, threads);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, dst != NULL);
+}
+
+PyObject *py_slic(PyObject *self, PyObject *args)
+{
+    PyObject *planes, *seg, *labels;
+    slic_args a;
+    int threads, ok, nomemory = 0;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OOOllllldi", &planes, &seg, &labels, &a.h, &a.w, &a.n, &a.step_y, &a.step_x,
+                          &a.spatial_weight, &threads))
+        return NULL;
+    if (!positive_sizes(a.h, a.w, a.n) || !positive_sizes(a.step_y, a.step_x, 0))
+        return NULL;
+    a.iterations = 10;
+    ok = (a.planes = take(&b, planes, 8, 3 * a.h * a.w, 0, "planes")) && (a.seg = take(&b, seg, 8, 5 * a.n, 1, "seg"))
+      && (a.labels = take(&b, labels, 8, a.h * a.w, 1, "labels"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        nomemory = !slic_kmeans(&a, threads);
+        Py_END_ALLOW_THREADS
+    }
+    if (ok && nomemory) {
+        release(&b);
+        return PyErr_NoMemory();
+    }
+    return done(&b, ok);
+}
+
+PyObject *py_blur_planes(PyObject *self, PyObject *args)
+{
+    PyObject *lab, *planes, *weights;
+    long h, w, radius;
+    double scale;
+    int threads;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OOllOldi", &lab, &planes, &h, &w, &weights, &radius, &scale, &threads)
+        || !positive_sizes(h, w, radius))
+        return NULL;
+    if (h < 1 || w < 1 || radius > 1024) {
+        PyErr_SetString(PyExc_ValueError, "blur_planes: an empty image, or a radius over 1024");
+        return NULL;
+    }
+    const double *src = NULL, *wt = NULL;
+    double *dst = NULL;
+    int ok = (src = take(&b, lab, 8, 3 * h * w, 0, "lab")) && (dst = take(&b, planes, 8, 3 * h * w, 1, "planes"))
+          && (wt = take(&b, weights, 8, radius + 1, 0, "weights"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        blur_planes(src, dst, h, w, wt, radius, scale, threads);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, ok);
+}
+
+PyObject *py_slic_connect(PyObject *self, PyObject *args)
+{
+    PyObject *labels, *out;
+    long h, w, min_size, max_size, result = 0;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OOllll", &labels, &out, &h, &w, &min_size, &max_size)
+        || !positive_sizes(h, w, min_size) || !positive_sizes(max_size, 0, 0))
+        return NULL;
+    const int64_t *src = take(&b, labels, 8, h * w, 0, "labels");
+    int64_t *dst = src ? take(&b, out, 8, h * w, 1, "out") : NULL;
+    if (dst) {
+        Py_BEGIN_ALLOW_THREADS
+        result = slic_connect(src, dst, h, w, min_size, max_size);
+        Py_END_ALLOW_THREADS
+    }
+    if (dst && result < 0) {
+        release(&b);
+        return PyErr_NoMemory();
+    }
+    return done(&b, dst != NULL);
+}
+
+/* The labels of an h x w image, each checked to lie in 0 .. n-1. */
+static const int64_t *take_labels(buffers *b, PyObject *obj, long h, long w, long n)
+{
+    const int64_t *labels = take(b, obj, 8, h * w, 0, "labels");
+    for (long i = 0; labels && i < h * w; i++)
+        if (labels[i] < 0 || labels[i] >= n) {
+            PyErr_SetString(PyExc_ValueError, "labels: a value outside 0 .. n-1");
+            return NULL;
+        }
+    return labels;
+}
+
+PyObject *py_label_sums(PyObject *self, PyObject *args)
+{
+    PyObject *labels, *out;
+    long h, w, n;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OllOl", &labels, &h, &w, &out, &n) || !positive_sizes(h, w, n))
+        return NULL;
+    const int64_t *lab = take_labels(&b, labels, h, w, n);
+    double *sums = lab ? take(&b, out, 8, 3 * n, 1, "sums") : NULL;
+    if (sums)
+        label_sums(lab, h, w, n, sums);
+    return done(&b, sums != NULL);
+}
+
+PyObject *py_label_spread(PyObject *self, PyObject *args)
+{
+    PyObject *labels, *cx, *cy, *colour, *out;
+    long h, w, n;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OllOOOOl", &labels, &h, &w, &cx, &cy, &colour, &out, &n) || !positive_sizes(h, w, n))
+        return NULL;
+    const int64_t *lab = take_labels(&b, labels, h, w, n);
+    const double *x = NULL, *y = NULL, *c = NULL;
+    double *o = NULL;
+    int ok = lab && (x = take(&b, cx, 8, n, 0, "cx")) && (y = take(&b, cy, 8, n, 0, "cy"))
+          && (c = take(&b, colour, 8, 3 * h * w, 0, "colour")) && (o = take(&b, out, 8, 6 * n, 1, "out"));
+    if (ok)
+        label_spread(lab, h, w, n, x, y, c, o);
+    return done(&b, ok);
+}
+
+PyObject *py_label_parts(PyObject *self, PyObject *args)
+{
+    PyObject *labels, *cx, *cy, *u1, *u2, *cut, *out;
+    long h, w, n;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OllOOOOOOl", &labels, &h, &w, &cx, &cy, &u1, &u2, &cut, &out, &n)
+        || !positive_sizes(h, w, n))
+        return NULL;
+    const int64_t *lab = take_labels(&b, labels, h, w, n);
+    const double *x = NULL, *y = NULL, *a1 = NULL, *a2 = NULL, *c = NULL;
+    double *o = NULL;
+    int ok = lab && (x = take(&b, cx, 8, n, 0, "cx")) && (y = take(&b, cy, 8, n, 0, "cy"))
+          && (a1 = take(&b, u1, 8, n, 0, "u1")) && (a2 = take(&b, u2, 8, n, 0, "u2"))
+          && (c = take(&b, cut, 8, n, 0, "cut")) && (o = take(&b, out, 8, 15 * n, 1, "out"));
+    if (ok)
+        label_parts(lab, h, w, n, x, y, a1, a2, c, o);
+    return done(&b, ok);
+}

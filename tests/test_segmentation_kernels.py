@@ -1,0 +1,112 @@
+"""The photo analysis's compiled kernels against the libraries they replace: CIE L*a*b* against scikit-image's
+rgb2lab, SLIC against scikit-image's slic (the same labels), the pre-blur against scipy's gaussian_filter and
+the segment moments against numpy.bincount (the same doubles)."""
+
+import numpy as np
+import pytest
+
+
+def _photos():
+    from skimage import data, transform
+    astronaut = data.astronaut() / 255.0
+    # past one band of the kernels (16 rows), odd sizes, a grey image and a dark one (SLIC stretches it)
+    return {
+        "astronaut": transform.resize(astronaut, (203, 157), anti_aliasing=True),
+        "coffee-dark": data.coffee()[::3, ::3] / 255.0 * 0.35 + 0.05,
+        "camera-grey": np.repeat(data.camera()[::4, ::4, None] / 255.0, 3, axis=2),
+        "noise": np.random.default_rng(3).uniform(0, 1, (37, 61, 3)),
+    }
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_lab_matches_scikit_image(dtype):
+    from skimage.color import rgb2lab
+
+    from strokefmt.imaging.lab import image_lab
+    rgb = np.random.default_rng(0).uniform(-0.05, 1.05, (70, 90, 3)).astype(dtype)
+    ours, theirs = image_lab(rgb), rgb2lab(rgb)
+    assert ours.dtype == dtype and ours.shape == rgb.shape
+    # float32: scikit-image computes in float32, we in double rounded once
+    assert np.abs(ours - theirs).max() < (1e-9 if dtype == np.float64 else 3e-4)
+
+
+def test_lab_refuses_other_than_three_channels():
+    from strokefmt.imaging.lab import image_lab
+    with pytest.raises(ValueError, match="3 channels"):
+        image_lab(np.zeros((4, 4, 4)))
+
+
+@pytest.mark.parametrize("name", ["astronaut", "coffee-dark", "camera-grey", "noise"])
+@pytest.mark.parametrize("compactness, sigma", [(5.0, 0.5), (10.0, 0.0), (20.0, 1.3)])
+def test_slic_labels_are_scikit_images(name, compactness, sigma):
+    from skimage.color import rgb2lab
+    from skimage.segmentation import slic
+
+    from strokefmt.imaging.slic import slic_lab
+    img = _photos()[name]
+    n = max(1, img.shape[0] * img.shape[1] // 60)
+    theirs = slic(img, n_segments=n, compactness=compactness, sigma=sigma, convert2lab=True, start_label=0,
+                  enforce_connectivity=True, channel_axis=-1)
+    stretched = (img - img.min()) / (img.max() - img.min())
+    ours = slic_lab(rgb2lab(stretched), n, compactness=compactness, sigma=sigma)
+    assert ours.dtype == np.int64 and np.array_equal(ours, theirs)
+
+
+@pytest.mark.parametrize("shape, sigma", [((1, 9), 0.5), ((3, 2), 2.0), ((41, 23), 0.5), ((57, 40), 3.3)])
+def test_slic_blur_is_scipys_to_the_bit(shape, sigma):
+    from scipy.ndimage import gaussian_filter
+
+    from strokefmt.imaging.slic import _smoothed_planes
+    lab = np.random.default_rng(1).normal(0, 30, shape + (3,))
+    theirs = gaussian_filter(lab[np.newaxis], [sigma, sigma, sigma, 0], mode="reflect", truncate=4.0)[0] * 0.2
+    assert np.array_equal(np.moveaxis(_smoothed_planes(lab, sigma, 0.2), 0, -1), theirs)
+
+
+def test_kasao_segments_are_scikit_images_slic():
+    from skimage.segmentation import slic
+
+    from strokefmt.methods.kasao.segment import segment
+    for img in _photos().values():
+        labels, lab = segment(img)
+        n = max(1, min(img.shape[0] * img.shape[1] // 60, 4000))
+        theirs = slic(img, n_segments=n, compactness=5, sigma=0.5, convert2lab=True, start_label=0,
+                      enforce_connectivity=True, channel_axis=-1)
+        assert np.array_equal(labels, theirs)
+
+
+def _bincount_moments(labels, lab):
+    """The sums the moments kernels replace, as numpy.bincount takes them."""
+    h, w = labels.shape
+    flat = labels.ravel()
+    n = flat.max() + 1
+    yy, xx = np.divmod(np.arange(h * w, dtype=np.float64), w)
+    xx, yy = xx + 0.5, yy + 0.5
+    count = np.bincount(flat, minlength=n).astype(np.float64)
+    cx, cy = np.bincount(flat, xx, n) / count, np.bincount(flat, yy, n) / count
+    dx, dy = xx - cx[flat], yy - cy[flat]
+    spread = [np.bincount(flat, v, n) for v in (dx * dx, dy * dy, dx * dy, *lab.reshape(-1, 3).T)]
+    return count, cx, cy, np.stack(spread, axis=1)
+
+
+def test_moment_sums_are_bincounts():
+    from strokefmt.kernels import _native
+    rng = np.random.default_rng(5)
+    labels = rng.integers(0, 300, (130, 170)).astype(np.int64)
+    lab = rng.normal(50, 20, (130, 170, 3))
+    h, w = labels.shape
+    count, cx, cy, spread = _bincount_moments(labels, lab)
+    sums = np.empty((300, 3))
+    _native.label_sums(labels, h, w, sums, 300)
+    assert np.array_equal(sums[:, 0], count)
+    assert np.array_equal(sums[:, 1] / count, cx) and np.array_equal(sums[:, 2] / count, cy)
+    ours = np.empty((300, 6))
+    _native.label_spread(labels, h, w, cx, cy, lab, ours, 300)
+    assert np.array_equal(ours, spread)
+
+
+def test_moment_kernels_refuse_labels_out_of_range():
+    from strokefmt.kernels import _native
+    labels = np.zeros((4, 4), np.int64)
+    labels[2, 3] = 7
+    with pytest.raises(ValueError, match="outside 0 .. n-1"):
+        _native.label_sums(labels, 4, 4, np.empty((5, 3)), 5)
