@@ -30,6 +30,18 @@ def test_lab_matches_scikit_image(dtype):
     assert np.abs(ours - theirs).max() < (1e-9 if dtype == np.float64 else 3e-4)
 
 
+def test_lab_of_8_bit_levels_in_each_form_a_reader_gives():
+    # the kernel answers the 256 levels from a table: k / 255, its float, and k times the float 1 / 255
+    from skimage.color import rgb2lab
+
+    from strokefmt.imaging.lab import image_lab
+    k = np.arange(256)
+    grid = np.stack(np.meshgrid(k, k[::5], k[::7], indexing="ij"), axis=-1).reshape(-1, 1, 3)
+    for rgb in (grid / 255.0, (grid / 255.0).astype(np.float32).astype(np.float64),
+                (grid.astype(np.float32) * np.float32(1 / 255)).astype(np.float64)):
+        assert np.abs(image_lab(rgb) - rgb2lab(rgb)).max() < 1e-9
+
+
 def test_lab_refuses_other_than_three_channels():
     from strokefmt.imaging.lab import image_lab
     with pytest.raises(ValueError, match="3 channels"):

@@ -136,11 +136,11 @@ def main(image, method, fineness, example_path, library, curves_path, labels_pat
     The canvas is the image's size in pixels, so strokes-render gives back
     the image's size by default and any other size on request.
     """
-    from strokefmt.methods.guo.painter import ExampleOptions, Layer
-    from strokefmt.methods.haeberli.sample import SampleOptions
-    from strokefmt.methods.kasao.painter import AlgorithmicOptions
+    from strokefmt.methods.guo.options import ExampleOptions, Layer
+    from strokefmt.methods.haeberli.options import SampleOptions
+    from strokefmt.methods.kasao.options import AlgorithmicOptions
     from strokefmt.methods.photo import Images, PhotoJob, paint_photo
-    from strokefmt.methods.tong.painter import TongOptions
+    from strokefmt.methods.tong.options import TongOptions
 
     if painter is not None and method not in ("kasao", "algorithmic"):
         raise click.UsageError(f"--painter {painter} paints with --method kasao (section 4.4), not {method}")

@@ -53,7 +53,7 @@ def main(video, output, spacing, count, size, jitter, detail, shape, direction, 
     Writes one stroke file per frame, numbered from 0.
     """
     from strokefmt.format.sequence import FrameWriter, check_pattern
-    from strokefmt.methods.haeberli.sample import SampleOptions
+    from strokefmt.methods.haeberli.options import SampleOptions
     from strokefmt.methods.litwinowicz.coherent import CoherentOptions, CoherentPainter
     from strokefmt.render.video import read_frames
 

@@ -38,7 +38,7 @@ def slic_lab(lab: np.ndarray, n_segments: int, *, compactness: float = 10.0, sig
     seg[:, :2] = centres
     labels = np.empty((h, w), np.int64)
     spatial_weight = 1.0 / float(np.float32(step) * np.float32(step))
-    _native.slic(planes, seg, labels, h, w, n, step_y, step_x, spatial_weight, threads())
+    _native.slic(planes, seg, labels, np.empty((h, w)), h, w, n, step_y, step_x, spatial_weight, threads())
     segment_size = h * w / n
     connected = np.empty_like(labels)
     _native.slic_connect(labels, connected, h, w, int(MIN_SIZE_FACTOR * segment_size),

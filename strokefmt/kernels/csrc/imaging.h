@@ -13,13 +13,15 @@ void lab_image(const void *rgb, void *lab, long n, int is_double, int threads);
 void blur_planes(const double *lab, double *planes, long h, long w, const double *weights, long radius,
                  double scale, int threads);
 
-/* SLIC's k-means (lab.c's companion, slic.c): planes are the three colour planes (h x w, already divided by the
- * compactness), seg the n centres (y, x, L, a, b), updated in place; labels (h x w) the nearest centre, -1 for a
- * pixel no window ever reached.  0 when out of memory. */
+/* SLIC's k-means (slic.c): planes are the three colour planes (h x w, already divided by the compactness), seg
+ * the n centres (y, x, L, a, b), updated in place; labels (h x w) the nearest centre, -1 for a pixel no window
+ * ever reached; distance (h x w) scratch, given by the caller (numpy's allocations use huge pages).  0 when out
+ * of memory. */
 typedef struct {
     const double *planes;
     double *seg;
     int64_t *labels;
+    double *distance;
     long h, w, n, step_y, step_x, iterations;
     double spatial_weight;
 } slic_args;

@@ -27,18 +27,19 @@ PyObject *py_lab(PyObject *self, PyObject *args)
 
 PyObject *py_slic(PyObject *self, PyObject *args)
 {
-    PyObject *planes, *seg, *labels;
+    PyObject *planes, *seg, *labels, *distance;
     slic_args a;
     int threads, ok, nomemory = 0;
     buffers b = {.held = 0};
-    if (!PyArg_ParseTuple(args, "OOOllllldi", &planes, &seg, &labels, &a.h, &a.w, &a.n, &a.step_y, &a.step_x,
+    if (!PyArg_ParseTuple(args, "OOOOllllldi", &planes, &seg, &labels, &distance, &a.h, &a.w, &a.n, &a.step_y, &a.step_x,
                           &a.spatial_weight, &threads))
         return NULL;
     if (!positive_sizes(a.h, a.w, a.n) || !positive_sizes(a.step_y, a.step_x, 0))
         return NULL;
     a.iterations = 10;
     ok = (a.planes = take(&b, planes, 8, 3 * a.h * a.w, 0, "planes")) && (a.seg = take(&b, seg, 8, 5 * a.n, 1, "seg"))
-      && (a.labels = take(&b, labels, 8, a.h * a.w, 1, "labels"));
+      && (a.labels = take(&b, labels, 8, a.h * a.w, 1, "labels"))
+      && (a.distance = take(&b, distance, 8, a.h * a.w, 1, "distance"));
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
         nomemory = !slic_kmeans(&a, threads);

@@ -112,11 +112,10 @@ static void update_centres(const slic_args *a, double *sums, long *counts, char 
 int slic_kmeans(const slic_args *a, int threads)
 {
     long hw = a->h * a->w;
-    double *distance = malloc(sizeof(double) * (size_t)(hw > 0 ? hw : 1));
     double *sums = malloc(sizeof(double) * 5 * (size_t)(a->n + 1));
     long *counts = malloc(sizeof(long) * (size_t)(a->n + 1)), *win = malloc(sizeof(long) * 4 * (size_t)(a->n + 1));
     char *alive = malloc((size_t)a->n + 1);
-    int ok = distance && sums && counts && win && alive;
+    int ok = sums && counts && win && alive;
     if (ok) {
         for (long i = 0; i < hw; i++)
             a->labels[i] = -1;
@@ -125,12 +124,11 @@ int slic_kmeans(const slic_args *a, int threads)
         for (long it = 0; it < a->iterations; it++) {
             for (long k = 0; k < a->n; k++)
                 window(a, a->seg + 5 * k, alive[k], win + 4 * k);
-            slic_job job = {a, win, distance};
+            slic_job job = {a, win, a->distance};
             run_parallel((a->h + SLIC_BAND_ROWS - 1) / SLIC_BAND_ROWS, threads, assign_band, &job);
             update_centres(a, sums, counts, alive);
         }
     }
-    free(distance);
     free(sums);
     free(counts);
     free(win);

@@ -13,8 +13,9 @@ from strokefmt.format.schema import Header, default_columns
 from strokefmt.imaging.moments import COLUMNS, vectorize
 from strokefmt.methods.kasao.classify import HOMOGENEOUS, ClassifyOptions, classify
 from strokefmt.methods.kasao.connect import CONNECTED, MERGED, UNCONNECTED, connect, vectorize_units
+from strokefmt.methods.kasao.options import AlgorithmicOptions
 from strokefmt.methods.kasao.segment import segment
-from strokefmt.methods.kasao.split import MIN_FILL, split_areas
+from strokefmt.methods.kasao.split import split_areas
 
 #: Which units a painting holds (img2strokes --units); the default is Figure 11's: with Figure 10's,
 #: a merged area that surrounds others (the background around a head) is drawn as one stroke and
@@ -28,23 +29,6 @@ SELECTIONS = {
     "all": "all three units, for strokes-select (unit, class, level)",
 }
 EXTRA = (*COLUMNS, "class", "level", "group", "pair", "unit", "bend")
-
-
-@dataclass
-class AlgorithmicOptions:
-    """Options of the Algorithmic Painter: segmentation, merging threshold Ta, units and cuts.
-
-    References
-    ----------
-    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, sections 3.2-3.5.
-    """
-    segments: int | None = None
-    compactness: float = 5.0
-    ta: float = 80.0
-    adaptive: bool = True
-    units: str = "figure11"
-    bend: float = 1.0
-    min_fill: float = MIN_FILL
 
 
 @dataclass

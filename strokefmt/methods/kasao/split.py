@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-MIN_FILL = 0.8
+from strokefmt.methods.kasao.options import MIN_FILL
 
 
 def split_areas(labels, lab, mapping, segments, min_fill: float = MIN_FILL, rounds: int = 12) -> np.ndarray:

@@ -9,8 +9,6 @@ Sampling", ACM MM 2022, sections 3.1-3.3; Im2Oil's Oil-Painting.py.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 from scipy import ndimage
 
@@ -20,6 +18,7 @@ from strokefmt.format.schema import Header, default_columns
 from strokefmt.format.values import thinness_for
 from strokefmt.imaging.directions import directions_at
 from strokefmt.imaging.sampling import sample_rgb
+from strokefmt.methods.tong.options import TongOptions
 from strokefmt.methods.tong.sampling import anchors, density_map, grey
 from strokefmt.methods.tong.search import Limits, search
 from strokefmt.render.medium import footprint_scale
@@ -28,31 +27,6 @@ from strokefmt.render.medium import footprint_scale
 COLOUR_SAMPLES = 5
 #: Rounds of hole filling (Im2Oil's padding loop, which stops when no hole is left).
 HOLE_ROUNDS = 2
-
-
-@dataclass(frozen=True)
-class TongOptions:
-    """``img2strokes --method tong`` (``--fineness``, ``--seed``).
-
-    Parameters
-    ----------
-    fineness : float
-        P, the reciprocal of the largest sampling rate: the stroke count is linear in 1 / P (4 fine, 36
-        coarse; Im2Oil's --p).
-    seed : int
-        The anchors' random draw and the order of equal strokes.
-    medium : str or None
-        The medium the painting asks strokes-render for (``meta medium``).
-
-    References
-    ----------
-    Tong et al., "Im2Oil: Stroke-Based Oil Painting Rendering with Linearly Controllable Fineness Via Adaptive
-    Sampling", ACM MM 2022, sections 3.1-3.3.
-    """
-
-    fineness: float = 4.0
-    seed: int = 0
-    medium: str | None = "oil"
 
 
 def paint(photo: np.ndarray, options: TongOptions | None = None) -> Painting:
