@@ -251,7 +251,7 @@ def test_grounding_shows_no_blocks_in_a_flat_sky():
     rectangles), and no step along the block grid."""
     from scipy import ndimage
 
-    from strokefmt.methods.guo.ground import quilt
+    from strokefmt.methods.guo.quilt import quilt
     rng = np.random.default_rng(0)
     yy, xx = np.mgrid[0:48, 0:48] / 48
     sample = 0.5 + 0.1 * (xx + yy) / 2
@@ -321,3 +321,17 @@ def test_a_star_merged_into_the_skys_cluster_keeps_its_light():
         sky[y, x] = False
     assert abs(fused[sky].mean() - photo[sky].mean()) < 0.01
     assert (fusion.outliers(fusion.rgb_to_ycbcr(photo)[..., 0], labels)[sky] == 0).mean() > 0.95
+
+
+def test_quilt_sums_are_numpys_and_scipys():
+    # the compiled quilting keeps the ground's bytes by doing numpy's pairwise sum and scipy's running mean
+    from scipy import ndimage
+
+    from strokefmt.methods.guo import quilt as q
+    rng = np.random.default_rng(4)
+    for n in (3, 8, 100, 129, 576, 4097):
+        a = rng.normal(size=n) * 1e3
+        assert q._pairwise_sum(a, 0, n) == a.sum()
+    for shape in ((24, 24), (5, 7), (1, 3)):
+        keep = rng.uniform(size=shape) > 0.5
+        assert np.array_equal(q._softened(keep), ndimage.uniform_filter(np.where(keep, 0.0, 1.0), 3, mode="nearest"))
