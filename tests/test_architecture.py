@@ -7,11 +7,12 @@ from pathlib import Path
 from conftest import ROOT
 
 #: Each folder's layer; a module may import from its own layer (same folder) and the layers below it.
-LAYERS = {"format": 0, "kernels": 0, "interop": 1, "imaging": 1, "ops": 1, "render": 2, "methods": 3}
+LAYERS = {"format": 0, "kernels": 0, "interop": 1, "imaging": 1, "ops": 1, "render": 2, "methods": 3, "cli": 4}
 #: What each layer may import besides itself.
 ALLOWED = {"format": set(), "kernels": set(), "interop": {"format"}, "imaging": {"format", "kernels"}, "ops": {"format"},
            "render": {"format", "imaging", "kernels"},
-           "methods": {"format", "kernels", "imaging", "ops", "render", "interop"}}
+           "methods": {"format", "kernels", "imaging", "ops", "render", "interop"},
+           "cli": {"format", "kernels", "imaging", "ops", "render", "interop", "methods"}}
 MAX_MODULE_LINES = 400
 MAX_FUNCTION_LINES = 60
 
@@ -155,3 +156,10 @@ def test_no_function_takes_a_shared_options_instance_or_an_unused_seed():
             if "seed" in names and not any(isinstance(n, ast.Name) and n.id == "seed" for n in ast.walk(node)):
                 found.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.name}: a seed it never uses")
     assert found == []
+
+
+def test_tools_only_parse_and_call():
+    # the command line the tools share is strokefmt/cli; a tool is its options and a call of the library
+    sizes = {p.name: len(p.read_text().splitlines()) for p in sorted((ROOT / "tools").glob("*.py"))}
+    assert {name: n for name, n in sizes.items() if n > 120} == {}
+    assert sum(sizes.values()) < 1600

@@ -2,9 +2,8 @@
 
 import click
 
+from strokefmt.cli import seed_option, tool
 from strokefmt.format.limits import MAX_IMAGE_PIXELS
-
-from ._common import seed_option, tool
 
 NAME = "strokes-brushes"
 

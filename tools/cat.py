@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import Output, history_line, open_reader, output_option, text_option, tool
+from strokefmt.cli import Output, history_line, open_reader, output_option, text_option, tool
 
 NAME = "strokes-cat"
 

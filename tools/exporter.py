@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import Number, input_argument, read_whole, tool
+from strokefmt.cli import Number, input_argument, read_whole, tool
 
 NAME = "strokes-export"
 

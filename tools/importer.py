@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import history_line, output_option, parse_pair, text_option, tool, write_painting
+from strokefmt.cli import history_line, output_option, parse_pair, text_option, tool, write_painting
 
 NAME = "strokes-import"
 

@@ -4,7 +4,7 @@ import json
 
 import click
 
-from ._common import input_argument, open_reader, tool
+from strokefmt.cli import input_argument, open_reader, tool
 
 NAME = "strokes-info"
 

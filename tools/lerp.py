@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import FINITE, history_line, read_whole, text_option, tool, write_painting
+from strokefmt.cli import FINITE, history_line, read_whole, text_option, tool, write_painting
 
 NAME = "strokes-lerp"
 

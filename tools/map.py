@@ -4,7 +4,7 @@ import re
 
 import click
 
-from ._common import open_reader, output_option, seed_option, stream_through, text_option, tool, where_option
+from strokefmt.cli import open_reader, output_option, seed_option, stream_through, text_option, tool, where_option
 
 NAME = "strokes-map"
 _ASSIGNMENT = re.compile(r"^\s*[A-Za-z_][A-Za-z0-9_]*\s*=(?!=)")

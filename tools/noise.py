@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import FINITE, input_argument, open_reader, output_option, seed_option, stream_through, text_option, tool
+from strokefmt.cli import FINITE, input_argument, open_reader, output_option, seed_option, stream_through, text_option, tool
 
 NAME = "strokes-noise"
 

@@ -2,9 +2,8 @@
 
 import click
 
+from strokefmt.cli import history_line, read_whole, seed_option, tool
 from strokefmt.format.limits import MAX_PHOTO_PIXELS
-
-from ._common import history_line, read_whole, seed_option, tool
 
 NAME = "strokes-paint"
 

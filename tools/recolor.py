@@ -2,9 +2,7 @@
 
 import click
 
-from strokefmt.format.limits import MAX_IMAGE_PIXELS
-
-from ._common import (
+from strokefmt.cli import (
     Number,
     colour_callback,
     input_argument,
@@ -15,6 +13,7 @@ from ._common import (
     text_option,
     tool,
 )
+from strokefmt.format.limits import MAX_IMAGE_PIXELS
 
 NAME = "strokes-recolor"
 

@@ -4,10 +4,7 @@ import time
 
 import click
 
-from strokefmt.format.limits import MAX_IMAGE_PIXELS
-from strokefmt.methods.haeberli.relax_shapes import SHAPES as NAMES
-
-from ._common import (
+from strokefmt.cli import (
     Number,
     history_line,
     output_option,
@@ -18,28 +15,12 @@ from ._common import (
     tool,
     write_painting,
 )
+from strokefmt.cli.options import OpacityOrAuto, choice_list
+from strokefmt.format.limits import MAX_IMAGE_PIXELS
+from strokefmt.methods.haeberli.relax_shapes import SHAPES as NAMES
 
 NAME = "strokes-relax"
 SHAPES = (*NAMES, "all")
-
-
-class Alpha(Number):
-    """An opacity in (0, 1], or ``auto`` (each shape searches its own)."""
-
-    name = "alpha"
-
-    def convert(self, value, param, ctx):
-        if value is None or value == "auto":
-            return None
-        return super().convert(value, param, ctx)
-
-
-def _shapes(ctx, param, value):
-    names = [n.strip() for v in value for n in v.split(",") if n.strip()]
-    unknown = [n for n in names if n not in SHAPES]
-    if unknown or not names:
-        raise click.BadParameter(f"{', '.join(unknown) or 'none'}: use {', '.join(SHAPES)} (or a comma list)")
-    return tuple(names)
 
 
 @tool(NAME, examples="""
@@ -54,9 +35,9 @@ strokes-relax photo.png start.strokes --iterations 5000 > better.strokes   # rel
 @click.option("--count", type=click.IntRange(1, 1_000_000), default=100, show_default=True,
               help="Shapes to grow when there is no IN painting (always reached).")
 @click.option("--shape", "shapes", multiple=True, default=("rotated-rectangle",), show_default=True,
-              callback=_shapes, help=f"Shape to grow (repeatable, or a comma list; a mix picks at random): "
+              callback=choice_list(SHAPES), help=f"Shape to grow (repeatable, or a comma list; a mix picks at random): "
                                      f"{', '.join(SHAPES)}.")
-@click.option("--alpha", type=Alpha(0.01, 1), default="0.5", show_default=True,
+@click.option("--alpha", type=OpacityOrAuto(0.01, 1), default="0.5", show_default=True,
               help="Opacity of every shape, or auto: each shape's own, searched with it.")
 @click.option("--iterations", type=click.IntRange(min=0), default=None,
               help="Relaxation rounds after growing [default: 50 a shape, or as many as --seconds allows].")

@@ -2,34 +2,13 @@
 
 import click
 
+from strokefmt.cli import Number, colour_callback, input_argument, progress_bar, read_whole, tool
+from strokefmt.cli.options import rectangle_callback, size_callback
+from strokefmt.cli.render import farm_from, farm_options, fusion_options
 from strokefmt.format.limits import MAX_RENDER_PIXELS
 from strokefmt.render.backends import NAMES as BACKEND_NAMES
 
-from ._common import Number, colour_callback, input_argument, parse_pair, progress_bar, read_whole, tool
-
 NAME = "strokes-render"
-
-
-def _fit(ctx, param, value):
-    if value is None:
-        return None
-    parts = value.lower().split("x")
-    try:
-        w, h = (int(p) for p in parts)
-    except ValueError:
-        raise click.BadParameter(f"{value!r} is not WxH (e.g. 4961x7016)") from None
-    if w <= 0 or h <= 0:
-        raise click.BadParameter("width and height must be > 0")
-    return w, h
-
-
-def _region(ctx, param, value):
-    if value is None:
-        return None
-    x, y, w, h = parse_pair(value, "--region", count=4)
-    if w <= 0 or h <= 0:
-        raise click.BadParameter("width and height must be > 0", param_hint="--region")
-    return (x, y, w, h)
 
 
 @tool(NAME, examples="""
@@ -57,7 +36,7 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
 @click.option("--height", type=click.IntRange(min=1), default=None, help="Output height in pixels (width follows).")
 @click.option("--scale", type=Number(min=0, max=1e6, min_open=True), default=None,
               help="Pixels per canvas pixel (px canvases) or per dot at --dpi.")
-@click.option("--fit", callback=_fit, default=None, metavar="WxH",
+@click.option("--fit", callback=size_callback, default=None, metavar="WxH",
               help="As large as fits in W x H pixels, the box turned to the canvas's orientation.")
 @click.option("--paper", default=None, metavar="SIZE",
               help="As large as fits on this sheet at --dpi: A0-A5, letter, legal, tabloid (a print).")
@@ -68,18 +47,7 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
               help="Background wash (CSS name, #rrggbb[aa], or 0..1 numbers) [default: the painting's].")
 @click.option("--ground", "ground_path", default=None, metavar="IMAGE",
               help="An image under the strokes (over the background wash), stretched over the canvas.")
-@click.option("--fuse", "fuse_path", default=None, metavar="PHOTO",
-              help="Fuse the painting with this photo's luminance in YCbCr (Guo et al.): brush texture, the "
-                   "photo's light and colour, cluster by cluster.")
-@click.option("--fuse-labels", default=None, metavar="IMAGE",
-              help="The photo's clusters as a label image (any integer image) [default: mean shift of PHOTO].")
-@click.option("--fuse-k", type=Number(min=0, max=1), default=0.7, show_default=True,
-              help="k of the fusion: how strongly the brushes' own light shows.")
-@click.option("--fuse-chroma", type=Number(min=0, max=1), default=0.2, show_default=True,
-              help="m_cb = m_cr: the share of the brushes' own hue.")
-@click.option("--fuse-soften", type=Number(min=0), default=None, metavar="PIXELS",
-              help="Melt the steps between the photo's cluster means over this many photo pixels, along the "
-                   "photo's own edges; 0 keeps the hard cluster means [default: 1.5 % of the photo's diagonal].")
+@fusion_options
 @click.option("--blend", type=click.Choice(["linear", "srgb"]), default=None,
               help="Blend in linear light, or on sRGB values as paint programs do [default: the painting's meta "
                    "blend (strokes-relax and strokes-import record srgb), else linear].")
@@ -93,7 +61,7 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
               help="Folder of texture brushes (repeatable); the stroke file's folder is searched too.")
 @click.option("--depth", type=click.Choice(["8", "16", "half", "float"]), default=None,
               help="Sample type [default: 8 for PNG, TIFF, JPEG; half for EXR].")
-@click.option("--region", callback=_region, default=None, metavar="X,Y,W,H",
+@click.option("--region", callback=rectangle_callback, default=None, metavar="X,Y,W,H",
               help="Render only this rectangle of the canvas (canvas units): the same pixels as that part of the "
                    "whole render (a tile, for rendering across machines).")
 @click.option("--band-rows", type=click.IntRange(min=1), default=None, metavar="ROWS",
@@ -105,12 +73,7 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
                    "else 25].")
 @click.option("--start", type=click.IntRange(min=0), default=None,
               help="First frame number of an input pattern [default: the lowest that exists].")
-@click.option("--workers", type=click.IntRange(min=1), default=None,
-              help="Render on a local Dask cluster of this many worker processes (frames, or bands of one image).")
-@click.option("--scheduler", default=None, metavar="ADDRESS",
-              help="Render on the dask.distributed cluster whose scheduler is at ADDRESS (tcp://host:8786).")
-@click.option("--retries", type=click.IntRange(min=0), default=2, show_default=True,
-              help="Farm: how often a failed task is tried again before the render fails.")
+@farm_options
 @click.option("--png-level", type=click.IntRange(0, 9), default=3, show_default=True,
               help="Deflate level of 8-bit PNG and TIFF output: 1-3 by ISA-L (4-5 times zlib's speed), 4-9 "
                    "by zlib (9 a few % smaller than 3, about ten times slower), 0 stored.")
@@ -141,9 +104,7 @@ def main(input, output, width, height, scale, fit, paper, dpi, brush, background
     if output == "-" and sys.stdout.isatty():
         raise click.UsageError("refusing to write an image to a terminal: give -o FILE, or a pipe")
 
-    if scheduler is not None and workers is not None:
-        raise click.UsageError("give --workers N (a local cluster) or --scheduler ADDRESS, not both")
-    farm = (scheduler, workers, retries) if (scheduler is not None or workers is not None) else None
+    farm = farm_from(scheduler, workers, retries)
     dpi_asked = click.get_current_context().get_parameter_source("dpi").name != "DEFAULT"
     job = RenderJob(output, width=width, height=height, scale=scale, fit=fit, paper=paper, dpi=dpi,
                     dpi_asked=dpi_asked, brush=brush, background=background, blend=blend, backend=backend,

@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import history_line, input_argument, output_option, read_whole, text_option, tool, write_painting
+from strokefmt.cli import history_line, input_argument, output_option, read_whole, text_option, tool, write_painting
 
 NAME = "strokes-sort"
 

@@ -2,9 +2,8 @@
 
 import click
 
+from strokefmt.cli import depth_options, seed_option, spice_options, tool
 from strokefmt.format.limits import MAX_IMAGE_PIXELS
-
-from ._common import depth_options, seed_option, spice_options, tool
 
 NAME = "img-spice"
 

@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import FINITE, Number, history_line, progress, seed_option, shape_option, text_option, tool
+from strokefmt.cli import FINITE, Number, history_line, progress, seed_option, shape_option, text_option, tool
 
 NAME = "video2strokes"
 

@@ -2,7 +2,7 @@
 
 import click
 
-from ._common import (
+from strokefmt.cli import (
     FINITE,
     history_line,
     input_argument,

@@ -2,9 +2,8 @@
 
 import click
 
+from strokefmt.cli.options import POSITIVE, Number, parse_pair
 from strokefmt.methods.hertzmann.styles import STYLES
-
-from ._common import POSITIVE, Number, parse_pair
 
 
 def radii_callback(ctx, param, value):
