@@ -19,7 +19,7 @@ from strokefmt.imaging.moments import vectorize  # noqa: E402
 from strokefmt.methods.kasao.classify import classify  # noqa: E402
 from strokefmt.methods.kasao.connect import connect  # noqa: E402
 from strokefmt.methods.kasao.painter import paint  # noqa: E402
-from strokefmt.methods.kasao.segment import MAX_SEGMENTS, PIXELS_PER_SEGMENT, segment  # noqa: E402
+from strokefmt.methods.kasao.segmentation import MAX_SEGMENTS, PIXELS_PER_SEGMENT, segment  # noqa: E402
 from strokefmt.render import render  # noqa: E402
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from strokefmt.imaging.moments import vectorize
-from strokefmt.methods.kasao.segment import segment
+from strokefmt.methods.kasao.segmentation import segment
 from strokefmt.render.colour import stroke_colours
 from strokefmt.render.geometry import brush_kinds, to_pixels
 from strokefmt.render.partition import curvature
@@ -193,7 +193,7 @@ def test_units_and_default_painting():
 
 def test_flow_and_duplicate():
     from strokefmt.format.painting import Painting
-    from strokefmt.methods.kasao.styles import duplicate, flow
+    from strokefmt.methods.kasao.style_operators import duplicate, flow
     p = Painting.empty(100, 100, n=3, extra_columns=("thinness",))
     s = p.strokes
     s["x"], s["y"] = [10, 20, 90], [10, 10, 90]

@@ -163,3 +163,14 @@ def test_tools_only_parse_and_call():
     sizes = {p.name: len(p.read_text().splitlines()) for p in sorted((ROOT / "tools").glob("*.py"))}
     assert {name: n for name, n in sizes.items() if n > 120} == {}
     assert sum(sizes.values()) < 1600
+
+
+def test_module_names_say_which_module():
+    # one name, one module; a method folder's painter.py (its paint) and options.py (its options) are the layout
+    # every method folder shares, named by their folder
+    names = {}
+    for path in sorted((ROOT / "strokefmt").rglob("*.py")):
+        in_method = path.parent.parent.name == "methods"
+        if path.name != "__init__.py" and not (in_method and path.name in ("painter.py", "options.py")):
+            names.setdefault(path.name, []).append(str(path.relative_to(ROOT)))
+    assert {name: paths for name, paths in names.items() if len(paths) > 1} == {}

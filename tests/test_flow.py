@@ -58,7 +58,7 @@ def test_the_flow_turns_each_strokes_parts_with_it_so_no_needle_appears():
     from skimage import data, transform
 
     from strokefmt.methods.kasao.painter import AlgorithmicOptions, paint
-    from strokefmt.methods.kasao.styles import flow
+    from strokefmt.methods.kasao.style_operators import flow
     photo = transform.resize(data.astronaut() / 255, (160, 160), anti_aliasing=True)
     p = paint(photo, AlgorithmicOptions(ta=150, units="all"))
     homogeneous = p.strokes["class"] == 2

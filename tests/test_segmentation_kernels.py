@@ -77,7 +77,7 @@ def test_slic_blur_is_scipys_to_the_bit(shape, sigma):
 def test_kasao_segments_are_scikit_images_slic():
     from skimage.segmentation import slic
 
-    from strokefmt.methods.kasao.segment import segment
+    from strokefmt.methods.kasao.segmentation import segment
     for img in _photos().values():
         labels, lab = segment(img)
         n = max(1, min(img.shape[0] * img.shape[1] // 60, 4000))

@@ -32,7 +32,7 @@ strokes-duplicate --copies 4 --spacing 0.8 --shrink 0.9 analysed.strokes
 def main(input, where, copies, spacing, shrink, output, as_text):
     """Duplicate strokes side by side across their direction, the roughly
     painted areas of Renoir's style (Kasao and Miyata 4.4.2)."""
-    from strokefmt.methods.kasao.styles import duplicate
+    from strokefmt.methods.kasao.style_operators import duplicate
     from strokefmt.ops.select import Selector
 
     painting = read_whole(input)

@@ -35,7 +35,7 @@ def main(input, where, iterations, neighbours, max_thinness, carry_thinness, out
     """Carry directions and thinness from the thinnest (most conspicuous)
     strokes to their neighbours, iteration after iteration: Van Gogh's
     swirling strokes (Kasao and Miyata 4.4.1)."""
-    from strokefmt.methods.kasao.styles import flow
+    from strokefmt.methods.kasao.style_operators import flow
     from strokefmt.ops.select import Selector
 
     painting = read_whole(input)

@@ -3,7 +3,7 @@
 import click
 
 from strokefmt.cli import history_line, output_option, text_option, tool, write_painting
-from strokefmt.cli.photo import photo_job, photo_options
+from strokefmt.cli.method_options import photo_job, photo_options
 
 NAME = "img2strokes"
 

@@ -15,7 +15,7 @@ from strokefmt.cli import (
     tool,
     write_painting,
 )
-from strokefmt.cli.options import OpacityOrAuto, choice_list
+from strokefmt.cli.shared_options import OpacityOrAuto, choice_list
 from strokefmt.format.limits import MAX_IMAGE_PIXELS
 from strokefmt.methods.haeberli.relax_shapes import SHAPES as NAMES
 

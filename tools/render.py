@@ -3,8 +3,8 @@
 import click
 
 from strokefmt.cli import Number, colour_callback, input_argument, progress_bar, read_whole, tool
-from strokefmt.cli.options import rectangle_callback, size_callback
 from strokefmt.cli.render import farm_from, farm_options, fusion_options
+from strokefmt.cli.shared_options import rectangle_callback, size_callback
 from strokefmt.format.limits import MAX_RENDER_PIXELS
 from strokefmt.render.backends import NAMES as BACKEND_NAMES
 

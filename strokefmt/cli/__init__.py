@@ -18,7 +18,7 @@ from strokefmt.cli.command import (  # noqa: F401
     stream_through,
     tool,
 )
-from strokefmt.cli.options import (  # noqa: F401
+from strokefmt.cli.shared_options import (  # noqa: F401
     FINITE,
     POSITIVE,
     Number,

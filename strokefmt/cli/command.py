@@ -1,7 +1,7 @@
 """A strokes-* command: its --help with examples, --version and -v, its errors as one line with an exit status,
 its command line for the header's history, and its progress bar.
 
-The tools (tools/, one click command per executable) are built from this and :mod:`strokefmt.cli.options`.
+The tools (tools/, one click command per executable) are built from this and :mod:`strokefmt.cli.shared_options`.
 Nothing here imports numpy: a tool's start-up is paid at every step of a pipeline.
 """
 

@@ -2,7 +2,7 @@
 
 import click
 
-from strokefmt.cli.options import POSITIVE, Number, parse_pair
+from strokefmt.cli.shared_options import POSITIVE, Number, parse_pair
 from strokefmt.methods.hertzmann.styles import STYLES
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from strokefmt.cli.options import Number
+from strokefmt.cli.shared_options import Number
 
 _FUSION = [
     click.option("--fuse", "fuse_path", default=None, metavar="PHOTO",

@@ -60,7 +60,7 @@ def vangogh(photo, *, seed: int = 0):
     from strokefmt.methods.kasao.field import flow_field
     from strokefmt.methods.kasao.painter import AlgorithmicOptions
     from strokefmt.methods.kasao.painter import paint as analyse
-    from strokefmt.methods.kasao.styles import flow
+    from strokefmt.methods.kasao.style_operators import flow
 
     rgb = np.asarray(photo, np.float64)[..., :3]
     analysis = analyse(rgb, AlgorithmicOptions(ta=150, units="all"))

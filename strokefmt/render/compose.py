@@ -106,7 +106,7 @@ def _draw_stamps(canvas, ps, backend: Backend, textures, medium=None):
             continue
         part = ps.select(run)
         if group[run[0]] == 3:
-            from strokefmt.render.paths import draw_paths
+            from strokefmt.render.path_strokes import draw_paths
             draw_paths(canvas, part, backend.compiled, textures, medium)
         elif group[run[0]] == 0 and draw is not None:
             draw(canvas, part, **painted)
@@ -154,7 +154,7 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
     if options.medium is not None:
         from strokefmt.render.medium import stroke_seeds
         ps.seed = stroke_seeds(strokes)
-    from strokefmt.render.paths import path_strokes
+    from strokefmt.render.path_strokes import path_strokes
     ps, strokes, _ = path_strokes(ps, strokes)
     textures = None
     if any(k[0] == TEXTURE for k in kinds):

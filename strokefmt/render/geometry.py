@@ -73,7 +73,7 @@ class PixelStrokes:
     parts: np.ndarray | None   # (n, 6) centroids of parts A, B, C in pixels, or None
     index: np.ndarray    # stroke index in the painting (seeds the points brush)
     shade: np.ndarray    # shading mode (render/shading.py)
-    reach: np.ndarray | None = None   # a path stroke's reach from its first point (render/paths.py)
+    reach: np.ndarray | None = None   # a path stroke's reach from its first point (render/path_strokes.py)
     paths: object = None              # the path strokes' polylines (render.paths.PathGeometry)
     texture: np.ndarray | None = None  # a path stroke's texture brush (brush-table index), -1 none
     seed: np.ndarray | None = None     # each stroke's grain in a paint medium (render/medium.py)

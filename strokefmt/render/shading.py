@@ -24,7 +24,7 @@ value  name         what it does (u, v: the pixel's place along and across the
 Shading works in the blending space (linear light by default), on the
 stroke's straight colour; alpha is untouched.  A path stroke (spec 1.7) is
 shaded by its first record's mode, u along the whole path, v across its width
-and h the height above its centre line (render/paths.py, kernels/csrc/paths.c).  Every move towards white is
+and h the height above its centre line (render/path_strokes.py, kernels/csrc/paths.c).  Every move towards white is
 scaled by the colour's largest channel over MID_GREY (capped at 1): from
 mid-grey up a colour lightens as the table says, a darker one in proportion
 to its own light, so a dark one barely (dark stays dark: unscaled, the

@@ -37,7 +37,7 @@ from strokefmt.render.geometry import (
     points_offsets,
     to_pixels,
 )
-from strokefmt.render.paths import path_strokes
+from strokefmt.render.path_strokes import path_strokes
 
 #: Characters XML 1.0 does not allow anywhere (section 2.2), which a history line may hold.
 _NOT_XML = re.compile("[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
@@ -174,7 +174,7 @@ def _path_element(ps, i: int, fill: str) -> str:
     polyline's points offset by the radius either side, joined by arcs at the
     ends.  The colour is the stroke's first point's (SVG paths have one fill).
     """
-    from strokefmt.render.paths import RADIUS, X, Y
+    from strokefmt.render.path_strokes import RADIUS, X, Y
     geometry = ps.paths
     pts = geometry.points[geometry.starts[int(ps.param[i])]:geometry.starts[int(ps.param[i]) + 1]]
     xy, r = pts[:, [X, Y]], pts[:, RADIUS]

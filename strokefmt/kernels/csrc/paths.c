@@ -1,4 +1,4 @@
-/* Path strokes (spec 1.7): a polyline sampled from the stroke's Catmull-Rom curve (strokefmt/render/paths.py),
+/* Path strokes (spec 1.7): a polyline sampled from the stroke's Catmull-Rom curve (strokefmt/render/path_strokes.py),
  * drawn as the union of its round-capped segments, each with a radius varying linearly from end to end, so
  * caps and joins are round.  Coverage is clip(0.5 - d, 0, 1) as for the stamps; a pixel covered by several
  * segments takes the largest coverage, so the stroke is painted once, not once a segment.  Its colour is that

@@ -1,6 +1,6 @@
 """The Van Gogh flow (Kasao and Miyata 4.4.1) as a direction at every pixel, for strokes longer than a segment.
 
-The flow (strokefmt.methods.kasao.styles.flow) turns each segment's direction towards its most conspicuous
+The flow (strokefmt.methods.kasao.style_operators.flow) turns each segment's direction towards its most conspicuous
 neighbours; one curved segment can bend only so far, while the paper's Figure 12 (e) shows strokes that run
 over many segments, along the contour of the head and swirling in the background.  So the flowed directions
 are spread into a field: each stroke casts its direction as a doubled-angle vector (a line has no sign),

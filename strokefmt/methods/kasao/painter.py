@@ -14,7 +14,7 @@ from strokefmt.imaging.moments import COLUMNS, vectorize
 from strokefmt.methods.kasao.classify import HOMOGENEOUS, ClassifyOptions, classify
 from strokefmt.methods.kasao.connect import CONNECTED, MERGED, UNCONNECTED, connect, vectorize_units
 from strokefmt.methods.kasao.options import AlgorithmicOptions
-from strokefmt.methods.kasao.segment import segment
+from strokefmt.methods.kasao.segmentation import segment
 from strokefmt.methods.kasao.split import split_areas
 
 #: Which units a painting holds (img2strokes --units); the default is Figure 11's: with Figure 10's,

@@ -68,7 +68,7 @@ def renoir(photo: np.ndarray) -> Painting:
     """
     from strokefmt.imaging.faces import face_boxes, in_boxes
     from strokefmt.methods.kasao.painter import AlgorithmicOptions, paint
-    from strokefmt.methods.kasao.styles import duplicate
+    from strokefmt.methods.kasao.style_operators import duplicate
 
     rgb = np.asarray(photo, np.float64)[..., :3]
     analysis = paint(rgb, AlgorithmicOptions(ta=150, units="all"))

@@ -18,8 +18,8 @@ from strokefmt.format.schema import Header, default_columns
 from strokefmt.format.values import thinness_for
 from strokefmt.imaging.directions import directions_at
 from strokefmt.imaging.sampling import sample_rgb
+from strokefmt.methods.tong.adaptive_sampling import anchors, density_map, grey
 from strokefmt.methods.tong.options import TongOptions
-from strokefmt.methods.tong.sampling import anchors, density_map, grey
 from strokefmt.methods.tong.search import Limits, search
 from strokefmt.render.medium import footprint_scale
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import click
 
 from strokefmt.cli.hertzmann import hertzmann_options, style_from
-from strokefmt.cli.options import (
+from strokefmt.cli.shared_options import (
     FINITE,
     POSITIVE,
     Number,
