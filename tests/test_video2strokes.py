@@ -49,6 +49,8 @@ def test_strokes_follow_the_flow_and_keep_their_ids(pan_video, tmp_path):
         cells = np.unique((s["y"] // spacing).astype(int) * 1000 + (s["x"] // spacing).astype(int))
         assert len(cells) == int(np.ceil(W / spacing)) * int(np.ceil(H / spacing))
     assert frames[3][0].meta["frame"] == 3 and frames[3][0].meta["source"] == str(pan_video)
+    # each frame records the command once (the frames' headers were one object, each frame adding a line)
+    assert [len(h.history) for h, _ in frames] == [1] * 8 and frames[7][0].history[0].startswith("video2strokes ")
 
 
 def render(header, strokes):

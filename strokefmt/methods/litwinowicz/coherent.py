@@ -101,7 +101,7 @@ class CoherentPainter:
                                             f"{self.painting.header.height} to {w} x {h}")
             self._advance(img, lum, self.previous, small)
         self.previous = small
-        return Painting(self.painting.header, self.painting.strokes.copy())
+        return Painting(self.painting.header.copy(), self.painting.strokes.copy())
 
     # -- the first frame
 
