@@ -116,6 +116,17 @@ static inline void over(float *px, double r, double g, double b, double alpha)
     px[3] = (float)(alpha + px[3] * keep);
 }
 
+/* A flat stamp's row over the pixels: coverage cov[i] in (0, 1] of opacity alpha; a pixel it does not cover
+ * is left as it is, which over() with alpha 0 does to the bit, so the loop needs no branch and vectorizes. */
+static void over_row(float *restrict px, double r, double g, double b, double alpha, const double *restrict cov,
+                     long count)
+{
+    for (int i = 0; i < (int)count; i++) {
+        double c = cov[i] <= 0.0 ? 0.0 : (cov[i] < 1.0 ? cov[i] : 1.0);
+        over(px + 4 * i, r, g, b, c * alpha);
+    }
+}
+
 /* The pixel at (dx, dy) from stamp p's centre painted in the medium: u along from the stamp's start (its
  * back, against its direction) to its end, v across, and the medium's streaks, dry tail and paint. */
 static void medium_pixel(const stamp_job *job, long j, const double *p, double dx, double dy, double rgb[3],
@@ -145,18 +156,19 @@ static void paint_row(const stamp_job *job, long j, const double *p, long py, do
 
 /* Coverage of the pixels [x0, x1) of one row by a rect (or line), circle or ellipse, in closed loops the
  * compiler can vectorize; along and across step by ux and uy from pixel to pixel. */
-static void cover_row(int kind, const double *p, double dx0, double dy, long count, double *cov)
+static void cover_row(int kind, const double *p, double dx0, double dy, long count, double *restrict cov)
 {
+    int n = (int)count; /* an int counter: its conversion to double vectorizes, a long's does not */
     double ux = p[P_UX], uy = p[P_UY], a = p[P_A], b = p[P_B];
     double along0 = dx0 * ux + dy * uy, across0 = dx0 * uy - dy * ux;
     if (kind == K_CIRCLE) {
-        for (long i = 0; i < count; i++) {
+        for (int i = 0; i < n; i++) {
             double al = along0 + i * ux, ac = across0 + i * uy;
             cov[i] = 0.5 - (sqrt(al * al + ac * ac) - a);
         }
     } else if (kind == K_ELLIPSE) {
         double ia = 1.0 / a, ib = 1.0 / b, ia2 = ia * ia, ib2 = ib * ib, floor_d = a < b ? -a : -b;
-        for (long i = 0; i < count; i++) {
+        for (int i = 0; i < n; i++) {
             double al = along0 + i * ux, ac = across0 + i * uy;
             double k = sqrt((al * ia) * (al * ia) + (ac * ib) * (ac * ib));
             double g = sqrt((al * ia2) * (al * ia2) + (ac * ib2) * (ac * ib2));
@@ -164,7 +176,7 @@ static void cover_row(int kind, const double *p, double dx0, double dy, long cou
             cov[i] = 0.5 - (k > 0.0 ? (k - 1.0) * k / g : floor_d);
         }
     } else { /* rect, line */
-        for (long i = 0; i < count; i++) {
+        for (int i = 0; i < n; i++) {
             double qx = fabs(along0 + i * ux) - a, qy = fabs(across0 + i * uy) - b;
             double ox = qx > 0.0 ? qx : 0.0, oy = qy > 0.0 ? qy : 0.0, inner = qx > qy ? qx : qy;
             cov[i] = 0.5 - (sqrt(ox * ox + oy * oy) + (inner < 0.0 ? inner : 0.0));
@@ -172,7 +184,7 @@ static void cover_row(int kind, const double *p, double dx0, double dy, long cou
     }
 }
 
-static void stamp_row(const stamp_job *job, long j, const double *p, const reach *r, long py, double *cov)
+__attribute__((target_clones("avx2", "default"))) static void stamp_row(const stamp_job *job, long j, const double *p, const reach *r, long py, double *cov)
 {
     long x0 = (long)p[P_X0] > 0 ? (long)p[P_X0] : 0, x1 = (long)p[P_X1] < job->w ? (long)p[P_X1] : job->w;
     double dy = py + 0.5 - p[P_CY];
@@ -190,12 +202,7 @@ static void stamp_row(const stamp_job *job, long j, const double *p, const reach
         paint_row(job, j, p, py, dy, x0, x1, cov);
         return;
     }
-    for (long px = x0; px < x1; px++) {
-        double c = cov[px - x0];
-        if (c <= 0.0)
-            continue;
-        over(row + px * 4, p[P_RED], p[P_GREEN], p[P_BLUE], (c < 1.0 ? c : 1.0) * p[P_ALPHA]);
-    }
+    over_row(row + x0 * 4, p[P_RED], p[P_GREEN], p[P_BLUE], p[P_ALPHA], cov, x1 - x0);
 }
 
 void stamp_band(void *arg, long band)
