@@ -122,3 +122,23 @@ def test_moment_kernels_refuse_labels_out_of_range():
     labels[2, 3] = 7
     with pytest.raises(ValueError, match="outside 0 .. n-1"):
         _native.label_sums(labels, 4, 4, np.empty((5, 3)), 5)
+
+
+@pytest.mark.parametrize("shape", [(1, 5), (2, 3), (3, 1), (7, 9), (41, 37), (70, 33)])
+@pytest.mark.parametrize("mode", ["reflect", "mirror"])
+def test_gaussian_plane_is_scipys_to_the_bit(shape, mode):
+    from scipy import ndimage
+
+    from strokefmt.imaging.gaussian import gaussian_plane
+    plane = np.random.default_rng(sum(shape)).normal(size=shape).astype(np.float32)
+    for sigma in (0.5, 1.9, (0.0, 2.5), (3.3, 0.0)):
+        assert np.array_equal(gaussian_plane(plane, sigma, mode), ndimage.gaussian_filter(plane, sigma, mode=mode))
+
+
+def test_resize_down_is_scikit_images_resize():
+    from skimage.transform import resize
+
+    from strokefmt.imaging.gaussian import resize_down
+    lum = np.random.default_rng(2).uniform(0, 1, (270, 481)).astype(np.float32)
+    for shape in ((57, 100), (135, 240), (31, 400)):
+        assert np.array_equal(resize_down(lum, shape), resize(lum, shape, anti_aliasing=True))

@@ -49,27 +49,17 @@ def slic_lab(lab: np.ndarray, n_segments: int, *, compactness: float = 10.0, sig
 def _smoothed_planes(lab, sigma, scale):
     """The three colour planes (3, h, w) float64, blurred as scikit-image blurs its (1, h, w, 3) image (scipy's
     gaussian_filter over the first three axes, truncated at 4 sigma), times ``scale``."""
+    from strokefmt.imaging.gaussian import gaussian_weights
     from strokefmt.kernels import _native, threads
 
     lab = np.ascontiguousarray(lab, np.float64)
     h, w = lab.shape[:2]
     if not sigma > 0:
         return np.ascontiguousarray(np.moveaxis(lab, -1, 0)) * scale
-    radius = int(4.0 * float(sigma) + 0.5)
+    weights = gaussian_weights(float(sigma))
     planes = np.empty((3, h, w))
-    _native.blur_planes(lab, planes, h, w, _gaussian_weights(float(sigma), radius), radius, float(scale), threads())
+    _native.blur_planes(lab, planes, h, w, weights, len(weights) - 1, float(scale), threads())
     return planes
-
-
-def _gaussian_weights(sigma, radius):
-    """scipy.ndimage's Gaussian kernel of ``radius`` taps each side, centre first: its response to an impulse,
-    which is the weights themselves to the bit (each tap is 1.0 times its weight)."""
-    from scipy.ndimage import gaussian_filter1d
-
-    impulse = np.zeros(2 * radius + 1)
-    impulse[radius] = 1.0
-    kernel = gaussian_filter1d(impulse, sigma, mode="constant", truncate=4.0)
-    return np.ascontiguousarray(kernel[radius:])
 
 
 def _grid_centres(h, w, n_segments):

@@ -130,6 +130,7 @@ def relax_hostile() -> int:
 def segment_hostile() -> int:
     """The photo analysis's kernels (Lab, SLIC, its blur, the segment moments) on images of 1 x 1 up, flat,
     NaN-free noise and extreme values, and more centres than pixels."""
+    from strokefmt.imaging.gaussian import gaussian_plane, resize_down
     from strokefmt.imaging.lab import image_lab
     from strokefmt.imaging.moments import vectorize
     from strokefmt.imaging.slic import slic_lab
@@ -140,6 +141,9 @@ def segment_hostile() -> int:
         for rgb in (np.zeros((h, w, 3)), rng.random((h, w, 3)), rng.uniform(-1e6, 1e6, (h, w, 3))):
             lab = image_lab(rgb)
             image_lab(rgb.astype(np.float32))
+            for sigma, mode in ((0.5, "mirror"), ((7.0, 0.0), "reflect"), (30.0, "mirror")):
+                gaussian_plane(rgb[..., 0].astype(np.float32), sigma, mode)
+            resize_down(rgb[..., 1].astype(np.float32), (max(1, h // 3), max(1, w // 3)))
             for n, sigma in ((1, 0.0), (max(1, h * w // 20), 0.5), (h * w * 4, 2.0)):
                 labels = slic_lab(lab, n, compactness=5.0, sigma=sigma)
                 vectorize(np.unique(labels, return_inverse=True)[1].reshape(h, w), lab)

@@ -13,6 +13,12 @@ void lab_image(const void *rgb, void *lab, long n, int is_double, int threads);
 void blur_planes(const double *lab, double *planes, long h, long w, const double *weights, long radius,
                  double scale, int threads);
 
+/* A float32 plane (h x w) blurred as scipy.ndimage.gaussian_filter blurs it (gauss32.c): the symmetric kernels
+ * wy[0 .. ry] along the columns and wx[0 .. rx] along the rows (a radius of 0: no pass), mode mirror (1) or
+ * reflect (0); in and out must not overlap. */
+void gaussian_plane(const float *in, float *out, long h, long w, const double *wy, long ry, const double *wx,
+                    long rx, int mirror, int threads);
+
 /* SLIC's k-means (slic.c): planes are the three colour planes (h x w, already divided by the compactness), seg
  * the n centres (y, x, L, a, b), updated in place; labels (h x w) the nearest centre, -1 for a pixel no window
  * ever reached; distance (h x w) scratch, given by the caller (numpy's allocations use huge pages).  0 when out

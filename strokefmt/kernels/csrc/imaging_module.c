@@ -78,6 +78,36 @@ PyObject *py_blur_planes(PyObject *self, PyObject *args)
     return done(&b, ok);
 }
 
+PyObject *py_gaussian_plane(PyObject *self, PyObject *args)
+{
+    PyObject *in, *out, *wy, *wx;
+    long h, w, ry, rx;
+    int mirror, threads;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OOllOlOlpi", &in, &out, &h, &w, &wy, &ry, &wx, &rx, &mirror, &threads)
+        || !positive_sizes(h, w, 0) || !positive_sizes(ry, rx, 0))
+        return NULL;
+    if (h < 1 || w < 1 || ry > 4096 || rx > 4096) {
+        PyErr_SetString(PyExc_ValueError, "gaussian_plane: an empty plane, or a radius over 4096");
+        return NULL;
+    }
+    const float *src = NULL;
+    float *dst = NULL;
+    const double *a = NULL, *c = NULL;
+    int ok = (src = take(&b, in, 4, h * w, 0, "in")) && (dst = take(&b, out, 4, h * w, 1, "out"))
+          && (a = take(&b, wy, 8, ry + 1, 0, "wy")) && (c = take(&b, wx, 8, rx + 1, 0, "wx"));
+    if (ok && (const void *)src == (void *)dst) {
+        PyErr_SetString(PyExc_ValueError, "gaussian_plane: in and out are the same buffer");
+        ok = 0;
+    }
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        gaussian_plane(src, dst, h, w, a, ry, c, rx, mirror, threads);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, ok);
+}
+
 PyObject *py_slic_connect(PyObject *self, PyObject *args)
 {
     PyObject *labels, *out;

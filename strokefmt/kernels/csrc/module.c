@@ -333,6 +333,7 @@ static PyMethodDef methods[] = {
     {"lab", py_lab, METH_VARARGS, "lab(rgb, out, n, is_double, threads): sRGB to L*a*b* (D65)"},
     {"slic", py_slic, METH_VARARGS, "slic(planes, seg, labels, distance, h, w, n, step_y, step_x, spatial_weight, threads)"},
     {"blur_planes", py_blur_planes, METH_VARARGS, "blur_planes(lab, planes, h, w, weights, radius, scale, threads)"},
+    {"gaussian_plane", py_gaussian_plane, METH_VARARGS, "gaussian_plane(in, out, h, w, wy, ry, wx, rx, mirror, threads)"},
     {"slic_connect", py_slic_connect, METH_VARARGS, "slic_connect(labels, out, h, w, min_size, max_size)"},
     {"label_sums", py_label_sums, METH_VARARGS, "label_sums(labels, h, w, out, n)"},
     {"label_spread", py_label_spread, METH_VARARGS, "label_spread(labels, h, w, cx, cy, colour, out, n)"},

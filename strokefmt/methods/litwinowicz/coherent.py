@@ -179,8 +179,8 @@ def _scaled(lum, width):
     h, w = lum.shape
     if w <= width:
         return lum.astype(np.float32)
-    from skimage.transform import resize
-    return resize(lum, (max(2, round(h * width / w)), width), anti_aliasing=True).astype(np.float32)
+    from strokefmt.imaging.gaussian import resize_down
+    return resize_down(lum, (max(2, round(h * width / w)), width))
 
 
 def _flow(before, after, method):

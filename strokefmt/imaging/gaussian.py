@@ -1,0 +1,51 @@
+"""Gaussian blurs in scipy.ndimage's arithmetic on the compiled kernels (strokefmt/kernels/csrc/gauss32.c):
+the same floats as ``scipy.ndimage.gaussian_filter`` (tests/test_segmentation_kernels.py holds them equal),
+both passes in one sweep on every core; and scikit-image's anti-aliased ``resize`` on top of it."""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: scipy's default: the kernel reaches 4 standard deviations.
+TRUNCATE = 4.0
+
+
+def gaussian_weights(sigma: float) -> np.ndarray:
+    """scipy.ndimage's Gaussian kernel for ``sigma``, centre first, then outwards: its response to an impulse,
+    which is the weights themselves to the bit (each tap is 1.0 times its weight)."""
+    from scipy.ndimage import gaussian_filter1d
+
+    radius = int(TRUNCATE * float(sigma) + 0.5)
+    impulse = np.zeros(2 * radius + 1)
+    impulse[radius] = 1.0
+    kernel = gaussian_filter1d(impulse, float(sigma), mode="constant", truncate=TRUNCATE)
+    return np.ascontiguousarray(kernel[radius:])
+
+
+def gaussian_plane(plane: np.ndarray, sigma, mode: str = "reflect") -> np.ndarray:
+    """``scipy.ndimage.gaussian_filter(plane, sigma, mode=mode)`` of a float32 (h, w) plane; ``sigma`` one number
+    or (rows, columns); ``mode`` ``reflect`` or ``mirror``."""
+    from strokefmt.kernels import _native, threads
+
+    if mode not in ("reflect", "mirror"):
+        raise ValueError(f"mode {mode!r}: reflect or mirror")
+    src = np.ascontiguousarray(plane, np.float32)
+    sy, sx = (float(sigma), float(sigma)) if np.isscalar(sigma) else (float(sigma[0]), float(sigma[1]))
+    wy = gaussian_weights(sy) if sy > 1e-15 else np.ones(1)
+    wx = gaussian_weights(sx) if sx > 1e-15 else np.ones(1)
+    out = np.empty_like(src)
+    _native.gaussian_plane(src, out, *src.shape, wy, len(wy) - 1, wx, len(wx) - 1, mode == "mirror", threads())
+    return out
+
+
+def resize_down(plane: np.ndarray, shape) -> np.ndarray:
+    """scikit-image's ``resize(plane, shape, anti_aliasing=True)`` (order 1, mode ``reflect``) of a float32
+    plane, its blur on the compiled kernels: the Gaussian of sigma (factor - 1) / 2, scipy's zoom, and the
+    output clipped to the input's range."""
+    from scipy import ndimage
+
+    src = np.ascontiguousarray(plane, np.float32)
+    factors = np.divide(src.shape, shape)
+    filtered = gaussian_plane(src, np.maximum(0, (factors - 1) / 2), "mirror")
+    out = ndimage.zoom(filtered, [1 / f for f in factors], order=1, mode="mirror", cval=0.0, grid_mode=True)
+    return np.clip(out, src.min(), src.max(), out=out)
