@@ -45,9 +45,8 @@ typedef struct {
     double r, al0, al1, ac0, ac1;
 } reach;
 
-/* Narrow the columns [*x0, *x1) of a row, dy below a stroke's centre (cx, ux, uy its centre's column and
- * direction), to those its reach meets. */
-void row_span(const reach *r, double cx, double ux, double uy, double dy, long *x0, long *x1);
+#include "spans.h" /* row_span: narrow the columns [*x0, *x1) of a row, dy below a stroke's centre (cx, ux, uy
+                      * its centre's column and direction), to those its reach meets */
 
 /* Each band's strokes: items[start[b]] .. items[start[b + 1] - 1], in order. */
 typedef struct {

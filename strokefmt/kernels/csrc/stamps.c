@@ -3,6 +3,7 @@
  * those of strokefmt/render/stamp_numpy.py, so the two agree to float rounding. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "kernels.h"
 
@@ -116,14 +117,24 @@ static inline void over(float *px, double r, double g, double b, double alpha)
     px[3] = (float)(alpha + px[3] * keep);
 }
 
+typedef float float4 __attribute__((vector_size(16)));
+typedef double double4 __attribute__((vector_size(32)));
+
 /* A flat stamp's row over the pixels: coverage cov[i] in (0, 1] of opacity alpha; a pixel it does not cover
- * is left as it is, which over() with alpha 0 does to the bit, so the loop needs no branch and vectorizes. */
-static void over_row(float *restrict px, double r, double g, double b, double alpha, const double *restrict cov,
-                     long count)
+ * is left as it is, which over() with alpha 0 does to the bit, so the loop needs no branch. */
+static inline __attribute__((always_inline)) void over_row(float *restrict px, double r, double g, double b,
+                                                           double alpha, const double *restrict cov, long count)
 {
+    /* over() as one four-lane operation a pixel (its alpha lane is 1.0 * alpha, the same double): each lane
+     * the same multiply, add and rounding as the scalar code */
+    const double4 colour = {r, g, b, 1.0};
     for (int i = 0; i < (int)count; i++) {
-        double c = cov[i] <= 0.0 ? 0.0 : (cov[i] < 1.0 ? cov[i] : 1.0);
-        over(px + 4 * i, r, g, b, c * alpha);
+        double c = cov[i] <= 0.0 ? 0.0 : (cov[i] < 1.0 ? cov[i] : 1.0), a = c * alpha, keep = 1.0 - a;
+        float4 f;
+        memcpy(&f, px + 4 * i, sizeof f);
+        double4 mixed = colour * a + __builtin_convertvector(f, double4) * keep;
+        f = __builtin_convertvector(mixed, float4);
+        memcpy(px + 4 * i, &f, sizeof f);
     }
 }
 
@@ -156,7 +167,7 @@ static void paint_row(const stamp_job *job, long j, const double *p, long py, do
 
 /* Coverage of the pixels [x0, x1) of one row by a rect (or line), circle or ellipse, in closed loops the
  * compiler can vectorize; along and across step by ux and uy from pixel to pixel. */
-static void cover_row(int kind, const double *p, double dx0, double dy, long count, double *restrict cov)
+static inline __attribute__((always_inline)) void cover_row(int kind, const double *p, double dx0, double dy, long count, double *restrict cov)
 {
     int n = (int)count; /* an int counter: its conversion to double vectorizes, a long's does not */
     double ux = p[P_UX], uy = p[P_UY], a = p[P_A], b = p[P_B];
@@ -184,7 +195,7 @@ static void cover_row(int kind, const double *p, double dx0, double dy, long cou
     }
 }
 
-__attribute__((target_clones("avx2", "default"))) static void stamp_row(const stamp_job *job, long j, const double *p, const reach *r, long py, double *cov)
+static inline __attribute__((always_inline)) void stamp_row(const stamp_job *job, long j, const double *p, const reach *r, long py, double *cov)
 {
     long x0 = (long)p[P_X0] > 0 ? (long)p[P_X0] : 0, x1 = (long)p[P_X1] < job->w ? (long)p[P_X1] : job->w;
     double dy = py + 0.5 - p[P_CY];
@@ -205,7 +216,8 @@ __attribute__((target_clones("avx2", "default"))) static void stamp_row(const st
     over_row(row + x0 * 4, p[P_RED], p[P_GREEN], p[P_BLUE], p[P_ALPHA], cov, x1 - x0);
 }
 
-void stamp_band(void *arg, long band)
+/* (an AVX2 clone where the processor has it: the row loops, inlined, run four doubles at a time) */
+__attribute__((target_clones("avx2", "default"))) void stamp_band(void *arg, long band)
 {
     const stamp_job *job = arg;
     long by0 = band * STAMP_BAND_ROWS;

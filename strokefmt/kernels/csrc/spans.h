@@ -1,10 +1,12 @@
-/* Row spans: the columns of one row that a stroke's reach meets, so kernels skip the corners of its box. */
+/* Row spans: the columns of one row that a stroke's reach meets, so kernels skip the corners of its box.
+ * Inline, so that in a stroke's loop over its rows the divisions by its direction are made once. */
+#ifndef STROKEFMT_SPANS_H
+#define STROKEFMT_SPANS_H
+
 #include <math.h>
 
-#include "kernels.h"
-
 /* Narrow [lo, hi] to the dx where lo_v <= dx * slope + offset <= hi_v. */
-static void narrow(double slope, double offset, double lo_v, double hi_v, double *lo, double *hi)
+static inline void narrow(double slope, double offset, double lo_v, double hi_v, double *lo, double *hi)
 {
     if (fabs(slope) < 1e-12) {
         if (offset < lo_v || offset > hi_v)
@@ -21,7 +23,7 @@ static void narrow(double slope, double offset, double lo_v, double hi_v, double
     *hi = *hi < t1 ? *hi : t1;
 }
 
-void row_span(const reach *r, double cx, double ux, double uy, double dy, long *x0, long *x1)
+static inline void row_span(const reach *r, double cx, double ux, double uy, double dy, long *x0, long *x1)
 {
     double lo = -1e300, hi = 1e300;
     if (r->r > 0) {
@@ -50,3 +52,5 @@ void row_span(const reach *r, double cx, double ux, double uy, double dy, long *
     *x0 = first;
     *x1 = end;
 }
+
+#endif
