@@ -25,12 +25,17 @@ def render_window(data, full_w: int, full_h: int, window, options) -> np.ndarray
 
     painting = data if isinstance(data, Painting) else Painting(*decode(data))
     w, h = (full_w, full_h) if window is None else window[2:]
-    out = np.empty((h, w, 4), np.float32)
+    parts = []
 
     def write_rows(y, rows):
-        out[y:y + rows.shape[0]] = rows
+        parts.append((y, rows))
 
     render_bands(painting, full_w, full_h, write_rows, options, band_rows=max(h, 1), window=window)
+    if len(parts) == 1 and parts[0][0] == 0 and parts[0][1].shape[:2] == (h, w):
+        return parts[0][1]  # the one band is the window: no copy of a whole frame
+    out = np.empty((h, w, 4), np.float32)
+    for y, rows in parts:
+        out[y:y + rows.shape[0]] = rows
     return out
 
 
