@@ -27,6 +27,8 @@ PyObject *py_slic(PyObject *self, PyObject *args);
 PyObject *py_slic_connect(PyObject *self, PyObject *args);
 PyObject *py_blur_planes(PyObject *self, PyObject *args);
 PyObject *py_gaussian_plane(PyObject *self, PyObject *args);
+PyObject *py_mean_shift(PyObject *self, PyObject *args);
+PyObject *py_nearest_modes(PyObject *self, PyObject *args);
 PyObject *py_label_sums(PyObject *self, PyObject *args);
 PyObject *py_label_spread(PyObject *self, PyObject *args);
 PyObject *py_label_parts(PyObject *self, PyObject *args);

@@ -19,6 +19,15 @@ void blur_planes(const double *lab, double *planes, long h, long w, const double
 void gaussian_plane(const float *in, float *out, long h, long w, const double *wy, long ry, const double *wx,
                     long rx, int mirror, int threads);
 
+/* Mean shift (meanshift.c): each of the nseeds seeds (d doubles) moved over the n points (n x d) with a flat
+ * kernel of the bandwidth, its mode into modes and the count of points around it into counts. */
+void mean_shift_seeds(const double *points, long n, long d, const double *seeds, long nseeds, double bandwidth,
+                      long max_iterations, double *modes, int64_t *counts, int threads);
+/* Each pixel of lab (h x w x 3 float32) to its nearest of the m centres (m x 5 float32, |c|^2 in c2) in the
+ * features (L*a*b* / colour, (x, y) + 0.5 times scale / hs), into out (h x w). */
+void nearest_modes(const float *lab, long h, long w, const float *centres, const float *c2, long m, float colour,
+                   double scale, double hs, int32_t *out, int threads);
+
 /* SLIC's k-means (slic.c): planes are the three colour planes (h x w, already divided by the compactness), seg
  * the n centres (y, x, L, a, b), updated in place; labels (h x w) the nearest centre, -1 for a pixel no window
  * ever reached; distance (h x w) scratch, given by the caller (numpy's allocations use huge pages).  0 when out

@@ -108,6 +108,52 @@ PyObject *py_gaussian_plane(PyObject *self, PyObject *args)
     return done(&b, ok);
 }
 
+PyObject *py_mean_shift(PyObject *self, PyObject *args)
+{
+    PyObject *points, *seeds, *modes, *counts;
+    long n, d, nseeds, max_iterations;
+    double bandwidth;
+    int threads;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OllOldlOOi", &points, &n, &d, &seeds, &nseeds, &bandwidth, &max_iterations, &modes,
+                          &counts, &threads) || !positive_sizes(n, d, nseeds) || !positive_sizes(max_iterations, 0, 0))
+        return NULL;
+    const double *p = NULL, *s = NULL;
+    double *o = NULL;
+    int64_t *c = NULL;
+    int ok = (p = take(&b, points, 8, n * d, 0, "points")) && (s = take(&b, seeds, 8, nseeds * d, 0, "seeds"))
+          && (o = take(&b, modes, 8, nseeds * d, 1, "modes")) && (c = take(&b, counts, 8, nseeds, 1, "counts"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        mean_shift_seeds(p, n, d, s, nseeds, bandwidth, max_iterations, o, c, threads);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, ok);
+}
+
+PyObject *py_nearest_modes(PyObject *self, PyObject *args)
+{
+    PyObject *lab, *centres, *c2, *out;
+    long h, w, m;
+    float colour;
+    double scale, hs;
+    int threads;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OllOOlfddOi", &lab, &h, &w, &centres, &c2, &m, &colour, &scale, &hs, &out,
+                          &threads) || !positive_sizes(h, w, m))
+        return NULL;
+    const float *l = NULL, *c = NULL, *q = NULL;
+    int32_t *o = NULL;
+    int ok = (l = take(&b, lab, 4, h * w * 3, 0, "lab")) && (c = take(&b, centres, 4, m * 5, 0, "centres"))
+          && (q = take(&b, c2, 4, m, 0, "c2")) && (o = take(&b, out, 4, h * w, 1, "out"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        nearest_modes(l, h, w, c, q, m, colour, scale, hs, o, threads);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, ok);
+}
+
 PyObject *py_slic_connect(PyObject *self, PyObject *args)
 {
     PyObject *labels, *out;
