@@ -142,3 +142,12 @@ def test_resize_down_is_scikit_images_resize():
     lum = np.random.default_rng(2).uniform(0, 1, (270, 481)).astype(np.float32)
     for shape in ((57, 100), (135, 240), (31, 400)):
         assert np.array_equal(resize_down(lum, shape), resize(lum, shape, anti_aliasing=True))
+
+
+def test_resize_down_of_colour_is_scikit_images_too():
+    from skimage.transform import resize
+
+    from strokefmt.imaging.gaussian import resize_down
+    rgb = np.random.default_rng(6).uniform(0, 1, (301, 451, 3)).astype(np.float32)
+    for shape in ((64, 96), (301, 451), (400, 500)):
+        assert np.array_equal(resize_down(rgb, shape), resize(rgb, shape, anti_aliasing=shape[0] < 301))

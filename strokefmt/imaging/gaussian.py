@@ -38,13 +38,18 @@ def gaussian_plane(plane: np.ndarray, sigma, mode: str = "reflect") -> np.ndarra
     return out
 
 
-def resize_down(plane: np.ndarray, shape) -> np.ndarray:
-    """scikit-image's ``resize(plane, shape, anti_aliasing=True)`` (order 1, mode ``reflect``) of a float32
-    plane, its blur on the compiled kernels: the Gaussian of sigma (factor - 1) / 2, scipy's zoom, and the
-    output clipped to the input's range."""
+def resize_down(image: np.ndarray, shape) -> np.ndarray:
+    """scikit-image's ``resize(image, shape, anti_aliasing=True)`` (order 1, mode ``reflect``) of a float32
+    plane (h, w) or image (h, w, channels), its blur on the compiled kernels: the Gaussian of sigma
+    (factor - 1) / 2 where it shrinks, scipy's zoom, and the output clipped to the input's range.  A channel
+    at a time: scikit-image's zoom leaves the channels as they are (their coordinates fall on them exactly)."""
+    if np.ndim(image) == 3:
+        channels = [resize_down(image[..., c], shape[:2]) for c in range(image.shape[2])]
+        out = np.stack(channels, axis=-1)
+        return np.clip(out, np.min(image), np.max(image), out=out)
     from scipy import ndimage
 
-    src = np.ascontiguousarray(plane, np.float32)
+    src = np.ascontiguousarray(image, np.float32)
     factors = np.divide(src.shape, shape)
     filtered = gaussian_plane(src, np.maximum(0, (factors - 1) / 2), "mirror")
     out = ndimage.zoom(filtered, [1 / f for f in factors], order=1, mode="mirror", cval=0.0, grid_mode=True)

@@ -45,8 +45,7 @@ def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions | None = None):
     segmentation"; Comaniciu and Meer, "Mean Shift", IEEE PAMI 24(5), 2002.
     """
     o = SegmentOptions() if o is None else o
-    from skimage import transform
-
+    from strokefmt.imaging.gaussian import resize_down
     from strokefmt.imaging.lab import image_lab
     from strokefmt.methods.guo.meanshift import mean_shift_modes, nearest_modes
 
@@ -55,7 +54,7 @@ def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions | None = None):
     lab = image_lab(img).astype(np.float32)
     scale = min(1.0, o.work_size / max(h, w))
     sh, sw = max(2, round(h * scale)), max(2, round(w * scale))
-    small = image_lab(transform.resize(img, (sh, sw), anti_aliasing=scale < 1)).astype(np.float32)
+    small = image_lab(resize_down(img, (sh, sw))).astype(np.float32)
     hs = o.spatial * max(sh, sw)
     yy, xx = np.mgrid[0:sh, 0:sw]
     features = np.column_stack([small.reshape(-1, 3) / o.colour, xx.ravel() / hs, yy.ravel() / hs])
