@@ -2,7 +2,7 @@
 
 It is scikit-image's ``rgb2lab`` formula (sRGB in [0, 1], D65, the 2° observer), computed by the compiled
 kernels (strokefmt/kernels/csrc/lab.c) in double on every core, float32 out where the image is float32;
-tests/test_lab.py holds it to scikit-image's within 1e-9 (float64).  Stroke colours of a ``lab`` stream are
+tests/test_segmentation_kernels.py holds it to scikit-image's within 1e-9 (float64).  Stroke colours of a ``lab`` stream are
 converted by the format's own rule (strokefmt.format.colorspace), which tests/test_format.py holds to within
 0.005 of this one.
 """

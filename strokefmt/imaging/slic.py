@@ -3,7 +3,7 @@
 The algorithm is scikit-image's ``slic`` with ``convert2lab=True, enforce_connectivity=True, start_label=0``
 and no mask, given the image's L*a*b* instead of converting it: the same grid of centres, windows of two grid
 steps, distance, ten iterations and connectivity pass, so the same labels for the same colour planes
-(tests/test_slic.py holds them equal).  It runs on every core and keeps no per-pixel arrays beyond the planes,
+(tests/test_segmentation_kernels.py holds them equal).  It runs on every core and keeps no per-pixel arrays beyond the planes,
 the labels and one distance.
 """
 
