@@ -151,3 +151,23 @@ def test_resize_down_of_colour_is_scikit_images_too():
     rgb = np.random.default_rng(6).uniform(0, 1, (301, 451, 3)).astype(np.float32)
     for shape in ((64, 96), (301, 451), (400, 500)):
         assert np.array_equal(resize_down(rgb, shape), resize(rgb, shape, anti_aliasing=shape[0] < 301))
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_bilinear_samples_are_scipys_map_coordinates(dtype):
+    from scipy import ndimage
+
+    from strokefmt.imaging.sampling import sample_bilinear, sample_rgb
+    rng = np.random.default_rng(7)
+    for shape in ((1, 1), (1, 7), (5, 1), (40, 61)):
+        img = rng.normal(size=shape + (3,)).astype(dtype)
+        h, w = shape
+        # inside, outside, on the pixel centres and edges, in float32 and float64 coordinates
+        xs = np.concatenate([rng.uniform(-3, w + 3, 3000), np.arange(-1, w + 2) + 0.5, [0.0, w]])
+        ys = np.concatenate([rng.uniform(-3, h + 3, 3000), np.zeros(w + 3) + 0.5, [h, 0.0]])
+        for coords in (np.float64, np.float32):
+            x, y = xs.astype(coords), ys.astype(coords)
+            theirs = np.stack([ndimage.map_coordinates(img[..., c], [y - 0.5, x - 0.5], order=1, mode="nearest")
+                               for c in range(3)], axis=1)
+            assert np.array_equal(sample_rgb(img, x, y), theirs.clip(0, 1))
+            assert np.array_equal(sample_bilinear(img[..., 2], x, y), theirs[:, 2])

@@ -31,9 +31,31 @@ def jittered_grid(w, h, spacing, jitter, rng):
 
 
 def sample_bilinear(channel, xs, ys):
-    """Bilinear samples of a 2-D array at pixel coordinates (centres at +0.5)."""
-    return ndimage.map_coordinates(channel, [ys - 0.5, xs - 0.5], order=1, mode="nearest")
+    """Bilinear samples of a 2-D array at pixel coordinates (centres at +0.5): scipy's
+    ``map_coordinates(channel, [ys - 0.5, xs - 0.5], order=1, mode="nearest")``, the same values, by the compiled
+    kernels for float images."""
+    channel = np.asarray(channel)
+    if channel.dtype not in (np.float32, np.float64) or channel.ndim != 2 or channel.size == 0:
+        return ndimage.map_coordinates(channel, [ys - 0.5, xs - 0.5], order=1, mode="nearest")
+    return _samples(np.ascontiguousarray(channel)[..., np.newaxis], xs, ys)[:, 0]
 
 
 def sample_rgb(img, xs, ys):
+    """Bilinear samples (n, 3) of the first three channels of an (h, w, c) image, clipped to [0, 1]."""
+    img = np.asarray(img)
+    if img.dtype in (np.float32, np.float64) and img.shape[2] == 3 and img.size and img.flags.c_contiguous:
+        return _samples(img, xs, ys).clip(0, 1)
     return np.stack([sample_bilinear(img[..., c], xs, ys) for c in range(3)], axis=1).clip(0, 1)
+
+
+def _samples(image, xs, ys):
+    """(n, channels) samples of a C-contiguous float (h, w, channels) image; the coordinates made as scipy's
+    caller made them (``ys - 0.5`` in their own type, then one array)."""
+    from strokefmt.kernels import _native, threads
+
+    rows, cols = np.asarray([ys - 0.5, xs - 0.5]).astype(np.float64)
+    rows, cols = np.ascontiguousarray(rows.ravel()), np.ascontiguousarray(cols.ravel())
+    h, w, channels = image.shape
+    out = np.empty((len(rows), channels), image.dtype)
+    _native.bilinear(image, h, w, channels, image.dtype == np.float64, cols, rows, len(rows), out, threads())
+    return out

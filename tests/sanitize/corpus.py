@@ -133,6 +133,7 @@ def segment_hostile() -> int:
     from strokefmt.imaging.gaussian import gaussian_plane, resize_down
     from strokefmt.imaging.lab import image_lab
     from strokefmt.imaging.moments import vectorize
+    from strokefmt.imaging.sampling import sample_bilinear, sample_rgb
     from strokefmt.imaging.slic import slic_lab
 
     rng = np.random.default_rng(1)
@@ -144,6 +145,9 @@ def segment_hostile() -> int:
             for sigma, mode in ((0.5, "mirror"), ((7.0, 0.0), "reflect"), (30.0, "mirror")):
                 gaussian_plane(rgb[..., 0].astype(np.float32), sigma, mode)
             resize_down(rgb[..., 1].astype(np.float32), (max(1, h // 3), max(1, w // 3)))
+            points = rng.uniform(-1e6, 1e6, (2, 50))
+            sample_rgb(rgb.astype(np.float32), *points)
+            sample_bilinear(rgb[..., 0], *points)
             for n, sigma in ((1, 0.0), (max(1, h * w // 20), 0.5), (h * w * 4, 2.0)):
                 labels = slic_lab(lab, n, compactness=5.0, sigma=sigma)
                 vectorize(np.unique(labels, return_inverse=True)[1].reshape(h, w), lab)

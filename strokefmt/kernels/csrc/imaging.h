@@ -28,6 +28,12 @@ void mean_shift_seeds(const double *points, long n, long d, const double *seeds,
 void nearest_modes(const float *lab, long h, long w, const float *centres, const float *c2, long m, float colour,
                    double scale, double hs, int32_t *out, int threads);
 
+/* Bilinear samples (bilinear.c) of an image (h x w x channels, float32 or float64) at the n array coordinates
+ * (column xs, row ys: pixel centres at integers), as scipy's map_coordinates(order=1, mode="nearest"), into out
+ * (n x channels) of the image's type. */
+void bilinear_samples(const void *image, long h, long w, long channels, int is_double, const double *xs,
+                      const double *ys, long n, void *out, int threads);
+
 /* SLIC's k-means (slic.c): planes are the three colour planes (h x w, already divided by the compactness), seg
  * the n centres (y, x, L, a, b), updated in place; labels (h x w) the nearest centre, -1 for a pixel no window
  * ever reached; distance (h x w) scratch, given by the caller (numpy's allocations use huge pages).  0 when out

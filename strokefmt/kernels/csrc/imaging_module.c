@@ -154,6 +154,33 @@ PyObject *py_nearest_modes(PyObject *self, PyObject *args)
     return done(&b, ok);
 }
 
+PyObject *py_bilinear(PyObject *self, PyObject *args)
+{
+    PyObject *image, *xs, *ys, *out;
+    long h, w, channels, n;
+    int is_double, threads;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OlllpOOlOi", &image, &h, &w, &channels, &is_double, &xs, &ys, &n, &out, &threads)
+        || !positive_sizes(h, w, channels) || !positive_sizes(n, 0, 0))
+        return NULL;
+    if (h < 1 || w < 1 || channels < 1) {
+        PyErr_SetString(PyExc_ValueError, "bilinear: an empty image");
+        return NULL;
+    }
+    Py_ssize_t size = is_double ? 8 : 4;
+    const void *img = NULL;
+    const double *x = NULL, *y = NULL;
+    void *o = NULL;
+    int ok = (img = take(&b, image, size, h * w * channels, 0, "image")) && (x = take(&b, xs, 8, n, 0, "xs"))
+          && (y = take(&b, ys, 8, n, 0, "ys")) && (o = take(&b, out, size, n * channels, 1, "out"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        bilinear_samples(img, h, w, channels, is_double, x, y, n, o, threads);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, ok);
+}
+
 PyObject *py_slic_connect(PyObject *self, PyObject *args)
 {
     PyObject *labels, *out;
