@@ -171,3 +171,14 @@ def test_bilinear_samples_are_scipys_map_coordinates(dtype):
                                for c in range(3)], axis=1)
             assert np.array_equal(sample_rgb(img, x, y), theirs.clip(0, 1))
             assert np.array_equal(sample_bilinear(img[..., 2], x, y), theirs[:, 2])
+
+
+def test_box_plane_is_scipys_uniform_filter():
+    from scipy import ndimage
+
+    from strokefmt.imaging.gaussian import box_plane
+    rng = np.random.default_rng(8)
+    for shape in ((1, 1), (1, 9), (7, 1), (3, 4), (225, 400)):
+        plane = rng.normal(size=shape).astype(np.float32)
+        for size in (1, 4, 15, 31):
+            assert np.array_equal(box_plane(plane, size), ndimage.uniform_filter(plane, size, mode="mirror"))

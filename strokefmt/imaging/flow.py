@@ -28,18 +28,39 @@ def _resized(flow, shape):
     return factor * ndimage.zoom(flow, [1] + scale, order=0, mode="nearest", prefilter=False)
 
 
-def _ilk(reference, moving, flow, radius: int, warps: int):
-    from skimage.transform import warp
+def _warped(moving, points):
+    """scikit-image's ``warp(moving, points, mode="edge")``: scipy's order-1 map_coordinates in "nearest" mode
+    (the compiled bilinear samples, the same floats) clipped to the image's range."""
+    from strokefmt.kernels import _native, threads
 
+    if moving.dtype != np.float32:
+        from skimage.transform import warp
+        return warp(moving, points, mode="edge")
+    h, w = moving.shape
+    rows, cols = (np.ascontiguousarray(p.ravel(), np.float64) for p in points)
+    out = np.empty((h * w, 1), np.float32)
+    _native.bilinear(np.ascontiguousarray(moving), h, w, 1, False, cols, rows, h * w, out, threads())
+    return np.clip(out.reshape(h, w), moving.min(), moving.max())
+
+
+def _window(a, size):
+    """scipy's uniform_filter(a, size, mode="mirror"), compiled for float32 planes."""
+    if a.dtype == np.float32 and a.ndim == 2:
+        from strokefmt.imaging.gaussian import box_plane
+        return box_plane(a, size)
+    return ndimage.uniform_filter(a, size=(size, size), mode="mirror")
+
+
+def _ilk(reference, moving, flow, radius: int, warps: int):
     size = 2 * radius + 1
-    window = lambda a: ndimage.uniform_filter(a, size=(size, size), mode="mirror")  # noqa: E731
+    window = lambda a: _window(a, size)  # noqa: E731
     rows, cols = np.meshgrid(*[np.arange(n, dtype=reference.dtype) for n in reference.shape], indexing="ij",
                              sparse=True)
     for _ in range(warps):
         points = flow.copy()
         points[0] += rows
         points[1] += cols
-        warped = warp(moving, points, mode="edge")
+        warped = _warped(moving, points)
         gr, gc = np.gradient(warped)
         error = gr * flow[0] + gc * flow[1] + reference - warped
         a00, a01, a11 = window(gr * gr), window(gr * gc), window(gc * gc)

@@ -1,4 +1,4 @@
-"""Gaussian blurs in scipy.ndimage's arithmetic on the compiled kernels (strokefmt/kernels/csrc/gauss32.c):
+"""Gaussian blurs and box means in scipy.ndimage's arithmetic on the compiled kernels (csrc/gauss32.c, box32.c):
 the same floats as ``scipy.ndimage.gaussian_filter`` (tests/test_segmentation_kernels.py holds them equal),
 both passes in one sweep on every core; and scikit-image's anti-aliased ``resize`` on top of it."""
 
@@ -35,6 +35,17 @@ def gaussian_plane(plane: np.ndarray, sigma, mode: str = "reflect") -> np.ndarra
     wx = gaussian_weights(sx) if sx > 1e-15 else np.ones(1)
     out = np.empty_like(src)
     _native.gaussian_plane(src, out, *src.shape, wy, len(wy) - 1, wx, len(wx) - 1, mode == "mirror", threads())
+    return out
+
+
+def box_plane(plane: np.ndarray, size: int) -> np.ndarray:
+    """``scipy.ndimage.uniform_filter(plane, size, mode="mirror")`` of a float32 (h, w) plane (scipy 1.17's
+    running sums), compiled (csrc/box32.c)."""
+    from strokefmt.kernels import _native, threads
+
+    src = np.ascontiguousarray(plane, np.float32)
+    out = np.empty_like(src)
+    _native.box_plane(src, out, *src.shape, int(size), threads())
     return out
 
 

@@ -130,7 +130,7 @@ def relax_hostile() -> int:
 def segment_hostile() -> int:
     """The photo analysis's kernels (Lab, SLIC, its blur, the segment moments) on images of 1 x 1 up, flat,
     NaN-free noise and extreme values, and more centres than pixels."""
-    from strokefmt.imaging.gaussian import gaussian_plane, resize_down
+    from strokefmt.imaging.gaussian import box_plane, gaussian_plane, resize_down
     from strokefmt.imaging.lab import image_lab
     from strokefmt.imaging.moments import vectorize
     from strokefmt.imaging.sampling import sample_bilinear, sample_rgb
@@ -145,6 +145,7 @@ def segment_hostile() -> int:
             for sigma, mode in ((0.5, "mirror"), ((7.0, 0.0), "reflect"), (30.0, "mirror")):
                 gaussian_plane(rgb[..., 0].astype(np.float32), sigma, mode)
             resize_down(rgb[..., 1].astype(np.float32), (max(1, h // 3), max(1, w // 3)))
+            box_plane(rgb[..., 2].astype(np.float32), 15)
             points = rng.uniform(-1e6, 1e6, (2, 50))
             sample_rgb(rgb.astype(np.float32), *points)
             sample_bilinear(rgb[..., 0], *points)

@@ -30,6 +30,7 @@ PyObject *py_gaussian_plane(PyObject *self, PyObject *args);
 PyObject *py_mean_shift(PyObject *self, PyObject *args);
 PyObject *py_nearest_modes(PyObject *self, PyObject *args);
 PyObject *py_bilinear(PyObject *self, PyObject *args);
+PyObject *py_box_plane(PyObject *self, PyObject *args);
 PyObject *py_label_sums(PyObject *self, PyObject *args);
 PyObject *py_label_spread(PyObject *self, PyObject *args);
 PyObject *py_label_parts(PyObject *self, PyObject *args);

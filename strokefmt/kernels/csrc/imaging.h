@@ -34,6 +34,10 @@ void nearest_modes(const float *lab, long h, long w, const float *centres, const
 void bilinear_samples(const void *image, long h, long w, long channels, int is_double, const double *xs,
                       const double *ys, long n, void *out, int threads);
 
+/* The box mean of size x size of a float32 plane (h x w) as scipy.ndimage.uniform_filter(mode="mirror") takes
+ * it (box32.c), into out; 0 when out of memory. */
+int box_plane(const float *in, float *out, long h, long w, long size, int threads);
+
 /* SLIC's k-means (slic.c): planes are the three colour planes (h x w, already divided by the compactness), seg
  * the n centres (y, x, L, a, b), updated in place; labels (h x w) the nearest centre, -1 for a pixel no window
  * ever reached; distance (h x w) scratch, given by the caller (numpy's allocations use huge pages).  0 when out

@@ -181,6 +181,33 @@ PyObject *py_bilinear(PyObject *self, PyObject *args)
     return done(&b, ok);
 }
 
+PyObject *py_box_plane(PyObject *self, PyObject *args)
+{
+    PyObject *in, *out;
+    long h, w, size;
+    int threads, nomemory = 0;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OOllli", &in, &out, &h, &w, &size, &threads) || !positive_sizes(h, w, size))
+        return NULL;
+    if (h < 1 || w < 1 || size < 1 || size > 1L << 20) {
+        PyErr_SetString(PyExc_ValueError, "box_plane: an empty plane, or a size outside 1 .. 2**20");
+        return NULL;
+    }
+    const float *src = NULL;
+    float *dst = NULL;
+    int ok = (src = take(&b, in, 4, h * w, 0, "in")) && (dst = take(&b, out, 4, h * w, 1, "out"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        nomemory = !box_plane(src, dst, h, w, size, threads);
+        Py_END_ALLOW_THREADS
+    }
+    if (ok && nomemory) {
+        release(&b);
+        return PyErr_NoMemory();
+    }
+    return done(&b, ok);
+}
+
 PyObject *py_slic_connect(PyObject *self, PyObject *args)
 {
     PyObject *labels, *out;

@@ -339,6 +339,7 @@ static PyMethodDef methods[] = {
     {"nearest_modes", py_nearest_modes, METH_VARARGS,
      "nearest_modes(lab, h, w, centres, c2, m, colour, scale, hs, out, threads)"},
     {"bilinear", py_bilinear, METH_VARARGS, "bilinear(image, h, w, channels, is_double, xs, ys, n, out, threads)"},
+    {"box_plane", py_box_plane, METH_VARARGS, "box_plane(in, out, h, w, size, threads)"},
     {"slic_connect", py_slic_connect, METH_VARARGS, "slic_connect(labels, out, h, w, min_size, max_size)"},
     {"label_sums", py_label_sums, METH_VARARGS, "label_sums(labels, h, w, out, n)"},
     {"label_spread", py_label_spread, METH_VARARGS, "label_spread(labels, h, w, cx, cy, colour, out, n)"},

@@ -1,0 +1,80 @@
+/* A box mean of one float32 plane as scipy.ndimage.uniform_filter computes it (scipy 1.17, mode "mirror"):
+ * along the columns, then the rows, each line a running sum in double of the extended line (the first window
+ * summed from 0.0, then each step adds the entering item less the leaving one), each output that sum over
+ * the size, rounded to float between the passes. */
+#include <stdlib.h>
+
+#include "imaging.h"
+#include "kernels.h"
+
+#define BOX_COLUMNS 256
+
+typedef struct {
+    const float *in;
+    float *tmp, *out;
+    long h, w, size;
+} box_job;
+
+/* scipy's "mirror" (d c b | a b c d | c b a) of index i on a line of n. */
+static inline long mirrored(long i, long n)
+{
+    if (n == 1)
+        return 0;
+    long period = 2 * n - 2, m = i % period;
+    if (m < 0)
+        m += period;
+    return m < n ? m : period - m;
+}
+
+static void box_columns(void *arg, long chunk)
+{
+    const box_job *job = arg;
+    long h = job->h, w = job->w, size = job->size, before = size / 2;
+    long x0 = chunk * BOX_COLUMNS, x1 = x0 + BOX_COLUMNS < w ? x0 + BOX_COLUMNS : w;
+    double acc[BOX_COLUMNS];
+    for (long x = x0; x < x1; x++)
+        acc[x - x0] = 0.0;
+    for (long k = 0; k < size; k++) {
+        const float *row = job->in + mirrored(k - before, h) * w;
+        for (long x = x0; x < x1; x++)
+            acc[x - x0] += (double)row[x];
+    }
+    for (long x = x0; x < x1; x++)
+        job->tmp[x] = (float)(acc[x - x0] / (double)size);
+    for (long y = 1; y < h; y++) {
+        const float *enter = job->in + mirrored(y - 1 + size - before, h) * w;
+        const float *leave = job->in + mirrored(y - 1 - before, h) * w;
+        for (long x = x0; x < x1; x++) {
+            acc[x - x0] += (double)enter[x] - (double)leave[x];
+            job->tmp[y * w + x] = (float)(acc[x - x0] / (double)size);
+        }
+    }
+}
+
+static void box_row(void *arg, long y)
+{
+    const box_job *job = arg;
+    long w = job->w, size = job->size, before = size / 2;
+    const float *row = job->tmp + y * w;
+    float *out = job->out + y * w;
+    double acc = 0.0;
+    for (long k = 0; k < size; k++)
+        acc += (double)row[mirrored(k - before, w)];
+    out[0] = (float)(acc / (double)size);
+    for (long x = 1; x < w; x++) {
+        acc += (double)row[mirrored(x - 1 + size - before, w)] - (double)row[mirrored(x - 1 - before, w)];
+        out[x] = (float)(acc / (double)size);
+    }
+}
+
+int box_plane(const float *in, float *out, long h, long w, long size, int threads)
+{
+    float *tmp = malloc(sizeof(float) * (size_t)(h * w));
+    if (!tmp)
+        return 0;
+    box_job job = {in, tmp, out, h, w, size};
+    run_parallel((w + BOX_COLUMNS - 1) / BOX_COLUMNS, threads, box_columns, &job);
+    run_parallel(h, threads, box_row, &job);
+    free(tmp);
+    return 1;
+}
