@@ -78,7 +78,7 @@ static void lab_chunk(void *arg, long chunk)
 
 void lab_image(const void *rgb, void *lab, long n, int is_double, int threads)
 {
-    lab_job job = {rgb, lab, n, is_double};
+    lab_job job = {.rgb = rgb, .lab = lab, .n = n, .is_double = is_double};
     make_levels(&job.levels);
     run_parallel((n + LAB_CHUNK - 1) / LAB_CHUNK, threads, lab_chunk, &job);
 }
