@@ -323,15 +323,129 @@ def test_a_star_merged_into_the_skys_cluster_keeps_its_light():
     assert (fusion.outliers(fusion.rgb_to_ycbcr(photo)[..., 0], labels)[sky] == 0).mean() > 0.95
 
 
-def test_quilt_sums_are_numpys_and_scipys():
-    # the compiled quilting keeps the ground's bytes by doing numpy's pairwise sum and scipy's running mean
+def _cut_mask_reference(error, overlap: int, left: bool, top: bool) -> np.ndarray:
+    """Where a new block keeps what was laid before, in numpy: left of the least-error path through its left
+    overlap, above the one through its top overlap (Efros and Freeman's dynamic programme, the first least
+    cost on ties); the compiled quilting's reference (the test below)."""
+    n = error.shape[0]
+    keep = np.zeros(error.shape, bool)
+    if left:
+        keep |= np.arange(error.shape[1])[None, :] < _min_cut_reference(error[:, :overlap])[:, None]
+    if top:
+        keep |= np.arange(n)[:, None] < _min_cut_reference(error[:overlap, :].T)[None, :]
+    return keep
+
+
+def _min_cut_reference(error):
+    rows, cols = error.shape
+    cost = error.copy()
+    for r in range(1, rows):
+        above = np.concatenate([[np.inf], cost[r - 1], [np.inf]])
+        cost[r] += np.minimum(np.minimum(above[1:-1], above[:-2]), above[2:])
+    path = np.empty(rows, np.int64)
+    path[-1] = np.argmin(cost[-1])
+    for r in range(rows - 2, -1, -1):
+        lo, hi = max(0, path[r + 1] - 1), min(cols, path[r + 1] + 2)
+        path[r] = lo + np.argmin(cost[r, lo:hi])
+    return path
+
+
+def _quilt_reference(sample, h, w, block, candidates, seed, needed):
+    """Image quilting as it was written in numpy and scipy, a block at a time: what the compiled quilting
+    must give to the bit."""
     from scipy import ndimage
 
-    from strokefmt.methods.guo import quilt as q
+    rng = np.random.default_rng(seed)
+    sh, sw = sample.shape[:2]
+    overlap = max(2, block // 4)
+    mean = sample.reshape(-1, 3).mean(axis=0)
+    detail = sample - ndimage.gaussian_filter(sample, (block / 4, block / 4, 0), mode="reflect")
+    out = np.zeros((h + block, w + block, 3))
+    laid = np.zeros((h + block, w + block), bool)
+    iy, ix = np.mgrid[0:block, 0:block]
+    for y in range(0, h, block - overlap):
+        for x in range(0, w, block - overlap):
+            if needed is not None and not needed[y:y + block, x:x + block].any():
+                continue
+            region, known = out[y:y + block, x:x + block], laid[y:y + block, x:x + block]
+            ys, xs = rng.integers(0, sh - block + 1, candidates), rng.integers(0, sw - block + 1, candidates)
+            windows = detail[ys[:, None, None] + iy, xs[:, None, None] + ix]
+            costs = (((windows - region) ** 2).sum(axis=3) * known).sum(axis=(1, 2))
+            k = int(np.argmin(costs)) if known.any() else 0
+            piece = detail[ys[k]:ys[k] + block, xs[k]:xs[k] + block]
+            keep = _cut_mask_reference(((piece - region) ** 2).sum(axis=2), overlap, x > 0, y > 0) & known
+            weight = ndimage.uniform_filter(np.where(keep, 0.0, 1.0), 3, mode="nearest")[..., None]
+            weight = np.where(known[..., None], weight, 1.0)
+            out[y:y + block, x:x + block] = weight * piece + (1 - weight) * region
+            laid[y:y + block, x:x + block] = True
+    return mean + out[:h, :w]
+
+
+def test_compiled_quilting_is_the_numpy_quilting_to_the_bit():
+    from skimage import data
+
+    from strokefmt.methods.guo.quilt import quilt
     rng = np.random.default_rng(4)
-    for n in (3, 8, 100, 129, 576, 4097):
-        a = rng.normal(size=n) * 1e3
-        assert q._pairwise_sum(a, 0, n) == a.sum()
-    for shape in ((24, 24), (5, 7), (1, 3)):
-        keep = rng.uniform(size=shape) > 0.5
-        assert np.array_equal(q._softened(keep), ndimage.uniform_filter(np.where(keep, 0.0, 1.0), 3, mode="nearest"))
+    photo = data.astronaut()[100:150, 200:260] / 255.0
+    noise = rng.uniform(0, 1, (40, 40, 3))
+    needed = rng.uniform(0, 1, (97, 131)) > 0.97
+    for sample, h, w, block, seed, mask in ((photo, 90, 130, 24, 0, None), (noise, 97, 131, 16, 1, needed),
+                                           (photo, 33, 41, 8, 2, None)):
+        ours = quilt(sample, h, w, block=block, seed=seed, needed=mask)
+        assert np.array_equal(ours, _quilt_reference(sample, h, w, block, 24, seed, mask))
+
+
+def _compass_reference(labels, x0, y0, cell, rows, cols, stride, radius, orientations, bins):
+    """The compass operator of one grid written out in Python floats, as the compiled one computes it."""
+    import math
+    r, sigma, n_or = math.ceil(radius), radius / 2.0, orientations
+    thetas = [math.radians(o * 180.0 / n_or) for o in range(n_or)]
+    ct, st = np.cos(thetas), np.sin(thetas)
+    angles, responses = np.zeros((rows, cols)), np.zeros((rows, cols))
+    for gy in range(rows):
+        for gx in range(cols):
+            best, best_t = -1.0, 0.0
+            for py in range(y0 + gy * cell, y0 + (gy + 1) * cell, stride):
+                for px in range(x0 + gx * cell, x0 + (gx + 1) * cell, stride):
+                    chis = []
+                    for o in range(n_or):
+                        left, right = [0.0] * bins, [0.0] * bins
+                        for dy in range(-r, r + 1):
+                            for dx in range(-r, r + 1):
+                                yy, xx, d2 = py + dy, px + dx, dx * dx + dy * dy
+                                if not (0 <= yy < labels.shape[0] and 0 <= xx < labels.shape[1]) or d2 == 0 \
+                                        or d2 > radius * radius:
+                                    continue
+                                wgt = math.exp(-d2 / (2 * sigma * sigma))
+                                side = ct[o] * -dy - st[o] * dx
+                                if side > 0:
+                                    left[labels[yy, xx]] += wgt
+                                elif side < 0:
+                                    right[labels[yy, xx]] += wgt
+                        sl, sr, chi = sum(left), sum(right), 0.0
+                        if sl > 0 and sr > 0:
+                            for p, q in zip(left, right):
+                                p, q = p / sl, q / sr
+                                if p + q > 0:
+                                    chi += (p - q) * (p - q) / (p + q)
+                        chis.append(chi)
+                    for o in range(n_or):
+                        if chis[o] > best:
+                            a, c = chis[(o - 1) % n_or], chis[(o + 1) % n_or]
+                            denom = a - 2 * chis[o] + c
+                            best, best_t = chis[o], (o + (0.5 * (a - c) / denom if denom < 0 else 0.0)) * math.pi / n_or
+            angles[gy, gx], responses[gy, gx] = best_t, max(best, 0.0) / 2.0
+    return angles, responses
+
+
+def test_compiled_compass_is_its_definition_to_the_bit():
+    from strokefmt.kernels import _native
+    rng = np.random.default_rng(9)
+    labels = (np.add.outer(np.arange(30) // 5, np.arange(41) // 7) % 3).astype(np.int32)
+    labels[rng.uniform(size=labels.shape) > 0.9] = 2  # speckle
+    th = np.radians(np.arange(12) * 180.0 / 12)
+    angles, responses = np.zeros((3, 4)), np.zeros((3, 4))
+    _native.compass(labels, 30, 41, 3, 2, 8, 3, 4, 3, 4.0, np.cos(th), np.sin(th), 12, 3, angles, responses, 2)
+    expected = _compass_reference(labels, 3, 2, 8, 3, 4, 3, 4.0, 12, 3)
+    assert np.array_equal(angles, expected[0]) and np.array_equal(responses, expected[1])
+    assert (responses > 0).all()

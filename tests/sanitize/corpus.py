@@ -153,6 +153,22 @@ def segment_hostile() -> int:
                 labels = slic_lab(lab, n, compactness=5.0, sigma=sigma)
                 vectorize(np.unique(labels, return_inverse=True)[1].reshape(h, w), lab)
                 cases += 1
+    return cases + guo_hostile()
+
+
+def guo_hostile() -> int:
+    """Guo's quilting and compass on samples of one block, candidates at the sample's edges, one cell."""
+    from strokefmt.methods.guo.direction import compass
+    from strokefmt.methods.guo.quilt import quilt
+
+    rng = np.random.default_rng(2)
+    cases = 0
+    for size, h, w in ((4, 4, 4), (8, 1, 30), (9, 50, 3), (16, 40, 40)):
+        quilt(rng.random((size, size, 3)), h, w, block=size, seed=cases, needed=rng.random((h, w)) > 0.5)
+        cases += 1
+    for cell in (4, 8):
+        compass(rng.normal(50, 20, (cell * 2, cell * 3, 3)), (0, 0, cell * 3, cell * 2), cell, bins=3)
+        cases += 1
     return cases
 
 
@@ -161,7 +177,7 @@ def main(folders) -> None:
     drawn = render_all(files(corpus)) + render_extremes()
     cases = relax_hostile()
     segmented = segment_hostile()
-    print(f"sanitize: {drawn} renders of the corpora, {cases} relaxations, {segmented} segmentations, no report")
+    print(f"sanitize: {drawn} renders of the corpora, {cases} relaxations, {segmented} photo analyses, no report")
 
 
 if __name__ == "__main__":

@@ -31,6 +31,8 @@ PyObject *py_mean_shift(PyObject *self, PyObject *args);
 PyObject *py_nearest_modes(PyObject *self, PyObject *args);
 PyObject *py_bilinear(PyObject *self, PyObject *args);
 PyObject *py_box_plane(PyObject *self, PyObject *args);
+PyObject *py_quilt(PyObject *self, PyObject *args);
+PyObject *py_compass(PyObject *self, PyObject *args);
 PyObject *py_label_sums(PyObject *self, PyObject *args);
 PyObject *py_label_spread(PyObject *self, PyObject *args);
 PyObject *py_label_parts(PyObject *self, PyObject *args);

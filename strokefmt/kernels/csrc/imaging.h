@@ -38,6 +38,17 @@ void bilinear_samples(const void *image, long h, long w, long channels, int is_d
  * it (box32.c), into out; 0 when out of memory. */
 int box_plane(const float *in, float *out, long h, long w, long size, int threads);
 
+/* Guo's grounding (quilt.c): the blocks at origins (nblocks x 2: y, x) of out (oh x ow x 3, zero), each the best
+ * of its candidates (draws: nblocks x 2 x candidates, rows then columns in detail, sh x sw x 3); 0 when out of
+ * memory.  The caller checks that every block lies inside detail and out. */
+int quilt_blocks(const double *detail, long sh, long sw, const int64_t *origins, long nblocks,
+                 const int64_t *draws, long candidates, double *out, long oh, long ow, long block, long overlap);
+/* Guo's compass operator on the rows x cols cells of `cell` pixels from (x0, y0) of a label image (H x W,
+ * labels 0 .. bins-1), into angles and responses (rows x cols). */
+void compass_grid(const int32_t *labels, long H, long W, long x0, long y0, long cell, long rows, long cols,
+                  long stride, double radius, const double *ct, const double *st, long orientations, long bins,
+                  double *angles, double *responses, int threads);
+
 /* SLIC's k-means (slic.c): planes are the three colour planes (h x w, already divided by the compactness), seg
  * the n centres (y, x, L, a, b), updated in place; labels (h x w) the nearest centre, -1 for a pixel no window
  * ever reached; distance (h x w) scratch, given by the caller (numpy's allocations use huge pages).  0 when out

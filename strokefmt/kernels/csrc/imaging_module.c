@@ -208,6 +208,81 @@ PyObject *py_box_plane(PyObject *self, PyObject *args)
     return done(&b, ok);
 }
 
+PyObject *py_quilt(PyObject *self, PyObject *args)
+{
+    PyObject *detail, *origins, *draws, *out;
+    long sh, sw, nblocks, candidates, oh, ow, block, overlap;
+    int nomemory = 0;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OllOlOlOllll", &detail, &sh, &sw, &origins, &nblocks, &draws, &candidates, &out, &oh,
+                          &ow, &block, &overlap) || !positive_sizes(sh, sw, nblocks) || !positive_sizes(oh, ow, 0))
+        return NULL;
+    if (block < 1 || block > sh || block > sw || overlap < 1 || overlap > block || candidates < 1) {
+        PyErr_SetString(PyExc_ValueError, "quilt: a block of 1 .. the sample's size, 1 .. block overlap, a candidate");
+        return NULL;
+    }
+    const double *d = NULL;
+    const int64_t *o = NULL, *c = NULL;
+    double *t = NULL;
+    int ok = (d = take(&b, detail, 8, sh * sw * 3, 0, "detail")) && (o = take(&b, origins, 8, nblocks * 2, 0, "origins"))
+          && (c = take(&b, draws, 8, nblocks * 2 * candidates, 0, "draws")) && (t = take(&b, out, 8, oh * ow * 3, 1, "out"));
+    for (long i = 0; ok && i < nblocks; i++) { /* every block and candidate inside its image */
+        if (o[2 * i] < 0 || o[2 * i + 1] < 0 || o[2 * i] + block > oh || o[2 * i + 1] + block > ow)
+            ok = 0;
+        for (long q = 0; ok && q < candidates; q++) {
+            int64_t y = c[i * 2 * candidates + q], x = c[i * 2 * candidates + candidates + q];
+            ok = y >= 0 && x >= 0 && y + block <= sh && x + block <= sw;
+        }
+        if (!ok)
+            PyErr_SetString(PyExc_ValueError, "quilt: a block or a candidate outside its image");
+    }
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        nomemory = !quilt_blocks(d, sh, sw, o, nblocks, c, candidates, t, oh, ow, block, overlap);
+        Py_END_ALLOW_THREADS
+    }
+    if (ok && nomemory) {
+        release(&b);
+        return PyErr_NoMemory();
+    }
+    return done(&b, ok);
+}
+
+PyObject *py_compass(PyObject *self, PyObject *args)
+{
+    PyObject *labels, *ct, *st, *angles, *responses;
+    long H, W, x0, y0, cell, rows, cols, stride, orientations, bins;
+    double radius;
+    int threads;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OlllllllldOOllOOi", &labels, &H, &W, &x0, &y0, &cell, &rows, &cols, &stride, &radius,
+                          &ct, &st, &orientations, &bins, &angles, &responses, &threads)
+        || !positive_sizes(H, W, rows) || !positive_sizes(cols, orientations, bins))
+        return NULL;
+    if (cell < 1 || stride < 1 || x0 < 0 || y0 < 0 || x0 + cols * cell > W || y0 + rows * cell > H || orientations < 1
+        || bins < 1 || !(radius > 0 && radius < 4096)) {
+        PyErr_SetString(PyExc_ValueError, "compass: cells outside the image, or a bad radius, stride or count");
+        return NULL;
+    }
+    const int32_t *l = NULL;
+    const double *c = NULL, *s = NULL;
+    double *a = NULL, *r = NULL;
+    int ok = (l = take(&b, labels, 4, H * W, 0, "labels")) && (c = take(&b, ct, 8, orientations, 0, "ct"))
+          && (s = take(&b, st, 8, orientations, 0, "st")) && (a = take(&b, angles, 8, rows * cols, 1, "angles"))
+          && (r = take(&b, responses, 8, rows * cols, 1, "responses"));
+    for (long i = 0; ok && i < H * W; i++)
+        if (l[i] < 0 || l[i] >= bins) {
+            PyErr_SetString(PyExc_ValueError, "compass: a label outside 0 .. bins-1");
+            ok = 0;
+        }
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        compass_grid(l, H, W, x0, y0, cell, rows, cols, stride, radius, c, s, orientations, bins, a, r, threads);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, ok);
+}
+
 PyObject *py_slic_connect(PyObject *self, PyObject *args)
 {
     PyObject *labels, *out;

@@ -28,7 +28,6 @@ unit vectors (cos 2t, sin 2t), and angles come back in (-90, 90].
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
@@ -145,64 +144,10 @@ def compass(lab, rect, cell: int, *, radius: float | None = None, orientations: 
     thetas = np.radians(np.arange(orientations) * 180.0 / orientations)
     angles = np.zeros((rows, cols))
     responses = np.zeros((rows, cols))
-    _compass_grid(labels, x0, y0, cell, rows, cols, stride, radius, np.cos(thetas), np.sin(thetas), bins,
-                  angles, responses)
+    from strokefmt.kernels import _native, threads
+    _native.compass(labels, H, W, x0, y0, cell, rows, cols, stride, float(radius), np.cos(thetas), np.sin(thetas),
+                    orientations, bins, angles, responses, threads())
     return np.degrees(angles), responses
-
-
-@numba.njit(cache=True, parallel=True)
-def _compass_grid(labels, x0, y0, cell, rows, cols, stride, radius, ct, st, bins, angles, responses):
-    H, W = labels.shape
-    r = int(np.ceil(radius))
-    sigma = radius / 2.0
-    n_or = ct.shape[0]
-    for k in numba.prange(rows * cols):
-        gy, gx = k // cols, k % cols
-        best, best_t = -1.0, 0.0
-        left = np.zeros(bins)
-        right = np.zeros(bins)
-        chis = np.zeros(n_or)
-        for py in range(y0 + gy * cell, y0 + (gy + 1) * cell, stride):
-            for px in range(x0 + gx * cell, x0 + (gx + 1) * cell, stride):
-                for o in range(n_or):
-                    left[:] = 0.0
-                    right[:] = 0.0
-                    for dy in range(-r, r + 1):
-                        yy = py + dy
-                        if yy < 0 or yy >= H:
-                            continue
-                        for dx in range(-r, r + 1):
-                            xx = px + dx
-                            if xx < 0 or xx >= W:
-                                continue
-                            d2 = dx * dx + dy * dy
-                            if d2 > radius * radius or d2 == 0:
-                                continue
-                            wgt = np.exp(-d2 / (2 * sigma * sigma))
-                            # which side of the diameter at angle t (as displayed, y up)
-                            side = ct[o] * (-dy) - st[o] * dx
-                            if side > 0:
-                                left[labels[yy, xx]] += wgt
-                            elif side < 0:
-                                right[labels[yy, xx]] += wgt
-                    sl, sr = left.sum(), right.sum()
-                    chi = 0.0
-                    if sl > 0 and sr > 0:
-                        for b in range(bins):
-                            p, q = left[b] / sl, right[b] / sr
-                            if p + q > 0:
-                                chi += (p - q) ** 2 / (p + q)
-                    chis[o] = chi
-                for o in range(n_or):
-                    if chis[o] > best:
-                        # refine between orientations: the vertex of the parabola through three responses
-                        a, c = chis[(o - 1) % n_or], chis[(o + 1) % n_or]
-                        denom = a - 2 * chis[o] + c
-                        shift = 0.5 * (a - c) / denom if denom < 0 else 0.0
-                        best = chis[o]
-                        best_t = (o + shift) * np.pi / n_or
-        angles[gy, gx] = best_t
-        responses[gy, gx] = max(best, 0.0) / 2.0
 
 
 def synthesize(sample_angles, rows: int, cols: int, *, radius: int = 2, seed: int = 0, tolerance: float = 0.1):

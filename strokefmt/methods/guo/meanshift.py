@@ -1,8 +1,7 @@
-"""Mean shift with a flat kernel from given seeds (Comaniciu and Meer 2002), compiled (kernels/csrc/meanshift.c,
-no numba: the renderer's fusion loads this, and numba's import and cache cost it half a second): scikit-learn's
-MeanShift procedure (its ``_mean_shift_single_seed`` and the suppression of near modes, bandwidth and
-stopping rule included) without its import (a second a process) or its neighbour queries (one ball-tree query
-a seed an iteration).  The painter and the renderer's fusion both segment the photo, so the pipeline paid
+"""Mean shift with a flat kernel from given seeds (Comaniciu and Meer 2002), compiled (kernels/csrc/meanshift.c):
+scikit-learn's MeanShift procedure (its ``_mean_shift_single_seed`` and the suppression of near modes,
+bandwidth and stopping rule included) without its import (a second a process) or its neighbour queries (one
+ball-tree query a seed an iteration).  The painter and the renderer's fusion both segment the photo, so the pipeline paid
 both twice.
 """
 

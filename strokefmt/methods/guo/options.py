@@ -1,5 +1,5 @@
-"""The example-based painter's options (img2strokes --method guo), apart from its numpy and numba work so that
-a tool can build them without loading it."""
+"""The example-based painter's options (img2strokes --method guo), apart from its numpy work so that a tool can
+build them without loading it."""
 
 from __future__ import annotations
 
