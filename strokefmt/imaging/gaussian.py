@@ -54,14 +54,18 @@ def resize_down(image: np.ndarray, shape) -> np.ndarray:
     plane (h, w) or image (h, w, channels), its blur on the compiled kernels: the Gaussian of sigma
     (factor - 1) / 2 where it shrinks, scipy's zoom, and the output clipped to the input's range.  A channel
     at a time: scikit-image's zoom leaves the channels as they are (their coordinates fall on them exactly)."""
-    if np.ndim(image) == 3:
-        channels = [resize_down(image[..., c], shape[:2]) for c in range(image.shape[2])]
-        out = np.stack(channels, axis=-1)
-        return np.clip(out, np.min(image), np.max(image), out=out)
+    src = np.ascontiguousarray(image, np.float32)
+    if src.ndim == 3:
+        out = np.stack([_resized(src[..., c], shape[:2]) for c in range(src.shape[2])], axis=-1)
+    else:
+        out = _resized(src, shape)
+    return np.clip(out, src.min(), src.max(), out=out)
+
+
+def _resized(plane, shape):
+    """The blur and zoom of :func:`resize_down`, unclipped."""
     from scipy import ndimage
 
-    src = np.ascontiguousarray(image, np.float32)
-    factors = np.divide(src.shape, shape)
-    filtered = gaussian_plane(src, np.maximum(0, (factors - 1) / 2), "mirror")
-    out = ndimage.zoom(filtered, [1 / f for f in factors], order=1, mode="mirror", cval=0.0, grid_mode=True)
-    return np.clip(out, src.min(), src.max(), out=out)
+    factors = np.divide(plane.shape, shape)
+    filtered = gaussian_plane(plane, np.maximum(0, (factors - 1) / 2), "mirror")
+    return ndimage.zoom(filtered, [1 / f for f in factors], order=1, mode="mirror", cval=0.0, grid_mode=True)

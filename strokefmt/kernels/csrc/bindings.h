@@ -16,6 +16,8 @@ void *take(buffers *b, PyObject *obj, Py_ssize_t itemsize, Py_ssize_t count, int
 void release(buffers *b);
 /* release(b), then None, or NULL when !ok (the error already set). */
 PyObject *done(buffers *b, int ok);
+/* done(b, ok), or NULL with a MemoryError when the kernel ran out of memory (nomemory). */
+PyObject *done_nomemory(buffers *b, int ok, int nomemory);
 int positive_sizes(long a, long b, long c);
 
 PyObject *py_relax_grow(PyObject *self, PyObject *args);

@@ -18,15 +18,6 @@ typedef struct {
     double scale;
 } blur_job;
 
-/* scipy's "reflect" (d c b a | a b c d | d c b a) of index i on a line of n. */
-static inline long reflect(long i, long n)
-{
-    long period = 2 * n, m = i % period;
-    if (m < 0)
-        m += period;
-    return m < n ? m : period - 1 - m;
-}
-
 /* out[x] = the symmetric correlation of the taps at(x, -r) .. at(x, r) for x in [0, n), in scipy's order per
  * point (centre * w[0], then (left + right) * w[j] from j = r down to 1), taken a tap at a time over the
  * whole line so that it vectorizes. */
@@ -45,7 +36,7 @@ static void depth_rows(const blur_job *job, int c, long y0, long y1, double *dep
 {
     long w = job->w, r = job->radius;
     for (long y = y0 - r, row = 0; y < y1 + r; y++, row++) {
-        const double *src = job->lab + reflect(y, job->h) * w * 3 + c;
+        const double *src = job->lab + extended_index(y, job->h, 0) * w * 3 + c;
         double *out = depth + row * w;
         for (long x = 0; x < w; x++)
             scratch[x] = src[3 * x];
@@ -73,8 +64,8 @@ static void blur_band(void *arg, long band)
             SYMMETRIC_LINE(inner, w, AT_ROW, job->weights, r);
 #undef AT_ROW
             for (long x = 1; x <= r; x++) { /* the reflected margins */
-                line[r - x] = inner[reflect(-x, w)];
-                inner[w - 1 + x] = inner[reflect(w - 1 + x, w)];
+                line[r - x] = inner[extended_index(-x, w, 0)];
+                inner[w - 1 + x] = inner[extended_index(w - 1 + x, w, 0)];
             }
 #define AT_LINE(x, j) inner[(x) + (j)]
             SYMMETRIC_LINE(out, w, AT_LINE, job->weights, r);

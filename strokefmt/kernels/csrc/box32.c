@@ -15,17 +15,6 @@ typedef struct {
     long h, w, size;
 } box_job;
 
-/* scipy's "mirror" (d c b | a b c d | c b a) of index i on a line of n. */
-static inline long mirrored(long i, long n)
-{
-    if (n == 1)
-        return 0;
-    long period = 2 * n - 2, m = i % period;
-    if (m < 0)
-        m += period;
-    return m < n ? m : period - m;
-}
-
 static void box_columns(void *arg, long chunk)
 {
     const box_job *job = arg;
@@ -35,15 +24,15 @@ static void box_columns(void *arg, long chunk)
     for (long x = x0; x < x1; x++)
         acc[x - x0] = 0.0;
     for (long k = 0; k < size; k++) {
-        const float *row = job->in + mirrored(k - before, h) * w;
+        const float *row = job->in + extended_index(k - before, h, 1) * w;
         for (long x = x0; x < x1; x++)
             acc[x - x0] += (double)row[x];
     }
     for (long x = x0; x < x1; x++)
         job->tmp[x] = (float)(acc[x - x0] / (double)size);
     for (long y = 1; y < h; y++) {
-        const float *enter = job->in + mirrored(y - 1 + size - before, h) * w;
-        const float *leave = job->in + mirrored(y - 1 - before, h) * w;
+        const float *enter = job->in + extended_index(y - 1 + size - before, h, 1) * w;
+        const float *leave = job->in + extended_index(y - 1 - before, h, 1) * w;
         for (long x = x0; x < x1; x++) {
             acc[x - x0] += (double)enter[x] - (double)leave[x];
             job->tmp[y * w + x] = (float)(acc[x - x0] / (double)size);
@@ -59,10 +48,11 @@ static void box_row(void *arg, long y)
     float *out = job->out + y * w;
     double acc = 0.0;
     for (long k = 0; k < size; k++)
-        acc += (double)row[mirrored(k - before, w)];
+        acc += (double)row[extended_index(k - before, w, 1)];
     out[0] = (float)(acc / (double)size);
     for (long x = 1; x < w; x++) {
-        acc += (double)row[mirrored(x - 1 + size - before, w)] - (double)row[mirrored(x - 1 - before, w)];
+        double entering = row[extended_index(x - 1 + size - before, w, 1)];
+        acc += entering - (double)row[extended_index(x - 1 - before, w, 1)];
         out[x] = (float)(acc / (double)size);
     }
 }

@@ -18,16 +18,6 @@ typedef struct {
     int mirror;
 } gauss_job;
 
-static inline long extend(long i, long n, int mirror)
-{
-    if (n == 1)
-        return 0;
-    long period = mirror ? 2 * n - 2 : 2 * n, m = i % period;
-    if (m < 0)
-        m += period;
-    return m < n ? m : period - (mirror ? 0 : 1) - m;
-}
-
 static void gauss_band(void *arg, long band)
 {
     const gauss_job *job = arg;
@@ -41,8 +31,8 @@ static void gauss_band(void *arg, long band)
         for (long x = 0; x < w; x++)
             acc[x] = (double)centre[x] * job->wy[0];
         for (long j = ry; j >= 1 && ry > 0; j--) {
-            const float *up = job->in + extend(y - j, h, job->mirror) * w;
-            const float *down = job->in + extend(y + j, h, job->mirror) * w;
+            const float *up = job->in + extended_index(y - j, h, job->mirror) * w;
+            const float *down = job->in + extended_index(y + j, h, job->mirror) * w;
             for (long x = 0; x < w; x++)
                 acc[x] += ((double)up[x] + (double)down[x]) * job->wy[j];
         }
@@ -51,8 +41,8 @@ static void gauss_band(void *arg, long band)
         for (long x = 0; x < w; x++)
             inner[x] = ry > 0 ? (double)(float)acc[x] : (double)centre[x];
         for (long x = 1; x <= rx; x++) {
-            line[rx - x] = inner[extend(-x, w, job->mirror)];
-            inner[w - 1 + x] = inner[extend(w - 1 + x, w, job->mirror)];
+            line[rx - x] = inner[extended_index(-x, w, job->mirror)];
+            inner[w - 1 + x] = inner[extended_index(w - 1 + x, w, job->mirror)];
         }
         float *out = job->out + y * w;
         if (rx == 0) {

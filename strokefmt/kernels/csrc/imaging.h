@@ -5,6 +5,18 @@
 
 #include <stdint.h>
 
+/* Index i of a line of n extended as scipy.ndimage extends it: "mirror" (d c b | a b c d | c b a) when mirror,
+ * else "reflect" (d c b a | a b c d | d c b a); any i, the extension repeated as scipy repeats it. */
+static inline long extended_index(long i, long n, int mirror)
+{
+    if (n == 1)
+        return 0;
+    long period = mirror ? 2 * n - 2 : 2 * n, m = i % period;
+    if (m < 0)
+        m += period;
+    return m < n ? m : period - (mirror ? 0 : 1) - m;
+}
+
 /* sRGB (n x 3, float32 or float64) to L*a*b* (D65, 2 degrees) in the same type, on `threads` threads. */
 void lab_image(const void *rgb, void *lab, long n, int is_double, int threads);
 
@@ -50,7 +62,7 @@ void compass_grid(const int32_t *labels, long H, long W, long x0, long y0, long 
                   double *angles, double *responses, int threads);
 
 /* SLIC's k-means (slic.c): planes are the three colour planes (h x w, already divided by the compactness), seg
- * the n centres (y, x, L, a, b), updated in place; labels (h x w) the nearest centre, -1 for a pixel no window
+ * the n centres (y, x, L, a, b), moved in place; labels (h x w) the nearest centre, -1 for a pixel no window
  * ever reached; distance (h x w) scratch, given by the caller (numpy's allocations use huge pages).  0 when out
  * of memory. */
 typedef struct {

@@ -45,11 +45,7 @@ PyObject *py_slic(PyObject *self, PyObject *args)
         nomemory = !slic_kmeans(&a, threads);
         Py_END_ALLOW_THREADS
     }
-    if (ok && nomemory) {
-        release(&b);
-        return PyErr_NoMemory();
-    }
-    return done(&b, ok);
+    return done_nomemory(&b, ok, nomemory);
 }
 
 PyObject *py_blur_planes(PyObject *self, PyObject *args)
@@ -201,11 +197,7 @@ PyObject *py_box_plane(PyObject *self, PyObject *args)
         nomemory = !box_plane(src, dst, h, w, size, threads);
         Py_END_ALLOW_THREADS
     }
-    if (ok && nomemory) {
-        release(&b);
-        return PyErr_NoMemory();
-    }
-    return done(&b, ok);
+    return done_nomemory(&b, ok, nomemory);
 }
 
 PyObject *py_quilt(PyObject *self, PyObject *args)
@@ -241,11 +233,7 @@ PyObject *py_quilt(PyObject *self, PyObject *args)
         nomemory = !quilt_blocks(d, sh, sw, o, nblocks, c, candidates, t, oh, ow, block, overlap);
         Py_END_ALLOW_THREADS
     }
-    if (ok && nomemory) {
-        release(&b);
-        return PyErr_NoMemory();
-    }
-    return done(&b, ok);
+    return done_nomemory(&b, ok, nomemory);
 }
 
 PyObject *py_compass(PyObject *self, PyObject *args)
@@ -298,11 +286,7 @@ PyObject *py_slic_connect(PyObject *self, PyObject *args)
         result = slic_connect(src, dst, h, w, min_size, max_size);
         Py_END_ALLOW_THREADS
     }
-    if (dst && result < 0) {
-        release(&b);
-        return PyErr_NoMemory();
-    }
-    return done(&b, dst != NULL);
+    return done_nomemory(&b, dst != NULL, result < 0);
 }
 
 /* The labels of an h x w image, each checked to lie in 0 .. n-1. */

@@ -19,8 +19,8 @@ PyObject *done(buffers *b, int ok)
     Py_RETURN_NONE;
 }
 
-/* done(), or a MemoryError when the kernel could not bin its strokes. */
-static PyObject *done_binned(buffers *b, int ok, int nomemory)
+/* done(), or a MemoryError when the kernel ran out of memory (nomemory). */
+PyObject *done_nomemory(buffers *b, int ok, int nomemory)
 {
     if (ok && nomemory) {
         release(b);
@@ -79,7 +79,7 @@ static PyObject *py_stamps(PyObject *self, PyObject *args)
                                stamp_band, &job, &job.bins);
         Py_END_ALLOW_THREADS
     }
-    return done_binned(&b, ok, nomemory);
+    return done_nomemory(&b, ok, nomemory);
 }
 
 static PyObject *py_textures(PyObject *self, PyObject *args)
@@ -107,7 +107,7 @@ static PyObject *py_textures(PyObject *self, PyObject *args)
                                texture_band, &job, &job.bins);
         Py_END_ALLOW_THREADS
     }
-    return done_binned(&b, ok, nomemory);
+    return done_nomemory(&b, ok, nomemory);
 }
 
 static PyObject *py_partition(PyObject *self, PyObject *args)
@@ -134,7 +134,7 @@ static PyObject *py_partition(PyObject *self, PyObject *args)
                                partition_band, &job, &job.bins);
         Py_END_ALLOW_THREADS
     }
-    return done_binned(&b, ok, nomemory);
+    return done_nomemory(&b, ok, nomemory);
 }
 
 static int valid_grid(const nearest_job *job, long n)
@@ -258,7 +258,7 @@ static PyObject *paths_or_polygons(PyObject *args, band_fn fn)
         nomemory = !run_binned(job.heads, H_COUNT, n, H_Y0, H_Y1, PATH_BAND_ROWS, h, threads, fn, &job, &job.bins);
         Py_END_ALLOW_THREADS
     }
-    return done_binned(&b, ok, nomemory);
+    return done_nomemory(&b, ok, nomemory);
 }
 
 static PyObject *py_paths(PyObject *self, PyObject *args) { return paths_or_polygons(args, path_band); }

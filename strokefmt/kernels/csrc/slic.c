@@ -126,7 +126,8 @@ int slic_kmeans(const slic_args *a, int threads)
                 window(a, a->seg + 5 * k, alive[k], win + 4 * k);
             slic_job job = {a, win, a->distance};
             run_parallel((a->h + SLIC_BAND_ROWS - 1) / SLIC_BAND_ROWS, threads, assign_band, &job);
-            update_centres(a, sums, counts, alive);
+            if (it + 1 < a->iterations) /* the centres after the last assignment are never read */
+                update_centres(a, sums, counts, alive);
         }
     }
     free(sums);
