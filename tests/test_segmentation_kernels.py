@@ -178,7 +178,34 @@ def test_box_plane_is_scipys_uniform_filter():
 
     from strokefmt.imaging.gaussian import box_plane
     rng = np.random.default_rng(8)
-    for shape in ((1, 1), (1, 9), (7, 1), (3, 4), (225, 400)):
+    # (the row pass runs eight rows at a time: 7, 9 and 225 rows leave a partial group)
+    for shape in ((1, 1), (1, 9), (7, 1), (3, 4), (9, 300), (225, 400)):
         plane = rng.normal(size=shape).astype(np.float32)
         for size in (1, 4, 15, 31):
             assert np.array_equal(box_plane(plane, size), ndimage.uniform_filter(plane, size, mode="mirror"))
+
+
+@pytest.mark.parametrize("shape", [(2, 2), (3, 17), (28, 50), (225, 400), (600, 500)])
+def test_compiled_lucas_kanade_warps_are_numpys_to_the_bit(shape):
+    # csrc/ilk.c against the numpy warps it replaces (strokefmt/imaging/flow.py, _ilk_numpy), on planes from
+    # the smallest it takes to past a quarter megapixel (where its box means run on every core)
+    from strokefmt.imaging.flow import _ilk, _ilk_numpy
+    rng = np.random.default_rng(sum(shape))
+    h, w = shape
+    y, x = np.mgrid[0:h, 0:w]
+    reference = (0.5 + 0.4 * np.sin(x / 7.0) * np.cos(y / 5.0) + 0.05 * rng.random(shape)).astype(np.float32)
+    moving = np.roll(reference, (1, 2), axis=(0, 1)) * np.float32(0.97)
+    flow = rng.normal(0, 0.5, (2, h, w)).astype(np.float32)
+    ours = _ilk(reference, moving, flow, 7, 3)
+    assert ours.dtype == np.float32 and np.array_equal(ours, _ilk_numpy(reference, moving, flow, 7, 3))
+    assert flow is not ours and np.abs(ours).max() > 0  # the flow given is left as it was, and it moved
+
+
+def test_compiled_lucas_kanade_refuses_planes_it_cannot_warp():
+    from strokefmt.kernels import _native
+    plane = np.zeros((1, 5), np.float32)
+    with pytest.raises(ValueError, match="under 2 x 2"):
+        _native.ilk_warp(plane, plane, np.zeros((2, 1, 5), np.float32), 1, 5, 7, 1)
+    square = np.zeros((4, 4), np.float32)
+    with pytest.raises(ValueError, match="flow: expected 32 items"):
+        _native.ilk_warp(square, square, np.zeros((2, 2, 4), np.float32), 4, 4, 7, 1)

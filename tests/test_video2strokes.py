@@ -119,3 +119,26 @@ def test_the_flow_is_scikit_images_ilk_with_closed_form_solves():
     inner = ours[:, 40:-40, 40:-40]
     # the content moved 1.5 rows down and 2.25 columns left: each reference pixel is found there
     assert np.median(inner[0]) == pytest.approx(1.5, abs=0.05) and np.median(inner[1]) == pytest.approx(-2.25, abs=0.05)
+
+
+def test_painting_frames_ahead_gives_the_strokes_of_painting_them_one_by_one():
+    # paint_video measures each frame and its flow on threads of its own; the strokes are those of paint()
+    from strokefmt.format.errors import StrokeError
+    from strokefmt.methods.haeberli.options import SampleOptions
+    from strokefmt.methods.haeberli.sample import paint, stroke_geometry
+    from strokefmt.methods.litwinowicz.coherent import CoherentOptions, CoherentPainter
+
+    def painter():
+        first = SampleOptions(seed=3)
+        return CoherentPainter(lambda img: paint(img, first), lambda w, h: stroke_geometry(w, h, first),
+                               CoherentOptions(seed=3))
+
+    y, x = np.mgrid[0:90, 0:160]
+    frames = [np.stack([(128 + 100 * np.sin((x + 3 * k) / 9.0)) * np.ones_like(y),
+                        (128 + 100 * np.cos(y / 7.0 + k / 5)) * np.ones_like(x),
+                        np.full_like(x, 60 + 10 * k)], axis=2).astype(np.uint8) for k in range(6)]
+    ahead = [p.strokes.tobytes() for p in painter().paint_video(iter(frames))]
+    one_by_one = painter()
+    assert ahead == [one_by_one.paint(f.astype(np.float32) / 255).strokes.tobytes() for f in frames]
+    with pytest.raises(StrokeError, match="frame size changed from 160 x 90 to 160 x 80"):
+        list(painter().paint_video(iter([frames[0], frames[1][:80]])))

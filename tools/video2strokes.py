@@ -52,6 +52,8 @@ def main(video, output, spacing, count, size, jitter, detail, shape, direction, 
     column) from frame to frame, so the painted video does not flicker.
     Writes one stroke file per frame, numbered from 0.
     """
+    from itertools import islice
+
     from strokefmt.format.sequence import FrameWriter, check_pattern
     from strokefmt.methods.haeberli.options import SampleOptions
     from strokefmt.methods.litwinowicz.coherent import CoherentOptions, CoherentPainter
@@ -71,15 +73,8 @@ def main(video, output, spacing, count, size, jitter, detail, shape, direction, 
     line = history_line(NAME)
     writer = FrameWriter(output, text=as_text)
 
-    def painted():
-        for index, rgb in enumerate(frames):
-            if max_frames is not None and index >= max_frames:
-                return
-            yield index, rgb
-
-    with progress(NAME, painted(), label=video) as items:
-        for index, rgb in items:
-            painting = painter.paint(rgb.astype("float32") / 255)
+    with progress(NAME, enumerate(painter.paint_video(islice(frames, max_frames))), label=video) as items:
+        for index, painting in items:
             painting.header.add_history(line)
             writer.write(painting, source=video, frame=index, fps=fps)
     if writer.number == 0:

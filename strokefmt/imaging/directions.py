@@ -50,6 +50,39 @@ def detail_map(lum, blur):
     return np.clip(mag / top, 0, 1) if top > 0 else np.zeros_like(mag)
 
 
+def gradient_field(lum, blur: float) -> tuple:
+    """The field that directions along the edges are read from: the structure tensor (jxx, jxy, jyy) of the
+    luminance blurred by ``blur``, measured at :func:`working_scale`, and that scale's reduction factor.
+
+    Its dominant orientation is the gradient's (as Haeberli's Figure 7, after Kass and Witkin), stable where
+    a plain gradient flips sign.
+    """
+    lum, factor = working_scale(lum, blur)
+    blur = blur / factor
+    smooth = ndimage.gaussian_filter(lum, blur)
+    gx = ndimage.sobel(smooth, axis=1)
+    gy = ndimage.sobel(smooth, axis=0)
+    window = 2.0 * blur
+    return tuple(ndimage.gaussian_filter(g, window) for g in (gx * gx, gx * gy, gy * gy)) + (factor,)
+
+
+def field_directions(field: tuple, xs, ys, angle: float = 45.0) -> np.ndarray:
+    """Directions along the edges at pixel positions, degrees counter-clockwise as displayed, from a
+    :func:`gradient_field`; ``angle`` where the edges are weak (below a twentieth of the 90th percentile)."""
+    jxx, jxy, jyy, factor = field
+    xs, ys = xs / factor, ys / factor
+    sxx, sxy, syy = (sample_bilinear(j, xs, ys) for j in (jxx, jxy, jyy))
+    grad_angle = 0.5 * np.arctan2(2 * sxy, sxx - syy)  # pixel coordinates, y down
+    # strokes run across the gradient, along the edges: tangent = gradient turned a quarter, and the
+    # displayed counter-clockwise angle is minus the pixel angle
+    theta = -np.degrees(grad_angle + np.pi / 2)
+    strength = np.sqrt((sxx - syy) ** 2 + 4 * sxy ** 2)
+    top = np.percentile(strength, 90) if len(strength) else 0
+    weak = strength < 0.05 * top if top > 0 else np.ones(len(xs), bool)
+    theta = np.where(weak, angle, theta)
+    return np.mod(theta, 180.0)
+
+
 def directions_at(lum, xs, ys, mode: str, *, angle: float = 45.0, blur: float = 2.0, direction_image=None):
     """Stroke directions at pixel positions, degrees counter-clockwise as displayed.
 
@@ -67,27 +100,7 @@ def directions_at(lum, xs, ys, mode: str, *, angle: float = 45.0, blur: float = 
     if mode == "constant":
         return np.full(len(xs), angle)
     if mode == "gradient":
-        lum, factor = working_scale(lum, blur)
-        xs, ys, blur = xs / factor, ys / factor, blur / factor
-        # Structure tensor of the blurred luminance: its dominant orientation is the
-        # gradient's (as Haeberli's Figure 7, after Kass and Witkin), stable where a
-        # plain gradient flips sign; strokes run across it, along the edges.
-        smooth = ndimage.gaussian_filter(lum, blur)
-        gx = ndimage.sobel(smooth, axis=1)
-        gy = ndimage.sobel(smooth, axis=0)
-        window = 2.0 * blur
-        jxx = ndimage.gaussian_filter(gx * gx, window)
-        jxy = ndimage.gaussian_filter(gx * gy, window)
-        jyy = ndimage.gaussian_filter(gy * gy, window)
-        sxx, sxy, syy = (sample_bilinear(j, xs, ys) for j in (jxx, jxy, jyy))
-        grad_angle = 0.5 * np.arctan2(2 * sxy, sxx - syy)  # pixel coordinates, y down
-        # tangent = gradient turned a quarter; displayed counter-clockwise angle = -pixel angle
-        theta = -np.degrees(grad_angle + np.pi / 2)
-        strength = np.sqrt((sxx - syy) ** 2 + 4 * sxy ** 2)
-        top = np.percentile(strength, 90) if len(strength) else 0
-        weak = strength < 0.05 * top if top > 0 else np.ones(len(xs), bool)
-        theta = np.where(weak, angle, theta)
-        return np.mod(theta, 180.0)
+        return field_directions(gradient_field(lum, blur), xs, ys, angle)
     if direction_image is None:
         raise StrokeError("usage", f"directions by {mode} need a direction image", option="direction-image")
     d = np.asarray(direction_image, np.float32)

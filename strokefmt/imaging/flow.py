@@ -52,6 +52,22 @@ def _window(a, size):
 
 
 def _ilk(reference, moving, flow, radius: int, warps: int):
+    """``warps`` warps of iterative Lucas-Kanade at one level: the compiled warp (csrc/ilk.c, the same floats)
+    for float32 planes of at least 2 x 2, else numpy's."""
+    h, w = reference.shape
+    if reference.dtype != np.float32 or flow.dtype != np.float32 or min(h, w) < 2:
+        return _ilk_numpy(reference, moving, flow, radius, warps)
+    from strokefmt.kernels import _native, threads
+
+    flow = np.ascontiguousarray(flow, np.float32).copy()
+    reference, moving = (np.ascontiguousarray(a, np.float32) for a in (reference, moving))
+    cores = threads() if h * w >= 1 << 18 else 1  # (below a quarter megapixel, starting threads costs more)
+    for _ in range(warps):
+        _native.ilk_warp(reference, moving, flow, h, w, radius, cores)
+    return flow
+
+
+def _ilk_numpy(reference, moving, flow, radius: int, warps: int):
     size = 2 * radius + 1
     window = lambda a: _window(a, size)  # noqa: E731
     rows, cols = np.meshgrid(*[np.arange(n, dtype=reference.dtype) for n in reference.shape], indexing="ij",

@@ -8,6 +8,7 @@
 #include "kernels.h"
 
 #define BOX_COLUMNS 256
+#define BOX_ROWS 8
 
 typedef struct {
     const float *in;
@@ -40,20 +41,30 @@ static void box_columns(void *arg, long chunk)
     }
 }
 
-static void box_row(void *arg, long y)
+/* The row pass on BOX_ROWS rows at once: each row's running sum is its own chain of additions, and
+ * interleaving them keeps the adder busy (one row alone waits on each addition's latency). */
+static void box_rows(void *arg, long chunk)
 {
     const box_job *job = arg;
     long w = job->w, size = job->size, before = size / 2;
-    const float *row = job->tmp + y * w;
-    float *out = job->out + y * w;
-    double acc = 0.0;
-    for (long k = 0; k < size; k++)
-        acc += (double)row[extended_index(k - before, w, 1)];
-    out[0] = (float)(acc / (double)size);
+    long y0 = chunk * BOX_ROWS, rows = y0 + BOX_ROWS < job->h ? BOX_ROWS : job->h - y0;
+    const float *in = job->tmp + y0 * w;
+    float *out = job->out + y0 * w;
+    double acc[BOX_ROWS] = {0.0};
+    for (long k = 0; k < size; k++) {
+        long i = extended_index(k - before, w, 1);
+        for (long r = 0; r < rows; r++)
+            acc[r] += (double)in[r * w + i];
+    }
+    for (long r = 0; r < rows; r++)
+        out[r * w] = (float)(acc[r] / (double)size);
     for (long x = 1; x < w; x++) {
-        double entering = row[extended_index(x - 1 + size - before, w, 1)];
-        acc += entering - (double)row[extended_index(x - 1 - before, w, 1)];
-        out[x] = (float)(acc / (double)size);
+        long enter = extended_index(x - 1 + size - before, w, 1), leave = extended_index(x - 1 - before, w, 1);
+        for (long r = 0; r < rows; r++) {
+            double entering = in[r * w + enter];
+            acc[r] += entering - (double)in[r * w + leave];
+            out[r * w + x] = (float)(acc[r] / (double)size);
+        }
     }
 }
 
@@ -64,7 +75,7 @@ int box_plane(const float *in, float *out, long h, long w, long size, int thread
         return 0;
     box_job job = {in, tmp, out, h, w, size};
     run_parallel((w + BOX_COLUMNS - 1) / BOX_COLUMNS, threads, box_columns, &job);
-    run_parallel(h, threads, box_row, &job);
+    run_parallel((h + BOX_ROWS - 1) / BOX_ROWS, threads, box_rows, &job);
     free(tmp);
     return 1;
 }

@@ -50,6 +50,10 @@ void bilinear_samples(const void *image, long h, long w, long channels, int is_d
  * it (box32.c), into out; 0 when out of memory. */
 int box_plane(const float *in, float *out, long h, long w, long size, int threads);
 
+/* One warp of iterative Lucas-Kanade (ilk.c) of reference and moving (h x w, both at least 2), the flow
+ * (2 x h x w: rows, then columns) updated in place, the window 2 radius + 1 wide; 0 when out of memory. */
+int ilk_warp(const float *reference, const float *moving, float *flow, long h, long w, long radius, int threads);
+
 /* Guo's grounding (quilt.c): the blocks at origins (nblocks x 2: y, x) of out (oh x ow x 3, zero), each the best
  * of its candidates (draws: nblocks x 2 x candidates, rows then columns in detail, sh x sw x 3); 0 when out of
  * memory.  The caller checks that every block lies inside detail and out. */

@@ -200,6 +200,31 @@ PyObject *py_box_plane(PyObject *self, PyObject *args)
     return done_nomemory(&b, ok, nomemory);
 }
 
+PyObject *py_ilk_warp(PyObject *self, PyObject *args)
+{
+    PyObject *reference, *moving, *flow;
+    long h, w, radius;
+    int threads, nomemory = 0;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OOOllli", &reference, &moving, &flow, &h, &w, &radius, &threads)
+        || !positive_sizes(h, w, radius))
+        return NULL;
+    if (h < 2 || w < 2 || w > (1L << 40) / h || radius > 1L << 19) {
+        PyErr_SetString(PyExc_ValueError, "ilk_warp: a plane under 2 x 2 or over 2**40 pixels, or a radius over 2**19");
+        return NULL;
+    }
+    const float *ref = NULL, *mov = NULL;
+    float *f = NULL;
+    int ok = (ref = take(&b, reference, 4, h * w, 0, "reference")) && (mov = take(&b, moving, 4, h * w, 0, "moving"))
+          && (f = take(&b, flow, 4, 2 * h * w, 1, "flow"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        nomemory = !ilk_warp(ref, mov, f, h, w, radius, threads);
+        Py_END_ALLOW_THREADS
+    }
+    return done_nomemory(&b, ok, nomemory);
+}
+
 PyObject *py_quilt(PyObject *self, PyObject *args)
 {
     PyObject *detail, *origins, *draws, *out;

@@ -340,6 +340,7 @@ static PyMethodDef methods[] = {
      "nearest_modes(lab, h, w, centres, c2, m, colour, scale, hs, out, threads)"},
     {"bilinear", py_bilinear, METH_VARARGS, "bilinear(image, h, w, channels, is_double, xs, ys, n, out, threads)"},
     {"box_plane", py_box_plane, METH_VARARGS, "box_plane(in, out, h, w, size, threads)"},
+    {"ilk_warp", py_ilk_warp, METH_VARARGS, "ilk_warp(reference, moving, flow, h, w, radius, threads)"},
     {"quilt", py_quilt, METH_VARARGS,
      "quilt(detail, sh, sw, origins, nblocks, draws, candidates, out, oh, ow, block, overlap)"},
     {"compass", py_compass, METH_VARARGS,

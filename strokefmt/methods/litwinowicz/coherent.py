@@ -18,14 +18,15 @@ so the painting does not flicker.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, Iterable, Iterator
 
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.painting import Painting
+from strokefmt.format.prefetch import prefetched
 from strokefmt.imaging import spice
-from strokefmt.imaging.directions import directions_at
+from strokefmt.imaging.directions import directions_at, field_directions, gradient_field
 from strokefmt.imaging.sampling import sample_bilinear, sample_rgb
 
 
@@ -59,6 +60,33 @@ class CoherentOptions:
     crowd: int = 6
 
 
+@dataclass
+class Frame:
+    """A video frame as the painter reads it.
+
+    Attributes
+    ----------
+    img : (h, w, 3) float32 array in [0, 1]
+    lum : (h, w) float32 array
+        Its luminance.
+    small : array
+        The luminance at the flow's scale.
+    spiced : array or None
+        The colours strokes take (``img`` saturated); None for the first frame, which its own painter colours.
+    field : tuple or None
+        The direction field (strokefmt.imaging.directions.gradient_field) where strokes follow the edges.
+    flow : (u, v) or None
+        Where each pixel of the frame before went in this one, at the flow's scale.
+    """
+
+    img: np.ndarray
+    lum: np.ndarray
+    small: np.ndarray
+    spiced: np.ndarray | None = None
+    field: tuple | None = None
+    flow: tuple | None = None
+
+
 class CoherentPainter:
     """Paints frame after frame, carrying the strokes along the optical flow.
 
@@ -89,19 +117,57 @@ class CoherentPainter:
 
     def paint(self, rgb: np.ndarray) -> Painting:
         """The painting of the next frame, (h, w, 3) floats in [0, 1]."""
-        img = np.asarray(rgb, np.float32)[..., :3]
+        frame = self.analysed(np.asarray(rgb, np.float32)[..., :3], first=self.painting is None)
+        if self.painting is not None:
+            self._check_size(frame)
+            frame.flow = _flow(self.previous, frame.small, self.o.flow)
+        return self.paint_frame(frame)
+
+    def paint_video(self, frames: Iterable[np.ndarray]) -> Iterator[Painting]:
+        """The paintings of ``frames``, (h, w, 3) uint8 sRGB, in order: the same as :meth:`paint` of each
+        frame in floats, with each frame's analysis and its flow from the frame before measured ahead, on
+        threads of their own, while the strokes of the frames before it are moved and written."""
+        def analysed():
+            for index, rgb in enumerate(frames):
+                yield self.analysed(rgb.astype(np.float32)[..., :3] / 255, first=index == 0)
+
+        def with_flow(analysed_frames):
+            before = None
+            for frame in analysed_frames:
+                if before is not None:
+                    self._check_size(frame, before)
+                    frame.flow = _flow(before.small, frame.small, self.o.flow)
+                before = frame
+                yield frame
+
+        for frame in prefetched(with_flow(prefetched(analysed()))):
+            yield self.paint_frame(frame)
+
+    def analysed(self, img: np.ndarray, first: bool = False) -> Frame:
+        """What painting a frame reads of it (all but the flow): a frame's analysis depends on it alone."""
         lum = spice.luminance(img)
-        small = _scaled(lum, self.o.flow_width)
+        frame = Frame(img, lum, _scaled(lum, self.o.flow_width))
+        if not first:
+            frame.spiced = spice.saturate(img, self.o.saturation)
+            if self.o.direction == "gradient":
+                frame.field = gradient_field(lum, self.geometry(img.shape[1], img.shape[0])[2])
+        return frame
+
+    def paint_frame(self, frame: Frame) -> Painting:
+        """The painting of the next frame, its flow from the frame before measured (but for the first)."""
         if self.painting is None:
-            self.painting = self._first(img)
+            self.painting = self._first(frame.img)
         else:
-            h, w = lum.shape
-            if (w, h) != (self.painting.header.width, self.painting.header.height):
-                raise StrokeError("io", f"frame size changed from {self.painting.header.width} x "
-                                            f"{self.painting.header.height} to {w} x {h}")
-            self._advance(img, lum, self.previous, small)
-        self.previous = small
+            self._advance(frame)
+        self.previous = frame.small
         return Painting(self.painting.header.copy(), self.painting.strokes.copy())
+
+    def _check_size(self, frame: Frame, before: Frame | None = None) -> None:
+        h, w = frame.lum.shape
+        width, height = ((self.painting.header.width, self.painting.header.height) if before is None
+                         else before.lum.shape[::-1])
+        if (w, h) != (width, height):
+            raise StrokeError("io", f"frame size changed from {width} x {height} to {w} x {h}")
 
     # -- the first frame
 
@@ -114,12 +180,12 @@ class CoherentPainter:
 
     # -- later frames
 
-    def _advance(self, img, lum, before, after):
+    def _advance(self, frame: Frame):
         s = self.painting.strokes
         header = self.painting.header
-        h, w = lum.shape
-        u, v = _flow(before, after, self.o.flow)
-        scale = w / before.shape[1]
+        h, w = frame.lum.shape
+        u, v = frame.flow
+        scale = w / frame.small.shape[1]
         fx, fy = s["x"] / scale, s["y"] / scale
         s["x"] = s["x"] + sample_bilinear(u, fx, fy) * scale
         s["y"] = s["y"] + sample_bilinear(v, fx, fy) * scale
@@ -155,11 +221,13 @@ class CoherentPainter:
         keys = np.concatenate([np.arange(len(s), dtype=np.float64), self.rng.random(len(new)) * max(len(s), 1)])
         merged = merged[np.argsort(keys, kind="stable")]
         # colour and direction from this frame
-        spiced = spice.saturate(img, self.o.saturation)
-        colour = sample_rgb(spiced, merged["x"], merged["y"])
+        colour = sample_rgb(frame.spiced, merged["x"], merged["y"])
         merged["r"], merged["g"], merged["b"] = colour.T
-        merged["direction"] = directions_at(lum, merged["x"], merged["y"], self.o.direction, angle=self.o.angle,
-                                           blur=self.blur)
+        if frame.field is not None:
+            merged["direction"] = field_directions(frame.field, merged["x"], merged["y"], self.o.angle)
+        else:
+            merged["direction"] = directions_at(frame.lum, merged["x"], merged["y"], self.o.direction,
+                                               angle=self.o.angle, blur=self.blur)
         self.painting = Painting(header, merged)
 
 
