@@ -53,8 +53,7 @@ def render_pixels(header, ps, strokes, width, height, options: RenderOptions, ba
             ps.parts[:, 0::2] -= col0
         if ps.paths is not None:
             ps.paths = ps.paths.shifted(col0, row0)
-    canvas = np.empty((height, width, 4), np.float32)
-    canvas[:] = background_colour(header, options.background, blend=options.blend)
+    canvas = _washed(height, width, background_colour(header, options.background, blend=options.blend))
     if ground is not None:
         # the ground image over the wash: its window of rows and columns
         g = ground(row0, col0, height, width)
@@ -72,6 +71,14 @@ def render_pixels(header, ps, strokes, width, height, options: RenderOptions, ba
         stamps = ps.select(in_layer & ~is_partition)
         if len(stamps):
             _draw_stamps(canvas, stamps, backend, textures, medium)
+    return canvas
+
+
+def _washed(height: int, width: int, colour: np.ndarray) -> np.ndarray:
+    """A (height, width, 4) float32 canvas of one colour, filled a row at a time (numpy's broadcast of a
+    four-value colour takes ten times as long: its inner loop is four items long)."""
+    canvas = np.empty((height, width, 4), np.float32)
+    canvas.reshape(height, width * 4)[:] = np.tile(colour.astype(np.float32), width)
     return canvas
 
 

@@ -70,8 +70,10 @@ def _rendered(job, frames, files, full_w, full_h):
     from strokefmt.render.farm import render_window
 
     if job.farm is None:
+        from strokefmt.format.prefetch import prefetched
+
         previous = None
-        for data, options in frames:
+        for data, options in prefetched(frames):  # the next frame read while this one is drawn
             if previous is not None and _unchanged(previous[0], data, previous[1], options):
                 yield previous[2]  # a frame like the one before it is not drawn again
                 continue
@@ -95,19 +97,22 @@ def _unchanged(a, b, options_a, options_b) -> bool:
 
 
 def _write_video(job, results, full_w, full_h, fps, label):
-    """Encode each frame on a thread of its own while the next is drawn (the encoder lets go of the GIL)."""
+    """Encode each frame (to 8 bits, then H.264) on a thread of its own while the next is drawn: the kernels
+    and the encoder let go of the GIL."""
     from concurrent.futures import ThreadPoolExecutor
 
     from strokefmt.render.video import VideoWriter, frame_rgb8
+
+    def encode(pixels):
+        writer.write(frame_rgb8(pixels, job.blend))
 
     with VideoWriter(job.output, full_w, full_h, fps) as writer, ThreadPoolExecutor(1) as encoder:
         pending = None
         with job.progress(results, label) as bar:
             for pixels in bar:
-                frame = frame_rgb8(pixels, job.blend)
                 if pending is not None:
                     pending.result()  # in order, one frame ahead at most; an encoder error surfaces here
-                pending = encoder.submit(writer.write, frame)
+                pending = encoder.submit(encode, pixels)
         if pending is not None:
             pending.result()
 

@@ -44,9 +44,9 @@ void encode_band(void *arg, long band)
     for (long i = y0 * job->w; i < y1 * job->w; i++) {
         const float *px = job->pixels + 4 * i;
         uint8_t *out = job->out + job->channels * i;
-        float alpha = px[3];
+        float alpha = px[3], divisor = alpha > 1e-12f ? alpha : 1e-12f; /* fmaxf, for the alpha > 0 it is used at */
         for (int c = 0; c < 3; c++) {
-            float straight = alpha > 0 ? px[c] / fmaxf(alpha, 1e-12f) : 0.0f;
+            float straight = alpha > 0 ? (alpha == 1.0f ? px[c] : px[c] / divisor) : 0.0f;
             if (job->over_black && alpha == 1.0f) { /* opaque: the level of the straight colour */
                 out[c] = job->linear ? level(job, straight) : (uint8_t)nearbyintf(clip01(straight) * 255.0f);
             } else if (job->over_black) { /* a video frame: the colour over black, no alpha channel */

@@ -166,10 +166,12 @@ static void paint_row(const stamp_job *job, long j, const double *p, long py, do
 }
 
 /* Coverage of the pixels [x0, x1) of one row by a rect (or line), circle or ellipse, in closed loops the
- * compiler can vectorize; along and across step by ux and uy from pixel to pixel. */
+ * compiler can vectorize; along and across step by ux and uy from pixel to pixel.  The loops run on to a
+ * multiple of eight pixels (cov has room for it), so that no row ends in a loop of single pixels: rows are
+ * short, and their ends cost more than their middles (measured: 6 % of a video frame's stamps). */
 static inline __attribute__((always_inline)) void cover_row(int kind, const double *p, double dx0, double dy, long count, double *restrict cov)
 {
-    int n = (int)count; /* an int counter: its conversion to double vectorizes, a long's does not */
+    int n = ((int)count + 7) & ~7; /* an int counter: its conversion to double vectorizes, a long's does not */
     double ux = p[P_UX], uy = p[P_UY], a = p[P_A], b = p[P_B];
     double along0 = dx0 * ux + dy * uy, across0 = dx0 * uy - dy * ux;
     if (kind == K_CIRCLE) {
@@ -222,7 +224,7 @@ __attribute__((target_clones("avx2", "default"))) void stamp_band(void *arg, lon
     const stamp_job *job = arg;
     long by0 = band * STAMP_BAND_ROWS;
     long by1 = by0 + STAMP_BAND_ROWS < job->h ? by0 + STAMP_BAND_ROWS : job->h;
-    double *cov = malloc(sizeof(double) * (size_t)(job->w > 0 ? job->w : 1));
+    double *cov = malloc(sizeof(double) * (size_t)((job->w > 0 ? job->w : 1) + 8)); /* (cover_row runs on) */
     if (!cov)
         return; /* (no memory for one row: the band stays unpainted, as the caller's bins would have) */
 
