@@ -172,3 +172,30 @@ def test_a_frame_like_the_one_before_is_not_drawn_again(frames, tmp_path, monkey
     assert run(held / "h-%d.strokes", "-o", tmp_path / "drawn.mp4", "--width", 320).exit_code == 0
     assert len(calls) == 3 + 6
     assert (tmp_path / "drawn.mp4").read_bytes() == (tmp_path / "held.mp4").read_bytes()
+
+
+def test_frames_drawn_side_by_side_give_the_bytes_of_drawing_them_one_at_a_time(frames, tmp_path, monkeypatch):
+    import strokefmt.kernels as kernels
+    import strokefmt.render.job_frames as job_frames
+    monkeypatch.setattr(kernels.os, "sched_getaffinity", lambda pid: {0, 1, 2})  # three cores: three frames at once
+    assert run(frames / "f-%03d.strokes", "-o", tmp_path / "side.mp4", "--width", 320).exit_code == 0
+    monkeypatch.setattr(job_frames, "MAX_FRAMES_AT_ONCE", 1)
+    assert run(frames / "f-%03d.strokes", "-o", tmp_path / "one.mp4", "--width", 320).exit_code == 0
+    assert (tmp_path / "side.mp4").read_bytes() == (tmp_path / "one.mp4").read_bytes()
+
+
+def test_a_threads_share_caps_its_kernels_only_within_the_block(monkeypatch):
+    import threading
+
+    from strokefmt.kernels import thread_share, threads
+    monkeypatch.setattr("strokefmt.kernels.os.sched_getaffinity", lambda pid: set(range(8)))
+    seen = {}
+    with thread_share(3):
+        seen["inside"] = threads()
+        other = threading.Thread(target=lambda: seen.setdefault("other thread", threads()))
+        other.start()
+        other.join()
+        with thread_share(20):
+            seen["more than the cores"] = threads()
+    seen["after"] = threads()
+    assert seen == {"inside": 3, "other thread": 8, "more than the cores": 8, "after": 8}

@@ -10,6 +10,8 @@ sizes it is given.
 from __future__ import annotations
 
 import os
+import threading
+from contextlib import contextmanager
 
 import numpy as np
 
@@ -37,14 +39,34 @@ STAMP_COLUMNS = ("cx", "cy", "ux", "uy", "a", "b", "kind", "sides", "x0", "x1", 
 PARTITION_COLUMNS = ("ox", "oy", "ux", "uy", "a", "b", "curv", "kind", "order", "x0", "x1", "y0", "y1")
 
 
+_share = threading.local()
+
+
 def threads() -> int:
-    """The cores this process may run on (STROKEFMT_THREADS caps them)."""
+    """The threads a kernel called from this thread runs on: the cores this process may run on
+    (STROKEFMT_THREADS caps them), or this thread's share of them (:func:`thread_share`)."""
     try:
         cores = len(os.sched_getaffinity(0))
     except (AttributeError, OSError):
         cores = os.cpu_count() or 1
     asked = os.environ.get("STROKEFMT_THREADS", "")
-    return max(1, min(cores, int(asked))) if asked.isdigit() and int(asked) > 0 else cores
+    cores = max(1, min(cores, int(asked))) if asked.isdigit() and int(asked) > 0 else cores
+    return max(1, min(cores, getattr(_share, "threads", cores)))
+
+
+@contextmanager
+def thread_share(count: int):
+    """Within the block, the kernels this thread calls run on at most ``count`` threads (a share of the
+    cores, for work that runs several kernels side by side, as a video's frames are drawn)."""
+    before = getattr(_share, "threads", None)
+    _share.threads = count
+    try:
+        yield
+    finally:
+        if before is None:
+            del _share.threads
+        else:
+            _share.threads = before
 
 
 def rows(columns, **values) -> np.ndarray:

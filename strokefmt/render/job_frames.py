@@ -7,6 +7,8 @@ from strokefmt.format.errors import StrokeError
 
 #: Frame rate of a video when neither the user nor the sequence says.
 DEFAULT_FPS = 25.0
+#: Most frames drawn at once (each holds its canvas: four 4K frames are half a gigabyte).
+MAX_FRAMES_AT_ONCE = 4
 
 
 def _farm(farm):
@@ -70,16 +72,7 @@ def _rendered(job, frames, files, full_w, full_h):
     from strokefmt.render.farm import render_window
 
     if job.farm is None:
-        from strokefmt.format.prefetch import prefetched
-
-        previous = None
-        for data, options in prefetched(frames):  # the next frame read while this one is drawn
-            if previous is not None and _unchanged(previous[0], data, previous[1], options):
-                yield previous[2]  # a frame like the one before it is not drawn again
-                continue
-            pixels = render_window(data, full_w, full_h, None, options)
-            previous = (data, options, pixels)
-            yield pixels
+        yield from _rendered_here(frames, full_w, full_h)
         return
     tasks = ((data, full_w, full_h, None, options) for data, options in frames)
     farm = _farm(job.farm)
@@ -87,6 +80,37 @@ def _rendered(job, frames, files, full_w, full_h):
         yield from farm.map_ordered(render_window, tasks, files)
     finally:
         farm.close()
+
+
+def _rendered_here(frames, full_w, full_h):
+    """Frames drawn side by side, each on its share of the cores, and yielded in order: a frame's Python
+    and the ends of its bands leave cores idle that the next frame's drawing takes up.  A frame like the one
+    before it is not drawn again."""
+    from collections import deque
+    from concurrent.futures import ThreadPoolExecutor
+
+    from strokefmt.kernels import thread_share, threads
+    from strokefmt.render.farm import render_window
+
+    side_by_side = max(1, min(threads(), MAX_FRAMES_AT_ONCE))
+    share = max(1, threads() // side_by_side)
+
+    def draw(data, options):
+        with thread_share(share):
+            return render_window(data, full_w, full_h, None, options)
+
+    with ThreadPoolExecutor(side_by_side, thread_name_prefix="frame") as pool:
+        drawing, previous = deque(), None
+        for data, options in frames:
+            if previous is not None and _unchanged(previous[0], data, previous[1], options):
+                drawing.append(previous[2])
+            else:
+                previous = (data, options, pool.submit(draw, data, options))
+                drawing.append(previous[2])
+            if len(drawing) > side_by_side:
+                yield drawing.popleft().result()
+        while drawing:
+            yield drawing.popleft().result()
 
 
 def _unchanged(a, b, options_a, options_b) -> bool:
