@@ -35,7 +35,8 @@ static inline uint8_t level(const encode_job *job, float v)
     return (uint8_t)nearbyintf(clip01(srgb(v)) * 255.0f);
 }
 
-void encode_band(void *arg, long band)
+/* (an AVX2 clone where the processor has it: its roundings are single instructions, not calls) */
+__attribute__((target_clones("avx2", "default"))) void encode_band(void *arg, long band)
 {
     const encode_job *job = arg;
     long y0 = band * ENCODE_BAND_ROWS;

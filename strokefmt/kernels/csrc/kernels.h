@@ -216,7 +216,11 @@ typedef struct {
     const uint8_t *rgb;      /* (h, w, 3) sRGB, h and w even */
     uint8_t *out;            /* (h * 3 / 2, w): the Y plane, then Cb and Cr, each (h / 2, w / 2) */
     long h, w;
+    float unit[256];         /* level / 255.0f of each level (yuv_levels fills it) */
 } yuv_job;
+
+/* Fill the job's table of levels. */
+void yuv_levels(yuv_job *job);
 
 /* BT.709 limited-range Y'CbCr 4:2:0, for two rows of the image (one row of chroma) a band. */
 void yuv_band(void *job, long band);

@@ -302,6 +302,7 @@ static PyObject *py_yuv420p(PyObject *self, PyObject *args)
         return NULL;
     }
     job = (yuv_job){.h = h, .w = w};
+    yuv_levels(&job);
     int ok = (job.rgb = take(&b, rgb, 1, h * w * 3, 0, "rgb")) && (job.out = take(&b, out, 1, h * w * 3 / 2, 1, "out"));
     if (ok) {
         Py_BEGIN_ALLOW_THREADS

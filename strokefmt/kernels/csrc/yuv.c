@@ -11,7 +11,14 @@ static inline uint8_t clip_level(float v)
     return (uint8_t)(v < 0.0f ? 0.0f : (v > 255.0f ? 255.0f : v));
 }
 
-void yuv_band(void *arg, long band)
+void yuv_levels(yuv_job *job)
+{
+    for (int level = 0; level < 256; level++)
+        job->unit[level] = level / 255.0f; /* the division each sample took, made once */
+}
+
+/* (an AVX2 clone where the processor has it: its roundings are single instructions, not calls) */
+__attribute__((target_clones("avx2", "default"))) void yuv_band(void *arg, long band)
 {
     const yuv_job *job = arg;
     long w = job->w, cw = w / 2;
@@ -23,7 +30,7 @@ void yuv_band(void *arg, long band)
             for (int dx = 0; dx < 2; dx++) {
                 long y = 2 * band + dy, x = 2 * cx + dx;
                 const uint8_t *px = job->rgb + (y * w + x) * 3;
-                float r = px[0] / 255.0f, g = px[1] / 255.0f, b = px[2] / 255.0f;
+                float r = job->unit[px[0]], g = job->unit[px[1]], b = job->unit[px[2]];
                 float luma = 0.2126f * r + 0.7152f * g + 0.0722f * b;
                 job->out[y * w + x] = clip_level(16.0f + 219.0f * luma);
                 cb += (b - luma) / 1.8556f;
