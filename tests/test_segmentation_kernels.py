@@ -209,3 +209,12 @@ def test_compiled_lucas_kanade_refuses_planes_it_cannot_warp():
     square = np.zeros((4, 4), np.float32)
     with pytest.raises(ValueError, match="flow: expected 32 items"):
         _native.ilk_warp(square, square, np.zeros((2, 2, 4), np.float32), 4, 4, 7, 1)
+
+
+def test_a_gaussian_of_some_rows_is_those_rows_of_the_whole():
+    from strokefmt.imaging.gaussian import gaussian_plane
+    rng = np.random.default_rng(5)
+    plane = rng.random((70, 33)).astype(np.float32)
+    rows = rng.random(70) < 0.3
+    whole, some = gaussian_plane(plane, (2.5, 1.5), "mirror"), gaussian_plane(plane, (2.5, 1.5), "mirror", rows=rows)
+    assert np.array_equal(some[rows], whole[rows]) and not some[~rows].any()

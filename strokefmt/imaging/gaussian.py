@@ -22,9 +22,9 @@ def gaussian_weights(sigma: float) -> np.ndarray:
     return np.ascontiguousarray(kernel[radius:])
 
 
-def gaussian_plane(plane: np.ndarray, sigma, mode: str = "reflect") -> np.ndarray:
+def gaussian_plane(plane: np.ndarray, sigma, mode: str = "reflect", rows: np.ndarray | None = None) -> np.ndarray:
     """``scipy.ndimage.gaussian_filter(plane, sigma, mode=mode)`` of a float32 (h, w) plane; ``sigma`` one number
-    or (rows, columns); ``mode`` ``reflect`` or ``mirror``."""
+    or (rows, columns); ``mode`` ``reflect`` or ``mirror``; only the ``rows`` (h booleans) given, the others 0."""
     from strokefmt.kernels import _native, threads
 
     if mode not in ("reflect", "mirror"):
@@ -34,7 +34,9 @@ def gaussian_plane(plane: np.ndarray, sigma, mode: str = "reflect") -> np.ndarra
     wy = gaussian_weights(sy) if sy > 1e-15 else np.ones(1)
     wx = gaussian_weights(sx) if sx > 1e-15 else np.ones(1)
     out = np.empty_like(src)
-    _native.gaussian_plane(src, out, *src.shape, wy, len(wy) - 1, wx, len(wx) - 1, mode == "mirror", threads())
+    wanted = None if rows is None else np.ascontiguousarray(rows, np.uint8)
+    _native.gaussian_plane(src, out, *src.shape, wy, len(wy) - 1, wx, len(wx) - 1, mode == "mirror", threads(),
+                           wanted)
     return out
 
 
@@ -63,9 +65,24 @@ def resize_down(image: np.ndarray, shape) -> np.ndarray:
 
 
 def _resized(plane, shape):
-    """The blur and zoom of :func:`resize_down`, unclipped."""
+    """The blur and zoom of :func:`resize_down`, unclipped: the blur made only on the rows the zoom reads."""
     from scipy import ndimage
 
     factors = np.divide(plane.shape, shape)
-    filtered = gaussian_plane(plane, np.maximum(0, (factors - 1) / 2), "mirror")
+    read = _rows_read(plane.shape[0], shape[0])
+    filtered = gaussian_plane(plane, np.maximum(0, (factors - 1) / 2), "mirror", rows=read)
     return ndimage.zoom(filtered, [1 / f for f in factors], order=1, mode="mirror", cval=0.0, grid_mode=True)
+
+
+def _rows_read(rows: int, out_rows: int) -> np.ndarray:
+    """The rows of a ``rows``-row plane an order-1 zoom to ``out_rows`` rows (grid mode) reads, with a row of
+    margin on either side: output row i samples at (i + 1/2) rows / out_rows - 1/2, from the two rows about it."""
+    at = (np.arange(out_rows) + 0.5) * (rows / out_rows) - 0.5
+    base = np.floor(at).astype(np.int64)
+    wanted = np.zeros(rows, bool)
+    for step in (-1, 0, 1, 2):
+        index = base + step
+        index = np.where(index < 0, -index, index)  # the mirror a zoom in mode mirror reads past the edges
+        index = np.where(index > rows - 1, 2 * (rows - 1) - index, index)
+        wanted[np.clip(index, 0, rows - 1)] = True
+    return wanted

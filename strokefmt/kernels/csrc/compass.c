@@ -12,9 +12,14 @@
 typedef struct {
     const int32_t *labels;
     long H, W, x0, y0, cell, rows, cols, stride, orientations, bins;
-    double radius;
     const double *ct, *st;
     double *angles, *responses;
+    /* the disc's taps, row by row: offsets, Gaussian weights, and the side of each orientation's diameter each
+     * falls on (+1 left, -1 right, 0 on it), made once for every point */
+    long taps;
+    const long *dy, *dx;
+    const double *weight;
+    const signed char *side; /* orientations x taps */
 } compass_job;
 
 static double chi_squared(const double *left, const double *right, long bins)
@@ -36,39 +41,43 @@ static double chi_squared(const double *left, const double *right, long bins)
     return chi;
 }
 
+/* The chi-squared distance of each orientation's two half-discs about (px, py), into chis. */
+static void point_distances(const compass_job *job, long px, long py, int32_t *labels, double *left, double *right,
+                            double *chis)
+{
+    for (long t = 0; t < job->taps; t++) {
+        long yy = py + job->dy[t], xx = px + job->dx[t];
+        labels[t] = yy < 0 || yy >= job->H || xx < 0 || xx >= job->W ? -1 : job->labels[yy * job->W + xx];
+    }
+    for (long o = 0; o < job->orientations; o++) {
+        const signed char *side = job->side + o * job->taps;
+        for (long b = 0; b < job->bins; b++)
+            left[b] = right[b] = 0.0;
+        for (long t = 0; t < job->taps; t++) {
+            if (labels[t] < 0)
+                continue;
+            if (side[t] > 0)
+                left[labels[t]] += job->weight[t];
+            else if (side[t] < 0)
+                right[labels[t]] += job->weight[t];
+        }
+        chis[o] = chi_squared(left, right, job->bins);
+    }
+}
+
 static void compass_cell(void *arg, long k)
 {
     const compass_job *job = arg;
-    long gy = k / job->cols, gx = k % job->cols, r = (long)ceil(job->radius), n_or = job->orientations;
-    double sigma = job->radius / 2.0, best = -1.0, best_t = 0.0;
+    long gy = k / job->cols, gx = k % job->cols, n_or = job->orientations;
+    double best = -1.0, best_t = 0.0;
     double *left = malloc(sizeof(double) * (size_t)job->bins), *right = malloc(sizeof(double) * (size_t)job->bins);
     double *chis = malloc(sizeof(double) * (size_t)n_or);
-    if (!left || !right || !chis)
+    int32_t *labels = malloc(sizeof(int32_t) * (size_t)(job->taps > 0 ? job->taps : 1));
+    if (!left || !right || !chis || !labels)
         abort(); /* a few histograms: nothing worth recovering */
     for (long py = job->y0 + gy * job->cell; py < job->y0 + (gy + 1) * job->cell; py += job->stride)
         for (long px = job->x0 + gx * job->cell; px < job->x0 + (gx + 1) * job->cell; px += job->stride) {
-            for (long o = 0; o < n_or; o++) {
-                for (long b = 0; b < job->bins; b++)
-                    left[b] = right[b] = 0.0;
-                for (long dy = -r; dy <= r; dy++) {
-                    long yy = py + dy;
-                    if (yy < 0 || yy >= job->H)
-                        continue;
-                    for (long dx = -r; dx <= r; dx++) {
-                        long xx = px + dx, d2 = dx * dx + dy * dy;
-                        if (xx < 0 || xx >= job->W || (double)d2 > job->radius * job->radius || d2 == 0)
-                            continue;
-                        double wgt = exp((double)(-d2) / (2 * sigma * sigma));
-                        double side = job->ct[o] * (double)(-dy) - job->st[o] * (double)dx;
-                        int32_t label = job->labels[yy * job->W + xx];
-                        if (side > 0)
-                            left[label] += wgt;
-                        else if (side < 0)
-                            right[label] += wgt;
-                    }
-                }
-                chis[o] = chi_squared(left, right, job->bins);
-            }
+            point_distances(job, px, py, labels, left, right, chis);
             for (long o = 0; o < n_or; o++)
                 if (chis[o] > best) {
                     double a = chis[(o + n_or - 1) % n_or], c = chis[(o + 1) % n_or];
@@ -83,13 +92,41 @@ static void compass_cell(void *arg, long k)
     free(left);
     free(right);
     free(chis);
+    free(labels);
 }
 
-void compass_grid(const int32_t *labels, long H, long W, long x0, long y0, long cell, long rows, long cols,
-                  long stride, double radius, const double *ct, const double *st, long orientations, long bins,
-                  double *angles, double *responses, int threads)
+int compass_grid(const int32_t *labels, long H, long W, long x0, long y0, long cell, long rows, long cols,
+                 long stride, double radius, const double *ct, const double *st, long orientations, long bins,
+                 double *angles, double *responses, int threads)
 {
-    compass_job job = {labels, H, W, x0, y0, cell, rows, cols, stride, orientations, bins, radius, ct, st, angles,
-                       responses};
-    run_parallel(rows * cols, threads, compass_cell, &job);
+    long r = (long)ceil(radius), span = 2 * r + 1, taps = 0;
+    double sigma = radius / 2.0;
+    long *dy = malloc(sizeof(long) * (size_t)(span * span)), *dx = malloc(sizeof(long) * (size_t)(span * span));
+    double *weight = malloc(sizeof(double) * (size_t)(span * span));
+    signed char *side = malloc((size_t)(span * span * (orientations > 0 ? orientations : 1)));
+    int ok = dy && dx && weight && side;
+    for (long y = -r; ok && y <= r; y++)
+        for (long x = -r; x <= r; x++) {
+            long d2 = x * x + y * y;
+            if ((double)d2 > radius * radius || d2 == 0)
+                continue;
+            dy[taps] = y;
+            dx[taps] = x;
+            weight[taps++] = exp((double)(-d2) / (2 * sigma * sigma));
+        }
+    for (long o = 0; ok && o < orientations; o++)
+        for (long t = 0; t < taps; t++) {
+            double s = ct[o] * (double)(-dy[t]) - st[o] * (double)dx[t];
+            side[o * taps + t] = s > 0 ? 1 : (s < 0 ? -1 : 0);
+        }
+    if (ok) {
+        compass_job job = {labels, H, W, x0, y0, cell, rows, cols, stride, orientations, bins, ct, st, angles,
+                           responses, taps, dy, dx, weight, side};
+        run_parallel(rows * cols, threads, compass_cell, &job);
+    }
+    free(dy);
+    free(dx);
+    free(weight);
+    free(side);
+    return ok;
 }

@@ -1,8 +1,10 @@
 /* A Gaussian blur of one float32 plane as scipy.ndimage.gaussian_filter computes it: along the columns, then
  * the rows, each pass in double from the plane's floats and rounded back to float, the symmetric kernel taken
  * centre * w[0] then (left + right) * w[j] from the outermost tap in; modes "mirror" (d c b | a b c d | c b a)
- * and "reflect" (d c b a | a b c d | d c b a).  Each band of rows on its own thread, both passes in one. */
+ * and "reflect" (d c b a | a b c d | d c b a).  Each band of rows on its own thread, both passes in one.  Each
+ * output row is made from the input alone, so a caller that reads only some rows can ask for just those. */
 #include <stdlib.h>
+#include <string.h>
 
 #include "imaging.h"
 #include "kernels.h"
@@ -16,6 +18,7 @@ typedef struct {
     const double *wy, *wx; /* radius + 1 weights each, the centre's first; a radius of 0 skips the pass */
     long ry, rx;
     int mirror;
+    const uint8_t *rows; /* the rows to blur (the others are 0), or NULL for all */
 } gauss_job;
 
 static void gauss_band(void *arg, long band)
@@ -27,6 +30,10 @@ static void gauss_band(void *arg, long band)
     if (!acc || !line)
         abort(); /* a few rows: nothing worth recovering */
     for (long y = y0; y < y1; y++) {
+        if (job->rows && !job->rows[y]) {
+            memset(job->out + y * w, 0, sizeof(float) * (size_t)w);
+            continue;
+        }
         const float *centre = job->in + y * w;
         for (long x = 0; x < w; x++)
             acc[x] = (double)centre[x] * job->wy[0];
@@ -63,8 +70,8 @@ static void gauss_band(void *arg, long band)
 }
 
 void gaussian_plane(const float *in, float *out, long h, long w, const double *wy, long ry, const double *wx,
-                    long rx, int mirror, int threads)
+                    long rx, int mirror, const uint8_t *rows, int threads)
 {
-    gauss_job job = {in, out, h, w, wy, wx, ry, rx, mirror};
+    gauss_job job = {in, out, h, w, wy, wx, ry, rx, mirror, rows};
     run_parallel((h + GAUSS_BAND_ROWS - 1) / GAUSS_BAND_ROWS, threads, gauss_band, &job);
 }

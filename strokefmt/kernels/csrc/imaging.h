@@ -27,9 +27,10 @@ void blur_planes(const double *lab, double *planes, long h, long w, const double
 
 /* A float32 plane (h x w) blurred as scipy.ndimage.gaussian_filter blurs it (gauss32.c): the symmetric kernels
  * wy[0 .. ry] along the columns and wx[0 .. rx] along the rows (a radius of 0: no pass), mode mirror (1) or
- * reflect (0); in and out must not overlap. */
+ * reflect (0); in and out must not overlap.  rows (h flags), when not NULL, names the rows to blur; the others
+ * are set to 0. */
 void gaussian_plane(const float *in, float *out, long h, long w, const double *wy, long ry, const double *wx,
-                    long rx, int mirror, int threads);
+                    long rx, int mirror, const uint8_t *rows, int threads);
 
 /* Mean shift (meanshift.c): each of the nseeds seeds (d doubles) moved over the n points (n x d) with a flat
  * kernel of the bandwidth, its mode into modes and the count of points around it into counts. */
@@ -60,10 +61,10 @@ int ilk_warp(const float *reference, const float *moving, float *flow, long h, l
 int quilt_blocks(const double *detail, long sh, long sw, const int64_t *origins, long nblocks,
                  const int64_t *draws, long candidates, double *out, long oh, long ow, long block, long overlap);
 /* Guo's compass operator on the rows x cols cells of `cell` pixels from (x0, y0) of a label image (H x W,
- * labels 0 .. bins-1), into angles and responses (rows x cols). */
-void compass_grid(const int32_t *labels, long H, long W, long x0, long y0, long cell, long rows, long cols,
-                  long stride, double radius, const double *ct, const double *st, long orientations, long bins,
-                  double *angles, double *responses, int threads);
+ * labels 0 .. bins-1), into angles and responses (rows x cols); 0 when out of memory. */
+int compass_grid(const int32_t *labels, long H, long W, long x0, long y0, long cell, long rows, long cols,
+                 long stride, double radius, const double *ct, const double *st, long orientations, long bins,
+                 double *angles, double *responses, int threads);
 
 /* SLIC's k-means (slic.c): planes are the three colour planes (h x w, already divided by the compactness), seg
  * the n centres (y, x, L, a, b), moved in place; labels (h x w) the nearest centre, -1 for a pixel no window

@@ -76,11 +76,11 @@ PyObject *py_blur_planes(PyObject *self, PyObject *args)
 
 PyObject *py_gaussian_plane(PyObject *self, PyObject *args)
 {
-    PyObject *in, *out, *wy, *wx;
+    PyObject *in, *out, *wy, *wx, *rows = Py_None;
     long h, w, ry, rx;
     int mirror, threads;
     buffers b = {.held = 0};
-    if (!PyArg_ParseTuple(args, "OOllOlOlpi", &in, &out, &h, &w, &wy, &ry, &wx, &rx, &mirror, &threads)
+    if (!PyArg_ParseTuple(args, "OOllOlOlpi|O", &in, &out, &h, &w, &wy, &ry, &wx, &rx, &mirror, &threads, &rows)
         || !positive_sizes(h, w, 0) || !positive_sizes(ry, rx, 0))
         return NULL;
     if (h < 1 || w < 1 || ry > 4096 || rx > 4096) {
@@ -92,13 +92,16 @@ PyObject *py_gaussian_plane(PyObject *self, PyObject *args)
     const double *a = NULL, *c = NULL;
     int ok = (src = take(&b, in, 4, h * w, 0, "in")) && (dst = take(&b, out, 4, h * w, 1, "out"))
           && (a = take(&b, wy, 8, ry + 1, 0, "wy")) && (c = take(&b, wx, 8, rx + 1, 0, "wx"));
+    const uint8_t *wanted = NULL;
+    if (ok && rows != Py_None)
+        ok = (wanted = take(&b, rows, 1, h, 0, "rows")) != NULL;
     if (ok && (const void *)src == (void *)dst) {
         PyErr_SetString(PyExc_ValueError, "gaussian_plane: in and out are the same buffer");
         ok = 0;
     }
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
-        gaussian_plane(src, dst, h, w, a, ry, c, rx, mirror, threads);
+        gaussian_plane(src, dst, h, w, a, ry, c, rx, mirror, wanted, threads);
         Py_END_ALLOW_THREADS
     }
     return done(&b, ok);
@@ -288,12 +291,14 @@ PyObject *py_compass(PyObject *self, PyObject *args)
             PyErr_SetString(PyExc_ValueError, "compass: a label outside 0 .. bins-1");
             ok = 0;
         }
+    int nomemory = 0;
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
-        compass_grid(l, H, W, x0, y0, cell, rows, cols, stride, radius, c, s, orientations, bins, a, r, threads);
+        nomemory = !compass_grid(l, H, W, x0, y0, cell, rows, cols, stride, radius, c, s, orientations, bins, a, r,
+                                 threads);
         Py_END_ALLOW_THREADS
     }
-    return done(&b, ok);
+    return done_nomemory(&b, ok, nomemory);
 }
 
 PyObject *py_slic_connect(PyObject *self, PyObject *args)

@@ -334,7 +334,7 @@ static PyMethodDef methods[] = {
     {"lab", py_lab, METH_VARARGS, "lab(rgb, out, n, is_double, threads): sRGB to L*a*b* (D65)"},
     {"slic", py_slic, METH_VARARGS, "slic(planes, seg, labels, distance, h, w, n, step_y, step_x, spatial_weight, threads)"},
     {"blur_planes", py_blur_planes, METH_VARARGS, "blur_planes(lab, planes, h, w, weights, radius, scale, threads)"},
-    {"gaussian_plane", py_gaussian_plane, METH_VARARGS, "gaussian_plane(in, out, h, w, wy, ry, wx, rx, mirror, threads)"},
+    {"gaussian_plane", py_gaussian_plane, METH_VARARGS, "gaussian_plane(in, out, h, w, wy, ry, wx, rx, mirror, threads[, rows])"},
     {"mean_shift", py_mean_shift, METH_VARARGS,
      "mean_shift(points, n, d, seeds, nseeds, bandwidth, max_iterations, modes, counts, threads)"},
     {"nearest_modes", py_nearest_modes, METH_VARARGS,
