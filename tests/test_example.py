@@ -449,3 +449,26 @@ def test_compiled_compass_is_its_definition_to_the_bit():
     expected = _compass_reference(labels, 3, 2, 8, 3, 4, 3, 4.0, 12, 3)
     assert np.array_equal(angles, expected[0]) and np.array_equal(responses, expected[1])
     assert (responses > 0).all()
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_compiled_direction_synthesis_is_the_numpy_one_to_the_bit(seed):
+    # csrc/synthesis.c against direction._synthesized: the same distances (numpy's pairwise sums) and the same
+    # draws of the same generator (Generator.integers), ties included (angles on a 45-degree lattice)
+    from strokefmt.methods.guo import direction
+    rng = np.random.default_rng(100 + seed)
+    sr, sc = (int(v) for v in rng.integers(1, 12, 2))
+    angles = rng.random((sr, sc)) * 180
+    if seed % 2:
+        angles = np.round(angles / 45) * 45
+    rows, cols, radius = int(rng.integers(1, 30)), int(rng.integers(1, 30)), 1 + seed % 3
+    ours = direction.synthesize(angles, rows, cols, radius=radius, seed=seed)
+    sample = direction.to_vectors(angles)
+    offsets = [(dy, dx) for dy in range(-radius, 1) for dx in range(-radius, radius + 1) if dy < 0 or dx < 0]
+    padded = np.full((sr + 2 * radius, sc + 2 * radius, 2), np.nan)
+    padded[radius:radius + sr, radius:radius + sc] = sample
+    cand = np.stack([padded[radius + dy:radius + dy + sr, radius + dx:radius + dx + sc] for dy, dx in offsets],
+                    axis=2).reshape(sr * sc, len(offsets), 2)
+    reference = direction._synthesized(np.zeros((rows, cols, 2)), cand, sample.reshape(-1, 2), offsets,
+                                       np.random.default_rng(seed), 0.1)
+    assert np.array_equal(ours, direction.to_degrees(reference))

@@ -34,6 +34,7 @@ PyObject *py_nearest_modes(PyObject *self, PyObject *args);
 PyObject *py_bilinear(PyObject *self, PyObject *args);
 PyObject *py_box_plane(PyObject *self, PyObject *args);
 PyObject *py_ilk_warp(PyObject *self, PyObject *args);
+PyObject *py_synthesize(PyObject *self, PyObject *args);
 PyObject *py_quilt(PyObject *self, PyObject *args);
 PyObject *py_compass(PyObject *self, PyObject *args);
 PyObject *py_label_sums(PyObject *self, PyObject *args);

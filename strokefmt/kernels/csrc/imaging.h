@@ -66,6 +66,28 @@ int compass_grid(const int32_t *labels, long H, long W, long x0, long y0, long c
                  long stride, double radius, const double *ct, const double *st, long orientations, long bins,
                  double *angles, double *responses, int threads);
 
+/* numpy's bit generator interface (numpy/random/bitgen.h), as a Generator's bit_generator.capsule holds it. */
+typedef struct {
+    void *state;
+    uint64_t (*next_uint64)(void *state);
+    uint32_t (*next_uint32)(void *state);
+    double (*next_double)(void *state);
+    uint64_t (*next_raw)(void *state);
+} bitgen_t;
+
+/* Guo's direction synthesis (synthesis.c): the n sample cells' vectors (n x 2), their neighbourhoods at the k
+ * causal offsets (n x k x 2, NaN outside the sample; offsets k x 2: rows, then columns), the grid to make. */
+typedef struct {
+    const double *sample, *candidates;
+    const int64_t *offsets;
+    long n, k, rows, cols;
+    double tolerance;
+} synthesis_args;
+
+/* The rows x cols grid of vectors into out (rows x cols x 2), drawing from g as numpy's Generator.integers;
+ * n at most 2**32; 0 when out of memory. */
+int synthesize_directions(const synthesis_args *a, bitgen_t *g, double *out);
+
 /* SLIC's k-means (slic.c): planes are the three colour planes (h x w, already divided by the compactness), seg
  * the n centres (y, x, L, a, b), moved in place; labels (h x w) the nearest centre, -1 for a pixel no window
  * ever reached; distance (h x w) scratch, given by the caller (numpy's allocations use huge pages).  0 when out

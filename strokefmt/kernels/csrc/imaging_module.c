@@ -228,6 +228,33 @@ PyObject *py_ilk_warp(PyObject *self, PyObject *args)
     return done_nomemory(&b, ok, nomemory);
 }
 
+PyObject *py_synthesize(PyObject *self, PyObject *args)
+{
+    PyObject *sample, *candidates, *offsets, *capsule, *out;
+    synthesis_args a;
+    int nomemory = 0;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OOOllllOdO", &sample, &candidates, &offsets, &a.n, &a.k, &a.rows, &a.cols,
+                          &capsule, &a.tolerance, &out)
+        || !positive_sizes(a.n, a.k, 0) || !positive_sizes(a.rows, a.cols, 0))
+        return NULL;
+    if (a.n < 1 || a.n > 0xFFFFFFFFL || a.k > 4096 || (a.cols > 0 && a.rows > (1L << 40) / a.cols)) {
+        PyErr_SetString(PyExc_ValueError, "synthesize: no sample cells, over 2**32 of them, or too large a grid");
+        return NULL;
+    }
+    bitgen_t *g = PyCapsule_GetPointer(capsule, "BitGenerator");
+    if (!g)
+        return NULL;
+    double *o = NULL;
+    int ok = (a.sample = take(&b, sample, 8, 2 * a.n, 0, "sample"))
+          && (a.candidates = take(&b, candidates, 8, 2 * a.n * a.k, 0, "candidates"))
+          && (a.offsets = take(&b, offsets, 8, 2 * a.k, 0, "offsets"))
+          && (o = take(&b, out, 8, 2 * a.rows * a.cols, 1, "out"));
+    if (ok) /* (the GIL held: the generator is Python's) */
+        nomemory = !synthesize_directions(&a, g, o);
+    return done_nomemory(&b, ok, nomemory);
+}
+
 PyObject *py_quilt(PyObject *self, PyObject *args)
 {
     PyObject *detail, *origins, *draws, *out;

@@ -341,6 +341,8 @@ static PyMethodDef methods[] = {
      "nearest_modes(lab, h, w, centres, c2, m, colour, scale, hs, out, threads)"},
     {"bilinear", py_bilinear, METH_VARARGS, "bilinear(image, h, w, channels, is_double, xs, ys, n, out, threads)"},
     {"box_plane", py_box_plane, METH_VARARGS, "box_plane(in, out, h, w, size, threads)"},
+    {"synthesize", py_synthesize, METH_VARARGS,
+     "synthesize(sample, candidates, offsets, n, k, rows, cols, bit_generator_capsule, tolerance, out)"},
     {"ilk_warp", py_ilk_warp, METH_VARARGS, "ilk_warp(reference, moving, flow, h, w, radius, threads)"},
     {"quilt", py_quilt, METH_VARARGS,
      "quilt(detail, sh, sw, origins, nblocks, draws, candidates, out, oh, ow, block, overlap)"},

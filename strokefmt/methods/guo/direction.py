@@ -169,7 +169,6 @@ def synthesize(sample_angles, rows: int, cols: int, *, radius: int = 2, seed: in
         raise StrokeError("usage", "the direction sample is empty")
     rng = np.random.default_rng(seed)
     out = np.zeros((rows, cols, 2))
-    made = np.zeros((rows, cols), bool)
     offsets = [(dy, dx) for dy in range(-radius, 1) for dx in range(-radius, radius + 1) if dy < 0 or dx < 0]
     # every sample cell's neighbourhood, NaN outside the sample
     padded = np.full((sr + 2 * radius, sc + 2 * radius, 2), np.nan)
@@ -177,6 +176,20 @@ def synthesize(sample_angles, rows: int, cols: int, *, radius: int = 2, seed: in
     cand = np.stack([padded[radius + dy:radius + dy + sr, radius + dx:radius + dx + sc] for dy, dx in offsets],
                     axis=2).reshape(sr * sc, len(offsets), 2)
     flat = sample.reshape(-1, 2)
+    if len(flat) <= 0xFFFFFFFF and rows * cols > 0:
+        # compiled (csrc/synthesis.c): the same cells, and the same draws from the same generator
+        from strokefmt.kernels import _native
+        with rng.bit_generator.lock:
+            _native.synthesize(np.ascontiguousarray(flat), np.ascontiguousarray(cand), np.array(offsets, np.int64),
+                               len(flat), len(offsets), rows, cols, rng.bit_generator.capsule, float(tolerance), out)
+        return to_degrees(out)
+    return to_degrees(_synthesized(out, cand, flat, offsets, rng, tolerance))
+
+
+def _synthesized(out, cand, flat, offsets, rng, tolerance):
+    """:func:`synthesize`'s cells in numpy (the compiled synthesis's reference)."""
+    rows, cols = out.shape[:2]
+    made = np.zeros((rows, cols), bool)
     for y in range(rows):
         for x in range(cols):
             neigh = np.full((len(offsets), 2), np.nan)
@@ -194,7 +207,7 @@ def synthesize(sample_angles, rows: int, cols: int, *, radius: int = 2, seed: in
                 pick = good[rng.integers(len(good))]
             out[y, x] = flat[pick]
             made[y, x] = True
-    return to_degrees(out)
+    return out
 
 
 def idw(grid_angles, origin, cell: float, query, *, power: float = 2.0, reach: int = 1):
