@@ -218,3 +218,26 @@ def test_a_gaussian_of_some_rows_is_those_rows_of_the_whole():
     rows = rng.random(70) < 0.3
     whole, some = gaussian_plane(plane, (2.5, 1.5), "mirror"), gaussian_plane(plane, (2.5, 1.5), "mirror", rows=rows)
     assert np.array_equal(some[rows], whole[rows]) and not some[~rows].any()
+
+
+@pytest.mark.parametrize("name, scale, sigma, min_size", [("astronaut", 30, 0.8, 40), ("coffee", 100, 0.5, 10),
+                                                          ("camera", 1, 0.8, 20), ("chelsea", 300, 1.5, 60)])
+def test_felzenszwalb_labels_are_scikit_images(name, scale, sigma, min_size):
+    from skimage import data, segmentation
+
+    from strokefmt.imaging.graph_segments import felzenszwalb
+    image = getattr(data, name)()
+    image = image.astype(np.float32) / 255 if image.ndim == 3 else image / 255.0
+    ours = felzenszwalb(image, scale, sigma, min_size)
+    theirs = segmentation.felzenszwalb(image, scale=scale, sigma=sigma, min_size=min_size,
+                                       channel_axis=-1 if image.ndim == 3 else None)
+    assert ours.max() > 20 and np.array_equal(ours, theirs)
+
+
+def test_felzenszwalb_of_a_line_and_a_pixel():
+    from skimage import segmentation
+
+    from strokefmt.imaging.graph_segments import felzenszwalb
+    for shape in ((1, 9, 3), (9, 1, 3), (1, 1, 3), (2, 2, 1)):
+        image = np.random.default_rng(3).random(shape)
+        assert np.array_equal(felzenszwalb(image, 10, 0.8, 2), segmentation.felzenszwalb(image, 10, 0.8, 2))

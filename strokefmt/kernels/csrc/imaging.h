@@ -66,6 +66,14 @@ int compass_grid(const int32_t *labels, long H, long W, long x0, long y0, long c
                  long stride, double radius, const double *ct, const double *st, long orientations, long bins,
                  double *angles, double *responses, int threads);
 
+/* Felzenszwalb's segmentation as scikit-image runs it (felzenszwalb.c): the edge count of an h x w image, the
+ * edges' weights of the smoothed image (h x w x channels), and the labels (h x w, 0 ..) from the weights taken
+ * in ``order`` (numpy's argsort of them); 0 when out of memory. */
+long felzenszwalb_edge_count(long h, long w);
+void felzenszwalb_costs(const double *image, long h, long w, long channels, double *costs);
+int felzenszwalb_labels(const double *costs, const int64_t *order, long h, long w, double scale, long min_size,
+                        int64_t *labels);
+
 /* numpy's bit generator interface (numpy/random/bitgen.h), as a Generator's bit_generator.capsule holds it. */
 typedef struct {
     void *state;

@@ -228,6 +228,62 @@ PyObject *py_ilk_warp(PyObject *self, PyObject *args)
     return done_nomemory(&b, ok, nomemory);
 }
 
+PyObject *py_felzenszwalb_costs(PyObject *self, PyObject *args)
+{
+    PyObject *image, *costs;
+    long h, w, channels;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OlllO", &image, &h, &w, &channels, &costs) || !positive_sizes(h, w, channels))
+        return NULL;
+    if (h < 1 || w < 1 || channels < 1 || w > (1L << 36) / h) {
+        PyErr_SetString(PyExc_ValueError, "felzenszwalb_costs: an empty image, or one over 2**36 pixels");
+        return NULL;
+    }
+    const double *img = NULL;
+    double *out = NULL;
+    int ok = (img = take(&b, image, 8, h * w * channels, 0, "image"))
+          && (out = take(&b, costs, 8, felzenszwalb_edge_count(h, w), 1, "costs"));
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        felzenszwalb_costs(img, h, w, channels, out);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, ok);
+}
+
+PyObject *py_felzenszwalb_labels(PyObject *self, PyObject *args)
+{
+    PyObject *costs, *order, *labels;
+    long h, w, min_size;
+    double scale;
+    int nomemory = 0;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OOlldlO", &costs, &order, &h, &w, &scale, &min_size, &labels)
+        || !positive_sizes(h, w, 0))
+        return NULL;
+    if (h < 1 || w < 1 || w > (1L << 31) / h) {
+        PyErr_SetString(PyExc_ValueError, "felzenszwalb_labels: an empty image, or one over 2**31 pixels");
+        return NULL;
+    }
+    long n = felzenszwalb_edge_count(h, w);
+    const double *c = NULL;
+    const int64_t *o = NULL;
+    int64_t *out = NULL;
+    int ok = (c = take(&b, costs, 8, n, 0, "costs")) && (o = take(&b, order, 8, n, 0, "order"))
+          && (out = take(&b, labels, 8, h * w, 1, "labels"));
+    for (long k = 0; ok && k < n; k++)
+        if (o[k] < 0 || o[k] >= n) {
+            PyErr_SetString(PyExc_ValueError, "felzenszwalb_labels: an edge index outside the image's edges");
+            ok = 0;
+        }
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        nomemory = !felzenszwalb_labels(c, o, h, w, scale, min_size, out);
+        Py_END_ALLOW_THREADS
+    }
+    return done_nomemory(&b, ok, nomemory);
+}
+
 PyObject *py_synthesize(PyObject *self, PyObject *args)
 {
     PyObject *sample, *candidates, *offsets, *capsule, *out;

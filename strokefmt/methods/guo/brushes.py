@@ -95,13 +95,11 @@ def mark_candidates(img, *, scale: float = 30.0, min_pixels: int = 60, max_pixel
     Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
     construction".
     """
-    from skimage import segmentation
-
     from strokefmt.imaging.directions import structure_tensor
+    from strokefmt.imaging.graph_segments import felzenszwalb
     from strokefmt.imaging.lab import image_lab
 
-    seg = segmentation.felzenszwalb(img, scale=scale, sigma=0.8, min_size=min(min_pixels, 40))
-    seg = np.unique(seg, return_inverse=True)[1].reshape(seg.shape)
+    seg = felzenszwalb(img, scale=scale, sigma=0.8, min_size=min(min_pixels, 40))  # (labels 0 .. n-1)
     n = int(seg.max()) + 1
     f = seg.ravel()
     counts = np.bincount(f, minlength=n).astype(np.float64)
