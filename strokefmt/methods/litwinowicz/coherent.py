@@ -77,6 +77,11 @@ class Frame:
         The direction field (strokefmt.imaging.directions.gradient_field) where strokes follow the edges.
     flow : (u, v) or None
         Where each pixel of the frame before went in this one, at the flow's scale.
+
+    References
+    ----------
+    Litwinowicz, "Processing Images and Video for an Impressionist Effect", SIGGRAPH 1997, sections 3-4 (what
+    each frame gives the strokes: colour, direction, and the flow that moves them).
     """
 
     img: np.ndarray
