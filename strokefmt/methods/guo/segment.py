@@ -45,13 +45,22 @@ def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions | None = None):
     segmentation"; Comaniciu and Meer, "Mean Shift", IEEE PAMI 24(5), 2002.
     """
     o = SegmentOptions() if o is None else o
+    from strokefmt.imaging.lab import image_lab
+    from strokefmt.methods.guo.segment_cache import cached_labels
+
+    img = np.ascontiguousarray(np.asarray(rgb, np.float32)[..., :3])
+    lab = image_lab(img).astype(np.float32)
+    clusters, = cached_labels("clusters", img, (o.work_size, o.spatial, o.colour), lambda: (_clusters(img, lab, o),))
+    return clusters, lab
+
+
+def _clusters(img, lab, o: SegmentOptions) -> np.ndarray:
+    """:func:`mean_shift_clusters`'s labels: the modes of a small copy, every pixel to its nearest."""
     from strokefmt.imaging.gaussian import resize_down
     from strokefmt.imaging.lab import image_lab
     from strokefmt.methods.guo.meanshift import mean_shift_modes, nearest_modes
 
-    img = np.asarray(rgb, np.float32)[..., :3]
     h, w = img.shape[:2]
-    lab = image_lab(img).astype(np.float32)
     scale = min(1.0, o.work_size / max(h, w))
     sh, sw = max(2, round(h * scale)), max(2, round(w * scale))
     small = image_lab(resize_down(img, (sh, sw))).astype(np.float32)
@@ -66,7 +75,7 @@ def mean_shift_clusters(rgb: np.ndarray, o: SegmentOptions | None = None):
     labels = nearest_modes(np.ascontiguousarray(lab, np.float32), centres, (centres ** 2).sum(axis=1),
                            np.float32(o.colour), scale, hs)
     _, labels = np.unique(labels, return_inverse=True)
-    return labels.reshape(h, w).astype(np.int32), lab
+    return labels.reshape(h, w).astype(np.int32)
 
 
 def merge_clusters(labels: np.ndarray, lab: np.ndarray, o: SegmentOptions | None = None) -> np.ndarray:
@@ -108,7 +117,10 @@ def segment(rgb: np.ndarray, o: SegmentOptions | None = None, user_labels=None):
                                        f"{clusters.shape[1]} x {clusters.shape[0]}: they must match")
         _, regions = np.unique(user, return_inverse=True)
         return regions.reshape(user.shape).astype(np.int32), clusters, lab
-    return merge_clusters(clusters, lab, o), clusters, lab
+    from strokefmt.methods.guo.segment_cache import cached_labels
+    img = np.ascontiguousarray(np.asarray(rgb, np.float32)[..., :3])
+    regions, = cached_labels("regions", img, o, lambda: (merge_clusters(clusters, lab, o),))
+    return regions, clusters, lab
 
 
 def _absorb_small(labels, lab, min_pixels):
