@@ -22,13 +22,26 @@ KEEP = 64
 
 
 def segments_folder() -> str:
+    """Where kept segmentations live.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Region
+    segmentation" (what is kept).
+    """
     from strokefmt.format.cache import cache_root
     return os.path.join(cache_root(), "segments")
 
 
 def cached_labels(kind: str, image: np.ndarray, options, compute):
     """``compute()``'s label images (a tuple of (h, w) int32 arrays), or the ones kept for this image and
-    options, of kind ``kind`` ("clusters", "regions"); what is computed is kept."""
+    options, of kind ``kind`` ("clusters", "regions"); what is computed is kept.
+
+    References
+    ----------
+    Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Region
+    segmentation" (the mean-shift clusters C_j and the regions R_i kept).
+    """
     path = os.path.join(segments_folder(), _key(kind, image, options) + ".npz")
     kept = _read(path, image.shape[:2])
     if kept is not None:
