@@ -472,3 +472,28 @@ def test_compiled_direction_synthesis_is_the_numpy_one_to_the_bit(seed):
     reference = direction._synthesized(np.zeros((rows, cols, 2)), cand, sample.reshape(-1, 2), offsets,
                                        np.random.default_rng(seed), 0.1)
     assert np.array_equal(ours, direction.to_degrees(reference))
+
+
+def test_a_fused_render_at_the_photos_size_draws_once_and_gives_the_banded_bytes(tmp_path, monkeypatch):
+    # at the photo's size the fusion's own render is the image: it is written as it is, and its bytes are
+    # those of drawing the image again in bands
+    from strokefmt import encode
+    from strokefmt.imaging.imageio import write_image
+    from strokefmt.ops.grid import grid
+    from strokefmt_tools.render import main
+    img, truth = blocks_image()
+    photo = tmp_path / "photo.png"
+    write_image(str(photo), np.dstack([img, np.ones(img.shape[:2])]).astype(np.float32), blend="srgb")
+    p = grid(img.shape[1], img.shape[0], spacing=4)
+    p.strokes["r"], p.strokes["g"], p.strokes["b"] = 0.8, 0.7, 0.6
+    (tmp_path / "p.strokes").write_bytes(encode(p.header, p.strokes))
+    import strokefmt.render.compose as compose
+    drawn = []
+    real = compose.render_pixels
+    monkeypatch.setattr(compose, "render_pixels", lambda *a, **k: drawn.append(a[4]) or real(*a, **k))
+    once, banded = tmp_path / "once.png", tmp_path / "banded.png"
+    assert CliRunner().invoke(main, [str(tmp_path / "p.strokes"), "-o", str(once), "--fuse", str(photo)]).exit_code == 0
+    assert len(drawn) == 1
+    assert CliRunner().invoke(main, [str(tmp_path / "p.strokes"), "-o", str(banded), "--fuse", str(photo),
+                                     "--band-rows", "16"]).exit_code == 0
+    assert len(drawn) > 3 and once.read_bytes() == banded.read_bytes()

@@ -59,3 +59,19 @@ def _samples(image, xs, ys):
     out = np.empty((len(rows), channels), image.dtype)
     _native.bilinear(image, h, w, channels, image.dtype == np.float64, cols, rows, len(rows), out, threads())
     return out
+
+
+def sample_grid(image, rows, cols):
+    """Bilinear samples (len(rows), len(cols), channels) of a float (h, w, channels) image at every pair of
+    array coordinates ``rows`` x ``cols`` (pixel centres at integers), each inside the image (0 .. h - 1,
+    0 .. w - 1): scipy's ``map_coordinates(channel, [rows, cols], order=1)`` of each channel, where every
+    boundary mode gives the same values, by the compiled kernel for the whole grid at once."""
+    from strokefmt.kernels import _native, threads
+
+    image = np.ascontiguousarray(image)
+    h, w, channels = image.shape
+    ys = np.ascontiguousarray(np.repeat(np.asarray(rows, np.float64), len(cols)))
+    xs = np.ascontiguousarray(np.tile(np.asarray(cols, np.float64), len(rows)))
+    out = np.empty((len(ys), channels), image.dtype)
+    _native.bilinear(image, h, w, channels, image.dtype == np.float64, xs, ys, len(ys), out, threads())
+    return out.reshape(len(rows), len(cols), channels)

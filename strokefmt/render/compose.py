@@ -206,9 +206,8 @@ def _paint_layer(medium, header, rows: int, cols: int, origin, full_width: int):
 def _ground_sampler(image: np.ndarray, width: int, height: int, blend: str):
     """A function giving the ground image, stretched over the whole output, for a window
     (premultiplied, in the blending space)."""
-    from scipy import ndimage
-
     from strokefmt.format.colorspace import srgb_to_linear
+    from strokefmt.imaging.sampling import sample_grid
     img = np.asarray(image, np.float32)
     if img.shape[2] == 3:
         img = np.dstack([img, np.ones(img.shape[:2], np.float32)])
@@ -217,8 +216,8 @@ def _ground_sampler(image: np.ndarray, width: int, height: int, blend: str):
     def window(row0, col0, rows, cols):
         ys = (np.arange(row0, row0 + rows) + 0.5) * gh / height - 0.5
         xs = (np.arange(col0, col0 + cols) + 0.5) * gw / width - 0.5
-        yy, xx = np.meshgrid(np.clip(ys, 0, gh - 1), np.clip(xs, 0, gw - 1), indexing="ij")
-        out = np.stack([ndimage.map_coordinates(img[..., c], [yy, xx], order=1) for c in range(4)], axis=-1)
+        # scipy's map_coordinates of each channel (order 1) inside the image, all four channels at once
+        out = sample_grid(img, np.clip(ys, 0, gh - 1), np.clip(xs, 0, gw - 1))
         rgb = srgb_to_linear(np.clip(out[..., :3], 0, 1)) if blend == "linear" else out[..., :3]
         alpha = np.clip(out[..., 3:4], 0, 1)
         return np.concatenate([rgb * alpha, alpha], axis=-1).astype(np.float32)

@@ -164,6 +164,10 @@ def render_image(job: RenderJob, painting, folders) -> None:
         write_rows = writer.write_rows
         if job.rows_filter is not None:
             write_rows = job.rows_filter(write_rows, painting, options, full_w, full_h, window or (0, 0, w, h))
+            rendered = getattr(write_rows, "rendered", None)  # a filter that had to render the whole image
+            if rendered is not None and rows >= h:
+                write_rows(0, rendered)  # (one band: the same pixels render_bands would draw)
+                return
 
         def progress(bands):
             with job.progress(bands, f"{w} x {h}") as bar:

@@ -283,8 +283,8 @@ def fused_writer(photo_path: str, labels_path: str | None = None, k: float = 0.7
             from strokefmt.methods.guo.segment import mean_shift_clusters
             labels, _ = mean_shift_clusters(photo)
         blend = options.blend
-        small = encode_pixels(render(painting, pw, ph, options), blend, "uint8")[..., :3]
-        fusion = Fusion(photo, labels, small, k, chroma, soften)
+        at_photo_size = render(painting, pw, ph, options)
+        fusion = Fusion(photo, labels, encode_pixels(at_photo_size, blend, "uint8")[..., :3], k, chroma, soften)
         x0, y0 = window[0], window[1]
 
         def write(y, rows):
@@ -294,5 +294,7 @@ def fused_writer(photo_path: str, labels_path: str | None = None, k: float = 0.7
             if blend == "linear":
                 fused = srgb_to_linear(fused)
             write_rows(y, np.concatenate([fused * alpha, alpha], axis=-1).astype(np.float32))
+        if (pw, ph) == (full_w, full_h) and tuple(window) == (0, 0, full_w, full_h):
+            write.rendered = at_photo_size  # the whole render, made already (strokefmt.render.job uses it)
         return write
     return wrap
