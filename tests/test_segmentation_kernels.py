@@ -183,6 +183,9 @@ def test_box_plane_is_scipys_uniform_filter():
         plane = rng.normal(size=shape).astype(np.float32)
         for size in (1, 4, 15, 31):
             assert np.array_equal(box_plane(plane, size), ndimage.uniform_filter(plane, size, mode="mirror"))
+            double = plane.astype(np.float64) * np.pi
+            for mode in ("mirror", "reflect"):
+                assert np.array_equal(box_plane(double, size, mode), ndimage.uniform_filter(double, size, mode=mode))
 
 
 @pytest.mark.parametrize("shape", [(2, 2), (3, 17), (28, 50), (225, 400), (600, 500)])
@@ -241,3 +244,23 @@ def test_felzenszwalb_of_a_line_and_a_pixel():
     for shape in ((1, 9, 3), (9, 1, 3), (1, 1, 3), (2, 2, 1)):
         image = np.random.default_rng(3).random(shape)
         assert np.array_equal(felzenszwalb(image, 10, 0.8, 2), segmentation.felzenszwalb(image, 10, 0.8, 2))
+
+
+def test_the_guided_filter_on_compiled_box_means_is_its_scipy_formula():
+    # He, Sun and Tang's Algorithm 1 with scipy's box means (mode reflect), to the bit, for one and three planes
+    from scipy import ndimage
+
+    from strokefmt.imaging.guided import GuidedFilter
+    rng = np.random.default_rng(11)
+    guide = rng.random((70, 90)) * 255
+    smooth = GuidedFilter(guide, 6, 25.0)
+    for source in (rng.random((70, 90)) * 255, rng.random((70, 90, 3)) * 255):
+        def box(a):
+            return ndimage.uniform_filter(a, (13, 13) + (1,) * (a.ndim - 2), mode="reflect")
+        g = guide[..., None] if source.ndim == 3 else guide
+        mean_g, mean_p = box(guide), box(source)
+        mg = mean_g[..., None] if source.ndim == 3 else mean_g
+        var_g = box(guide * guide) - mean_g ** 2
+        a = (box(g * source) - mg * mean_p) / ((var_g[..., None] if source.ndim == 3 else var_g) + 25.0)
+        b = mean_p - a * mg
+        assert np.array_equal(smooth(source), box(a) * g + box(b))

@@ -1,4 +1,4 @@
-"""Gaussian blurs and box means in scipy.ndimage's arithmetic on the compiled kernels (csrc/gauss32.c, box32.c):
+"""Gaussian blurs and box means in scipy.ndimage's arithmetic on the compiled kernels (csrc/gauss32.c, box.c):
 the same floats as ``scipy.ndimage.gaussian_filter`` (tests/test_segmentation_kernels.py holds them equal),
 both passes in one sweep on every core; and scikit-image's anti-aliased ``resize`` on top of it."""
 
@@ -40,14 +40,19 @@ def gaussian_plane(plane: np.ndarray, sigma, mode: str = "reflect", rows: np.nda
     return out
 
 
-def box_plane(plane: np.ndarray, size: int) -> np.ndarray:
-    """``scipy.ndimage.uniform_filter(plane, size, mode="mirror")`` of a float32 (h, w) plane (scipy 1.17's
-    running sums), compiled (csrc/box32.c)."""
+def box_plane(plane: np.ndarray, size: int, mode: str = "mirror") -> np.ndarray:
+    """``scipy.ndimage.uniform_filter(plane, size, mode=mode)`` of a float32 (mode ``mirror``) or float64 (mode
+    ``mirror`` or ``reflect``) (h, w) plane (scipy 1.17's running sums), compiled (csrc/box.c)."""
     from strokefmt.kernels import _native, threads
 
-    src = np.ascontiguousarray(plane, np.float32)
+    is_double = np.asarray(plane).dtype == np.float64
+    if mode not in ("mirror", "reflect") or (mode == "reflect" and not is_double):
+        raise ValueError(f"mode {mode!r}: mirror, or reflect of a float64 plane")
+    src = np.ascontiguousarray(plane, np.float64 if is_double else np.float32)
+    if int(size) == 1:
+        return src.copy()  # scipy leaves an axis of size 1 as it is (a running sum of one would round)
     out = np.empty_like(src)
-    _native.box_plane(src, out, *src.shape, int(size), threads())
+    _native.box_plane(src, out, *src.shape, int(size), threads(), is_double, mode == "mirror")
     return out
 
 

@@ -48,8 +48,10 @@ void bilinear_samples(const void *image, long h, long w, long channels, int is_d
                       const double *ys, long n, void *out, int threads);
 
 /* The box mean of size x size of a float32 plane (h x w) as scipy.ndimage.uniform_filter(mode="mirror") takes
- * it (box32.c), into out; 0 when out of memory. */
+ * it (box.c), into out; 0 when out of memory. */
 int box_plane(const float *in, float *out, long h, long w, long size, int threads);
+/* The same of a float64 plane, mode mirror (1) or reflect (0). */
+int box_plane64(const double *in, double *out, long h, long w, long size, int mirror, int threads);
 
 /* One warp of iterative Lucas-Kanade (ilk.c) of reference and moving (h x w, both at least 2), the flow
  * (2 x h x w: rows, then columns) updated in place, the window 2 radius + 1 wide; 0 when out of memory. */

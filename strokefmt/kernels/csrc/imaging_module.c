@@ -184,20 +184,24 @@ PyObject *py_box_plane(PyObject *self, PyObject *args)
 {
     PyObject *in, *out;
     long h, w, size;
-    int threads, nomemory = 0;
+    int threads, is_double = 0, mirror = 1, nomemory = 0;
     buffers b = {.held = 0};
-    if (!PyArg_ParseTuple(args, "OOllli", &in, &out, &h, &w, &size, &threads) || !positive_sizes(h, w, size))
+    if (!PyArg_ParseTuple(args, "OOllli|pp", &in, &out, &h, &w, &size, &threads, &is_double, &mirror)
+        || !positive_sizes(h, w, size))
         return NULL;
-    if (h < 1 || w < 1 || size < 1 || size > 1L << 20) {
-        PyErr_SetString(PyExc_ValueError, "box_plane: an empty plane, or a size outside 1 .. 2**20");
+    if (h < 1 || w < 1 || size < 1 || size > 1L << 20 || w > (1L << 40) / h || (!is_double && !mirror)) {
+        PyErr_SetString(PyExc_ValueError, "box_plane: an empty plane or one over 2**40 pixels, a size outside "
+                                          "1 .. 2**20, or mode reflect of float32");
         return NULL;
     }
-    const float *src = NULL;
-    float *dst = NULL;
-    int ok = (src = take(&b, in, 4, h * w, 0, "in")) && (dst = take(&b, out, 4, h * w, 1, "out"));
+    Py_ssize_t item = is_double ? 8 : 4;
+    const void *src = NULL;
+    void *dst = NULL;
+    int ok = (src = take(&b, in, item, h * w, 0, "in")) && (dst = take(&b, out, item, h * w, 1, "out"));
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
-        nomemory = !box_plane(src, dst, h, w, size, threads);
+        nomemory = is_double ? !box_plane64(src, dst, h, w, size, mirror, threads)
+                             : !box_plane(src, dst, h, w, size, threads);
         Py_END_ALLOW_THREADS
     }
     return done_nomemory(&b, ok, nomemory);

@@ -340,7 +340,7 @@ static PyMethodDef methods[] = {
     {"nearest_modes", py_nearest_modes, METH_VARARGS,
      "nearest_modes(lab, h, w, centres, c2, m, colour, scale, hs, out, threads)"},
     {"bilinear", py_bilinear, METH_VARARGS, "bilinear(image, h, w, channels, is_double, xs, ys, n, out, threads)"},
-    {"box_plane", py_box_plane, METH_VARARGS, "box_plane(in, out, h, w, size, threads)"},
+    {"box_plane", py_box_plane, METH_VARARGS, "box_plane(in, out, h, w, size, threads[, is_double, mirror])"},
     {"felzenszwalb_costs", py_felzenszwalb_costs, METH_VARARGS, "felzenszwalb_costs(image, h, w, channels, costs)"},
     {"felzenszwalb_labels", py_felzenszwalb_labels, METH_VARARGS,
      "felzenszwalb_labels(costs, order, h, w, scale, min_size, labels)"},

@@ -172,9 +172,9 @@ def fuse(painted_rgb, photo_rgb, labels, k: float = K, chroma: float = CHROMA):
     return ycbcr_to_rgb(fuse_ycbcr(pe, photo_mean, painted_mean, k, chroma))
 
 
-def melted(means: np.ndarray, guide: np.ndarray, radius: float) -> np.ndarray:
-    """The cluster means laid out as an image (h, w, c), smoothed over ``radius`` pixels along the photo's
-    luminance ``guide`` (the guided filter, imaging/guided.py): a boundary between clusters that cuts a
+def melted(means: np.ndarray, along_photo) -> np.ndarray:
+    """The cluster means laid out as an image (h, w, c), smoothed along the photo's luminance by
+    ``along_photo`` (a strokefmt.imaging.guided.GuidedFilter of it): a boundary between clusters that cuts a
     smooth gradient of the photo (a sky) melts away, an edge of the photo stays sharp, and a small bright spot
     casts no ring on what surrounds it (a Gaussian blur of the means did: bull's-eye halos).
 
@@ -183,10 +183,7 @@ def melted(means: np.ndarray, guide: np.ndarray, radius: float) -> np.ndarray:
     Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Fusion with
     image"; He, Sun and Tang, "Guided Image Filtering", ECCV 2010.
     """
-    from strokefmt.imaging.guided import guided_filter
-
-    smooth = guided_filter(guide, means, max(1, int(round(radius))), EDGE ** 2)
-    return np.clip(smooth, 0, 255)
+    return np.clip(along_photo(means), 0, 255)
 
 
 def outliers(photo_y: np.ndarray, labels: np.ndarray) -> np.ndarray:
@@ -228,19 +225,21 @@ class Fusion:
 
         self.labels = labels
         self.k, self.chroma = k, chroma
-        photo_mean = cluster_means(rgb_to_ycbcr(np.asarray(photo, np.float64)), labels)[labels]
+        photo_ycc = rgb_to_ycbcr(np.asarray(photo, np.float64))
+        photo_y = photo_ycc[..., 0]
+        photo_mean = cluster_means(photo_ycc, labels)[labels]
         painted_y = rgb_to_ycbcr(np.asarray(painted_small, np.float64))[..., 0]
         painted_mean = cluster_means(painted_y[..., None], labels)[labels]
         spread = cluster_spread(painted_y, labels, painted_mean[..., 0])[labels][..., None]
         sigma = SOFTEN * float(np.hypot(*labels.shape)) if soften is None else soften
         if sigma > 0:
-            guide = rgb_to_ycbcr(np.asarray(photo, np.float64))[..., 0]
-            photo_mean = melted(photo_mean, guide, sigma)
-            painted_mean = melted(painted_mean, guide, sigma)
-            spread = np.maximum(melted(spread, guide, sigma), 1.0)
+            from strokefmt.imaging.guided import GuidedFilter
+            along_photo = GuidedFilter(photo_y, max(1, int(round(sigma))), EDGE ** 2)
+            photo_mean = melted(photo_mean, along_photo)
+            painted_mean = melted(painted_mean, along_photo)
+            spread = np.maximum(melted(spread, along_photo), 1.0)
         self.photo_mean, self.painted_mean, self.spread = photo_mean, painted_mean[..., 0], spread[..., 0]
         from scipy import ndimage
-        photo_y = rgb_to_ycbcr(np.asarray(photo, np.float64))[..., 0]
         self.lightest = ndimage.maximum_filter(photo_y, 2 * SNOW_RADIUS + 1, mode="nearest") + SNOW_MARGIN
         self.outliers = outliers(photo_y, labels)
 
