@@ -497,3 +497,17 @@ def test_a_fused_render_at_the_photos_size_draws_once_and_gives_the_banded_bytes
     assert CliRunner().invoke(main, [str(tmp_path / "p.strokes"), "-o", str(banded), "--fuse", str(photo),
                                      "--band-rows", "16"]).exit_code == 0
     assert len(drawn) > 3 and once.read_bytes() == banded.read_bytes()
+
+
+def test_compiled_piece_neighbours_are_the_numpy_ones():
+    # csrc/pieces.c against segment._numpy_neighbours: the longest border, non-small neighbours first, then
+    # the lowest label; on label images from a line to past the hash table's first size
+    from strokefmt.methods.guo import segment as seg
+    rng = np.random.default_rng(4)
+    for shape, labels in [((1, 30), 5), ((30, 1), 5), ((7, 9), 3), ((40, 50), 60), ((300, 200), 900)]:
+        image = rng.integers(0, labels, shape)
+        if shape[0] > 100:
+            image = np.repeat(np.repeat(image[::10, ::10], 10, 0), 10, 1)  # blocks, with long borders
+        small = rng.random(labels) < 0.5
+        assert np.array_equal(seg._compiled_neighbours(image, small), seg._numpy_neighbours(image, small))
+    assert np.array_equal(seg._compiled_neighbours(np.zeros((3, 3), np.int64), np.array([True])), [-1])

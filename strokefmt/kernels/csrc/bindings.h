@@ -35,6 +35,7 @@ PyObject *py_bilinear(PyObject *self, PyObject *args);
 PyObject *py_box_plane(PyObject *self, PyObject *args);
 PyObject *py_ilk_warp(PyObject *self, PyObject *args);
 PyObject *py_synthesize(PyObject *self, PyObject *args);
+PyObject *py_piece_neighbours(PyObject *self, PyObject *args);
 PyObject *py_felzenszwalb_costs(PyObject *self, PyObject *args);
 PyObject *py_felzenszwalb_labels(PyObject *self, PyObject *args);
 PyObject *py_quilt(PyObject *self, PyObject *args);

@@ -76,6 +76,11 @@ void felzenszwalb_costs(const double *image, long h, long w, long channels, doub
 int felzenszwalb_labels(const double *costs, const int64_t *order, long h, long w, double scale, long min_size,
                         int64_t *labels);
 
+/* For each label 0 .. n-1 of an image (h x w) that is small, the neighbour it shares the longest border with
+ * (pieces.c), non-small neighbours first and the lowest label among equals, into target; -1 for the others and
+ * for a small piece with no neighbour; 0 when out of memory.  Labels must lie in 0 .. n-1. */
+int piece_neighbours(const int64_t *labels, long h, long w, long n, const uint8_t *small, int64_t *target);
+
 /* numpy's bit generator interface (numpy/random/bitgen.h), as a Generator's bit_generator.capsule holds it. */
 typedef struct {
     void *state;

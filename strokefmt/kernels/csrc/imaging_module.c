@@ -288,6 +288,36 @@ PyObject *py_felzenszwalb_labels(PyObject *self, PyObject *args)
     return done_nomemory(&b, ok, nomemory);
 }
 
+PyObject *py_piece_neighbours(PyObject *self, PyObject *args)
+{
+    PyObject *labels, *small, *target;
+    long h, w, n;
+    int nomemory = 0;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OlllOO", &labels, &h, &w, &n, &small, &target) || !positive_sizes(h, w, n))
+        return NULL;
+    if (h < 1 || w < 1 || n < 1 || w > (1L << 36) / h || n > (1L << 31)) {
+        PyErr_SetString(PyExc_ValueError, "piece_neighbours: an empty image or label set, or too large a one");
+        return NULL;
+    }
+    const int64_t *lab = NULL;
+    const uint8_t *s = NULL;
+    int64_t *out = NULL;
+    int ok = (lab = take(&b, labels, 8, h * w, 0, "labels")) && (s = take(&b, small, 1, n, 0, "small"))
+          && (out = take(&b, target, 8, n, 1, "target"));
+    for (long i = 0; ok && i < h * w; i++)
+        if (lab[i] < 0 || lab[i] >= n) {
+            PyErr_SetString(PyExc_ValueError, "piece_neighbours: a label outside 0 .. n-1");
+            ok = 0;
+        }
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        nomemory = !piece_neighbours(lab, h, w, n, s, out);
+        Py_END_ALLOW_THREADS
+    }
+    return done_nomemory(&b, ok, nomemory);
+}
+
 PyObject *py_synthesize(PyObject *self, PyObject *args)
 {
     PyObject *sample, *candidates, *offsets, *capsule, *out;

@@ -344,6 +344,7 @@ static PyMethodDef methods[] = {
     {"felzenszwalb_costs", py_felzenszwalb_costs, METH_VARARGS, "felzenszwalb_costs(image, h, w, channels, costs)"},
     {"felzenszwalb_labels", py_felzenszwalb_labels, METH_VARARGS,
      "felzenszwalb_labels(costs, order, h, w, scale, min_size, labels)"},
+    {"piece_neighbours", py_piece_neighbours, METH_VARARGS, "piece_neighbours(labels, h, w, n, small, target)"},
     {"synthesize", py_synthesize, METH_VARARGS,
      "synthesize(sample, candidates, offsets, n, k, rows, cols, bit_generator_capsule, tolerance, out)"},
     {"ilk_warp", py_ilk_warp, METH_VARARGS, "ilk_warp(reference, moving, flow, h, w, radius, threads)"},

@@ -158,36 +158,57 @@ def _join(i, j, counts, sums, target, pairs):
     return np.unique(np.sort(pairs[pairs[:, 0] != pairs[:, 1]], axis=1), axis=0)
 
 
-def _absorb_pieces(labels, min_pixels, rounds=20):
-    """Each piece under ``min_pixels`` joins the neighbour it shares the longest border with (all at once)."""
+def _absorb_pieces(labels, min_pixels, rounds=20, neighbours=None):
+    """Each piece under ``min_pixels`` joins the neighbour it shares the longest border with (all at once);
+    ``neighbours(labels, small)`` gives those neighbours (by default the compiled count, csrc/pieces.c)."""
+    neighbours = _compiled_neighbours if neighbours is None else neighbours
     for _ in range(rounds):
         n = int(labels.max()) + 1
         counts = np.bincount(labels.ravel(), minlength=n)
         small = counts < min_pixels
         if not small[labels].any() or (counts > 0).sum() == 1:
             break
-        a = np.concatenate([labels[:, :-1].ravel(), labels[:-1, :].ravel()])
-        b = np.concatenate([labels[:, 1:].ravel(), labels[1:, :].ravel()])
-        cross = a != b
-        a, b = np.concatenate([a[cross], b[cross]]), np.concatenate([b[cross], a[cross]])
-        keep = small[a]
-        a, b = a[keep], b[keep]
-        if not len(a):
+        chosen = neighbours(labels, small)
+        if not (chosen >= 0).any():
             break
-        # border length of each (small piece, neighbour); prefer neighbours that are not small themselves
-        codes, length = np.unique(a.astype(np.int64) * n + b, return_counts=True)
-        pa, pb = codes // n, codes % n
-        score = length + np.where(small[pb], 0, labels.size)
-        order = np.lexsort([-score, pa])
-        first = np.r_[True, pa[order][1:] != pa[order][:-1]]
-        target = np.arange(n)
-        target[pa[order][first]] = pb[order][first]
+        target = np.where(chosen >= 0, chosen, np.arange(n))
         # two small pieces choosing each other: the larger keeps its label
         mutual = target[target] == np.arange(n)
         swap = mutual & (target != np.arange(n)) & (counts > counts[target])
         target[swap] = np.flatnonzero(swap)
         labels = target[labels]
     return labels
+
+
+def _compiled_neighbours(labels, small):
+    from strokefmt.kernels import _native
+
+    flat = np.ascontiguousarray(labels, np.int64)
+    chosen = np.empty(len(small), np.int64)
+    _native.piece_neighbours(flat, flat.shape[0], flat.shape[1], len(small), small.astype(np.uint8), chosen)
+    return chosen
+
+
+def _numpy_neighbours(labels, small):
+    """Each small piece's neighbour of the longest border (non-small neighbours first, then the lowest
+    label), -1 for the rest: :func:`_compiled_neighbours` in numpy."""
+    n = len(small)
+    a = np.concatenate([labels[:, :-1].ravel(), labels[:-1, :].ravel()])
+    b = np.concatenate([labels[:, 1:].ravel(), labels[1:, :].ravel()])
+    cross = a != b
+    a, b = np.concatenate([a[cross], b[cross]]), np.concatenate([b[cross], a[cross]])
+    keep = small[a]
+    a, b = a[keep], b[keep]
+    chosen = np.full(n, -1, np.int64)
+    if not len(a):
+        return chosen
+    codes, length = np.unique(a.astype(np.int64) * n + b, return_counts=True)
+    pa, pb = codes // n, codes % n
+    score = length + np.where(small[pb], 0, labels.size)
+    order = np.lexsort([-score, pa])
+    first = np.r_[True, pa[order][1:] != pa[order][:-1]]
+    chosen[pa[order][first]] = pb[order][first]
+    return chosen
 
 
 def _merge_similar(labels, lab, thresh):
