@@ -137,8 +137,9 @@ def mark_candidates(img, *, scale: float = 30.0, min_pixels: int = 60, max_pixel
                  "score": score, "lab": np.stack([shape[c][ids] for c in "rgb"], axis=1).astype(np.float64)}
 
 
-def cut_out(img, seg, label: int, angle: float, length: int = 64) -> np.ndarray:
-    """The mark ``label`` as straight RGBA, its long axis horizontal, ``length`` pixels long.
+def cut_out(img, seg, label: int, angle: float, length: int = 64, box=None) -> np.ndarray:
+    """The mark ``label`` as straight RGBA, its long axis horizontal, ``length`` pixels long; ``box`` the
+    mark's bounding slices in ``seg`` when known (scipy.ndimage.find_objects), which spares a search of it.
 
     References
     ----------
@@ -148,7 +149,11 @@ def cut_out(img, seg, label: int, angle: float, length: int = 64) -> np.ndarray:
     from scipy import ndimage
     from skimage import transform
 
-    ys, xs = np.nonzero(seg == label)
+    if box is None:
+        ys, xs = np.nonzero(seg == label)
+    else:
+        ys, xs = np.nonzero(seg[box] == label)
+        ys, xs = ys + box[0].start, xs + box[1].start
     pad = 4
     y0, y1 = max(ys.min() - pad, 0), min(ys.max() + pad + 1, seg.shape[0])
     x0, x1 = max(xs.min() - pad, 0), min(xs.max() + pad + 1, seg.shape[1])
@@ -224,11 +229,14 @@ def extract(img, *, per_class: int = 24, max_classes: int = 5, work_size: int = 
         d = np.linalg.norm(marks["lab"][stray, None, :] - class_lab[None], axis=2)
         mapped[stray] = d.argmin(axis=1)
     brushes, info = [], []
+    from scipy import ndimage
+    boxes = ndimage.find_objects(seg + 1)  # (labels from 0; find_objects counts from 1)
     for ci in range(len(keep)):
         mine = np.flatnonzero(mapped == ci)
         mine = mine[np.argsort(-marks["score"][mine], kind="stable")][:per_class]
         for j, m in enumerate(mine):
-            image = cut_out(img, seg, int(marks["id"][m]), float(marks["angle"][m]))
+            label = int(marks["id"][m])
+            image = cut_out(img, seg, label, float(marks["angle"][m]), box=boxes[label])
             brushes.append(Brush(image, ci, tuple(float(v) for v in marks["lab"][m]), f"c{ci}-{j:03d}"))
         if len(mine):
             ys = np.nonzero(classes == keep[ci])[0]
