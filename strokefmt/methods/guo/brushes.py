@@ -173,6 +173,43 @@ def cut_out(img, seg, label: int, angle: float, length: int = 64, box=None) -> n
     return np.dstack([np.clip(straight, 0, 1), a]).astype(np.float32)
 
 
+def _cut_outs(img, seg, marks, which):
+    """The marks ``which`` (indices into ``marks``) cut out, in order, side by side on every core."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from scipy import ndimage
+
+    from strokefmt.kernels import threads
+    boxes = ndimage.find_objects(seg + 1)  # (labels from 0; find_objects counts from 1)
+
+    def cut(m):
+        label = int(marks["id"][m])
+        return cut_out(img, seg, label, float(marks["angle"][m]), box=boxes[label])
+    with ThreadPoolExecutor(threads(), thread_name_prefix="cut-out") as pool:
+        return iter(list(pool.map(cut, which)))
+
+
+def _classes_and_marks(img, classes, shape, factor):
+    """The example's classes (its segmentation's regions, or the classes given, resized to ``img``) and its
+    candidate marks: the segmentation on a thread of its own while the marks are found."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from skimage import transform
+    if classes is not None:
+        classes = np.asarray(classes)
+        if classes.shape[:2] != tuple(shape):
+            raise StrokeError("usage", "the class image and the example differ in size")
+        if factor < 1:
+            classes = transform.resize(classes, img.shape[:2], order=0, preserve_range=True,
+                                       anti_aliasing=False).astype(np.int64)
+        return (classes, *mark_candidates(img))
+    from strokefmt.methods.guo.segment import SegmentOptions, segment
+    with ThreadPoolExecutor(1, thread_name_prefix="classes") as pool:
+        regions = pool.submit(lambda: segment(img, SegmentOptions(merge=20.0, min_share=0.03))[0])
+        seg, marks = mark_candidates(img)
+        return regions.result(), seg, marks
+
+
 def extract(img, *, per_class: int = 24, max_classes: int = 5, work_size: int = 1024, classes=None) -> Library:
     """A brush library from an example painting ``img`` (h, w, 3 sRGB in [0, 1]).
 
@@ -201,17 +238,7 @@ def extract(img, *, per_class: int = 24, max_classes: int = 5, work_size: int = 
     factor = min(1.0, work_size / max(h, w))
     if factor < 1:
         img = transform.resize(img, (round(h * factor), round(w * factor)), anti_aliasing=True).astype(np.float32)
-    if classes is None:
-        from strokefmt.methods.guo.segment import SegmentOptions, segment
-        classes, _, _ = segment(img, SegmentOptions(merge=20.0, min_share=0.03))
-    else:
-        classes = np.asarray(classes)
-        if classes.shape[:2] != (h, w):
-            raise StrokeError("usage", "the class image and the example differ in size")
-        if factor < 1:
-            classes = transform.resize(classes, img.shape[:2], order=0, preserve_range=True,
-                                       anti_aliasing=False).astype(np.int64)
-    seg, marks = mark_candidates(img)
+    classes, seg, marks = _classes_and_marks(img, classes, (h, w), factor)
     if not len(marks["id"]):
         raise StrokeError("value", "the example holds no usable brush mark (no elongated strokes of one colour)")
     counts = np.bincount(classes.ravel())
@@ -229,15 +256,12 @@ def extract(img, *, per_class: int = 24, max_classes: int = 5, work_size: int = 
         d = np.linalg.norm(marks["lab"][stray, None, :] - class_lab[None], axis=2)
         mapped[stray] = d.argmin(axis=1)
     brushes, info = [], []
-    from scipy import ndimage
-    boxes = ndimage.find_objects(seg + 1)  # (labels from 0; find_objects counts from 1)
-    for ci in range(len(keep)):
-        mine = np.flatnonzero(mapped == ci)
-        mine = mine[np.argsort(-marks["score"][mine], kind="stable")][:per_class]
+    chosen = [mine[np.argsort(-marks["score"][mine], kind="stable")][:per_class]
+              for mine in (np.flatnonzero(mapped == ci) for ci in range(len(keep)))]
+    images = _cut_outs(img, seg, marks, [m for mine in chosen for m in mine])
+    for ci, mine in enumerate(chosen):
         for j, m in enumerate(mine):
-            label = int(marks["id"][m])
-            image = cut_out(img, seg, label, float(marks["angle"][m]), box=boxes[label])
-            brushes.append(Brush(image, ci, tuple(float(v) for v in marks["lab"][m]), f"c{ci}-{j:03d}"))
+            brushes.append(Brush(next(images), ci, tuple(float(v) for v in marks["lab"][m]), f"c{ci}-{j:03d}"))
         if len(mine):
             ys = np.nonzero(classes == keep[ci])[0]
             info.append({"id": ci, "name": f"class-{ci}", "lab": [round(float(v), 2) for v in class_lab[ci]],
@@ -267,14 +291,20 @@ def deform(image, rng, *, amount: float = 0.08, mesh=(3, 5)) -> np.ndarray:
     Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
     construction".
     """
+    return _deformed(image, rng.uniform(-1, 1, (2,) + tuple(mesh)), amount)
+
+
+def _deformed(image, unit_moves, amount: float) -> np.ndarray:
+    """:func:`deform` by the control points' moves drawn already (2 x mesh, in -1 .. 1)."""
     from scipy import ndimage
     from skimage.transform import warp
 
     h, w = image.shape[:2]
+    mesh = unit_moves.shape[1:]
     pad = max(2, int(round(amount * max(h, w))))
     padded = np.pad(image, ((pad, pad), (pad, pad)) + ((0, 0),) * (image.ndim - 2))
     ph, pw = padded.shape[:2]
-    moves = rng.uniform(-1, 1, (2,) + tuple(mesh)) * amount * np.array([h, w])[:, None, None]
+    moves = unit_moves * amount * np.array([h, w])[:, None, None]
     dy = ndimage.zoom(moves[0], (ph / mesh[0], pw / mesh[1]), order=3, mode="nearest")[:ph, :pw]
     dx = ndimage.zoom(moves[1], (ph / mesh[0], pw / mesh[1]), order=3, mode="nearest")[:ph, :pw]
     rows, cols = np.mgrid[0:ph, 0:pw].astype(np.float64)
@@ -296,12 +326,18 @@ def with_variants(library: Library, variants: int, seed: int = 0) -> Library:
     Guo et al., "Example based painting generation", J. Zhejiang Univ. SCIENCE A 7(7), 2006, "Brush library
     construction".
     """
+    from concurrent.futures import ThreadPoolExecutor
+
+    from strokefmt.kernels import threads
     rng = np.random.default_rng(seed)
+    # the moves drawn in order (as deform() would draw them), the warps made side by side
+    jobs = [(b.image, rng.uniform(-1, 1, (2, 3, 5))) for b in library.brushes for _ in range(variants)]
+    with ThreadPoolExecutor(threads(), thread_name_prefix="variants") as pool:
+        warped = iter(pool.map(lambda job: _deformed(job[0], job[1], 0.08), jobs))
     out = []
     for b in library.brushes:
         out.append(b)
-        for k in range(1, variants + 1):
-            out.append(Brush(deform(b.image, rng), b.klass, b.lab, f"{b.name}-v{k}"))
+        out.extend(Brush(next(warped), b.klass, b.lab, f"{b.name}-v{k}") for k in range(1, variants + 1))
     return Library(out, library.classes, library.folder, library.class_map)
 
 

@@ -93,7 +93,19 @@ def paint(photo, library: Library, *, example=None, curves=None, labels=None,
         from strokefmt.methods.guo.curves import check_inside
         check_inside(curves, w, h, slack=1.0, what="photo")
     ex_classes = _example_classes(example, library) if example is not None else None
-    ground = _ground(photo, regions, klass, example, ex_classes, o)
+    from concurrent.futures import ThreadPoolExecutor
+    with ThreadPoolExecutor(1, thread_name_prefix="ground") as pool:
+        # the ground (its own seeded draws) is quilted on a thread of its own while the strokes are laid
+        grounding = pool.submit(_ground, photo, regions, klass, example, ex_classes, o)
+        painting = _strokes(photo, lab, regions, klass, library, example, ex_classes, curves, rng, o)
+        ground = grounding.result()
+    painting.header.background = tuple(float(v) for v in np.round(ground.reshape(-1, 3).mean(axis=0), 4)) + (1.0,)
+    return painting, ground, regions
+
+
+def _strokes(photo, lab, regions, klass, library, example, ex_classes, curves, rng, o) -> Painting:
+    """The layers of strokes (Guo et al., "Brush painting"), each oriented by its direction field."""
+    h, w = photo.shape[:2]
     spacing0 = o.spacing or max(np.hypot(w, h) / 70, 2.0)
 
     header, names = _header(library, w, h)
@@ -108,9 +120,8 @@ def paint(photo, library: Library, *, example=None, curves=None, labels=None,
                                             ex_classes, curves if kind == "curves" else None, o)
         parts.append(_layer_strokes(scene, layer, spec, fields[kind]))
     strokes = np.concatenate(parts)
-    header.background = tuple(float(v) for v in np.round(ground.reshape(-1, 3).mean(axis=0), 4)) + (1.0,)
     header.meta["method"] = "example (Guo et al. 2006)"
-    return Painting(header, strokes), ground, regions
+    return Painting(header, strokes)
 
 
 class _Scene:
