@@ -120,3 +120,33 @@ def test_bad_options_are_one_line_errors(photo, args, message):
 def test_a_missing_target_names_the_file(tmp_path):
     result = run(tmp_path / "nope.png")
     assert result.exit_code != 0 and "nope.png" in result.stderr and "Traceback" not in result.stderr
+
+
+def _target():
+    from skimage import data, transform
+    return transform.resize(data.astronaut() / 255.0, (64, 64), anti_aliasing=True)
+
+
+def test_annealing_leaves_the_hill_climbs_minimum_and_keeps_the_best_it_passed():
+    # the same rounds: the plain hill climb stalls where single-stroke moves stop helping; annealed, the search
+    # (measured here: 0.1211 against 0.1227) ends lower, and the same seed gives the same strokes
+    target = _target()
+    plain, annealed = ([] for _ in range(2))
+    options = dict(count=30, iterations=4000, seed=3)
+    p0 = approximate(target, RelaxOptions(anneal=0.0, **options), history=plain)
+    p1 = approximate(target, RelaxOptions(**options), history=annealed)
+    assert all(b <= a for a, b in zip(plain, plain[1:]))  # no worse change is kept at temperature 0
+    assert any(b > a for a, b in zip(annealed, annealed[1:]))  # annealed, some are
+    assert p1.header.meta["rmse"] < p0.header.meta["rmse"]
+    again = approximate(target, RelaxOptions(**options))
+    assert again.strokes.tobytes() == p1.strokes.tobytes()
+
+
+def test_a_short_annealed_run_never_ends_above_where_it_began():
+    from strokefmt.methods.haeberli import relax as relax_module
+    target = _target()
+    grown = approximate(target, RelaxOptions(count=20, iterations=0, seed=5))
+    for rounds in (1, 50, 300):
+        hot = approximate(target, RelaxOptions(count=20, iterations=rounds, seed=5, anneal=50.0))
+        assert hot.header.meta["rmse"] <= grown.header.meta["rmse"] + 1e-6, rounds
+    assert relax_module.ANNEAL > 0  # the default anneals

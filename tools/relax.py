@@ -42,8 +42,12 @@ strokes-relax photo.png start.strokes --iterations 5000 > better.strokes   # rel
 @click.option("--iterations", type=click.IntRange(min=0), default=None,
               help="Relaxation rounds after growing [default: 50 a shape, or as many as --seconds allows].")
 @click.option("--seconds", type=Number(min=0, min_open=True, max=86400), default=None,
-              help="Time budget: growth takes at most 40 % (with less search when it must), relaxation the "
+              help="Time budget: growth takes at most 30 % (with less search when it must), relaxation the "
                    "rest (not reproducible: it depends on the machine).")
+@click.option("--anneal", type=Number(min=0, max=100), default=None,
+              help="Relaxation's starting temperature, a share of the squared error a stroke stands for: worse "
+                   "changes are kept now and then, less as the rounds run out, so the search leaves a local "
+                   "minimum; 0 for a plain hill climb [default: 0.15].")
 @click.option("--work-size", type=click.IntRange(min=8, max=2048), default=256, show_default=True,
               help="Longest side of the working resolution (strokes stay in the target's pixels; the search "
                    "keeps about 100 bytes a working pixel).")
@@ -61,7 +65,7 @@ strokes-relax photo.png start.strokes --iterations 5000 > better.strokes   # rel
 @seed_option
 @output_option
 @text_option
-def main(target, input, count, shapes, alpha, iterations, seconds, work_size, candidates, climbs, age, frames_out,
+def main(target, input, count, shapes, alpha, iterations, seconds, anneal, work_size, candidates, climbs, age, frames_out,
          frames_every, seed, output, as_text):
     """Paint TARGET with a few shapes: grown as primitive and Geometrize grow them, then relaxed.
 
@@ -69,8 +73,9 @@ def main(target, input, count, shapes, alpha, iterations, seconds, work_size, ca
     the best of --candidates random shapes, its colour solved in closed form
     from the pixels it covers.  Then the whole painting is relaxed
     (Haeberli): a random stroke is perturbed and the change kept if the RMS
-    difference to TARGET falls, its colour re-solved for what lies under and
-    over it.  The painting records meta blend srgb (strokes-render blends so)
+    difference to TARGET falls (annealed: now and then when it rises a
+    little, the best painting passed kept), its colour re-solved for what
+    lies under and over it.  The painting records meta blend srgb (strokes-render blends so)
     and its working rmse.  With IN, that painting is relaxed instead, its
     strokes and count kept (compiled when it is made of these shapes, else
     by the renderer).  Same seed and budget of rounds: same bytes.
@@ -91,6 +96,7 @@ def main(target, input, count, shapes, alpha, iterations, seconds, work_size, ca
     with progress(NAME, length=1000, show=show) as update:
         options = RelaxOptions(count=count, shapes=shapes, alpha=alpha, iterations=iterations, seconds=seconds,
                                candidates=candidates, climbs=climbs, age=age, work_size=work_size, seed=seed,
+                               **({} if anneal is None else {"anneal": anneal}),
                                frames_every=frames_every,
                                on_step=None if update is None else lambda fraction, rmse: update(fraction * 1000, rmse),
                                on_frame=on_frame if frames is not None else None)

@@ -85,14 +85,19 @@ PyObject *py_relax_rounds(PyObject *self, PyObject *args)
 {
     PyObject *target, *current, *prefix, *background_obj, *rows_obj;
     long h, w, n, rounds, proposals, kept = 0;
-    double scale, step;
+    double scale, step, temperature = 0.0;
     unsigned long long seed, round0;
     int alpha_free, threads;
     buffers b = {.held = 0};
     model_t m;
-    if (!PyArg_ParseTuple(args, "OOOlldOOllldiKKi", &target, &current, &prefix, &h, &w, &scale, &background_obj,
-                          &rows_obj, &n, &rounds, &proposals, &step, &alpha_free, &seed, &round0, &threads))
+    if (!PyArg_ParseTuple(args, "OOOlldOOllldiKKi|d", &target, &current, &prefix, &h, &w, &scale, &background_obj,
+                          &rows_obj, &n, &rounds, &proposals, &step, &alpha_free, &seed, &round0, &threads,
+                          &temperature))
         return NULL;
+    if (!(temperature >= 0.0 && temperature < 1e300)) {
+        PyErr_SetString(PyExc_ValueError, "relax_rounds: the temperature must be a finite number >= 0");
+        return NULL;
+    }
     const double *background = NULL;
     double *rows = NULL;
     int ok = positive_sizes(n, rounds, proposals) && in_range(proposals, "proposals")
@@ -101,7 +106,8 @@ PyObject *py_relax_rounds(PyObject *self, PyObject *args)
           && (rows = take(&b, rows_obj, 8, n * SHAPE_ROW, 1, "rows")) && valid_rows(rows, n);
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
-        kept = relax_rounds(&m, background, rows, n, rounds, proposals, step, alpha_free, seed, round0, threads);
+        kept = relax_rounds(&m, background, rows, n, rounds, proposals, step, alpha_free, seed, round0, threads,
+                            temperature);
         Py_END_ALLOW_THREADS
     }
     release(&b);

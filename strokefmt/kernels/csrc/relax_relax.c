@@ -56,7 +56,7 @@ typedef struct {
     covered *covers;
     long n, stroke, proposals;
     int alpha_free;
-    double step;
+    double step, temperature;
     uint64_t seed, round;
     /* one of each a proposal */
     shape_t *trial;
@@ -194,6 +194,17 @@ static void propose(void *ctx, long j)
     judge(job, j, 0, NULL);
 }
 
+/* Whether a change that raises the squared error by `delta` is kept anyway (annealing: with probability
+ * exp(-delta / temperature), so that the search can leave a minimum of single-stroke moves). */
+static int accept_worse(const relax_job *job, double delta)
+{
+    if (!(job->temperature > 0.0) || !isfinite(delta))
+        return 0;
+    rng_t r;
+    rng_seed(&r, job->seed, 0x414EULL, job->round);
+    return rng_uniform(&r) < exp(-delta / job->temperature);
+}
+
 /* One round: stroke `stroke` tried `proposals` ways, the best kept if it lowers the error; 1 if kept. */
 static int round_of(relax_job *job, int threads)
 {
@@ -202,7 +213,7 @@ static int round_of(relax_job *job, int threads)
     for (long j = 1; j < job->proposals; j++)
         if (job->delta[j] < job->delta[best])
             best = j;
-    if (!(job->delta[best] < -1e-12))
+    if (!(job->delta[best] < -1e-12) && !accept_worse(job, job->delta[best]))
         return 0;
     double paint[3] = {job->colour[best][0], job->colour[best][1], job->colour[best][2]};
     judge(job, best, 1, paint);
@@ -231,10 +242,10 @@ static void free_job(relax_job *job)
 /* `rounds` rounds of relaxation of the n strokes of `rows` (changed in place, as is the current image, which
  * must be their composite over `background`); returns the rounds that kept a change, or -1 out of memory. */
 long relax_rounds(model_t *m, const double *background, double *rows, long n, long rounds, long proposals,
-                  double step, int alpha_free, uint64_t seed, uint64_t round0, int threads)
+                  double step, int alpha_free, uint64_t seed, uint64_t round0, int threads, double temperature)
 {
     long w = m->f.w, room = SPANS_PER_ROW * ((long)m->f.h + 1), kept = 0;
-    relax_job job = {m, background, rows, NULL, n, 0, proposals, alpha_free, step, seed, round0};
+    relax_job job = {m, background, rows, NULL, n, 0, proposals, alpha_free, step, temperature, seed, round0};
     job.covers = calloc(n, sizeof *job.covers);
     job.trial_cover = calloc(proposals, sizeof *job.trial_cover);
     job.trial = calloc(proposals, sizeof *job.trial);
