@@ -112,7 +112,8 @@ def relax_hostile() -> int:
         for shapes in (("triangle",), ("rotated-ellipse",), ("line",), ("bezier",), ("polygon",), ("all",)):
             for count in (1, 7):
                 try:
-                    approximate(target, RelaxOptions(count=count, shapes=shapes, seed=cases, iterations=3))
+                    approximate(target, RelaxOptions(count=count, shapes=shapes, seed=cases, iterations=3,
+                                                     anneal=(0.0, 0.15, 1e6)[cases % 3]))
                     cases += 1
                 except (StrokeError, ValueError):
                     pass
@@ -130,7 +131,9 @@ def relax_hostile() -> int:
 def segment_hostile() -> int:
     """The photo analysis's kernels (Lab, SLIC, its blur, the segment moments) on images of 1 x 1 up, flat,
     NaN-free noise and extreme values, and more centres than pixels."""
+    from strokefmt.imaging.flow import _ilk
     from strokefmt.imaging.gaussian import box_plane, gaussian_plane, resize_down
+    from strokefmt.imaging.graph_segments import felzenszwalb
     from strokefmt.imaging.lab import image_lab
     from strokefmt.imaging.moments import vectorize
     from strokefmt.imaging.sampling import sample_bilinear, sample_rgb
@@ -144,8 +147,14 @@ def segment_hostile() -> int:
             image_lab(rgb.astype(np.float32))
             for sigma, mode in ((0.5, "mirror"), ((7.0, 0.0), "reflect"), (30.0, "mirror")):
                 gaussian_plane(rgb[..., 0].astype(np.float32), sigma, mode)
+                gaussian_plane(rgb[..., 0].astype(np.float32), sigma, mode, rows=rng.random(h) < 0.3)
             resize_down(rgb[..., 1].astype(np.float32), (max(1, h // 3), max(1, w // 3)))
             box_plane(rgb[..., 2].astype(np.float32), 15)
+            box_plane(rgb[..., 2], 40, "reflect")
+            felzenszwalb(rgb, 30.0, 0.8, 3)
+            if min(h, w) >= 2:  # (the flow's warps take planes of 2 x 2 up)
+                plane = rgb[..., 0].astype(np.float32)
+                _ilk(plane, plane[::-1].copy(), rng.uniform(-1e6, 1e6, (2, h, w)).astype(np.float32), 7, 2)
             points = rng.uniform(-1e6, 1e6, (2, 50))
             sample_rgb(rgb.astype(np.float32), *points)
             sample_bilinear(rgb[..., 0], *points)
@@ -157,9 +166,11 @@ def segment_hostile() -> int:
 
 
 def guo_hostile() -> int:
-    """Guo's quilting and compass on samples of one block, candidates at the sample's edges, one cell."""
-    from strokefmt.methods.guo.direction import compass
+    """Guo's quilting, compass, direction synthesis and piece borders on samples of one block or cell,
+    candidates at the sample's edges, one cell, one label."""
+    from strokefmt.methods.guo.direction import compass, synthesize
     from strokefmt.methods.guo.quilt import quilt
+    from strokefmt.methods.guo.segment import _compiled_neighbours
 
     rng = np.random.default_rng(2)
     cases = 0
@@ -168,6 +179,12 @@ def guo_hostile() -> int:
         cases += 1
     for cell in (4, 8):
         compass(rng.normal(50, 20, (cell * 2, cell * 3, 3)), (0, 0, cell * 3, cell * 2), cell, bins=3)
+        cases += 1
+    for shape, rows, cols in (((1, 1), 1, 1), ((1, 5), 9, 2), ((4, 4), 1, 40), ((6, 2), 30, 30)):
+        synthesize(rng.random(shape) * 180, rows, cols, radius=2, seed=cases)
+        cases += 1
+    for labels in (np.zeros((1, 1), np.int64), rng.integers(0, 3, (1, 50)), rng.integers(0, 40, (30, 30))):
+        _compiled_neighbours(labels, rng.random(int(labels.max()) + 1) < 0.5)
         cases += 1
     return cases
 
