@@ -6,33 +6,7 @@
 #include <string.h>
 
 #include "imaging.h"
-
-/* numpy's pairwise sum of a[0 .. n) (numpy/_core/src/umath/loops_utils.h). */
-static double pairwise_sum(const double *a, long n)
-{
-    if (n < 8) {
-        double res = 0.0;
-        for (long i = 0; i < n; i++)
-            res += a[i];
-        return res;
-    }
-    if (n <= 128) {
-        double r[8];
-        for (int j = 0; j < 8; j++)
-            r[j] = a[j];
-        long i = 8;
-        for (; i < n - (n % 8); i += 8)
-            for (int j = 0; j < 8; j++)
-                r[j] += a[i + j];
-        double res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
-        for (; i < n; i++)
-            res += a[i];
-        return res;
-    }
-    long half = n / 2;
-    half -= half % 8;
-    return pairwise_sum(a, half) + pairwise_sum(a + half, n - half);
-}
+#include "pairwise.h"
 
 /* The first index of the least of a[0 .. n). */
 static long argmin(const double *a, long n, long stride)

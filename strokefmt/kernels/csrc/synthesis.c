@@ -7,33 +7,7 @@
 #include <stdlib.h>
 
 #include "imaging.h"
-
-/* numpy's pairwise summation of n doubles (its add.reduce from 0.0, blocks of eight lanes up to 128) */
-static double pairwise_sum(const double *a, long n)
-{
-    if (n < 8) {
-        double sum = 0.0;
-        for (long i = 0; i < n; i++)
-            sum += a[i];
-        return sum;
-    }
-    if (n <= 128) {
-        double r[8], sum;
-        long i;
-        for (int j = 0; j < 8; j++)
-            r[j] = a[j];
-        for (i = 8; i < n - (n % 8); i += 8)
-            for (int j = 0; j < 8; j++)
-                r[j] += a[i + j];
-        sum = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
-        for (; i < n; i++)
-            sum += a[i];
-        return sum;
-    }
-    long half = n / 2;
-    half -= half % 8;
-    return pairwise_sum(a, half) + pairwise_sum(a + half, n - half);
-}
+#include "pairwise.h"
 
 /* numpy's Generator.integers(n) for 1 <= n <= 2**32 */
 static uint64_t bounded(bitgen_t *g, uint64_t n)
