@@ -150,3 +150,40 @@ def test_a_short_annealed_run_never_ends_above_where_it_began():
         hot = approximate(target, RelaxOptions(count=20, iterations=rounds, seed=5, anneal=50.0))
         assert hot.header.meta["rmse"] <= grown.header.meta["rmse"] + 1e-6, rounds
     assert relax_module.ANNEAL > 0  # the default anneals
+
+
+def test_relaxation_keeps_its_image_the_composite_of_its_strokes_as_they_move_in_the_order():
+    # the relaxation moves strokes in the painting's order as well as in place; the image it keeps as it goes
+    # must stay the painting of its strokes in their new order
+    from strokefmt.methods.haeberli import relax as relax_module
+    small = relax_module.working_target(_target(), 256)
+    search = relax_module.Search(small, small.reshape(-1, 3).mean(axis=0))
+    o = RelaxOptions(count=40, seed=2, anneal=0.0)
+    rows = relax_module.grow(search, o, None, lambda *a, **k: None)
+    grown = rows.copy()
+    relax_module.relax(search, rows, o, 3000, None, lambda *a, **k: None)
+    kept = search.current.copy()
+    search.paint(rows)
+    assert np.abs(search.current - kept).max() < 1e-6
+    assert not np.array_equal(rows, grown)
+
+
+def test_a_hidden_stroke_is_brought_forward():
+    # a light square with a dark one inside it, on a dark ground, painted with the dark square first: the light
+    # one hides it, and no single rectangle makes the light ring, so only a move in the order mends it
+    from strokefmt.methods.haeberli import relax as relax_module
+    from strokefmt.methods.haeberli.relax_shapes import ROW, SHAPES
+    target = np.full((32, 32, 3), 0.1, np.float32)
+    target[4:28, 4:28] = 0.9
+    target[12:20, 12:20] = 0.1
+    search = relax_module.Search(target, np.array([0.1, 0.1, 0.1]))
+    rows = np.zeros((2, ROW))
+    rect = SHAPES.index("rotated-rectangle")  # cx cy half-length half-width angle
+    rows[0, :13] = [rect, 16, 16, 4, 4, 0, 0, 0, 0, 1.0, 0.1, 0.1, 0.1]  # the dark square, drawn first
+    rows[1, :13] = [rect, 16, 16, 12, 12, 0, 0, 0, 0, 1.0, 0.9, 0.9, 0.9]  # the light one over it
+    search.paint(rows)
+    before = search.rmse()
+    relax_module.relax(search, rows, RelaxOptions(count=2, seed=1, anneal=0.0, alpha=1.0), 400, None,
+                       lambda *a, **k: None)
+    assert search.rmse() < 0.3 * before
+    assert rows[1, 3] < rows[0, 3]  # the small square is last now

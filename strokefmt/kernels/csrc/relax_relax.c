@@ -65,38 +65,58 @@ typedef struct {
     long *overlap;
     span_t *scratch;
     int *failed;
+    long *place; /* a proposal that moves the stroke in the painting's order: its new index; -1 for the rest */
 } relax_job;
 
 static double alpha_of(const double *row) { return row[9]; }
 
 /* A (3 a pixel) and B over [x0, x1) of row y: every stroke of overlap composited over the background, the
  * moved stroke (relax_job.stroke) as `moved` at `moved_alpha` with colour 0. */
+/* Stroke k of overlap composited over [x0, x1) of row y into A and B (the moved one with colour 0). */
+static void composite_stroke(const relax_job *job, long k, const covered *moved, double moved_alpha, long y,
+                             long x0, long x1, double *A, double *B)
+{
+    int is_moved = k == job->stroke;
+    const covered *c = is_moved ? moved : &job->covers[k];
+    if (y < c->y0 || y >= c->y1)
+        return;
+    const double *row = job->rows + k * SHAPE_ROW;
+    double a = is_moved ? moved_alpha : alpha_of(row), keep = 1.0 - a;
+    double paint[3] = {is_moved ? 0.0 : row[10] * a, is_moved ? 0.0 : row[11] * a, is_moved ? 0.0 : row[12] * a};
+    for (long s = c->row[y - c->y0]; s < c->row[y - c->y0 + 1]; s++) {
+        long lo = c->spans[s].x0 > x0 ? c->spans[s].x0 : x0, hi = c->spans[s].x1 < x1 ? c->spans[s].x1 : x1;
+        for (long x = lo; x < hi; x++) {
+            B[x] = B[x] * keep + (is_moved ? a : 0.0);
+            for (int ch = 0; ch < 3; ch++)
+                A[3 * x + ch] = A[3 * x + ch] * keep + paint[ch];
+        }
+    }
+}
+
+/* A (3 a pixel) and B over [x0, x1) of row y: every stroke of overlap composited over the background in
+ * order, the moved stroke (relax_job.stroke) as `moved` at `moved_alpha` with colour 0, at index `place` of
+ * the order (its own index, or where a reordering proposal puts it). */
 static void composite_row(const relax_job *job, const long *overlap, long count, const covered *moved,
-                          double moved_alpha, long y, long x0, long x1, double *A, double *B)
+                          double moved_alpha, long place, long y, long x0, long x1, double *A, double *B)
 {
     for (long x = x0; x < x1; x++) {
         for (int ch = 0; ch < 3; ch++)
             A[3 * x + ch] = job->background[ch];
         B[x] = 0.0;
     }
+    int drawn = 0; /* whether the moved stroke is drawn yet */
     for (long j = 0; j < count; j++) {
         long k = overlap[j];
-        int is_moved = k == job->stroke;
-        const covered *c = is_moved ? moved : &job->covers[k];
-        if (y < c->y0 || y >= c->y1)
+        if (k == job->stroke)
             continue;
-        const double *row = job->rows + k * SHAPE_ROW;
-        double a = is_moved ? moved_alpha : alpha_of(row), keep = 1.0 - a;
-        double paint[3] = {is_moved ? 0.0 : row[10] * a, is_moved ? 0.0 : row[11] * a, is_moved ? 0.0 : row[12] * a};
-        for (long s = c->row[y - c->y0]; s < c->row[y - c->y0 + 1]; s++) {
-            long lo = c->spans[s].x0 > x0 ? c->spans[s].x0 : x0, hi = c->spans[s].x1 < x1 ? c->spans[s].x1 : x1;
-            for (long x = lo; x < hi; x++) {
-                B[x] = B[x] * keep + (is_moved ? a : 0.0);
-                for (int ch = 0; ch < 3; ch++)
-                    A[3 * x + ch] = A[3 * x + ch] * keep + paint[ch];
-            }
+        if (!drawn && (place < job->stroke ? k >= place : k > place)) {
+            composite_stroke(job, job->stroke, moved, moved_alpha, y, x0, x1, A, B);
+            drawn = 1;
         }
+        composite_stroke(job, k, moved, moved_alpha, y, x0, x1, A, B);
     }
+    if (!drawn)
+        composite_stroke(job, job->stroke, moved, moved_alpha, y, x0, x1, A, B);
 }
 
 /* The union of the spans of two covers on row y, merged, into lo/hi; returns the count. */
@@ -144,7 +164,8 @@ static void judge(relax_job *job, long j, int write, const double *paint)
     for (long y = y0; y < y1; y++) {
         int runs = row_union(old, now, y, lo, hi);
         for (int r = 0; r < runs; r++) {
-            composite_row(job, overlap, count, now, job->trial[j].alpha, y, lo[r], hi[r], A, B);
+            long place = job->place[j] >= 0 ? job->place[j] : job->stroke;
+            composite_row(job, overlap, count, now, job->trial[j].alpha, place, y, lo[r], hi[r], A, B);
             const float *t = m->target + (y * m->f.w) * 3;
             float *cur = m->current + (y * m->f.w) * 3;
             for (long x = lo[r]; x < hi[r]; x++) {
@@ -178,6 +199,10 @@ static void row_to_shape(const double *row, shape_t *s)
 /* The proposals of a round move the stroke by steps of different sizes (times the round's step): fine moves
  * polish a stroke in place, coarse ones carry it to where it is needed more. */
 static const double STEP_SCALE[4] = {0.5, 1.0, 2.0, 0.25};
+/* The share of rounds whose last proposal moves the stroke in the painting's order instead (by up to
+ * REORDER_REACH places): what lies over a stroke decides what it can do, and the order is fixed by growth. */
+#define REORDER_SHARE 0.5
+#define REORDER_REACH 40.0
 
 static void propose(void *ctx, long j)
 {
@@ -185,13 +210,29 @@ static void propose(void *ctx, long j)
     rng_t r;
     rng_seed(&r, job->seed, 0x5245ULL + job->round, (uint64_t)j);
     row_to_shape(job->rows + job->stroke * SHAPE_ROW, &job->trial[j]);
-    shape_mutate(&job->trial[j], &r, &job->m->f, job->step * STEP_SCALE[j % 4], job->alpha_free);
+    if (job->place[j] < 0)
+        shape_mutate(&job->trial[j], &r, &job->m->f, job->step * STEP_SCALE[j % 4], job->alpha_free);
     span_t *scratch = job->scratch + j * SPANS_PER_ROW * ((long)job->m->f.h + 1);
     if (!cover(&job->trial[j], &job->m->f, &job->trial_cover[j], scratch)) {
         job->failed[j] = 1, job->delta[j] = INFINITY;
         return;
     }
     judge(job, j, 0, NULL);
+}
+
+/* Stroke `from` moved to index `to` of the painting's order, the strokes between shifted by one. */
+static void move_in_order(relax_job *job, long from, long to)
+{
+    double row[SHAPE_ROW];
+    covered c = job->covers[from];
+    memcpy(row, job->rows + from * SHAPE_ROW, sizeof row);
+    long step = to > from ? 1 : -1;
+    for (long k = from; k != to; k += step) {
+        memcpy(job->rows + k * SHAPE_ROW, job->rows + (k + step) * SHAPE_ROW, sizeof row);
+        job->covers[k] = job->covers[k + step];
+    }
+    memcpy(job->rows + to * SHAPE_ROW, row, sizeof row);
+    job->covers[to] = c;
 }
 
 /* Whether a change that raises the squared error by `delta` is kept anyway (annealing: with probability
@@ -226,6 +267,8 @@ static int round_of(relax_job *job, int threads)
         row[10 + ch] = paint[ch];
     covered swap = job->covers[job->stroke];
     job->covers[job->stroke] = job->trial_cover[best], job->trial_cover[best] = swap;
+    if (job->place[best] >= 0)
+        move_in_order(job, job->stroke, job->place[best]);
     return 1;
 }
 
@@ -236,7 +279,7 @@ static void free_job(relax_job *job)
     for (long j = 0; job->trial_cover && j < job->proposals; j++)
         free(job->trial_cover[j].spans), free(job->trial_cover[j].row);
     free(job->covers), free(job->trial_cover), free(job->trial), free(job->delta), free(job->colour);
-    free(job->a_buf), free(job->b_buf), free(job->overlap), free(job->scratch), free(job->failed);
+    free(job->a_buf), free(job->b_buf), free(job->overlap), free(job->scratch), free(job->failed), free(job->place);
 }
 
 /* `rounds` rounds of relaxation of the n strokes of `rows` (changed in place, as is the current image, which
@@ -256,8 +299,9 @@ long relax_rounds(model_t *m, const double *background, double *rows, long n, lo
     job.overlap = malloc(sizeof(long) * (n ? n : 1) * proposals);
     job.scratch = malloc(sizeof(span_t) * room * proposals);
     job.failed = calloc(proposals, sizeof *job.failed);
+    job.place = malloc(sizeof(long) * proposals);
     int ok = job.covers && job.trial_cover && job.trial && job.delta && job.colour && job.a_buf && job.b_buf
-          && job.overlap && job.scratch && job.failed;
+          && job.overlap && job.scratch && job.failed && job.place;
     for (long k = 0; ok && k < n; k++) {
         shape_t s;
         row_to_shape(rows + k * SHAPE_ROW, &s);
@@ -268,6 +312,13 @@ long relax_rounds(model_t *m, const double *background, double *rows, long n, lo
         job.round = round0 + (uint64_t)r;
         rng_seed(&pick, seed, 0x5354ULL, job.round);
         job.stroke = (long)(rng_uniform(&pick) * n);
+        for (long j = 0; j < proposals; j++)
+            job.place[j] = -1;
+        if (n > 1 && proposals > 1 && rng_uniform(&pick) < REORDER_SHARE) { /* the last proposal reorders */
+            long to = job.stroke + (long)((rng_uniform(&pick) * 2.0 - 1.0) * REORDER_REACH);
+            to = to < 0 ? 0 : to > n - 1 ? n - 1 : to;
+            job.place[proposals - 1] = to != job.stroke ? to : -1;
+        }
         kept += round_of(&job, threads);
         for (long j = 0; j < proposals; j++)
             ok = ok && !job.failed[j];
