@@ -87,13 +87,15 @@ def test_frames_out_keeps_every_nth_step(photo, tmp_path):
 
 def test_relaxing_a_given_painting_keeps_its_strokes(photo, tmp_path):
     start = tmp_path / "start.strokes"
-    start.write_bytes(run(photo, "--count", "6", "--iterations", "10", "--candidates", "10").stdout_bytes)
-    result = run(photo, start, "--iterations", "100", "--work-size", "60")
+    start.write_bytes(run(photo, "--count", "6", "--iterations", "10", "--candidates", "10",
+                          "--shape", "triangle,rotated-ellipse,circle").stdout_bytes)
+    result = run(photo, start, "--iterations", "300", "--work-size", "60")
     assert result.exit_code == 0, result.stderr
     h, r = decode(result.stdout_bytes)
     h0, r0 = decode(start.read_bytes())
+    # (a mix of shapes: their sequence shows the order kept, which a painting grown here may change)
     assert len(r) == 6 and h.brush_names == h0.brush_names and (r["shape"] == r0["shape"]).all()
-    assert h.history[:-1] == h0.history
+    assert len(set(r0["shape"])) > 1 and h.history[:-1] == h0.history
 
 
 def test_the_library_rmse_falls_with_more_rounds():

@@ -72,10 +72,10 @@ def main(target, input, count, shapes, alpha, iterations, seconds, anneal, work_
     Each shape is the best of --climbs hill climbs (on every core), each from
     the best of --candidates random shapes, its colour solved in closed form
     from the pixels it covers.  Then the whole painting is relaxed
-    (Haeberli): a random stroke is perturbed and the change kept if the RMS
-    difference to TARGET falls (annealed: now and then when it rises a
-    little, the best painting passed kept), its colour re-solved for what
-    lies under and over it.  The painting records meta blend srgb (strokes-render blends so)
+    (Haeberli): a random stroke is perturbed, or moved in the painting's
+    order, and the change kept if the RMS difference to TARGET falls
+    (annealed: now and then when it rises a little, the best painting passed
+    kept), its colour re-solved for what lies under and over it.  The painting records meta blend srgb (strokes-render blends so)
     and its working rmse.  With IN, that painting is relaxed instead, its
     strokes and count kept (compiled when it is made of these shapes, else
     by the renderer).  Same seed and budget of rounds: same bytes.

@@ -71,7 +71,8 @@ void shape_draw(model_t *m, const shape_t *s, const span_t *spans, long n, const
 int relax_grow(model_t *m, const int *kinds, int nkinds, double alpha, long candidates, long climbs, long age,
                uint64_t seed, uint64_t index, int threads, double *out, double *delta);
 long relax_rounds(model_t *m, const double *background, double *rows, long n, long rounds, long proposals,
-                  double step, int alpha_free, uint64_t seed, uint64_t round0, int threads, double temperature);
+                  double step, int alpha_free, uint64_t seed, uint64_t round0, int threads, double temperature,
+                  int reorder);
 int relax_paint(model_t *m, const double *background, const double *rows, long n);
 
 #endif

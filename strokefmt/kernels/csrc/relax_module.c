@@ -87,12 +87,12 @@ PyObject *py_relax_rounds(PyObject *self, PyObject *args)
     long h, w, n, rounds, proposals, kept = 0;
     double scale, step, temperature = 0.0;
     unsigned long long seed, round0;
-    int alpha_free, threads;
+    int alpha_free, threads, reorder = 1;
     buffers b = {.held = 0};
     model_t m;
-    if (!PyArg_ParseTuple(args, "OOOlldOOllldiKKi|d", &target, &current, &prefix, &h, &w, &scale, &background_obj,
+    if (!PyArg_ParseTuple(args, "OOOlldOOllldiKKi|dp", &target, &current, &prefix, &h, &w, &scale, &background_obj,
                           &rows_obj, &n, &rounds, &proposals, &step, &alpha_free, &seed, &round0, &threads,
-                          &temperature))
+                          &temperature, &reorder))
         return NULL;
     if (!(temperature >= 0.0 && temperature < 1e300)) {
         PyErr_SetString(PyExc_ValueError, "relax_rounds: the temperature must be a finite number >= 0");
@@ -107,7 +107,7 @@ PyObject *py_relax_rounds(PyObject *self, PyObject *args)
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
         kept = relax_rounds(&m, background, rows, n, rounds, proposals, step, alpha_free, seed, round0, threads,
-                            temperature);
+                            temperature, reorder);
         Py_END_ALLOW_THREADS
     }
     release(&b);

@@ -285,7 +285,8 @@ static void free_job(relax_job *job)
 /* `rounds` rounds of relaxation of the n strokes of `rows` (changed in place, as is the current image, which
  * must be their composite over `background`); returns the rounds that kept a change, or -1 out of memory. */
 long relax_rounds(model_t *m, const double *background, double *rows, long n, long rounds, long proposals,
-                  double step, int alpha_free, uint64_t seed, uint64_t round0, int threads, double temperature)
+                  double step, int alpha_free, uint64_t seed, uint64_t round0, int threads, double temperature,
+                  int reorder)
 {
     long w = m->f.w, room = SPANS_PER_ROW * ((long)m->f.h + 1), kept = 0;
     relax_job job = {m, background, rows, NULL, n, 0, proposals, alpha_free, step, temperature, seed, round0};
@@ -314,7 +315,7 @@ long relax_rounds(model_t *m, const double *background, double *rows, long n, lo
         job.stroke = (long)(rng_uniform(&pick) * n);
         for (long j = 0; j < proposals; j++)
             job.place[j] = -1;
-        if (n > 1 && proposals > 1 && rng_uniform(&pick) < REORDER_SHARE) { /* the last proposal reorders */
+        if (reorder && n > 1 && proposals > 1 && rng_uniform(&pick) < REORDER_SHARE) { /* the last one reorders */
             long to = job.stroke + (long)((rng_uniform(&pick) * 2.0 - 1.0) * REORDER_REACH);
             to = to < 0 ? 0 : to > n - 1 ? n - 1 : to;
             job.place[proposals - 1] = to != job.stroke ? to : -1;

@@ -12,7 +12,8 @@ compiled code on every core (strokefmt/kernels/csrc/relax_*.c):
    ``age`` mutations in a row fail; a shape is scored over its own spans with
    its best colour in closed form.
 2. Relaxation, Haeberli's, which neither peer has: a random stroke of the
-   whole painting is perturbed (``proposals`` ways at once) and the best
+   whole painting is perturbed (``proposals`` ways at once; in half the
+   rounds one of them moves it in the painting's order instead) and the best
    change kept if the RMS difference falls, or, annealed (Kirkpatrick et al.
    1983), sometimes when it rises a little, less and less often as the
    rounds run out.  The moved stroke takes the colour that is best for what
@@ -69,6 +70,8 @@ class RelaxOptions:
     seconds : float or None
         Time budget for everything: growth takes at most ``growth_share`` of it (fewer candidates and shorter
         climbs when it must), relaxation the rest.
+    reorder : bool
+        Whether relaxation may move strokes in the painting's order (a given painting's order is kept).
     anneal : float
         Relaxation's starting temperature, as a share of the squared error a stroke stands for on average
         (0: a plain hill climb); it falls as the square of what is left of the rounds or the time, to 0.
@@ -99,6 +102,7 @@ class RelaxOptions:
     work_size: int = 256
     growth_share: float = 0.3
     anneal: float = ANNEAL
+    reorder: bool = True
     seed: int = 0
     frames_every: int = 1
     on_step: object = field(default=None, repr=False)
@@ -138,12 +142,13 @@ class Search:
                            candidates, climbs, age, seed, index, self.threads, row)
         return row
 
-    def relax(self, rows: np.ndarray, rounds, proposals, step, alpha_free, seed, round0, temperature=0.0) -> int:
+    def relax(self, rows: np.ndarray, rounds, proposals, step, alpha_free, seed, round0, temperature=0.0,
+              reorder=True) -> int:
         """``rounds`` rounds of relaxation of ``rows`` (changed in place); the rounds that kept a change.  At a
         ``temperature`` above 0 a change that raises the squared error by d is kept with probability
-        exp(-d / temperature)."""
+        exp(-d / temperature); with ``reorder``, strokes may also move in the painting's order."""
         return _native.relax_rounds(*self._model(), self.background, rows, len(rows), rounds, proposals, step,
-                                    int(alpha_free), seed, round0, self.threads, float(temperature))
+                                    int(alpha_free), seed, round0, self.threads, float(temperature), bool(reorder))
 
     def rmse(self) -> float:
         return float(np.sqrt(np.mean((self.current - self.target) ** 2, dtype=np.float64)))
@@ -219,7 +224,7 @@ def relax(search: Search, rows: np.ndarray, o: RelaxOptions, rounds: int | None,
         n = CHUNK if rounds is None else min(CHUNK, rounds - done)
         progress = done / rounds if rounds is not None else (time.perf_counter() - begun) / max(deadline - begun, 1e-9)
         temperature = o.anneal * per_stroke * max(0.0, 1.0 - progress) ** 2
-        search.relax(rows, n, o.proposals, 0.5, o.alpha is None, o.seed, done, temperature)
+        search.relax(rows, n, o.proposals, 0.5, o.alpha is None, o.seed, done, temperature, o.reorder)
         done, chunk = done + n, chunk + 1
         if search.rmse() < best:
             best, best_rows = search.rmse(), rows.copy()
@@ -294,7 +299,7 @@ def _relax_start(small, start: Painting, o: RelaxOptions, rounds, deadline, star
     search = Search(small, np.asarray(h.background[:3], np.float64))
     search.paint(rows)
     alpha_free = o.alpha is None or len(set(np.round(rows[:, 9], 6))) > 1  # each shape's own alpha kept
-    relax(search, rows, replace(o, alpha=None if alpha_free else o.alpha), rounds, deadline,
+    relax(search, rows, replace(o, alpha=None if alpha_free else o.alpha, reorder=False), rounds, deadline,
           lambda *a, **kw: None, history)
     painting = painting_of(rows, h.width, h.height, k, search.background)
     painting.header.meta = {**h.meta, "blend": "srgb", "rmse": round(search.rmse(), 6)}
