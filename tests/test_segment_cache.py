@@ -37,6 +37,9 @@ def test_a_damaged_or_foreign_entry_is_recomputed(tmp_path, monkeypatch):
     image = photo()
     expected = segment(image, SegmentOptions())
     for path in (tmp_path / "segments").iterdir():
+        path.write_bytes(path.read_bytes()[:40])  # cut short: a zip without its directory
+    assert all(np.array_equal(a, b) for a, b in zip(expected, segment(image, SegmentOptions())))
+    for path in (tmp_path / "segments").iterdir():
         path.write_bytes(b"not an npz")
     assert all(np.array_equal(a, b) for a, b in zip(expected, segment(image, SegmentOptions())))
     wrong = np.full((3, 3), 7, np.int32)  # labels of another shape under the same name

@@ -59,7 +59,7 @@ def _ilk(reference, moving, flow, radius: int, warps: int):
         return _ilk_numpy(reference, moving, flow, radius, warps)
     from strokefmt.kernels import _native, threads
 
-    flow = np.ascontiguousarray(flow, np.float32).copy()
+    flow = np.array(flow, np.float32, order="C")  # (a copy: the warps update it in place)
     reference, moving = (np.ascontiguousarray(a, np.float32) for a in (reference, moving))
     cores = threads() if h * w >= 1 << 18 else 1  # (below a quarter megapixel, starting threads costs more)
     for _ in range(warps):

@@ -281,7 +281,11 @@ def extract(img, *, per_class: int = 24, max_classes: int = 5, work_size: int = 
 
 # -- shape variation ----------------------------------------------------------------------------
 
-def deform(image, rng, *, amount: float = 0.08, mesh=(3, 5)) -> np.ndarray:
+#: A variant's free-form deformation: control points moved by up to this share of the brush's size, on this mesh.
+DEFORM_AMOUNT, DEFORM_MESH = 0.08, (3, 5)
+
+
+def deform(image, rng, *, amount: float = DEFORM_AMOUNT, mesh=DEFORM_MESH) -> np.ndarray:
     """The brush image warped by a free-form deformation (Sederberg and Parry): a ``mesh`` of control
     points around the brush, each moved at random by up to ``amount`` of the brush's size, the
     displacement interpolated smoothly (cubic spline) over the image.
@@ -331,9 +335,9 @@ def with_variants(library: Library, variants: int, seed: int = 0) -> Library:
     from strokefmt.kernels import threads
     rng = np.random.default_rng(seed)
     # the moves drawn in order (as deform() would draw them), the warps made side by side
-    jobs = [(b.image, rng.uniform(-1, 1, (2, 3, 5))) for b in library.brushes for _ in range(variants)]
+    jobs = [(b.image, rng.uniform(-1, 1, (2,) + DEFORM_MESH)) for b in library.brushes for _ in range(variants)]
     with ThreadPoolExecutor(threads(), thread_name_prefix="variants") as pool:
-        warped = iter(pool.map(lambda job: _deformed(job[0], job[1], 0.08), jobs))
+        warped = iter(pool.map(lambda job: _deformed(job[0], job[1], DEFORM_AMOUNT), jobs))
     out = []
     for b in library.brushes:
         out.append(b)

@@ -109,7 +109,8 @@ def segment(rgb: np.ndarray, o: SegmentOptions | None = None, user_labels=None):
     segmentation"; Comaniciu and Meer, "Mean Shift", IEEE PAMI 24(5), 2002.
     """
     o = SegmentOptions() if o is None else o
-    clusters, lab = mean_shift_clusters(rgb, o)
+    img = np.ascontiguousarray(np.asarray(rgb, np.float32)[..., :3])
+    clusters, lab = mean_shift_clusters(img, o)
     if user_labels is not None:
         user = np.asarray(user_labels)
         if user.shape != clusters.shape:
@@ -118,7 +119,6 @@ def segment(rgb: np.ndarray, o: SegmentOptions | None = None, user_labels=None):
         _, regions = np.unique(user, return_inverse=True)
         return regions.reshape(user.shape).astype(np.int32), clusters, lab
     from strokefmt.methods.guo.segment_cache import cached_labels
-    img = np.ascontiguousarray(np.asarray(rgb, np.float32)[..., :3])
     regions, = cached_labels("regions", img, o, lambda: (merge_clusters(clusters, lab, o),))
     return regions, clusters, lab
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 import hashlib
 import io
 import os
+import zipfile
 
 import numpy as np
 
@@ -62,7 +63,7 @@ def _read(path: str, shape):
     try:
         with np.load(path, allow_pickle=False) as data:
             labels = tuple(data[f"labels{k}"] for k in range(len(data.files)))
-    except (OSError, ValueError, KeyError, EOFError):
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):  # (a truncated entry is a broken zip)
         return None
     if not labels or any(a.dtype != np.int32 or a.shape != tuple(shape) or (a.size and a.min() < 0)
                          for a in labels):

@@ -226,10 +226,11 @@ def relax(search: Search, rows: np.ndarray, o: RelaxOptions, rounds: int | None,
         temperature = o.anneal * per_stroke * max(0.0, 1.0 - progress) ** 2
         search.relax(rows, n, o.proposals, 0.5, o.alpha is None, o.seed, done, temperature, o.reorder)
         done, chunk = done + n, chunk + 1
-        if search.rmse() < best:
-            best, best_rows = search.rmse(), rows.copy()
+        now = search.rmse()
+        if now < best:
+            best, best_rows = now, rows.copy()
         if history is not None:
-            history.append(search.rmse())
+            history.append(now)
         report(rows, o.count, done, chunk)
     if search.rmse() > best:  # annealing ended above the best it passed (a short run): that one is kept
         rows[:] = best_rows
