@@ -57,23 +57,28 @@ def test_bands_and_tiles_in_a_medium_give_the_pixels_of_one_pass():
 
 def test_a_twice_as_large_render_is_the_same_brushwork_finer():
     p = mixed(n=60, width=120, height=90)
-    # the footprints, clumps and dry tails: a render twice as large, averaged down, is the smaller one, far
-    # closer than the medium is to flat paint (bristles of 1/2000 of the canvas are faded out at both sizes)
+    # the marks' shapes, tracks and dry tails: a render twice as large, averaged down, is the smaller one, far
+    # closer than the medium is to flat paint
     small = render(p, 600, 450, medium=OIL)[..., :3]
     down = render(p, 1200, 900, medium=OIL)[..., :3].reshape(450, 2, 600, 2, 3).mean(axis=(1, 3))
     assert np.abs(down - small).mean() < 0.3 * np.abs(small - render(p, 600, 450)[..., :3]).mean()
-    small = render(p, 1600, 1200, medium=OIL)[..., :3]  # bristles of 0.8 px: faded out
-    large = render(p, 3200, 2400, medium=OIL, max_pixels=10**8)[..., :3]  # 1.6 px: showing
 
     def high_pass(img):  # absolute high-pass of the luminance, as issue 23 measures paint texture
         from scipy import ndimage
         lum = img @ np.array([0.2126, 0.7152, 0.0722])
         return np.abs(lum - ndimage.uniform_filter(lum, 5))
-    flat = high_pass(render(p, 3200, 2400, max_pixels=10**8)[..., :3])
-    inside = flat < 1e-5  # inside flat strokes: no edge within two pixels
-    assert inside.mean() > 0.3
-    assert high_pass(large)[inside].mean() > 0.002  # the bristles' texture, where flat paint has none
-    assert high_pass(large)[inside].mean() > 1.5 * high_pass(np.kron(small, np.ones((2, 2, 1))))[inside].mean()
+    # the bristles are a number across each brush, not a width on the canvas, so the texture a pixel shows
+    # stays at every print size (the old bristles of 1/2000 of the canvas faded out on small canvases); these
+    # strokes are 40 to 350 px wide at the larger size, where the single bristles start to be resolved, so the
+    # texture falls a little (tests/test_medium_marks.py holds a lone stroke to 25 % over 4x)
+    small = render(p, 1600, 1200, medium=OIL)[..., :3]
+    large = render(p, 3200, 2400, medium=OIL, max_pixels=10**8)[..., :3]
+    inside_small = high_pass(render(p, 1600, 1200)[..., :3]) < 1e-5  # inside flat strokes: no edge near
+    inside_large = high_pass(render(p, 3200, 2400, max_pixels=10**8)[..., :3]) < 1e-5
+    assert inside_small.mean() > 0.3 and inside_large.mean() > 0.3
+    texture_small, texture_large = high_pass(small)[inside_small].mean(), high_pass(large)[inside_large].mean()
+    assert texture_small > 0.002 and texture_large > 0.002  # where flat paint has none
+    assert 0.65 < texture_large / texture_small < 1.35
 
 
 def test_the_grain_belongs_to_the_stroke_not_its_place_in_the_file():

@@ -162,7 +162,7 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
         from strokefmt.render.medium import stroke_seeds
         ps.seed = stroke_seeds(strokes)
     from strokefmt.render.path_strokes import path_strokes
-    ps, strokes, _ = path_strokes(ps, strokes)
+    ps, strokes, _ = path_strokes(ps, strokes, in_medium=options.medium is not None)
     textures = None
     if any(k[0] == TEXTURE for k in kinds):
         from strokefmt.render.textures import Textures

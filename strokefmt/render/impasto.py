@@ -39,8 +39,7 @@ class PaintLayer:
 
     @property
     def params(self) -> np.ndarray:
-        from strokefmt.render.medium import BRISTLE
-        return self.medium.kernel_params(BRISTLE * self.canvas_side * self.scale)
+        return self.medium.kernel_params()
 
 
 def weave(layer: PaintLayer) -> np.ndarray:

@@ -29,24 +29,12 @@ glazes with darkened edges and granulation; it needs a wet layer that spreads, n
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, fields
+from functools import lru_cache
 
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
 
-#: Bristle clumps across a stroke, and the fewest and most bristles (csrc/medium.h, MEDIUM_CLUMPS, MEDIUM_BRISTLES_*).
-CLUMPS, BRISTLES_MIN, BRISTLES_MAX = 5.0, 6.0, 400.0
-#: Widths (pixels) past which paint is no thicker, and length over width past which a stroke streaks no
-#: longer (csrc/medium.h, MEDIUM_MAX_BODY, MEDIUM_MAX_ALONG): past them a height or a lattice index overflows.
-MAX_BODY, MAX_ALONG = 65536.0, 1.0e6
-#: A bristle's width as a fraction of the canvas's longer side (1 mm on a 1 m canvas).
-BRISTLE = 1 / 2000
-#: Depth of the grooves the bristles leave, over the paint's thickness (csrc/medium.h, GROOVE).
-GROOVE = 0.3
-#: How far a footprint's rim wanders in, over its half size (csrc/medium.h, RAGGED).
-RAGGED = 0.03
-#: Of the streaks, the clumps' share (the rest the bristles'; csrc/medium.h, CLUMP_SHARE).
-CLUMP_SHARE = 0.3
 #: The weave's period as a fraction of the canvas's longer side (a fine linen: 0.8 mm threads on 1 m).
 WEAVE_PERIOD = 1 / 360
 
@@ -66,7 +54,11 @@ class Medium:
     cover : float
         How much of the relief under it a stroke covers (0..1).
     dry : float
-        How far the brush runs dry at the tail (0: never).
+        How far the brush runs dry: its tracks break up over the last 0.6 dry of the stroke (0: never).
+    bristles : float
+        The finest streaks' number across a brush (a real brush has a few dozen to a few hundred).
+    splay : float
+        How far the outer bristles splay and the sides wander (0: clean sides).
     relief : float
         Slope gain of the light (0: flat, no impasto).
     gloss : float
@@ -78,18 +70,20 @@ class Medium:
     """
 
     name: str = "oil"
-    streak: float = 0.13
+    streak: float = 0.16
     thickness: float = 0.01
     cover: float = 0.7
-    dry: float = 0.15
+    dry: float = 0.5
+    bristles: float = 256.0
+    splay: float = 0.6
     relief: float = 0.3
     gloss: float = 0.04
     weave: float = 0.0
     light: float = 135.0
 
-    def kernel_params(self, pitch: float) -> np.ndarray:
-        """The M_* row of csrc/medium.h, for bristles ``pitch`` pixels wide."""
-        return np.array([self.streak, self.thickness, self.cover, self.dry, pitch], np.float64)
+    def kernel_params(self) -> np.ndarray:
+        """The M_* row of csrc/medium.h."""
+        return np.array([self.streak, self.thickness, self.cover, self.dry, self.bristles, self.splay], np.float64)
 
     def as_meta(self) -> dict:
         """The ``meta medium`` object that gives this medium back (only what differs from the defaults)."""
@@ -99,7 +93,8 @@ class Medium:
 
 MEDIA = {"oil": Medium()}
 #: The ranges of the numeric parameters (a meta medium is untrusted input).
-RANGES = {"streak": (0, 1), "thickness": (0, 1), "cover": (0, 1), "dry": (0, 1), "relief": (0, 10),
+RANGES = {"streak": (0, 1), "thickness": (0, 1), "cover": (0, 1), "dry": (0, 1), "bristles": (6, 1024),
+          "splay": (0, 1), "relief": (0, 10),
           "gloss": (0, 4), "weave": (0, 1), "light": (-360, 360)}
 
 
@@ -156,14 +151,17 @@ def parse_option(text: str) -> Medium | None:
         raise StrokeError("usage", exc.message) from None
 
 
-def footprint_scale() -> float:
-    """How much longer and wider a stroke must be for its oil footprint to cover the area of its rectangle:
-    the superellipse |x|^8 + |y|^8 <= 1 holds 4 G(1 + 1/8)^2 / G(1 + 2/8) of the square's 4 (97.8 %), and its
-    rim wanders in by RAGGED / 2 of the half size on average (a painter that searched a rectangle of paint
-    draws it this much larger in oil)."""
-    from math import gamma, sqrt
-    area = gamma(1 + 1 / 8) ** 2 / gamma(1 + 2 / 8) * (1 - RAGGED / 2) ** 2
-    return 1 / sqrt(area)
+@lru_cache(maxsize=None)
+def footprint_scale(name: str = "oil") -> float:
+    """How much longer and wider a stroke must be for its mark in the medium to cover the area of its rectangle
+    (a painter that searched a rectangle of paint draws it this much larger): one over the square root of a
+    mark's mean coverage, measured on the numpy brush (render/bristles.py) over 64 seeds at 192 x 64 pixels."""
+    from strokefmt.render.bristles import paint
+    params = MEDIA[name].kernel_params()
+    u, v = np.meshgrid((np.arange(192) + 0.5) / 192, (np.arange(64) + 0.5) / 32 - 1)
+    covered = [paint(params, seed * 7919.0, 192.0, 64.0, u, v, np.ones(u.shape + (3,)), np.ones(u.shape),
+                     np.zeros(u.shape, np.float32))[1].mean() for seed in range(64)]
+    return float(1 / np.sqrt(np.mean(covered)))
 
 
 def stroke_seeds(strokes) -> np.ndarray:
@@ -186,93 +184,9 @@ def _mix(x: np.ndarray) -> np.ndarray:
     return x ^ (x >> np.uint32(16))
 
 
-def _cell(seed: np.uint32, i: np.ndarray, j: np.ndarray) -> np.ndarray:
-    mixed = i.astype(np.uint32) * np.uint32(0x9E3779B1) + j.astype(np.uint32) * np.uint32(0x85EBCA77)
-    return _mix(seed ^ (mixed + np.uint32(0x632BE5AB))) * (1.0 / 4294967296.0)
-
-
 def _smooth(t):
     return t * t * (3.0 - 2.0 * t)
 
 
 def _step(lo, hi, x):
     return _smooth(np.clip((x - lo) / (hi - lo), 0.0, 1.0))
-
-
-def _noise(seed: np.uint32, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    fx, fy = np.floor(x), np.floor(y)
-    sx, sy = _smooth(x - fx), _smooth(y - fy)
-    i, j = fx.astype(np.int64), fy.astype(np.int64)
-    a, b = _cell(seed, i, j), _cell(seed, i + 1, j)
-    c, d = _cell(seed, i, j + 1), _cell(seed, i + 1, j + 1)
-    top, bottom = a + (b - a) * sx, c + (d - c) * sx
-    return top + (bottom - top) * sy
-
-
-def paint(params: np.ndarray, seed: float, length: float, width: float, u, v, rgb, alpha, height):
-    """One stroke's pixels in the medium (csrc/medium.h, medium_paint, to float rounding).
-
-    Parameters
-    ----------
-    params : (5,) float64
-        Medium.kernel_params().
-    seed, length, width : float
-        The stroke's seed, and its length and width in pixels.
-    u, v : arrays
-        Where each pixel lies along the stroke (0 at its start, 1 at its end) and across it (-1..1).
-    rgb : (..., 3) array
-        Straight colours in the blending space.
-    alpha : array
-        Coverage times the stroke's alpha.
-    height : float32 array
-        The paint under the stroke, updated in place.
-
-    Returns
-    -------
-    (rgb, alpha)
-        The streaked colours and the alpha left by the dry tail.
-    """
-    streak_k, thickness, cover, dry_k, pitch = (float(x) for x in params)
-    u, v = np.clip(u, 0.0, 1.0), np.clip(v, -1.0, 1.0)
-    s = np.uint32(int(seed))
-    across, along = (v + 1.0) * 0.5, u * min(length / max(width, 1e-9), MAX_ALONG)
-    bristles = min(max(width / pitch, BRISTLES_MIN), BRISTLES_MAX)
-    wc, wf = float(_step(0.8, 2.5, width / CLUMPS)), float(_step(0.8, 2.5, width / bristles))
-    nc = _noise(s, across * CLUMPS, along * 0.15)
-    nf = _noise(s ^ np.uint32(0x5BD1E995), across * bristles, along * 0.35 * bristles / 17.0)
-    streak = wc * (2.0 * nc - 1.0) * CLUMP_SHARE + wf * (2.0 * nf - 1.0) * (1.0 - CLUMP_SHARE)
-    rgb = rgb * (1.0 + streak_k * streak)[..., None]
-    # the bristles run dry past 70 % of the length, and the outer ones leave a frayed edge
-    dry = np.where(u > 0.7, (u - 0.7) / 0.3 * dry_k, 0.0)
-    edge = np.where(np.abs(v) > 0.8, (np.abs(v) - 0.8) * 2.5, 0.0)
-    dry = np.maximum(dry, 0.6 * edge * dry_k)
-    alpha = alpha * _step(dry - 0.12, dry + 0.12, 0.5 + 0.5 * streak)
-    # a brush's footprint has no corners: a superellipse |2u - 1|^8 + v^8 <= 1 with a ragged rim
-    t2 = (2.0 * u - 1.0) * (2.0 * u - 1.0)
-    t4, v4 = t2 * t2, v * v * v * v
-    r = np.sqrt(np.sqrt(np.sqrt(t4 * t4 + v4 * v4)))
-    rim = 1.0 - RAGGED * _noise(s ^ np.uint32(0x27D4EB2D), u * 6.0, (v + 1.0) * 3.0)
-    alpha = alpha * np.clip(0.5 - (r - rim) * 0.5 * min(length, width), 0.0, 1.0)
-    # a rounded bead of paint, thickest where the brush first touched, thinning to the tail
-    taper, v2 = _step(0.0, 0.12, u) * (1.0 - 0.85 * _step(0.8, 1.0, u)), v * v
-    profile = 1.0 - v2
-    load = (1.0 - 0.5 * u * u) * (1.0 + 0.3 * np.exp(-u / 0.1)) * taper
-    groove = wf * (2.0 * nf - 1.0)  # the grooves the bristles leave: fine, so a print shows them, its average not
-    laid = thickness * min(width, MAX_BODY) * load * profile * (1.0 + GROOVE * groove)
-    covered = alpha * cover * profile * taper  # the relief under it goes as smoothly
-    height[...] = (height * (1.0 - covered) + alpha * laid).astype(np.float32)
-    return rgb, alpha
-
-
-def paint_window(params: np.ndarray, mark, u, v, rgb, alpha, height: np.ndarray):
-    """:func:`paint` on the pixels of a stamp's or path's window that it covers (``alpha > 0``), ``mark`` its
-    (seed, length, width); ``height`` the layer's window, updated in place.  Returns the window's colours and
-    alpha, as the kernels leave them."""
-    covered = alpha > 0
-    rgb = np.array(np.broadcast_to(np.asarray(rgb, np.float64), np.shape(alpha) + (3,)))
-    alpha = np.asarray(alpha, np.float64).copy()
-    laid = height[covered]
-    rgb[covered], alpha[covered] = paint(params, *mark, u[covered], v[covered], rgb[covered], alpha[covered], laid)
-    height[covered] = laid
-    return rgb, alpha
-

@@ -101,11 +101,12 @@ def _sample_spans(control, a, b, c, d, pieces) -> np.ndarray:
     return out
 
 
-def path_strokes(ps, strokes):
+def path_strokes(ps, strokes, in_medium: bool = False):
     """Gather path strokes: the pixel strokes and records of the strokes (a path counts once, at its first
     record), with each path's polyline; ``(ps, strokes, None)`` when there are none.  A path whose first
     record has the ``fill`` brush is a filled polygon: its points are its corners, unsampled; a ``fill``
-    stroke of fewer than three points draws nothing."""
+    stroke of fewer than three points draws nothing.  ``in_medium``: the polylines are spread for a paint
+    medium's marks (:func:`spread`)."""
     from strokefmt.render.geometry import FILL, PATH, TEXTURE
 
     has_fill = (ps.kind == FILL).any()
@@ -119,6 +120,8 @@ def path_strokes(ps, strokes):
     shown = ~fill | (lengths >= 3)
     samples, offsets = catmull_rom(control, starts[curve], lengths[curve])
     samples[:, RADIUS] = np.maximum(samples[:, RADIUS], 0)
+    if in_medium:
+        samples, offsets = spread(samples, offsets)
     corners = control[np.concatenate([np.arange(a, a + n) for a, n in zip(starts[fill], lengths[fill])]
                                      or [np.zeros(0, np.int64)])]
     corners[:, RADIUS] = 0
@@ -140,6 +143,32 @@ def path_strokes(ps, strokes):
                                   np.maximum(np.abs(box[:, 2] - head_y), np.abs(box[:, 3] - head_y)))
     heads.paths = PathGeometry(points, offsets, boxes)
     return heads.select(shown), strokes[starts[shown]], heads.paths
+
+
+#: A path in a medium is laid this much wider, and on this far (in its widths) before its start and past its end,
+#: so that its mark's ragged sides, blunt start and dry tail lie round the flat stroke instead of opening it to
+#: what is under it: the path's bristles cover the flat footprint, as a painter lays a stroke to cover its place.
+MEDIUM_SPREAD, MEDIUM_LEAD, MEDIUM_TRAIL = 1.12, 0.3, 0.6
+
+
+def spread(samples: np.ndarray, offsets: np.ndarray):
+    """Each path's polyline for a medium: its radius MEDIUM_SPREAD times, and a point more at each end, on
+    along its end's direction by MEDIUM_LEAD (before) and MEDIUM_TRAIL (after) of its width there."""
+    if not len(samples):
+        return samples, offsets
+    first, last = offsets[:-1], offsets[1:] - 1
+    out = samples.copy()
+    out[:, RADIUS] *= MEDIUM_SPREAD
+    lead, trail = out[first].copy(), out[last].copy()
+    for end, inner, reach, sign in ((lead, np.minimum(first + 1, last), MEDIUM_LEAD, -1.0),
+                                    (trail, np.maximum(last - 1, first), MEDIUM_TRAIL, 1.0)):
+        direction = end[:, :2] - out[inner, :2] if sign > 0 else out[inner, :2] - end[:, :2]
+        norm = np.hypot(direction[:, 0], direction[:, 1])
+        unit = np.where(norm[:, None] > 1e-9, direction / np.maximum(norm, 1e-9)[:, None], [1.0, 0.0])
+        end[:, :2] += sign * unit * (2 * end[:, RADIUS] * reach)[:, None]
+    pieces = np.split(out, first[1:])
+    joined = np.concatenate([np.concatenate([lead[k:k + 1], piece, trail[k:k + 1]]) for k, piece in enumerate(pieces)])
+    return joined, offsets + 2 * np.arange(len(offsets))
 
 
 def _with_arc(samples: np.ndarray, offsets: np.ndarray) -> np.ndarray:
@@ -243,9 +272,10 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, sh
         return
     cov = np.zeros((y1 - y0, x1 - x0), np.float32)  # as the compiled kernel keeps it
     rgba = np.zeros((y1 - y0, x1 - x0, 4))
-    uv = np.zeros((y1 - y0, x1 - x0, 3))
-    for whole in ((False,) if brush is not None else (True, False)):  # a brush image: the nearest segment's
-        for p, q in zip(points[:-1], points[1:]):
+    uv = np.zeros((y1 - y0, x1 - x0, 5))
+    nearest = brush is not None or paint is not None  # a brush image or a medium: the nearest segment's place
+    for whole in ((False,) if nearest else (True, False)):
+        for k, (p, q) in enumerate(zip(points[:-1], points[1:])):
             reach = min(p[RADIUS], q[RADIUS]) - 0.5 if whole else max(p[RADIUS], q[RADIUS]) + 1
             if reach <= 0:
                 continue
@@ -257,7 +287,9 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, sh
             dx, dy = xx + 0.5 - p[X], yy + 0.5 - p[Y]
             vx, vy = q[X] - p[X], q[Y] - p[Y]
             length2 = vx * vx + vy * vy
-            t = np.clip((dx * vx + dy * vy) / length2, 0, 1) if length2 > 1e-12 else np.zeros(dx.shape)
+            raw = (dx * vx + dy * vy) / length2 if length2 > 1e-12 else np.zeros(dx.shape)
+            t = np.clip(raw, 0, 1)
+            on = np.where(((k == 0) & (raw < 0)) | ((k == len(points) - 2) & (raw > 1)), raw, t)  # into a cap
             distance = np.hypot(dx - t * vx, dy - t * vy)
             window = (slice(sy0 - y0, sy1 - y0), slice(sx0 - x0, sx1 - x0))
             if whole:
@@ -265,7 +297,7 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, sh
                 better = (distance <= reach) & (cov[window] < 1)
             else:
                 c = 0.5 - (distance - (p[RADIUS] + t * (q[RADIUS] - p[RADIUS])))
-                if brush is None:
+                if not nearest:
                     c = np.minimum(c, 1)
                     better = (c > cov[window]) & (cov[window] < 1)
                 else:
@@ -274,7 +306,8 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, sh
             colour = p[RED:ALPHA + 1] + t[..., None] * (q[RED:ALPHA + 1] - p[RED:ALPHA + 1])
             rgba[window] = np.where(better[..., None], colour, rgba[window])
             if brush is not None or shade or paint is not None:
-                uv[window] = np.where(better[..., None], _brush_point(p, q, t, dx, dy, distance), uv[window])
+                point = _brush_point(p, q, t, dx, dy, distance, t if whole else on)
+                uv[window] = np.where(better[..., None], point, uv[window])
     ink = rgba[..., :3]
     if shade:
         from strokefmt.render.shading import shade as shaded
@@ -285,30 +318,38 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, sh
         alpha = alpha * sample[..., 3]
         ink = ink * (sample[..., :3] if not brush[1][2] else 1)
     if paint is not None:
-        ink, alpha = _painted_path(paint, y0, y1, x0, x1, cov, uv, ink, alpha)
+        ink, alpha = _painted_path(paint, points, y0, y1, x0, x1, uv, ink, alpha)
     alpha = alpha[..., None]
     target = canvas[y0:y1, x0:x1]
     target[..., :3] = ink * alpha + target[..., :3] * (1 - alpha)
     target[..., 3:] = alpha + target[..., 3:] * (1 - alpha)
 
 
-def _painted_path(paint, y0, y1, x0, x1, cov, uv, ink, alpha):
-    """A path's pixels in the medium (csrc/paths.c, draw_path): u along the whole path, v across it."""
-    from strokefmt.render.medium import paint_window
-    medium, mark = paint
-    return paint_window(medium.params, mark, uv[..., 0], uv[..., 1], ink, alpha, medium.height[y0:y1, x0:x1])
+def _painted_path(paint, points, y0, y1, x0, x1, uv, ink, alpha):
+    """A path's pixels in the medium (csrc/paths.c, draw_path): u along the whole path from its start cap's back
+    to its end cap's front, v across it."""
+    from strokefmt.render.bristles import paint_window
+    medium, (seed, arc, width) = paint
+    r0, r1 = points[0, RADIUS], points[-1, RADIUS]
+    whole = max(arc + r0 + r1, 1e-9)
+    u = uv[..., 3] * (arc / whole) + r0 / whole
+    return paint_window(medium.params, (seed, whole, width), u, uv[..., 4], ink, alpha, medium.height[y0:y1, x0:x1])
 
 
-def _brush_point(p, q, t, dx, dy, distance) -> np.ndarray:
-    """(u, v, h) on a brush laid along the path: arc length, signed distance across over the radius, and that
-    times the upward part of the across direction (the height above the centre line as displayed)."""
+def _brush_point(p, q, t, dx, dy, distance, on) -> np.ndarray:
+    """(u, v, h, e, f) on a brush laid along the path: arc length, signed distance across over the radius, that
+    times the upward part of the across direction (the height above the centre line as displayed), the arc
+    length on into the end caps (``on``: the segment's t, unclamped at the path's ends) and the distance across
+    square to the path there."""
     vx, vy = q[X] - p[X], q[Y] - p[Y]
     length = np.hypot(vx, vy)
     across = (dx * vy - dy * vx) / length if length > 1e-12 else np.zeros(dx.shape)
     radius = p[RADIUS] + t * (q[RADIUS] - p[RADIUS])
     v = np.clip(np.where(radius > 1e-9, np.copysign(distance, across) / np.maximum(radius, 1e-9), 0), -1, 1)
     up = vx / length if length > 1e-12 else 0.0
-    return np.stack([p[U] + t * (q[U] - p[U]), v, v * up], axis=-1)
+    square = np.clip(np.where(radius > 1e-9, across / np.maximum(radius, 1e-9), 0), -1, 1)
+    square = np.where(on == t, v, square)
+    return np.stack([p[U] + t * (q[U] - p[U]), v, v * up, p[U] + on * (q[U] - p[U]), square], axis=-1)
 
 
 def _bilinear(image: np.ndarray, size, uv: np.ndarray) -> np.ndarray:

@@ -127,7 +127,7 @@ def draw_stamps(canvas: np.ndarray, ps, textures=None, medium=None) -> None:
 def _painted(ps, i, x0, y0, x1, y1, rgb, alpha, medium):
     """Stamp ``i``'s colours and alpha in the medium (csrc/stamps.c, medium_pixel), its paint laid on the
     layer's height; only the pixels it covers are touched."""
-    from strokefmt.render.medium import paint_window
+    from strokefmt.render.bristles import paint_window
     xs = np.arange(x0, x1) + 0.5 - ps.cx[i]
     ys = np.arange(y0, y1) + 0.5 - ps.cy[i]
     dx, dy = np.meshgrid(xs, ys)

@@ -84,12 +84,16 @@ typedef struct {
     const int64_t *sizes;    /* (k, 3): height, width, 1 for a grey brush */
     long k, ih, iw;
     medium_job medium;       /* a paint medium, when medium.height is set */
+    long band_rows;          /* STAMP_BAND_ROWS, or MEDIUM_BAND_ROWS in a medium */
     band_bins bins;
 } stamp_job;
 
 void stamp_band(void *job, long band);
 void texture_band(void *job, long band);
 #define STAMP_BAND_ROWS 16
+/* In a medium a band is taller: each stroke's brush is made once a band, and costs about as much as a few rows
+ * of its pixels (the bands only share out the work: the pixels are the same). */
+#define MEDIUM_BAND_ROWS 64
 
 /* One partition stroke: a row of Q_COUNT doubles. */
 enum { Q_OX, Q_OY, Q_UX, Q_UY, Q_A, Q_B, Q_CURV, Q_KIND, Q_ORDER, Q_X0, Q_X1, Q_Y0, Q_Y1, Q_COUNT };

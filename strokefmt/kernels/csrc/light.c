@@ -6,6 +6,19 @@
 
 #include "kernels.h"
 
+/* x^n for x in [0, 1]: by squaring for a whole n up to 64 (the gloss's exponent; pow costs as much as the rest
+ * of a pixel), else pow. */
+static inline double power(double x, double n)
+{
+    if (n != floor(n) || n < 0.0 || n > 64.0)
+        return pow(x, n);
+    double out = 1.0;
+    for (unsigned k = (unsigned)n; k; k >>= 1, x *= x)
+        if (k & 1u)
+            out *= x;
+    return out;
+}
+
 void light_band(void *arg, long row)
 {
     const light_job *job = arg;
@@ -22,7 +35,7 @@ void light_band(void *arg, long row)
         double norm = sqrt(gx * gx + gy * gy + 1.0);
         double facing = (-gx * q[L_HX] - gy * q[L_HY] + q[L_HZ]) / norm;
         facing = facing < 0.0 ? 0.0 : (facing > 1.0 ? 1.0 : facing);
-        double shine = pow(facing, q[L_SHININESS]) - q[L_FLAT_SHINE];
+        double shine = power(facing, q[L_SHININESS]) - q[L_FLAT_SHINE];
         double gloss = q[L_GLOSS] * (shine > 0.0 ? shine : 0.0) * px[3];
         for (int k = 0; k < 3; k++)
             px[k] = (float)(px[k] * light + gloss);

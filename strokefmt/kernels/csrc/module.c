@@ -75,7 +75,8 @@ static PyObject *py_stamps(PyObject *self, PyObject *args)
           && take_medium(&b, height, marks, medium, h, w, n, &job.medium);
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
-        nomemory = !run_binned(job.p, P_COUNT, n, P_Y0, P_Y1, STAMP_BAND_ROWS, h, threads,
+        job.band_rows = job.medium.height ? MEDIUM_BAND_ROWS : STAMP_BAND_ROWS;
+        nomemory = !run_binned(job.p, P_COUNT, n, P_Y0, P_Y1, job.band_rows, h, threads,
                                stamp_band, &job, &job.bins);
         Py_END_ALLOW_THREADS
     }
@@ -103,7 +104,8 @@ static PyObject *py_textures(PyObject *self, PyObject *args)
           && take_medium(&b, height, marks, medium, h, w, n, &job.medium);
     if (ok) {
         Py_BEGIN_ALLOW_THREADS
-        nomemory = !run_binned(job.p, P_COUNT, n, P_Y0, P_Y1, STAMP_BAND_ROWS, h, threads,
+        job.band_rows = job.medium.height ? MEDIUM_BAND_ROWS : STAMP_BAND_ROWS;
+        nomemory = !run_binned(job.p, P_COUNT, n, P_Y0, P_Y1, job.band_rows, h, threads,
                                texture_band, &job, &job.bins);
         Py_END_ALLOW_THREADS
     }

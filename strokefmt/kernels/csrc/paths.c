@@ -10,11 +10,15 @@
 
 #include "kernels.h"
 
+#define UV 5 /* floats a pixel of path_buffer.uv */
+
 typedef struct {
     float *cov;   /* (rows, w), zero outside the spans being drawn */
     float *rgba;  /* (rows, w, 4) */
-    float *uv;    /* (rows, w, 3): where a pixel falls on the path: along it (0..1), across it (-1..1), and
-                     how far above its centre line as displayed (-1..1), for brush images and shading */
+    float *uv;    /* (rows, w, UV): where a pixel falls on the path: along it (0..1), across it (-1..1), how
+                     far above its centre line as displayed (-1..1), for brush images and shading, and along it
+                     on into its end caps (below 0 before its start, above 1 past its end) and across it there
+                     (square to the path, where v is the distance to its end point), for a medium */
     long *lo, *hi; /* (rows,): the columns [lo, hi) a path has touched in each row */
     long *fl, *fh; /* (rows,): a run of columns [fl, fh) covered whole (pass 1) */
     long by0, rows, w;
@@ -59,19 +63,22 @@ static int capsule_interval(double px, double vx, double vy, double dy, double r
 /* Where the pixel at (dx, dy) from p, nearest the segment at t, falls on a brush image laid along the path:
  * u the arc length (0 to 1), v the signed distance across over the radius there (-1 to 1), and h = v times
  * the upward part of the across direction (the height above the centre line as displayed, for relief). */
-static void brush_point(path_buffer *buf, long row, long px, const double *p, const double *q, double t, double dx,
-                        double dy, double vx, double vy)
+static void brush_point(path_buffer *buf, long row, long px, const double *p, const double *q, double t,
+                        double t_on, double dx, double dy, double vx, double vy)
 {
     if (!buf->uv)
         return;
     double len = sqrt(vx * vx + vy * vy), radius = p[V_RADIUS] + t * (q[V_RADIUS] - p[V_RADIUS]);
     double ex = dx - t * vx, ey = dy - t * vy, across = len > 1e-12 ? (dx * vy - dy * vx) / len : 0.0;
     double v = radius > 1e-9 ? copysign(sqrt(ex * ex + ey * ey), across) / radius : 0.0;
-    float *uv = buf->uv + (row * buf->w + px) * 3;
+    float *uv = buf->uv + (row * buf->w + px) * UV;
     v = v < -1.0 ? -1.0 : (v > 1.0 ? 1.0 : v);
     uv[0] = (float)(p[V_U] + t * (q[V_U] - p[V_U]));
     uv[1] = (float)v;
     uv[2] = (float)(len > 1e-12 ? v * vx / len : 0.0);
+    uv[3] = (float)(p[V_U] + t_on * (q[V_U] - p[V_U]));
+    double square = radius > 1e-9 ? across / radius : 0.0;
+    uv[4] = t_on == t ? uv[1] : (float)(square < -1.0 ? -1.0 : (square > 1.0 ? 1.0 : square));
 }
 
 
@@ -117,7 +124,7 @@ static void fill_segment(path_buffer *buf, const double *p, const double *q, lon
             cov[px] = 1.0f;
             for (int k = 0; k < 4; k++)
                 rgba[4 * px + k] = (float)(p[V_RED + k] + t * (q[V_RED + k] - p[V_RED + k]));
-            brush_point(buf, row, px, p, q, t, dx, dy, vx, vy);
+            brush_point(buf, row, px, p, q, t, t, dx, dy, vx, vy);
         }
         touch(buf, row, a, b);
         if (fh <= fl || joins) {
@@ -127,8 +134,10 @@ static void fill_segment(path_buffer *buf, const double *p, const double *q, lon
     }
 }
 
+/* Pass 2: the rim, or with `textured` every pixel, each taking the segment that covers it most (for a brush
+ * image or a medium: the nearest, its coverage unclamped). */
 static void cover_segment(path_buffer *buf, const double *p0, const double *q0, double sx, double sy, long x0,
-                          long x1, long y0, long y1, int textured)
+                          long x1, long y0, long y1, int textured, int first, int last)
 {
     double p[V_COUNT], q[V_COUNT]; /* the points in the window's pixels */
     memcpy(p, p0, sizeof p);
@@ -161,8 +170,8 @@ static void cover_segment(path_buffer *buf, const double *p0, const double *q0, 
             if (cov[px] >= 1.0f && !textured) /* covered whole by an earlier segment: it keeps that one's colour */
                 continue;
             double dx = px + 0.5 - p[V_X];
-            double t = (dx * vx + dy * vy) * inv;
-            t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+            double raw = (dx * vx + dy * vy) * inv, t = raw < 0.0 ? 0.0 : (raw > 1.0 ? 1.0 : raw);
+            double on = (first && raw < 0.0) || (last && raw > 1.0) ? raw : t; /* on into an end cap */
             double ex = dx - t * vx, ey = dy - t * vy;
             double radius = p[V_RADIUS] + t * (q[V_RADIUS] - p[V_RADIUS]);
             double c = 0.5 - (sqrt(ex * ex + ey * ey) - radius);
@@ -172,7 +181,7 @@ static void cover_segment(path_buffer *buf, const double *p0, const double *q0, 
             cov[px] = (float)c;
             for (int k = 0; k < 4; k++)
                 rgba[4 * px + k] = (float)(p[V_RED + k] + t * (q[V_RED + k] - p[V_RED + k]));
-            brush_point(buf, row, px, p, q, t, dx, dy, vx, vy);
+            brush_point(buf, row, px, p, q, t, on, dx, dy, vx, vy);
         }
     }
 }
@@ -199,9 +208,8 @@ static void brush_ink(const path_job *job, long texture, const float *uv, double
             ink[k] *= sample[k];
 }
 
-static void draw_path(const path_job *job, path_buffer *buf, const double *head, long j)
+static void draw_path(const path_job *job, path_buffer *buf, const double *head, long j, medium_brush *brush)
 {
-    const double *mark = job->medium.height ? job->medium.marks + 3 * j : NULL;
     long x0 = (long)head[H_X0] > 0 ? (long)head[H_X0] : 0, x1 = (long)head[H_X1] < job->w ? (long)head[H_X1] : job->w;
     long y0 = (long)head[H_Y0] > buf->by0 ? (long)head[H_Y0] : buf->by0;
     long y1 = (long)head[H_Y1] < buf->by0 + buf->rows ? (long)head[H_Y1] : buf->by0 + buf->rows;
@@ -211,12 +219,23 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head,
         return;
     if (texture >= job->k || (texture >= 0 && (job->sizes[3 * texture] > job->ih || job->sizes[3 * texture + 1] > job->iw)))
         texture = -1;
+    /* in a medium, as along a brush image, each pixel takes its place from the segment nearest it, so the
+     * bristles run on along the whole path instead of restarting at each segment's cap */
+    int nearest = texture >= 0 || brush != NULL;
+    double cap_scale = 1.0, cap_start = 0.0;
+    if (brush) { /* the mark runs from the start cap's back to the end cap's front, as a stamp's its rectangle */
+        const double *mark = job->medium.marks + 3 * j;
+        double r0 = job->points[start * V_COUNT + V_RADIUS], r1 = job->points[(end - 1) * V_COUNT + V_RADIUS];
+        double whole = mark[1] + r0 + r1 > 1e-9 ? mark[1] + r0 + r1 : 1e-9;
+        cap_scale = mark[1] / whole, cap_start = r0 / whole;
+        medium_brush_init(brush, job->medium.m, mark[0], whole, mark[2]);
+    }
     for (long py = y0; py < y1; py++) {
         buf->lo[py - buf->by0] = x1;
         buf->hi[py - buf->by0] = x0;
         buf->fl[py - buf->by0] = buf->fh[py - buf->by0] = 0;
     }
-    for (long k = start; k + 1 < end && texture < 0; k++) {
+    for (long k = start; k + 1 < end && !nearest; k++) {
         double p[V_COUNT], q[V_COUNT];
         local_point(job, k, p);
         local_point(job, k + 1, q);
@@ -224,7 +243,7 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head,
     }
     for (long k = start; k + 1 < end; k++)
         cover_segment(buf, job->points + k * V_COUNT, job->points + (k + 1) * V_COUNT, job->shift_x, job->shift_y,
-                      x0, x1, y0, y1, texture >= 0);
+                      x0, x1, y0, y1, nearest, k == start, k + 2 == end);
     for (long py = y0; py < y1; py++) {
         long r = py - buf->by0;
         float *cov = buf->cov + r * buf->w;
@@ -235,14 +254,14 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head,
                 continue;
             const float *c = rgba + 4 * px;
             double ink[4] = {c[0], c[1], c[2], 1.0};
-            const float *uv = buf->uv ? buf->uv + (r * buf->w + px) * 3 : NULL;
+            const float *uv = buf->uv ? buf->uv + (r * buf->w + px) * UV : NULL;
             if (shade)
                 shade_colour(ink, shade, 2.0 * uv[0] - 1.0, uv[1], uv[2]);
             if (texture >= 0)
                 brush_ink(job, texture, uv, ink);
             double alpha = (cov[px] < 1.0f ? (double)cov[px] : 1.0) * c[3] * ink[3], keep;
-            if (job->medium.height)
-                medium_paint(job->medium.m, mark[0], mark[1], mark[2], uv[0], uv[1], ink, &alpha,
+            if (brush)
+                medium_paint(brush, uv[3] * cap_scale + cap_start, uv[4], ink, &alpha,
                              job->medium.height + py * job->w + px);
             keep = 1.0 - alpha;
             float *out = row + px * 4;
@@ -269,11 +288,14 @@ void path_band(void *arg, long band)
                                                   pixel keeps its place on the path */
     for (long m = job->bins.start[band]; m < job->bins.start[band + 1] && !shaded; m++)
         shaded = job->heads[job->bins.items[m] * H_COUNT + H_SHADE] != 0;
-    buf.uv = job->k > 0 || shaded ? malloc(sizeof(float) * 3 * (size_t)(buf.rows * job->w)) : NULL;
+    buf.uv = job->k > 0 || shaded ? malloc(sizeof(float) * UV * (size_t)(buf.rows * job->w)) : NULL;
     buf.fh = malloc(sizeof(long) * (size_t)buf.rows);
-    if (buf.cov && buf.rgba && buf.lo && buf.hi && buf.fl && buf.fh && (buf.uv || (job->k == 0 && !shaded)))
+    medium_brush *brush = job->medium.height ? malloc(sizeof *brush) : NULL;
+    if (buf.cov && buf.rgba && buf.lo && buf.hi && buf.fl && buf.fh && (buf.uv || (job->k == 0 && !shaded))
+        && (brush || !job->medium.height))
         for (long m = job->bins.start[band]; m < job->bins.start[band + 1]; m++)
-            draw_path(job, &buf, job->heads + job->bins.items[m] * H_COUNT, job->bins.items[m]);
+            draw_path(job, &buf, job->heads + job->bins.items[m] * H_COUNT, job->bins.items[m], brush);
+    free(brush);
     free(buf.cov);
     free(buf.rgba);
     free(buf.lo);

@@ -140,28 +140,38 @@ static inline __attribute__((always_inline)) void over_row(float *restrict px, d
 
 /* The pixel at (dx, dy) from stamp p's centre painted in the medium: u along from the stamp's start (its
  * back, against its direction) to its end, v across, and the medium's streaks, dry tail and paint. */
-static void medium_pixel(const stamp_job *job, long j, const double *p, double dx, double dy, double rgb[3],
+static void medium_pixel(const medium_brush *brush, const double *p, double dx, double dy, double rgb[3],
                          double *alpha, float *height)
 {
-    const double *mark = job->medium.marks + 3 * j;
     double along = dx * p[P_UX] + dy * p[P_UY], across = dx * p[P_UY] - dy * p[P_UX];
-    double length = mark[1] > 1e-9 ? mark[1] : 1e-9, width = mark[2] > 1e-9 ? mark[2] : 1e-9;
-    medium_paint(job->medium.m, mark[0], mark[1], mark[2], along / length + 0.5, 2.0 * across / width, rgb, alpha,
-                 height);
+    medium_paint(brush, along / brush->length + 0.5, 2.0 * across / brush->width, rgb, alpha, height);
+}
+
+/* The brush of stamp j in the medium (its mark: seed, length and width in pixels). */
+static void stamp_brush(const stamp_job *job, long j, medium_brush *brush)
+{
+    const double *mark = job->medium.marks + 3 * j;
+    medium_brush_init(brush, job->medium.m, mark[0], mark[1], mark[2]);
 }
 
 /* A row of a plain stamp in the medium: coverage cov over the columns [x0, x1). */
-static void paint_row(const stamp_job *job, long j, const double *p, long py, double dy, long x0, long x1,
-                      const double *cov)
+static void paint_row(const stamp_job *job, const medium_brush *brush, const double *p, long py, double dy, long x0,
+                      long x1, const double *cov)
 {
     float *row = job->canvas + py * job->w * 4, *height = job->medium.height + py * job->w;
-    for (long px = x0; px < x1; px++) {
-        double c = cov[px - x0];
-        if (c <= 0.0)
-            continue;
-        double rgb[3] = {p[P_RED], p[P_GREEN], p[P_BLUE]}, alpha = (c < 1.0 ? c : 1.0) * p[P_ALPHA];
-        medium_pixel(job, j, p, px + 0.5 - p[P_CX], dy, rgb, &alpha, height + px);
-        over(row + px * 4, rgb[0], rgb[1], rgb[2], alpha);
+    for (long c0 = x0; c0 < x1; c0 += MEDIUM_CHUNK) {
+        long n = x1 - c0 < MEDIUM_CHUNK ? x1 - c0 : MEDIUM_CHUNK;
+        double u[MEDIUM_CHUNK], v[MEDIUM_CHUNK], tone[MEDIUM_CHUNK], alpha[MEDIUM_CHUNK];
+        for (long i = 0; i < n; i++) { /* a pixel it does not cover keeps its paint: alpha 0 lays none */
+            double dx = c0 + i + 0.5 - p[P_CX], c = cov[c0 + i - x0];
+            u[i] = (dx * p[P_UX] + dy * p[P_UY]) / brush->length + 0.5; /* (divisions: as bristles.py) */
+            v[i] = 2.0 * (dx * p[P_UY] - dy * p[P_UX]) / brush->width;
+            alpha[i] = c <= 0.0 ? 0.0 : (c < 1.0 ? c : 1.0) * p[P_ALPHA];
+        }
+        medium_row(brush, n, u, v, tone, alpha, height + c0);
+        for (long i = 0; i < n; i++)
+            if (cov[c0 + i - x0] > 0.0)
+                over(row + (c0 + i) * 4, p[P_RED] * tone[i], p[P_GREEN] * tone[i], p[P_BLUE] * tone[i], alpha[i]);
     }
 }
 
@@ -197,7 +207,8 @@ static inline __attribute__((always_inline)) void cover_row(int kind, const doub
     }
 }
 
-static inline __attribute__((always_inline)) void stamp_row(const stamp_job *job, long j, const double *p, const reach *r, long py, double *cov)
+static inline __attribute__((always_inline)) void stamp_row(const stamp_job *job, long j, const double *p, const reach *r, long py, double *cov,
+                                                            const medium_brush *brush)
 {
     long x0 = (long)p[P_X0] > 0 ? (long)p[P_X0] : 0, x1 = (long)p[P_X1] < job->w ? (long)p[P_X1] : job->w;
     double dy = py + 0.5 - p[P_CY];
@@ -211,8 +222,8 @@ static inline __attribute__((always_inline)) void stamp_row(const stamp_job *job
         for (long px = x0; px < x1; px++)
             cov[px - x0] = 0.5 - signed_distance(job, j, p, px + 0.5 - p[P_CX], dy);
     float *row = job->canvas + py * job->w * 4;
-    if (job->medium.height) {
-        paint_row(job, j, p, py, dy, x0, x1, cov);
+    if (brush) {
+        paint_row(job, brush, p, py, dy, x0, x1, cov);
         return;
     }
     over_row(row + x0 * 4, p[P_RED], p[P_GREEN], p[P_BLUE], p[P_ALPHA], cov, x1 - x0);
@@ -222,28 +233,38 @@ static inline __attribute__((always_inline)) void stamp_row(const stamp_job *job
 __attribute__((target_clones("avx2", "default"))) void stamp_band(void *arg, long band)
 {
     const stamp_job *job = arg;
-    long by0 = band * STAMP_BAND_ROWS;
-    long by1 = by0 + STAMP_BAND_ROWS < job->h ? by0 + STAMP_BAND_ROWS : job->h;
+    long by0 = band * job->band_rows;
+    long by1 = by0 + job->band_rows < job->h ? by0 + job->band_rows : job->h;
     double *cov = malloc(sizeof(double) * (size_t)((job->w > 0 ? job->w : 1) + 8)); /* (cover_row runs on) */
-    if (!cov)
-        return; /* (no memory for one row: the band stays unpainted, as the caller's bins would have) */
+    medium_brush *brush = job->medium.height ? malloc(sizeof *brush) : NULL;
+    if (!cov || (job->medium.height && !brush)) { /* (no memory: the band stays unpainted, as the caller's bins would have) */
+        free(cov);
+        free(brush);
+        return;
+    }
 
     for (long m = job->bins.start[band]; m < job->bins.start[band + 1]; m++) {
         long j = job->bins.items[m];
         const double *p = job->p + j * P_COUNT;
         long y0 = (long)p[P_Y0] > by0 ? (long)p[P_Y0] : by0, y1 = (long)p[P_Y1] < by1 ? (long)p[P_Y1] : by1;
         reach r = stamp_reach(job, j, p);
+        if (brush && y0 < y1)
+            stamp_brush(job, j, brush);
         for (long py = y0; py < y1; py++)
-            stamp_row(job, j, p, &r, py, cov);
+            stamp_row(job, j, p, &r, py, cov, brush);
     }
     free(cov);
+    free(brush);
 }
 
 void texture_band(void *arg, long band)
 {
     const stamp_job *job = arg;
-    long by0 = band * STAMP_BAND_ROWS;
-    long by1 = by0 + STAMP_BAND_ROWS < job->h ? by0 + STAMP_BAND_ROWS : job->h;
+    long by0 = band * job->band_rows;
+    long by1 = by0 + job->band_rows < job->h ? by0 + job->band_rows : job->h;
+    medium_brush *brush = job->medium.height ? malloc(sizeof *brush) : NULL;
+    if (job->medium.height && !brush)
+        return;
 
     for (long m = job->bins.start[band]; m < job->bins.start[band + 1]; m++) {
         long j = job->bins.items[m];
@@ -255,6 +276,8 @@ void texture_band(void *arg, long band)
         int grey = job->sizes[3 * t + 2] != 0;
         if (th > job->ih || tw > job->iw)
             continue;
+        if (brush)
+            stamp_brush(job, j, brush);
         for (long py = y0; py < y1; py++) {
             double dy = py + 0.5 - p[P_CY];
             float *row = job->canvas + py * job->w * 4;
@@ -273,10 +296,11 @@ void texture_band(void *arg, long band)
                     for (int c = 0; c < 3; c++)
                         rgb[c] *= sample[c];
                 double alpha = sample[3] * p[P_ALPHA];
-                if (job->medium.height)
-                    medium_pixel(job, j, p, dx, dy, rgb, &alpha, job->medium.height + py * job->w + px);
+                if (brush)
+                    medium_pixel(brush, p, dx, dy, rgb, &alpha, job->medium.height + py * job->w + px);
                 over(row + px * 4, rgb[0], rgb[1], rgb[2], alpha);
             }
         }
     }
+    free(brush);
 }

@@ -1,0 +1,102 @@
+"""The marks a medium's brush makes (strokefmt/render/bristles.py, kernels/csrc/medium.c): a lone stroke's ragged
+outline, its bristles' texture at every print size, path strokes dragged as one mark, and the twins at the sizes
+past the brush's tables."""
+
+import numpy as np
+import pytest
+from conftest import make_painting
+from scipy import ndimage
+from skimage import measure, morphology
+
+from strokefmt import Painting
+from strokefmt.render import render
+from strokefmt.render.bristles import ACROSS_MAX, ALONG_MAX, brush, paint
+from strokefmt.render.medium import MEDIA
+
+OIL = MEDIA["oil"]
+LUMA = np.array([0.2126, 0.7152, 0.0722])
+
+
+def lone(shape: str, direction: float, size: float = 60.0, side: int = 100) -> Painting:
+    """One stroke of ``shape`` in the middle of a ``side`` px canvas, as issue 34 measures it."""
+    p = make_painting(1, width=side, height=side)
+    s = p.strokes
+    s["x"], s["y"], s["size"], s["direction"] = side / 2, side / 2, size, direction
+    s["r"], s["g"], s["b"], s["a"] = 0.6, 0.3, 0.15, 1.0
+    s["shape"] = p.header.brush_names.index(shape)
+    return p
+
+
+def outline_and_texture(image: np.ndarray):
+    """The mark's perimeter over its convex hull's, its solidity, and its texture inside: mean |L - its 5 x 5
+    box mean| over the mark eroded by 6 px, over their mean L (issue 34's measures)."""
+    ink = np.abs(image[..., :3] - 1.0).max(axis=-1)
+    labels = measure.label(ink > 0.5 * ink.max())
+    mark = labels == max(measure.regionprops(labels), key=lambda r: r.area).label
+    hull = morphology.convex_hull_image(mark)
+    lum = image[..., :3] @ LUMA
+    core = ndimage.binary_erosion(mark, iterations=6)
+    texture = np.abs(lum - ndimage.uniform_filter(lum, 5))[core].mean() / lum[core].mean()
+    return measure.perimeter(mark) / measure.perimeter(hull), mark.sum() / hull.sum(), texture
+
+
+@pytest.mark.parametrize("shape,direction", [("rect", 0.0), ("rect", 30.0), ("ellipse", 115.0)])
+def test_a_lone_stroke_is_a_brush_mark_at_every_print_size(shape, direction):
+    p = lone(shape, direction)
+    measured = {scale: outline_and_texture(render(p, 100 * scale, 100 * scale, medium=OIL)) for scale in (4, 8, 16)}
+    perimeter, solidity, texture = measured[8]
+    assert perimeter >= 1.04  # ragged: splayed sides, bristle tracks that end apart (a rectangle: 1.00)
+    assert solidity <= 0.97
+    assert texture >= 0.004  # the bristles' streaks (the old medium: 0.0006)
+    for scale in (4, 16):  # the same brushwork at half and twice the size (the old one: 0.0009 and 0.0003)
+        assert abs(measured[scale][2] / texture - 1) <= 0.25, (scale, measured[scale][2], texture)
+
+
+def test_flat_paint_has_none_of_it():
+    perimeter, solidity, texture = outline_and_texture(render(lone("rect", 30.0), 800, 800))
+    assert perimeter < 1.02 and solidity > 0.98 and texture < 1e-4
+
+
+def lone_path(points: int = 9, gap: float = 8.75, size: float = 24.0) -> Painting:
+    """A path stroke of ``points`` circle records ``gap`` px apart on a 100 px canvas (issue 34's)."""
+    p = make_painting(points, width=100, height=100, extra=("vertex",))
+    s = p.strokes
+    s["x"], s["y"], s["size"], s["vertex"] = 15 + gap * np.arange(points), 50, size, np.arange(points)
+    s["r"], s["g"], s["b"], s["a"] = 0.2, 0.35, 0.6, 1.0
+    s["shape"] = p.header.brush_names.index("circle")
+    return p
+
+
+def test_a_path_stroke_is_one_mark_dragged_along_it_not_a_stack_of_dabs():
+    p = lone_path()
+    oil, flat = render(p, 800, 800, medium=OIL), render(p, 800, 800)
+    footprint = ndimage.binary_erosion(np.abs(flat[..., :3] - 1).max(axis=-1) > 0.5, iterations=4)
+    wash = (np.abs(oil[..., :3] - 1).max(axis=-1) < 0.1) & footprint
+    assert wash.sum() / footprint.sum() < 0.01  # each record a dab of its own: 25 % (crescents of the wash)
+    lum = oil[..., :3] @ LUMA
+    ys, xs = np.nonzero(footprint)
+    line = lum[int(round(ys.mean())), xs.min() + 40:xs.max() - 40]
+    assert np.abs(line - ndimage.uniform_filter1d(line, 9)).mean() / line.mean() < 0.03  # dabs: 11 %
+    assert np.abs(line - ndimage.uniform_filter1d(line, 9)).max() / line.mean() < 0.05
+    # and it is a brush's mark: streaked across, along the path
+    across = lum[ys.min() + 8:ys.max() - 8, 400]
+    assert np.abs(np.diff(across)).mean() > 10 * np.abs(np.diff(line)).mean()
+
+
+def test_the_brush_tables_keep_their_bounds_and_the_twins_agree_past_them():
+    params = OIL.kernel_params()
+    wide = brush(params, 7.0, 3000.0, 2500.0)  # wider than the table across, longer than the lattice along
+    assert len(wide.across) == ACROSS_MAX
+    long = brush(params, 9.0, 5.0e6, 2.0)
+    assert len(long.along) <= ALONG_MAX
+    u, v = np.meshgrid(np.linspace(0, 1, 300), np.linspace(-1, 1, 200))
+    rgb, alpha = paint(params, 7.0, 3000.0, 2500.0, u, v, np.ones(u.shape + (3,)), np.ones(u.shape),
+                       np.zeros(u.shape, np.float32))
+    assert np.isfinite(rgb).all() and 0.3 < alpha.mean() < 1.0
+
+
+def test_a_stroke_wider_than_the_table_renders_the_same_compiled_and_in_numpy():
+    p = lone("rect", 20.0, size=90.0, side=40)  # 3000 px long, 1000 wide at 34x... kept small by a window
+    fast = render(p, 1400, 1400, backend="compiled", medium=OIL)
+    slow = render(p, 1400, 1400, backend="numpy", medium=OIL)
+    assert np.abs(fast - slow).max() < 2e-4
