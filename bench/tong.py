@@ -13,6 +13,10 @@ memory of the processes; the paint texture at 8x (the mean absolute high-pass, l
 mean, over the photo's smoother half: pixels whose gradient is below the median, as issue 23 defines it).
 Last, our count at P = 4, 9, 16, 25 and its fit to a line in 1/P.
 
+Im2Oil's own landscape input (its input/L8.jpg, sunflowers in a vase) is painted too when IM2OIL_SRC is given.
+Im2Oil takes about four minutes a photo here, so its results are kept in out/bench-im2oil-cache (named by a
+hash of the photo's pixels and its command; delete the folder to run it again); ours are run every time.
+
     IM2OIL_SRC=path/to/Im2Oil python bench/tong.py [--quick]
 """
 
@@ -78,7 +82,25 @@ def im2oil_python(work: Path) -> str:
     return str(venv / "bin" / "python")
 
 
+CACHE = ROOT / "out" / "bench-im2oil-cache"
+
+
 def im2oil(source: Path, python: str, image: Path, work: Path) -> dict:
+    """Im2Oil's run on ``image``, from the cache when it was run on these pixels before."""
+    import hashlib
+    key = hashlib.sha256(image.read_bytes() + b"--p 4").hexdigest()[:20]
+    cached = CACHE / f"{key}.npz"
+    if cached.exists():
+        with np.load(cached) as kept:
+            return {"count": int(kept["count"]), "seconds": float(kept["seconds"]), "peak": float(kept["peak"]),
+                    "pixels": kept["pixels"]}
+    run = _run_im2oil(source, python, image, work)
+    CACHE.mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(cached, **run)
+    return run
+
+
+def _run_im2oil(source: Path, python: str, image: Path, work: Path) -> dict:
     from strokefmt.imaging.imageio import load_image
     checkout = work / "im2oil"
     if not checkout.exists():
@@ -125,8 +147,9 @@ def main() -> None:
         python = im2oil_python(work) if source else None
         print("| photo | program | strokes | PSNR / SSIM at 1x | time | peak memory | paint texture at 8x |")
         print("|---|---|---|---|---|---|---|")
-        for name in PHOTOS[:1] if quick else PHOTOS:
-            target = photo(name)
+        own = [("L8", Path(source) / "input" / "L8.jpg")] if source and not quick else []
+        for name, given in [(n, None) for n in (PHOTOS[:1] if quick else PHOTOS)] + own:
+            target = photo(name) if given is None else io.imread(given)[..., :3]
             image = work / f"{name}.png"
             io.imsave(image, target)
             runs = {"img2strokes --method tong": ours(image, work)}

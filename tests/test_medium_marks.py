@@ -84,7 +84,7 @@ def test_a_path_stroke_is_one_mark_dragged_along_it_not_a_stack_of_dabs():
 
 
 def test_the_brush_tables_keep_their_bounds_and_the_twins_agree_past_them():
-    params = OIL.kernel_params()
+    params = OIL.kernel_params(3000.0)
     wide = brush(params, 7.0, 3000.0, 2500.0)  # wider than the table across, longer than the lattice along
     assert len(wide.across) == ACROSS_MAX
     long = brush(params, 9.0, 5.0e6, 2.0)

@@ -31,6 +31,9 @@ from strokefmt.render.medium import _mix, _smooth, _step
 #: Cells across the coarsest octave of the bristles' streaks (each next octave has twice as many), a brush
 #: table's most entries across, its dashes' most lattice points along (csrc/medium.h, MEDIUM_*).
 CLUMPS, ACROSS_MAX, ALONG_MAX = 3.0, 1024, 4096
+#: A brush this part of the canvas side wide has all its ``bristles``; a narrower one as many times the square
+#: root of its part of that, at least FEWEST (csrc/medium.h, MEDIUM_BROAD, MEDIUM_FEWEST).
+BROAD, FEWEST = 0.2, 48.0
 #: Bristles to a track: a track's start, end, dashes and splay are its own (csrc/medium.h, MEDIUM_TRACK).
 TRACK = 8.0
 #: A dry track skips at this many times its dashes' rate.
@@ -42,12 +45,14 @@ DASH_SHARE, GROOVE = 0.2, 0.3
 #: How far the blunt start rounds in and the tail's side tracks end short (over the width), how far the sides
 #: wander in and the outer part of the half width whose bristles splay (over the half width, at splay 1).
 HEAD, TAIL, WOBBLE, SPLAY = 0.3, 0.35, 0.08, 0.3
+#: The most the sides close in over the tail as the brush lifts, over the half width (each stroke's own part).
+LIFT = 0.3
 #: Widths (pixels) past which paint is no thicker, and length over width past which a stroke's dashes grow no
 #: shorter (csrc/medium.h, MEDIUM_MAX_BODY, MEDIUM_MAX_ALONG): past them a height or a lattice overflows.
 MAX_BODY, MAX_ALONG = 65536.0, 1.0e6
 #: The salts of a brush's noises (csrc/medium.h, SALT_*).
 SALT_OCTAVE, SALT_END, SALT_PHASE, SALT_SPLAY = 0x5BD1E995, 0x27D4EB2D, 0x165667B1, 0xD3A2646C
-SALT_DASH, SALT_SIDE, SALT_PRESSURE = 0xFD7046C5, 0xB55A4F09, 0x9E3779B9
+SALT_DASH, SALT_SIDE, SALT_PRESSURE, SALT_LIFT = 0xFD7046C5, 0xB55A4F09, 0x9E3779B9, 0x2545F491
 
 
 @dataclass(frozen=True)
@@ -64,6 +69,8 @@ class Brush:
     side_rate: float
     wdash: float
     dry_from: float
+    lift: float
+    lift_from: float
 
 
 def _cell(seed, i) -> np.ndarray:
@@ -78,9 +85,15 @@ def _noise(seed, x) -> np.ndarray:
     return a + (b - a) * _smooth(x - fx)
 
 
-def _across(params, seed: np.uint32, width: float, aspect: float, dry_from: float, n: int) -> np.ndarray:
-    """The table across a brush (csrc/medium.h, medium_across_entry), float32 as the kernel keeps it."""
-    bristles = float(params[4])
+def bristle_count(params, width: float) -> float:
+    """A brush's bristles: ``bristles`` for one BROAD of the canvas side wide, as many times the square root of
+    its part of that when narrower, at least FEWEST (csrc/medium.c, medium_brush_init)."""
+    part = np.sqrt(width / (BROAD * max(float(params[6]), 1.0)))
+    return max(float(params[4]) * min(part, 1.0), FEWEST)
+
+
+def _across(bristles: float, seed: np.uint32, width: float, aspect: float, dry_from: float, n: int) -> np.ndarray:
+    """The table across a brush (csrc/medium.c, medium_across), float32 as the kernel keeps it."""
     a = np.arange(n) / (n - 1)
     v = 2.0 * a - 1.0
     tone, groove, second = np.zeros(n), np.zeros(n), np.full(n, 0.5)
@@ -111,14 +124,16 @@ def brush(params, seed: float, length: float, width: float) -> Brush:
     length, width = max(float(length), 1e-9), max(float(width), 1e-9)
     aspect = min(length / width, MAX_ALONG)
     s = np.uint32(int(seed))
-    dry_from = 1.0 - 0.6 * float(params[3]) * (3.0 / aspect if aspect > 3.0 else 1.0)  # at most 1.8 dry widths
+    dry_from = 1.0 - 0.6 * float(params[3]) * (3.0 / aspect if aspect > 3.0 else 1.0)  # at most 1.8 widths dry
     n = min(int(np.ceil(min(width, MAX_BODY))) + 2, ACROSS_MAX)
     dash_rate = min(aspect / DASH, (ALONG_MAX - 3.0 * PHASES - 3.0) / SKIPS)
     nl = int(np.ceil(dash_rate * SKIPS + 3.0 * PHASES)) + 2
     along = _cell(s ^ np.uint32(SALT_DASH), np.arange(nl)).astype(np.float32)
-    return Brush(length, width, s, _across(params, s, width, aspect, dry_from, n), along, dash_rate,
+    return Brush(length, width, s, _across(bristle_count(params, width), s, width, aspect, dry_from, n), along, dash_rate,
                  min(2.0 * aspect, ALONG_MAX - 3.0),
-                 float(_step(1.0, 2.5, width * DASH)), dry_from)
+                 float(_step(1.0, 2.5, width * DASH)), dry_from,
+                 LIFT * float(_cell(s ^ np.uint32(SALT_LIFT), np.zeros(1))[0]),
+                 1.0 - 0.45 * (3.0 / aspect if aspect > 3.0 else 1.0))
 
 
 def _lookup(table: np.ndarray, f: np.ndarray):
@@ -143,7 +158,8 @@ def paint(params: np.ndarray, seed: float, length: float, width: float, u, v, rg
     Parameters
     ----------
     params : (6,) float64
-        Medium.kernel_params(): streak, thickness, cover, dry, bristles, splay.
+        Medium.kernel_params(): streak, thickness, cover, dry, bristles, splay, and the canvas's longer side in
+        pixels.
     seed, length, width : float
         The stroke's seed, and its length and width in pixels.
     u, v : arrays
@@ -160,7 +176,7 @@ def paint(params: np.ndarray, seed: float, length: float, width: float, u, v, rg
     (rgb, alpha)
         The streaked colours, and the alpha the bristles' tracks leave.
     """
-    streak_k, thickness, cover, _, _, splay = (float(x) for x in params)
+    streak_k, thickness, cover, _, _, splay, _ = (float(x) for x in params)
     br = brush(params, seed, length, width)
     u, v = np.clip(u, 0.0, 1.0), np.clip(v, -1.0, 1.0)
     entry = _lookup(br.across, (v + 1.0) * 0.5 * (len(br.across) - 1))
@@ -187,15 +203,13 @@ def paint(params: np.ndarray, seed: float, length: float, width: float, u, v, rg
 
 
 def _sides(br: Brush, splay: float, u, av, own_splay, skip):
-    """The sides' wander and the outer bristles' splay (csrc/medium.h, medium_paint)."""
-    outer = 1.0 - SPLAY * splay
-    near = av > outer - 2.0 * WOBBLE * splay
-    side = 1.0 - WOBBLE * splay * 2.0 * _noise(br.seed ^ np.uint32(SALT_SIDE), u * br.side_rate)
-    out = np.clip(0.5 + (side - av) * br.width * 0.5, 0.0, 1.0)
-    if splay > 0:
-        far = (av - outer) / (1.0 - outer)
-        out = np.where(av > outer, out * _step(far - 0.1, far + 0.1, 0.4 * own_splay + 0.6 * skip), out)
-    return np.where(near, out, 1.0)
+    """The sides' wander and close, and the outer bristles' splay (csrc/medium.c, medium_chunk)."""
+    band = SPLAY * splay
+    wander = _noise(br.seed ^ np.uint32(SALT_SIDE), u * br.side_rate)
+    envelope = 1.0 - WOBBLE * splay * 2.0 * wander - br.lift * _step(br.lift_from, 1.0, u)
+    out = np.clip(0.5 + (envelope - av) * br.width * 0.5, 0.0, 1.0)
+    far = (av - envelope + band) / band if band > 0 else np.zeros(np.shape(av))
+    return np.where(far > 0, out * _step(far - 0.1, far + 0.1, 0.4 * own_splay + 0.6 * skip), out)
 
 
 def paint_window(params: np.ndarray, mark, u, v, rgb, alpha, height: np.ndarray):

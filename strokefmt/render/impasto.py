@@ -39,7 +39,7 @@ class PaintLayer:
 
     @property
     def params(self) -> np.ndarray:
-        return self.medium.kernel_params()
+        return self.medium.kernel_params(self.canvas_side * self.scale)
 
 
 def weave(layer: PaintLayer) -> np.ndarray:

@@ -1,25 +1,27 @@
 """Paint media: what the strokes are made of, so a print reads as paint rather than as flat shapes.
 
-``oil`` (the one medium so far) gives every stroke, whatever its brush:
+``oil`` (the one medium so far) paints every stroke, whatever its brush, with a brush of bristles
+(strokefmt/render/bristles.py tells the model, after Strassmann's hairy brushes and Baxter et al.'s DAB):
 
-- **bristle streaks** along it: a value noise over (across, along) in the stroke's own coordinates, seeded
-  by the stroke's own values (not its place in the file, nor the pixel grid), so a render at twice the size
-  shows the same brushwork, finer, and reordering a painting keeps its brushwork.  Two octaves, clumps and
-  bristles; each fades out when its bristles come closer than about two pixels, so a small render is the
-  large one's average instead of its alias;
-- **a dry tail and frayed edges**: past 70 % of its length the brush runs out and the low bristles leave
-  gaps, as the outer bristles do along its sides;
+- **bristle tracks**: each track lighter or darker, raised or grooved, dashed along; octaves from a few
+  clumps to the single bristles, a number across the brush (not a width on the canvas), so a lone stroke
+  shows its brushwork at every print size;
+- **a ragged mark**: a blunt start, sides that wander, close in as the brush lifts and splay into single
+  tracks, and a dry tail whose tracks break up and end apart;
+- **grain fixed to the stroke**: seeded by the stroke's own values (:func:`stroke_seeds`), not its place in
+  the file nor the pixel grid, so a render at twice the size shows the same marks, finer, and reordering a
+  painting keeps them;
 - **paint as a height field**: a thickness proportional to the stroke's width, thickest where the brush
   first touched, rounded across, thinning to the tail; each stroke covers most of the relief under it
   and adds its own, so paint piles where strokes overlap and is thin where one stroke lies alone;
 - **impasto light**: the height field lit from one direction (the upper left by default), a diffuse term
-  normalised so that flat paint keeps its colour, and a gloss that only slopes catch;
+  normalised so that flat paint keeps its colour, and a gloss that only slopes catch (render/impasto.py);
 - **canvas weave**, optional: a plain weave under the paint, showing where the paint is thin.
 
 All sizes are in the stroke's or the canvas's own units, so every resolution paints the same picture.  The
-per-stroke work is compiled (strokefmt/kernels/csrc/medium.h) with this module's :func:`paint` as its numpy
-twin; the light (:func:`finish`) is numpy over a band.  A band is drawn with one row (and column) more on each
-side inside the image, so the relief's slopes at its edges are those of a single pass.
+per-stroke work is compiled (strokefmt/kernels/csrc/medium.c) with render/bristles.py as its numpy twin; the
+light is compiled too (csrc/light.c) with impasto.light_numpy its twin.  A band is drawn with one row (and
+column) more on each side inside the image, so the relief's slopes at its edges are those of a single pass.
 
 Other media worth having, not built yet: gouache (matte and opaque: the streaks without relief or gloss),
 pastel (the paper's tooth catching the pigment: coverage thresholded by a grain), watercolour (transparent
@@ -56,7 +58,8 @@ class Medium:
     dry : float
         How far the brush runs dry: its tracks break up over the last 0.6 dry of the stroke (0: never).
     bristles : float
-        The finest streaks' number across a brush (a real brush has a few dozen to a few hundred).
+        The finest streaks' number across a brush a fifth of the canvas wide (a real brush has a few dozen to a
+        few hundred); a narrower one has as many times the square root of its part of that, at least 48.
     splay : float
         How far the outer bristles splay and the sides wander (0: clean sides).
     relief : float
@@ -81,9 +84,10 @@ class Medium:
     weave: float = 0.0
     light: float = 135.0
 
-    def kernel_params(self) -> np.ndarray:
-        """The M_* row of csrc/medium.h."""
-        return np.array([self.streak, self.thickness, self.cover, self.dry, self.bristles, self.splay], np.float64)
+    def kernel_params(self, side: float) -> np.ndarray:
+        """The M_* row of csrc/medium.h, on a canvas whose longer side is ``side`` pixels."""
+        return np.array([self.streak, self.thickness, self.cover, self.dry, self.bristles, self.splay, side],
+                        np.float64)
 
     def as_meta(self) -> dict:
         """The ``meta medium`` object that gives this medium back (only what differs from the defaults)."""
@@ -157,7 +161,7 @@ def footprint_scale(name: str = "oil") -> float:
     (a painter that searched a rectangle of paint draws it this much larger): one over the square root of a
     mark's mean coverage, measured on the numpy brush (render/bristles.py) over 64 seeds at 192 x 64 pixels."""
     from strokefmt.render.bristles import paint
-    params = MEDIA[name].kernel_params()
+    params = MEDIA[name].kernel_params(64 / 0.2)  # a brush of 64 px, a fifth of the canvas
     u, v = np.meshgrid((np.arange(192) + 0.5) / 192, (np.arange(64) + 0.5) / 32 - 1)
     covered = [paint(params, seed * 7919.0, 192.0, 64.0, u, v, np.ones(u.shape + (3,)), np.ones(u.shape),
                      np.zeros(u.shape, np.float32))[1].mean() for seed in range(64)]

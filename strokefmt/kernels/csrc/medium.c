@@ -8,13 +8,13 @@
 /* The octaves of the streaks across a brush of `width` pixels, at its n entries (a = i / (n - 1)): the tone
  * (octaves of equal strength, over the square root of their number), the groove (strength halving an octave)
  * and octave 2's value.  Each octave's lattice values are hashed once a cell, not once an entry. */
-static void medium_streaks(const double *m, uint32_t seed, double width, long n, double *tone, double *groove,
+static void medium_streaks(double bristles, uint32_t seed, double width, long n, double *tone, double *groove,
                            double *second)
 {
     double scale = 1.0, octaves = 0.0;
     for (long i = 0; i < n; i++)
         tone[i] = groove[i] = 0.0, second[i] = 0.5;
-    for (double cells = MEDIUM_CLUMPS; cells <= m[M_BRISTLES]; cells *= 2.0, scale *= 0.5, octaves += 1.0) {
+    for (double cells = MEDIUM_CLUMPS; cells <= bristles; cells *= 2.0, scale *= 0.5, octaves += 1.0) {
         double px = width / cells, entries = (double)(n - 1) / cells;
         double fade = medium_step(1.0, 2.5, px < entries ? px : entries);
         uint32_t salt = seed ^ (SALT_OCTAVE * (uint32_t)(octaves + 1.0));
@@ -39,14 +39,14 @@ static void medium_streaks(const double *m, uint32_t seed, double width, long n,
 }
 
 /* The table across a brush of `width` pixels and `aspect` (length over width): n entries of A_COUNT. */
-static void medium_across(const double *m, uint32_t seed, double width, double aspect, double dry_from, long n,
+static void medium_across(double bristles, uint32_t seed, double width, double aspect, double dry_from, long n,
                           double *scratch, float *out)
 {
     double *tone = scratch, *groove = scratch + n, *second = scratch + 2 * n;
-    medium_streaks(m, seed, width, n, tone, groove, second);
+    medium_streaks(bristles, seed, width, n, tone, groove, second);
     /* each track's own values (a clump of MEDIUM_TRACK bristles), faded to their mean when the tracks come
      * closer than about two pixels */
-    double tracks = m[M_BRISTLES] / MEDIUM_TRACK, px = width / tracks, entries = (double)(n - 1) / tracks;
+    double tracks = bristles / MEDIUM_TRACK, px = width / tracks, entries = (double)(n - 1) / tracks;
     double wb = medium_step(1.0, 2.5, px < entries ? px : entries), pressure = medium_cell(seed ^ SALT_PRESSURE, 0);
     int64_t track = -1;
     double own_end = 0.5, own_phase = 0.5, own_splay = 0.5;
@@ -82,10 +82,16 @@ void medium_brush_init(medium_brush *br, const double *m, double seed, double le
     br->m = m;
     br->seed = (uint32_t)seed;
     br->length = length, br->width = width;
-    br->dry_from = 1.0 - 0.6 * m[M_DRY] * (aspect > 3.0 ? 3.0 / aspect : 1.0); /* at most 1.8 dry widths */
+    /* the tail dries and the brush lifts over a part of the length, at most 1.8 and 1.35 widths */
+    br->dry_from = 1.0 - 0.6 * m[M_DRY] * (aspect > 3.0 ? 3.0 / aspect : 1.0);
+    br->lift_from = 1.0 - 0.45 * (aspect > 3.0 ? 3.0 / aspect : 1.0);
     double na = ceil(width < MEDIUM_MAX_BODY ? width : MEDIUM_MAX_BODY) + 2.0;
     br->na = na < MEDIUM_ACROSS_MAX ? (long)na : MEDIUM_ACROSS_MAX;
-    medium_across(m, br->seed, width, aspect, br->dry_from, br->na, br->scratch, br->across);
+    /* a narrower brush has fewer bristles: as many times the square root of its part of MEDIUM_BROAD */
+    double part = sqrt(width / (MEDIUM_BROAD * (m[M_SIDE] > 1.0 ? m[M_SIDE] : 1.0)));
+    br->bristles = m[M_BRISTLES] * (part < 1.0 ? part : 1.0);
+    br->bristles = br->bristles > MEDIUM_FEWEST ? br->bristles : MEDIUM_FEWEST;
+    medium_across(br->bristles, br->seed, width, aspect, br->dry_from, br->na, br->scratch, br->across);
     double rate = aspect / MEDIUM_DASH, most = (MEDIUM_ALONG_MAX - 3.0 * MEDIUM_PHASES - 3.0) / MEDIUM_SKIPS;
     br->dash_rate = rate < most ? rate : most;
     br->nl = (long)ceil(br->dash_rate * MEDIUM_SKIPS + 3.0 * MEDIUM_PHASES) + 2; /* the skips reach furthest */
@@ -97,6 +103,7 @@ void medium_brush_init(medium_brush *br, const double *m, double seed, double le
     for (long i = 0; i < br->ns; i++)
         br->sides[i] = (float)medium_cell(br->seed ^ SALT_SIDE, i);
     br->wdash = medium_step(1.0, 2.5, width * MEDIUM_DASH);
+    br->lift = MEDIUM_LIFT * medium_cell(br->seed ^ SALT_LIFT, 0);
 }
 
 /* A chunk of at most MEDIUM_CHUNK pixels of medium_row.  Its stages are branch-free loops over the chunk, so
@@ -123,8 +130,9 @@ static inline __attribute__((always_inline)) void medium_chunk(const medium_brus
     double u[MEDIUM_CHUNK], v[MEDIUM_CHUNK], e[A_COUNT][MEDIUM_CHUNK], dash[MEDIUM_CHUNK];
     int index[MEDIUM_CHUNK];
     double last = (double)(br->na - 1), length = br->length, width = br->width, dry_from = br->dry_from;
-    double splay = m[M_SPLAY], outer = 1.0 - MEDIUM_SPLAY * splay, reach = outer - 2.0 * MEDIUM_WOBBLE * splay;
-    double inv_outer = splay > 0.0 ? 1.0 / (1.0 - outer) : 0.0, wobble = MEDIUM_WOBBLE * splay * 2.0;
+    double splay = m[M_SPLAY], band = MEDIUM_SPLAY * splay, inv_band = band > 0.0 ? 1.0 / band : 0.0;
+    double wobble = MEDIUM_WOBBLE * splay * 2.0, lift = br->lift, lift_from = br->lift_from;
+    double lift_rate = 1.0 / (1.0 - lift_from);
     double rate = br->dash_rate, skips = br->dash_rate * MEDIUM_SKIPS, side_rate = br->side_rate;
     double body = m[M_THICKNESS] * (width < MEDIUM_MAX_BODY ? width : MEDIUM_MAX_BODY);
     double streak_k = m[M_STREAK], cover = m[M_COVER], wdash = br->wdash;
@@ -163,17 +171,18 @@ static inline __attribute__((always_inline)) void medium_chunk(const medium_brus
         double wet = 0.5 + 0.5 * (0.5 * (2.0 * skip - 1.0) + 0.3 * (2.0 * dash[i] - 1.0) + 0.2 * e[A_TONE][i]);
         double dry = ramp(wet, 1.1 * d - 0.2, 5.0);
         shape *= u[i] > dry_from ? dry : 1.0;
-        /* the sides wander, and the outer bristles splay: each outer track reaches out as far as its own value
-         * and its skips take it */
+        /* the sides wander and close in towards the tail as the brush lifts, and the outer bristles splay:
+         * each outer track reaches out as far as its own value and its skips take it */
         double av = fabs(v[i]), y = u[i] * side_rate;
         int q = (int)y;
         double t = y - (double)q;
         q = q < ns2 ? q : ns2;
         double slo = sides[q], wander = slo + ((double)sides[q + 1] - slo) * (t * t * (3.0 - 2.0 * t));
-        double side = clip01(0.5 + (1.0 - wobble * wander - av) * width * 0.5);
-        double far = (av - outer) * inv_outer;
-        double splayed = av > outer && splay > 0.0 ? ramp(0.4 * e[A_SPLAY][i] + 0.6 * skip, far - 0.1, 5.0) : 1.0;
-        shape *= av > reach ? side * splayed : 1.0;
+        double envelope = 1.0 - wobble * wander - lift * ramp(u[i], lift_from, lift_rate);
+        double side = clip01(0.5 + (envelope - av) * width * 0.5);
+        double far = (av - envelope + band) * inv_band;
+        double splayed = far > 0.0 ? ramp(0.4 * e[A_SPLAY][i] + 0.6 * skip, far - 0.1, 5.0) : 1.0;
+        shape *= side * splayed;
         alpha[i] *= shape;
     }
     /* a rounded bead of paint, thickest where the brush first touched, thinning to the tail, grooved by the

@@ -21,13 +21,17 @@
 #include <stdint.h>
 
 /* The medium's parameters, a row of M_COUNT doubles (Medium.kernel_params). */
-enum { M_STREAK, M_THICKNESS, M_COVER, M_DRY, M_BRISTLES, M_SPLAY, M_COUNT };
+enum { M_STREAK, M_THICKNESS, M_COVER, M_DRY, M_BRISTLES, M_SPLAY, M_SIDE, M_COUNT }; /* M_SIDE: the canvas's
+                                                                                          longer side, pixels */
 /* A brush's table across: each entry's tone and groove (the bristles' streaks, the coarse clumps to the single
  * bristles), where its track starts and ends (u), the phase of its dashes and how far out it still splays. */
 enum { A_TONE, A_GROOVE, A_START, A_END, A_PHASE, A_SPLAY, A_COUNT };
 #define MEDIUM_CLUMPS 3.0        /* cells across the coarsest octave of the streaks; each next one has twice */
 #define MEDIUM_ACROSS_MAX 1024   /* entries of a brush's table across */
 #define MEDIUM_ALONG_MAX 4096    /* lattice points of its dashes along */
+#define MEDIUM_BROAD 0.2         /* a brush this part of the canvas side wide has all M_BRISTLES; a narrower
+                                    one as many times the square root of its part of that, at least: */
+#define MEDIUM_FEWEST 48.0
 #define MEDIUM_TRACK 8.0         /* bristles to a track: a track's start, end, dashes and splay are its own */
 #define MEDIUM_DASH 0.4          /* a dash's length along a track, over the stroke's width */
 #define MEDIUM_SKIPS 4.0         /* a dry track skips at this many times its dashes' rate */
@@ -37,6 +41,8 @@ enum { A_TONE, A_GROOVE, A_START, A_END, A_PHASE, A_SPLAY, A_COUNT };
 #define MEDIUM_HEAD 0.3          /* how far the blunt start rounds in, over the width */
 #define MEDIUM_TAIL 0.35         /* how far the tail's tracks end short at the sides, over the width */
 #define MEDIUM_WOBBLE 0.08       /* how far the sides wander in, over the half width, at splay 1 */
+#define MEDIUM_LIFT 0.3          /* the most the sides close in over the tail as the brush lifts, over the
+                                    half width (each stroke's own part of it) */
 #define MEDIUM_SPLAY 0.3         /* the outer part of the half width whose bristles splay, at splay 1 */
 /* Widths (pixels) past which paint is no thicker, and lengths over width past which a stroke's dashes grow
  * no shorter: no stroke on a printable canvas comes near them, and past them a height or a lattice overflows. */
@@ -53,7 +59,7 @@ typedef struct {
 typedef struct {
     const double *m;
     uint32_t seed;
-    double length, width, dash_rate, side_rate, wdash, dry_from;
+    double length, width, bristles, dash_rate, side_rate, wdash, dry_from, lift, lift_from;
     long na, nl, ns;
     float across[MEDIUM_ACROSS_MAX * A_COUNT];
     float along[MEDIUM_ALONG_MAX];  /* the dashes' lattice */
@@ -104,6 +110,7 @@ static inline double medium_noise(uint32_t seed, double x)
 #define SALT_DASH 0xfd7046c5U
 #define SALT_SIDE 0xb55a4f09U
 #define SALT_PRESSURE 0x9e3779b9U
+#define SALT_LIFT 0x2545f491U
 
 /* Make the brush of a stroke: its seed, and its length and width in pixels (medium.c). */
 void medium_brush_init(medium_brush *br, const double *m, double seed, double length, double width);
