@@ -31,6 +31,9 @@ from strokefmt.render.medium import _mix, _smooth, _step
 #: Cells across the coarsest octave of the bristles' streaks (each next octave has twice as many), a brush
 #: table's most entries across, its dashes' most lattice points along (csrc/medium.h, MEDIUM_*).
 CLUMPS, ACROSS_MAX, ALONG_MAX = 3.0, 1024, 4096
+#: Octaves of fewer cells streak as the square root of their part of FULL: a print averaged down shows the
+#: clumps, not the single bristles (csrc/medium.h, MEDIUM_FULL).
+FULL = 24.0
 #: A brush this part of the canvas side wide has all its ``bristles``; a narrower one as many times the square
 #: root of its part of that, at least FEWEST (csrc/medium.h, MEDIUM_BROAD, MEDIUM_FEWEST).
 BROAD, FEWEST = 0.2, 48.0
@@ -46,7 +49,7 @@ DASH_SHARE, GROOVE = 0.2, 0.3
 #: wander in and the outer part of the half width whose bristles splay (over the half width, at splay 1).
 HEAD, TAIL, WOBBLE, SPLAY = 0.3, 0.35, 0.08, 0.3
 #: The most the sides close in over the tail as the brush lifts, over the half width (each stroke's own part).
-LIFT = 0.3
+LIFT = 0.2
 #: Widths (pixels) past which paint is no thicker, and length over width past which a stroke's dashes grow no
 #: shorter (csrc/medium.h, MEDIUM_MAX_BODY, MEDIUM_MAX_ALONG): past them a height or a lattice overflows.
 MAX_BODY, MAX_ALONG = 65536.0, 1.0e6
@@ -92,14 +95,16 @@ def bristle_count(params, width: float) -> float:
     return max(float(params[4]) * min(part, 1.0), FEWEST)
 
 
-def _across(bristles: float, seed: np.uint32, width: float, aspect: float, dry_from: float, n: int) -> np.ndarray:
-    """The table across a brush (csrc/medium.c, medium_across), float32 as the kernel keeps it."""
+def _across(finest: float, bristles: float, seed: np.uint32, width: float, aspect: float, dry_from: float,
+            n: int) -> np.ndarray:
+    """The table across a brush (csrc/medium.c, medium_across), float32 as the kernel keeps it: the streaks'
+    octaves run to ``finest`` cells, the tracks are ``bristles`` / TRACK."""
     a = np.arange(n) / (n - 1)
     v = 2.0 * a - 1.0
     tone, groove, second = np.zeros(n), np.zeros(n), np.full(n, 0.5)
     cells, scale, octaves = CLUMPS, 1.0, 0
-    while cells <= bristles:
-        fade = float(_step(1.0, 2.5, min(width / cells, (n - 1) / cells)))
+    while cells <= finest:
+        fade = float(_step(1.0, 2.5, min(width / cells, (n - 1) / cells))) * min(1.0, np.sqrt(cells / FULL))
         value = _noise(np.uint32((SALT_OCTAVE * (octaves + 1)) & 0xFFFFFFFF) ^ seed, a * cells)
         tone += fade * (2.0 * value - 1.0)
         groove += fade * (2.0 * value - 1.0) * scale
@@ -129,7 +134,8 @@ def brush(params, seed: float, length: float, width: float) -> Brush:
     dash_rate = min(aspect / DASH, (ALONG_MAX - 3.0 * PHASES - 3.0) / SKIPS)
     nl = int(np.ceil(dash_rate * SKIPS + 3.0 * PHASES)) + 2
     along = _cell(s ^ np.uint32(SALT_DASH), np.arange(nl)).astype(np.float32)
-    return Brush(length, width, s, _across(bristle_count(params, width), s, width, aspect, dry_from, n), along, dash_rate,
+    table = _across(float(params[4]), bristle_count(params, width), s, width, aspect, dry_from, n)
+    return Brush(length, width, s, table, along, dash_rate,
                  min(2.0 * aspect, ALONG_MAX - 3.0),
                  float(_step(1.0, 2.5, width * DASH)), dry_from,
                  LIFT * float(_cell(s ^ np.uint32(SALT_LIFT), np.zeros(1))[0]),

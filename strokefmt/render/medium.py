@@ -76,7 +76,7 @@ class Medium:
     streak: float = 0.16
     thickness: float = 0.01
     cover: float = 0.7
-    dry: float = 0.5
+    dry: float = 0.35
     bristles: float = 256.0
     splay: float = 0.6
     relief: float = 0.3

@@ -17,6 +17,7 @@ static void medium_streaks(double bristles, uint32_t seed, double width, long n,
     for (double cells = MEDIUM_CLUMPS; cells <= bristles; cells *= 2.0, scale *= 0.5, octaves += 1.0) {
         double px = width / cells, entries = (double)(n - 1) / cells;
         double fade = medium_step(1.0, 2.5, px < entries ? px : entries);
+        fade *= cells < MEDIUM_FULL ? sqrt(cells / MEDIUM_FULL) : 1.0; /* the clumps streak less */
         uint32_t salt = seed ^ (SALT_OCTAVE * (uint32_t)(octaves + 1.0));
         int64_t cell = -1;
         double lo = 0.0, hi = 0.0;
@@ -38,12 +39,13 @@ static void medium_streaks(double bristles, uint32_t seed, double width, long n,
         tone[i] *= norm;
 }
 
-/* The table across a brush of `width` pixels and `aspect` (length over width): n entries of A_COUNT. */
-static void medium_across(double bristles, uint32_t seed, double width, double aspect, double dry_from, long n,
-                          double *scratch, float *out)
+/* The table across a brush of `width` pixels and `aspect` (length over width): n entries of A_COUNT; its streaks
+ * octaves run to `finest` cells across, its tracks are `bristles` / MEDIUM_TRACK. */
+static void medium_across(double finest, double bristles, uint32_t seed, double width, double aspect,
+                          double dry_from, long n, double *scratch, float *out)
 {
     double *tone = scratch, *groove = scratch + n, *second = scratch + 2 * n;
-    medium_streaks(bristles, seed, width, n, tone, groove, second);
+    medium_streaks(finest, seed, width, n, tone, groove, second);
     /* each track's own values (a clump of MEDIUM_TRACK bristles), faded to their mean when the tracks come
      * closer than about two pixels */
     double tracks = bristles / MEDIUM_TRACK, px = width / tracks, entries = (double)(n - 1) / tracks;
@@ -87,11 +89,13 @@ void medium_brush_init(medium_brush *br, const double *m, double seed, double le
     br->lift_from = 1.0 - 0.45 * (aspect > 3.0 ? 3.0 / aspect : 1.0);
     double na = ceil(width < MEDIUM_MAX_BODY ? width : MEDIUM_MAX_BODY) + 2.0;
     br->na = na < MEDIUM_ACROSS_MAX ? (long)na : MEDIUM_ACROSS_MAX;
-    /* a narrower brush has fewer bristles: as many times the square root of its part of MEDIUM_BROAD */
+    /* a narrower brush has fewer tracks: as many times the square root of its part of MEDIUM_BROAD; its streaks
+     * run to the finest bristles all the same (they fade out where they come too close) */
     double part = sqrt(width / (MEDIUM_BROAD * (m[M_SIDE] > 1.0 ? m[M_SIDE] : 1.0)));
     br->bristles = m[M_BRISTLES] * (part < 1.0 ? part : 1.0);
     br->bristles = br->bristles > MEDIUM_FEWEST ? br->bristles : MEDIUM_FEWEST;
-    medium_across(br->bristles, br->seed, width, aspect, br->dry_from, br->na, br->scratch, br->across);
+    medium_across(m[M_BRISTLES], br->bristles, br->seed, width, aspect, br->dry_from, br->na, br->scratch,
+                  br->across);
     double rate = aspect / MEDIUM_DASH, most = (MEDIUM_ALONG_MAX - 3.0 * MEDIUM_PHASES - 3.0) / MEDIUM_SKIPS;
     br->dash_rate = rate < most ? rate : most;
     br->nl = (long)ceil(br->dash_rate * MEDIUM_SKIPS + 3.0 * MEDIUM_PHASES) + 2; /* the skips reach furthest */
@@ -120,79 +124,94 @@ static inline double ramp(double x, double lo, double inv)
 
 static inline double clip01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
 
-static inline __attribute__((always_inline)) void medium_chunk(const medium_brush *restrict br, int n,
-                                                               const double *restrict u_in,
-                                                               const double *restrict v_in, double *restrict tone,
-                                                               double *restrict alpha, float *restrict height)
-{
-    const double *m = br->m;
-    const float *restrict across = br->across, *restrict along = br->along, *restrict sides = br->sides;
+/* A chunk's pixels: u and v clipped, and each one's entry of the table across with its linear mix in e. */
+typedef struct {
     double u[MEDIUM_CHUNK], v[MEDIUM_CHUNK], e[A_COUNT][MEDIUM_CHUNK], dash[MEDIUM_CHUNK];
     int index[MEDIUM_CHUNK];
-    double last = (double)(br->na - 1), length = br->length, width = br->width, dry_from = br->dry_from;
-    double splay = m[M_SPLAY], band = MEDIUM_SPLAY * splay, inv_band = band > 0.0 ? 1.0 / band : 0.0;
-    double wobble = MEDIUM_WOBBLE * splay * 2.0, lift = br->lift, lift_from = br->lift_from;
-    double lift_rate = 1.0 / (1.0 - lift_from);
-    double rate = br->dash_rate, skips = br->dash_rate * MEDIUM_SKIPS, side_rate = br->side_rate;
-    double body = m[M_THICKNESS] * (width < MEDIUM_MAX_BODY ? width : MEDIUM_MAX_BODY);
-    double streak_k = m[M_STREAK], cover = m[M_COVER], wdash = br->wdash;
-    int na2 = (int)br->na - 2, nl2 = (int)br->nl - 2, ns2 = (int)br->ns - 2;
+} chunk;
+
+#define INLINE static inline __attribute__((always_inline))
+
+/* the smoothstep blend of a lattice at x >= 0 (its last pair held) */
+INLINE double lattice(const float *restrict points, int last_pair, double x)
+{
+    int j = (int)x;
+    double s = x - (double)j, lo;
+    j = j < last_pair ? j : last_pair;
+    lo = points[j];
+    return lo + ((double)points[j + 1] - lo) * (s * s * (3.0 - 2.0 * s));
+}
+
+INLINE void chunk_places(const medium_brush *restrict br, int n, const double *restrict u_in,
+                         const double *restrict v_in, chunk *restrict c)
+{
+    const float *restrict across = br->across;
+    double last = (double)(br->na - 1);
+    int na2 = (int)br->na - 2;
     for (int i = 0; i < n; i++) {
-        u[i] = u_in[i] < 0.0 ? 0.0 : (u_in[i] > 1.0 ? 1.0 : u_in[i]);
-        v[i] = v_in[i] < -1.0 ? -1.0 : (v_in[i] > 1.0 ? 1.0 : v_in[i]);
-        double fa = (v[i] + 1.0) * 0.5 * last;
-        int k = (int)fa;
-        index[i] = k < na2 ? k : na2;
+        c->u[i] = u_in[i] < 0.0 ? 0.0 : (u_in[i] > 1.0 ? 1.0 : u_in[i]);
+        c->v[i] = v_in[i] < -1.0 ? -1.0 : (v_in[i] > 1.0 ? 1.0 : v_in[i]);
+        int k = (int)((c->v[i] + 1.0) * 0.5 * last);
+        c->index[i] = k < na2 ? k : na2;
     }
     for (int k = 0; k < A_COUNT; k++) /* the table across at v: its entries' linear mix */
         for (int i = 0; i < n; i++) {
-            double fa = (v[i] + 1.0) * 0.5 * last, lo = across[index[i] * A_COUNT + k];
-            e[k][i] = lo + ((double)across[index[i] * A_COUNT + k + A_COUNT] - lo) * (fa - (double)index[i]);
+            double fa = (c->v[i] + 1.0) * 0.5 * last, lo = across[c->index[i] * A_COUNT + k];
+            c->e[k][i] = lo + ((double)across[c->index[i] * A_COUNT + k + A_COUNT] - lo) * (fa - (double)c->index[i]);
         }
-    for (int i = 0; i < n; i++) { /* the track's dashes: its paint thicker and thinner along it (x >= 0) */
-        double x = u[i] * rate + e[A_PHASE][i];
-        int j = (int)x;
-        double s = x - (double)j;
-        j = j < nl2 ? j : nl2;
-        double lo = along[j];
-        dash[i] = lo + ((double)along[j + 1] - lo) * (s * s * (3.0 - 2.0 * s));
-        tone[i] = 1.0 + streak_k * ((1.0 - DASH_SHARE) * e[A_TONE][i] + DASH_SHARE * wdash * (2.0 * dash[i] - 1.0));
-    }
+}
+
+/* the track's dashes: its paint thicker and thinner along it, and the tone the streaks lay on the colour */
+INLINE void chunk_tones(const medium_brush *restrict br, int n, chunk *restrict c, double *restrict tone)
+{
+    double rate = br->dash_rate, streak_k = br->m[M_STREAK], wdash = br->wdash;
+    int nl2 = (int)br->nl - 2;
     for (int i = 0; i < n; i++) {
-        /* where the track starts and ends, anti-aliased over a pixel along */
-        double shape = clip01(0.5 + (u[i] - e[A_START][i]) * length) * clip01(0.5 + (e[A_END][i] - u[i]) * length);
-        /* past dry_from the tracks break up, the lightest paint first, until each one's end */
-        double end = e[A_END][i], span = end > dry_from + 1e-6 ? end - dry_from : 1e-6;
-        double d = (u[i] - dry_from) / span, x = u[i] * skips + e[A_PHASE][i] * 3.0;
-        int g = (int)x;
-        double s = x - (double)g;
-        g = g < nl2 ? g : nl2;
-        double lo = along[g], skip = lo + ((double)along[g + 1] - lo) * (s * s * (3.0 - 2.0 * s));
-        double wet = 0.5 + 0.5 * (0.5 * (2.0 * skip - 1.0) + 0.3 * (2.0 * dash[i] - 1.0) + 0.2 * e[A_TONE][i]);
-        double dry = ramp(wet, 1.1 * d - 0.2, 5.0);
-        shape *= u[i] > dry_from ? dry : 1.0;
-        /* the sides wander and close in towards the tail as the brush lifts, and the outer bristles splay:
-         * each outer track reaches out as far as its own value and its skips take it */
-        double av = fabs(v[i]), y = u[i] * side_rate;
-        int q = (int)y;
-        double t = y - (double)q;
-        q = q < ns2 ? q : ns2;
-        double slo = sides[q], wander = slo + ((double)sides[q + 1] - slo) * (t * t * (3.0 - 2.0 * t));
-        double envelope = 1.0 - wobble * wander - lift * ramp(u[i], lift_from, lift_rate);
-        double side = clip01(0.5 + (envelope - av) * width * 0.5);
-        double far = (av - envelope + band) * inv_band;
-        double splayed = far > 0.0 ? ramp(0.4 * e[A_SPLAY][i] + 0.6 * skip, far - 0.1, 5.0) : 1.0;
-        shape *= side * splayed;
-        alpha[i] *= shape;
+        c->dash[i] = lattice(br->along, nl2, c->u[i] * rate + c->e[A_PHASE][i]);
+        tone[i] = 1.0 + streak_k * ((1.0 - DASH_SHARE) * c->e[A_TONE][i]
+                                    + DASH_SHARE * wdash * (2.0 * c->dash[i] - 1.0));
     }
-    /* a rounded bead of paint, thickest where the brush first touched, thinning to the tail, grooved by the
-     * bristles; it covers the relief under it as smoothly */
+}
+
+/* where the tracks are: their starts and ends (anti-aliased over a pixel along); past dry_from their break-up,
+ * the lightest paint first, until each one's end; and the sides, which wander and close in towards the tail as
+ * the brush lifts, their outer bristles splayed, each outer track reaching out as far as its own value and its
+ * skips take it */
+INLINE void chunk_shapes(const medium_brush *restrict br, int n, const chunk *restrict c, double *restrict alpha)
+{
+    double length = br->length, width = br->width, dry_from = br->dry_from, skips = br->dash_rate * MEDIUM_SKIPS;
+    double splay = br->m[M_SPLAY], band = MEDIUM_SPLAY * splay, inv_band = band > 0.0 ? 1.0 / band : 0.0;
+    double wobble = MEDIUM_WOBBLE * splay * 2.0, lift = br->lift, lift_from = br->lift_from;
+    double lift_rate = 1.0 / (1.0 - lift_from), side_rate = br->side_rate;
+    int nl2 = (int)br->nl - 2, ns2 = (int)br->ns - 2;
     for (int i = 0; i < n; i++) {
-        double w = u[i], profile = 1.0 - v[i] * v[i];
+        double u = c->u[i], end = c->e[A_END][i];
+        double shape = clip01(0.5 + (u - c->e[A_START][i]) * length) * clip01(0.5 + (end - u) * length);
+        double span = end > dry_from + 1e-6 ? end - dry_from : 1e-6, d = (u - dry_from) / span;
+        double skip = lattice(br->along, nl2, u * skips + c->e[A_PHASE][i] * 3.0);
+        double wet = 0.5 + 0.5 * (0.5 * (2.0 * skip - 1.0) + 0.3 * (2.0 * c->dash[i] - 1.0) + 0.2 * c->e[A_TONE][i]);
+        shape *= u > dry_from ? ramp(wet, 1.1 * d - 0.2, 5.0) : 1.0;
+        double av = fabs(c->v[i]), wander = lattice(br->sides, ns2, u * side_rate);
+        double envelope = 1.0 - wobble * wander - lift * ramp(u, lift_from, lift_rate);
+        double side = clip01(0.5 + (envelope - av) * width * 0.5), far = (av - envelope + band) * inv_band;
+        double splayed = far > 0.0 ? ramp(0.4 * c->e[A_SPLAY][i] + 0.6 * skip, far - 0.1, 5.0) : 1.0;
+        alpha[i] *= shape * side * splayed;
+    }
+}
+
+/* a rounded bead of paint, thickest where the brush first touched, thinning to the tail, grooved by the
+ * bristles; it covers the relief under it as smoothly */
+INLINE void chunk_paint(const medium_brush *restrict br, int n, const chunk *restrict c,
+                        const double *restrict alpha, float *restrict height)
+{
+    const double *m = br->m;
+    double body = m[M_THICKNESS] * (br->width < MEDIUM_MAX_BODY ? br->width : MEDIUM_MAX_BODY), cover = m[M_COVER];
+    for (int i = 0; i < n; i++) {
+        double w = c->u[i], profile = 1.0 - c->v[i] * c->v[i];
         double taper = ramp(w, 0.0, 1.0 / 0.12) * (1.0 - 0.85 * ramp(w, 0.8, 5.0));
         double f = 1.0 - w * (1.0 / 0.3), first = w < 0.3 ? f * f * f : 0.0;
         double load = (1.0 - 0.5 * w * w) * (1.0 + 0.3 * first) * taper;
-        double paint = body * load * (profile + GROOVE * e[A_GROOVE][i]);
+        double paint = body * load * (profile + GROOVE * c->e[A_GROOVE][i]);
         double covered = alpha[i] * cover * profile * taper;
         height[i] = (float)(height[i] * (1.0 - covered) + alpha[i] * (paint > 0.0 ? paint : 0.0));
     }
@@ -202,8 +221,12 @@ __attribute__((target_clones("avx2", "default"))) void medium_row(const medium_b
                                                                    const double *v, double *tone, double *alpha,
                                                                    float *height)
 {
+    chunk c;
     for (long i = 0; i < n; i += MEDIUM_CHUNK) {
         int count = n - i < MEDIUM_CHUNK ? (int)(n - i) : MEDIUM_CHUNK;
-        medium_chunk(br, count, u + i, v + i, tone + i, alpha + i, height + i);
+        chunk_places(br, count, u + i, v + i, &c);
+        chunk_tones(br, count, &c, tone + i);
+        chunk_shapes(br, count, &c, alpha + i);
+        chunk_paint(br, count, &c, alpha + i, height + i);
     }
 }

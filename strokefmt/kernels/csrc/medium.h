@@ -26,6 +26,8 @@ enum { M_STREAK, M_THICKNESS, M_COVER, M_DRY, M_BRISTLES, M_SPLAY, M_SIDE, M_COU
 /* A brush's table across: each entry's tone and groove (the bristles' streaks, the coarse clumps to the single
  * bristles), where its track starts and ends (u), the phase of its dashes and how far out it still splays. */
 enum { A_TONE, A_GROOVE, A_START, A_END, A_PHASE, A_SPLAY, A_COUNT };
+#define MEDIUM_FULL 24.0         /* octaves of fewer cells streak as the square root of their part of this: a
+                                    print averaged down shows the clumps, not the single bristles */
 #define MEDIUM_CLUMPS 3.0        /* cells across the coarsest octave of the streaks; each next one has twice */
 #define MEDIUM_ACROSS_MAX 1024   /* entries of a brush's table across */
 #define MEDIUM_ALONG_MAX 4096    /* lattice points of its dashes along */
@@ -41,7 +43,7 @@ enum { A_TONE, A_GROOVE, A_START, A_END, A_PHASE, A_SPLAY, A_COUNT };
 #define MEDIUM_HEAD 0.3          /* how far the blunt start rounds in, over the width */
 #define MEDIUM_TAIL 0.35         /* how far the tail's tracks end short at the sides, over the width */
 #define MEDIUM_WOBBLE 0.08       /* how far the sides wander in, over the half width, at splay 1 */
-#define MEDIUM_LIFT 0.3          /* the most the sides close in over the tail as the brush lifts, over the
+#define MEDIUM_LIFT 0.2          /* the most the sides close in over the tail as the brush lifts, over the
                                     half width (each stroke's own part of it) */
 #define MEDIUM_SPLAY 0.3         /* the outer part of the half width whose bristles splay, at splay 1 */
 /* Widths (pixels) past which paint is no thicker, and lengths over width past which a stroke's dashes grow
