@@ -30,7 +30,13 @@ JOIN_TURN = 55.0
 
 def outline_chains(edges: np.ndarray) -> list:
     """The edge pixels of ``edges`` (a thin boolean image, as Canny's) as ordered chains of (x, y) pixel
-    centres, cut at junctions (pixels of three neighbours or more)."""
+    centres, cut at junctions (pixels of three neighbours or more).
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.3 ("contours of
+    objects are expressed with curved lines").
+    """
     count = ndimage.convolve(edges.astype(np.int32), np.ones((3, 3), np.int32), mode="constant") - 1
     simple = edges & (count <= 2)
     labels, n = ndimage.label(simple, structure=np.ones((3, 3), bool))
@@ -72,7 +78,13 @@ def _heading(chain: np.ndarray, at_end: bool, reach: int = 6) -> np.ndarray:
 
 def joined(chains: list, reach: float) -> list:
     """Chains joined end to end where two ends lie within ``reach`` pixels and the line goes on straight enough
-    (each heading and the gap within JOIN_TURN degrees of each other); nearest pairs first."""
+    (each heading and the gap within JOIN_TURN degrees of each other); nearest pairs first.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.3 ("contours of
+    objects are expressed with curved lines").
+    """
     ends = [(c, e) for c in range(len(chains)) for e in (0, 1)]
     if len(ends) < 2:
         return chains
@@ -128,7 +140,13 @@ def _follow(chains: list, ends: list, link: dict) -> list:
 
 def smoothed(line: np.ndarray, sigma: float, spacing: float) -> np.ndarray:
     """``line`` smoothed by a Gaussian of ``sigma`` pixels along itself (its ends held) and resampled every
-    ``spacing`` pixels of its length."""
+    ``spacing`` pixels of its length.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.3 ("contours of
+    objects are expressed with curved lines").
+    """
     out = ndimage.gaussian_filter1d(line, sigma, axis=0, mode="nearest")
     arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(out, axis=0).T))])
     if arc[-1] <= 0:
@@ -139,7 +157,13 @@ def smoothed(line: np.ndarray, sigma: float, spacing: float) -> np.ndarray:
 
 def kept_apart(lines: list, shape, keep_off: float, least: float) -> list:
     """The lines, longest first, each cut where it comes within ``keep_off`` pixels of one kept before it, and
-    its pieces kept when at least ``least`` pixels long."""
+    its pieces kept when at least ``least`` pixels long.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.3 ("contours of
+    objects are expressed with curved lines").
+    """
     h, w = shape
     taken = np.zeros((h, w), bool)
     r = int(np.ceil(keep_off))
@@ -188,7 +212,13 @@ def contour_lines(grey: np.ndarray, change: np.ndarray) -> list:
 
 def line_widths(line: np.ndarray, change: np.ndarray, width: float) -> np.ndarray:
     """A line's width at each of its points: ``width`` times 0.7 to 1.4 as the photo changes across it
-    (``change`` against twice MIN_CONTRAST), tapering to half at its ends over a fifth of its length."""
+    (``change`` against twice MIN_CONTRAST), tapering to half at its ends over a fifth of its length.
+
+    References
+    ----------
+    Kasao and Miyata, "Algorithmic Painter", The Visual Computer 22(1), 2006, section 4.4.3 ("contours of
+    objects are expressed with curved lines").
+    """
     h, w = change.shape
     xi = np.clip(line[:, 0].astype(np.int64), 0, w - 1)
     yi = np.clip(line[:, 1].astype(np.int64), 0, h - 1)
