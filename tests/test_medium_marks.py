@@ -11,7 +11,7 @@ from skimage import measure, morphology
 from strokefmt import Painting
 from strokefmt.render import render
 from strokefmt.render.bristles import ACROSS_MAX, ALONG_MAX, brush, paint
-from strokefmt.render.medium import MEDIA
+from strokefmt.render.medium import MEDIA, Medium
 
 OIL = MEDIA["oil"]
 LUMA = np.array([0.2126, 0.7152, 0.0722])
@@ -100,3 +100,44 @@ def test_a_stroke_wider_than_the_table_renders_the_same_compiled_and_in_numpy():
     fast = render(p, 1400, 1400, backend="compiled", medium=OIL)
     slow = render(p, 1400, 1400, backend="numpy", medium=OIL)
     assert np.abs(fast - slow).max() < 2e-4
+
+
+def covered(n: int = 900, side: int = 60, seed: int = 5) -> Painting:
+    """A painting whose strokes cover its canvas many times over."""
+    p = make_painting(n, seed=seed, width=side, height=side)
+    rng = np.random.default_rng(seed)
+    p.strokes["x"], p.strokes["y"] = rng.uniform(0, side, n), rng.uniform(0, side, n)
+    p.strokes["size"], p.strokes["a"] = rng.uniform(8, 16, n), 1.0
+    p.strokes["shape"] = p.header.brush_names.index("rect")
+    return p
+
+
+def wash_share(image: np.ndarray) -> float:
+    """The part of the pixels that show a magenta wash (linear light, premultiplied: magenta stays (1, 0, 1))."""
+    return float((np.abs(image[..., :3] - np.array([1.0, 0.0, 1.0])).max(axis=-1) < 0.08).mean())
+
+
+def test_where_strokes_cover_the_canvas_their_gaps_show_a_toned_ground_not_the_wash():
+    p = covered(n=700)
+    magenta = (1.0, 0.0, 1.0, 1.0)
+    assert wash_share(render(p, 480, 480, background=magenta)) == 0.0  # flat paint covers it
+    bare = wash_share(render(p, 480, 480, medium=Medium(ground=0.0), background=magenta))
+    grounded = wash_share(render(p, 480, 480, medium=OIL, background=magenta))
+    assert bare > 0.0004  # the ragged marks open specks to the wash (measured 0.061 %)
+    assert grounded < 0.6 * bare and grounded < 0.003  # measured 0.026 %, at the canvas's edges
+    # a lone stroke lies on the wash as it is: no ground under it
+    one = lone("rect", 30.0)
+    assert np.array_equal(render(one, 800, 800, medium=OIL), render(one, 800, 800, medium=Medium(ground=0.0)))
+
+
+def test_the_ground_is_the_same_at_every_size_and_in_bands():
+    from strokefmt.render.compose import render_bands
+    from strokefmt.render.options import RenderOptions
+    p = covered(n=300)
+    whole = render(p, 300, 300, medium=OIL)
+    rows = np.empty_like(whole)
+    render_bands(p, 300, 300, lambda y, band: rows.__setitem__(slice(y, y + len(band)), band),
+                 RenderOptions(medium=OIL), band_rows=37)
+    assert np.array_equal(rows, whole)
+    small = render(p, 150, 150, medium=OIL)
+    assert np.abs(whole.reshape(150, 2, 150, 2, 4).mean(axis=(1, 3)) - small).mean() < 0.02

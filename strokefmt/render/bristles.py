@@ -33,7 +33,7 @@ from strokefmt.render.medium import _mix, _smooth, _step
 CLUMPS, ACROSS_MAX, ALONG_MAX = 3.0, 1024, 4096
 #: Octaves of fewer cells streak as the square root of their part of FULL: a print averaged down shows the
 #: clumps, not the single bristles (csrc/medium.h, MEDIUM_FULL).
-FULL = 24.0
+FULL = 48.0
 #: A brush this part of the canvas side wide has all its ``bristles``; a narrower one as many times the square
 #: root of its part of that, at least FEWEST (csrc/medium.h, MEDIUM_BROAD, MEDIUM_FEWEST).
 BROAD, FEWEST = 0.2, 48.0

@@ -168,7 +168,11 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
         from strokefmt.render.textures import Textures
         textures = Textures(kinds, folders=options.brush_folders, blend=options.blend)
     wx, wy, ww, wh = window if window is not None else (0, 0, width, height)
-    ground_at = None if options.ground is None else _ground_sampler(options.ground, width, height, options.blend)
+    ground = options.ground
+    if ground is None and options.medium is not None and options.medium.ground > 0:
+        from strokefmt.render.underpainting import underpainting
+        ground = underpainting(painting, options)  # a toned ground where the strokes cover the canvas
+    ground_at = None if ground is None else _ground_sampler(ground, width, height, options.blend)
     reach = _margin(ps, backend, options.medium is not None)
     left, right = min(reach, wx), min(reach, width - wx - ww)
     bands = range(0, wh, band_rows)

@@ -68,6 +68,9 @@ class Medium:
         Strength of the highlights on slopes facing the light.
     weave : float
         Height of the canvas weave relative to its period (0: no weave).
+    ground : float
+        Opacity of the toned ground laid where two strokes or more cover the canvas, so the gaps between
+        ragged marks show the painting's own colours, not the wash (render/underpainting.py; 0: none).
     light : float
         Direction the light comes from, degrees counter-clockwise from the right (135: upper left).
     """
@@ -82,6 +85,7 @@ class Medium:
     relief: float = 0.3
     gloss: float = 0.04
     weave: float = 0.0
+    ground: float = 1.0
     light: float = 135.0
 
     def kernel_params(self, side: float) -> np.ndarray:
@@ -99,7 +103,7 @@ MEDIA = {"oil": Medium()}
 #: The ranges of the numeric parameters (a meta medium is untrusted input).
 RANGES = {"streak": (0, 1), "thickness": (0, 1), "cover": (0, 1), "dry": (0, 1), "bristles": (6, 1024),
           "splay": (0, 1), "relief": (0, 10),
-          "gloss": (0, 4), "weave": (0, 1), "light": (-360, 360)}
+          "gloss": (0, 4), "weave": (0, 1), "ground": (0, 1), "light": (-360, 360)}
 
 
 def medium_from(value, source: str = "meta medium", name: str | None = None) -> Medium | None:

@@ -26,7 +26,7 @@ enum { M_STREAK, M_THICKNESS, M_COVER, M_DRY, M_BRISTLES, M_SPLAY, M_SIDE, M_COU
 /* A brush's table across: each entry's tone and groove (the bristles' streaks, the coarse clumps to the single
  * bristles), where its track starts and ends (u), the phase of its dashes and how far out it still splays. */
 enum { A_TONE, A_GROOVE, A_START, A_END, A_PHASE, A_SPLAY, A_COUNT };
-#define MEDIUM_FULL 24.0         /* octaves of fewer cells streak as the square root of their part of this: a
+#define MEDIUM_FULL 48.0         /* octaves of fewer cells streak as the square root of their part of this: a
                                     print averaged down shows the clumps, not the single bristles */
 #define MEDIUM_CLUMPS 3.0        /* cells across the coarsest octave of the streaks; each next one has twice */
 #define MEDIUM_ACROSS_MAX 1024   /* entries of a brush's table across */
