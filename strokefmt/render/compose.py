@@ -54,12 +54,12 @@ def render_pixels(header, ps, strokes, width, height, options: RenderOptions, ba
         if ps.paths is not None:
             ps.paths = ps.paths.shifted(col0, row0)
     canvas = _washed(height, width, background_colour(header, options.background, blend=options.blend))
-    if ground is not None:
-        # the ground image over the wash: its window of rows and columns
-        g = ground(row0, col0, height, width)
-        alpha = g[..., 3:4]
-        canvas *= 1 - alpha
-        canvas += g
+    if ground is not None:  # the ground image over the wash: its window of rows and columns
+        for y in range(0, height, 256):  # a block of rows at a time: no image-sized temporaries
+            block = canvas[y:y + 256]
+            g = ground(row0 + y, col0, len(block), width)
+            block *= 1 - g[..., 3:4]
+            block += g
     layers = strokes["layer"] if "layer" in strokes.dtype.names else np.zeros(len(strokes), np.int64)
     is_partition = np.isin(ps.kind, PARTITION_KINDS)
     on_band = _touches_rows(ps, height, width) | is_partition
@@ -168,11 +168,11 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
         from strokefmt.render.textures import Textures
         textures = Textures(kinds, folders=options.brush_folders, blend=options.blend)
     wx, wy, ww, wh = window if window is not None else (0, 0, width, height)
-    ground = options.ground
-    if ground is None and options.medium is not None and options.medium.ground > 0:
-        from strokefmt.render.underpainting import underpainting
-        ground = underpainting(painting, options)  # a toned ground where the strokes cover the canvas
-    ground_at = None if ground is None else _ground_sampler(ground, width, height, options.blend)
+    ground_at = None if options.ground is None else _ground_sampler(options.ground, width, height, options.blend)
+    if ground_at is None and options.medium is not None and options.medium.ground > 0:
+        from strokefmt.render.underpainting import ground_sampler, underpainting
+        under = underpainting(painting, options)  # a toned ground where the strokes cover the canvas
+        ground_at = None if under is None else ground_sampler(under, width, height)
     reach = _margin(ps, backend, options.medium is not None)
     left, right = min(reach, wx), min(reach, width - wx - ww)
     bands = range(0, wh, band_rows)

@@ -23,9 +23,8 @@ TWICE = 0.74
 
 
 def underpainting(painting, options) -> np.ndarray | None:
-    """The ground (h, w, 4: straight sRGB colour and alpha, 0..1) that ``options.medium`` lays under
+    """The ground (h, w, 4: premultiplied, in the blending space) that ``options.medium`` lays under
     ``painting``, or None when nothing covers the canvas twice."""
-    from strokefmt.format.colorspace import linear_to_srgb
     from strokefmt.render.compose import render
 
     header = painting.header
@@ -39,11 +38,20 @@ def underpainting(painting, options) -> np.ndarray | None:
     if not twice.any():
         return None
     sigma = BLUR * GRID
-    alpha = colour[..., 3]
     soft = np.stack([ndimage.gaussian_filter(colour[..., k], sigma) for k in range(4)], axis=-1)
     straight = soft[..., :3] / np.maximum(soft[..., 3:], 1e-6)
-    if options.blend == "linear":
-        straight = linear_to_srgb(np.clip(straight, 0, 1))
-    cover = ndimage.binary_erosion(twice, iterations=1) & (alpha > 0.5)
-    return np.dstack([np.clip(straight, 0, 1), cover.astype(np.float32) * options.medium.ground]).astype(np.float32)
+    cover = (ndimage.binary_erosion(twice, iterations=1) & (colour[..., 3] > 0.5)) * options.medium.ground
+    return np.dstack([np.clip(straight, 0, None) * cover[..., None], cover]).astype(np.float32)
 
+
+def ground_sampler(ground: np.ndarray, width: int, height: int):
+    """A function giving ``ground`` (premultiplied, in the blending space) stretched over a ``width`` x
+    ``height`` output, for a window (row0, col0, rows, cols), as compose's ``--ground`` sampler does."""
+    from strokefmt.imaging.sampling import sample_grid
+    gh, gw = ground.shape[:2]
+
+    def window(row0, col0, rows, cols):
+        ys = (np.arange(row0, row0 + rows) + 0.5) * gh / height - 0.5
+        xs = (np.arange(col0, col0 + cols) + 0.5) * gw / width - 0.5
+        return sample_grid(ground, np.clip(ys, 0, gh - 1), np.clip(xs, 0, gw - 1)).astype(np.float32, copy=False)
+    return window
