@@ -60,13 +60,14 @@ def lone_strokes() -> None:
 
 def lone_path() -> None:
     from test_medium_marks import lone_path as path
+    from test_medium_marks import srgb
 
     from strokefmt.render import render
     from strokefmt.render.medium import MEDIA
     p = path()
-    flat = render(p, 800, 800)
+    flat = srgb(render(p, 800, 800))
     footprint = ndimage.binary_erosion(np.abs(flat[..., :3] - 1).max(axis=-1) > 0.5, iterations=4)
-    for label, image in (("flat (baseline)", flat), ("oil", render(p, 800, 800, medium=MEDIA["oil"]))):
+    for label, image in (("flat (baseline)", flat), ("oil", srgb(render(p, 800, 800, medium=MEDIA["oil"])))):
         wash = (np.abs(image[..., :3] - 1).max(axis=-1) < 0.1) & footprint
         lum = image[..., :3] @ LUMA
         ys, xs = np.nonzero(footprint)
@@ -88,13 +89,14 @@ def specks_and_cost(work: Path) -> None:
         io.imsave(image, getattr(data, name)()[..., :3])
         for painter, args in PAINTERS.items():
             strokes = work / f"{name}-{painter}.strokes"
-            subprocess.run([BIN / "img2strokes", image, *args, "-o", strokes], check=True, capture_output=True)
+            subprocess.run([str(c) for c in (BIN / "img2strokes", image, *args, "-o", strokes)], check=True,
+                           capture_output=True)
             oil, flat = work / "oil.png", work / "flat.png"
             t_oil, m_oil = timed([BIN / "strokes-render", strokes, "-o", oil, "--scale", 8, "--medium", "oil"])
             t_flat, _ = timed([BIN / "strokes-render", strokes, "-o", flat, "--scale", 8, "--medium", "none"])
             washed = work / "washed.png"
-            subprocess.run([BIN / "strokes-render", strokes, "-o", washed, "--scale", 8, "--medium", "oil",
-                            "--background", "#ff00ff"], check=True)
+            subprocess.run([str(c) for c in (BIN / "strokes-render", strokes, "-o", washed, "--scale", 8, "--medium",
+                                             "oil", "--background", "#ff00ff")], check=True)
             pixels = load_image(str(washed), 10**9)[..., :3]
             wash = (np.abs(pixels - np.array([1.0, 0.0, 1.0])).max(axis=-1) < 0.08).mean()
             print(f"| {name} | {painter} | {100 * wash:.3f} % | {t_oil:.2f} s | {t_flat:.2f} s | "
@@ -103,7 +105,7 @@ def specks_and_cost(work: Path) -> None:
 
 def print_size(work: Path) -> None:
     strokes = work / "demo.strokes"
-    subprocess.run([BIN / "img2strokes", "-o", strokes], check=True, capture_output=True)
+    subprocess.run([str(BIN / "img2strokes"), "-o", str(strokes)], check=True, capture_output=True)
     out = work / "print.png"
     t_flat, m_flat = timed([BIN / "strokes-render", strokes, "-o", out, "--width", 20000, "--medium", "none"])
     t_oil, m_oil = timed([BIN / "strokes-render", strokes, "-o", out, "--width", 20000, "--medium", "oil"])

@@ -27,9 +27,16 @@ def lone(shape: str, direction: float, size: float = 60.0, side: int = 100) -> P
     return p
 
 
+def srgb(image: np.ndarray) -> np.ndarray:
+    """A render (premultiplied, linear light) as the straight sRGB values its PNG holds."""
+    from strokefmt.format.colorspace import linear_to_srgb
+    return linear_to_srgb(np.clip(image[..., :3] / np.maximum(image[..., 3:], 1e-12), 0, 1))
+
+
 def outline_and_texture(image: np.ndarray):
     """The mark's perimeter over its convex hull's, its solidity, and its texture inside: mean |L - its 5 x 5
-    box mean| over the mark eroded by 6 px, over their mean L (issue 34's measures)."""
+    box mean| over the mark eroded by 6 px, over their mean L (issue 34's measures, on the sRGB values)."""
+    image = srgb(image)
     ink = np.abs(image[..., :3] - 1.0).max(axis=-1)
     labels = measure.label(ink > 0.5 * ink.max())
     mark = labels == max(measure.regionprops(labels), key=lambda r: r.area).label
@@ -69,7 +76,7 @@ def lone_path(points: int = 9, gap: float = 8.75, size: float = 24.0) -> Paintin
 
 def test_a_path_stroke_is_one_mark_dragged_along_it_not_a_stack_of_dabs():
     p = lone_path()
-    oil, flat = render(p, 800, 800, medium=OIL), render(p, 800, 800)
+    oil, flat = srgb(render(p, 800, 800, medium=OIL)), srgb(render(p, 800, 800))
     footprint = ndimage.binary_erosion(np.abs(flat[..., :3] - 1).max(axis=-1) > 0.5, iterations=4)
     wash = (np.abs(oil[..., :3] - 1).max(axis=-1) < 0.1) & footprint
     assert wash.sum() / footprint.sum() < 0.01  # each record a dab of its own: 25 % (crescents of the wash)

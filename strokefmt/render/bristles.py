@@ -28,6 +28,9 @@ import numpy as np
 
 from strokefmt.render.medium import _mix, _smooth, _step
 
+#: A single hair's width over the canvas's longer side, and the hairs' strength in the streaks (csrc/medium.h,
+#: MEDIUM_HAIR, MEDIUM_HAIRS): a real brush's hairs, which a print shows where they come to two pixels or more.
+HAIR, HAIRS = 1 / 2000, 0.5
 #: Cells across the coarsest octave of the bristles' streaks (each next octave has twice as many), a brush
 #: table's most entries across, its dashes' most lattice points along (csrc/medium.h, MEDIUM_*).
 CLUMPS, ACROSS_MAX, ALONG_MAX = 3.0, 1024, 4096
@@ -56,6 +59,7 @@ MAX_BODY, MAX_ALONG = 65536.0, 1.0e6
 #: The salts of a brush's noises (csrc/medium.h, SALT_*).
 SALT_OCTAVE, SALT_END, SALT_PHASE, SALT_SPLAY = 0x5BD1E995, 0x27D4EB2D, 0x165667B1, 0xD3A2646C
 SALT_DASH, SALT_SIDE, SALT_PRESSURE, SALT_LIFT = 0xFD7046C5, 0xB55A4F09, 0x9E3779B9, 0x2545F491
+SALT_HAIR = 0x68E31DA4
 
 
 @dataclass(frozen=True)
@@ -95,8 +99,18 @@ def bristle_count(params, width: float) -> float:
     return max(float(params[4]) * min(part, 1.0), FEWEST)
 
 
-def _across(finest: float, bristles: float, seed: np.uint32, width: float, aspect: float, dry_from: float,
-            n: int) -> np.ndarray:
+def _hairs(seed: np.uint32, width: float, hair: float, n: int, a: np.ndarray):
+    """The single hairs' part of the tone and groove across a brush (csrc/medium.c, medium_hairs)."""
+    cells = width / max(hair, 1e-9)
+    fade = float(_step(1.0, 2.5, min(hair, (n - 1) / cells))) * HAIRS
+    if fade <= 0:
+        return 0.0, 0.0
+    value = 2.0 * _noise(seed ^ np.uint32(SALT_HAIR), a * cells) - 1.0
+    return fade * value, fade * value * CLUMPS / cells
+
+
+def _across(finest: float, bristles: float, hair: float, seed: np.uint32, width: float, aspect: float,
+            dry_from: float, n: int) -> np.ndarray:
     """The table across a brush (csrc/medium.c, medium_across), float32 as the kernel keeps it: the streaks'
     octaves run to ``finest`` cells, the tracks are ``bristles`` / TRACK."""
     a = np.arange(n) / (n - 1)
@@ -112,6 +126,8 @@ def _across(finest: float, bristles: float, seed: np.uint32, width: float, aspec
             second = value
         cells, scale, octaves = cells * 2.0, scale * 0.5, octaves + 1
     tone /= np.sqrt(max(octaves, 1))
+    hair_tone, hair_groove = _hairs(seed, width, hair, n, a)
+    tone, groove = tone + hair_tone, groove + hair_groove
     tracks = bristles / TRACK
     wb = float(_step(1.0, 2.5, min(width / tracks, (n - 1) / tracks)))
     b = np.floor(a * tracks).astype(np.int64)
@@ -134,7 +150,8 @@ def brush(params, seed: float, length: float, width: float) -> Brush:
     dash_rate = min(aspect / DASH, (ALONG_MAX - 3.0 * PHASES - 3.0) / SKIPS)
     nl = int(np.ceil(dash_rate * SKIPS + 3.0 * PHASES)) + 2
     along = _cell(s ^ np.uint32(SALT_DASH), np.arange(nl)).astype(np.float32)
-    table = _across(float(params[4]), bristle_count(params, width), s, width, aspect, dry_from, n)
+    hair = HAIR * max(float(params[6]), 1.0)
+    table = _across(float(params[4]), bristle_count(params, width), hair, s, width, aspect, dry_from, n)
     return Brush(length, width, s, table, along, dash_rate,
                  min(2.0 * aspect, ALONG_MAX - 3.0),
                  float(_step(1.0, 2.5, width * DASH)), dry_from,

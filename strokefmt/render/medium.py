@@ -76,7 +76,7 @@ class Medium:
     """
 
     name: str = "oil"
-    streak: float = 0.16
+    streak: float = 0.18
     thickness: float = 0.01
     cover: float = 0.7
     dry: float = 0.35

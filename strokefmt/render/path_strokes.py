@@ -148,7 +148,7 @@ def path_strokes(ps, strokes, in_medium: bool = False):
 #: A path in a medium is laid this much wider, and on this far (in its widths) before its start and past its end,
 #: so that its mark's ragged sides, blunt start and dry tail lie round the flat stroke instead of opening it to
 #: what is under it: the path's bristles cover the flat footprint, as a painter lays a stroke to cover its place.
-MEDIUM_SPREAD, MEDIUM_LEAD, MEDIUM_TRAIL = 1.12, 0.3, 0.6
+MEDIUM_SPREAD, MEDIUM_LEAD, MEDIUM_TRAIL = 1.2, 0.3, 0.8
 
 
 def spread(samples: np.ndarray, offsets: np.ndarray):

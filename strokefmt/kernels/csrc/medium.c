@@ -8,8 +8,32 @@
 /* The octaves of the streaks across a brush of `width` pixels, at its n entries (a = i / (n - 1)): the tone
  * (octaves of equal strength, over the square root of their number), the groove (strength halving an octave)
  * and octave 2's value.  Each octave's lattice values are hashed once a cell, not once an entry. */
-static void medium_streaks(double bristles, uint32_t seed, double width, long n, double *tone, double *groove,
-                           double *second)
+/* The single hairs of a brush, of one width on the canvas (`hair` pixels, MEDIUM_HAIR of its longer side, as a
+ * real brush's are), added to its streaks at MEDIUM_HAIRS of their strength where they come to two pixels or
+ * more: a print shows them as a close look at a canvas does (grooves falling as 1/f with the other octaves). */
+static void medium_hairs(uint32_t seed, double width, double hair, long n, double *tone, double *groove)
+{
+    double cells = width / (hair > 1e-9 ? hair : 1e-9), entries = (double)(n - 1) / cells;
+    double fade = medium_step(1.0, 2.5, hair < entries ? hair : entries) * MEDIUM_HAIRS;
+    if (fade <= 0.0)
+        return;
+    uint32_t salt = seed ^ SALT_HAIR;
+    int64_t cell = -1;
+    double lo = 0.0, hi = 0.0;
+    for (long i = 0; i < n; i++) {
+        double x = (double)i / (double)(n - 1) * cells, fx = (double)(int64_t)x;
+        if ((int64_t)fx != cell) {
+            cell = (int64_t)fx;
+            lo = medium_cell(salt, cell), hi = medium_cell(salt, cell + 1);
+        }
+        double value = 2.0 * (lo + (hi - lo) * medium_smooth(x - fx)) - 1.0;
+        tone[i] += fade * value;
+        groove[i] += fade * value * MEDIUM_CLUMPS / cells;
+    }
+}
+
+static void medium_streaks(double bristles, double hair, uint32_t seed, double width, long n, double *tone,
+                           double *groove, double *second)
 {
     double scale = 1.0, octaves = 0.0;
     for (long i = 0; i < n; i++)
@@ -37,15 +61,16 @@ static void medium_streaks(double bristles, uint32_t seed, double width, long n,
     double norm = 1.0 / sqrt(octaves > 1.0 ? octaves : 1.0);
     for (long i = 0; i < n; i++)
         tone[i] *= norm;
+    medium_hairs(seed, width, hair, n, tone, groove);
 }
 
 /* The table across a brush of `width` pixels and `aspect` (length over width): n entries of A_COUNT; its streaks
  * octaves run to `finest` cells across, its tracks are `bristles` / MEDIUM_TRACK. */
-static void medium_across(double finest, double bristles, uint32_t seed, double width, double aspect,
+static void medium_across(double finest, double bristles, double hair, uint32_t seed, double width, double aspect,
                           double dry_from, long n, double *scratch, float *out)
 {
     double *tone = scratch, *groove = scratch + n, *second = scratch + 2 * n;
-    medium_streaks(finest, seed, width, n, tone, groove, second);
+    medium_streaks(finest, hair, seed, width, n, tone, groove, second);
     /* each track's own values (a clump of MEDIUM_TRACK bristles), faded to their mean when the tracks come
      * closer than about two pixels */
     double tracks = bristles / MEDIUM_TRACK, px = width / tracks, entries = (double)(n - 1) / tracks;
@@ -94,8 +119,9 @@ void medium_brush_init(medium_brush *br, const double *m, double seed, double le
     double part = sqrt(width / (MEDIUM_BROAD * (m[M_SIDE] > 1.0 ? m[M_SIDE] : 1.0)));
     br->bristles = m[M_BRISTLES] * (part < 1.0 ? part : 1.0);
     br->bristles = br->bristles > MEDIUM_FEWEST ? br->bristles : MEDIUM_FEWEST;
-    medium_across(m[M_BRISTLES], br->bristles, br->seed, width, aspect, br->dry_from, br->na, br->scratch,
-                  br->across);
+    double canvas = m[M_SIDE] > 1.0 ? m[M_SIDE] : 1.0;
+    medium_across(m[M_BRISTLES], br->bristles, MEDIUM_HAIR * canvas, br->seed, width, aspect, br->dry_from, br->na,
+                  br->scratch, br->across);
     double rate = aspect / MEDIUM_DASH, most = (MEDIUM_ALONG_MAX - 3.0 * MEDIUM_PHASES - 3.0) / MEDIUM_SKIPS;
     br->dash_rate = rate < most ? rate : most;
     br->nl = (long)ceil(br->dash_rate * MEDIUM_SKIPS + 3.0 * MEDIUM_PHASES) + 2; /* the skips reach furthest */

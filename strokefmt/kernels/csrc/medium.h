@@ -28,6 +28,8 @@ enum { M_STREAK, M_THICKNESS, M_COVER, M_DRY, M_BRISTLES, M_SPLAY, M_SIDE, M_COU
 enum { A_TONE, A_GROOVE, A_START, A_END, A_PHASE, A_SPLAY, A_COUNT };
 #define MEDIUM_FULL 48.0         /* octaves of fewer cells streak as the square root of their part of this: a
                                     print averaged down shows the clumps, not the single bristles */
+#define MEDIUM_HAIR (1.0 / 2000.0) /* a single hair's width over the canvas's longer side (1 mm on 2 m) */
+#define MEDIUM_HAIRS 0.5         /* the hairs' strength in the streaks */
 #define MEDIUM_CLUMPS 3.0        /* cells across the coarsest octave of the streaks; each next one has twice */
 #define MEDIUM_ACROSS_MAX 1024   /* entries of a brush's table across */
 #define MEDIUM_ALONG_MAX 4096    /* lattice points of its dashes along */
@@ -113,6 +115,7 @@ static inline double medium_noise(uint32_t seed, double x)
 #define SALT_SIDE 0xb55a4f09U
 #define SALT_PRESSURE 0x9e3779b9U
 #define SALT_LIFT 0x2545f491U
+#define SALT_HAIR 0x68e31da4U
 
 /* Make the brush of a stroke: its seed, and its length and width in pixels (medium.c). */
 void medium_brush_init(medium_brush *br, const double *m, double seed, double length, double width);
