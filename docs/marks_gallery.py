@@ -3,8 +3,8 @@
 - lone strokes (a rect at 30 degrees, an ellipse, a 9-record path) of size 60 (the path 24) on a 100 px canvas
   at ``--scale 8``, oil beside flat;
 - Im2Oil's scanned brush mark (its brush/brush-0.png, CC0) beside ours, when IM2OIL_SRC names a checkout;
-- an 8x crop of a Hertzmann painting of the portrait in oil, and the same crop of The Starry Night
-  (shared/data/paintings, public domain) enlarged as far, for a real painting's brushwork.
+- a 4x crop of a Hertzmann painting of the portrait in oil, and a crop of The Starry Night (shared/data/paintings,
+  public domain) enlarged as far, for a real painting's brushwork.
 
     IM2OIL_SRC=path/to/Im2Oil python docs/marks_gallery.py
 """
@@ -43,12 +43,12 @@ def hertzmann_crop(work: Path) -> None:
     io.imsave(photo, data.astronaut())
     strokes, png = work / "hertzmann.strokes", work / "hertzmann.png"
     run(BIN / "img2strokes", photo, "--method", "hertzmann", "-o", strokes)
-    run(BIN / "strokes-render", strokes, "-o", png, "--scale", "8", "--medium", "oil")
-    Image.open(png).convert("RGB").crop((1500, 700, 2500, 1450)).save(OUT / "marks-hertzmann-oil.jpg", quality=88)
+    run(BIN / "strokes-render", strokes, "-o", png, "--scale", "4", "--medium", "oil")
+    Image.open(png).convert("RGB").crop((700, 300, 1700, 1050)).save(OUT / "marks-hertzmann-oil.jpg", quality=88)
     starry = PAINTINGS / "starry_night.jpg"
-    if starry.exists():  # 125 x 94 of its pixels enlarged 8x: as far as an 8x crop of a 512 px painting
-        Image.open(starry).convert("RGB").crop((600, 300, 725, 394)).resize((1000, 750), Image.BICUBIC).save(
-            OUT / "marks-starry-night-8x.jpg", quality=88)
+    if starry.exists():  # 250 x 188 of its pixels enlarged 4x: as far as the 4x crop of a 512 px painting
+        Image.open(starry).convert("RGB").crop((550, 250, 800, 438)).resize((1000, 750), Image.BICUBIC).save(
+            OUT / "marks-starry-night.jpg", quality=88)
 
 
 def main():
