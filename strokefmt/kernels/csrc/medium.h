@@ -2,7 +2,7 @@
  * "Hairy brushes" (SIGGRAPH 1986) and Baxter et al.'s DAB (SIGGRAPH 2001): every bristle leaves a track of its
  * own along the stroke, lighter or darker, raised or grooved, starting where the bristle touched down and ending
  * where its paint ran out; the outer bristles splay, so the sides are ragged, and past the stroke's middle the
- * tracks break up as the brush runs dry.  The twin of medium.py's `paint`, to float rounding: both build the
+ * tracks break up as the brush runs dry.  The twin of render/bristles.py's `paint`, to float rounding: both build the
  * same tables from the same hashes.
  *
  * All of it is fixed to the stroke: a brush's tables are made from a seed of the stroke's own values over
@@ -12,7 +12,7 @@
  * when it comes closer than about two pixels, so a small render is the large one's average.
  *
  * A brush is made once a stroke (and band): `medium_brush_init` fills a table across the stroke (one entry a
- * pixel of its width, at most MEDIUM_ACROSS_MAX) and a lattice along it, and `medium_paint` reads them, so a
+ * pixel of its width, at most MEDIUM_ACROSS_MAX) and lattices along it, and `medium_row` reads them, so a
  * pixel costs a few lookups rather than a noise of several octaves. */
 #ifndef STROKEFMT_MEDIUM_H
 #define STROKEFMT_MEDIUM_H
@@ -95,18 +95,7 @@ static inline double medium_step(double lo, double hi, double x)
     return medium_smooth(t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t));
 }
 
-static inline double medium_clip01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
-
-/* Value noise in [0, 1) along one axis: the lattice values blended by smoothstep. */
-static inline double medium_noise(uint32_t seed, double x)
-{
-    double fx = x >= 0.0 ? (double)(int64_t)x : floor(x), s = medium_smooth(x - fx);
-    int64_t i = (int64_t)fx;
-    double a = medium_cell(seed, i), b = medium_cell(seed, i + 1);
-    return a + (b - a) * s;
-}
-
-/* The salts of a brush's noises (medium.py, SALT_*). */
+/* The salts of a brush's noises (render/bristles.py, SALT_*). */
 #define SALT_OCTAVE 0x5bd1e995U
 #define SALT_END 0x27d4eb2dU
 #define SALT_PHASE 0x165667b1U
