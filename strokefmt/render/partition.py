@@ -84,8 +84,9 @@ def partition(ps, h: int, w: int):
     zbuf = np.full((h, w), 1e30, np.float64)
     kind = ps.kind.astype(np.int64)
     fixed = np.zeros((h, w), np.bool_)
+    live = contenders(kind, ox, oy, ps.ux, ps.uy, a, b, curv)
     # locality: visit strokes tile by tile
-    tiles = np.lexsort([np.clip(ox // 32, -1, w // 32 + 1), np.clip(oy // 32, -1, h // 32 + 1)])
+    tiles = live[np.lexsort([np.clip(ox[live] // 32, -1, w // 32 + 1), np.clip(oy[live] // 32, -1, h // 32 + 1)])]
     # Pass 1 at the shared depth; pass 2, deeper, only for the pixels pass 1 left.
     for depth in (MAX_DISTANCE, DEEP_DISTANCE):
         # bounding box of the region within ``depth``: the rotated ellipse's, plus the bend
@@ -109,14 +110,16 @@ def partition(ps, h: int, w: int):
     if len(missing):
         # Pixels no neighbourhood reached: the least distant of the eight strokes whose centres
         # are nearest (a compiled search in a grid of cells; few such pixels).
-        cell = max(8.0, float(np.sqrt(h * w / max(n, 1))) * 2)
+        sites = _first_at_each_centre(live, ox, oy, NEAREST)
+        cell = max(8.0, float(np.sqrt(h * w / len(sites))) * 2)
         # clipped before the cast: a stroke far off the canvas (1e30 px) has no int64 cell
-        gx = np.clip(np.nan_to_num(ox // cell), 0, int(w // cell) + 1).astype(np.int64)
-        gy = np.clip(np.nan_to_num(oy // cell), 0, int(h // cell) + 1).astype(np.int64)
+        gx = np.clip(np.nan_to_num(ox[sites] // cell), 0, int(w // cell) + 1).astype(np.int64)
+        gy = np.clip(np.nan_to_num(oy[sites] // cell), 0, int(h // cell) + 1).astype(np.int64)
         ncx, ncy = int(gx.max()) + 1, int(gy.max()) + 1
         key = gy * ncx + gx
-        order = np.argsort(key, kind="stable")
-        starts = np.searchsorted(key[order], np.arange(ncx * ncy + 1))
+        order = np.zeros(n, np.int64)  # the kernel takes n entries; those past the last cell's are not read
+        order[:len(sites)] = sites[np.argsort(key, kind="stable")]
+        starts = np.searchsorted(np.sort(key, kind="stable"), np.arange(ncx * ncy + 1))
         py, px = np.divmod(missing, w)
         params = rows(PARTITION_COLUMNS, ox=ox, oy=oy, ux=ps.ux, uy=ps.uy, a=a, b=b, curv=curv, kind=kind,
                       order=0, x0=0, x1=0, y0=0, y1=0)
@@ -125,6 +128,53 @@ def partition(ps, h: int, w: int):
                          order.astype(np.int64), starts.astype(np.int64), ncx, ncy, cell, params, n, threads())
         owner.ravel()[missing] = found
     return owner
+
+
+#: How many strokes' centres the search for a pixel no neighbourhood reached weighs (csrc/partition.c's k).
+NEAREST = 8
+
+
+def contenders(kind, ox, oy, ux, uy, a, b, curv) -> np.ndarray:
+    """Indices (ascending) of the strokes that can own a pixel: the others are outdone everywhere by one that
+    is kept, so a partition of the kept strokes is the partition of all (issue 37: 200,000 cones on one point
+    cost what one does).
+
+    Ties go to the lower index.  A stroke whose geometry repeats an earlier one's exactly never owns a pixel;
+    of the cones on one centre (distance r / a), only the widest can (the first of the widest), but the first
+    cone there too, for the pixel whose centre is the cone's own (r = 0 ties them all).  Strokes with a
+    coordinate that is not finite are all kept.
+    """
+    n = len(kind)
+    keep = np.zeros(n, np.bool_)
+    finite = np.isfinite(ox) & np.isfinite(oy) & np.isfinite(a) & np.isfinite(b) & np.isfinite(curv)
+    keep[~finite] = True
+    cone = np.flatnonzero(finite & (kind == CONE))
+    if len(cone):
+        order = cone[np.lexsort((cone, -a[cone], oy[cone], ox[cone]))]
+        first = np.ones(len(order), np.bool_)
+        first[1:] = (ox[order][1:] != ox[order][:-1]) | (oy[order][1:] != oy[order][:-1])
+        keep[order[first]] = True
+        group = np.cumsum(first) - 1
+        lowest = np.full(group[-1] + 1, n, np.int64)
+        np.minimum.at(lowest, group, order)
+        keep[lowest] = True
+    other = np.flatnonzero(finite & (kind != CONE))
+    if len(other):
+        geometry = np.stack([kind[other], ox[other], oy[other], ux[other], uy[other], a[other], b[other],
+                             curv[other]], axis=1).astype(np.float64)
+        _, first = np.unique(geometry, axis=0, return_index=True)
+        keep[other[first]] = True
+    return np.flatnonzero(keep)
+
+
+def _first_at_each_centre(strokes: np.ndarray, ox, oy, most: int) -> np.ndarray:
+    """The ``most`` lowest indices among ``strokes`` on each centre: the nearest-centre search ranks centres
+    by (distance, index), so the others on a centre are never among its ``most`` nearest."""
+    order = strokes[np.lexsort((strokes, oy[strokes], ox[strokes]))]
+    new = np.ones(len(order), np.bool_)
+    new[1:] = (ox[order][1:] != ox[order][:-1]) | (oy[order][1:] != oy[order][:-1])
+    start = np.maximum.accumulate(np.where(new, np.arange(len(order)), 0))
+    return np.sort(order[np.arange(len(order)) - start < most])
 
 
 #: Side of the blocks in which the deeper pass looks for pixels without an owner.
