@@ -183,3 +183,23 @@ def test_a_file_that_is_no_video_says_what_ffmpeg_said(tmp_path):
     code, err = run(["video2strokes", str(bad), "-o", str(tmp_path / "f%d.strokes")])
     assert_one_line_error(code, err, 1)
     assert err == f"video2strokes: error: {bad}: cannot decode video: Invalid data found when processing input\n"
+
+
+@pytest.mark.parametrize("backend", ["compiled", "numpy"])
+def test_a_fill_stroke_of_the_most_corners_round_the_canvas_ends(tmp_path, backend):
+    # a filled polygon weighed every corner at every pixel: 65,536 corners round a 100 x 80 canvas, 1e5 px away,
+    # at 2000 px wide, were 4 MP x 65,536 edges; now each row weighs the edges that reach it
+    base = grid(100, 80, 10, shape="polygon").header
+    header = Header(columns=base.columns + [("vertex", "u16")], width=100, height=80,
+                    brushes=base.brushes + [type(base.brushes[0])("fill")])
+    rec = np.zeros(65536 if backend == "compiled" else 4096, header.dtype)
+    t = np.linspace(0, 2 * np.pi, len(rec), endpoint=False)
+    rec["x"], rec["y"], rec["r"], rec["g"], rec["a"] = 50 + 1e5 * np.cos(t), 40 + 1e5 * np.sin(t), 0.2, 0.6, 1
+    rec["size"], rec["shape"], rec["vertex"] = 1, len(base.brushes), np.arange(len(rec))
+    src = tmp_path / "fill.strokes"
+    src.write_bytes(encode(header, rec))
+    out = tmp_path / "o.png"
+    code, err = run(["strokes-render", str(src), "-o", str(out), "--width", "2000", "--backend", backend], timeout=60)
+    assert code == 0 and err == "", err
+    image = load_image(str(out), 10**7)[..., :3]
+    assert np.abs(image - [0.2, 0.6, 0]).max() < 0.5 / 255 + 1e-6

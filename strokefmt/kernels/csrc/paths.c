@@ -21,8 +21,18 @@ typedef struct {
                      (square to the path, where v is the distance to its end point), for a medium */
     long *lo, *hi; /* (rows,): the columns [lo, hi) a path has touched in each row */
     long *fl, *fh; /* (rows,): a run of columns [fl, fh) covered whole (pass 1) */
-    long by0, rows, w;
+    int32_t *seg;  /* (rows, w): in nearest-segment mode, the segment (its first point) each pixel takes so far;
+                      its colour and place on the path are worked out once, when every segment has been weighed */
+    float *least;  /* (rows, blocks): the least coverage of each block of CULL_BLOCK columns of a row, when each
+                      pixel takes its nearest segment: a segment that cannot reach it there passes the block by */
+    long by0, rows, w, blocks;
+    int cull;      /* whether the path being drawn is wide enough for the culling to pay (CULL_RADIUS) */
 } path_buffer;
+
+#define CULL_BLOCK 64
+/* A path culls its segments block by block only where some point's radius is this many pixels or more: a
+ * narrower one's segments each cover few blocks, and the tests would cost more than they pass by. */
+#define CULL_RADIUS 64.0
 
 /* The x of the points of a row, dy below p, within `reach` of the segment p -> p + (vx, vy), as [*lo, *hi]
  * (x measured as p's): the union of the two end discs and the band between them, one interval since the
@@ -134,10 +144,102 @@ static void fill_segment(path_buffer *buf, const double *p, const double *q, lon
     }
 }
 
+/* The colour and place on the path of the pixel px of a row (dy below p) that takes the segment p -> q. */
+static void take_segment(path_buffer *buf, long row, long px, const double *p, const double *q, double vx,
+                         double vy, double inv, double dy, int first, int last)
+{
+    double dx = px + 0.5 - p[V_X];
+    double raw = (dx * vx + dy * vy) * inv, t = raw < 0.0 ? 0.0 : (raw > 1.0 ? 1.0 : raw);
+    double on = (first && raw < 0.0) || (last && raw > 1.0) ? raw : t; /* on into an end cap */
+    float *rgba = buf->rgba + (row * buf->w + px) * 4;
+    for (int k = 0; k < 4; k++)
+        rgba[k] = (float)(p[V_RED + k] + t * (q[V_RED + k] - p[V_RED + k]));
+    brush_point(buf, row, px, p, q, t, on, dx, dy, vx, vy);
+}
+
+/* Pass 2 on the columns [rx0, rx1) of a row (dy below p): each pixel takes the segment p -> q (segment k) where
+ * it covers the pixel more than any segment before (for a brush image or a medium: the nearest, unclamped). */
+static void cover_run(path_buffer *buf, long row, const double *p, const double *q, double vx, double vy,
+                      double inv, double dy, long rx0, long rx1, int textured, long k, int first, int last)
+{
+    float *cov = buf->cov + row * buf->w;
+    int32_t *seg = textured && buf->seg ? buf->seg + row * buf->w : NULL;
+    long fl = buf->fl[row], fh = buf->fh[row];
+    for (long px = rx0; px < rx1; px++) {
+        if (px >= fl && px < fh) { /* the filled run of pass 1: coverage 1 already */
+            px = fh - 1;
+            continue;
+        }
+        if (cov[px] >= 1.0f && !textured) /* covered whole by an earlier segment: it keeps that one's colour */
+            continue;
+        double dx = px + 0.5 - p[V_X];
+        double raw = (dx * vx + dy * vy) * inv, t = raw < 0.0 ? 0.0 : (raw > 1.0 ? 1.0 : raw);
+        double ex = dx - t * vx, ey = dy - t * vy;
+        double radius = p[V_RADIUS] + t * (q[V_RADIUS] - p[V_RADIUS]);
+        double c = 0.5 - (sqrt(ex * ex + ey * ey) - radius);
+        c = c < 1.0 || textured ? c : 1.0; /* a brush image takes the nearest segment's (u, v): unclamped */
+        if (c <= cov[px])
+            continue;
+        cov[px] = (float)c;
+        if (seg)
+            seg[px] = (int32_t)k;
+        else
+            take_segment(buf, row, px, p, q, vx, vy, inv, dy, first, last);
+    }
+}
+
+/* The distance from the segment (ax, ay) -> (bx, by) to the points (x, yc), x in [xa, xb]. */
+static double segment_run_distance(double ax, double ay, double bx, double by, double xa, double xb, double yc)
+{
+    if ((ay - yc) * (by - yc) <= 0.0 && ay != by) {
+        double x = ax + (yc - ay) / (by - ay) * (bx - ax);
+        if (x >= xa && x <= xb)
+            return 0.0;
+    }
+    double best = 1e300, vx = bx - ax, vy = by - ay, len2 = vx * vx + vy * vy;
+    double ends[2][2] = {{ax, ay}, {bx, by}}, runs[2] = {xa, xb};
+    for (int k = 0; k < 2; k++) { /* an end of the segment to the run, an end of the run to the segment */
+        double gap = fmax(fmax(runs[0] - ends[k][0], ends[k][0] - runs[1]), 0.0), dy = ends[k][1] - yc;
+        best = fmin(best, sqrt(gap * gap + dy * dy));
+        double t = len2 > 1e-12 ? ((runs[k] - ax) * vx + (yc - ay) * vy) / len2 : 0.0;
+        t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+        double ex = runs[k] - ax - t * vx, ey = yc - ay - t * vy;
+        best = fmin(best, sqrt(ex * ex + ey * ey)); /* (not hypot: 4x its cost, and squares of 1e38 fit) */
+    }
+    return best;
+}
+
+/* cover_run, nearest-segment mode, a block of CULL_BLOCK columns at a time: a block is passed by where even the
+ * segment's widest radius cannot bring its coverage (0.5 + radius - distance) above the block's least, so a
+ * path far wider than the canvas costs what its segments near each pixel cost, not all of them everywhere
+ * (issue 37), and every pixel takes the segment it took before. */
+static void cover_blocks(path_buffer *buf, long row, const double *p, const double *q, double vx, double vy,
+                         double inv, double dy, long rx0, long rx1, long k, int first, int last)
+{
+    double widest = fmax(p[V_RADIUS], q[V_RADIUS]), yc = dy + p[V_Y];
+    double scale = fabs(p[V_X]) + fabs(p[V_Y]) + fabs(q[V_X]) + fabs(q[V_Y]) + widest;
+    float *least = buf->least + row * buf->blocks;
+    const float *cov = buf->cov + row * buf->w;
+    for (long a = rx0; a < rx1;) {
+        long block = a / CULL_BLOCK, b = (block + 1) * CULL_BLOCK < rx1 ? (block + 1) * CULL_BLOCK : rx1;
+        double reach = 0.5 + widest - segment_run_distance(p[V_X], p[V_Y], q[V_X], q[V_Y], a + 0.5, b - 0.5, yc);
+        /* (coverage is kept as floats: the slack outweighs their rounding, 2^-24 of the value) */
+        if (reach + 1e-3 + 1e-6 * (fabs(reach) + scale) >= least[block]) {
+            cover_run(buf, row, p, q, vx, vy, inv, dy, a, b, 1, k, first, last);
+            float m = cov[a];
+            for (long x = a + 1; x < b; x++)
+                m = cov[x] < m ? cov[x] : m;
+            if (a == block * CULL_BLOCK && b == (block + 1) * CULL_BLOCK && m > least[block])
+                least[block] = m; /* (a part block keeps its seeded least: its other columns are not this path's) */
+        }
+        a = b;
+    }
+}
+
 /* Pass 2: the rim, or with `textured` every pixel, each taking the segment that covers it most (for a brush
  * image or a medium: the nearest, its coverage unclamped). */
 static void cover_segment(path_buffer *buf, const double *p0, const double *q0, double sx, double sy, long x0,
-                          long x1, long y0, long y1, int textured, int first, int last)
+                          long x1, long y0, long y1, int textured, long k, int first, int last)
 {
     double p[V_COUNT], q[V_COUNT]; /* the points in the window's pixels */
     memcpy(p, p0, sizeof p);
@@ -158,31 +260,11 @@ static void cover_segment(path_buffer *buf, const double *p0, const double *q0, 
         long rx0 = clamp_long(floor(lo - 0.5), sx0, sx1), rx1 = clamp_long(ceil(hi - 0.5) + 1, sx0, sx1);
         if (rx1 <= rx0)
             continue;
-        float *cov = buf->cov + row * buf->w;
         touch(buf, row, rx0, rx1);
-        float *rgba = buf->rgba + (py - buf->by0) * buf->w * 4;
-        long fl = buf->fl[row], fh = buf->fh[row];
-        for (long px = rx0; px < rx1; px++) {
-            if (px >= fl && px < fh) { /* the filled run of pass 1: coverage 1 already */
-                px = fh - 1;
-                continue;
-            }
-            if (cov[px] >= 1.0f && !textured) /* covered whole by an earlier segment: it keeps that one's colour */
-                continue;
-            double dx = px + 0.5 - p[V_X];
-            double raw = (dx * vx + dy * vy) * inv, t = raw < 0.0 ? 0.0 : (raw > 1.0 ? 1.0 : raw);
-            double on = (first && raw < 0.0) || (last && raw > 1.0) ? raw : t; /* on into an end cap */
-            double ex = dx - t * vx, ey = dy - t * vy;
-            double radius = p[V_RADIUS] + t * (q[V_RADIUS] - p[V_RADIUS]);
-            double c = 0.5 - (sqrt(ex * ex + ey * ey) - radius);
-            c = c < 1.0 || textured ? c : 1.0; /* a brush image takes the nearest segment's (u, v): unclamped */
-            if (c <= cov[px])
-                continue;
-            cov[px] = (float)c;
-            for (int k = 0; k < 4; k++)
-                rgba[4 * px + k] = (float)(p[V_RED + k] + t * (q[V_RED + k] - p[V_RED + k]));
-            brush_point(buf, row, px, p, q, t, on, dx, dy, vx, vy);
-        }
+        if (textured && buf->cull)
+            cover_blocks(buf, row, p, q, vx, vy, inv, dy, rx0, rx1, k, first, last);
+        else
+            cover_run(buf, row, p, q, vx, vy, inv, dy, rx0, rx1, textured, k, first, last);
     }
 }
 
@@ -206,6 +288,55 @@ static void brush_ink(const path_job *job, long texture, const float *uv, double
     if (!job->sizes[3 * texture + 2]) /* an RGBA brush tints the stroke's colour */
         for (int k = 0; k < 3; k++)
             ink[k] *= sample[k];
+}
+
+/* Each covered pixel of the rows [y0, y1) its colour and place from the segment it took (nearest-segment mode):
+ * what cover_run would have written as it went, once a pixel rather than once each nearer segment. */
+static void take_nearest(const path_job *job, path_buffer *buf, long start, long end, long y0, long y1)
+{
+    for (long py = y0; py < y1; py++) {
+        long row = py - buf->by0;
+        const float *cov = buf->cov + row * buf->w;
+        const int32_t *seg = buf->seg + row * buf->w;
+        for (long px = buf->lo[row]; px < buf->hi[row]; px++) {
+            if (cov[px] <= 0.0f)
+                continue;
+            long k = seg[px];
+            double p[V_COUNT], q[V_COUNT];
+            local_point(job, k, p);
+            local_point(job, k + 1, q);
+            double vx = q[V_X] - p[V_X], vy = q[V_Y] - p[V_Y], len2 = vx * vx + vy * vy;
+            double inv = len2 > 1e-12 ? 1.0 / len2 : 0.0;
+            take_segment(buf, row, px, p, q, vx, vy, inv, py + 0.5 - p[V_Y], k == start, k + 2 == end);
+        }
+    }
+}
+
+/* Before any segment is weighed (nearest-segment mode), each block of each row of the path's box its least
+ * coverage when all are: at least 0.5 + the segment's narrower radius - its farthest distance from the block's
+ * pixels (its distance from the block's middle plus half the block), for the segment that gives the most.  A
+ * segment whose coverage cannot reach that anywhere in the block is not the one the block's pixels take, and
+ * is passed by whatever its place in the path (cover_blocks), so the culling does not wait for the nearest. */
+static void seed_least(const path_job *job, path_buffer *buf, long start, long end, long x0, long x1, long y0,
+                       long y1)
+{
+    for (long py = y0; py < y1; py++) {
+        float *least = buf->least + (py - buf->by0) * buf->blocks;
+        for (long block = x0 / CULL_BLOCK; block * CULL_BLOCK < x1; block++) {
+            long a = block * CULL_BLOCK > x0 ? block * CULL_BLOCK : x0;
+            long b = (block + 1) * CULL_BLOCK < x1 ? (block + 1) * CULL_BLOCK : x1;
+            double middle = (a + b) / 2.0, half = (b - a - 1) / 2.0, best = 0.0;
+            for (long k = start; k + 1 < end; k++) {
+                double p[V_COUNT], q[V_COUNT];
+                local_point(job, k, p);
+                local_point(job, k + 1, q);
+                double d = segment_run_distance(p[V_X], p[V_Y], q[V_X], q[V_Y], middle, middle, py + 0.5);
+                double sure = 0.5 + fmin(p[V_RADIUS], q[V_RADIUS]) - d - half;
+                best = sure > best ? sure : best;
+            }
+            least[block] = (float)best;
+        }
+    }
 }
 
 static void draw_path(const path_job *job, path_buffer *buf, const double *head, long j, medium_brush *brush)
@@ -235,6 +366,11 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head,
         buf->hi[py - buf->by0] = x0;
         buf->fl[py - buf->by0] = buf->fh[py - buf->by0] = 0;
     }
+    buf->cull = 0;
+    for (long k = start; k < end && nearest && buf->least && !buf->cull; k++)
+        buf->cull = job->points[k * V_COUNT + V_RADIUS] >= CULL_RADIUS;
+    if (buf->cull)
+        seed_least(job, buf, start, end, x0, x1, y0, y1);
     for (long k = start; k + 1 < end && !nearest; k++) {
         double p[V_COUNT], q[V_COUNT];
         local_point(job, k, p);
@@ -243,7 +379,9 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head,
     }
     for (long k = start; k + 1 < end; k++)
         cover_segment(buf, job->points + k * V_COUNT, job->points + (k + 1) * V_COUNT, job->shift_x, job->shift_y,
-                      x0, x1, y0, y1, nearest, k == start, k + 2 == end);
+                      x0, x1, y0, y1, nearest, k, k == start, k + 2 == end);
+    if (nearest && buf->seg)
+        take_nearest(job, buf, start, end, y0, y1);
     for (long py = y0; py < y1; py++) {
         long r = py - buf->by0;
         float *cov = buf->cov + r * buf->w;
@@ -290,6 +428,9 @@ void path_band(void *arg, long band)
         shaded = job->heads[job->bins.items[m] * H_COUNT + H_SHADE] != 0;
     buf.uv = job->k > 0 || shaded ? malloc(sizeof(float) * UV * (size_t)(buf.rows * job->w)) : NULL;
     buf.fh = malloc(sizeof(long) * (size_t)buf.rows);
+    buf.blocks = (job->w + CULL_BLOCK - 1) / CULL_BLOCK;
+    buf.least = buf.uv ? malloc(sizeof(float) * (size_t)(buf.rows * buf.blocks)) : NULL; /* (none: no culling) */
+    buf.seg = buf.uv ? malloc(sizeof(int32_t) * (size_t)(buf.rows * job->w)) : NULL; /* (none: written as it goes) */
     medium_brush *brush = job->medium.height ? malloc(sizeof *brush) : NULL;
     if (buf.cov && buf.rgba && buf.lo && buf.hi && buf.fl && buf.fh && (buf.uv || (job->k == 0 && !shaded))
         && (brush || !job->medium.height))
@@ -303,6 +444,8 @@ void path_band(void *arg, long band)
     free(buf.uv);
     free(buf.fl);
     free(buf.fh);
+    free(buf.least);
+    free(buf.seg);
 }
 
 /* Filled polygons (the `fill` brush, spec 1.7): the corners are a path's points, joined by straight edges;
@@ -326,6 +469,120 @@ static double polygon_distance(const double *pts, long k, double x, double y, do
     return inside ? -sqrt(best) : sqrt(best);
 }
 
+/* One edge of a polygon, shifted to the window: (xi, yi) -> (xj, yj), as polygon_distance visits them. */
+typedef struct {
+    double xi, yi, xj, yj;
+} polygon_edge;
+
+static int compare_doubles(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Mark the pixels of a row whose centres lie within half a pixel (and a little) of the part of edge e in the
+ * slab of rows [yc - 0.5, yc + 0.5]: only they can be nearer the outline than 0.5. */
+static void mark_near(const polygon_edge *e, double yc, long x0, long x1, unsigned char *near)
+{
+    double lo = e->xi < e->xj ? e->xi : e->xj, hi = e->xi < e->xj ? e->xj : e->xi;
+    if (e->yi != e->yj) {
+        double ta = (yc - 0.5 - e->yi) / (e->yj - e->yi), tb = (yc + 0.5 - e->yi) / (e->yj - e->yi);
+        double t0 = ta < tb ? ta : tb, t1 = ta < tb ? tb : ta;
+        t0 = t0 > 0.0 ? t0 : 0.0;
+        t1 = t1 < 1.0 ? t1 : 1.0;
+        double xa = e->xi + t0 * (e->xj - e->xi), xb = e->xi + t1 * (e->xj - e->xi);
+        lo = xa < xb ? xa : xb;
+        hi = xa < xb ? xb : xa;
+    }
+    double from = floor(lo) - 1.0, to = floor(hi) + 2.0; /* clamped as doubles: a corner may lie at 1e30 */
+    from = from > (double)x0 ? from : (double)x0;
+    to = to < (double)x1 ? to : (double)x1;
+    if (!(from < to))
+        return;
+    memset(near + ((long)from - x0), 1, (size_t)((long)to - (long)from));
+}
+
+/* One row of a filled polygon: inside by the row's crossings (the even-odd rule of polygon_distance, the same
+ * arithmetic); the distance to the outline weighed only for the pixels near an edge, against the edges in the
+ * row's slab, so a pixel's coverage is polygon_distance's (beyond half a pixel of the outline it is 0 or 1). */
+static void polygon_row(const polygon_edge *edges, long count, double yc, long x0, long x1, double *cross,
+                        const polygon_edge **slab, unsigned char *near, float *row, const double *c)
+{
+    long ncross = 0, nslab = 0;
+    memset(near, 0, (size_t)(x1 - x0));
+    for (long i = 0; i < count; i++) {
+        const polygon_edge *e = edges + i;
+        if ((e->yi > yc) != (e->yj > yc))
+            cross[ncross++] = (e->xj - e->xi) * (yc - e->yi) / (e->yj - e->yi) + e->xi;
+        double lo = e->yi < e->yj ? e->yi : e->yj, hi = e->yi < e->yj ? e->yj : e->yi;
+        if (hi >= yc - 0.5 - 1e-6 && lo <= yc + 0.5 + 1e-6) {
+            slab[nslab++] = e;
+            mark_near(e, yc, x0, x1, near);
+        }
+    }
+    qsort(cross, (size_t)ncross, sizeof(double), compare_doubles);
+    long passed = 0;
+    for (long px = x0; px < x1; px++) {
+        double x = px + 0.5;
+        while (passed < ncross && cross[passed] <= x)
+            passed++;
+        int inside = (ncross - passed) & 1;
+        double cov = inside ? 1.0 : 0.0;
+        if (near[px - x0]) {
+            double best = 1e300;
+            for (long i = 0; i < nslab; i++) {
+                const polygon_edge *e = slab[i];
+                double vx = e->xj - e->xi, vy = e->yj - e->yi, len2 = vx * vx + vy * vy;
+                double t = len2 > 1e-12 ? ((x - e->xi) * vx + (yc - e->yi) * vy) / len2 : 0.0;
+                t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+                double ex = x - e->xi - t * vx, ey = yc - e->yi - t * vy, d = ex * ex + ey * ey;
+                if (d < best)
+                    best = d;
+            }
+            cov = 0.5 - (inside ? -sqrt(best) : sqrt(best));
+        }
+        if (cov <= 0.0)
+            continue;
+        double alpha = (cov < 1.0 ? cov : 1.0) * c[V_ALPHA], keep = 1.0 - alpha;
+        float *out = row + px * 4;
+        for (int k = 0; k < 3; k++)
+            out[k] = (float)(c[V_RED + k] * alpha + out[k] * keep);
+        out[3] = (float)(alpha + out[3] * keep);
+    }
+}
+
+/* The edges of the polygon pts[0..k) that reach the rows [y0, y1) (and the slab half a pixel round them). */
+static long band_edges(const double *pts, long k, double sx, double sy, long y0, long y1, polygon_edge *out)
+{
+    long count = 0;
+    for (long i = 0, j = k - 1; i < k; j = i++) {
+        polygon_edge e = {pts[i * V_COUNT + V_X] - sx, pts[i * V_COUNT + V_Y] - sy,
+                          pts[j * V_COUNT + V_X] - sx, pts[j * V_COUNT + V_Y] - sy};
+        double lo = e.yi < e.yj ? e.yi : e.yj, hi = e.yi < e.yj ? e.yj : e.yi;
+        if (hi >= y0 - 1.0 && lo <= y1 + 1.0)
+            out[count++] = e;
+    }
+    return count;
+}
+
+/* A whole polygon's rows in the band, pixel by pixel against every edge: when memory for the rows is short. */
+static void polygon_pixels(const path_job *job, const double *pts, long k, long x0, long x1, long y0, long y1)
+{
+    for (long py = y0; py < y1; py++) {
+        float *row = job->canvas + py * job->w * 4;
+        for (long px = x0; px < x1; px++) {
+            double cov = 0.5 - polygon_distance(pts, k, px + 0.5, py + 0.5, job->shift_x, job->shift_y);
+            if (cov <= 0.0)
+                continue;
+            double alpha = (cov < 1.0 ? cov : 1.0) * pts[V_ALPHA], keep = 1.0 - alpha;
+            float *out = row + px * 4;
+            for (int c = 0; c < 3; c++)
+                out[c] = (float)(pts[V_RED + c] * alpha + out[c] * keep);
+            out[3] = (float)(alpha + out[3] * keep);
+        }
+    }
+}
+
 void polygon_band(void *arg, long band)
 {
     const path_job *job = arg;
@@ -335,21 +592,26 @@ void polygon_band(void *arg, long band)
         long start = (long)head[H_START], end = (long)head[H_END];
         if (start < 0 || end > job->m || end - start < 3)
             continue;
-        const double *pts = job->points + start * V_COUNT, *c = pts;
+        const double *pts = job->points + start * V_COUNT;
+        long k = end - start;
         long x0 = (long)head[H_X0] > 0 ? (long)head[H_X0] : 0, x1 = (long)head[H_X1] < job->w ? (long)head[H_X1] : job->w;
         long y0 = (long)head[H_Y0] > by0 ? (long)head[H_Y0] : by0, y1 = (long)head[H_Y1] < by1 ? (long)head[H_Y1] : by1;
-        for (long py = y0; py < y1; py++) {
-            float *row = job->canvas + py * job->w * 4;
-            for (long px = x0; px < x1; px++) {
-                double cov = 0.5 - polygon_distance(pts, end - start, px + 0.5, py + 0.5, job->shift_x, job->shift_y);
-                if (cov <= 0.0)
-                    continue;
-                double alpha = (cov < 1.0 ? cov : 1.0) * c[V_ALPHA], keep = 1.0 - alpha;
-                float *out = row + px * 4;
-                for (int k = 0; k < 3; k++)
-                    out[k] = (float)(c[V_RED + k] * alpha + out[k] * keep);
-                out[3] = (float)(alpha + out[3] * keep);
-            }
+        if (x0 >= x1 || y0 >= y1)
+            continue;
+        polygon_edge *edges = malloc(sizeof *edges * (size_t)k);
+        const polygon_edge **slab = malloc(sizeof *slab * (size_t)k);
+        double *cross = malloc(sizeof *cross * (size_t)k);
+        unsigned char *near = malloc((size_t)(x1 - x0));
+        if (edges && slab && cross && near) {
+            long count = band_edges(pts, k, job->shift_x, job->shift_y, y0, y1, edges);
+            for (long py = y0; py < y1; py++)
+                polygon_row(edges, count, py + 0.5, x0, x1, cross, slab, near, job->canvas + py * job->w * 4, pts);
+        } else {
+            polygon_pixels(job, pts, k, x0, x1, y0, y1);
         }
+        free(edges);
+        free(slab);
+        free(cross);
+        free(near);
     }
 }
