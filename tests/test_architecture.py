@@ -174,3 +174,27 @@ def test_module_names_say_which_module():
         if path.name != "__init__.py" and not (in_method and path.name in ("painter.py", "options.py")):
             names.setdefault(path.name, []).append(str(path.relative_to(ROOT)))
     assert {name: paths for name, paths in names.items() if len(paths) > 1} == {}
+
+
+#: What a flat PNG render needs none of (issue 37: xml.sax.saxutils, for the .ora writer, brought urllib.request
+#: and http.client, 65 ms, into every render; tempfile, shutil, fractions and zipfile another 15 ms).
+NOT_FOR_A_PNG = (*HEAVY, "urllib.request", "http.client", "xml.sax.saxutils", "tempfile", "shutil", "fractions",
+                 "zipfile")
+
+
+def test_a_flat_png_render_loads_only_what_it_uses(tmp_path):
+    import subprocess
+    import sys
+
+    from strokefmt import encode
+    from strokefmt.ops.grid import grid
+
+    p = grid(64, 48, 8, shape="rect")
+    (tmp_path / "p.strokes").write_bytes(encode(p.header, p.strokes))
+    probe = ("import sys\n"
+             "from strokefmt_tools.render import main\n"
+             "main(['p.strokes', '-o', 'p.png'], standalone_mode=False)\n"
+             f"print(sorted(m for m in {NOT_FOR_A_PNG!r} if m in sys.modules))\n")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True, cwd=tmp_path)
+    assert out.stdout.strip() == "[]"
+    assert (tmp_path / "p.png").stat().st_size > 0

@@ -11,9 +11,7 @@ over it would replace it; an existing target keeps its permission bits.
 from __future__ import annotations
 
 import os
-import shutil
 import stat
-import tempfile
 
 from strokefmt.format.errors import StrokeError
 
@@ -62,10 +60,20 @@ def resolve_target(path: str) -> tuple[str, bool]:
 def temporary_beside(real: str, suffix: str = ".part", special: bool = False) -> str:
     """A new empty temporary file in the folder of ``real`` (hidden, named after it); for a special target
     (``/dev/stdout``, a FIFO) in the system's temporary folder, since it is copied, not renamed."""
-    folder = None if special else os.path.dirname(real)
-    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(real)}.", suffix=suffix, dir=folder)
-    os.close(fd)
-    return tmp
+    if special:
+        import tempfile
+        fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(real)}.", suffix=suffix)
+        os.close(fd)
+        return tmp
+    # tempfile.mkstemp's way, without tempfile (it brings random and shutil: 7 ms of every tool's start-up)
+    for _ in range(100):
+        tmp = os.path.join(os.path.dirname(real), f".{os.path.basename(real)}.{os.urandom(6).hex()}{suffix}")
+        try:
+            os.close(os.open(tmp, os.O_RDWR | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), 0o600))
+            return tmp
+        except FileExistsError:
+            continue
+    raise StrokeError("io", "cannot make a temporary file beside it", real)
 
 
 def publish(tmp: str, real: str, special: bool) -> None:
@@ -73,6 +81,8 @@ def publish(tmp: str, real: str, special: bool) -> None:
     permission bits), or copied into it when it is special.  ``tmp`` is gone afterwards, whatever happens."""
     try:
         if special:
+            import shutil
+
             with open(tmp, "rb") as src, open(real, "wb") as dst:
                 shutil.copyfileobj(src, dst, 1 << 20)
             return

@@ -7,7 +7,6 @@ from __future__ import annotations
 import collections
 import os
 import re
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -234,6 +233,8 @@ def iter_chunks(src, header: Header, first_line: int, *, validate: bool = True):
     pending = collections.deque()
     ending = framing_error = None
     blocks = 0
+    from concurrent.futures import ThreadPoolExecutor  # (here: 6 ms of start-up, with logging, for big files)
+
     with ThreadPoolExecutor(max_workers=PARSE_THREADS) as pool:
         while True:
             try:

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import os
 import sys
-import tempfile
 
 import numpy as np
 
@@ -185,6 +184,8 @@ class ImageWriter(CommitOnSuccess):
         self.channels = 3 if (not alpha or ext in (".jpg", ".jpeg")) else 4
         if path == "-":
             self.real, self.special = None, True
+            import tempfile
+
             fd, self.tmp = tempfile.mkstemp(suffix=ext, prefix=".strokes-render.")
             os.close(fd)
         else:

@@ -13,7 +13,6 @@ last, so the file is written in one pass and its header patched at the end.
 from __future__ import annotations
 
 import struct
-from fractions import Fraction
 
 import numpy as np
 
@@ -82,6 +81,8 @@ class TiffWriter:
                    (259, SHORT, [8]), (262, SHORT, [2]), (273, LONG, self.offsets), (277, SHORT, [ch]),
                    (278, LONG, [self.strip_rows]), (279, LONG, self.counts), (284, SHORT, [1])]
         if self.dpi:
+            from fractions import Fraction
+
             r = Fraction(float(self.dpi)).limit_denominator(1 << 16)
             entries += [(282, RATIONAL, [r]), (283, RATIONAL, [r]), (296, SHORT, [2])]
         if ch == 4:

@@ -14,8 +14,6 @@ Every layer is held in memory as 8-bit RGBA while the file is written (4 bytes a
 from __future__ import annotations
 
 import io
-import zipfile
-from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
@@ -82,6 +80,9 @@ def _png(rgba: np.ndarray) -> bytes:
 def ora_bytes(images: list, width: int, height: int) -> bytes:
     """An OpenRaster document: ``mimetype`` first and stored, ``stack.xml`` (the top layer first), a PNG a
     layer, ``mergedimage.png`` and ``Thumbnails/thumbnail.png``."""
+    import zipfile
+    from xml.sax.saxutils import quoteattr  # (here: it brings urllib and http.client, 25 ms, to every render)
+
     from PIL import Image
     merged = np.round(composite(images) * 255).astype(np.uint8)
     thumb = Image.fromarray(merged, "RGBA")

@@ -10,7 +10,6 @@ leaves no half-written video.
 from __future__ import annotations
 
 import os
-from fractions import Fraction
 
 import numpy as np
 
@@ -63,6 +62,8 @@ class VideoWriter(CommitOnSuccess):
         try:
             # bitexact: no encoder version strings or random segment ids, so the same frames give the same bytes
             self.container = av.open(self.tmp, mode="w", format=fmt, options={"fflags": "+bitexact"})
+            from fractions import Fraction  # (here: 3 ms of every render's start-up)
+
             rate = Fraction(fps).limit_denominator(1001)
             self.stream = self.container.add_stream(codec, rate=rate)
             self.stream.width = width + (width % 2 if self.even else 0)
