@@ -24,14 +24,17 @@ def test_geometrize_json_round_trips_through_import(tmp_path):
     assert result.exit_code == 0, result.stderr
     doc = json.loads(out.read_text())
     types = [e["type"] for e in doc["shapes"]]
-    # rect -> rotated rectangle; triangle; ellipses -> rotated ellipses; circle; line, Bezier, polyline -> polylines
-    assert types == [2, 4, 16, 16, 32, 256, 256, 256]
+    # the background; rect -> rotated rectangle; triangle; ellipses -> rotated ellipses; circle; line, Bezier,
+    # polyline -> polylines
+    assert types == [1, 2, 4, 16, 16, 32, 256, 256, 256]
+    assert doc["shapes"][0]["data"] == [0, 0, 200, 100] and doc["shapes"][0]["color"][3] == 255
     assert "left out" not in result.stderr
     back = tmp_path / "back.strokes"
     assert CliRunner().invoke(import_main, [str(out), "--canvas", "200x100", "-o", str(back)]).exit_code == 0
     a, b = decode(strokes.read_bytes()), decode(back.read_bytes())
     pa, pb = Painting(*a), Painting(*b)
-    pa.header.background = pb.header.background  # the JSON has no background
+    assert len(pb.strokes) == len(pa.strokes)
+    assert pb.header.background == pytest.approx(pa.header.background, abs=0.5 / 255)  # the first shape's colour
     diff = np.abs(render(pa, 200, 100) - render(pb, 200, 100))
     assert diff.mean() < 0.002  # colours rounded to 8 bits, the curve as a polyline of its points
 
@@ -47,7 +50,7 @@ def test_brushes_geometrize_lacks_are_left_out_and_counted(tmp_path):
     result = CliRunner().invoke(export_main, [str(path), "-o", str(tmp_path / "s.json")])
     assert result.exit_code == 0
     assert "7 strokes of brushes Geometrize has no shape for were left out" in result.stderr
-    assert len(json.loads((tmp_path / "s.json").read_text())["shapes"]) == 3
+    assert len(json.loads((tmp_path / "s.json").read_text())["shapes"]) == 1 + 3  # the background, 3 shapes
 
 
 def test_svg_and_bad_names(tmp_path):
@@ -89,7 +92,7 @@ def test_a_four_cornered_polygon_goes_to_geometrize_as_two_triangles(tmp_path):
     out = tmp_path / "s.json"
     result = CliRunner().invoke(export_main, [str(path), "-o", str(out)])
     assert result.exit_code == 0 and "1 strokes of brushes Geometrize has no shape for were left out" in result.stderr
-    assert [e["type"] for e in json.loads(out.read_text())["shapes"]] == [4, 4]
+    assert [e["type"] for e in json.loads(out.read_text())["shapes"]] == [1, 4, 4]
     back = tmp_path / "back.strokes"
     assert CliRunner().invoke(import_main, [str(out), "--canvas", "200x100", "-o", str(back)]).exit_code == 0
     one = shapes.to_painting(simple, 200, 100)
@@ -97,3 +100,42 @@ def test_a_four_cornered_polygon_goes_to_geometrize_as_two_triangles(tmp_path):
     pb.header.background = one.header.background
     diff = np.abs(render(one, 200, 100, blend="srgb") - render(pb, 200, 100, blend="srgb"))
     assert diff.mean() < 0.002
+
+
+def test_a_geometrize_document_round_trips_with_every_shape(tmp_path):
+    """Geometrize's C++ layout (issue 37): the background rectangle to (w, h), then its shapes; imported and
+    exported again, the document has every shape (151 came back as 150), each with its data to 1e-4 and its
+    colour; a shape at y = 256 on an image 256 wide is not taken for one that reaches the right edge."""
+    shapes = [{"type": 1, "data": [0, 0, 256, 300], "color": [141, 105, 96, 255], "score": 0},
+              {"type": 2, "data": [227, 256, 245, 276, 346], "color": [0, 0, 0, 128], "score": 0.1},
+              {"type": 16, "data": [100, 120, 30, 12, 33], "color": [200, 30, 30, 128], "score": 0.1},
+              {"type": 32, "data": [128, 150, 20], "color": [0, 0, 200, 128], "score": 0.1},
+              {"type": 4, "data": [10, 20, 200, 40, 100, 299], "color": [9, 99, 199, 128], "score": 0.1}]
+    (tmp_path / "g.json").write_text(json.dumps({"shapes": shapes}))
+    strokes = tmp_path / "g.strokes"
+    result = CliRunner().invoke(import_main, [str(tmp_path / "g.json"), "-o", str(strokes)])
+    assert result.exit_code == 0, result.stderr
+    h, s = decode(strokes.read_bytes())[:2]
+    assert (h.width, h.height) == (256, 300) and len(s) == 6  # the triangle is a fill path of three records
+    out = tmp_path / "back.json"
+    result = CliRunner().invoke(export_main, [str(strokes), "-o", str(out)])
+    assert result.exit_code == 0, result.stderr
+    back = json.loads(out.read_text())["shapes"]
+    assert [e["type"] for e in back] == [1, 2, 16, 32, 4]
+    assert [e["color"] for e in back] == [e["color"] for e in shapes]
+    assert back[0]["data"] == [0, 0, 256, 300]
+    assert back[2]["data"][:4] == pytest.approx([100, 120, 30, 12], abs=1e-4)
+    assert back[2]["data"][4] % 180 == pytest.approx(33, abs=1e-4)
+    assert back[3]["data"] == pytest.approx([128, 150, 20], abs=1e-4)
+    assert back[4]["data"] == pytest.approx(shapes[4]["data"], abs=1e-4)
+    assert _corners(back[1]["data"]) == pytest.approx(_corners(shapes[1]["data"]), abs=1e-3)  # (its long side first)
+
+
+def _corners(data):
+    """A rotated rectangle's corners as Geometrize's rasterizer.cpp makes them (with pi, not its 3.141), sorted."""
+    import math
+    x1, y1, x2, y2, angle = data
+    cx, cy, t = (x1 + x2) / 2, (y1 + y2) / 2, math.radians(angle)
+    points = [((x - cx) * math.cos(t) - (y - cy) * math.sin(t) + cx, (x - cx) * math.sin(t) + (y - cy) * math.cos(t) + cy)
+              for x, y in ((x1, y1), (x2, y1), (x2, y2), (x1, y2))]
+    return [v for p in sorted(points) for v in p]

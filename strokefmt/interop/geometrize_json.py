@@ -105,7 +105,8 @@ def canvas_of(entries: list):
     """The canvas (w, h) Geometrize's background says, or None: every front end writes first an opaque
     rectangle of the image's average colour from (0, 0) over the whole image, its far corner (w, h) in the C++
     command line and (w - 1, h - 1) in the Haxe and JavaScript ones, whose shapes then reach that corner too
-    (theirs stay within pixels 0..w - 1, as the C++ one's do)."""
+    (theirs stay within pixels 0..w - 1, as the C++ one's do): the ports' when the shapes' x (or y) coordinates
+    are whole numbers within the corner's and reach it.  (strokes-export writes the C++ one's.)"""
     first = entries[0] if entries else None
     if not isinstance(first, dict) or not isinstance(first.get("data"), list) or len(first["data"]) < 4:
         return None
@@ -118,9 +119,34 @@ def canvas_of(entries: list):
     x2, y2 = d[2], d[3]
     if not all(isinstance(v, (int, float)) and math.isfinite(v) and v >= 1 for v in (x2, y2)):
         return None
-    reached = any(isinstance(e, dict) and isinstance(e.get("data"), list)
-                  and any(isinstance(v, (int, float)) and v in (x2, y2) for v in e["data"]) for e in entries[1:])
-    return (x2 + 1, y2 + 1) if reached and float(x2).is_integer() and float(y2).is_integer() else (x2, y2)
+    xs, ys = _coordinates(entries[1:])
+    haxe = xs and all(float(v).is_integer() and 0 <= v <= x2 for v in xs) and x2 in xs \
+        or ys and all(float(v).is_integer() and 0 <= v <= y2 for v in ys) and y2 in ys
+    return (x2 + 1, y2 + 1) if haxe and float(x2).is_integer() and float(y2).is_integer() else (x2, y2)
+
+
+#: Which data values of each shape are x and which y coordinates (the rest are radii or an angle).
+COORDINATES = {"rectangle": ((0, 2), (1, 3)), "rotated rectangle": ((0, 2), (1, 3)), "triangle": ((0, 2, 4), (1, 3, 5)),
+               "ellipse": ((0,), (1,)), "rotated ellipse": ((0,), (1,)), "circle": ((0,), (1,)),
+               "line": ((0, 2), (1, 3)), "quadratic": ((0, 2, 4), (1, 3, 5))}
+
+
+def _coordinates(entries: list):
+    """The x and the y coordinates of the shapes (each axis alone: issue 37, a shape at y = 256 on a 256 px wide
+    image is not one that reaches its right edge); the entries that are not well-formed shapes are passed by."""
+    xs, ys = [], []
+    for e in entries:
+        d = e.get("data") if isinstance(e, dict) else None
+        if not isinstance(d, list) or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in d):
+            continue
+        try:
+            kind = kind_of(e.get("type"), d)
+        except StrokeError:
+            continue
+        x_at, y_at = COORDINATES.get(kind, (range(0, len(d), 2), range(1, len(d), 2)))
+        xs.extend(d[i] for i in x_at if i < len(d))
+        ys.extend(d[i] for i in y_at if i < len(d))
+    return xs, ys
 
 
 def _entry(entry) -> list:
@@ -156,12 +182,18 @@ def _simple(corners) -> bool:
     return not cross(p0, p1, p2, p3) and not cross(p1, p2, p3, p0) and side(p0, p2, p1) * side(p0, p2, p3) < 0
 
 
+def _number(value: float):
+    """A whole number as an int (Geometrize writes its background's corner so), else rounded to 4 places."""
+    return int(value) if float(value).is_integer() else round(float(value), 4)
+
+
 def write_geometrize_json(painting) -> tuple:
-    """Geometrize's JSON of ``painting`` (sRGB): rects as rotated rectangles, ellipses as rotated ellipses,
-    circles, three-cornered ``fill`` strokes as triangles, four-cornered ones as the two triangles either side
-    of a diagonal (when the polygon does not cross itself), path strokes as polylines (Geometrize's are one
-    pixel wide).  Returns the document's bytes and how many strokes it could not hold (other brushes, a
-    crossed four-cornered polygon), left out."""
+    """Geometrize's JSON of ``painting`` (sRGB): its background first, as the opaque rectangle over the canvas
+    Geometrize's own files begin with (so a round trip keeps every shape), then rects as rotated rectangles,
+    ellipses as rotated ellipses, circles, three-cornered ``fill`` strokes as triangles, four-cornered ones as
+    the two triangles either side of a diagonal (when the polygon does not cross itself), path strokes as
+    polylines (Geometrize's are one pixel wide).  Returns the document's bytes and how many strokes it could
+    not hold (other brushes, a crossed four-cornered polygon), left out."""
     from strokefmt.format.paths import runs
     from strokefmt.format.values import DEFAULT_THINNESS, stroke_width
 
@@ -171,7 +203,11 @@ def write_geometrize_json(painting) -> tuple:
                                    "(strokes-cat --colorspace srgb)")
     names = h.brush_names
     thin = s["thinness"] if "thinness" in s.dtype.names else None
-    out, skipped = [], 0
+    # first, as every Geometrize front end writes, the background: a rectangle over the canvas, in the C++
+    # command line's layout (its far corner the canvas's (w, h)), opaque as theirs is
+    wash = [int(round(float(v) * 255)) for v in h.background[:3]]
+    out, skipped = [{"type": 1, "data": [0, 0, _number(h.width), _number(h.height)], "color": [*wash, 255],
+                     "score": 0}], 0
     for start, n in zip(*runs(s)):
         rec = s[start]
         brush = names[int(rec["shape"])]
