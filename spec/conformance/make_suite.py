@@ -373,9 +373,11 @@ def settled_invalid_cases():
     yield "x-header-duplicate-brush.txt", _text(b"#brush circle\n#brush circle\n", line=b"")
     yield "x-header-meta-key.txt", _text(b"#meta Title 1\n", line=b"")
     yield "x-header-duplicate-meta-key.txt", _text(b"#meta k 1\n#meta k 2\n", line=b"")
-    yield "x-header-duplicate-member.strokes", binary_prefix(1, 0, body.replace(b',"meta":', b',"meta":{},"meta":')) + done(0)
+    plain = json.dumps({"canvas": {"width": 10, "height": 10}, "columns": default_columns()},
+                       separators=(",", ":")).encode()[:-1] + b',"meta":{"k":1}}'  # (shallow: one fault a file)
+    yield "x-header-duplicate-member.strokes", binary_prefix(1, 0, plain.replace(b',"meta":', b',"meta":{},"meta":')) + done(0)
     yield "x-header-short.strokes", binary_prefix(1, 0, b"{") + done(0)
-    yield "x-header-field-name.strokes", binary_prefix(1, 0, body.replace(b',"meta":', b',"Later field":1,"meta":')) + done(0)
+    yield "x-header-field-name.strokes", binary_prefix(1, 0, plain.replace(b',"meta":', b',"Later field":1,"meta":')) + done(0)
     yield "x-header-types-count.txt", _text(columns=b" x_n", line=b"", types=b"")[:0] + (
         TEXT_HEAD + b"#types f32 f32 f32 f32 f32 f32 f32 f32 u16\n" + COLUMN_LINE + b" x_n\n#end\n")
     yield "x-header-field-not-json.txt", _text(b"#x-later hello world\n", line=b"")
@@ -395,6 +397,67 @@ def settled_invalid_cases():
     yield "x-truncated-end-without-lf.txt", _text()[:-1]
     yield "x-bad-magic-leading-space.txt", b" " + _text()
     yield "x-bad-magic-byte-order-mark.txt", b"\xef\xbb\xbf" + _text()
+    yield from silences_invalid_cases()
+
+
+def _binary_header(**members) -> bytes:
+    """A binary stream of no strokes whose header is ``members`` (canvas 10 x 10 and the core columns unless
+    given; a member given as None is left out)."""
+    doc = {"canvas": {"width": 10, "height": 10}, "columns": default_columns()}
+    doc.update(members)
+    doc = {k: v for k, v in doc.items() if v is not None}
+    return binary_prefix(1, 0, json.dumps(doc, separators=(",", ":")).encode()) + done(0)
+
+
+def silences_invalid_cases():
+    """Invalid files for what a second reader written from the spec alone had to guess (issue 37, spec 1.2)."""
+    name33 = b"x" + b"a" * 32
+    yield "x-column-name-too-long.txt", _text(columns=b" " + name33, line=ONE + b" 1", types=b"f32")
+    yield "x-column-types-unknown.txt", _text(columns=b" x_n", line=ONE + b" 1", types=b"f16")
+    yield "x-header-column-entry-not-pair.strokes", _binary_header(columns=default_columns() + [["x_n"]])
+    yield "x-value-lambda2.txt", _text(columns=b" lambda2", line=ONE + b" -0.5", types=b"f32")
+    yield "x-value-class-fraction.txt", _text(columns=b" class", line=ONE + b" 3.5", types=b"f64")
+    yield "x-value-background-lab.txt", _text(b"#colorspace lab\n#background 100.5 0 0 1\n", line=b"")
+    yield "x-value-background-linear.txt", _text(b"#colorspace linear-srgb\n#background -0.1 0 0 1\n", line=b"")
+    yield "x-syntax-nan-integer.txt", _text(columns=b" x_n", line=ONE + b" nan", types=b"u8")
+    yield "x-shape-number.txt", _text(line=b"1 1 0 0 0 1 1 0 0")
+    yield "x-header-brush-name-long.txt", _text(b"#brush texture:" + b"a" * 248 + b" {\"path\":\"a.png\"}\n", line=b"")
+    yield "x-header-brush-second-colon.txt", _text(b"#brush texture:a:b {\"path\":\"a.png\"}\n", line=b"")
+    yield "x-header-brush-params-not-object.txt", _text(b"#brush polygon [6]\n", line=b"")
+    yield "x-header-brush-params-name.txt", _text(b"#brush polygon {\"name\":\"rect\"}\n", line=b"")
+    yield "x-header-brush-texture-path-number.strokes", _binary_header(brushes=[{"name": "texture:a", "path": 5}])
+    yield "x-header-binary-no-canvas.strokes", _binary_header(canvas=None)
+    yield "x-header-binary-no-columns.strokes", _binary_header(columns=None)
+    yield "x-header-canvas-unit.strokes", _binary_header(canvas={"width": 10, "height": 10, "units": "furlong"})
+    yield "x-header-canvas-member.strokes", _binary_header(canvas={"width": 10, "height": 10, "depth": 3})
+    yield "x-header-canvas-unit.txt", _text().replace(b"#canvas 10 10\n", b"#canvas 10 10 furlong\n")
+    yield "x-header-history-control.strokes", _binary_header(history=["made\tby hand"])
+    yield "x-header-history-no-separator.txt", _text(b"#history\n", line=b"")
+    yield "x-header-meta-key.strokes", _binary_header(meta={"Title": 1})
+    yield "x-header-number-range.strokes", binary_prefix(1, 0, b'{"canvas":{"width":1e400,"height":10},"columns":'
+                                                         + json.dumps(default_columns(), separators=(",", ":")).encode()
+                                                         + b"}") + done(0)
+    yield "x-header-lone-surrogate.strokes", binary_prefix(1, 0, b'{"canvas":{"width":10,"height":10},"columns":'
+                                                           + json.dumps(default_columns(), separators=(",", ":")).encode()
+                                                           + b',"meta":{"k":"\\ud800"}}') + done(0)
+    deep63 = b"[" * 62 + b"]" * 62
+    yield "x-header-nesting-brush.txt", _text(b"#brush polygon {\"sides\":6,\"deep\":" + deep63 + b"}\n", line=b"")
+    yield "x-header-nesting-key.txt", _text(b"#later " + b"[" * 64 + b"]" * 64 + b"\n", line=b"")
+    yield "x-header-keyword-twice.txt", _text(b"#colorspace srgb\n#colorspace srgb\n", line=b"")
+    yield "x-header-strokes-again.txt", _text(b"#strokes 1.0\n", line=b"")
+    yield "x-header-canvas-one-field.txt", _text().replace(b"#canvas 10 10\n", b"#canvas 10\n")
+    yield "x-header-canvas-four-fields.txt", _text().replace(b"#canvas 10 10\n", b"#canvas 10 10 px 1\n")
+    yield "x-header-background-three.txt", _text(b"#background 1 1 1\n", line=b"")
+    yield "x-header-line-tab.txt", _text(b"#\tx\n", line=b"")
+    yield "x-header-first-line.txt", _text().replace(b"#strokes 1.0\n", b"#strokes 1.0.1\n")
+    yield "x-version-zero-major.txt", _text(version=b"0.9")
+    yield "x-limit-line-cr.txt", _text(line=b"").replace(b"#end\n", b"# " + b"c" * ((1 << 20) - 2) + b"\r\n#end\n")
+    yield "x-member-colorspace.txt", _text() + _text(b"#colorspace lab\n")
+    yield "x-member-brushes.txt", _text() + _text(b"#brush circle\n", line=b"1 1 0 0 0 1 1 0 circle")
+    yield "x-member-columns.txt", _text() + _text(columns=b" x_n", line=ONE + b" 1", types=b"f32")
+    good = encode(header(), strokes(header(), 2))
+    yield "x-bad-magic-space-binary.strokes", b" " + good
+    yield "x-truncated-partial-magic-after-end.strokes", good + MAGIC[:3]
 
 
 def encode_unchecked_text(h: Header, rec: np.ndarray) -> bytes:
@@ -465,9 +528,16 @@ def main(argv):
     (HERE / "expected.json").write_text(json.dumps(expected, indent=1, sort_keys=True) + "\n")
     lines = ["# Expected outcomes of the conformance files", "",
              "Generated by `make_suite.py` with `expected.json`; `gold/` files have their own `expected.json`.",
+             "",
+             "A valid file's outcome is its count of records (a path stroke counts each of its points, spec 1.7),",
+             "its columns, and in `expected.json` the SHA-256 of its records: those of every member in stream",
+             "order, each the values of its columns in schema order, little-endian, packed with no padding (the",
+             "binary record layout, whatever the file's encoding).  The `gold/` files are twins: `v-NAME.strokes`",
+             "and `v-NAME.txt` hold the same painting in the two encodings, both canonical, so a conforming",
+             "writer given either one's decoded painting writes the other byte for byte.",
              "", "| file | outcome |", "|---|---|"]
     for name, exp in sorted(expected.items()):
-        outcome = f"ok, {exp['count']} strokes" if exp["outcome"] == "ok" else f"error `{exp['code']}`"
+        outcome = f"ok, {exp['count']} records" if exp["outcome"] == "ok" else f"error `{exp['code']}`"
         lines.append(f"| `{name}` | {outcome} |")
     (HERE / "EXPECTED.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {len(valid)} valid and {len(invalid)} invalid files")

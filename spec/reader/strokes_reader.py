@@ -229,7 +229,9 @@ def _binary(data: bytes, pos: int):
             raise FormatError("header", f"header member name {key!r}")
     canvas, cols = obj["canvas"], obj["columns"]
     if not isinstance(cols, list) or not all(isinstance(c, list) and len(c) == 2 for c in cols):
-        raise FormatError("column", "columns are [name, type] pairs")
+        raise FormatError("header", "columns are [name, type] pairs")
+    if set(canvas) - {"width", "height", "units"}:
+        raise FormatError("header", "the canvas has width, height and units only")
     brushes = obj.get("brushes", [{"name": n} for n in DEFAULT_BRUSHES])
     if not isinstance(brushes, list) or not all(isinstance(b, dict) and "name" in b for b in brushes):
         raise FormatError("header", "brushes are objects with a name")
@@ -315,7 +317,7 @@ def _text_header(lines: list) -> dict:
         if line == "#" or line.startswith("# "):
             continue
         m = re.fullmatch(r"#([a-z][a-z0-9_-]*)(?:[ \t](.*))?", line)
-        if not m:
+        if not m or m.group(2) is None:
             raise FormatError("header", f"not a header line: {line[:40]!r}")
         key, value = m.group(1), m.group(2) or ""
         if key not in ("brush", "meta", "history") and key in seen:
@@ -334,8 +336,8 @@ def _text_header(lines: list) -> dict:
         elif key == "brush":
             name, _, params = value.strip().partition(" ")
             params = parse_json(params, MAX_DEPTH - 2) if params.strip() else {}
-            if not isinstance(params, dict):
-                raise FormatError("header", "brush parameters are a JSON object")
+            if not isinstance(params, dict) or "name" in params:
+                raise FormatError("header", "brush parameters are a JSON object without a name")
             brushes.append({"name": name, "params": params})
         elif key == "meta":
             mkey, _, mvalue = value.partition(" ")

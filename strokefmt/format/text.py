@@ -212,7 +212,7 @@ def _parse_header_lines(lines, minor: int) -> Header:
         if text.startswith("# ") or text == "#":
             continue  # a comment
         m = _KEYWORD_RE.match(text)
-        if not m:
+        if not m or m.group(2) is None:  # (a keyword and no space or tab after it: '#history' alone)
             raise StrokeError("header", f"line {lineno}: {text[:60]!r} is not a header line")
         key, rest = m.group(1), m.group(2) or ""
         where = f"line {lineno}"
@@ -253,6 +253,8 @@ def _header_keyword(key, rest, text, where, fields, brushes, meta, history, extr
         params = parse_json(params, where, DEPTH_OF["brush"]) if params.strip() else {}
         if not isinstance(params, dict):
             raise StrokeError("header", f"{where}: brush parameters must be a JSON object")
+        if "name" in params:  # its binary twin would name the brush twice
+            raise StrokeError("header", f"{where}: brush parameters cannot hold a 'name'")
         brushes.append(Brush(name, params))
     elif key == "meta":
         mkey, _, value = rest.partition(" ")
