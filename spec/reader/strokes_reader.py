@@ -24,7 +24,7 @@ STANDARD = {"thinness": ("f32", 0, 1), "lambda1": ("f32", 0, None), "lambda2": (
             "xa": ("f32",), "ya": ("f32",), "xb": ("f32",), "yb": ("f32",), "xc": ("f32",), "yc": ("f32",),
             "na": ("u32",), "nb": ("u32",), "nc": ("u32",), "area": ("u32",), "class": ("u8", 0, 3),
             "level": ("u16",), "group": ("i32",), "pair": ("i32",), "layer": ("i32",), "id": ("i64",),
-            "bend": ("f32", 0, None), "unit": ("u8", 0, 2), "vertex": ("u16", 0, None), "shade": ("u8", 0, 4)}
+            "bend": ("f32", 0, None), "unit": ("u8", 0, 2), "vertex": ("u16", 0, 65535), "shade": ("u8", 0, 4)}
 COLOUR = {"srgb": [(0, 1)] * 3, "linear-srgb": [(0, None)] * 3, "lab": [(0, 100), (None, None), (None, None)]}
 UNITS = ("px", "mm", "cm", "in", "pt", "1")                     # 1.1
 DEFAULT_BRUSHES = ["circle", "ellipse", "rect", "line", "points", "polygon", "curve", "cone", "legacy", "curved"]
@@ -287,7 +287,7 @@ def _text(data: bytes, pos: int):
         raise FormatError("header", "the first line is '#strokes MAJOR.MINOR'")
     if int(m.group(1)) != 1:
         raise FormatError("version", f"major version {int(m.group(1))}; this reader reads 1")
-    header_lines, size = [], len(first)
+    header_lines, size = [], len(first) + 1  # (the header's bytes, every LF counted, the first line's too)
     while True:
         if pos >= len(data):
             raise FormatError("truncated", "the stream ends inside the header")

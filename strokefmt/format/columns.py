@@ -66,7 +66,8 @@ STANDARD_COLUMNS: dict[str, ColumnSpec] = {
     "shade": ColumnSpec("u8", "enum", "shading of the stroke: 0 flat, 1 rim, 2 relief, 3 fade, 4 centre line", 0, 4),
     "unit": ColumnSpec("u8", "enum", "Algorithmic Painter unit: 0 unconnected segment, 1 merged, 2 connected", 0, 2),
     "vertex": ColumnSpec("u16", "index", "control point of a path stroke: 0 starts a stroke, k > 0 is the k-th "
-                                         "point of the stroke the record before belongs to", 0),
+                                         "point of the stroke the record before belongs to (at most 65,536 points, "
+                                         "whatever the column's type: spec 7)", 0, 65535),
 }
 
 #: The minor version that defined each standard column (1.0 unless listed).
