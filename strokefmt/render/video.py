@@ -18,8 +18,10 @@ from strokefmt.format.errors import StrokeError
 
 #: x264 at CRF 18 (visually lossless).  Without MB-tree: with it x264's bytes varied from run to run for
 #: the same frames (3 files in 20 runs, measured; none in 20 without), and the same strokes must give the
-#: same video.  It costs a few per cent of file size.
-X264 = {"crf": "18", "preset": "medium", "x264-params": "mbtree=0"}
+#: same video.  It costs a few per cent of file size.  Preset "faster": on a painted 1080p clip it encodes in
+#: 0.58 of "medium"'s time (one encoder thread is most of a painted video's render) at 0.4 dB less PSNR
+#: (41.0 against 41.4) and the same size; "veryfast" would cost 1.1 dB and 7 % more bytes.
+X264 = {"crf": "18", "preset": "faster", "x264-params": "mbtree=0"}
 
 #: extension: (container format, codec, pixel format, codec options)
 CONTAINERS = {
