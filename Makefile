@@ -62,6 +62,9 @@ bench: $(STAMP)
 	$(PY) bench/guo.py
 	$(PY) bench/hertzmann.py
 	$(PY) bench/tong.py --quick
+	$(PY) bench/startup.py
+	$(PY) bench/video_clips.py
+	$(PY) bench/marks.py
 
 # Fuzz the readers for FUZZ_SECONDS (atheris is installed here, not as a test extra).
 FUZZ_SECONDS ?= 60
