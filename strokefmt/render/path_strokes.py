@@ -252,10 +252,11 @@ def _draw_run(canvas: np.ndarray, ps, compiled: bool, filled: bool, atlas, mediu
                ih, iw, sizes, threads(), *painted)
         return
     points = geometry.local_points()
+    from strokefmt.render.fill_numpy import draw_polygon_numpy
     for j, head in enumerate(heads):
         run, box = points[int(head[4]):int(head[5])], head[:4].astype(np.int64)
         if filled:
-            _draw_polygon_numpy(canvas, run, box)
+            draw_polygon_numpy(canvas, run, box)
         else:
             brush = (images[int(head[6])], sizes[int(head[6])]) if head[6] >= 0 else None
             paint = None if marks is None else (medium, marks[j])
@@ -366,37 +367,3 @@ def _bilinear(image: np.ndarray, size, uv: np.ndarray) -> np.ndarray:
             wgt = np.where(du, u - u0, 1 - (u - u0)) * np.where(dv, v - v0, 1 - (v - v0))
             out += np.where(ok[..., None], image[np.clip(vv, 0, th - 1), np.clip(uu, 0, tw - 1)], 0) * wgt[..., None]
     return out
-
-
-def _draw_polygon_numpy(canvas: np.ndarray, points: np.ndarray, box) -> None:
-    """The compiled kernel's filled polygon in numpy: the signed distance to its edges, inside by even-odd.
-
-    An edge is weighed on the rows it spans and a row either side only: it crosses no other row, and is more
-    than a pixel from their pixels, where the coverage is 0 or 1 whatever the distance."""
-    x0, x1, y0, y1 = (int(v) for v in box)
-    if x1 <= x0 or y1 <= y0 or len(points) < 3:
-        return
-    rows = np.arange(y0, y1)[:, None] + 0.5
-    xx = np.arange(x0, x1)[None, :] + 0.5
-    inside = np.zeros((y1 - y0, x1 - x0), bool)
-    best = np.full(inside.shape, np.inf)
-    for i in range(len(points)):
-        xi, yi = points[i, X], points[i, Y]
-        xj, yj = points[i - 1, X], points[i - 1, Y]
-        low, high = np.nan_to_num([min(yi, yj) - 1.5 - y0, max(yi, yj) + 1.5 - y0], nan=0.0)
-        r0, r1 = int(np.clip(np.floor(low), 0, y1 - y0)), int(np.clip(np.ceil(high), 0, y1 - y0))
-        if r0 >= r1:
-            continue
-        yy = rows[r0:r1]
-        crosses = (yi > yy) != (yj > yy)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            inside[r0:r1] ^= crosses & (xx < (xj - xi) * (yy - yi) / (yj - yi) + xi)
-        vx, vy = xj - xi, yj - yi
-        length2 = vx * vx + vy * vy
-        t = np.clip(((xx - xi) * vx + (yy - yi) * vy) / length2, 0, 1) if length2 > 1e-12 else np.zeros((1, 1))
-        np.minimum(best[r0:r1], np.hypot(xx - xi - t * vx, yy - yi - t * vy), out=best[r0:r1])
-    cov = np.clip(0.5 - np.where(inside, -best, best), 0, 1)
-    alpha = (cov * points[0, ALPHA])[..., None]
-    target = canvas[y0:y1, x0:x1]
-    target[..., :3] = points[0, RED:BLUE + 1] * alpha + target[..., :3] * (1 - alpha)
-    target[..., 3:] = alpha + target[..., 3:] * (1 - alpha)
