@@ -148,3 +148,11 @@ def test_the_ground_is_the_same_at_every_size_and_in_bands():
     assert np.array_equal(rows, whole)
     small = render(p, 150, 150, medium=OIL)
     assert np.abs(whole.reshape(150, 2, 150, 2, 4).mean(axis=(1, 3)) - small).mean() < 0.02
+
+
+def test_the_recorded_footprint_is_the_measured_one():
+    # Tong's painter sizes its strokes by it; recorded so that no process pays its measurement (0.2-1.3 s)
+    from strokefmt.render.medium import FOOTPRINT_SCALE, MEDIA, measure_footprint
+    assert set(FOOTPRINT_SCALE) == set(MEDIA)
+    for name, recorded in FOOTPRINT_SCALE.items():
+        assert measure_footprint(name) == pytest.approx(recorded, rel=1e-9)  # (a CPU whose numpy rounds otherwise)

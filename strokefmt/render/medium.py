@@ -159,11 +159,23 @@ def parse_option(text: str) -> Medium | None:
         raise StrokeError("usage", exc.message) from None
 
 
-@lru_cache(maxsize=None)
+#: footprint_scale of the built-in media as measure_footprint gives it (tests/test_medium_marks.py measures it
+#: again, so a change to the brush that moves it fails until this is updated): measuring costs 0.2-1.3 s, and a
+#: painter for the medium pays it in every process.
+FOOTPRINT_SCALE = {"oil": 1.1793688857429823}
+
+
 def footprint_scale(name: str = "oil") -> float:
     """How much longer and wider a stroke must be for its mark in the medium to cover the area of its rectangle
-    (a painter that searched a rectangle of paint draws it this much larger): one over the square root of a
-    mark's mean coverage, measured on the numpy brush (render/bristles.py) over 64 seeds at 192 x 64 pixels."""
+    (a painter that searched a rectangle of paint draws it this much larger): :func:`measure_footprint`, as
+    recorded for the built-in media."""
+    return FOOTPRINT_SCALE[name] if name in FOOTPRINT_SCALE else measure_footprint(name)
+
+
+@lru_cache(maxsize=None)
+def measure_footprint(name: str = "oil") -> float:
+    """One over the square root of a mark's mean coverage in the medium ``name``, measured on the numpy brush
+    (render/bristles.py) over 64 seeds at 192 x 64 pixels."""
     from strokefmt.render.bristles import paint
     params = MEDIA[name].kernel_params(64 / 0.2)  # a brush of 64 px, a fifth of the canvas
     u, v = np.meshgrid((np.arange(192) + 0.5) / 192, (np.arange(64) + 0.5) / 32 - 1)
