@@ -75,6 +75,17 @@ def test_odd_size_video(frames, tmp_path):
     assert run(frames / "f-%03d.strokes", "-o", tmp_path / "odd.mp4", "--width", 81).exit_code == 0
     _, video = decode_video(tmp_path / "odd.mp4")
     assert video[0].shape == (62, 82, 3)  # 81 x 61 padded to even by repeating the last row and column
+    # the decoded frame is the still render of its painting, edges included, not shifted by the padding
+    assert run(frames / "f-000.strokes", "-o", tmp_path / "still.png", "--width", 81).exit_code == 0
+    from strokefmt.imaging.imageio import load_image
+    still = np.round(load_image(str(tmp_path / "still.png"), 10**6)[..., :3] * 255) @ [0.299, 0.587, 0.114]
+    frame = video[0].astype(np.float64) @ [0.299, 0.587, 0.114]  # luma: the chroma is at half size in H.264
+    error = np.abs(frame[:61, :81] - still)
+    assert error.mean() < 4  # CRF 18 on 81 x 61 pixels of small strokes: measured 2.5
+    assert error[[0, -1]].mean() < 4 and error[:, [0, -1]].mean() < 4  # the edges too: measured 2.2
+    for dy, dx in ((1, 0), (0, 1)):  # the picture a pixel off (measured 13) is told apart
+        assert np.abs(frame[dy:dy + 61, dx:dx + 81] - still).mean() > 3 * error.mean()
+    assert np.abs(frame[61] - frame[60]).mean() < 4 and np.abs(frame[:, 81] - frame[:, 80]).mean() < 4
 
 
 def test_sequence_errors(frames, tmp_path):
