@@ -83,12 +83,27 @@ def test_a_twice_as_large_render_is_the_same_brushwork_finer():
 
 def test_the_grain_belongs_to_the_stroke_not_its_place_in_the_file():
     p = mixed(n=2)
-    p.strokes["x"], p.strokes["y"], p.strokes["size"] = [40, 120], [60, 60], [30, 30]
+    p.strokes["x"], p.strokes["y"], p.strokes["size"], p.strokes["shape"] = [40, 120], [60, 60], [30, 30], [2, 2]
     swapped = Painting(p.header, p.strokes[::-1].copy())
     assert np.array_equal(render(p, 320, 240, medium=OIL), render(swapped, 320, 240, medium=OIL))
+    # a recoloured stroke keeps its grain: the seed is its x, y, size and direction, so its coverage is the same
+    clear = (0, 0, 0, 0)  # over transparency, alpha is the marks' coverage
+    oil = render(p, 320, 240, medium=OIL, background=clear)
+    recoloured = Painting(p.header, p.strokes.copy())
+    recoloured.strokes["r"][0] = 1 - recoloured.strokes["r"][0]
+    again = render(recoloured, 320, 240, medium=OIL, background=clear)
+    assert np.array_equal(oil[..., 3], again[..., 3]) and not np.array_equal(oil[..., 0], again[..., 0])
+    # moved by 10 canvas pixels (20 at this size) it is another stroke, with a grain of its own; flat, the same
+    # shape moved (so the difference is the grain, not the sampling)
     moved = Painting(p.header, p.strokes.copy())
-    moved.strokes["r"][0] = 0.5  # another stroke: another seed only if x, y, size or direction change
-    assert not np.array_equal(render(p, 320, 240, medium=OIL)[:, :160, 3], np.zeros((240, 160)))
+    moved.strokes["x"][0] += 10
+    window = np.s_[60:180, 20:140]
+    shifted = np.s_[60:180, 40:160]
+    flat_a, flat_b = render(p, 320, 240, background=clear)[..., 3], render(moved, 320, 240, background=clear)[..., 3]
+    assert np.array_equal(flat_a[window], flat_b[shifted])
+    oil_b = render(moved, 320, 240, medium=OIL, background=clear)
+    mark = oil[window][..., 3].sum()  # 600 pixels of the rect's
+    assert mark > 300 and (np.abs(oil[window] - oil_b[shifted]) > 1e-3).any(axis=-1).sum() > 0.5 * mark  # measured 1.5
 
 
 def test_flat_paint_keeps_its_colour_under_the_light():
