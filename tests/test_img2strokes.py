@@ -112,6 +112,23 @@ def test_cli_reads_16_bit_float_grey_and_alpha(tmp_path):
         assert (h.width, h.height) == (40, 30) and len(r) > 50
 
 
+@pytest.mark.parametrize("name, colour, sample, step", [("a16.png", (0.25, 0.5, 0.75), "uint16", 1 / 65535),
+                                                         ("g16.png", (0.4,), "uint16", 1 / 65535),
+                                                         ("g.png", (0.4,), "uint8", 1 / 255),
+                                                         ("rgba.png", (0.25, 0.5, 0.75, 1.0), "uint8", 1 / 255)])
+def test_each_sample_type_gives_the_image_s_own_colours(tmp_path, name, colour, sample, step):
+    # a flat image in each layout: every stroke its colour, to the file's own quantum (a 16-bit file read on an
+    # 8-bit scale, or grey read into red alone, would be far off); grey is the same on all three channels
+    path = tmp_path / name
+    write_image(path, np.ones((30, 40, len(colour))) * colour, sample)
+    result = CliRunner().invoke(main, [str(path), "--spacing", "3"])
+    assert result.exit_code == 0, result.stderr
+    _, r = decode(result.stdout_bytes)
+    want = colour * 3 if len(colour) == 1 else colour[:3]
+    for channel, value in zip("rgb", want):
+        assert np.abs(r[channel] - np.round(value / step) * step).max() < 1e-6, channel
+
+
 def test_cli_bad_images(tmp_path):
     bad = tmp_path / "bad.png"
     bad.write_bytes(b"\x89PNG\r\n\x1a\nnot really")
