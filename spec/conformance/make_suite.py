@@ -415,6 +415,8 @@ def silences_invalid_cases():
     yield "x-column-name-too-long.txt", _text(columns=b" " + name33, line=ONE + b" 1", types=b"f32")
     yield "x-column-types-unknown.txt", _text(columns=b" x_n", line=ONE + b" 1", types=b"f16")
     yield "x-header-column-entry-not-pair.strokes", _binary_header(columns=default_columns() + [["x_n"]])
+    for name, value in (("shade", b"5"), ("unit", b"3")):  # a 1.0 stream's too: the rule binds every version
+        yield f"x-value-{name}-in-1-0.txt", _text(columns=b" " + name.encode(), line=ONE + b" " + value, types=b"u8")
     yield "x-value-lambda2.txt", _text(columns=b" lambda2", line=ONE + b" -0.5", types=b"f32")
     yield "x-value-class-fraction.txt", _text(columns=b" class", line=ONE + b" 3.5", types=b"f64")
     yield "x-value-background-lab.txt", _text(b"#colorspace lab\n#background 100.5 0 0 1\n", line=b"")
