@@ -223,6 +223,17 @@ def test_many_key_points_are_thinned(tmp_path):
     out = rbf_field(points, angles, np.array([[500.0, 500.0], [900.0, 500.0]]))
     assert out.shape == (2,) and MAX_RBF_CENTRES <= 2000
 
+    def turn(a, b):  # between two orientations (modulo 180), in degrees
+        return np.abs((np.asarray(a) - np.asarray(b) + 90) % 180 - 90)
+
+    # thinned evenly along the spiral to MAX_RBF_CENTRES centres, which the spline passes through exactly
+    kept = np.linspace(0, len(points) - 1, MAX_RBF_CENTRES).round().astype(np.int64)
+    assert turn(rbf_field(points, angles, points[kept[::50]]), angles[kept[::50]]).max() < 1e-6
+    # the points between them were dropped, not weighed: near their own direction, not exactly on it
+    between = np.setdiff1d(np.arange(2000, len(points), 997), kept)
+    gaps = turn(rbf_field(points, angles, points[between]), angles[between])
+    assert gaps.max() < 5 and gaps.max() > 1e-6
+
 
 # -- class 4: hostile headers and options are one-line errors, never tracebacks -------------------------------
 HOSTILE_HEADERS = {

@@ -77,6 +77,19 @@ def test_degenerate_geometry_renders(tmp_path, columns, out):
         assert np.isfinite(image).all()
         if columns == {"size": 3e38}:  # every stroke covers the canvas: the last one's grey
             assert np.abs(image[..., :3] - 0.5).max() < 0.02
+    elif out.endswith(".svg"):  # well-formed, 100 px wide, and no number in it that is not one
+        import re
+        import xml.etree.ElementTree as ET
+        text = (tmp_path / out).read_text()
+        root = ET.fromstring(text)
+        assert root.tag.endswith("svg") and float(root.get("width")) == 100
+        assert not re.search(r"\b(nan|inf|infinity)\b", text, re.IGNORECASE)
+    else:  # the PSD opens in psd-tools at the render's size, its layers and composite finite
+        from psd_tools import PSDImage
+        psd = PSDImage.open(tmp_path / out)
+        assert psd.width == 100 and len(list(psd)) >= 2
+        composite = np.asarray(psd.composite(), np.float64)
+        assert composite.shape[:2] == (psd.height, 100) and np.isfinite(composite).all()
 
 
 def test_relax_of_a_painting_on_a_tiny_canvas_ends(tmp_path):
