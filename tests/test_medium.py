@@ -113,9 +113,16 @@ def test_flat_paint_keeps_its_colour_under_the_light():
     lit = canvas.copy()
     finish(lit, layer)
     assert np.allclose(lit, canvas, atol=1e-6)
-    layer.height[:, 15:] = 0.0  # a step lit from the upper left: its left side in shadow, right in light
+    layer.height[:, 15:] = 0.0  # a step down to the right, lit from the upper left: its face turned away, dark
     finish(lit2 := canvas.copy(), layer)
-    assert (lit2[:, 14:16, :3] != canvas[:, 14:16, :3]).any()
+    step = np.s_[:, 14:16, :3]
+    seen = canvas[step] > 0.05  # (the light scales the colour: a black pixel has nothing to lose)
+    assert (lit2[step] / canvas[step] < 0.9)[seen].all()  # measured 0.20-0.25 darker on average
+    assert np.array_equal(lit2[:, :13], canvas[:, :13]) and np.array_equal(lit2[:, 17:], canvas[:, 17:])
+    layer.height[:] = 0.0
+    layer.height[:, 15:] = 3.5  # the step up to the right faces the light: lighter
+    finish(lit3 := canvas.copy(), layer)
+    assert (lit3[step] / canvas[step] > 1.1)[seen].all()
 
 
 def test_media_from_meta_and_options_and_their_errors():
