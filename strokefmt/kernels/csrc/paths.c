@@ -502,6 +502,15 @@ static void mark_near(const polygon_edge *e, double yc, long x0, long x1, unsign
     memset(near + ((long)from - x0), 1, (size_t)((long)to - (long)from));
 }
 
+/* Paint colour c (its first vertex's fields) "over" one premultiplied pixel at coverage cov (clipped to 1). */
+static void blend_pixel(float *out, const double *c, double cov)
+{
+    double alpha = (cov < 1.0 ? cov : 1.0) * c[V_ALPHA], keep = 1.0 - alpha;
+    for (int k = 0; k < 3; k++)
+        out[k] = (float)(c[V_RED + k] * alpha + out[k] * keep);
+    out[3] = (float)(alpha + out[3] * keep);
+}
+
 /* One row of a filled polygon: inside by the row's crossings (the even-odd rule of polygon_distance, the same
  * arithmetic); the distance to the outline weighed only for the pixels near an edge, against the edges in the
  * row's slab, so a pixel's coverage is polygon_distance's (beyond half a pixel of the outline it is 0 or 1). */
@@ -541,13 +550,8 @@ static void polygon_row(const polygon_edge *edges, long count, double yc, long x
             }
             cov = 0.5 - (inside ? -sqrt(best) : sqrt(best));
         }
-        if (cov <= 0.0)
-            continue;
-        double alpha = (cov < 1.0 ? cov : 1.0) * c[V_ALPHA], keep = 1.0 - alpha;
-        float *out = row + px * 4;
-        for (int k = 0; k < 3; k++)
-            out[k] = (float)(c[V_RED + k] * alpha + out[k] * keep);
-        out[3] = (float)(alpha + out[3] * keep);
+        if (cov > 0.0)
+            blend_pixel(row + px * 4, c, cov);
     }
 }
 
@@ -572,13 +576,8 @@ static void polygon_pixels(const path_job *job, const double *pts, long k, long 
         float *row = job->canvas + py * job->w * 4;
         for (long px = x0; px < x1; px++) {
             double cov = 0.5 - polygon_distance(pts, k, px + 0.5, py + 0.5, job->shift_x, job->shift_y);
-            if (cov <= 0.0)
-                continue;
-            double alpha = (cov < 1.0 ? cov : 1.0) * pts[V_ALPHA], keep = 1.0 - alpha;
-            float *out = row + px * 4;
-            for (int c = 0; c < 3; c++)
-                out[c] = (float)(pts[V_RED + c] * alpha + out[c] * keep);
-            out[3] = (float)(alpha + out[3] * keep);
+            if (cov > 0.0)
+                blend_pixel(row + px * 4, pts, cov);
         }
     }
 }
