@@ -3,7 +3,7 @@
 import click
 
 from strokefmt.cli import Number, colour_callback, input_argument, progress_bar, read_whole, tool
-from strokefmt.cli.render import farm_from, farm_options, fusion_options
+from strokefmt.cli.render import farm_from, farm_options, frame_options, fusion_options
 from strokefmt.cli.shared_options import rectangle_callback, size_callback
 from strokefmt.format.limits import MAX_RENDER_PIXELS
 from strokefmt.render.backends import NAMES as BACKEND_NAMES
@@ -25,6 +25,8 @@ img2strokes photo.jpg | strokes-render -o - > painting.png
 strokes-render huge.strokes -o tile.png --width 40000 --region 0,0,100,100   # a tile (canvas units)
 strokes-render 'frame-%04d.strokes' -o anim.mp4 --fps 25      # a sequence to H.264 (.webm: VP9, .gif)
 strokes-render 'frame-%04d.strokes' -o 'png/frame-%04d.png'  # a sequence to images
+strokes-render painting.strokes -o making-of.mp4 --laid-down 6 --hold 2 --fit 1280x720   # the painting being made
+strokes-render painting.strokes -o 'step-%03d.png' --laid-down 4 --fps 5 --lay-by layers   # 20 stages
 strokes-render 'frame-%04d.strokes' -o anim.mp4 --width 3840 --workers 2     # on a local Dask cluster
 strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8786   # bands on a cluster
 """)
@@ -68,11 +70,7 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
               help="Render and write this many rows at a time [default: bands of 256 rows above 16 Mpixel].")
 @click.option("--debug", type=click.Choice(["class"]), default=None,
               help="Colour strokes by their class and merging level (Kasao and Miyata's Figure 6) instead.")
-@click.option("--fps", type=Number(min=0, min_open=True), default=None,
-              help="Frame rate of a video output [default: the first frame's meta fps (video2strokes records it), "
-                   "else 25].")
-@click.option("--start", type=click.IntRange(min=0), default=None,
-              help="First frame number of an input pattern [default: the lowest that exists].")
+@frame_options
 @farm_options
 @click.option("--png-level", type=click.IntRange(0, 9), default=3, show_default=True,
               help="Deflate level of 8-bit PNG and TIFF output: 1-3 by ISA-L (4-5 times zlib's speed), 4-9 "
@@ -81,7 +79,7 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
               help="Refuse larger images (a canvas can ask for any size; this is what you allow).")
 def main(input, output, width, height, scale, fit, paper, dpi, brush, background, ground_path, fuse_path,
          fuse_labels, fuse_k, fuse_chroma, fuse_soften, blend, backend, medium, brush_folders,
-         depth, region, band_rows, debug, fps, start, workers, scheduler, retries, png_level, max_pixels):
+         depth, region, band_rows, debug, fps, start, workers, scheduler, retries, png_level, max_pixels, **process):
     """Render the painting in FILE (stdin by default) to an image.
 
     The canvas is resolution independent: --width 8000 paints the same
@@ -93,7 +91,9 @@ def main(input, output, width, height, scale, fit, paper, dpi, brush, background
     FILE may be a frame pattern ('frame-%04d.strokes': numbered without
     gaps) and the output a video (.mp4 H.264, .webm VP9, .mkv, .mov, .gif)
     or an image pattern; a video is written under a temporary name and
-    renamed when complete.  --workers N or --scheduler ADDRESS spread frames
+    renamed when complete.  --laid-down SECONDS makes a video (or an image
+    pattern) of one painting being made, stroke by stroke in the painter's
+    order; its last frame is the still render.  --workers N or --scheduler ADDRESS spread frames
     (or the row bands of one image) over a Dask cluster; the bytes are those
     of a local render.
     """
@@ -110,7 +110,7 @@ def main(input, output, width, height, scale, fit, paper, dpi, brush, background
                     dpi_asked=dpi_asked, brush=brush, background=background, blend=blend, backend=backend,
                     brush_folders=list(brush_folders), ground=ground_path, depth=depth, region=region,
                     band_rows=band_rows, fps=fps, start=start, farm=farm, max_pixels=max_pixels, png_level=png_level,
-                    medium=medium, progress=progress_bar(NAME))
+                    medium=medium, progress=progress_bar(NAME), **process)  # --laid-down and its options
     if debug == "class":
         from strokefmt.methods.kasao.debug import classes_as_colours
         job.prepare = classes_as_colours

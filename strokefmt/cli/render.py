@@ -5,6 +5,7 @@ from __future__ import annotations
 import click
 
 from strokefmt.cli.shared_options import Number
+from strokefmt.render.options import EASES, LAY_BY
 
 _FUSION = [
     click.option("--fuse", "fuse_path", default=None, metavar="PHOTO",
@@ -20,6 +21,23 @@ _FUSION = [
                   help="Melt the steps between the photo's cluster means over this many photo pixels, along the "
                        "photo's own edges; 0 keeps the hard cluster means [default: 1.5 % of the photo's diagonal]."),
 ]
+_FRAMES = [
+    click.option("--fps", type=Number(min=0, min_open=True), default=None,
+                  help="Frame rate of a video output [default: the first frame's meta fps (video2strokes records "
+                       "it), else 25]."),
+    click.option("--start", type=click.IntRange(min=0), default=None,
+                  help="First frame number of an input pattern [default: the lowest that exists]."),
+    click.option("--laid-down", type=Number(min=0, max=86_400, min_open=True), default=None, metavar="SECONDS",
+                  help="Write the painting being made: its strokes laid down in the painter's order over this "
+                       "many seconds at --fps, to a video or an image pattern; the last frame is the still render."),
+    click.option("--hold", type=Number(min=0, max=86_400), default=0.0, show_default=True, metavar="SECONDS",
+                  help="--laid-down: show the finished painting this much longer."),
+    click.option("--lay-by", type=click.Choice(LAY_BY), default="area", show_default=True,
+                  help="--laid-down: share the time by the canvas each stroke reaches (a brush laying paint at an "
+                       "even rate), as many strokes a frame, or each layer the same time."),
+    click.option("--ease", type=click.Choice(EASES), default="linear",
+                  show_default=True, help="--laid-down: start slowly (in), end slowly (out), or both."),
+]
 _FARM = [
     click.option("--workers", type=click.IntRange(min=1), default=None,
                   help="Render on a local Dask cluster of this many worker processes (frames, or bands of one image)."),
@@ -33,6 +51,14 @@ _FARM = [
 def fusion_options(func):
     """``--fuse PHOTO`` and its settings (strokefmt.methods.guo.fusion)."""
     for option in reversed(_FUSION):
+        func = option(func)
+    return func
+
+
+def frame_options(func):
+    """Sequences' and videos' options: ``--fps``, ``--start``, and ``--laid-down`` with its settings
+    (strokefmt.render.job_frames, strokefmt.render.job_process)."""
+    for option in reversed(_FRAMES):
         func = option(func)
     return func
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from strokefmt.format.limits import MAX_WHOLE_RENDER_PIXELS
@@ -53,6 +55,16 @@ def render_pixels(header, ps, strokes, width, height, options: RenderOptions, ba
             ps.parts[:, 0::2] -= col0
         if ps.paths is not None:
             ps.paths = ps.paths.shifted(col0, row0)
+    canvas = washed_canvas(header, width, height, options, ground, row0, col0)
+    for partition, stamps in layer_runs(ps, strokes, height, width):
+        draw_run(canvas, ps, partition, stamps, backend, textures, medium)
+    return canvas
+
+
+def washed_canvas(header, width: int, height: int, options: RenderOptions, ground=None, row0: int = 0,
+                  col0: int = 0) -> np.ndarray:
+    """The window's canvas before the first stroke: the background wash, and the ``ground`` sampler's image
+    over it."""
     canvas = _washed(height, width, background_colour(header, options.background, blend=options.blend))
     if ground is not None:  # the ground image over the wash: its window of rows and columns
         for y in range(0, height, 256):  # a block of rows at a time: no image-sized temporaries
@@ -60,18 +72,28 @@ def render_pixels(header, ps, strokes, width, height, options: RenderOptions, ba
             g = ground(row0 + y, col0, len(block), width)
             block *= 1 - g[..., 3:4]
             block += g
+    return canvas
+
+
+def layer_runs(ps, strokes, height: int, width: int):
+    """The painter's order: for each value of the layer column, in rising order, the indices of its partition
+    strokes (drawn first, as one partition) and of its stamps (drawn after, in file order), of the strokes
+    that reach the ``width`` x ``height`` window."""
     layers = strokes["layer"] if "layer" in strokes.dtype.names else np.zeros(len(strokes), np.int64)
     is_partition = np.isin(ps.kind, PARTITION_KINDS)
     on_band = _touches_rows(ps, height, width) | is_partition
     for layer in distinct(layers):
         in_layer = (layers == layer) & on_band
-        if (in_layer & is_partition).any():
-            from strokefmt.render.partition import draw_partition
-            draw_partition(canvas, ps.select(in_layer & is_partition))
-        stamps = ps.select(in_layer & ~is_partition)
-        if len(stamps):
-            _draw_stamps(canvas, stamps, backend, textures, medium)
-    return canvas
+        yield np.flatnonzero(in_layer & is_partition), np.flatnonzero(in_layer & ~is_partition)
+
+
+def draw_run(canvas, ps, partition, stamps, backend: Backend, textures, medium=None) -> None:
+    """Draw the strokes ``ps[partition]`` as one partition, then the stamps ``ps[stamps]`` in order."""
+    if len(partition):
+        from strokefmt.render.partition import draw_partition
+        draw_partition(canvas, ps.select(partition))
+    if len(stamps):
+        _draw_stamps(canvas, ps.select(stamps), backend, textures, medium)
 
 
 def _washed(height: int, width: int, colour: np.ndarray) -> np.ndarray:
@@ -153,6 +175,42 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
     margins inside the whole image, so its pixels equal a single pass's.
     """
     options = options or RenderOptions()
+    scene = prepare_scene(painting, width, height, options)
+    header, ps, strokes = scene.header, scene.ps, scene.strokes
+    wx, wy, ww, wh = window if window is not None else (0, 0, width, height)
+    left, right = min(scene.reach, wx), min(scene.reach, width - wx - ww)
+    bands = range(0, wh, band_rows)
+    for y in (progress(bands) if progress else bands):
+        rows = min(band_rows, wh - y)
+        top, bottom = min(scene.reach, wy + y), min(scene.reach, height - (wy + y + rows))
+        origin = (wx - left, wy + y - top)
+        layer = paint_layer(options.medium, header, rows + top + bottom, ww + left + right, origin, width)
+        band = render_pixels(header, ps, strokes, ww + left + right, rows + top + bottom, options, scene.backend,
+                             row0=origin[1], col0=origin[0], textures=scene.textures, ground=scene.ground,
+                             medium=layer)
+        if layer is not None:
+            from strokefmt.render.impasto import finish
+            finish(band, layer)
+        write_rows(y, band[top:top + rows, left:left + ww])
+
+
+@dataclass
+class Scene:
+    """A painting made ready to draw at one output size: its strokes in pixels (``ps``, with ``strokes`` the
+    records they come from, a path one stroke), the backend, the texture brushes, the ground sampler (a ground
+    image or a medium's toned ground, or None), and the margin a window is drawn with."""
+
+    header: object
+    ps: object
+    strokes: np.ndarray
+    backend: Backend
+    textures: object
+    ground: object
+    reach: int
+
+
+def prepare_scene(painting, width: int, height: int, options: RenderOptions) -> Scene:
+    """What every window of a ``width`` x ``height`` render of ``painting`` shares (:class:`Scene`)."""
     header, strokes = painting.header, painting.strokes
     backend = resolve(options.backend, medium=options.medium is not None)
     kinds = brush_kinds(header, options.brush)
@@ -167,26 +225,12 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
     if any(k[0] == TEXTURE for k in kinds):
         from strokefmt.render.textures import Textures
         textures = Textures(kinds, folders=options.brush_folders, blend=options.blend)
-    wx, wy, ww, wh = window if window is not None else (0, 0, width, height)
     ground_at = None if options.ground is None else _ground_sampler(options.ground, width, height, options.blend)
     if ground_at is None and options.medium is not None and options.medium.ground > 0:
         from strokefmt.render.underpainting import ground_sampler, underpainting
         under = underpainting(painting, options)  # a toned ground where the strokes cover the canvas
         ground_at = None if under is None else ground_sampler(under, width, height)
-    reach = _margin(ps, backend, options.medium is not None)
-    left, right = min(reach, wx), min(reach, width - wx - ww)
-    bands = range(0, wh, band_rows)
-    for y in (progress(bands) if progress else bands):
-        rows = min(band_rows, wh - y)
-        top, bottom = min(reach, wy + y), min(reach, height - (wy + y + rows))
-        origin = (wx - left, wy + y - top)
-        layer = _paint_layer(options.medium, header, rows + top + bottom, ww + left + right, origin, width)
-        band = render_pixels(header, ps, strokes, ww + left + right, rows + top + bottom, options, backend,
-                             row0=origin[1], col0=origin[0], textures=textures, ground=ground_at, medium=layer)
-        if layer is not None:
-            from strokefmt.render.impasto import finish
-            finish(band, layer)
-        write_rows(y, band[top:top + rows, left:left + ww])
+    return Scene(header, ps, strokes, backend, textures, ground_at, _margin(ps, backend, options.medium is not None))
 
 
 def _margin(ps, backend: Backend, medium: bool) -> int:
@@ -198,7 +242,7 @@ def _margin(ps, backend: Backend, medium: bool) -> int:
     return max(reach, 1 if medium else 0)
 
 
-def _paint_layer(medium, header, rows: int, cols: int, origin, full_width: int):
+def paint_layer(medium, header, rows: int, cols: int, origin, full_width: int):
     """A band's paint layer, or None without a medium."""
     if medium is None:
         return None

@@ -10,7 +10,7 @@ its value on flat paint, so it too lives on slopes only.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -32,6 +32,7 @@ class PaintLayer:
     origin: tuple
     scale: float
     canvas_side: float
+    woven: np.ndarray | None = field(default=None, repr=False)  # the weave's height, once made
 
     @classmethod
     def over(cls, medium: Medium, rows: int, cols: int, origin, scale: float, canvas_side: float) -> "PaintLayer":
@@ -61,7 +62,9 @@ def weave(layer: PaintLayer) -> np.ndarray:
 def surface(layer: PaintLayer) -> np.ndarray:
     """The height that is lit: the paint, and the weave where the paint is thin (gone under a tenth of a
     stroke-width's thickness)."""
-    thread = weave(layer)
+    if layer.woven is None:  # (a process video lights the same window once a frame)
+        layer.woven = weave(layer)
+    thread = layer.woven
     if not thread.any():
         return layer.height
     period = WEAVE_PERIOD * layer.canvas_side * layer.scale

@@ -76,6 +76,10 @@ class RenderJob:
     medium: str | None = None  # --medium's text; None: the painting's meta medium
     painting_medium: object = None  # the medium read from the first painting's meta (read_for)
     progress: Callable = lambda items, label: contextlib.nullcontext(items)
+    laid_down: float | None = None  # seconds: a process video of the painting (strokefmt.render.job_process)
+    hold: float = 0.0  # seconds the finished painting is held after it is laid down
+    lay_by: str = "area"  # strokefmt.render.process.LAY_BY
+    ease: str = "linear"  # strokefmt.render.process.EASES
 
     def size(self) -> dict:
         """The output-size arguments of strokefmt.render.output_size (--paper made a box)."""
@@ -110,6 +114,9 @@ def run(job: RenderJob, input: str, read: Callable) -> None:
     from strokefmt.format.sequence import is_pattern
     from strokefmt.render.video import is_video
 
+    if job.laid_down is not None:
+        from strokefmt.render.job_process import render_process
+        return render_process(job, input, read)
     sequence = input not in (None, "-") and is_pattern(input)
     if sequence or is_video(job.output) or is_pattern(job.output):
         if job.region is not None:

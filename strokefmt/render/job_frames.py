@@ -11,7 +11,7 @@ DEFAULT_FPS = 25.0
 MAX_FRAMES_AT_ONCE = 4
 
 
-def _farm(farm):
+def farm_of(farm):
     from strokefmt.render.farm import Farm
     scheduler, workers, retries = farm
     return Farm(scheduler, workers, retries)
@@ -47,9 +47,9 @@ def render_frames(job, input: str, sequence: bool, read) -> None:
     results = _rendered(job, frames, files, full_w, full_h)
     label = f"{len(files)} frames, {full_w} x {full_h}"
     if video:
-        _write_video(job, results, full_w, full_h, fps, label)
+        write_video(job, results, full_w, full_h, fps, label)
     else:
-        _write_images(job, results, names, full_w, full_h, label)
+        write_images(job, results, names, full_w, full_h, label)
 
 
 def _frames(job, files, first, read, ground):
@@ -75,7 +75,7 @@ def _rendered(job, frames, files, full_w, full_h):
         yield from _rendered_here(frames, full_w, full_h)
         return
     tasks = ((data, full_w, full_h, None, options) for data, options in frames)
-    farm = _farm(job.farm)
+    farm = farm_of(job.farm)
     try:
         yield from farm.map_ordered(render_window, tasks, files)
     finally:
@@ -120,15 +120,15 @@ def _unchanged(a, b, options_a, options_b) -> bool:
     return options_a.same_as(options_b)
 
 
-def _write_video(job, results, full_w, full_h, fps, label):
+def write_video(job, results, full_w, full_h, fps, label, rgb8=False):
     """Encode each frame (to 8 bits, then H.264) on a thread of its own while the next is drawn: the kernels
-    and the encoder let go of the GIL."""
+    and the encoder let go of the GIL.  ``rgb8``: the frames come as 8-bit sRGB already."""
     from concurrent.futures import ThreadPoolExecutor
 
     from strokefmt.render.video import VideoWriter, frame_rgb8
 
     def encode(pixels):
-        writer.write(frame_rgb8(pixels, job.blend))
+        writer.write(pixels if rgb8 else frame_rgb8(pixels, job.blend))
 
     with VideoWriter(job.output, full_w, full_h, fps) as writer, ThreadPoolExecutor(1) as encoder:
         pending = None
@@ -141,7 +141,7 @@ def _write_video(job, results, full_w, full_h, fps, label):
             pending.result()
 
 
-def _write_images(job, results, names, full_w, full_h, label):
+def write_images(job, results, names, full_w, full_h, label):
     from strokefmt.imaging.imageio import ImageWriter
 
     with job.progress(results, label) as bar:
@@ -157,7 +157,7 @@ def render_bands_on_farm(job, painting, full_w, full_h, window, options) -> None
     from strokefmt.render.farm import render_window
 
     x0, y0, w, h = window
-    with _farm(job.farm) as f:
+    with farm_of(job.farm) as f:
         rows = job.band_rows or max(64, -(-h // (4 * f.workers)))
         data = f.client.scatter(encode(painting.header, painting.strokes), broadcast=True)
         bands = [(data, full_w, full_h, (x0, y0 + y, w, min(rows, h - y)), options) for y in range(0, h, rows)]

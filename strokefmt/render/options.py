@@ -8,6 +8,10 @@ from strokefmt.format.errors import StrokeError
 from strokefmt.render.backends import NAMES as BACKEND_NAMES
 
 BLENDS = ("linear", "srgb")
+#: How a process video (strokes-render --laid-down) shares its time between the strokes, and how it eases
+#: (strokefmt.render.process).
+LAY_BY = ("area", "strokes", "layers")
+EASES = ("linear", "in", "out", "in-out")
 
 
 @dataclass(frozen=True)

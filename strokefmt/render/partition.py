@@ -196,14 +196,15 @@ def _reaches_open(open_pixels: np.ndarray, x0, x1, y0, y1) -> np.ndarray:
     return table[by1, bx1] - table[by0, bx1] - table[by1, bx0] + table[by0, bx0] > 0
 
 
-def draw_partition(canvas: np.ndarray, ps) -> None:
-    """Composite a partition of ``ps`` over ``canvas`` (every pixel painted)."""
+def draw_partition(canvas: np.ndarray, ps) -> np.ndarray:
+    """Composite a partition of ``ps`` over ``canvas`` (every pixel painted); returns the owner of each pixel."""
     h, w = canvas.shape[:2]
     owner = partition(ps, h, w)
     if ps.shade.any():
         _composite_shaded(canvas, owner, ps)
-        return
-    _composite(canvas, owner, ps.colour.astype(np.float32))
+    else:
+        _composite(canvas, owner, ps.colour.astype(np.float32))
+    return owner
 
 
 def _composite(canvas, owner, colour):

@@ -1,0 +1,175 @@
+"""A painting laid down stroke by stroke: the frames of a process video (``strokes-render --laid-down``).
+
+The strokes go down in the painter's order the still render uses (layer by layer; in a layer its partition, then
+its stamps in file order), each frame adding its strokes to the canvas of the frame before, so a video costs about
+one still render and its encoding; the last frame is the still render's pixels.  A layer's partition (the cone,
+legacy and curved brushes give every pixel to the nearest of its strokes) depends on all its strokes at once:
+it is drawn whole when it begins, and each frame shows the cells of its strokes that are down, as a mosaic is
+laid tile by tile.  A medium's paint is lit afresh for every frame.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from strokefmt.format.errors import StrokeError
+from strokefmt.render.options import EASES, LAY_BY
+
+#: Easing of the laying down over time (options.EASES names them): progress p in 0..1 to the share of the work
+#: done.  The strokes share the time (options.LAY_BY) in proportion to the canvas each reaches (a painter's brush
+#: lays paint at an even rate), as the same count a frame, or as the same time for each layer.
+EASE_CURVES = {
+    "linear": lambda p: p,
+    "in": lambda p: p * p,
+    "out": lambda p: 1 - (1 - p) ** 2,
+    "in-out": lambda p: p * p * (3 - 2 * p),
+}
+
+
+class _PartitionReveal:
+    """A partition going down: drawn whole once over a copy of the canvas, then shown cell by cell, a stroke's
+    cell (the pixels it owns) once the stroke is down, over the canvas as it was before the partition."""
+
+    def __init__(self, canvas: np.ndarray, ps):
+        from strokefmt.render.partition import draw_partition
+
+        self.finished = canvas.copy()
+        owner = draw_partition(self.finished, ps).ravel()
+        self.pixels = np.argsort(owner, kind="stable")  # the pixels, cell by cell
+        self.starts = np.searchsorted(owner[self.pixels], np.arange(len(ps) + 1))
+
+    def reveal(self, canvas: np.ndarray, first: int, end: int) -> None:
+        """Show the cells of the partition's strokes ``first`` to ``end`` (exclusive)."""
+        pixels = self.pixels[self.starts[first]:self.starts[end]]
+        canvas.reshape(-1, 4)[pixels] = self.finished.reshape(-1, 4)[pixels]
+
+
+class LaidDown:
+    """One whole frame of ``painting`` at ``width`` x ``height``, painted up to a count of strokes at a time.
+
+    ``advance(count)`` draws the strokes of the painter's order up to ``count`` (never fewer than are down);
+    ``frame()`` is the canvas as it is, premultiplied RGBA in the blending space (with a medium: a lit copy; without:
+    the canvas itself, valid until the next ``advance``).
+    """
+
+    def __init__(self, painting, width: int, height: int, options):
+        from strokefmt.render.compose import layer_runs, paint_layer, prepare_scene, washed_canvas
+
+        self.scene = scene = prepare_scene(painting, width, height, options)
+        self.canvas = washed_canvas(scene.header, width, height, options, scene.ground)
+        self.medium = paint_layer(options.medium, scene.header, height, width, (0, 0), width)
+        self.runs = []  # (first place in the order, indices, a partition or not)
+        self.layer_of = []  # each run's layer, counted from 0
+        place = 0
+        for number, (partition, stamps) in enumerate(layer_runs(scene.ps, scene.strokes, height, width)):
+            for indices, is_partition in ((partition, True), (stamps, False)):
+                if len(indices):
+                    self.runs.append((place, indices, is_partition))
+                    self.layer_of.append(number)
+                    place += len(indices)
+        self.total = place
+        self.drawn = 0
+        self.revealing = None  # the partition that is going down
+
+    def order(self) -> np.ndarray:
+        """The strokes (indices into the scene's pixel strokes) in the order they go down."""
+        return np.concatenate([indices for _, indices, _ in self.runs]) if self.runs else np.zeros(0, np.int64)
+
+    def weights(self, lay_by: str) -> np.ndarray:
+        """Each stroke's share of the time, in the order they go down (:data:`LAY_BY`)."""
+        if lay_by == "strokes":
+            return np.ones(self.total)
+        if lay_by == "layers":
+            out = np.empty(self.total)
+            layers = np.repeat(self.layer_of, [len(i) for _, i, _ in self.runs])
+            counts = np.bincount(layers)
+            out[:] = 1.0 / counts[layers]
+            return out
+        if lay_by != "area":
+            raise StrokeError("usage", f"lay down by {lay_by!r}: use one of {', '.join(LAY_BY)}")
+        from strokefmt.render.geometry import pixel_boxes
+        h, w = self.canvas.shape[:2]
+        x0, x1, y0, y1 = pixel_boxes(self.scene.ps, h, w)
+        area = ((x1 - x0) * (y1 - y0)).astype(np.float64)
+        out = []
+        for _, indices, is_partition in self.runs:  # a partition's cells share the canvas between them
+            out.append(np.full(len(indices), h * w / len(indices)) if is_partition else area[indices])
+        weights = np.concatenate(out) if out else np.zeros(0)
+        return np.maximum(weights, 1.0)
+
+    def advance(self, count: int) -> None:
+        """Draw the strokes of the order up to ``count``."""
+        from strokefmt.render.compose import draw_run
+
+        count = min(count, self.total)
+        scene, empty = self.scene, np.zeros(0, np.int64)
+        for place, indices, is_partition in self.runs:
+            end = place + len(indices)
+            if end <= self.drawn or place >= count:
+                continue
+            if not is_partition:
+                new = indices[max(self.drawn - place, 0):count - place]
+                draw_run(self.canvas, scene.ps, empty, new, scene.backend, scene.textures, self.medium)
+                continue
+            if self.drawn <= place and count >= end:
+                draw_run(self.canvas, scene.ps, indices, empty, scene.backend, scene.textures)
+                continue
+            if self.drawn <= place:
+                self.revealing = _PartitionReveal(self.canvas, scene.ps.select(indices))
+            self.revealing.reveal(self.canvas, max(self.drawn - place, 0), min(count, end) - place)
+            if count >= end:
+                self.revealing = None
+        self.drawn = max(self.drawn, count)
+
+    def frame(self) -> np.ndarray:
+        """The painting as it stands (see the class)."""
+        if self.medium is None:
+            return self.canvas
+        from strokefmt.render.impasto import finish
+        lit = self.canvas.copy()
+        finish(lit, self.medium)
+        return lit
+
+
+def stroke_counts(weights: np.ndarray, frames: int, ease: str = "linear") -> np.ndarray:
+    """How many strokes each of ``frames`` frames shows, laying down strokes of these ``weights`` (their shares of
+    the time) as ``ease`` says: a stroke is down once the time has reached its middle; the last frame shows all.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``frames`` counts, never falling, the last ``len(weights)``.
+    """
+    if ease not in EASES:
+        raise StrokeError("usage", f"ease {ease!r}: use one of {', '.join(EASES)}")
+    if frames < 1:
+        raise StrokeError("usage", "a process video needs one frame at least")
+    done = np.cumsum(weights, dtype=np.float64)
+    total = done[-1] if len(done) else 0.0
+    middles = done - 0.5 * np.asarray(weights, np.float64)
+    progress = np.array([EASE_CURVES[ease](float(i + 1) / frames) for i in range(frames)])
+    counts = np.searchsorted(middles, progress * total, side="right")
+    counts[-1] = len(weights)
+    return np.maximum.accumulate(counts)
+
+
+def laid_down_frames(painting, width: int, height: int, options, counts):
+    """Yield the frame after each count of strokes in ``counts`` (rising) is down (:meth:`LaidDown.frame`)."""
+    painter = LaidDown(painting, width, height, options)
+    for count in counts:
+        painter.advance(int(count))
+        yield painter.frame()
+
+
+def laid_down_chunk(data, width: int, height: int, options, counts, blend: str, rgb8: bool) -> list:
+    """A farm task: the frames of one stretch of a process video, the painting as stroke-file bytes; the
+    strokes before the stretch go down at once.  ``rgb8``: frames as a video takes them, else premultiplied."""
+    from strokefmt.format.painting import Painting
+    from strokefmt.format.stream import decode
+    from strokefmt.render.video import frame_rgb8
+
+    painting = Painting(*decode(data))
+    out = []
+    for pixels in laid_down_frames(painting, width, height, options, counts):
+        out.append(frame_rgb8(pixels, blend) if rgb8 else pixels.copy())
+    return out
