@@ -64,6 +64,7 @@ bench: $(STAMP)
 	$(PY) bench/tong.py --quick
 	$(PY) bench/startup.py
 	$(PY) bench/video_clips.py
+	$(PY) bench/process_video.py
 	$(PY) bench/marks.py
 
 # Fuzz the readers for FUZZ_SECONDS (atheris is installed here, not as a test extra).

@@ -80,7 +80,9 @@ def test_the_compiled_encoder_gives_the_formulas_bytes_in_every_straddling_bucke
 
 
 @pytest.mark.parametrize("shape", [(40, 30), (1200, 700)])  # below and above the table's threshold
-def test_the_compiled_encoder_equals_the_numpy_one(shape):
+def test_the_compiled_encoder_equals_the_numpy_one(shape, monkeypatch):
+    if shape[0] * shape[1] * 3 < srgb8.TABLE_SAMPLES:
+        monkeypatch.setattr(srgb8, "_table", None)  # the formula path: no table made yet (once made, it serves all)
     rng = np.random.default_rng(7)
     px = rng.random(shape + (4,), dtype=np.float32)
     px[..., 3] = np.where(rng.random(shape) < 0.3, rng.random(shape), 1)

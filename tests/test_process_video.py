@@ -163,3 +163,25 @@ def test_process_video_errors(tmp_path):
     result = run(src, "-o", tmp_path / "a.mp4", "--laid-down", 0)
     assert result.exit_code == 2 and "--laid-down" in result.stderr
     assert sorted(os.listdir(tmp_path)) == ["p.strokes"]
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_a_video_frame_encodes_again_only_the_rows_that_changed_and_is_the_whole_frames_encoding(case):
+    from strokefmt.render.medium import parse_option
+    from strokefmt.render.options import RenderOptions
+    from strokefmt.render.video import frame_rgb8
+    make, options = CASES[case]
+    given = dict(zip(options[::2], options[1::2]))
+    render_options = RenderOptions(brush=given.get("--brush"), medium=parse_option(given.get("--medium", "none")))
+    painting = make()
+    if case in ("stamps in layers", "oil"):  # top to bottom, so that a frame changes some rows only
+        painting.strokes["layer"] = 0
+        painting.strokes = painting.strokes[np.argsort(painting.strokes["y"])]
+    painter = LaidDown(painting, 320, 240, render_options)
+    changed = []
+    for count in stroke_counts(painter.weights("area"), 12):
+        painter.advance(int(count))
+        changed.append(painter.dirty.mean())
+        assert np.array_equal(painter.rgb8("linear"), frame_rgb8(painter.frame(), "linear")), count
+    if case in ("stamps in layers", "oil"):
+        assert max(changed[1:]) < 0.5, changed  # (the rows of a few strokes, not the whole frame each time)

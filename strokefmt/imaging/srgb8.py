@@ -93,7 +93,8 @@ def _encode_compiled(kernel, premultiplied, channels, *, over_black, linear):
     pixels = np.ascontiguousarray(premultiplied, np.float32)
     h, w = pixels.shape[:2]
     out = np.empty((h, w, channels), np.uint8)
-    table = _levels_table() if h * w * 3 >= TABLE_SAMPLES else np.zeros(0, np.uint16)
+    # (once made, the table serves every size: a process video encodes a few rows a frame)
+    table = _levels_table() if h * w * 3 >= TABLE_SAMPLES or _table is not None else np.zeros(0, np.uint16)
     kernel(pixels, out, h, w, channels, table, len(table), SHIFT, _AMBIGUOUS, int(over_black), int(linear))
     return out
 

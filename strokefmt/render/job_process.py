@@ -49,11 +49,9 @@ def render_process(job, input: str, read) -> None:
 
 
 def _laid_down_here(painter, counts, blend: str, rgb8: bool):
-    from strokefmt.render.video import frame_rgb8
-
     for count in counts:
         painter.advance(int(count))
-        yield frame_rgb8(painter.frame(), blend) if rgb8 else painter.frame()
+        yield painter.rgb8(blend).copy() if rgb8 else painter.frame()
 
 
 def _held(frames, held: int, copy: bool):

@@ -39,9 +39,10 @@ class _PartitionReveal:
         self.starts = np.searchsorted(owner[self.pixels], np.arange(len(ps) + 1))
 
     def reveal(self, canvas: np.ndarray, first: int, end: int) -> None:
-        """Show the cells of the partition's strokes ``first`` to ``end`` (exclusive)."""
+        """Show the cells of the partition's strokes ``first`` to ``end`` (exclusive); returns the rows changed."""
         pixels = self.pixels[self.starts[first]:self.starts[end]]
         canvas.reshape(-1, 4)[pixels] = self.finished.reshape(-1, 4)[pixels]
+        return np.unique(pixels // canvas.shape[1])
 
 
 class LaidDown:
@@ -57,7 +58,7 @@ class LaidDown:
 
         self.scene = scene = prepare_scene(painting, width, height, options)
         self.canvas = washed_canvas(scene.header, width, height, options, scene.ground)
-        self.medium = paint_layer(options.medium, scene.header, height, width, (0, 0), width)
+        self.paint = paint_layer(options.medium, scene.header, height, width, (0, 0), width)
         self.runs = []  # (first place in the order, indices, a partition or not)
         self.layer_of = []  # each run's layer, counted from 0
         place = 0
@@ -69,6 +70,8 @@ class LaidDown:
                     place += len(indices)
         self.total = place
         self.drawn = 0
+        self.dirty = np.ones(height, np.bool_)  # the rows changed since the last rgb8 frame
+        self.rgb = self.lit = None
         self.revealing = None  # the partition that is going down
 
     def order(self) -> np.ndarray:
@@ -109,26 +112,91 @@ class LaidDown:
                 continue
             if not is_partition:
                 new = indices[max(self.drawn - place, 0):count - place]
-                draw_run(self.canvas, scene.ps, empty, new, scene.backend, scene.textures, self.medium)
+                self._touch(new)
+                draw_run(self.canvas, scene.ps, empty, new, scene.backend, scene.textures, self.paint)
                 continue
             if self.drawn <= place and count >= end:
+                self.dirty[:] = True
                 draw_run(self.canvas, scene.ps, indices, empty, scene.backend, scene.textures)
                 continue
             if self.drawn <= place:
                 self.revealing = _PartitionReveal(self.canvas, scene.ps.select(indices))
-            self.revealing.reveal(self.canvas, max(self.drawn - place, 0), min(count, end) - place)
+            rows = self.revealing.reveal(self.canvas, max(self.drawn - place, 0), min(count, end) - place)
+            self.dirty[rows] = True
             if count >= end:
                 self.revealing = None
         self.drawn = max(self.drawn, count)
 
+    def _touch(self, strokes: np.ndarray) -> None:
+        """Mark the rows the stamps ``strokes`` can reach (their extent bounds every medium's mark too, as the
+        band renders rely on), and with a medium the rows beside them, whose slopes they change."""
+        from strokefmt.render.geometry import extent
+        ps, h = self.scene.ps, len(self.dirty)
+        reach = extent(ps.select(strokes)) + (1 if self.paint is not None else 0)
+        top = np.clip(np.floor(ps.cy[strokes] - reach), 0, h).astype(np.int64)
+        bottom = np.clip(np.ceil(ps.cy[strokes] + reach), 0, h).astype(np.int64)
+        change = np.zeros(h + 1, np.int64)
+        np.add.at(change, top, 1)
+        np.add.at(change, bottom, -1)
+        self.dirty |= np.cumsum(change[:h]) > 0
+
+    def rgb8(self, blend: str) -> np.ndarray:
+        """The painting as it stands as a video frame (strokefmt.render.video.frame_rgb8 of :meth:`frame`): only
+        the rows changed since the last call are lit and encoded again.  The array is kept and updated."""
+        from strokefmt.render.video import frame_rgb8
+
+        if self.rgb is None:
+            self.rgb = np.empty(self.canvas.shape[:2] + (3,), np.uint8)
+        rows = np.flatnonzero(self.dirty)
+        if self.paint is not None:
+            rows = np.flatnonzero(self.dirty | np.r_[self.dirty[1:], False] | np.r_[False, self.dirty[:-1]])
+        if self.paint is None:
+            self.rgb[rows] = frame_rgb8(self.canvas[rows], blend)  # (one call: the rows gathered)
+        else:
+            runs = _runs(rows, gap=LIGHT_GAP)
+            lit = np.concatenate([self._lit_rows(first, end) for first, end in runs] or [self.canvas[:0]])
+            rows = np.concatenate([np.arange(first, end) for first, end in runs] or [rows])
+            self.rgb[rows] = frame_rgb8(lit, blend)
+        self.dirty[:] = False
+        return self.rgb
+
+    def _lit_rows(self, first: int, end: int) -> np.ndarray:
+        """The rows [first, end) of :meth:`frame`, lit with a row of the height field beyond each end: the
+        slopes there are the whole frame's."""
+        from strokefmt.render.impasto import PaintLayer, finish, surface
+        if self.paint.woven is None:
+            surface(self.paint)  # (makes the weave once)
+        lo, hi = max(first - 1, 0), min(end + 1, len(self.canvas))
+        m = self.paint
+        band = PaintLayer(m.medium, m.height[lo:hi], (m.origin[0], m.origin[1] + lo), m.scale, m.canvas_side,
+                          woven=m.woven[lo:hi])
+        lit = self.canvas[lo:hi].copy()
+        finish(lit, band)
+        return lit[first - lo:end - lo]
+
     def frame(self) -> np.ndarray:
         """The painting as it stands (see the class)."""
-        if self.medium is None:
+        if self.paint is None:
             return self.canvas
         from strokefmt.render.impasto import finish
         lit = self.canvas.copy()
-        finish(lit, self.medium)
+        finish(lit, self.paint)
         return lit
+
+
+#: Rows between two runs of changed rows that are lit again with them rather than apart (a call of the light
+#: costs more than a few rows of it).
+LIGHT_GAP = 16
+
+
+def _runs(rows: np.ndarray, gap: int = 0):
+    """The runs of the sorted ``rows`` (values at most ``gap`` apart joined), as (first, end) pairs."""
+    if not len(rows):
+        return []
+    breaks = np.flatnonzero(np.diff(rows) > gap + 1)
+    firsts = np.r_[rows[0], rows[breaks + 1]]
+    ends = np.r_[rows[breaks] + 1, rows[-1] + 1]
+    return list(zip(firsts.tolist(), ends.tolist()))
 
 
 def stroke_counts(weights: np.ndarray, frames: int, ease: str = "linear") -> np.ndarray:
@@ -153,23 +221,15 @@ def stroke_counts(weights: np.ndarray, frames: int, ease: str = "linear") -> np.
     return np.maximum.accumulate(counts)
 
 
-def laid_down_frames(painting, width: int, height: int, options, counts):
-    """Yield the frame after each count of strokes in ``counts`` (rising) is down (:meth:`LaidDown.frame`)."""
-    painter = LaidDown(painting, width, height, options)
-    for count in counts:
-        painter.advance(int(count))
-        yield painter.frame()
-
-
 def laid_down_chunk(data, width: int, height: int, options, counts, blend: str, rgb8: bool) -> list:
     """A farm task: the frames of one stretch of a process video, the painting as stroke-file bytes; the
     strokes before the stretch go down at once.  ``rgb8``: frames as a video takes them, else premultiplied."""
     from strokefmt.format.painting import Painting
     from strokefmt.format.stream import decode
-    from strokefmt.render.video import frame_rgb8
 
-    painting = Painting(*decode(data))
+    painter = LaidDown(Painting(*decode(data)), width, height, options)
     out = []
-    for pixels in laid_down_frames(painting, width, height, options, counts):
-        out.append(frame_rgb8(pixels, blend) if rgb8 else pixels.copy())
+    for count in counts:
+        painter.advance(int(count))
+        out.append(painter.rgb8(blend).copy() if rgb8 else painter.frame().copy())
     return out

@@ -38,7 +38,9 @@ static inline uint8_t level(const encode_job *job, float v)
 /* (an AVX2 clone where the processor has it: its roundings are single instructions, not calls) */
 __attribute__((target_clones("avx2", "default"))) void encode_band(void *arg, long band)
 {
-    const encode_job *job = arg;
+    /* a copy on the stack: the byte stores below may alias anything, and would have every field of *arg read
+     * again after each one (a third of the time) */
+    const encode_job local = *(const encode_job *)arg, *job = &local;
     long y0 = band * ENCODE_BAND_ROWS;
     long y1 = y0 + ENCODE_BAND_ROWS < job->h ? y0 + ENCODE_BAND_ROWS : job->h;
 
