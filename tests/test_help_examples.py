@@ -6,6 +6,7 @@ names a cluster nobody runs (tcp://farm:8786) must fail with the error that name
 """
 
 import importlib
+import json
 import os
 import re
 import shutil
@@ -16,6 +17,8 @@ import numpy as np
 import pytest
 from conftest import BIN, ROOT
 from test_example_painting import stamped_painting
+
+from strokefmt.imaging.imageio import write_image
 
 TOOLS = sorted(p.stem for p in (ROOT / "tools").glob("*.py") if not p.name.startswith("_"))
 #: Examples that must fail, and what their error must say.
@@ -49,7 +52,6 @@ def workspace(tmp_path_factory):
     """The files the examples name, small: a photo, paintings of it, frames, a clip, an example painting."""
     from skimage import data, transform
 
-    from strokefmt.imaging.imageio import write_image
     d = tmp_path_factory.mktemp("examples")
     photo = transform.resize(data.coffee() / 255, (64, 96), anti_aliasing=True)
     for name in ("photo.jpg", "photo.png", "frame.png", "mask.png", "normals.png", "depth.png"):
@@ -70,8 +72,11 @@ def workspace(tmp_path_factory):
     (d / "events.json").write_text('[{"type": "down", "x": 10, "y": 10, "t": 0, "button": 0}, '
                                    '{"type": "move", "x": 40, "y": 30, "t": 0.1}, {"type": "up", "x": 40, "y": 30}]')
     shutil.copy(ROOT / "tests" / "data" / "interop" / "snp-oilpaintbrush_strokes.npz", d / "photo_strokes.npz")
-    for folder in ("png", "strokes"):
+    for folder in ("png", "strokes", "ip", "ip/brush"):
         (d / folder).mkdir()
+    from test_image_painter import ragged_brush, random_doc  # Image Painter's JSON and a brush of its kind
+    (d / "flower.json").write_text(json.dumps(random_doc(30)))
+    write_image(str(d / "ip" / "brush" / "oilbrush2.png"), ragged_brush(), depth="8")
     setup = [
         "img2strokes photo.png -o painting.strokes", "strokes-cat --text painting.strokes > painting.txt",
         "cp painting.strokes photo.strokes",

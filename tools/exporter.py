@@ -13,12 +13,13 @@ strokes-export painting.strokes -o painting.svg       # SVG at the canvas's size
 strokes-export painting.strokes --to lottie -o paint.json --seconds 8   # laid down stroke by stroke
 strokes-export 'frame-%04d.strokes' --to lottie -o moving.json          # a sequence: its strokes moving
 strokes-relax photo.png --count 100 --iterations 2000 | strokes-export -o shapes.json
+strokes-relax photo.png --count 100 | strokes-export --to image-painter -o q.json   # for ip.py q.json out.mp4
 """)
 @input_argument
 @click.option("-o", "--output", required=True, metavar="FILE",
               help="Where to write: .json (Geometrize's shape list) or .svg; '-' for stdout with --to.")
-@click.option("--to", "kind", type=click.Choice(["auto", "geometrize-json", "svg", "lottie"]), default="auto",
-              show_default=True, help="The layout [default: from the output's extension; .json is Geometrize's].")
+@click.option("--to", "kind", type=click.Choice(["auto", "geometrize-json", "svg", "lottie", "image-painter"]),
+              default="auto", show_default=True, help="The layout [default: from the output's extension; .json is Geometrize's].")
 @click.option("--seconds", type=Number(min=0, max=3600, min_open=True), default=5.0, show_default=True,
               help="lottie: how long the painting takes to lay down.")
 @click.option("--fps", type=Number(min=0, max=120, min_open=True), default=25.0, show_default=True,
@@ -31,7 +32,8 @@ def main(input, output, kind, seconds, fps, hold):
     textures drawn as their strokes' rectangles, partitions as ellipses); Geometrize's JSON (rects as rotated
     rectangles, ellipses as rotated ellipses, circles, three-cornered fill strokes as triangles, four-cornered
     ones that do not cross themselves as two triangles, path strokes as polylines; strokes of other brushes
-    are left out, and counted on stderr), or SVG.
+    are left out, and counted on stderr); Image Painter's JSON (--to image-painter: stamps of rect, ellipse,
+    circle and texture brushes as its strokes, for its ip.py to repaint); or SVG.
     """
     from strokefmt.format.errors import StrokeError
     from strokefmt.format.sequence import frame_files, is_pattern
@@ -59,11 +61,15 @@ def main(input, output, kind, seconds, fps, hold):
         from strokefmt.render.svg import painting_to_svg
         w, h = (max(1, round(v)) for v in (painting.header.width, painting.header.height))
         data, skipped = painting_to_svg(painting, w, h), 0
+    elif kind == "image-painter":
+        from strokefmt.interop.image_painter import write_image_painter_json
+        data, skipped = write_image_painter_json(painting)
     else:
         from strokefmt.interop.geometrize_json import write_geometrize_json
         data, skipped = write_geometrize_json(painting)
-    if skipped and kind == "geometrize-json":
-        click.echo(f"{NAME}: {skipped} strokes of brushes Geometrize has no shape for were left out", err=True)
+    if skipped and kind in ("geometrize-json", "image-painter"):
+        program = "Geometrize" if kind == "geometrize-json" else "Image Painter"
+        click.echo(f"{NAME}: {skipped} strokes of brushes {program} has no shape for were left out", err=True)
     _write(output, data)
 
 

@@ -17,7 +17,7 @@ import numpy as np
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.schema import Brush
 from strokefmt.format.values import DEFAULT_THINNESS, stroke_width
-from strokefmt.render.textures import INKS
+from strokefmt.render.textures import INKS, TURNS
 
 CIRCLE, ELLIPSE, RECT, LINE, POINTS, POLYGON, CURVE, CONE, LEGACY, CURVED, TEXTURE, PATH, FILL = range(13)
 KINDS = {"circle": CIRCLE, "ellipse": ELLIPSE, "rect": RECT, "line": LINE, "points": POINTS,
@@ -29,7 +29,8 @@ POINTS_PER_STROKE = 9
 
 
 def brush_kinds(header, override: str | None = None):
-    """Per brush-table entry: (kind, parameter, texture path, texture ink); parameter is sides or texture name.
+    """Per brush-table entry: (kind, parameter, texture path, (texture ink, turn)); parameter is sides or texture
+    name (strokefmt.render.textures reads a texture's ``path``, ``ink`` and ``turn``).
 
     Raises
     ------
@@ -41,12 +42,15 @@ def brush_kinds(header, override: str | None = None):
     out = []
     for name, p in zip(names, params):
         if name.startswith("texture:"):
-            path, ink = p.get("path"), p.get("ink")
+            path, ink, turn = p.get("path"), p.get("ink"), p.get("turn", 0)
             if path is not None and not isinstance(path, str):
                 raise StrokeError("value", f"brush {name!r}: path {path!r} is not a string")
             if ink is not None and ink not in INKS:
                 raise StrokeError("value", f"brush {name!r}: ink {ink!r} is not one of {', '.join(INKS)}")
-            out.append((TEXTURE, name[len("texture:"):], path, ink))
+            if isinstance(turn, bool) or turn not in TURNS:
+                raise StrokeError("value", f"brush {name!r}: turn {turn!r} is not one of "
+                                           f"{', '.join(map(str, TURNS))} (degrees clockwise)")
+            out.append((TEXTURE, name[len("texture:"):], path, (ink, int(turn))))
         elif name in KINDS:
             out.append((KINDS[name], Brush(name, p).sides(), None, None))
         else:

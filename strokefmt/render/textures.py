@@ -56,8 +56,14 @@ def builtin_brush(name: str, size: int = 128) -> np.ndarray:
 
 #: Largest brush image a renderer decodes (pixels); a small file can claim a huge image.
 MAX_BRUSH_PIXELS = 4096 * 4096
-#: How a grey brush image is read: auto (by its border), light paint on dark, or dark paint on light.
-INKS = ("auto", "light", "dark")
+#: How a brush image is read (:func:`read_brush`): a grey image by its border (auto), as light paint on dark, or
+#: as dark paint on light; any image by its grey value alone, as the brush's alpha (grey-alpha) or as a tint of
+#: the stroke's colour wherever it is not black (grey-tint): the two ways Image Painter draws its brushes.
+INKS = ("auto", "light", "dark", "grey-alpha", "grey-tint")
+#: Quarter turns (degrees, clockwise as displayed) a brush image may be given before it is laid along a stroke.
+TURNS = (0, 90, 180, 270)
+#: The grey of a colour brush image as Image Painter reads it (OpenCV's, ITU-R BT.601).
+GREY = np.array([0.299, 0.587, 0.114], np.float32)
 
 
 class Textures:
@@ -71,22 +77,23 @@ class Textures:
         self.images = {}
         self.index = []
         self.atlas = None  # the images packed for the compiled kernel (stamp_texture), made on first use
-        for kind, name, path, brush_ink in kinds:
+        for kind, name, path, settings in kinds:
             if not isinstance(name, str):
                 self.index.append(None)
                 continue
+            brush_ink, turn = settings if isinstance(settings, tuple) else (settings, 0)
             if name not in self.images:
-                self.images[name] = self._load(name, path, folders, blend, ink or brush_ink or "auto")
+                self.images[name] = self._load(name, path, folders, blend, ink or brush_ink or "auto", turn)
             self.index.append(name)
 
-    def _load(self, name, path, folders, blend, ink):
+    def _load(self, name, path, folders, blend, ink, turn=0):
         from strokefmt.format.cache import libraries_folder
 
         found = resolve_brush(name, path, [*folders, libraries_folder()])
         if found is not None:
-            return read_brush(found, blend, ink=ink)
+            return read_brush(found, blend, ink=ink, turn=turn)
         if name in BUILTIN:
-            return builtin_brush(name)
+            return np.ascontiguousarray(np.rot90(builtin_brush(name), -(turn // 90)))
         where = f" (looked for {path!r})" if path else ""
         raise StrokeError("io", f"texture brush {name!r} not found in the brush folders{where}; built-in brushes "
                                 f"are {', '.join(BUILTIN)}; give a folder with --brushes")
@@ -125,17 +132,20 @@ def bilinear(img, u, v):
     return out
 
 
-def read_brush(path: str, blend: str = "linear", *, ink: str = "auto") -> np.ndarray:
-    """A brush image: (h, w) alpha for grey images, (h, w, 4) for RGB(A).
+def read_brush(path: str, blend: str = "linear", *, ink: str = "auto", turn: int = 0) -> np.ndarray:
+    """A brush image: (h, w) alpha for grey images, (h, w, 4) for RGB(A); turned ``turn`` degrees clockwise.
 
-    How a grey image is read (``ink``):
+    How it is read (``ink``, :data:`INKS`):
 
-    - with an alpha channel, the alpha is the brush and the grey is ignored
-      (the stroke's colour tints it);
-    - without one, ``light`` reads white as paint (a mask), ``dark`` reads
-      black as paint (a scan: dark paint on white paper), and ``auto``
-      decides by the border: an image whose outermost pixels are mostly
-      light (mean above 0.5) is a scan.
+    - a grey image with an alpha channel: the alpha is the brush and the grey is ignored (the stroke's colour
+      tints it); a colour image: its alpha is the brush's, its colour multiplies the stroke's;
+    - a grey image without alpha: ``light`` reads white as paint (a mask), ``dark`` reads black as paint (a
+      scan: dark paint on white paper), and ``auto`` decides by the border: an image whose outermost pixels
+      are mostly light (mean above 0.5) is a scan;
+    - any image, by its grey value alone (:data:`GREY` of a colour one, its alpha ignored), as Image Painter
+      reads its brushes: ``grey-alpha`` takes it for the brush's alpha (its ``-o``), ``grey-tint`` paints the
+      stroke's colour times it wherever it is not black, the old paint showing through only by the stroke's
+      own alpha (its default).
 
     Raises
     ------
@@ -151,18 +161,31 @@ def read_brush(path: str, blend: str = "linear", *, ink: str = "auto") -> np.nda
         raise StrokeError("limit", f"brush image is {w} x {h}, more than the limit of {MAX_BRUSH_PIXELS} pixels",
                           path)
     img = read_image(path)
-    if img.shape[2] == 2:
-        return np.clip(img[..., 1], 0, 1).astype(np.float32)
-    if img.shape[2] == 1:
+    if ink in ("grey-alpha", "grey-tint"):
+        brush = _grey_brush(img, blend, ink)
+    elif img.shape[2] == 2:
+        brush = np.clip(img[..., 1], 0, 1).astype(np.float32)
+    elif img.shape[2] == 1:
         grey = np.clip(img[..., 0], 0, 1)
         if ink == "dark" or (ink == "auto" and _border_mean(grey) > 0.5):
             grey = 1.0 - grey
-        return grey.astype(np.float32)
-    rgb = img[..., :3]
-    if blend == "linear":
-        rgb = srgb_to_linear(rgb)
-    alpha = img[..., 3] if img.shape[2] == 4 else np.ones(img.shape[:2], np.float32)
-    return np.dstack([rgb, alpha]).astype(np.float32)
+        brush = grey.astype(np.float32)
+    else:
+        rgb = img[..., :3]
+        if blend == "linear":
+            rgb = srgb_to_linear(rgb)
+        alpha = img[..., 3] if img.shape[2] == 4 else np.ones(img.shape[:2], np.float32)
+        brush = np.dstack([rgb, alpha]).astype(np.float32)
+    return np.ascontiguousarray(np.rot90(brush, -(turn // 90))) if turn else brush
+
+
+def _grey_brush(img: np.ndarray, blend: str, ink: str) -> np.ndarray:
+    """An image read by its grey value alone (read_brush's ``grey-alpha`` and ``grey-tint``)."""
+    grey = np.clip(img[..., 0] if img.shape[2] <= 2 else img[..., :3] @ GREY, 0, 1).astype(np.float32)
+    if ink == "grey-alpha":
+        return grey
+    tint = srgb_to_linear(grey) if blend == "linear" else grey
+    return np.dstack([tint, tint, tint, (grey > 0).astype(np.float32)]).astype(np.float32)
 
 
 def _border_mean(grey: np.ndarray) -> float:
