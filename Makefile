@@ -36,7 +36,7 @@ $(GIMP):
 test: $(STAMP) $(BROWSER) $(LOTTIE_WEB) $(GIMP)
 	$(VENV)/bin/ruff check .
 	$(PY) tests/sanitize/run.py --short
-	node --test js/test/
+	node --test strokefmt/web/test/
 	STROKEFMT_BROWSER=$(BROWSER) STROKEFMT_LOTTIE_WEB=$(abspath $(LOTTIE_WEB)) STROKEFMT_GIMP=$(GIMP) \
 	  $(PY) -m pytest -q -n 2 tests
 

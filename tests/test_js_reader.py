@@ -1,6 +1,6 @@
-"""The JavaScript reader (js/, written from spec/FORMAT.md) reads what the Python tools write: records byte for byte,
+"""The JavaScript reader (strokefmt/web, written from spec/FORMAT.md) reads what the Python tools write: records byte for byte,
 past one chunk, in both encodings, with path strokes and columns of every type (its conformance run is in
-``make test``: node --test js/test/)."""
+``make test``: node --test strokefmt/web/test/)."""
 
 import hashlib
 import json
@@ -26,7 +26,7 @@ try {
   if (!(err instanceof FormatError)) throw err;
   console.log(JSON.stringify({code: err.code}));
 }
-""" % (ROOT / "js" / "src" / "index.js").as_uri()
+""" % (ROOT / "strokefmt" / "web" / "src" / "index.js").as_uri()
 
 
 def js_decode(path):

@@ -16,7 +16,7 @@ strokes-render painting.strokes -o painting.png
 strokes-render painting.strokes -o print.tif --width 8000 --depth 16
 strokes-render painting.strokes -o print.tif --paper A2 --dpi 300   # 4961 x 7016, turned to fit
 strokes-render painting.strokes -o cells.png --brush cone        # the same painting as Dirichlet domains
-strokes-render painting.strokes -o linear.exr --depth float
+strokes-render painting.strokes -o painting.html     # a web page: the painting and a viewer (?width=W)
 strokes-render painting.strokes -o painting.svg                # vector shapes, for Inkscape
 strokes-render painting.strokes -o layers.psd                  # a layer a value of the layer column (.ora too)
 strokes-render painting.strokes -o print.png --scale 8 --medium oil   # oil paint: bristles, impasto
@@ -32,8 +32,8 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
 """)
 @input_argument
 @click.option("-o", "--output", metavar="IMAGE", required=True,
-              help="Image to write; the format follows the extension (.png .tif .exr .jpg .svg, and .ora .psd: a "
-                   "layer a value of the layer column); '-' is PNG on stdout.")
+              help="Image to write; the format follows the extension (.png .tif .exr .jpg .svg, .ora .psd: a layer a "
+                   "value of the layer column, .html: a page that draws it, any zoom); '-' is PNG on stdout.")
 @click.option("--width", type=click.IntRange(min=1), default=None, help="Output width in pixels (height follows).")
 @click.option("--height", type=click.IntRange(min=1), default=None, help="Output height in pixels (width follows).")
 @click.option("--scale", type=Number(min=0, max=1e6, min_open=True), default=None,

@@ -154,6 +154,8 @@ def render_image(job: RenderJob, painting, folders) -> None:
     ground = load_ground(job.ground)
     if job.output.lower().endswith(".svg"):
         return write_svg(job, painting, w, h, folders, ground)
+    if job.output.lower().endswith(".html"):
+        return write_html(job, painting, w)
     from strokefmt.render.layered import is_layered
     if is_layered(job.output):
         return write_layered(job, painting, w, h, folders)
@@ -197,6 +199,26 @@ def write_svg(job: RenderJob, painting, w: int, h: int, folders, ground) -> None
         return
     with AtomicOutput(job.output) as out:
         out.write(data)
+
+
+def write_html(job: RenderJob, painting, w: int) -> None:
+    """The painting as one web page holding it and the JavaScript viewer (strokefmt.render.html), atomically."""
+    import os
+
+    from strokefmt.format.atomic import AtomicOutput
+    from strokefmt.format.stream import encode
+    from strokefmt.render.html import painting_page
+
+    if job.region is not None or job.ground is not None or job.rows_filter is not None or job.medium not in (None, "none"):
+        raise StrokeError("usage", "a region, a ground image, fusion and a medium are for raster images; the web page "
+                                   "draws the painting flat")
+    page = painting_page(encode(painting.header, painting.strokes), os.path.basename(job.output), w)
+    if job.output == "-":
+        sys.stdout.buffer.write(page)
+        sys.stdout.buffer.flush()
+        return
+    with AtomicOutput(job.output) as out:
+        out.write(page)
 
 
 def write_layered(job: RenderJob, painting, w: int, h: int, folders) -> None:

@@ -10,7 +10,7 @@ import { fileURLToPath } from "node:url";
 
 import { FormatError, decode } from "../src/index.js";
 
-const SUITE = fileURLToPath(new URL("../../spec/conformance/", import.meta.url));
+const SUITE = fileURLToPath(new URL("../../../spec/conformance/", import.meta.url));
 const NUMPY = { f32: "<f4", f64: "<f8", i8: "|i1", i16: "<i2", i32: "<i4", i64: "<i8", u8: "|u1", u16: "<u2",
   u32: "<u4", u64: "<u8" };
 

@@ -1,0 +1,15 @@
+"""The format on the web: strokefmt/web/src holds a JavaScript reader of both encodings (index.js), a Canvas 2D
+renderer (render.js) and a viewer (viewer.js), ES modules with no dependencies; strokefmt.render.html puts
+them and a painting into one page (strokes-render -o painting.html)."""
+
+from pathlib import Path
+
+#: The modules, each after the ones it imports.
+MODULES = ("errors.js", "json.js", "header.js", "binary.js", "text.js", "index.js", "colour.js", "partition.js", "render.js",
+           "viewer.js")
+
+
+def sources() -> dict:
+    """Each module's text, by file name."""
+    folder = Path(__file__).resolve().parent / "src"
+    return {name: (folder / name).read_text(encoding="utf-8") for name in MODULES}

@@ -1,0 +1,117 @@
+"""strokes-render -o painting.html: the page holds the painting and the JavaScript viewer (strokefmt/web), and
+headless Chromium (the one `make test` installs) draws it as strokes-render does (--blend srgb: a canvas blends
+on sRGB values), at the painting's size and zoomed in on a region."""
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+from conftest import make_painting
+from test_paths import path_painting
+
+from strokefmt import encode
+from strokefmt.imaging.imageio import load_image
+from strokefmt_tools.render import main as render_main
+
+BROWSER = os.environ.get("STROKEFMT_BROWSER", "/usr/bin/chromium")
+
+
+def stamps():
+    p = make_painting(400, seed=6, width=256, height=192, extra=("thinness",))
+    p.strokes["size"] = np.maximum(p.strokes["size"], 6)
+    p.strokes["shape"] = np.arange(400) % 6  # circle, ellipse, rect, line, points, polygon
+    return p
+
+
+def paths():
+    # their widths vary along them; their alpha is the path's (the page lays a path on at its mean alpha, where
+    # strokes-render's alpha follows its points': with a random alpha a point the page is 9-13 levels off)
+    p = path_painting(n_paths=40, points=6, seed=3, width=256, height=192, plain=40)
+    p.strokes["a"][:240] = np.repeat(p.strokes["a"][:240:6], 6)
+    return p
+
+
+def partition():
+    p = make_painting(300, seed=7, width=256, height=192, extra=("layer",))
+    p.strokes["layer"] = np.where(np.arange(300) < 200, 0, 1)  # a partition, then stamps over it
+    p.strokes["shape"] = np.where(np.arange(300) < 200, 7, 1)  # cone, then ellipses
+    p.strokes["a"][:200] = 1
+    return p
+
+
+PAINTINGS = {"stamps": stamps, "path strokes": paths, "a partition under stamps": partition}
+
+
+def view_in_browser(page_path: Path, width: int, zoom: float = 1.0, at=(0.0, 0.0)) -> np.ndarray:
+    """The viewer's canvas, ``width`` pixels wide, zoomed ``zoom`` times with the canvas point ``at`` at its
+    top left: RGB in 0..1."""
+    from playwright.sync_api import sync_playwright
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=BROWSER, headless=True, args=["--no-sandbox"])
+        try:
+            page = browser.new_page(viewport={"width": width, "height": width}, device_scale_factor=1)
+            errors = []
+            page.on("pageerror", lambda e: errors.append(str(e)))
+            page.goto(page_path.resolve().as_uri() + f"?width={width}")
+            page.wait_for_function("window.done === true")
+            assert errors == []
+            data = page.evaluate(f"""() => {{
+                const v = window.viewer, fit = v.view.scale;
+                Object.assign(v.view, {{x: {at[0]}, y: {at[1]}, scale: fit * {zoom}}});
+                v.redraw();
+                const c = document.getElementById('canvas');
+                return [c.width, c.height, Array.from(c.getContext('2d').getImageData(0, 0, c.width, c.height).data)];
+            }}""")
+        finally:
+            browser.close()
+    w, h, pixels = data
+    return np.array(pixels, np.float64).reshape(h, w, 4)[..., :3] / 255
+
+
+def render(src, out, *args):
+    result = CliRunner().invoke(render_main, [str(src), "-o", str(out), *map(str, args)])
+    assert result.exit_code == 0, result.stderr
+    return load_image(str(out), 10**7)[..., :3].astype(np.float64)
+
+
+@pytest.mark.parametrize("name", PAINTINGS)
+def test_the_page_draws_the_painting_as_strokes_render_does_at_three_zooms(tmp_path, name):
+    p = PAINTINGS[name]()
+    src = tmp_path / "p.strokes"
+    src.write_bytes(encode(p.header, p.strokes))
+    result = CliRunner().invoke(render_main, [str(src), "-o", str(tmp_path / "p.html")])
+    assert result.exit_code == 0, result.stderr
+    rmse = []
+    for zoom, at in ((1, (0, 0)), (2, (64, 48)), (4, (100, 80))):
+        shown = view_in_browser(tmp_path / "p.html", 512, zoom, at)
+        w = 256 / zoom  # 512 px show 256 / zoom canvas units at 2 px a unit times zoom
+        expected = render(src, tmp_path / f"z{zoom}.png", "--width", 512 * zoom, "--blend", "srgb",
+                          "--region", f"{at[0]},{at[1]},{w},{w * 0.75}")
+        assert shown.shape == expected.shape == (384, 512, 3)
+        rmse.append(np.sqrt(((shown - expected) ** 2).mean()) * 255)
+    assert max(rmse) < LIMITS[name], rmse
+
+
+#: RMSE in 8-bit levels, measured at the three zooms: stamps 2.4, 2.1, 1.5 (Chromium's anti-aliasing against
+#: ours); a cone partition under ellipses 1.2, 0.9, 0.6; path strokes 2 to 9 px wide whose width changes at every
+#: point 6.6, 7.8, 7.5, at their outlines (pieces of the canvas's constant-width lines against the kernel's
+#: segments of varying radius: Hertzmann's paths, of one width each, measured 1.5 at 512 px)
+LIMITS = {"stamps": 3.0, "path strokes": 9.0, "a partition under stamps": 2.0}
+
+
+def test_the_page_holds_the_painting_and_tells_its_size(tmp_path):
+    p = stamps()
+    src = tmp_path / "p.strokes"
+    data = encode(p.header, p.strokes)
+    src.write_bytes(data)
+    assert CliRunner().invoke(render_main, [str(src), "-o", str(tmp_path / "p.html"), "--width", "300"]).exit_code == 0
+    page = (tmp_path / "p.html").read_text()
+    import base64
+    import re
+    held = re.search(r'id="painting" data-width="(\d+)">\n(.*?)\n</script>', page, re.S)
+    assert held.group(1) == "300" and base64.b64decode(held.group(2)) == data
+    assert "</script" not in page.split("<script type=\"module\">")[1].rsplit("</script>", 1)[0]
+    result = CliRunner().invoke(render_main, [str(src), "-o", str(tmp_path / "q.html"), "--medium", "oil"])
+    assert result.exit_code == 2 and "the web page draws the painting flat" in result.stderr
