@@ -109,3 +109,17 @@ def test_every_method_and_the_example_tools_paint_from_the_wheel(installed):
     tool("video2strokes", "--help")
     info = tool("strokes-info", "field.strokes").stdout
     assert "strokes-field" in info  # the history line (issue 11.8)
+
+
+def test_the_wheel_carries_the_web_viewer(installed):
+    # strokes-render -o page.html bundles strokefmt/web's JavaScript, package data of the wheel, not a module
+    bin_dir, work, env = installed
+    from conftest import make_painting
+
+    from strokefmt import encode
+    from strokefmt.web import MODULES
+    p = make_painting(20)
+    (work / "w.strokes").write_bytes(encode(p.header, p.strokes))
+    run([str(bin_dir / "strokes-render"), "w.strokes", "-o", "w.html"], cwd=work, env=env)
+    page = (work / "w.html").read_text()
+    assert all(f'__modules["./{name}"]' in page for name in MODULES) and "function drawPainting" in page
