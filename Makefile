@@ -66,6 +66,8 @@ bench: $(STAMP)
 	$(PY) bench/startup.py
 	$(PY) bench/video_clips.py
 	$(PY) bench/process_video.py
+	$(PY) bench/image_painter.py
+	$(PY) bench/web.py
 	$(PY) bench/marks.py
 
 # Fuzz the readers for FUZZ_SECONDS (atheris is installed here, not as a test extra).

@@ -187,17 +187,23 @@ def render_image(job: RenderJob, painting, folders) -> None:
 
 def write_svg(job: RenderJob, painting, w: int, h: int, folders, ground) -> None:
     """The painting as SVG, written atomically (``-``: stdout)."""
-    from strokefmt.format.atomic import AtomicOutput
     from strokefmt.render.svg import painting_to_svg
 
     if job.region is not None or ground is not None or job.rows_filter is not None:
         raise StrokeError("usage", "a region, a ground image and fusion are for raster images, not SVG")
-    data = painting_to_svg(painting, w, h, brush=job.brush, background=job.background, brush_folders=folders)
-    if job.output == "-":
+    write_bytes(job.output, painting_to_svg(painting, w, h, brush=job.brush, background=job.background,
+                                            brush_folders=folders))
+
+
+def write_bytes(output: str, data: bytes) -> None:
+    """A whole file's bytes to ``output`` atomically (``-``: stdout)."""
+    from strokefmt.format.atomic import AtomicOutput
+
+    if output == "-":
         sys.stdout.buffer.write(data)
         sys.stdout.buffer.flush()
         return
-    with AtomicOutput(job.output) as out:
+    with AtomicOutput(output) as out:
         out.write(data)
 
 
@@ -205,20 +211,13 @@ def write_html(job: RenderJob, painting, w: int) -> None:
     """The painting as one web page holding it and the JavaScript viewer (strokefmt.render.html), atomically."""
     import os
 
-    from strokefmt.format.atomic import AtomicOutput
     from strokefmt.format.stream import encode
     from strokefmt.render.html import painting_page
 
     if job.region is not None or job.ground is not None or job.rows_filter is not None or job.medium not in (None, "none"):
         raise StrokeError("usage", "a region, a ground image, fusion and a medium are for raster images; the web page "
                                    "draws the painting flat")
-    page = painting_page(encode(painting.header, painting.strokes), os.path.basename(job.output), w)
-    if job.output == "-":
-        sys.stdout.buffer.write(page)
-        sys.stdout.buffer.flush()
-        return
-    with AtomicOutput(job.output) as out:
-        out.write(page)
+    write_bytes(job.output, painting_page(encode(painting.header, painting.strokes), os.path.basename(job.output), w))
 
 
 def write_layered(job: RenderJob, painting, w: int, h: int, folders) -> None:
