@@ -9,7 +9,8 @@ from conftest import ROOT
 #: Each folder's layer; a module may import from its own layer (same folder) and the layers below it.
 LAYERS = {"format": 0, "kernels": 0, "web": 0, "interop": 1, "imaging": 1, "ops": 1, "render": 2, "methods": 3, "cli": 4}
 #: What each layer may import besides itself.
-ALLOWED = {"format": set(), "kernels": set(), "web": set(), "interop": {"format"}, "imaging": {"format", "kernels"}, "ops": {"format"},
+ALLOWED = {"format": set(), "kernels": set(), "web": set(), "interop": {"format"}, "imaging": {"format", "kernels"},
+           "ops": {"format"},
            "render": {"format", "imaging", "kernels", "web"},
            "methods": {"format", "kernels", "imaging", "ops", "render", "interop"},
            "cli": {"format", "kernels", "imaging", "ops", "render", "interop", "methods"}}
