@@ -175,3 +175,36 @@ def test_painter_styles(tmp_path, painter):
 def test_painter_needs_the_kasao_method():
     result = CliRunner().invoke(main, ["--painter", "dufy"])
     assert result.exit_code == 2 and "--painter dufy paints with --method kasao" in result.stderr
+
+
+@pytest.mark.parametrize("name, alpha", [("linear.exr", None), ("opaque.exr", 1.0), ("linear.tif", None)])
+def test_a_float_photo_is_linear_light_and_gives_the_colours_it_shows(tmp_path, name, alpha):
+    # a float file holds (premultiplied) linear light, as strokes-render's EXR does: sRGB 0.25, 0.5, 0.75 is
+    # stored as about 0.051, 0.214, 0.523; read as sRGB values the strokes would be far too dark
+    from strokefmt.format.colorspace import srgb_to_linear
+    shown = np.array([0.25, 0.5, 0.75])
+    stored = srgb_to_linear(shown, np.float64) * (alpha or 1)
+    pixels = np.ones((30, 40, 3 if alpha is None else 4)) * (list(stored) + ([] if alpha is None else [alpha]))
+    write_image(tmp_path / name, pixels, "float")
+    result = CliRunner().invoke(main, [str(tmp_path / name), "--spacing", "3"])
+    assert result.exit_code == 0, result.stderr
+    _, r = decode(result.stdout_bytes)
+    for channel, value in zip("rgb", shown):
+        assert np.abs(r[channel] - value).max() < 1e-5, channel
+
+
+def test_a_float_photo_with_alpha_is_premultiplied(tmp_path):
+    from strokefmt.format.colorspace import srgb_to_linear
+    from strokefmt.imaging.imageio import load_photo
+    shown = np.array([0.25, 0.5, 0.75])
+    write_image(tmp_path / "half.exr", np.ones((4, 5, 4)) * [*(srgb_to_linear(shown, np.float64) * 0.5), 0.5], "float")
+    photo = load_photo(str(tmp_path / "half.exr"), 10**6)
+    assert np.abs(photo[..., :3] - shown).max() < 1e-5 and np.abs(photo[..., 3] - 0.5).max() < 1e-7
+
+
+def test_a_float_depth_map_is_read_as_data(tmp_path):
+    # a depth map in a float file is distances, not light: not sRGB-encoded (a flat map paints as no map at all)
+    from strokefmt.imaging.imageio import load_photo
+    write_image(tmp_path / "depth.exr", np.full((30, 40, 1), 0.2), "float")
+    assert np.abs(load_photo(str(tmp_path / "depth.exr"), 10**6, colour=False) - 0.2).max() < 1e-7
+    assert np.abs(load_photo(str(tmp_path / "depth.exr"), 10**6) - 0.2).max() > 0.2  # (as a photo: 0.48)

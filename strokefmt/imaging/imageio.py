@@ -110,12 +110,37 @@ def load_image(path: str, max_pixels: int) -> np.ndarray:
     return np.clip(img, 0, 1, out=img)
 
 
-def load_photo(path: str | None, max_pixels: int) -> np.ndarray:
-    """:func:`load_image` of ``path``, or scikit-image's astronaut (the suite's sample photo) for None."""
+def load_photo(path: str | None, max_pixels: int, colour: bool = True) -> np.ndarray:
+    """:func:`load_image` of ``path``, or scikit-image's astronaut (the suite's sample photo) for None.
+
+    ``colour``: the image is a photo, sRGB values in 0..1 as the painters take them; a float file (EXR, a float
+    TIFF) holds premultiplied linear light by its convention (the renderer's own EXR does), so its colours are
+    un-premultiplied and sRGB-encoded.  Not for data read as an image (a depth, focus or direction map).
+    """
     if path is None:
         from skimage import data
         return data.astronaut().astype(np.float32) / 255.0
-    return load_image(path, max_pixels)
+    img = load_image(path, max_pixels)
+    if colour and stored_as_float(path):
+        from strokefmt.format.colorspace import linear_to_srgb
+        rgb = img[..., :3]
+        if img.shape[2] == 4:
+            alpha = img[..., 3:]
+            rgb = np.where(alpha > 0, rgb / np.maximum(alpha, 1e-12), 0)
+        img[..., :3] = linear_to_srgb(rgb)
+    return img
+
+
+def stored_as_float(path: str) -> bool:
+    """Whether an image file's samples are floating point (half, float, double)."""
+    import OpenImageIO as oiio
+
+    inp = oiio.ImageInput.open(path)
+    if inp is None:
+        raise StrokeError("io", f"cannot read image: {_oiio_error(oiio)}", path)
+    basetype = inp.spec().format.basetype
+    inp.close()
+    return basetype in (oiio.HALF, oiio.FLOAT, oiio.DOUBLE)
 
 
 def write_opaque(path: str, rgb: np.ndarray) -> None:

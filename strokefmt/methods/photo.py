@@ -106,7 +106,7 @@ def paint_photo(job: PhotoJob, photo: str | None):
     pixels = load_photo(photo, job.max_pixels)
     if job.images.depth:
         from strokefmt.imaging.spice import depth_cue, depth_for
-        depth = depth_for(load_photo(job.images.depth, job.max_pixels), pixels.shape)
+        depth = depth_for(load_photo(job.images.depth, job.max_pixels, colour=False), pixels.shape)
         pixels = pixels.copy()
         pixels[..., :3] = depth_cue(pixels[..., :3], depth, job.depth_amount)
     method = method_name(job.method)
@@ -132,8 +132,8 @@ def _paint_haeberli(job, pixels):
     from strokefmt.imaging.imageio import load_photo
     from strokefmt.methods.haeberli.sample import SampleOptions, paint
 
-    focus = load_photo(job.images.focus, job.max_pixels)[..., :3].mean(axis=2) if job.images.focus else None
-    direction = load_photo(job.images.direction, job.max_pixels) if job.images.direction else None
+    focus = load_photo(job.images.focus, job.max_pixels, colour=False)[..., :3].mean(axis=2) if job.images.focus else None
+    direction = load_photo(job.images.direction, job.max_pixels, colour=False) if job.images.direction else None
     return paint(pixels, job.haeberli or SampleOptions(), focus=focus, direction_image=direction)
 
 
