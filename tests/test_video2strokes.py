@@ -93,9 +93,11 @@ def test_same_seed_same_bytes(pan_video, tmp_path):
 
 def test_bad_input(tmp_path):
     bad = tmp_path / "bad.mp4"
-    bad.write_bytes(os.urandom(2000))
+    # fixed noise: os.urandom's was now and then taken by FFmpeg for a container with no video stream
+    bad.write_bytes(np.random.default_rng(0).bytes(2000))
     result = CliRunner().invoke(main, [str(bad), "-o", str(tmp_path / "f-%d.strokes")])
-    assert result.exit_code == 1 and f"{bad}: cannot decode video" in result.stderr
+    assert result.exit_code == 1
+    assert result.stderr == f"video2strokes: error: {bad}: cannot decode video: Invalid data found when processing input\n"
     assert "Traceback" not in result.stderr and len(result.stderr.strip().splitlines()) == 1
     result = CliRunner().invoke(main, [str(tmp_path / "none.mp4"), "-o", str(tmp_path / "f-%d.strokes")])
     assert result.exit_code == 1 and "none.mp4: no such file" in result.stderr
