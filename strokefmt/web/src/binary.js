@@ -14,8 +14,8 @@ function take(data, pos, n) {
 
 const tag = (bytes) => String.fromCharCode(...bytes);
 
-/** One binary member whose magic ends at `pos`: [header, records (Uint8Array), count, position after it]. */
-export function readBinary(data, pos) {
+/** A binary member's header, its magic ending at `pos`: [header, position of its first chunk]. */
+export function readBinaryHeader(data, pos) {
   const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
   take(data, pos, 6);
   const major = data[pos];
@@ -30,31 +30,47 @@ export function readBinary(data, pos) {
     if (err instanceof FormatError) throw err;
     throw new FormatError("header", "the header is not UTF-8");
   }
-  const h = headerOf(parseJSON(text, LIMITS.depth));
-  pos += 6 + headerLength;
+  return [headerOf(parseJSON(text, LIMITS.depth)), pos + 6 + headerLength];
+}
+
+/**
+ * The chunk at `pos`: {records, n, next, vertex} for DATA (its values checked, the path continuing from
+ * `vertex`), {done: true, next} for DONE (its count checked against `total`).
+ */
+export function readChunk(h, data, pos, vertex, total) {
+  const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
   const size = h.layout.size;
+  const name = tag(take(data, pos, 4));
+  if (name === "DONE") {
+    take(data, pos + 4, 8);
+    const declared = view.getBigUint64(pos + 4, true);
+    if (declared !== BigInt(total)) {
+      throw new FormatError("count", `DONE says ${declared} strokes, the chunks hold ${total}`);
+    }
+    return { done: true, next: pos + 12 };
+  }
+  if (name !== "DATA") throw new FormatError("corrupt", `chunk tag ${JSON.stringify(name)}`);
+  take(data, pos + 4, 4);
+  const n = view.getUint32(pos + 4, true);
+  if (n === 0) throw new FormatError("corrupt", "an empty chunk");
+  if (n * size > LIMITS.chunk) throw new FormatError("limit", "a chunk over 16 MiB");
+  const records = take(data, pos + 8, n * size);
+  return { records, n, next: pos + 8 + n * size, vertex: checkValues(h, view, pos + 8, n, vertex) };
+}
+
+/** One binary member whose magic ends at `pos`: [header, records (Uint8Array), count, position after it]. */
+export function readBinary(data, pos) {
+  const [h, first] = readBinaryHeader(data, pos);
   const parts = [];
   let total = 0;
   let vertex = null;
-  for (;;) {
-    const name = tag(take(data, pos, 4));
-    if (name === "DONE") {
-      const declared = view.getBigUint64((take(data, pos + 4, 8), pos + 4), true);
-      if (declared !== BigInt(total)) {
-        throw new FormatError("count", `DONE says ${declared} strokes, the chunks hold ${total}`);
-      }
-      return [h, concat(parts, total * size), total, pos + 12];
-    }
-    if (name !== "DATA") throw new FormatError("corrupt", `chunk tag ${JSON.stringify(name)}`);
-    take(data, pos + 4, 4);
-    const n = view.getUint32(pos + 4, true);
-    if (n === 0) throw new FormatError("corrupt", "an empty chunk");
-    if (n * size > LIMITS.chunk) throw new FormatError("limit", "a chunk over 16 MiB");
-    const chunk = take(data, pos + 8, n * size);
-    vertex = checkValues(h, view, pos + 8, n, vertex);
-    parts.push(chunk);
-    total += n;
-    pos += 8 + n * size;
+  for (let at = first; ;) {
+    const chunk = readChunk(h, data, at, vertex, total);
+    if (chunk.done) return [h, concat(parts, total * h.layout.size), total, chunk.next];
+    parts.push(chunk.records);
+    total += chunk.n;
+    vertex = chunk.vertex;
+    at = chunk.next;
   }
 }
 

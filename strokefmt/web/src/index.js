@@ -9,13 +9,11 @@
 
 import { readBinary, concat } from "./binary.js";
 import { FormatError } from "./errors.js";
+import { MAGIC, TEXT_MAGIC, WHITE, sameLayout } from "./members.js";
+import { StrokeStream } from "./stream.js";
 import { readText } from "./text.js";
 
-export { FormatError };
-
-const MAGIC = [0x89, 0x53, 0x54, 0x4b, 0x0d, 0x0a, 0x1a, 0x0a];
-const TEXT_MAGIC = [...new TextEncoder().encode("#strokes")];
-const WHITE = new Set([0x20, 0x09, 0x0d, 0x0a]);
+export { FormatError, StrokeStream };
 
 /** The painting of a whole stream (a Uint8Array): every member's records after the first's. */
 export function decode(bytes) {
@@ -53,16 +51,3 @@ function readMember(data, pos) {
   throw new FormatError("bad-magic", "neither a binary nor a text stroke stream");
 }
 
-function sameLayout(a, b) {
-  const key = (h) => [h.width, h.height, h.units, h.colorspace, h.brushes.map((x) => [x.name, sorted(x.params)]),
-    h.columns];
-  return JSON.stringify(key(a)) === JSON.stringify(key(b));
-}
-
-function sorted(value) {
-  if (Array.isArray(value)) return value.map(sorted);
-  if (typeof value === "object" && value !== null) {
-    return Object.fromEntries(Object.keys(value).sort().map((k) => [k, sorted(value[k])]));
-  }
-  return value;
-}

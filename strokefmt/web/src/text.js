@@ -36,8 +36,8 @@ function* lines(data, pos) {
   }
 }
 
-/** One text member starting at `pos`: [header, records (Uint8Array), count, position after it]. */
-export function readText(data, pos) {
+/** A text member's header starting at `pos`: [header, position of its first data line]. */
+export function readTextHeader(data, pos) {
   const it = lines(data, pos);
   let [first, next] = it.next().value;
   const m = /^#strokes ([0-9]+)\.([0-9]+)[ \t]*$/.exec(latin1(first));
@@ -61,7 +61,12 @@ export function readText(data, pos) {
       throw new FormatError("header", "a header line is not UTF-8");
     }
   }
-  const h = checkHeader(textHeader(headerLines));
+  return [checkHeader(textHeader(headerLines)), next];
+}
+
+/** One text member starting at `pos`: [header, records (Uint8Array), count, position after it]. */
+export function readText(data, pos) {
+  const [h, next] = readTextHeader(data, pos);
   return readData(h, data, next);
 }
 
@@ -135,27 +140,38 @@ function readData(h, data, pos) {
   const rows = [];
   for (const [line, after] of lines(data, pos)) {
     if (line[0] === 0x23) {
-      const m = END_LINE.exec(latin1(line));
-      if (!m) throw new FormatError("syntax", "only '#end' may follow the data");
+      const declared = endLine(line);
       const records = packRows(h, rows);
       checkValues(h, new DataView(records.buffer), 0, rows.length, null);
-      if (m[1] !== undefined && BigInt(m[1]) !== BigInt(rows.length)) {
-        throw new FormatError("count", `#end ${m[1]}, the data hold ${rows.length} strokes`);
+      if (declared !== undefined && BigInt(declared) !== BigInt(rows.length)) {
+        throw new FormatError("count", `#end ${declared}, the data hold ${rows.length} strokes`);
       }
       return [h, records, rows.length, after];
     }
-    const fields = latin1(line).split(/[ \t\n\r\x0b\x0c]+/).filter((f) => f !== "");  // (ASCII space only)
-    if (fields.length) {
-      if (fields.length !== h.columns.length) {
-        throw new FormatError("syntax", `${fields.length} values for ${h.columns.length} columns`);
-      }
-      rows.push(fields);
-    }
+    const fields = dataFields(h, line);
+    if (fields) rows.push(fields);
   }
   throw new FormatError("truncated", "no #end");
 }
 
-function packRows(h, rows) {
+/** A data line's values (null for a blank line); throws for a line of the wrong length. */
+export function dataFields(h, line) {
+  const fields = latin1(line).split(/[ \t\n\r\x0b\x0c]+/).filter((f) => f !== "");  // (ASCII space only)
+  if (!fields.length) return null;
+  if (fields.length !== h.columns.length) {
+    throw new FormatError("syntax", `${fields.length} values for ${h.columns.length} columns`);
+  }
+  return fields;
+}
+
+/** The end line's declared count (undefined without one), or throws for any other '#' line after the data. */
+export function endLine(line) {
+  const m = END_LINE.exec(latin1(line));
+  if (!m) throw new FormatError("syntax", "only '#end' may follow the data");
+  return m[1];
+}
+
+export function packRows(h, rows) {
   const { fields, size } = h.layout;
   const out = new Uint8Array(rows.length * size);
   const view = new DataView(out.buffer);

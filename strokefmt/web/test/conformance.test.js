@@ -8,7 +8,7 @@ import { join } from "node:path";
 import { test } from "node:test";
 import { fileURLToPath } from "node:url";
 
-import { FormatError, decode } from "../src/index.js";
+import { FormatError, StrokeStream, decode } from "../src/index.js";
 
 const SUITE = fileURLToPath(new URL("../../../spec/conformance/", import.meta.url));
 const NUMPY = { f32: "<f4", f64: "<f8", i8: "|i1", i16: "<i2", i32: "<i4", i64: "<i8", u8: "|u1", u16: "<u2",
@@ -26,10 +26,31 @@ function expectations() {
   return out;
 }
 
-export function outcome(bytes) {
+export const outcome = (bytes) => outcomeOf(() => decode(bytes));
+
+/** decode() as the stream reader gives it, the bytes in pieces of `sizes` (cycled). */
+export function streamed(bytes, sizes) {
+  const stream = new StrokeStream();
+  const parts = [];
+  for (let at = 0, k = 0; at < bytes.length; k++) {
+    const n = sizes[k % sizes.length];
+    parts.push(...stream.push(bytes.subarray(at, at + n)));
+    at += n;
+  }
+  parts.push(...stream.end());
+  const records = new Uint8Array(parts.reduce((n, p) => n + p.length, 0));
+  let at = 0;
+  for (const p of parts) {
+    records.set(p, at);
+    at += p.length;
+  }
+  return { header: stream.header, count: stream.count, columns: stream.header.columns, records };
+}
+
+function outcomeOf(read) {
   let painting;
   try {
-    painting = decode(bytes);
+    painting = read();
   } catch (err) {
     if (!(err instanceof FormatError)) throw err;
     return { outcome: "error", code: err.code };
@@ -39,6 +60,8 @@ export function outcome(bytes) {
 }
 
 const cases = expectations();
+// piece sizes from a fixed generator: single bytes, a few, and whole kilobytes, so pieces end everywhere
+const SIZES = Array.from({ length: 97 }, (_, i) => [1, 2, 3, 7, 64, 500, 4096][(i * 7919) % 7] + (i % 5));
 
 test("the suite holds the files it should", () => {
   assert.ok(cases.length > 200, `${cases.length} files`);
@@ -47,6 +70,8 @@ test("the suite holds the files it should", () => {
 
 for (const [path, name, expected] of cases) {
   test(name, () => {
-    assert.deepEqual(outcome(readFileSync(path)), expected);
+    const bytes = readFileSync(path);
+    assert.deepEqual(outcome(bytes), expected);
+    assert.deepEqual(outcomeOf(() => streamed(bytes, SIZES)), expected, "read as a stream, piece by piece");
   });
 }
