@@ -115,3 +115,56 @@ def test_the_page_holds_the_painting_and_tells_its_size(tmp_path):
     assert "</script" not in page.split("<script type=\"module\">")[1].rsplit("</script>", 1)[0]
     result = CliRunner().invoke(render_main, [str(src), "-o", str(tmp_path / "q.html"), "--medium", "oil"])
     assert result.exit_code == 2 and "the web page draws the painting flat" in result.stderr
+
+
+def test_a_painting_fetched_with_src_is_drawn_while_it_arrives(tmp_path):
+    # 100,000 strokes (3.6 MB) sent 64 kB at a time, 10 ms apart: the first strokes are on the canvas as soon as
+    # the writer's first chunk of records (1 MiB) is here, and the finished page is the embedded one, pixel for pixel
+    import threading
+    import time
+    from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+
+    from playwright.sync_api import sync_playwright
+    p = make_painting(100_000, seed=8, width=256, height=192)
+    data = encode(p.header, p.strokes)
+    (tmp_path / "p.strokes").write_bytes(data)
+    assert CliRunner().invoke(render_main, [str(tmp_path / "p.strokes"), "-o", str(tmp_path / "p.html")]).exit_code == 0
+    page = (tmp_path / "p.html").read_bytes()
+
+    class Slow(BaseHTTPRequestHandler):
+        def do_GET(self):
+            body = page if self.path.startswith("/p.html") else data
+            self.send_response(200)
+            self.send_header("Content-Type", "text/html" if body is page else "application/octet-stream")
+            self.send_header("Content-Length", str(len(body)))
+            self.end_headers()
+            for at in range(0, len(body), 65536):
+                self.wfile.write(body[at:at + 65536])
+                self.wfile.flush()
+                if body is data:
+                    time.sleep(0.01)
+
+        def log_message(self, *args):
+            pass
+
+    server = ThreadingHTTPServer(("127.0.0.1", 0), Slow)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    base = f"http://127.0.0.1:{server.server_address[1]}"
+    try:
+        with sync_playwright() as pw:
+            browser = pw.chromium.launch(executable_path=BROWSER, headless=True, args=["--no-sandbox"])
+            page_view = browser.new_page(viewport={"width": 512, "height": 512})
+            grab = ("() => Array.from(document.getElementById('canvas').getContext('2d')"
+                    ".getImageData(0, 0, 512, 384).data)")
+            page_view.goto(f"{base}/p.html?width=512&src=/p.strokes")
+            page_view.wait_for_function("window.done === true", timeout=60_000)
+            first_bytes = page_view.evaluate("window.firstDrawnBytes")
+            streamed = page_view.evaluate(grab)
+            page_view.goto(f"{base}/p.html?width=512")
+            page_view.wait_for_function("window.done === true", timeout=60_000)
+            embedded = page_view.evaluate(grab)
+            browser.close()
+    finally:
+        server.shutdown()
+    assert first_bytes <= 2**20 + 2 * 65536 and first_bytes < len(data) / 3, (first_bytes, len(data))
+    assert streamed == embedded

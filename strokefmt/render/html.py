@@ -24,16 +24,21 @@ padding: 2px 6px; }}</style></head>
 </script>
 <script type="module">
 {bundle}
-const {{ showPainting, base64Bytes }} = __modules["./viewer.js"];
+const {{ showPainting, streamPainting, base64Bytes }} = __modules["./viewer.js"];
+const {{ decode }} = __modules["./index.js"];
 const info = document.getElementById("info");
 function show(bytes) {{
   const old = document.getElementById("canvas"), canvas = old.cloneNode();
   old.replaceWith(canvas);
-  try {{ window.viewer = showPainting(canvas, bytes, info); }} catch (err) {{ info.textContent = String(err); }}
+  try {{ window.viewer = showPainting(canvas, decode(bytes), info); }} catch (err) {{ info.textContent = String(err); }}
   window.done = true;
 }}
 const src = new URLSearchParams(location.search).get("src");
-if (src) fetch(src).then((r) => r.arrayBuffer()).then((b) => show(new Uint8Array(b)));
+if (src) {{
+  fetch(src).then((r) => streamPainting(document.getElementById("canvas"), r, info))
+    .then((v) => {{ window.viewer = v; }}, (err) => {{ info.textContent = String(err); }})
+    .finally(() => {{ window.done = true; }});
+}}
 else show(base64Bytes(document.getElementById("painting").textContent));
 document.addEventListener("dragover", (e) => e.preventDefault());
 document.addEventListener("drop", (e) => {{

@@ -5,8 +5,8 @@ them and a painting into one page (strokes-render -o painting.html)."""
 from pathlib import Path
 
 #: The modules, each after the ones it imports.
-MODULES = ("errors.js", "json.js", "header.js", "binary.js", "text.js", "index.js", "colour.js", "partition.js", "render.js",
-           "viewer.js")
+MODULES = ("errors.js", "json.js", "header.js", "members.js", "binary.js", "text.js", "stream.js", "index.js",
+           "colour.js", "partition.js", "render.js", "viewer.js")
 
 
 def sources() -> dict:

@@ -38,18 +38,22 @@ export function strokeOrder(cols, count) {
 
 /**
  * Draw `painting` on `ctx`: canvas point (x, y) at device pixel ((x - view.x) * view.scale, (y - view.y) *
- * view.scale); the context's canvas is cleared to the background first.
+ * view.scale); the context's canvas is cleared to the background first (`clear`), and partitions drawn
+ * (`partitions`: a painting arriving piece by piece leaves them for its end).
  */
-export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, prepared = null) {
+export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, prepared = null,
+  { clear = true, partitions = true } = {}) {
   const { header } = painting;
   const cols = prepared?.cols ?? columnsOf(painting);
   const order = prepared?.order ?? strokeOrder(cols, painting.count);
   const [bg, bgAlpha] = [toSrgb(header.colorspace, ...header.background.slice(0, 3)), header.background[3]];
   ctx.save();
   ctx.setTransform(1, 0, 0, 1, 0, 0);
-  ctx.clearRect(0, 0, ctx.canvas.width, ctx.canvas.height);
-  ctx.fillStyle = css(bg, bgAlpha);
-  ctx.fillRect(0, 0, ctx.canvas.width, ctx.canvas.height);
+  if (clear) {
+    ctx.clearRect(0, 0, ctx.canvas.width, ctx.canvas.height);
+    ctx.fillStyle = css(bg, bgAlpha);
+    ctx.fillRect(0, 0, ctx.canvas.width, ctx.canvas.height);
+  }
   const scale = view.scale;
   ctx.setTransform(view.scale, 0, 0, view.scale, -view.x * view.scale, -view.y * view.scale);
   const names = header.brushes.map((b) => b.name);
@@ -60,7 +64,7 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
     while (end < order.length && (cols.layer ? cols.layer[order[end][0]] : 0) === layer) end++;
     const run = order.slice(start, end);
     const cells = run.filter(([first, n]) => isPartition(first, n)).map(([first]) => first);
-    if (cells.length) drawPartition(ctx, cols, cells, names, view, header.colorspace);
+    if (cells.length && partitions) drawPartition(ctx, cols, cells, names, view, header.colorspace);
     const styles = prepared?.styles ?? (prepared ? (prepared.styles = new Map()) : new Map());
     const [left, top] = [view.x, view.y];
     const [right, bottom] = [left + ctx.canvas.width / scale, top + ctx.canvas.height / scale];

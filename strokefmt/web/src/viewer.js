@@ -2,20 +2,65 @@
 // ?src=, a dropped file), drawn on a <canvas> at the painting's own size or ?width=W pixels wide, and redrawn
 // sharp at every zoom: the wheel zooms about the pointer, a drag pans, 0 fits the painting again.
 
-import { decode } from "./index.js";
+import { concat } from "./binary.js";
+import { StrokeStream } from "./index.js";
 import { columnsOf, drawPainting, strokeOrder } from "./render.js";
 
-export function showPainting(canvas, bytes, info) {
-  const painting = decode(bytes);
-  const prepared = { cols: columnsOf(painting), order: null };
-  prepared.order = strokeOrder(prepared.cols, painting.count);
-  const { header } = painting;
+/** The canvas's size for `header`: ?width=, else the page's data-width, else the painting's own. */
+function sized(canvas, header) {
   const params = new URLSearchParams(location.search);
   const given = Number(document.getElementById("painting")?.dataset.width);
   const width = Number(params.get("width")) || given || Math.round(header.width);
-  const fit = width / header.width;
   canvas.width = width;
-  canvas.height = Math.max(1, Math.round(header.height * fit));
+  canvas.height = Math.max(1, Math.round(header.height * (width / header.width)));
+  return width / header.width;
+}
+
+/**
+ * Read a fetch `response` as it arrives, drawing each run of strokes as it comes (in file order, partitions
+ * left for the end), then the whole painting in painter's order; resolves to showPainting()'s viewer.
+ */
+export async function streamPainting(canvas, response, info) {
+  const stream = new StrokeStream();
+  const reader = response.body.getReader();
+  const parts = [];
+  let view = null;
+  const ctx = canvas.getContext("2d");
+  const draw = (batches) => {
+    if (!view && stream.header) {
+      view = { x: 0, y: 0, scale: sized(canvas, stream.header) };
+      drawPainting(ctx, { header: stream.header, count: 0, columns: stream.header.columns, records: new Uint8Array(0) },
+        view);
+    }
+    for (const records of batches) {
+      const count = records.length / stream.header.layout.size;
+      drawPainting(ctx, { header: stream.header, count, columns: stream.header.columns, records }, view, null,
+        { clear: false, partitions: false });
+      parts.push(records);
+      window.firstDrawnAt ??= performance.now();
+      window.firstDrawnBytes ??= received;
+    }
+  };
+  let received = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    received += value.length;
+    draw(stream.push(value));
+  }
+  draw(stream.end());
+  window.streamEndedAt = performance.now();
+  const { layout, ...header } = stream.header;
+  const size = layout.size;
+  return showPainting(canvas, { header, count: stream.count, columns: header.columns,
+    records: concat(parts, stream.count * size) }, info);
+}
+
+export function showPainting(canvas, painting, info) {
+  const prepared = { cols: columnsOf(painting), order: null };
+  prepared.order = strokeOrder(prepared.cols, painting.count);
+  const { header } = painting;
+  const fit = sized(canvas, header);
   const view = { x: 0, y: 0, scale: fit };
   const ctx = canvas.getContext("2d");
   const redraw = () => {
