@@ -4,7 +4,8 @@ the whole suite before (issue 39)."""
 
 import numpy as np
 import pytest
-from skimage import data, transform
+from skimage import transform
+from test_painters import PHOTOS, small
 
 from strokefmt.format.colorspace import linear_to_srgb
 from strokefmt.imaging.quality import dark_lightness, delta_e
@@ -13,21 +14,12 @@ from strokefmt.methods.tong.painter import paint
 from strokefmt.render import render
 from strokefmt.render.medium import MEDIA
 
-PHOTOS = {"portrait": data.astronaut, "still-life": data.coffee}
-
-
-def small(load, side=256):
-    img = load()[..., :3] / 255.0
-    h, w = img.shape[:2]
-    s = side / max(h, w)
-    return np.clip(transform.resize(img, (round(h * s), round(w * s)), anti_aliasing=True), 0, 1)
-
 
 @pytest.fixture(scope="module")
 def painted():
     out = {}
     for name, load in PHOTOS.items():
-        photo = small(load)
+        photo = small(load, 256)
         h, w = photo.shape[:2]
         p = paint(photo, TongOptions(fineness=4, seed=1))
         views = {}

@@ -30,8 +30,8 @@ ROW = 9
 
 def looks_like(data: bytes) -> bool:
     """Whether a JSON document is Image Painter's (an object with "shape" and "Q")."""
-    head = data[:4096].decode("utf-8", "replace")
-    return head.lstrip().startswith("{") and '"Q"' in data.decode("utf-8", "replace") and '"shape"' in head
+    head = data[:4096]
+    return head.lstrip().startswith(b"{") and b'"shape"' in head and b'"Q"' in data
 
 
 def read_image_painter_json(data: bytes, name: str, brush: str | None = "watercolor1", opacity: bool = False):

@@ -42,6 +42,18 @@ class PaintLayer:
     def params(self) -> np.ndarray:
         return self.medium.kernel_params(self.canvas_side * self.scale)
 
+    def threads(self) -> np.ndarray:
+        """The canvas weave's height over the window (:func:`weave`), made once: a process video lights the same
+        window every frame."""
+        if self.woven is None:
+            self.woven = weave(self)
+        return self.woven
+
+    def rows(self, first: int, end: int) -> "PaintLayer":
+        """The layer of this window's rows [first, end), its weave shared."""
+        return PaintLayer(self.medium, self.height[first:end], (self.origin[0], self.origin[1] + first), self.scale,
+                          self.canvas_side, woven=self.threads()[first:end])
+
 
 def weave(layer: PaintLayer) -> np.ndarray:
     """The canvas weave's height (pixels) over the window: two sets of threads crossing over and under,
@@ -62,9 +74,7 @@ def weave(layer: PaintLayer) -> np.ndarray:
 def surface(layer: PaintLayer) -> np.ndarray:
     """The height that is lit: the paint, and the weave where the paint is thin (gone under a tenth of a
     stroke-width's thickness)."""
-    if layer.woven is None:  # (a process video lights the same window once a frame)
-        layer.woven = weave(layer)
-    thread = layer.woven
+    thread = layer.threads()
     if not thread.any():
         return layer.height
     period = WEAVE_PERIOD * layer.canvas_side * layer.scale

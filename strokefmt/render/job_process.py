@@ -38,7 +38,7 @@ def render_process(job, input: str, read) -> None:
     counts = stroke_counts(painter.weights(job.lay_by), frames, job.ease)
     label = f"{painter.total} strokes in {frames + held} frames, {w} x {h}"
     if job.farm is None:
-        results = _held(_laid_down_here(painter, counts, job.blend, video), held, copy=not video)
+        results = _held(painter.frames(counts, job.blend, video), held, copy=not video)
     else:
         del painter  # (its canvas: the farm draws)
         results = _held(_laid_down_on_farm(job, painting, w, h, options, counts, video), held, copy=not video)
@@ -46,12 +46,6 @@ def render_process(job, input: str, read) -> None:
         write_video(job, results, w, h, fps, label, rgb8=True)
     else:
         write_images(job, results, output_names(job.output, frames + held), w, h, label)
-
-
-def _laid_down_here(painter, counts, blend: str, rgb8: bool):
-    for count in counts:
-        painter.advance(int(count))
-        yield painter.rgb8(blend).copy() if rgb8 else painter.frame()
 
 
 def _held(frames, held: int, copy: bool):

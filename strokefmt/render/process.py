@@ -38,7 +38,7 @@ class _PartitionReveal:
         self.pixels = np.argsort(owner, kind="stable")  # the pixels, cell by cell
         self.starts = np.searchsorted(owner[self.pixels], np.arange(len(ps) + 1))
 
-    def reveal(self, canvas: np.ndarray, first: int, end: int) -> None:
+    def reveal(self, canvas: np.ndarray, first: int, end: int) -> np.ndarray:
         """Show the cells of the partition's strokes ``first`` to ``end`` (exclusive); returns the rows changed."""
         pixels = self.pixels[self.starts[first]:self.starts[end]]
         canvas.reshape(-1, 4)[pixels] = self.finished.reshape(-1, 4)[pixels]
@@ -71,12 +71,8 @@ class LaidDown:
         self.total = place
         self.drawn = 0
         self.dirty = np.ones(height, np.bool_)  # the rows changed since the last rgb8 frame
-        self.rgb = self.lit = None
+        self.rgb = None
         self.revealing = None  # the partition that is going down
-
-    def order(self) -> np.ndarray:
-        """The strokes (indices into the scene's pixel strokes) in the order they go down."""
-        return np.concatenate([indices for _, indices, _ in self.runs]) if self.runs else np.zeros(0, np.int64)
 
     def weights(self, lay_by: str) -> np.ndarray:
         """Each stroke's share of the time, in the order they go down (:data:`LAY_BY`)."""
@@ -148,8 +144,6 @@ class LaidDown:
         if self.rgb is None:
             self.rgb = np.empty(self.canvas.shape[:2] + (3,), np.uint8)
         rows = np.flatnonzero(self.dirty)
-        if self.paint is not None:
-            rows = np.flatnonzero(self.dirty | np.r_[self.dirty[1:], False] | np.r_[False, self.dirty[:-1]])
         if self.paint is None:
             self.rgb[rows] = frame_rgb8(self.canvas[rows], blend)  # (one call: the rows gathered)
         else:
@@ -161,27 +155,24 @@ class LaidDown:
         return self.rgb
 
     def _lit_rows(self, first: int, end: int) -> np.ndarray:
-        """The rows [first, end) of :meth:`frame`, lit with a row of the height field beyond each end: the
-        slopes there are the whole frame's."""
-        from strokefmt.render.impasto import PaintLayer, finish, surface
-        if self.paint.woven is None:
-            surface(self.paint)  # (makes the weave once)
+        """The rows [first, end) of the canvas lit, with a row of the height field beyond each end: the slopes
+        there are the whole frame's."""
+        from strokefmt.render.impasto import finish
         lo, hi = max(first - 1, 0), min(end + 1, len(self.canvas))
-        m = self.paint
-        band = PaintLayer(m.medium, m.height[lo:hi], (m.origin[0], m.origin[1] + lo), m.scale, m.canvas_side,
-                          woven=m.woven[lo:hi])
         lit = self.canvas[lo:hi].copy()
-        finish(lit, band)
+        finish(lit, self.paint.rows(lo, hi))
         return lit[first - lo:end - lo]
 
     def frame(self) -> np.ndarray:
         """The painting as it stands (see the class)."""
-        if self.paint is None:
-            return self.canvas
-        from strokefmt.render.impasto import finish
-        lit = self.canvas.copy()
-        finish(lit, self.paint)
-        return lit
+        return self.canvas if self.paint is None else self._lit_rows(0, len(self.canvas))
+
+    def frames(self, counts, blend: str, rgb8: bool):
+        """The frame after each count of strokes in ``counts`` is down: 8-bit video frames (:meth:`rgb8`, each its
+        own array) or premultiplied ones (:meth:`frame`)."""
+        for count in counts:
+            self.advance(int(count))
+            yield self.rgb8(blend).copy() if rgb8 else self.frame()
 
 
 #: Rows between two runs of changed rows that are lit again with them rather than apart (a call of the light
@@ -228,8 +219,4 @@ def laid_down_chunk(data, width: int, height: int, options, counts, blend: str, 
     from strokefmt.format.stream import decode
 
     painter = LaidDown(Painting(*decode(data)), width, height, options)
-    out = []
-    for count in counts:
-        painter.advance(int(count))
-        out.append(painter.rgb8(blend).copy() if rgb8 else painter.frame().copy())
-    return out
+    return [frame if rgb8 else frame.copy() for frame in painter.frames(counts, blend, rgb8)]

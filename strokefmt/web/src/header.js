@@ -34,6 +34,13 @@ const BRUSH_NAME = /^[a-z][a-z0-9_-]*(:[A-Za-z0-9_.+-][A-Za-z0-9_.+/-]*)?$/;
 const META_KEY = /^[a-z][a-z0-9_-]{0,63}$/;
 const CONTROL = /[\x00-\x1f\x7f]/;
 
+/** Record `i`'s width from its length and thinness F (spec 1.3: size * sqrt((1 - F) / (1 + F)); without a
+ * thinness column F = 0.8, a 1:3 stroke), read from columns by name (render.js's columnsOf). */
+export function strokeWidth(cols, i) {
+  const thin = Math.min(Math.max(cols.thinness ? cols.thinness[i] : 0.8, 0), 0.999);
+  return cols.size[i] * Math.sqrt((1 - thin) / (1 + thin));
+}
+
 export const isObject = (v) => typeof v === "object" && v !== null && !Array.isArray(v);
 const finite = (v) => typeof v === "number" && Number.isFinite(v);
 const own = (o, k) => Object.prototype.hasOwnProperty.call(o, k);

@@ -3,6 +3,7 @@
 // within DEPTH goes to the least distant of the strokes whose centres are nearest it.
 
 import { toSrgb } from "./colour.js";
+import { strokeWidth } from "./header.js";
 
 const DEPTH = 2.5;
 const NEAREST = 8;
@@ -15,9 +16,8 @@ function geometry(cols, strokes, names, scale) {
     const theta = (cols.direction[i] * Math.PI) / 180;
     const [ux, uy] = [Math.cos(theta), -Math.sin(theta)];
     const length = cols.size[i];
-    const thin = Math.min(Math.max(cols.thinness ? cols.thinness[i] : 0.8, 0), 0.999);
     const a = Math.max(length / 2, 0.5 / scale);
-    const b = kind === 0 ? a : Math.max((length * Math.sqrt((1 - thin) / (1 + thin))) / 2, 0.5 / scale);
+    const b = kind === 0 ? a : Math.max(strokeWidth(cols, i) / 2, 0.5 / scale);
     const parts = cols.xb && kind === 2;
     const [ox, oy] = parts ? [cols.xb[i], cols.yb[i]] : [cols.x[i], cols.y[i]];
     const curv = kind === 2 ? (cols.bend ? cols.bend[i] : 1) * curvature(cols, i, ux, uy, length, scale) : 0;

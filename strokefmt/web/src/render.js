@@ -4,10 +4,9 @@
 // values, as a canvas blends.
 
 import { css, toSrgb } from "./colour.js";
-import { layoutOf } from "./header.js";
+import { layoutOf, strokeWidth } from "./header.js";
 import { PARTITION_BRUSHES, drawPartition } from "./partition.js";
 
-const DEFAULT_THINNESS = 0.8; // (spec 1.3: a 1:3 stroke without a thinness column)
 const POINTS_PER_STROKE = 9;
 
 /** Columns of the records as Float64Arrays by name (every value a number). */
@@ -95,8 +94,7 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
 function drawStamp(ctx, cols, i, brush, params, view) {
   const scale = view.scale;
   const length = cols.size[i];
-  const thin = Math.min(Math.max(cols.thinness ? cols.thinness[i] : DEFAULT_THINNESS, 0), 0.999);
-  let width = length * Math.sqrt((1 - thin) / (1 + thin));
+  let width = strokeWidth(cols, i);
   const theta = (cols.direction[i] * Math.PI) / 180;
   // the stroke's own frame: its centre, turned by -theta (the format's directions turn counter-clockwise as
   // displayed, y down), in one transform rather than save, translate, rotate and restore
