@@ -153,6 +153,6 @@ def test_the_ground_is_the_same_at_every_size_and_in_bands():
 def test_the_recorded_footprint_is_the_measured_one():
     # Tong's painter sizes its strokes by it; recorded so that no process pays its measurement (0.2-1.3 s)
     from strokefmt.render.medium import FOOTPRINT_SCALE, MEDIA, measure_footprint
-    assert set(FOOTPRINT_SCALE) == set(MEDIA)
+    assert set(FOOTPRINT_SCALE) == {name for name, medium in MEDIA.items() if medium.kind == 0}  # the bristles'
     for name, recorded in FOOTPRINT_SCALE.items():
         assert measure_footprint(name) == pytest.approx(recorded, rel=1e-9)  # (a CPU whose numpy rounds otherwise)

@@ -199,7 +199,7 @@ def paint(params: np.ndarray, seed: float, length: float, width: float, u, v, rg
     (rgb, alpha)
         The streaked colours, and the alpha the bristles' tracks leave.
     """
-    streak_k, thickness, cover, _, _, splay, _ = (float(x) for x in params)
+    streak_k, thickness, cover, _, _, splay, _ = (float(x) for x in params[:7])
     br = brush(params, seed, length, width)
     u, v = np.clip(u, 0.0, 1.0), np.clip(v, -1.0, 1.0)
     entry = _lookup(br.across, (v + 1.0) * 0.5 * (len(br.across) - 1))

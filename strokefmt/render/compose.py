@@ -65,7 +65,11 @@ def washed_canvas(header, width: int, height: int, options: RenderOptions, groun
                   col0: int = 0) -> np.ndarray:
     """The window's canvas before the first stroke: the background wash, and the ``ground`` sampler's image
     over it."""
-    canvas = _washed(height, width, background_colour(header, options.background, blend=options.blend))
+    colour = background_colour(header, options.background, blend=options.blend)
+    if options.medium is not None and options.medium.space == "density":  # the paper, as its density
+        from strokefmt.render.pigment import wash_density
+        colour = wash_density(colour, options.blend)
+    canvas = _washed(height, width, colour)
     if ground is not None:  # the ground image over the wash: its window of rows and columns
         for y in range(0, height, 256):  # a block of rows at a time: no image-sized temporaries
             block = canvas[y:y + 256]
@@ -184,7 +188,8 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
         rows = min(band_rows, wh - y)
         top, bottom = min(scene.reach, wy + y), min(scene.reach, height - (wy + y + rows))
         origin = (wx - left, wy + y - top)
-        layer = paint_layer(options.medium, header, rows + top + bottom, ww + left + right, origin, width)
+        layer = paint_layer(options.medium, header, rows + top + bottom, ww + left + right, origin, width,
+                            options.blend)
         band = render_pixels(header, ps, strokes, ww + left + right, rows + top + bottom, options, scene.backend,
                              row0=origin[1], col0=origin[0], textures=scene.textures, ground=scene.ground,
                              medium=layer)
@@ -215,6 +220,9 @@ def prepare_scene(painting, width: int, height: int, options: RenderOptions) -> 
     backend = resolve(options.backend, medium=options.medium is not None)
     kinds = brush_kinds(header, options.brush)
     colours = stroke_colours(header, strokes, blend=options.blend)
+    if options.medium is not None and options.medium.space == "density":  # a glaze paints in density
+        from strokefmt.render.pigment import to_density
+        colours[:, :3] = to_density(colours[:, :3], options.blend)
     ps = to_pixels(strokes, width / header.width, height / header.height, colours, kinds)
     if options.medium is not None:
         from strokefmt.render.medium import stroke_seeds
@@ -242,13 +250,13 @@ def _margin(ps, backend: Backend, medium: bool) -> int:
     return max(reach, 1 if medium else 0)
 
 
-def paint_layer(medium, header, rows: int, cols: int, origin, full_width: int):
+def paint_layer(medium, header, rows: int, cols: int, origin, full_width: int, blend: str = "linear"):
     """A band's paint layer, or None without a medium."""
     if medium is None:
         return None
     from strokefmt.render.impasto import PaintLayer
     scale = full_width / header.width
-    return PaintLayer.over(medium, rows, cols, origin, scale, max(header.width, header.height))
+    return PaintLayer.over(medium, rows, cols, origin, scale, max(header.width, header.height), blend)
 
 
 def _ground_sampler(image: np.ndarray, width: int, height: int, blend: str):

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from strokefmt.render.media import OIL
 from strokefmt.render.medium import WEAVE_PERIOD, Medium, _step
 
 #: Light's elevation above the canvas (degrees) and the gloss's Blinn-Phong exponent.
@@ -33,10 +34,33 @@ class PaintLayer:
     scale: float
     canvas_side: float
     woven: np.ndarray | None = field(default=None, repr=False)  # the weave's height, once made
+    blend: str = "linear"  # the blending space the window's colours are in
 
     @classmethod
-    def over(cls, medium: Medium, rows: int, cols: int, origin, scale: float, canvas_side: float) -> "PaintLayer":
-        return cls(medium, np.zeros((rows, cols), np.float32), origin, scale, canvas_side)
+    def over(cls, medium: Medium, rows: int, cols: int, origin, scale: float, canvas_side: float,
+             blend: str = "linear") -> "PaintLayer":
+        """The layer of a window before the first stroke: bare canvas for oil, the paper's grain for the other
+        media (render/paper.py), which they read."""
+        if medium.kind == OIL:
+            return cls(medium, np.zeros((rows, cols), np.float32), origin, scale, canvas_side, blend=blend)
+        from strokefmt.render.paper import grain
+        return cls(medium, grain(rows, cols, origin, canvas_side * scale), origin, scale, canvas_side, blend=blend)
+
+    def paint(self, mark, u, v, inside, rgb, alpha, window: tuple):
+        """A stroke's colours and alpha in the medium over its pixels ``alpha > 0``, the numpy twin of the kernels'
+        medium_row: ``mark`` its (seed, length, width) in pixels, u and v its coordinates, ``inside`` the distance
+        inside its outline in pixels (None: not known), ``window`` (y0, y1, x0, x1) of the layer it covers."""
+        y0, y1, x0, x1 = window
+        if self.medium.kind == OIL:
+            from strokefmt.render.bristles import paint_window
+            return paint_window(self.params, mark, u, v, rgb, alpha, self.height[y0:y1, x0:x1])
+        from strokefmt.render.media import paint_window
+        return paint_window(self.medium, self.params, mark, u, v, inside, rgb, alpha, self.height[y0:y1, x0:x1])
+
+    def lay(self, region: np.ndarray, rgb, alpha) -> None:
+        """Lay the stroke's pigment on ``region`` in place (render/media.py, lay)."""
+        from strokefmt.render.media import lay
+        lay(region, rgb, alpha, self.medium.space)
 
     @property
     def params(self) -> np.ndarray:
@@ -52,7 +76,7 @@ class PaintLayer:
     def rows(self, first: int, end: int) -> "PaintLayer":
         """The layer of this window's rows [first, end), its weave shared."""
         return PaintLayer(self.medium, self.height[first:end], (self.origin[0], self.origin[1] + first), self.scale,
-                          self.canvas_side, woven=self.threads()[first:end])
+                          self.canvas_side, woven=self.threads()[first:end], blend=self.blend)
 
 
 def weave(layer: PaintLayer) -> np.ndarray:
@@ -99,7 +123,11 @@ def finish(canvas: np.ndarray, layer: PaintLayer, *, compiled: bool = True) -> N
     kernel (csrc/light.c) when it is built, else by :func:`light_numpy`, its twin.
     """
     m = layer.medium
-    if m.relief <= 0 and not m.weave:
+    if m.space == "density":
+        from strokefmt.render.pigment import finish_density
+        finish_density(canvas, layer.blend)
+        return
+    if m.kind != OIL or (m.relief <= 0 and not m.weave):
         return
     height = np.ascontiguousarray(surface(layer), np.float32)
     params = light_params(m)

@@ -30,12 +30,16 @@ glazes with darkened edges and granulation; it needs a wet layer that spreads, n
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, fields, replace
 from functools import lru_cache
 
 import numpy as np
 
 from strokefmt.format.errors import StrokeError
+from strokefmt.render.ink import Ink
+from strokefmt.render.media import OIL, _mix, _smooth, _step  # noqa: F401  (bristles.py's, impasto.py's)
+from strokefmt.render.pastel import Pastel
+from strokefmt.render.watercolor import Watercolor
 
 #: The weave's period as a fraction of the canvas's longer side (a fine linen: 0.8 mm threads on 1 m).
 WEAVE_PERIOD = 1 / 360
@@ -88,10 +92,14 @@ class Medium:
     ground: float = 1.0
     light: float = 135.0
 
+    kind = OIL
+    space = "rgb"
+
     def kernel_params(self, side: float) -> np.ndarray:
         """The M_* row of csrc/medium.h, on a canvas whose longer side is ``side`` pixels."""
-        return np.array([self.streak, self.thickness, self.cover, self.dry, self.bristles, self.splay, side],
-                        np.float64)
+        row = np.zeros(14, np.float64)
+        row[:7] = self.streak, self.thickness, self.cover, self.dry, self.bristles, self.splay, side
+        return row
 
     def as_meta(self) -> dict:
         """The ``meta medium`` object that gives this medium back (only what differs from the defaults)."""
@@ -99,11 +107,13 @@ class Medium:
         return {"name": self.name, **{k: v for k, v in asdict(self).items() if k != "name" and getattr(base, k) != v}}
 
 
-MEDIA = {"oil": Medium()}
-#: The ranges of the numeric parameters (a meta medium is untrusted input).
+#: The ranges of oil's numeric parameters (a meta medium is untrusted input).
 RANGES = {"streak": (0, 1), "thickness": (0, 1), "cover": (0, 1), "dry": (0, 1), "bristles": (6, 1024),
           "splay": (0, 1), "relief": (0, 10),
           "gloss": (0, 4), "weave": (0, 1), "ground": (0, 1), "light": (-360, 360)}
+Medium.ranges = RANGES
+#: The media ``--medium`` and ``meta medium`` name, each at its defaults (render/media.py tells the family).
+MEDIA = {"oil": Medium(), "watercolor": Watercolor(), "ink": Ink(), "pastel": Pastel()}
 
 
 def medium_from(value, source: str = "meta medium", name: str | None = None) -> Medium | None:
@@ -124,7 +134,8 @@ def medium_from(value, source: str = "meta medium", name: str | None = None) -> 
     medium = value["name"]
     if medium not in MEDIA:
         raise StrokeError("value", f"{source}: unknown medium {medium!r}: use {', '.join(MEDIA)} or none", name)
-    known = {f.name for f in fields(Medium)} - {"name"}
+    base = MEDIA[medium]
+    known = {f.name for f in fields(base)} - {"name"}
     changes = {}
     for key, number in value.items():
         if key == "name":
@@ -132,11 +143,11 @@ def medium_from(value, source: str = "meta medium", name: str | None = None) -> 
         if key not in known:
             raise StrokeError("value", f"{source}: {medium} has no parameter {key!r} "
                                        f"(it has {', '.join(sorted(known))})", name)
-        lo, hi = RANGES[key]
+        lo, hi = base.ranges[key]
         if isinstance(number, bool) or not isinstance(number, (int, float)) or not lo <= number <= hi:
             raise StrokeError("value", f"{source}: {key} {number!r} is not a number in [{lo}, {hi}]", name)
         changes[key] = float(number)
-    return Medium(**{**asdict(MEDIA[medium]), **changes})
+    return replace(base, **changes)
 
 
 def parse_option(text: str) -> Medium | None:
@@ -192,21 +203,3 @@ def stroke_seeds(strokes) -> np.ndarray:
         bits = np.ascontiguousarray(strokes[name], dtype=np.float32).view(np.uint32)
         seed = _mix(seed ^ bits)
     return seed.astype(np.float64)
-
-
-def _mix(x: np.ndarray) -> np.ndarray:
-    """lowbias32 (csrc/medium.h, medium_mix), on uint32 arrays."""
-    x = np.asarray(x, np.uint32)
-    x = x ^ (x >> np.uint32(16))
-    x = x * np.uint32(0x7FEB352D)
-    x = x ^ (x >> np.uint32(15))
-    x = x * np.uint32(0x846CA68B)
-    return x ^ (x >> np.uint32(16))
-
-
-def _smooth(t):
-    return t * t * (3.0 - 2.0 * t)
-
-
-def _step(lo, hi, x):
-    return _smooth(np.clip((x - lo) / (hi - lo), 0.0, 1.0))

@@ -318,23 +318,24 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, sh
         sample = _bilinear(*brush, uv)
         alpha = alpha * sample[..., 3]
         ink = ink * (sample[..., :3] if not brush[1][2] else 1)
-    if paint is not None:
-        ink, alpha = _painted_path(paint, points, y0, y1, x0, x1, uv, ink, alpha)
-    alpha = alpha[..., None]
     target = canvas[y0:y1, x0:x1]
+    if paint is not None:
+        ink, alpha = _painted_path(paint, points, y0, y1, x0, x1, uv, cov.astype(np.float64) - 0.5, ink, alpha)
+        paint[0].lay(target, ink, alpha)
+        return
+    alpha = alpha[..., None]
     target[..., :3] = ink * alpha + target[..., :3] * (1 - alpha)
     target[..., 3:] = alpha + target[..., 3:] * (1 - alpha)
 
 
-def _painted_path(paint, points, y0, y1, x0, x1, uv, ink, alpha):
+def _painted_path(paint, points, y0, y1, x0, x1, uv, inside, ink, alpha):
     """A path's pixels in the medium (csrc/paths.c, draw_path): u along the whole path from its start cap's back
-    to its end cap's front, v across it."""
-    from strokefmt.render.bristles import paint_window
+    to its end cap's front, v across it, ``inside`` the distance inside its outline."""
     medium, (seed, arc, width) = paint
     r0, r1 = points[0, RADIUS], points[-1, RADIUS]
     whole = max(arc + r0 + r1, 1e-9)
     u = uv[..., 3] * (arc / whole) + r0 / whole
-    return paint_window(medium.params, (seed, whole, width), u, uv[..., 4], ink, alpha, medium.height[y0:y1, x0:x1])
+    return medium.paint((seed, whole, width), u, uv[..., 4], inside, ink, alpha, (y0, y1, x0, x1))
 
 
 def _brush_point(p, q, t, dx, dy, distance, on) -> np.ndarray:

@@ -58,7 +58,7 @@ class LaidDown:
 
         self.scene = scene = prepare_scene(painting, width, height, options)
         self.canvas = washed_canvas(scene.header, width, height, options, scene.ground)
-        self.paint = paint_layer(options.medium, scene.header, height, width, (0, 0), width)
+        self.paint = paint_layer(options.medium, scene.header, height, width, (0, 0), width, options.blend)
         self.runs = []  # (first place in the order, indices, a partition or not)
         self.layer_of = []  # each run's layer, counted from 0
         place = 0

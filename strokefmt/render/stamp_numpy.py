@@ -79,8 +79,9 @@ def local_coordinates(dx, dy, ux, uy):
     return dx * ux + dy * uy, dx * uy - dy * ux
 
 
-def stamp_coverage(ps, i, x0, y0, x1, y1):
-    """Coverage (y1-y0, x1-x0) of stamp ``i`` over the pixel box [x0, x1) x [y0, y1)."""
+def stamp_coverage(ps, i, x0, y0, x1, y1, *, clipped: bool = True):
+    """Coverage (y1-y0, x1-x0) of stamp ``i`` over the pixel box [x0, x1) x [y0, y1); not ``clipped``: 0.5 less the
+    signed distance to the outline, as the kernels keep it."""
     xs = np.arange(x0, x1) + 0.5 - ps.cx[i]
     ys = np.arange(y0, y1) + 0.5 - ps.cy[i]
     dx, dy = np.meshgrid(xs, ys)
@@ -95,7 +96,7 @@ def stamp_coverage(ps, i, x0, y0, x1, y1):
     else:
         along, across = local_coordinates(dx, dy, ps.ux[i], ps.uy[i])
         d = signed_distance(kind, along, across, ps.length[i], ps.width[i], ps.param[i], ps.bend[i])
-    return np.clip(0.5 - d, 0.0, 1.0).astype(np.float32)
+    return (np.clip(0.5 - d, 0.0, 1.0) if clipped else 0.5 - d).astype(np.float32)
 
 
 def draw_stamps(canvas: np.ndarray, ps, textures=None, medium=None) -> None:
@@ -109,32 +110,36 @@ def draw_stamps(canvas: np.ndarray, ps, textures=None, medium=None) -> None:
     y1s = np.minimum(np.ceil(ps.cy + r), h).astype(np.int64)
     for i in np.flatnonzero((x1s > x0s) & (y1s > y0s) & (ps.colour[:, 3] > 0)):
         x0, x1, y0, y1 = x0s[i], x1s[i], y0s[i], y1s[i]
+        inside = None
         if ps.kind[i] == TEXTURE:
             cov, tint = textures.coverage(ps, i, x0, y0, x1, y1)
         else:
-            cov, tint = stamp_coverage(ps, i, x0, y0, x1, y1), None
+            raw, tint = stamp_coverage(ps, i, x0, y0, x1, y1, clipped=False), None
+            cov, inside = np.clip(raw, 0.0, 1.0), raw.astype(np.float64) - 0.5
         alpha = cov * ps.colour[i, 3]
         region = canvas[y0:y1, x0:x1]
         rgb = ps.colour[i, :3] if tint is None else tint
         if ps.shade[i]:
             rgb = _shaded(ps, i, x0, y0, x1, y1, rgb)
         if medium is not None:
-            rgb, alpha = _painted(ps, i, x0, y0, x1, y1, rgb, alpha, medium)
+            rgb, alpha = _painted(ps, i, x0, y0, x1, y1, rgb, alpha, inside, medium)
+            medium.lay(region, rgb, alpha)
+            continue
         region[..., :3] = rgb * alpha[..., None] + region[..., :3] * (1 - alpha[..., None])
         region[..., 3] = alpha + region[..., 3] * (1 - alpha)
 
 
-def _painted(ps, i, x0, y0, x1, y1, rgb, alpha, medium):
+def _painted(ps, i, x0, y0, x1, y1, rgb, alpha, inside, medium):
     """Stamp ``i``'s colours and alpha in the medium (csrc/stamps.c, medium_pixel), its paint laid on the
-    layer's height; only the pixels it covers are touched."""
-    from strokefmt.render.bristles import paint_window
+    layer's height; only the pixels it covers are touched.  ``inside``: each pixel's distance inside its outline
+    (None for a brush image)."""
     xs = np.arange(x0, x1) + 0.5 - ps.cx[i]
     ys = np.arange(y0, y1) + 0.5 - ps.cy[i]
     dx, dy = np.meshgrid(xs, ys)
     along, across = local_coordinates(dx, dy, ps.ux[i], ps.uy[i])
     length, width = max(ps.length[i], 1e-9), max(ps.width[i], 1e-9)
-    return paint_window(medium.params, (ps.seed[i], ps.length[i], ps.width[i]), along / length + 0.5,
-                        2 * across / width, rgb, alpha, medium.height[y0:y1, x0:x1])
+    return medium.paint((ps.seed[i], ps.length[i], ps.width[i]), along / length + 0.5, 2 * across / width, inside,
+                        rgb, alpha, (y0, y1, x0, x1))
 
 
 def _shaded(ps, i, x0, y0, x1, y1, rgb):

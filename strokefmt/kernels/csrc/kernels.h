@@ -12,7 +12,7 @@
 #include <stdint.h>
 
 #include "clamp.h"
-#include "medium.h"
+#include "media.h"
 
 /* Bilinear sample of brush image t of an atlas (k, ih, iw, 4) at (u, v) in its pixels (th x tw of it), zero
  * outside the image: the four channels into out.  The texture stamps and the textures along paths share it. */

@@ -3,7 +3,7 @@
 #include <math.h>
 #include <stdint.h>
 
-#include "medium.h"
+#include "media.h"
 
 /* The octaves of the streaks across a brush of `width` pixels, at its n entries (a = i / (n - 1)): the tone
  * (octaves of equal strength, over the square root of their number), the groove (strength halving an octave)
@@ -104,6 +104,11 @@ void medium_brush_init(medium_brush *br, const double *m, double seed, double le
 {
     length = length > 1e-9 ? length : 1e-9;
     width = width > 1e-9 ? width : 1e-9;
+    br->kind = (int)m[M_KIND];
+    if (br->kind != MEDIUM_OIL) { /* the other media need only the stroke's seed and size */
+        br->m = m, br->seed = (uint32_t)seed, br->length = length, br->width = width;
+        return;
+    }
     double aspect = length / width;
     aspect = aspect < MEDIUM_MAX_ALONG ? aspect : MEDIUM_MAX_ALONG;
     br->m = m;
@@ -244,9 +249,20 @@ INLINE void chunk_paint(const medium_brush *restrict br, int n, const chunk *res
 }
 
 __attribute__((target_clones("avx2", "default"))) void medium_row(const medium_brush *br, long n, const double *u,
-                                                                   const double *v, double *tone, double *alpha,
-                                                                   float *height)
+                                                                   const double *v, const double *inside,
+                                                                   double *tone, double *alpha, float *height)
 {
+    switch (br->kind) {
+    case MEDIUM_WATERCOLOR:
+        watercolor_row(br, n, u, v, inside, tone, alpha, height);
+        return;
+    case MEDIUM_INK:
+        ink_row(br, n, u, v, inside, tone, alpha, height);
+        return;
+    case MEDIUM_PASTEL:
+        pastel_row(br, n, u, v, inside, tone, alpha, height);
+        return;
+    }
     chunk c;
     for (long i = 0; i < n; i += MEDIUM_CHUNK) {
         int count = n - i < MEDIUM_CHUNK ? (int)(n - i) : MEDIUM_CHUNK;

@@ -18,11 +18,13 @@
 #define STROKEFMT_MEDIUM_H
 
 #include <math.h>
+#include <stddef.h>
 #include <stdint.h>
 
 /* The medium's parameters, a row of M_COUNT doubles (Medium.kernel_params). */
-enum { M_STREAK, M_THICKNESS, M_COVER, M_DRY, M_BRISTLES, M_SPLAY, M_SIDE, M_COUNT }; /* M_SIDE: the canvas's
-                                                                                          longer side, pixels */
+enum { M_STREAK, M_THICKNESS, M_COVER, M_DRY, M_BRISTLES, M_SPLAY, M_SIDE, M_KIND, M_P0, M_P1, M_P2, M_P3, M_P4,
+       M_P5, M_COUNT }; /* M_SIDE: the canvas's longer side, pixels; M_KIND: which medium (media.h), whose own
+                           parameters are M_P0.. */
 /* A brush's table across: each entry's tone and groove (the bristles' streaks, the coarse clumps to the single
  * bristles), where its track starts and ends (u), the phase of its dashes and how far out it still splays. */
 enum { A_TONE, A_GROOVE, A_START, A_END, A_PHASE, A_SPLAY, A_COUNT };
@@ -62,6 +64,7 @@ typedef struct {
 /* One stroke's brush: its tables and the values every pixel of it shares. */
 typedef struct {
     const double *m;
+    int kind; /* M_KIND: oil's tables below are made only for oil */
     uint32_t seed;
     double length, width, bristles, dash_rate, side_rate, wdash, dry_from, lift, lift_from;
     long na, nl, ns;
@@ -110,20 +113,22 @@ static inline double medium_step(double lo, double hi, double x)
 void medium_brush_init(medium_brush *br, const double *m, double seed, double length, double width);
 
 /* Paint n pixels of a stroke (medium.c): u[i] along it from its start (0) to its end (1), v[i] across it
- * (-1..1).  Gives tone[i], the factor the bristles' streaks lay on its straight colour, shapes alpha[i]
- * (coverage times the stroke's alpha) by the bristles' tracks, and lays the paint over height[i]. */
-void medium_row(const medium_brush *br, long n, const double *u, const double *v, double *tone, double *alpha,
-                float *height);
+ * (-1..1), inside[i] its distance inside the outline in pixels (NULL where the kernel does not know it).  Gives
+ * tone[i], the factor the bristles' streaks lay on its straight colour, shapes alpha[i] (coverage times the
+ * stroke's alpha) by the bristles' tracks, and lays the paint over height[i] (for the other media, height is
+ * the paper's grain, read: media.h). */
+void medium_row(const medium_brush *br, long n, const double *u, const double *v, const double *inside,
+                double *tone, double *alpha, float *height);
 
 /* The most pixels medium_row works on at once (its stages are loops over them). */
 #define MEDIUM_CHUNK 64
 
 /* One pixel: medium_row of one, its tone laid on rgb. */
-static inline void medium_paint(const medium_brush *br, double u, double v, double rgb[3], double *alpha,
-                                float *height)
+static inline void medium_paint(const medium_brush *br, double u, double v, double inside, double rgb[3],
+                                double *alpha, float *height)
 {
     double tone;
-    medium_row(br, 1, &u, &v, &tone, alpha, height);
+    medium_row(br, 1, &u, &v, inside > -1e29 ? &inside : NULL, &tone, alpha, height);
     for (int k = 0; k < 3; k++)
         rgb[k] *= tone;
 }

@@ -290,6 +290,27 @@ static PyObject *py_light(PyObject *self, PyObject *args)
     return done(&b, ok);
 }
 
+static PyObject *py_paper(PyObject *self, PyObject *args)
+{
+    PyObject *out;
+    long rows, cols;
+    double x0, y0, side;
+    int threads;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "Olldddi", &out, &rows, &cols, &x0, &y0, &side, &threads))
+        return NULL;
+    if (!positive_sizes(rows, cols, 0))
+        return NULL;
+    paper_job job = {.rows = rows, .cols = cols, .x0 = x0, .y0 = y0, .side = side};
+    int ok = (job.out = take(&b, out, 4, rows * cols, 1, "paper")) != NULL;
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        run_parallel((rows + PAPER_BAND_ROWS - 1) / PAPER_BAND_ROWS, threads, paper_band, &job);
+        Py_END_ALLOW_THREADS
+    }
+    return done(&b, ok);
+}
+
 static PyObject *py_yuv420p(PyObject *self, PyObject *args)
 {
     PyObject *rgb, *out;
@@ -327,6 +348,7 @@ static PyMethodDef methods[] = {
     {"polygons", py_polygons, METH_VARARGS, "polygons(canvas, h, w, heads, n, points, m, shift_x, shift_y, images, k, ih, iw, sizes, threads)"},
     {"yuv420p", py_yuv420p, METH_VARARGS, "yuv420p(rgb, out, h, w, threads)"},
     {"light", py_light, METH_VARARGS, "light(canvas, height, h, w, params, threads)"},
+    {"paper", py_paper, METH_VARARGS, "paper(out, rows, cols, x0, y0, side, threads): the paper's grain"},
     {"relax_grow", py_relax_grow, METH_VARARGS,
      "relax_grow(target, current, prefix, h, w, scale, kinds, nkinds, alpha, candidates, climbs, age, seed, index, "
      "threads, out) -> change of squared error"},

@@ -398,11 +398,14 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head,
             if (texture >= 0)
                 brush_ink(job, texture, uv, ink);
             double alpha = (cov[px] < 1.0f ? (double)cov[px] : 1.0) * c[3] * ink[3], keep;
-            if (brush)
-                medium_paint(brush, uv[3] * cap_scale + cap_start, uv[4], ink, &alpha,
-                             job->medium.height + py * job->w + px);
-            keep = 1.0 - alpha;
             float *out = row + px * 4;
+            if (brush) {
+                medium_paint(brush, uv[3] * cap_scale + cap_start, uv[4], (double)cov[px] - 0.5, ink, &alpha,
+                             job->medium.height + py * job->w + px);
+                medium_lay(brush, out, ink, alpha);
+                continue;
+            }
+            keep = 1.0 - alpha;
             for (int k = 0; k < 3; k++)
                 out[k] = (float)(ink[k] * alpha + out[k] * keep);
             out[3] = (float)(alpha + out[3] * keep);

@@ -144,7 +144,7 @@ static void medium_pixel(const medium_brush *brush, const double *p, double dx, 
                          double *alpha, float *height)
 {
     double along = dx * p[P_UX] + dy * p[P_UY], across = dx * p[P_UY] - dy * p[P_UX];
-    medium_paint(brush, along / brush->length + 0.5, 2.0 * across / brush->width, rgb, alpha, height);
+    medium_paint(brush, along / brush->length + 0.5, 2.0 * across / brush->width, -1e30, rgb, alpha, height);
 }
 
 /* The brush of stamp j in the medium (its mark: seed, length and width in pixels). */
@@ -161,17 +161,20 @@ static void paint_row(const stamp_job *job, const medium_brush *brush, const dou
     float *row = job->canvas + py * job->w * 4, *height = job->medium.height + py * job->w;
     for (long c0 = x0; c0 < x1; c0 += MEDIUM_CHUNK) {
         long n = x1 - c0 < MEDIUM_CHUNK ? x1 - c0 : MEDIUM_CHUNK;
-        double u[MEDIUM_CHUNK], v[MEDIUM_CHUNK], tone[MEDIUM_CHUNK], alpha[MEDIUM_CHUNK];
+        double u[MEDIUM_CHUNK], v[MEDIUM_CHUNK], tone[MEDIUM_CHUNK], alpha[MEDIUM_CHUNK], inside[MEDIUM_CHUNK];
         for (long i = 0; i < n; i++) { /* a pixel it does not cover keeps its paint: alpha 0 lays none */
             double dx = c0 + i + 0.5 - p[P_CX], c = cov[c0 + i - x0];
             u[i] = (dx * p[P_UX] + dy * p[P_UY]) / brush->length + 0.5; /* (divisions: as bristles.py) */
             v[i] = 2.0 * (dx * p[P_UY] - dy * p[P_UX]) / brush->width;
             alpha[i] = c <= 0.0 ? 0.0 : (c < 1.0 ? c : 1.0) * p[P_ALPHA];
+            inside[i] = c - 0.5;
         }
-        medium_row(brush, n, u, v, tone, alpha, height + c0);
+        medium_row(brush, n, u, v, inside, tone, alpha, height + c0);
         for (long i = 0; i < n; i++)
-            if (cov[c0 + i - x0] > 0.0)
-                over(row + (c0 + i) * 4, p[P_RED] * tone[i], p[P_GREEN] * tone[i], p[P_BLUE] * tone[i], alpha[i]);
+            if (cov[c0 + i - x0] > 0.0) {
+                double rgb[3] = {p[P_RED] * tone[i], p[P_GREEN] * tone[i], p[P_BLUE] * tone[i]};
+                medium_lay(brush, row + (c0 + i) * 4, rgb, alpha[i]);
+            }
     }
 }
 
@@ -296,9 +299,11 @@ void texture_band(void *arg, long band)
                     for (int c = 0; c < 3; c++)
                         rgb[c] *= sample[c];
                 double alpha = sample[3] * p[P_ALPHA];
-                if (brush)
+                if (brush) {
                     medium_pixel(brush, p, dx, dy, rgb, &alpha, job->medium.height + py * job->w + px);
-                over(row + px * 4, rgb[0], rgb[1], rgb[2], alpha);
+                    medium_lay(brush, row + px * 4, rgb, alpha);
+                } else
+                    over(row + px * 4, rgb[0], rgb[1], rgb[2], alpha);
             }
         }
     }

@@ -1,0 +1,124 @@
+"""What the media beside oil share (csrc/media.h is its compiled twin): the parameters' row the kernels read, a
+value noise fixed to the stroke, how far a pixel lies inside its mark, and how a medium lays pigment on the
+canvas.
+
+A medium is a dataclass of its parameters with a ``kind`` (the kernels' M_KIND), a ``space`` (the canvas's
+values while it paints: 'rgb', or 'density' for a transparent medium, render/pigment.py), its ``ranges`` and
+``kernel_params``; its pixels are a function ``row(params, mark, u, v, inside, alpha, paper) -> (tone, alpha)``
+in its own module, the numpy twin of its kernel file.  strokefmt/render/medium.py keeps the registry that
+``--medium`` and ``meta medium`` read, so a new medium (gouache, say) is a module, a kernel file and a line of
+the registry.
+
+The media lay their pigment on the stroke's own coordinates (u along from 0 at its start to 1 at its end, v
+across from -1 to 1) over the paper's grain, fixed to the canvas (render/paper.py).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict
+
+import numpy as np
+
+#: M_KIND of each medium (csrc/media.h).
+OIL, WATERCOLOR, INK, PASTEL = 0, 1, 2, 3
+#: Where the media's own parameters start in the kernels' row (csrc/medium.h, M_P0), and how many it holds.
+OWN, OWN_COUNT = 8, 6
+#: The salts of the media's noises (csrc/media.h).
+SALT_PAPER, SALT_WOBBLE, SALT_FLOW, SALT_STREAK = 0x2C1B3C6D, 0x297A2D39, 0x3C6EF372, 0x1B873593
+
+
+def kernel_row(kind: int, side: float, own) -> np.ndarray:
+    """The M_* row of csrc/medium.h for a medium beside oil: its kind, the canvas's longer side in pixels, its own
+    parameters at M_P0."""
+    row = np.zeros(OWN + OWN_COUNT, np.float64)
+    row[6], row[7] = side, kind
+    row[OWN:OWN + len(own)] = own
+    return row
+
+
+def as_meta(medium, base) -> dict:
+    """The ``meta medium`` object that gives ``medium`` back: its name, and what differs from ``base``."""
+    return {"name": medium.name,
+            **{k: v for k, v in asdict(medium).items() if k != "name" and getattr(base, k) != v}}
+
+
+def cell2(seed, ix, iy) -> np.ndarray:
+    """csrc/media.h, media_cell2: a value in [0, 1) for the lattice point (ix, iy), on arrays."""
+    x = np.asarray(ix).astype(np.int64).astype(np.uint32) * np.uint32(0x9E3779B1)
+    y = _mix(np.asarray(iy).astype(np.int64).astype(np.uint32) * np.uint32(0x85EBCA77))
+    return _mix(np.uint32(seed) ^ _mix(x ^ y)) * (1.0 / 4294967296.0)
+
+
+def noise2(seed, x, y) -> np.ndarray:
+    """csrc/media.h, media_noise2: the smoothstep blend of the hashed lattice at (x, y), in [0, 1)."""
+    ix, iy = np.floor(x), np.floor(y)
+    fx, fy = x - ix, y - iy
+    fx, fy = fx * fx * (3.0 - 2.0 * fx), fy * fy * (3.0 - 2.0 * fy)
+    a, b = cell2(seed, ix, iy), cell2(seed, ix + 1.0, iy)
+    c, d = cell2(seed, ix, iy + 1.0), cell2(seed, ix + 1.0, iy + 1.0)
+    left, right = a + (c - a) * fy, b + (d - b) * fy
+    return left + (right - left) * fx
+
+
+def depth(mark, u, v, inside) -> np.ndarray:
+    """How far inside its mark a pixel lies, over the half width (csrc/media.h, media_depth): ``inside`` its
+    distance inside the outline in pixels, or None for the nearest side of the stroke's rectangle."""
+    _, length, width = mark
+    half = 0.5 * max(width, 1e-9)
+    if inside is not None:
+        return inside / half
+    return np.minimum(1.0 - np.abs(v), np.minimum(u, 1.0 - u) * max(length, 1e-9) / half)
+
+
+def places(mark, u, v):
+    """The stroke's seed as uint32, u and v clipped, and u in widths along (the media's noises run on it)."""
+    seed, length, width = mark
+    u, v = np.clip(u, 0.0, 1.0), np.clip(v, -1.0, 1.0)
+    return np.uint32(int(seed) & 0xFFFFFFFF), u, v, u * (max(length, 1e-9) / max(width, 1e-9))
+
+
+#: The module whose ``row`` paints each medium beside oil (imported when it paints: they import this one).
+ROWS = {WATERCOLOR: "strokefmt.render.watercolor", INK: "strokefmt.render.ink", PASTEL: "strokefmt.render.pastel"}
+
+
+def paint_window(medium, params, mark, u, v, inside, rgb, alpha, paper):
+    """A medium's ``row`` on the pixels of a stamp's or path's window that it covers (``alpha > 0``): the
+    window's colours (or densities) and alpha, as the kernels leave them."""
+    from importlib import import_module
+    row = import_module(ROWS[medium.kind]).row
+    covered = alpha > 0
+    rgb = np.array(np.broadcast_to(np.asarray(rgb, np.float64), np.shape(alpha) + (3,)))
+    alpha = np.asarray(alpha, np.float64).copy()
+    tone, alpha[covered] = row(params, mark, u[covered], v[covered], None if inside is None else inside[covered],
+                               alpha[covered], paper[covered])
+    rgb[covered] *= tone[:, None]
+    return rgb, alpha
+
+
+def lay(region: np.ndarray, rgb, alpha, space: str) -> None:
+    """Lay a medium's pigment on ``region`` (h, w, 4) in place (csrc/media.h, medium_lay): density added in a
+    transparent medium's space (the alpha lane keeps the paper's), else "over"."""
+    a = alpha[..., None]
+    if space == "density":
+        region[..., :3] = region[..., :3] + rgb * a
+        return
+    region[..., :3] = rgb * a + region[..., :3] * (1 - a)
+    region[..., 3] = alpha + region[..., 3] * (1 - alpha)
+
+
+def _mix(x: np.ndarray) -> np.ndarray:
+    """lowbias32 (csrc/medium.h, medium_mix), on uint32 arrays."""
+    x = np.asarray(x, np.uint32)
+    x = x ^ (x >> np.uint32(16))
+    x = x * np.uint32(0x7FEB352D)
+    x = x ^ (x >> np.uint32(15))
+    x = x * np.uint32(0x846CA68B)
+    return x ^ (x >> np.uint32(16))
+
+
+def _smooth(t):
+    return t * t * (3.0 - 2.0 * t)
+
+
+def _step(lo, hi, x):
+    return _smooth(np.clip((x - lo) / (hi - lo), 0.0, 1.0))

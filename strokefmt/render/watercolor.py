@@ -1,0 +1,66 @@
+"""Watercolour (csrc/watercolor.c is its compiled twin), after Curtis et al., "Computer-Generated Watercolor"
+(SIGGRAPH 1997) and Bousseau et al., "Interactive watercolor rendering with temporal coherence and
+abstraction" (NPAR 2006).
+
+Every stroke, whatever its brush, is a transparent wash laid on white paper:
+
+- **glazes**: its pigment adds to the density under it (render/pigment.py: Kubelka-Munk's transparent layer, as
+  Curtis et al. compose glazes, section 4.5), so washes over each other darken and mix as layers of pigment do,
+  never as opaque paint; a wash at full strength over white is its own colour;
+- **edge darkening**: as a wash dries its pigment flows to the edge of the wet area and gathers there (Curtis
+  4.3.3): the density rises by ``edge`` at the edge, falling off over ``rim`` of the half width inside it;
+- **wobbling edges**: the wash's edge wanders in by up to ``wobble`` of the half width (Bousseau 4.2), a noise
+  along the stroke fixed to it;
+- **flow**: the pigment is a little denser and thinner across the wash, a slow noise of its own (Bousseau's
+  turbulence, 4.1), by ``flow``;
+- **granulation**: pigment settles into the paper's valleys (render/paper.py, fixed to the canvas, so two washes
+  over one place granulate alike), by ``grain``.
+
+Blooms (a wash run back into a drying one) need the wet layer that spreads, which a stroke-at-a-time renderer
+does not keep: not built.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from strokefmt.render.media import SALT_FLOW, SALT_WOBBLE, WATERCOLOR, as_meta, depth, kernel_row, noise2, places
+
+
+@dataclass(frozen=True)
+class Watercolor:
+    """Watercolour's parameters (``--medium watercolor,KEY=V``)."""
+
+    name: str = "watercolor"
+    edge: float = 0.9
+    rim: float = 0.14
+    grain: float = 0.35
+    flow: float = 0.2
+    wobble: float = 0.05
+
+    kind = WATERCOLOR
+    space = "density"
+    ground = 0.0
+    ranges = {"edge": (0, 4), "rim": (0.01, 1), "grain": (0, 1), "flow": (0, 1), "wobble": (0, 0.5)}
+
+    def kernel_params(self, side: float) -> np.ndarray:
+        return kernel_row(WATERCOLOR, side, (self.edge, self.rim, self.grain, self.flow, self.wobble))
+
+    def as_meta(self) -> dict:
+        return as_meta(self, Watercolor())
+
+
+def row(params: np.ndarray, mark, u, v, inside, alpha, paper):
+    """csrc/watercolor.c, watercolor_row: the density factor (tone) and alpha of a stroke's pixels."""
+    edge, rim, grain, flow, wobble = (float(x) for x in params[8:13])
+    seed, u, v, along = places(mark, u, v)
+    half = 0.5 * max(mark[2], 1e-9)
+    rim = max(rim, 1e-6)
+    inward = depth(mark, u, v, inside) - wobble * noise2(seed ^ np.uint32(SALT_WOBBLE), along * 2.5, v * 1.5)
+    turbulence = 2.0 * noise2(seed ^ np.uint32(SALT_FLOW), along * 1.2, v * 0.8) - 1.0
+    settle = 1.0 - 2.0 * paper.astype(np.float64)
+    darker = 1.0 + edge * np.exp(-np.maximum(inward, 0.0) / rim)
+    tone = darker * (1.0 + flow * turbulence) * (1.0 + grain * settle)
+    return tone, alpha * np.clip(inward * half + 0.5, 0.0, 1.0)
