@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parents[1]
 PAINTINGS = {"astronaut": (["--method", "tong", "--fineness", "9"], (1500, 500)),
              "coffee": (["--method", "hertzmann"], (1700, 900)),
              "rocket": ([], (1500, 1300))}
-MEDIA = ("none", "watercolor", "ink", "pastel", "oil")
+MEDIA = ("none", "watercolor", "ink", "pastel")  # (oil: docs/medium_gallery.py)
 SIZE = (600, 450)
 
 

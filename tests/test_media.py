@@ -76,8 +76,8 @@ def test_a_lone_wash_is_darker_at_its_edge_and_granulates_alike_at_every_size(sc
     assert flat == pytest.approx(1.0, abs=0.02)  # the measure itself finds no rim on a flat stroke
     grain = texture(image, density(image) > 0.1)
     assert grain >= 0.01
-    # resolution independence: within 25 % of the 8x figure (measured 0.0367, 0.0379, 0.0386)
-    assert grain == pytest.approx(0.0379, rel=0.25)
+    # resolution independence: within 25 % of the 8x figure (measured 0.0283, 0.0280, 0.0281)
+    assert grain == pytest.approx(0.0280, rel=0.25)
 
 
 def test_two_washes_over_one_place_show_one_paper():
@@ -101,10 +101,28 @@ def lab_at_centre(image: np.ndarray):
 def test_yellow_glazed_over_blue_is_green():
     glazes = strokes(dict(x=50, y=50, size=80, r=0, g=0x44 / 255, b=0xCC / 255, a=0.6),
                      dict(x=50, y=50, size=80, direction=90, r=1, g=0xDD / 255, b=0, a=0.6))
-    L, hue, chroma = lab_at_centre(render(glazes, 200, 200, medium=WATERCOLOR))
+    glazed = render(glazes, 200, 200, medium=WATERCOLOR)
+    L, hue, chroma = lab_at_centre(glazed)
     assert 120 <= hue <= 200 and chroma >= 20 and L >= 30
+    # pure glazes (glaze=1) are layers of pigment: blue over yellow is yellow over blue (where "over" shows the top
+    # one most)
+    swapped = render(strokes(*reversed([dict(x=50, y=50, size=80, r=0, g=0x44 / 255, b=0xCC / 255, a=0.6),
+                                        dict(x=50, y=50, size=80, direction=90, r=1, g=0xDD / 255, b=0, a=0.6)])),
+                     200, 200, medium=WATERCOLOR.__class__(edge=0, flow=0, wobble=0, glaze=1))
+    unswapped = render(glazes, 200, 200, medium=WATERCOLOR.__class__(edge=0, flow=0, wobble=0, glaze=1))
+    assert np.abs(swapped[100, 100] - unswapped[100, 100]).max() < 1e-5
     L, hue, chroma = lab_at_centre(render(glazes, 200, 200))  # "over": yellow-olive
     assert hue < 100
+
+
+def test_a_wash_darkens_what_it_covers_and_never_lightens_it():
+    dark = dict(x=50, y=50, size=80, r=0.1, g=0.15, b=0.4)
+    under = straight(render(strokes(dark), 200, 200, medium=WATERCOLOR))[100, 100]
+    over = straight(render(strokes(dark, dict(x=50, y=50, size=80, direction=90, r=0.95, g=0.9, b=0.6)), 200, 200,
+                           medium=WATERCOLOR))[100, 100]
+    assert (over <= under + 1e-6).all() and (over < under - 1e-3).any()
+    flat = straight(render(strokes(dark, dict(x=50, y=50, size=80, direction=90, r=0.95, g=0.9, b=0.6)), 200, 200))
+    assert (flat[100, 100] > under).all()  # where opaque paint covers it
 
 
 def test_a_full_wash_over_white_is_its_own_colour():
@@ -191,3 +209,31 @@ def test_the_paper_is_its_twin_and_the_same_grain_at_every_size():
     fine = [np.abs(g - ndimage.uniform_filter(g, 5)).mean() for g in
             (grain(300, 300, (0, 0), side) for side in (2048, 4096, 8192))]
     assert max(fine) / min(fine) < 1.15
+
+
+def test_oil_mixed_as_pigment_makes_green_of_blue_and_yellow():
+    from strokefmt.render.medium import parse_option
+    mixed = strokes(dict(x=50, y=50, size=80, r=0, g=0x44 / 255, b=0xCC / 255),
+                    dict(x=50, y=50, size=80, direction=90, r=1, g=0xDD / 255, b=0, a=0.5))
+    plain = "oil,streak=0,relief=0,splay=0,dry=0"
+    L, hue, chroma = lab_at_centre(render(mixed, 200, 200, medium=parse_option(plain + ",mix=pigment")))
+    # half and half by Kubelka-Munk, a channel at a time (issue 35: hue 137, chroma 54, L* 33)
+    assert (L, hue, chroma) == pytest.approx((32.9, 136.6, 54.0), abs=0.5)
+    L, hue, chroma = lab_at_centre(render(mixed, 200, 200, medium=parse_option(plain)))
+    assert hue < 80 and chroma < 15  # "over": grey-olive
+    assert parse_option(plain + ",mix=pigment").as_meta()["mix"] == "pigment"
+
+
+@pytest.mark.parametrize("option, message", [
+    ("oil,mix=paint", "--medium: mix 'paint' is not one of over, pigment"),
+    ("watercolor,mix=pigment", "--medium: watercolor has no parameter 'mix' (it has edge, flow, glaze, grain, "
+                                "rim, wobble)"),
+    ("pastel,tooth=2", "--medium: tooth 2.0 is not a number in [0, 1]"),
+    ("ink,pool", "--medium: 'pool' is not KEY=NUMBER"),
+])
+def test_a_bad_medium_option_says_what_is_wrong(option, message):
+    from strokefmt.format.errors import StrokeError
+    from strokefmt.render.medium import parse_option
+    with pytest.raises(StrokeError) as caught:
+        parse_option(option)
+    assert caught.value.message == message and caught.value.code == "usage"

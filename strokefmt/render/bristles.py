@@ -206,7 +206,10 @@ def paint(params: np.ndarray, seed: float, length: float, width: float, u, v, rg
     tone_, groove, start, end, phase, own_splay = (entry[..., k] for k in range(6))
     dash = _lattice(br.along, u * br.dash_rate + phase)
     streak = (1.0 - DASH_SHARE) * tone_ + DASH_SHARE * br.wdash * (2.0 * dash - 1.0)
-    rgb = rgb * (1.0 + streak_k * streak)[..., None]
+    tone = 1.0 + streak_k * streak
+    if params[8] > 0.5:  # paint mixed as pigment: its K/S streaked, lighter where the colour is (csrc/medium.c)
+        tone = 1.0 / (tone * tone)
+    rgb = rgb * tone[..., None]
     shape = np.clip(0.5 + (u - start) * br.length, 0, 1) * np.clip(0.5 + (end - u) * br.length, 0, 1)
     span = np.where(end > br.dry_from + 1e-6, end - br.dry_from, 1e-6)
     d = (u - br.dry_from) / span

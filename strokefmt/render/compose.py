@@ -66,9 +66,9 @@ def washed_canvas(header, width: int, height: int, options: RenderOptions, groun
     """The window's canvas before the first stroke: the background wash, and the ``ground`` sampler's image
     over it."""
     colour = background_colour(header, options.background, blend=options.blend)
-    if options.medium is not None and options.medium.space == "density":  # the paper, as its density
-        from strokefmt.render.pigment import wash_density
-        colour = wash_density(colour, options.blend)
+    if options.medium is not None and options.medium.space != "rgb":  # the paper, in the medium's values
+        from strokefmt.render.pigment import wash_in
+        colour = wash_in(options.medium.space, colour, options.blend)
     canvas = _washed(height, width, colour)
     if ground is not None:  # the ground image over the wash: its window of rows and columns
         for y in range(0, height, 256):  # a block of rows at a time: no image-sized temporaries
@@ -220,9 +220,10 @@ def prepare_scene(painting, width: int, height: int, options: RenderOptions) -> 
     backend = resolve(options.backend, medium=options.medium is not None)
     kinds = brush_kinds(header, options.brush)
     colours = stroke_colours(header, strokes, blend=options.blend)
-    if options.medium is not None and options.medium.space == "density":  # a glaze paints in density
-        from strokefmt.render.pigment import to_density
-        colours[:, :3] = to_density(colours[:, :3], options.blend)
+    space = "rgb" if options.medium is None else options.medium.space
+    if space != "rgb":  # pigment that mixes as paint does paints in its own values (render/pigment.py)
+        from strokefmt.render.pigment import into
+        colours[:, :3] = into(space, colours[:, :3], options.blend)
     ps = to_pixels(strokes, width / header.width, height / header.height, colours, kinds)
     if options.medium is not None:
         from strokefmt.render.medium import stroke_seeds
@@ -238,6 +239,9 @@ def prepare_scene(painting, width: int, height: int, options: RenderOptions) -> 
         from strokefmt.render.underpainting import ground_sampler, underpainting
         under = underpainting(painting, options)  # a toned ground where the strokes cover the canvas
         ground_at = None if under is None else ground_sampler(under, width, height)
+    if ground_at is not None and space != "rgb":
+        from strokefmt.render.pigment import ground_in
+        ground_at = ground_in(space, ground_at, options.blend)
     return Scene(header, ps, strokes, backend, textures, ground_at, _margin(ps, backend, options.medium is not None))
 
 

@@ -60,7 +60,7 @@ class PaintLayer:
     def lay(self, region: np.ndarray, rgb, alpha) -> None:
         """Lay the stroke's pigment on ``region`` in place (render/media.py, lay)."""
         from strokefmt.render.media import lay
-        lay(region, rgb, alpha, self.medium.space)
+        lay(region, rgb, alpha, self.medium.space, float(self.params[13]))
 
     @property
     def params(self) -> np.ndarray:
@@ -123,10 +123,9 @@ def finish(canvas: np.ndarray, layer: PaintLayer, *, compiled: bool = True) -> N
     kernel (csrc/light.c) when it is built, else by :func:`light_numpy`, its twin.
     """
     m = layer.medium
-    if m.space == "density":
-        from strokefmt.render.pigment import finish_density
-        finish_density(canvas, layer.blend)
-        return
+    if m.space != "rgb":  # paint in pigment's values: back to colour (render/pigment.py), then lit
+        from strokefmt.render.pigment import finish as in_colour
+        in_colour(canvas, m.space, layer.blend)
     if m.kind != OIL or (m.relief <= 0 and not m.weave):
         return
     height = np.ascontiguousarray(surface(layer), np.float32)

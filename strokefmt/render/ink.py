@@ -1,7 +1,8 @@
 """Ink: a marker's or felt pen's transparent dye (csrc/ink.c is its compiled twin).
 
-Its density adds as a glaze's does (render/pigment.py), so where two strokes of one ink overlap it is twice as
-dense as one (opaque paint would give the ink's own colour); it pools a little where the mark ends (``pool`` more
+Its density adds as a glaze's does (render/pigment.py; ``glaze`` of it in full, the rest up to its own density),
+so where two strokes of one ink overlap it is denser than one by 1 + ``glaze`` (opaque paint would give the
+ink's own colour); it pools a little where the mark ends (``pool`` more
 density at the edge, over ``rim`` of the half width), its edge wanders by ``wobble`` of the half width (less than
 a watercolour's), the felt leaves faint ``lines`` along the stroke, and it has no relief and almost no grain.
 """
@@ -13,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from strokefmt.render.media import INK, SALT_STREAK, SALT_WOBBLE, as_meta, depth, kernel_row, noise2, places
+from strokefmt.render.media import rim as rim_of
 
 
 @dataclass(frozen=True)
@@ -25,14 +27,15 @@ class Ink:
     grain: float = 0.04
     lines: float = 0.06
     wobble: float = 0.015
+    glaze: float = 0.8
 
     kind = INK
     space = "density"
     ground = 0.0
-    ranges = {"pool": (0, 4), "rim": (0.01, 1), "grain": (0, 1), "lines": (0, 1), "wobble": (0, 0.5)}
+    ranges = {"pool": (0, 4), "rim": (0.01, 1), "grain": (0, 1), "lines": (0, 1), "wobble": (0, 0.5), "glaze": (0, 1)}
 
     def kernel_params(self, side: float) -> np.ndarray:
-        return kernel_row(INK, side, (self.pool, self.rim, self.grain, self.lines, self.wobble))
+        return kernel_row(INK, side, (self.pool, self.rim, self.grain, self.lines, self.wobble, self.glaze))
 
     def as_meta(self) -> dict:
         return as_meta(self, Ink())
@@ -46,6 +49,6 @@ def row(params: np.ndarray, mark, u, v, inside, alpha, paper):
     rim = max(rim, 1e-6)
     inward = depth(mark, u, v, inside) - wobble * noise2(seed ^ np.uint32(SALT_WOBBLE), along * 4.0, v * 1.5)
     felt = 2.0 * noise2(seed ^ np.uint32(SALT_STREAK), along * 0.3, v * 9.0) - 1.0
-    pooled = 1.0 + pool * np.exp(-np.maximum(inward, 0.0) / rim)
+    pooled = 1.0 + pool * rim_of(np.maximum(inward, 0.0) * (1.0 / rim))
     tone = pooled * (1.0 + lines * felt) * (1.0 + grain * (1.0 - 2.0 * paper.astype(np.float64)))
     return tone, alpha * np.clip(inward * half + 0.5, 0.0, 1.0)

@@ -60,13 +60,19 @@ def noise2(seed, x, y) -> np.ndarray:
     return left + (right - left) * fx
 
 
+def rim(x) -> np.ndarray:
+    """csrc/media.h, media_rim: how much of a rim's pigment lies ``x`` rims inside the edge."""
+    t = np.where(x < 3.0, 1.0 - x * (1.0 / 3.0), 0.0)
+    return t * t * t
+
+
 def depth(mark, u, v, inside) -> np.ndarray:
     """How far inside its mark a pixel lies, over the half width (csrc/media.h, media_depth): ``inside`` its
     distance inside the outline in pixels, or None for the nearest side of the stroke's rectangle."""
     _, length, width = mark
     half = 0.5 * max(width, 1e-9)
     if inside is not None:
-        return inside / half
+        return inside * (2.0 / max(width, 1e-9))
     return np.minimum(1.0 - np.abs(v), np.minimum(u, 1.0 - u) * max(length, 1e-9) / half)
 
 
@@ -95,12 +101,14 @@ def paint_window(medium, params, mark, u, v, inside, rgb, alpha, paper):
     return rgb, alpha
 
 
-def lay(region: np.ndarray, rgb, alpha, space: str) -> None:
-    """Lay a medium's pigment on ``region`` (h, w, 4) in place (csrc/media.h, medium_lay): density added in a
-    transparent medium's space (the alpha lane keeps the paper's), else "over"."""
+def lay(region: np.ndarray, rgb, alpha, space: str, glaze: float = 1.0) -> None:
+    """Lay a medium's pigment on ``region`` (h, w, 4) in place (csrc/media.h, medium_lay): in a transparent
+    medium's density (the alpha lane keeps the paper's), ``glaze`` of it added and the rest up to the wash's own
+    where the paper holds less; else "over"."""
     a = alpha[..., None]
     if space == "density":
-        region[..., :3] = region[..., :3] + rgb * a
+        short_of = np.maximum(rgb - region[..., :3], 0.0)
+        region[..., :3] = region[..., :3] + a * (glaze * rgb + (1.0 - glaze) * short_of)
         return
     region[..., :3] = rgb * a + region[..., :3] * (1 - a)
     region[..., 3] = alpha + region[..., 3] * (1 - alpha)

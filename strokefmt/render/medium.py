@@ -91,14 +91,22 @@ class Medium:
     weave: float = 0.0
     ground: float = 1.0
     light: float = 135.0
+    mix: str = "over"
 
     kind = OIL
-    space = "rgb"
+    choices = {"mix": ("over", "pigment")}
+
+    @property
+    def space(self) -> str:
+        """The canvas's values while it paints: colour, or K/S for paint mixed as pigment (render/pigment.py)."""
+        return "ks" if self.mix == "pigment" else "rgb"
 
     def kernel_params(self, side: float) -> np.ndarray:
-        """The M_* row of csrc/medium.h, on a canvas whose longer side is ``side`` pixels."""
+        """The M_* row of csrc/medium.h, on a canvas whose longer side is ``side`` pixels (M_P0: mixed as
+        pigment)."""
         row = np.zeros(14, np.float64)
         row[:7] = self.streak, self.thickness, self.cover, self.dry, self.bristles, self.splay, side
+        row[8] = self.mix == "pigment"
         return row
 
     def as_meta(self) -> dict:
@@ -143,25 +151,36 @@ def medium_from(value, source: str = "meta medium", name: str | None = None) -> 
         if key not in known:
             raise StrokeError("value", f"{source}: {medium} has no parameter {key!r} "
                                        f"(it has {', '.join(sorted(known))})", name)
-        lo, hi = base.ranges[key]
-        if isinstance(number, bool) or not isinstance(number, (int, float)) or not lo <= number <= hi:
-            raise StrokeError("value", f"{source}: {key} {number!r} is not a number in [{lo}, {hi}]", name)
-        changes[key] = float(number)
+        changes[key] = _parameter(base, key, number, source, name)
     return replace(base, **changes)
 
 
+def _parameter(base, key: str, value, source: str, name):
+    """A medium's parameter ``key`` checked: one of its words (``mix``), or a number in its range."""
+    choices = getattr(base, "choices", {}).get(key)
+    if choices is not None:
+        if value not in choices:
+            raise StrokeError("value", f"{source}: {key} {value!r} is not one of {', '.join(choices)}", name)
+        return value
+    lo, hi = base.ranges[key]
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not lo <= value <= hi:
+        raise StrokeError("value", f"{source}: {key} {value!r} is not a number in [{lo}, {hi}]", name)
+    return float(value)
+
+
 def parse_option(text: str) -> Medium | None:
-    """``--medium NAME[,KEY=VALUE...]`` (``oil,weave=0.4,light=90``)."""
+    """``--medium NAME[,KEY=VALUE...]`` (``oil,weave=0.4,light=90``, ``oil,mix=pigment``)."""
     name, *pairs = [t.strip() for t in text.split(",")]
     value = {"name": name}
+    words = set().union(*(getattr(m, "choices", {}) for m in MEDIA.values()))
     for pair in pairs:
-        key, sep, number = pair.partition("=")
-        try:
-            value[key.strip()] = float(number)
-        except ValueError:
-            raise StrokeError("usage", f"--medium: {pair!r} is not KEY=NUMBER") from None
+        key, sep, number = (t.strip() for t in pair.partition("="))
         if not sep:
             raise StrokeError("usage", f"--medium: {pair!r} is not KEY=NUMBER")
+        try:
+            value[key] = number if key in words else float(number)
+        except ValueError:
+            raise StrokeError("usage", f"--medium: {pair!r} is not KEY=NUMBER") from None
     if name == "none" and pairs:
         raise StrokeError("usage", "--medium none takes no parameters")
     try:

@@ -39,13 +39,13 @@ def grain(rows: int, cols: int, origin, side: float, *, compiled: bool = True) -
 def grain_numpy(rows: int, cols: int, origin, side: float) -> np.ndarray:
     """csrc/paper.c, paper_at, over a window."""
     side = max(float(side), 1.0)
-    x = ((origin[0] + np.arange(cols) + 0.5) / side)[None, :]
+    columns = (origin[0] + np.arange(cols) + 0.5)[None, :]
     y = ((origin[1] + np.arange(rows) + 0.5) / side)[:, None]
     total, cells = np.zeros((rows, cols)), COARSE
     for k in range(OCTAVES):
         weight = float(_step(1.5, 3.0, side / cells))
         if weight <= 0.0:
             break
-        total += weight * (2.0 * noise2(np.uint32(SALT_PAPER + k), x * cells, y * cells) - 1.0)
+        total += weight * (2.0 * noise2(np.uint32(SALT_PAPER + k), columns * (cells / side), y * cells) - 1.0)
         cells *= 2.0
     return np.clip(0.5 + SPREAD * total, 0.0, 1.0).astype(np.float32)

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from strokefmt.render.media import PASTEL, SALT_STREAK, _step, as_meta, depth, kernel_row, noise2, places
+from strokefmt.render.media import PASTEL, SALT_STREAK, _smooth, as_meta, depth, kernel_row, noise2, places
 
 #: A full stroke's pressure over the deepest valley's: it fills the tooth (csrc/pastel.c, PASTEL_REACH).
 REACH = 1.2
@@ -50,7 +50,7 @@ def row(params: np.ndarray, mark, u, v, inside, alpha, paper):
     half = 0.5 * max(mark[2], 1e-9)
     inward = depth(mark, u, v, inside)
     streak = 2.0 * noise2(seed ^ np.uint32(SALT_STREAK), along * 0.6, v * 7.0) - 1.0
-    pressure = alpha * (0.5 + 0.5 * _step(0.0, max(soft, 1e-6), inward)) * (REACH + smudge * streak)
+    pressure = alpha * (0.5 + 0.5 * _smooth(np.clip(inward * (1.0 / max(soft, 1e-6)), 0.0, 1.0))) * (REACH + smudge * streak)
     needs = tooth * (1.0 - paper.astype(np.float64))
-    caught = np.clip((pressure - needs) / max(catch, 1e-3) + 0.5, 0.0, 1.0)
+    caught = np.clip((pressure - needs) * (1.0 / max(catch, 1e-3)) + 0.5, 0.0, 1.0)
     return 1.0 + 0.04 * streak, opacity * caught * np.clip(inward * half + 0.5, 0.0, 1.0)

@@ -4,11 +4,16 @@ abstraction" (NPAR 2006).
 
 Every stroke, whatever its brush, is a transparent wash laid on white paper:
 
-- **glazes**: its pigment adds to the density under it (render/pigment.py: Kubelka-Munk's transparent layer, as
-  Curtis et al. compose glazes, section 4.5), so washes over each other darken and mix as layers of pigment do,
-  never as opaque paint; a wash at full strength over white is its own colour;
+- **glazes**: a wash is transparent pigment, painted in optical density (render/pigment.py: Kubelka-Munk's
+  transparent layer, as Curtis et al. compose glazes, section 4.5), so washes over each other darken and mix as
+  layers of pigment do (yellow over blue is green), never as opaque paint: a wash can darken a colour, never
+  lighten it, and at full strength over white it is its own colour.  ``glaze`` of its pigment is added to what
+  lies under it; the rest only up to its own density where the paper holds less (a wet wash takes up the dry
+  pigment it meets).  ``glaze=1`` stacks every wash in full, as a glazing painter's few thin layers do; a
+  painting made for opaque paint lays ten or more strokes over a place, which would stack to black, so the
+  default lets each overlap darken by a sixth or so;
 - **edge darkening**: as a wash dries its pigment flows to the edge of the wet area and gathers there (Curtis
-  4.3.3): the density rises by ``edge`` at the edge, falling off over ``rim`` of the half width inside it;
+  4.3.3): the density rises by ``edge`` at the edge, falling off over three ``rim`` of the half width inside it, as (1 - d/3 rim)^3;
 - **wobbling edges**: the wash's edge wanders in by up to ``wobble`` of the half width (Bousseau 4.2), a noise
   along the stroke fixed to it;
 - **flow**: the pigment is a little denser and thinner across the wash, a slow noise of its own (Bousseau's
@@ -27,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from strokefmt.render.media import SALT_FLOW, SALT_WOBBLE, WATERCOLOR, as_meta, depth, kernel_row, noise2, places
+from strokefmt.render.media import rim as rim_of
 
 
 @dataclass(frozen=True)
@@ -39,14 +45,15 @@ class Watercolor:
     grain: float = 0.35
     flow: float = 0.2
     wobble: float = 0.05
+    glaze: float = 0.15
 
     kind = WATERCOLOR
     space = "density"
     ground = 0.0
-    ranges = {"edge": (0, 4), "rim": (0.01, 1), "grain": (0, 1), "flow": (0, 1), "wobble": (0, 0.5)}
+    ranges = {"edge": (0, 4), "rim": (0.01, 1), "grain": (0, 1), "flow": (0, 1), "wobble": (0, 0.5), "glaze": (0, 1)}
 
     def kernel_params(self, side: float) -> np.ndarray:
-        return kernel_row(WATERCOLOR, side, (self.edge, self.rim, self.grain, self.flow, self.wobble))
+        return kernel_row(WATERCOLOR, side, (self.edge, self.rim, self.grain, self.flow, self.wobble, self.glaze))
 
     def as_meta(self) -> dict:
         return as_meta(self, Watercolor())
@@ -61,6 +68,6 @@ def row(params: np.ndarray, mark, u, v, inside, alpha, paper):
     inward = depth(mark, u, v, inside) - wobble * noise2(seed ^ np.uint32(SALT_WOBBLE), along * 2.5, v * 1.5)
     turbulence = 2.0 * noise2(seed ^ np.uint32(SALT_FLOW), along * 1.2, v * 0.8) - 1.0
     settle = 1.0 - 2.0 * paper.astype(np.float64)
-    darker = 1.0 + edge * np.exp(-np.maximum(inward, 0.0) / rim)
+    darker = 1.0 + edge * rim_of(np.maximum(inward, 0.0) * (1.0 / rim))
     tone = darker * (1.0 + flow * turbulence) * (1.0 + grain * settle)
     return tone, alpha * np.clip(inward * half + 0.5, 0.0, 1.0)

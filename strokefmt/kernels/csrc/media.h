@@ -45,6 +45,62 @@ static inline double media_noise2(uint32_t seed, double x, double y)
 
 static inline double media_clip01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
 
+/* How much of a rim's pigment lies x rims inside the edge: (1 - x/3)^3, none past three rims (a smooth fall
+ * like exp(-x)'s over its first rims, at a few multiplications a pixel). */
+static inline __attribute__((always_inline)) double media_rim(double x)
+{
+    double t = 1.0 - x * (1.0 / 3.0);
+    t = t > 0.0 ? t : 0.0;
+    return t * t * t;
+}
+
+/* A stroke's noise k (0 or 1), media_noise2(seed ^ salt, along * sx, v * sy) over along in [0, widths] and v in
+ * [-1, 1], made once a stroke as a table of its lattice's cells (in the brush's along[] or sides[]), so that a
+ * pixel costs four lookups rather than twelve hashes; a stroke too long for the table hashes as it goes. */
+static inline void media_table(medium_brush *br, int k, uint32_t salt, double sx, double sy)
+{
+    float *cells = k == 0 ? br->along : br->sides;
+    double widths = br->length / br->width, y0 = floor(-sy);
+    long nx = (long)floor(widths * sx) + 2, ny = (long)(floor(sy) - y0) + 2;
+    br->tsx[k] = sx, br->tsy[k] = sy, br->tsalt[k] = salt, br->ty0[k] = y0;
+    br->tnx[k] = nx * ny <= MEDIUM_ALONG_MAX ? nx : 0, br->tny[k] = ny;
+    for (long j = 0; j < ny && br->tnx[k]; j++)
+        for (long i = 0; i < nx; i++)
+            cells[j * nx + i] = (float)media_cell2(br->seed ^ salt, (double)i, y0 + (double)j);
+}
+
+/* Noise k of the stroke at (along in widths, v), both in range, from its table (which it must have): the loops of
+ * a row vectorize over it (its lookups as gathers). */
+static inline __attribute__((always_inline)) double media_table_at(const medium_brush *br, int k, double along,
+                                                                   double v)
+{
+    const float *cells = k == 0 ? br->along : br->sides;
+    double x = along * br->tsx[k], y = v * br->tsy[k];
+    double ix = floor(x), iy = floor(y), fx = x - ix, fy = y - iy;
+    fx = fx * fx * (3.0 - 2.0 * fx);
+    fy = fy * fy * (3.0 - 2.0 * fy);
+    int o = (int)(iy - br->ty0[k]) * (int)br->tnx[k] + (int)ix, nx = (int)br->tnx[k];
+    double a = cells[o], b = cells[o + 1], c = cells[o + nx], d = cells[o + nx + 1];
+    double left = a + (c - a) * fy, right = b + (d - b) * fy;
+    return left + (right - left) * fx;
+}
+
+/* Noise k of the stroke at (along in widths, v), both in range: media_noise2 from its table. */
+static inline double media_noise(const medium_brush *br, int k, double along, double v)
+{
+    double x = along * br->tsx[k], y = v * br->tsy[k];
+    long nx = br->tnx[k];
+    if (!nx)
+        return media_noise2(br->seed ^ br->tsalt[k], x, y);
+    const float *cells = k == 0 ? br->along : br->sides;
+    double ix = floor(x), iy = floor(y), fx = x - ix, fy = y - iy;
+    fx = fx * fx * (3.0 - 2.0 * fx);
+    fy = fy * fy * (3.0 - 2.0 * fy);
+    const float *top = cells + (long)(iy - br->ty0[k]) * nx + (long)ix, *bottom = top + nx;
+    double left = top[0] + ((double)bottom[0] - top[0]) * fy, right = top[1] + ((double)bottom[1] - top[1]) * fy;
+    return left + (right - left) * fx;
+}
+
 /* How far inside its mark a pixel lies, over the mark's half width: `inside` its distance inside the outline in
  * pixels when the kernel knows it (stamps of a shape, paths), else (a brush image: inside < -1e29) the nearest
  * side of the stroke's rectangle at (u, v). */
@@ -57,19 +113,86 @@ static inline double media_depth(const medium_brush *br, double u, double v, dou
     return side < ends ? side : ends;
 }
 
-/* Lay a medium's pigment on a canvas pixel: added density (transparent media, M_KIND watercolour or ink; the
- * alpha lane keeps the paper's) or "over". */
+/* Lay a medium's pigment on a canvas pixel: density (transparent media, M_KIND watercolour or ink; the alpha lane
+ * keeps the paper's) or "over".  A transparent medium's M_GLAZE part of the pigment is added to what lies there
+ * (a glaze), the rest only where the paper holds less than the wash brings, up to it (a wash takes up the dry
+ * pigment under it, as a wet wash does, so that it can darken a colour but never lighten it). */
+#define M_GLAZE M_P5
 static inline void medium_lay(const medium_brush *br, float *px, const double rgb[3], double alpha)
 {
     if (br->kind == MEDIUM_WATERCOLOR || br->kind == MEDIUM_INK) {
-        for (int k = 0; k < 3; k++)
-            px[k] = (float)(px[k] + rgb[k] * alpha);
+        double glaze = br->m[M_GLAZE];
+        for (int k = 0; k < 3; k++) {
+            double short_of = rgb[k] - (double)px[k];
+            px[k] = (float)(px[k] + alpha * (glaze * rgb[k] + (1.0 - glaze) * (short_of > 0.0 ? short_of : 0.0)));
+        }
         return;
     }
     double keep = 1.0 - alpha;
     for (int k = 0; k < 3; k++)
         px[k] = (float)(rgb[k] * alpha + px[k] * keep);
     px[3] = (float)(alpha + px[3] * keep);
+}
+
+/* Where n <= MEDIUM_CHUNK pixels lie on a stroke: u clipped and in widths along (`along`), v clipped, and how far
+ * inside the mark over the half width (`depth`, media_depth) -- in loops that vectorize where the distance
+ * inside is known. */
+typedef struct {
+    double along[MEDIUM_CHUNK], v[MEDIUM_CHUNK], depth[MEDIUM_CHUNK], noise[2][MEDIUM_CHUNK];
+} media_places;
+
+static inline void media_place(const medium_brush *br, int n, const double *restrict u, const double *restrict v,
+                               const double *restrict inside, media_places *restrict at)
+{
+    double widths = br->length / br->width, per_half = 2.0 / br->width;
+    for (int i = 0; i < n; i++) {
+        double uu = u[i] < 0.0 ? 0.0 : (u[i] > 1.0 ? 1.0 : u[i]);
+        at->along[i] = uu * widths;
+        at->v[i] = v[i] < -1.0 ? -1.0 : (v[i] > 1.0 ? 1.0 : v[i]);
+    }
+    if (inside)
+        for (int i = 0; i < n; i++)
+            at->depth[i] = inside[i] * per_half;
+    else
+        for (int i = 0; i < n; i++)
+            at->depth[i] = media_depth(br, media_clip01(u[i]), at->v[i], -1e30);
+}
+
+/* The stroke's noise k at the n places (media_table_at, or media_noise for a stroke too long for its table). */
+static inline void media_noises(const medium_brush *br, int k, int n, media_places *restrict at)
+{
+    if (br->tnx[k])
+        for (int i = 0; i < n; i++)
+            at->noise[k][i] = media_table_at(br, k, at->along[i], at->v[i]);
+    else
+        for (int i = 0; i < n; i++)
+            at->noise[k][i] = media_noise(br, k, at->along[i], at->v[i]);
+}
+
+/* Lay a row of n pixels of a stroke of colour rgb in the medium: each its tone[i] and alpha[i] (0 where it does
+ * not cover, which leaves the pixel as it is, to the bit), as medium_lay does, in a loop that vectorizes. */
+static inline void medium_lay_row(const medium_brush *br, float *restrict px, const double rgb[3],
+                                  const double *restrict tone, const double *restrict alpha, long n)
+{
+    double r = rgb[0], g = rgb[1], b = rgb[2];
+    if (br->kind == MEDIUM_WATERCOLOR || br->kind == MEDIUM_INK) {
+        double glaze = br->m[M_GLAZE], rest = 1.0 - glaze;
+        for (int i = 0; i < (int)n; i++) {
+            double a = alpha[i], t = tone[i], c[3] = {r * t, g * t, b * t};
+            for (int k = 0; k < 3; k++) {
+                double short_of = c[k] - (double)px[4 * i + k];
+                px[4 * i + k] = (float)(px[4 * i + k] + a * (glaze * c[k] + rest * (short_of > 0.0 ? short_of : 0.0)));
+            }
+        }
+        return;
+    }
+    for (int i = 0; i < (int)n; i++) {
+        double a = alpha[i], t = tone[i], keep = 1.0 - a;
+        px[4 * i] = (float)(r * t * a + px[4 * i] * keep);
+        px[4 * i + 1] = (float)(g * t * a + px[4 * i + 1] * keep);
+        px[4 * i + 2] = (float)(b * t * a + px[4 * i + 2] * keep);
+        px[4 * i + 3] = (float)(a + px[4 * i + 3] * keep);
+    }
 }
 
 /* Each medium's pixels (its file): tone[i] the factor on the stroke's colour (or density), alpha[i] shaped,
@@ -80,6 +203,10 @@ void ink_row(const medium_brush *br, long n, const double *u, const double *v, c
              double *alpha, const float *paper);
 void pastel_row(const medium_brush *br, long n, const double *u, const double *v, const double *inside,
                 double *tone, double *alpha, const float *paper);
+/* Each medium's noises (its file): media_table for each. */
+void watercolor_init(medium_brush *br);
+void ink_init(medium_brush *br);
+void pastel_init(medium_brush *br);
 
 /* The paper's grain over a window of rows x cols whose first pixel is (x0, y0) of an image whose canvas's longer
  * side is `side` pixels: a band of rows of it (paper.c; run_parallel's band function, its job a paper_job). */

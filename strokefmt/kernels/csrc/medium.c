@@ -105,8 +105,14 @@ void medium_brush_init(medium_brush *br, const double *m, double seed, double le
     length = length > 1e-9 ? length : 1e-9;
     width = width > 1e-9 ? width : 1e-9;
     br->kind = (int)m[M_KIND];
-    if (br->kind != MEDIUM_OIL) { /* the other media need only the stroke's seed and size */
+    if (br->kind != MEDIUM_OIL) { /* the other media need the stroke's seed and size, and their noises */
         br->m = m, br->seed = (uint32_t)seed, br->length = length, br->width = width;
+        if (br->kind == MEDIUM_WATERCOLOR)
+            watercolor_init(br);
+        else if (br->kind == MEDIUM_INK)
+            ink_init(br);
+        else
+            pastel_init(br);
         return;
     }
     double aspect = length / width;
@@ -268,6 +274,10 @@ __attribute__((target_clones("avx2", "default"))) void medium_row(const medium_b
         int count = n - i < MEDIUM_CHUNK ? (int)(n - i) : MEDIUM_CHUNK;
         chunk_places(br, count, u + i, v + i, &c);
         chunk_tones(br, count, &c, tone + i);
+        if (br->m[M_P0] > 0.5) /* paint mixed as pigment (mix=pigment) streaks its K/S: as much lighter where the
+                                  colour would be, to first order about a mid tone */
+            for (int k = 0; k < count; k++)
+                tone[i + k] = 1.0 / (tone[i + k] * tone[i + k]);
         chunk_shapes(br, count, &c, alpha + i);
         chunk_paint(br, count, &c, alpha + i, height + i);
     }

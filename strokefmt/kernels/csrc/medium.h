@@ -69,8 +69,13 @@ typedef struct {
     double length, width, bristles, dash_rate, side_rate, wdash, dry_from, lift, lift_from;
     long na, nl, ns;
     float across[MEDIUM_ACROSS_MAX * A_COUNT];
-    float along[MEDIUM_ALONG_MAX];  /* the dashes' lattice */
-    float sides[MEDIUM_ALONG_MAX];  /* the sides' wander's lattice */
+    float along[MEDIUM_ALONG_MAX];  /* the dashes' lattice (the other media: their first noise's, media.h) */
+    float sides[MEDIUM_ALONG_MAX];  /* the sides' wander's lattice (the other media: their second noise's) */
+    /* the other media's two noises over (along in widths, v): each one's lattice cells across and along, its
+     * first row, its scales and salt (media.h, media_table) */
+    long tnx[2], tny[2];
+    double ty0[2], tsx[2], tsy[2];
+    uint32_t tsalt[2];
     double scratch[3 * MEDIUM_ACROSS_MAX];
 } medium_brush;
 

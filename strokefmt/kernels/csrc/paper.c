@@ -12,26 +12,27 @@
 #include "media.h"
 
 /* One octave of `cells` across the side added into sum[] over a row at y (canvas units), its columns at x0 + c. */
-static void octave_row(uint32_t seed, double cells, double weight, double y, double x0, double side, long cols,
-                       double *column, double *sum)
+static inline __attribute__((always_inline)) void octave_row(uint32_t seed, double cells, double weight, double y,
+                                                            double x0, double side, long cols,
+                                                            double *restrict column, double *restrict sum)
 {
-    double gy = y * cells, iy = floor(gy), fy = gy - iy;
+    double gy = y * cells, iy = floor(gy), fy = gy - iy; /* (y: the row's place over the side, as paper.py's) */
     fy = fy * fy * (3.0 - 2.0 * fy);
-    double first = floor((x0 + 0.5) / side * cells), last = floor((x0 + (double)cols - 0.5) / side * cells);
+    double rate = cells / side, first = floor((x0 + 0.5) * rate), last = floor((x0 + (double)cols - 0.5) * rate);
     for (long j = 0; j <= (long)(last - first) + 1; j++) {
         double a = media_cell2(seed, first + (double)j, iy), c = media_cell2(seed, first + (double)j, iy + 1.0);
         column[j] = a + (c - a) * fy;
     }
-    for (long k = 0; k < cols; k++) {
-        double gx = (x0 + (double)k + 0.5) / side * cells, ix = floor(gx), fx = gx - ix;
+    for (int k = 0; k < (int)cols; k++) { /* (int counters and indices: the loop vectorizes, its reads as gathers) */
+        double gx = (x0 + (double)k + 0.5) * rate, ix = floor(gx), fx = gx - ix;
         fx = fx * fx * (3.0 - 2.0 * fx);
-        long j = (long)(ix - first);
+        int j = (int)(ix - first);
         double value = column[j] + (column[j + 1] - column[j]) * fx;
         sum[k] += weight * (2.0 * value - 1.0);
     }
 }
 
-void paper_band(void *arg, long band)
+__attribute__((target_clones("avx2", "default"))) void paper_band(void *arg, long band)
 {
     const paper_job *job = arg;
     long r0 = band * PAPER_BAND_ROWS, r1 = r0 + PAPER_BAND_ROWS < job->rows ? r0 + PAPER_BAND_ROWS : job->rows;

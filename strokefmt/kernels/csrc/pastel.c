@@ -11,21 +11,42 @@
 enum { P_TOOTH = M_P0, P_SOFT, P_SMUDGE, P_OPACITY, P_CATCH };
 #define PASTEL_REACH 1.2 /* a full stroke's pressure over the deepest valley's: it fills the tooth */
 
-void pastel_row(const medium_brush *br, long n, const double *u, const double *v, const double *inside,
-                double *tone, double *alpha, const float *paper)
+void pastel_init(medium_brush *br)
+{
+    media_table(br, 0, SALT_STREAK, 0.6, 7.0);
+}
+
+static inline __attribute__((always_inline)) void pastel_chunk(const medium_brush *br, int n, const double *u,
+                                                               const double *v, const double *inside,
+                                                               double *restrict tone, double *restrict alpha,
+                                                               const float *restrict paper)
 {
     const double *m = br->m;
-    double half = 0.5 * br->width, widths = br->length / br->width, soft = m[P_SOFT] > 1e-6 ? m[P_SOFT] : 1e-6;
-    double window = m[P_CATCH] > 1e-3 ? m[P_CATCH] : 1e-3;
-    for (long i = 0; i < n; i++) {
-        double uu = media_clip01(u[i]), vv = v[i] < -1.0 ? -1.0 : (v[i] > 1.0 ? 1.0 : v[i]);
-        double along = uu * widths;
-        double depth = media_depth(br, uu, vv, inside ? inside[i] : -1e30);
-        double streak = 2.0 * media_noise2(br->seed ^ SALT_STREAK, along * 0.6, vv * 7.0) - 1.0;
-        double pressure = alpha[i] * (0.5 + 0.5 * medium_step(0.0, soft, depth)) * (PASTEL_REACH + m[P_SMUDGE] * streak);
-        double needs = m[P_TOOTH] * (1.0 - (double)paper[i]); /* the pressure a grain needs: a peak least */
-        double caught = media_clip01((pressure - needs) / window + 0.5);
+    double half = 0.5 * br->width, per_soft = 1.0 / (m[P_SOFT] > 1e-6 ? m[P_SOFT] : 1e-6);
+    double per_window = 1.0 / (m[P_CATCH] > 1e-3 ? m[P_CATCH] : 1e-3);
+    double tooth = m[P_TOOTH], smudge = m[P_SMUDGE], opacity = m[P_OPACITY];
+    media_places at;
+    media_place(br, n, u, v, inside, &at);
+    media_noises(br, 0, n, &at);
+    for (int i = 0; i < n; i++) {
+        double depth = at.depth[i], streak = 2.0 * at.noise[0][i] - 1.0;
+        double s = depth * per_soft; /* the pressure falls off over the soft part of the half width */
+        s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+        double pressure = alpha[i] * (0.5 + 0.5 * s * s * (3.0 - 2.0 * s)) * (PASTEL_REACH + smudge * streak);
+        double needs = tooth * (1.0 - (double)paper[i]); /* the pressure a grain needs: a peak least */
+        double caught = (pressure - needs) * per_window + 0.5, keep = depth * half + 0.5;
+        caught = caught < 0.0 ? 0.0 : (caught > 1.0 ? 1.0 : caught);
+        keep = keep < 0.0 ? 0.0 : (keep > 1.0 ? 1.0 : keep);
         tone[i] = 1.0 + 0.04 * streak;
-        alpha[i] = m[P_OPACITY] * caught * media_clip01(depth * half + 0.5);
+        alpha[i] = alpha[i] > 0.0 ? opacity * caught * keep : 0.0;
     }
+}
+
+__attribute__((target_clones("avx2", "default"))) void pastel_row(const medium_brush *br, long n, const double *u,
+                                                                   const double *v, const double *inside,
+                                                                   double *tone, double *alpha, const float *paper)
+{
+    for (long i = 0; i < n; i += MEDIUM_CHUNK)
+        pastel_chunk(br, n - i < MEDIUM_CHUNK ? (int)(n - i) : MEDIUM_CHUNK, u + i, v + i, inside ? inside + i : NULL,
+                     tone + i, alpha + i, paper + i);
 }

@@ -155,8 +155,9 @@ static void stamp_brush(const stamp_job *job, long j, medium_brush *brush)
 }
 
 /* A row of a plain stamp in the medium: coverage cov over the columns [x0, x1). */
-static void paint_row(const stamp_job *job, const medium_brush *brush, const double *p, long py, double dy, long x0,
-                      long x1, const double *cov)
+static inline __attribute__((always_inline)) void paint_row(const stamp_job *job, const medium_brush *brush,
+                                                            const double *p, long py, double dy, long x0, long x1,
+                                                            const double *cov)
 {
     float *row = job->canvas + py * job->w * 4, *height = job->medium.height + py * job->w;
     for (long c0 = x0; c0 < x1; c0 += MEDIUM_CHUNK) {
@@ -170,11 +171,13 @@ static void paint_row(const stamp_job *job, const medium_brush *brush, const dou
             inside[i] = c - 0.5;
         }
         medium_row(brush, n, u, v, inside, tone, alpha, height + c0);
-        for (long i = 0; i < n; i++)
-            if (cov[c0 + i - x0] > 0.0) {
-                double rgb[3] = {p[P_RED] * tone[i], p[P_GREEN] * tone[i], p[P_BLUE] * tone[i]};
-                medium_lay(brush, row + (c0 + i) * 4, rgb, alpha[i]);
-            }
+        double rgb[3] = {p[P_RED], p[P_GREEN], p[P_BLUE]};
+        if (brush->kind == MEDIUM_OIL) { /* (oil as it was: its pixels' own rounding) */
+            for (long i = 0; i < n; i++)
+                if (cov[c0 + i - x0] > 0.0)
+                    over(row + (c0 + i) * 4, rgb[0] * tone[i], rgb[1] * tone[i], rgb[2] * tone[i], alpha[i]);
+        } else
+            medium_lay_row(brush, row + c0 * 4, rgb, tone, alpha, n);
     }
 }
 
