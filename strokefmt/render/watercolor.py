@@ -13,7 +13,8 @@ Every stroke, whatever its brush, is a transparent wash laid on white paper:
   painting made for opaque paint lays ten or more strokes over a place, which would stack to black, so the
   default lets each overlap darken by a sixth or so;
 - **edge darkening**: as a wash dries its pigment flows to the edge of the wet area and gathers there (Curtis
-  4.3.3): the density rises by ``edge`` at the edge, falling off over three ``rim`` of the half width inside it, as (1 - d/3 rim)^3;
+  4.3.3): the density rises by ``edge`` at the edge, falling off as (1 - d / 3 rim)^3 over three ``rim`` of
+  the half width inside it;
 - **wobbling edges**: the wash's edge wanders in by up to ``wobble`` of the half width (Bousseau 4.2), a noise
   along the stroke fixed to it;
 - **flow**: the pigment is a little denser and thinner across the wash, a slow noise of its own (Bousseau's
