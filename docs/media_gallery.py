@@ -24,7 +24,10 @@ ROOT = Path(__file__).resolve().parents[1]
 PAINTINGS = {"astronaut": (["--method", "tong", "--fineness", "9"], (1500, 500)),
              "coffee": (["--method", "hertzmann"], (1700, 900)),
              "rocket": ([], (1500, 1300))}
-MEDIA = ("none", "watercolor", "ink", "pastel")  # (oil: docs/medium_gallery.py)
+#: The media shown, by the name in the pictures' file names (oil: docs/medium_gallery.py; "glazes": the same
+#: washes as pure glazes, which a painting made for opaque paint stacks to black).
+MEDIA = {"none": "none", "watercolor": "watercolor", "ink": "ink", "pastel": "pastel",
+         "glazes": "watercolor,hide=0,glaze=1", "pigment": "oil,mix=pigment"}
 SIZE = (600, 450)
 
 
@@ -38,12 +41,15 @@ def photo_rows(work: Path) -> None:
         io.imsave(photo, getattr(data, name)()[..., :3])
         strokes = work / f"{name}.strokes"
         run(BIN / "img2strokes", photo, *options, "--seed", "1", "-o", strokes)
-        for medium in MEDIA:
-            big, small = work / f"{name}-{medium}.png", work / f"{name}-{medium}-1x.png"
-            run(BIN / "strokes-render", strokes, "-o", big, "--scale", "8", "--medium", medium)
+        for label, medium in MEDIA.items():
+            small = work / f"{name}-{label}-1x.png"
             run(BIN / "strokes-render", strokes, "-o", small, "--medium", medium)
-            crop(big, at).save(OUT / f"media-{name}-{medium}.jpg", quality=88)
-            Image.open(small).convert("RGB").save(OUT / f"media-{name}-{medium}-1x.jpg", quality=88)
+            Image.open(small).convert("RGB").save(OUT / f"media-{name}-{label}-1x.jpg", quality=88)
+            if label in ("glazes", "pigment"):
+                continue  # (at 1x only)
+            big = work / f"{name}-{label}.png"
+            run(BIN / "strokes-render", strokes, "-o", big, "--scale", "8", "--medium", medium)
+            crop(big, at).save(OUT / f"media-{name}-{label}.jpg", quality=88)
 
 
 def image_painter_row(work: Path) -> None:

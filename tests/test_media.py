@@ -104,25 +104,29 @@ def test_yellow_glazed_over_blue_is_green():
     glazed = render(glazes, 200, 200, medium=WATERCOLOR)
     L, hue, chroma = lab_at_centre(glazed)
     assert 120 <= hue <= 200 and chroma >= 20 and L >= 30
-    # pure glazes (glaze=1) are layers of pigment: blue over yellow is yellow over blue (where "over" shows the top
+    # pure glazes (glaze=1, hide=0) are layers of pigment: blue over yellow is yellow over blue (where "over" shows the top
     # one most)
     swapped = render(strokes(*reversed([dict(x=50, y=50, size=80, r=0, g=0x44 / 255, b=0xCC / 255, a=0.6),
                                         dict(x=50, y=50, size=80, direction=90, r=1, g=0xDD / 255, b=0, a=0.6)])),
-                     200, 200, medium=WATERCOLOR.__class__(edge=0, flow=0, wobble=0, glaze=1))
-    unswapped = render(glazes, 200, 200, medium=WATERCOLOR.__class__(edge=0, flow=0, wobble=0, glaze=1))
+                     200, 200, medium=WATERCOLOR.__class__(edge=0, flow=0, wobble=0, glaze=1, hide=0))
+    unswapped = render(glazes, 200, 200, medium=WATERCOLOR.__class__(edge=0, flow=0, wobble=0, glaze=1, hide=0))
     assert np.abs(swapped[100, 100] - unswapped[100, 100]).max() < 1e-5
     L, hue, chroma = lab_at_centre(render(glazes, 200, 200))  # "over": yellow-olive
     assert hue < 100
 
 
-def test_a_wash_darkens_what_it_covers_and_never_lightens_it():
-    dark = dict(x=50, y=50, size=80, r=0.1, g=0.15, b=0.4)
-    under = straight(render(strokes(dark), 200, 200, medium=WATERCOLOR))[100, 100]
-    over = straight(render(strokes(dark, dict(x=50, y=50, size=80, direction=90, r=0.95, g=0.9, b=0.6)), 200, 200,
-                           medium=WATERCOLOR))[100, 100]
+def test_a_glaze_darkens_what_it_covers_and_never_lightens_it():
+    dark, light = dict(x=50, y=50, size=80, r=0.1, g=0.15, b=0.4), dict(x=50, y=50, size=80, direction=90, r=0.95,
+                                                                          g=0.9, b=0.6)
+    glaze = WATERCOLOR.__class__(hide=0)
+    under = straight(render(strokes(dark), 200, 200, medium=glaze))[100, 100]
+    over = straight(render(strokes(dark, light), 200, 200, medium=glaze))[100, 100]
     assert (over <= under + 1e-6).all() and (over < under - 1e-3).any()
-    flat = straight(render(strokes(dark, dict(x=50, y=50, size=80, direction=90, r=0.95, g=0.9, b=0.6)), 200, 200))
-    assert (flat[100, 100] > under).all()  # where opaque paint covers it
+    flat = straight(render(strokes(dark, light), 200, 200))[100, 100]
+    assert (flat > under).all()  # where opaque paint covers it
+    # the default wash hides half of what it covers: lighter than the dark, darker than opaque paint
+    half = straight(render(strokes(dark, light), 200, 200, medium=WATERCOLOR))[100, 100]
+    assert (half > under).all() and (half < flat).all()
 
 
 def test_a_full_wash_over_white_is_its_own_colour():
@@ -227,7 +231,7 @@ def test_oil_mixed_as_pigment_makes_green_of_blue_and_yellow():
 @pytest.mark.parametrize("option, message", [
     ("oil,mix=paint", "--medium: mix 'paint' is not one of over, pigment"),
     ("watercolor,mix=pigment", "--medium: watercolor has no parameter 'mix' (it has edge, flow, glaze, grain, "
-                                "rim, wobble)"),
+                                "hide, rim, wobble)"),
     ("pastel,tooth=2", "--medium: tooth 2.0 is not a number in [0, 1]"),
     ("ink,pool", "--medium: 'pool' is not KEY=NUMBER"),
 ])
@@ -237,3 +241,21 @@ def test_a_bad_medium_option_says_what_is_wrong(option, message):
     with pytest.raises(StrokeError) as caught:
         parse_option(option)
     assert caught.value.message == message and caught.value.code == "usage"
+
+
+@pytest.mark.parametrize("meta, told", [({"name": "watercolor", "grain": 0.6, "glaze": 1}, "watercolor,grain=0.6,glaze=1"),
+                                        ("pastel", "pastel"), ({"name": "oil", "mix": "pigment"}, "oil,mix=pigment")])
+def test_a_painting_asks_for_its_medium_in_meta(tmp_path, meta, told):
+    from click.testing import CliRunner
+
+    from strokefmt.format.stream import encode
+    from strokefmt.imaging.imageio import read_image
+    from strokefmt_tools.render import main as render_main
+    p = make_painting(30, seed=2, width=120, height=90)
+    p.header.meta["medium"] = meta
+    (tmp_path / "p.strokes").write_bytes(encode(p.header, p.strokes))
+    runs = {name: CliRunner().invoke(render_main, [str(tmp_path / "p.strokes"), "-o", str(tmp_path / name), *args])
+            for name, args in (("meta.png", []), ("told.png", ["--medium", told]), ("none.png", ["--medium", "none"]))}
+    assert all(r.exit_code == 0 for r in runs.values()), [r.stderr for r in runs.values()]
+    meta_png, told_png, none_png = (read_image(str(tmp_path / n)) for n in ("meta.png", "told.png", "none.png"))
+    assert np.array_equal(meta_png, told_png) and not np.array_equal(meta_png, none_png)

@@ -36,6 +36,9 @@ CASES = {  # painting, render options
     "a partition": (layered, ("--brush", "cone")),
     "oil": (layered, ("--medium", "oil")),
     "path strokes in oil": (lambda: path_painting(width=160, height=120), ("--medium", "oil")),
+    "watercolour": (layered, ("--medium", "watercolor")),
+    "path strokes in ink": (lambda: path_painting(width=160, height=120), ("--medium", "ink")),
+    "pastel": (layered, ("--medium", "pastel")),
 }
 
 

@@ -20,7 +20,7 @@ strokes-render painting.strokes -o painting.html     # a web page: the painting 
 strokes-render painting.strokes -o painting.svg                # vector shapes, for Inkscape
 strokes-render painting.strokes -o layers.psd                  # a layer a value of the layer column (.ora too)
 strokes-render painting.strokes -o print.png --scale 8 --medium oil   # oil paint: bristles, impasto
-strokes-render painting.strokes -o print.png --scale 8 --medium oil,weave=0.6   # ... on a linen canvas
+strokes-render painting.strokes -o print.png --scale 8 --medium watercolor   # washes on paper (ink, pastel too)
 img2strokes photo.jpg | strokes-render -o - > painting.png
 strokes-render huge.strokes -o tile.png --width 40000 --region 0,0,100,100   # a tile (canvas units)
 strokes-render 'frame-%04d.strokes' -o anim.mp4 --fps 25      # a sequence to H.264 (.webm: VP9, .gif)
@@ -56,9 +56,9 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
 @click.option("--backend", type=click.Choice(BACKEND_NAMES), default="auto",
               show_default=True, help="Rasterizer of the stamp brushes: the compiled C kernels, skia, numpy.")
 @click.option("--medium", default=None, metavar="NAME[,KEY=V...]",
-              help="Paint the strokes are made of: oil (bristle streaks, a dry tail, impasto lit from the upper "
-                   "left), with parameters such as oil,weave=0.5,light=90; none for flat colour [default: the "
-                   "painting's meta medium, else none].  SVG output stays flat.")
+              help="Paint the strokes are made of: oil (bristles, impasto; oil,weave=0.5,light=90,mix=pigment), "
+                   "watercolor (glazes on paper; edge=, grain=, glaze=), ink, pastel; none for flat colour "
+                   "[default: the painting's meta medium, else none].  SVG stays flat.  docs/MEDIA.md.")
 @click.option("--brushes", "brush_folders", multiple=True, metavar="DIR",
               help="Folder of texture brushes (repeatable); the stroke file's folder is searched too.")
 @click.option("--depth", type=click.Choice(["8", "16", "half", "float"]), default=None,

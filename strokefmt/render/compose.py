@@ -67,8 +67,8 @@ def washed_canvas(header, width: int, height: int, options: RenderOptions, groun
     over it."""
     colour = background_colour(header, options.background, blend=options.blend)
     if options.medium is not None and options.medium.space != "rgb":  # the paper, in the medium's values
-        from strokefmt.render.pigment import wash_in
-        colour = wash_in(options.medium.space, colour, options.blend)
+        from strokefmt.render.pigment import paper_in
+        colour = paper_in(options.medium.space, colour, options.background is not None, options.blend)
     canvas = _washed(height, width, colour)
     if ground is not None:  # the ground image over the wash: its window of rows and columns
         for y in range(0, height, 256):  # a block of rows at a time: no image-sized temporaries

@@ -60,7 +60,7 @@ class PaintLayer:
     def lay(self, region: np.ndarray, rgb, alpha) -> None:
         """Lay the stroke's pigment on ``region`` in place (render/media.py, lay)."""
         from strokefmt.render.media import lay
-        lay(region, rgb, alpha, self.medium.space, float(self.params[13]))
+        lay(region, rgb, alpha, self.medium.space, float(self.params[13]), float(self.params[14]))
 
     @property
     def params(self) -> np.ndarray:
@@ -84,7 +84,8 @@ def weave(layer: PaintLayer) -> np.ndarray:
     faded out when its period falls under four pixels (it would only alias)."""
     rows, cols = layer.height.shape
     period = WEAVE_PERIOD * layer.canvas_side * layer.scale
-    amplitude = layer.medium.weave * period * 0.25 * float(_step(2.0, 4.0, period))
+    woven = layer.medium.weave if layer.medium.kind == OIL else 0.0  # (the other media lie on paper)
+    amplitude = woven * period * 0.25 * float(_step(2.0, 4.0, period))
     if amplitude <= 0:
         return np.zeros((rows, cols), np.float32)
     x = (np.arange(cols) + layer.origin[0] + 0.5) * (2 * np.pi / period)

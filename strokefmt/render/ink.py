@@ -27,15 +27,17 @@ class Ink:
     grain: float = 0.04
     lines: float = 0.06
     wobble: float = 0.015
+    hide: float = 0.0
     glaze: float = 0.8
 
     kind = INK
     space = "density"
     ground = 0.0
-    ranges = {"pool": (0, 4), "rim": (0.01, 1), "grain": (0, 1), "lines": (0, 1), "wobble": (0, 0.5), "glaze": (0, 1)}
+    ranges = {"pool": (0, 4), "rim": (0.01, 1), "grain": (0, 1), "lines": (0, 1), "wobble": (0, 0.5),
+              "glaze": (0, 1), "hide": (0, 1)}
 
     def kernel_params(self, side: float) -> np.ndarray:
-        return kernel_row(INK, side, (self.pool, self.rim, self.grain, self.lines, self.wobble, self.glaze))
+        return kernel_row(INK, side, (self.pool, self.rim, self.grain, self.lines, self.wobble, self.glaze, self.hide))
 
     def as_meta(self) -> dict:
         return as_meta(self, Ink())

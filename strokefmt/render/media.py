@@ -22,7 +22,7 @@ import numpy as np
 #: M_KIND of each medium (csrc/media.h).
 OIL, WATERCOLOR, INK, PASTEL = 0, 1, 2, 3
 #: Where the media's own parameters start in the kernels' row (csrc/medium.h, M_P0), and how many it holds.
-OWN, OWN_COUNT = 8, 6
+OWN, OWN_COUNT = 8, 7
 #: The salts of the media's noises (csrc/media.h).
 SALT_PAPER, SALT_WOBBLE, SALT_FLOW, SALT_STREAK = 0x2C1B3C6D, 0x297A2D39, 0x3C6EF372, 0x1B873593
 
@@ -101,14 +101,15 @@ def paint_window(medium, params, mark, u, v, inside, rgb, alpha, paper):
     return rgb, alpha
 
 
-def lay(region: np.ndarray, rgb, alpha, space: str, glaze: float = 1.0) -> None:
+def lay(region: np.ndarray, rgb, alpha, space: str, glaze: float = 1.0, hide: float = 0.0) -> None:
     """Lay a medium's pigment on ``region`` (h, w, 4) in place (csrc/media.h, medium_lay): in a transparent
-    medium's density (the alpha lane keeps the paper's), ``glaze`` of it added and the rest up to the wash's own
-    where the paper holds less; else "over"."""
+    medium's density (the alpha lane keeps the paper's) hiding ``hide`` of what lies under it, ``glaze`` of its
+    pigment added and the rest up to its own density where what is left holds less; else "over"."""
     a = alpha[..., None]
     if space == "density":
-        short_of = np.maximum(rgb - region[..., :3], 0.0)
-        region[..., :3] = region[..., :3] + a * (glaze * rgb + (1.0 - glaze) * short_of)
+        left = region[..., :3] * (1.0 - hide * a)
+        short_of = np.maximum(rgb - left, 0.0)
+        region[..., :3] = left + a * (glaze * rgb + (1.0 - glaze) * short_of)
         return
     region[..., :3] = rgb * a + region[..., :3] * (1 - a)
     region[..., 3] = alpha + region[..., 3] * (1 - alpha)

@@ -1,6 +1,6 @@
 """Paint media: what the strokes are made of, so a print reads as paint rather than as flat shapes.
 
-``oil`` (the one medium so far) paints every stroke, whatever its brush, with a brush of bristles
+``oil`` paints every stroke, whatever its brush, with a brush of bristles
 (strokefmt/render/bristles.py tells the model, after Strassmann's hairy brushes and Baxter et al.'s DAB):
 
 - **bristle tracks**: each track lighter or darker, raised or grooved, dashed along; octaves from a few
@@ -23,9 +23,8 @@ per-stroke work is compiled (strokefmt/kernels/csrc/medium.c) with render/bristl
 light is compiled too (csrc/light.c) with impasto.light_numpy its twin.  A band is drawn with one row (and
 column) more on each side inside the image, so the relief's slopes at its edges are those of a single pass.
 
-Other media worth having, not built yet: gouache (matte and opaque: the streaks without relief or gloss),
-pastel (the paper's tooth catching the pigment: coverage thresholded by a grain), watercolour (transparent
-glazes with darkened edges and granulation; it needs a wet layer that spreads, not the painter's "over").
+Beside oil, ``watercolor``, ``ink`` and ``pastel`` (render/media.py tells the family: one module and one kernel
+file each, their registry here); gouache, matte opaque paint, is the next worth having.
 """
 
 from __future__ import annotations
@@ -104,7 +103,7 @@ class Medium:
     def kernel_params(self, side: float) -> np.ndarray:
         """The M_* row of csrc/medium.h, on a canvas whose longer side is ``side`` pixels (M_P0: mixed as
         pigment)."""
-        row = np.zeros(14, np.float64)
+        row = np.zeros(15, np.float64)  # (M_COUNT)
         row[:7] = self.streak, self.thickness, self.cover, self.dry, self.bristles, self.splay, side
         row[8] = self.mix == "pigment"
         return row

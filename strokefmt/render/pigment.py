@@ -55,10 +55,15 @@ def out_of(space: str, values, blend: str) -> np.ndarray:
     return linear if blend == "linear" else linear_to_srgb(linear)
 
 
-def wash_in(space: str, colour: np.ndarray, blend: str) -> np.ndarray:
-    """The background wash (premultiplied RGBA in the blending space) in ``space``, opaque: a wash that is not lies
-    over white paper."""
+def paper_in(space: str, colour: np.ndarray, asked: bool, blend: str) -> np.ndarray:
+    """What lies under the first stroke, in ``space`` (RGBA, opaque): for transparent glazes ('density') white
+    paper, unless a background was ``asked`` for (--background: a toned paper); the painting's own background is
+    the canvas a painter for opaque paint covered (Image Painter's is black), which would show through every
+    wash.  Else the background wash (premultiplied RGBA in the blending space), over white where it is not
+    opaque."""
     colour = np.asarray(colour, np.float64)
+    if space == "density" and not asked:
+        colour = np.ones(4)
     straight = colour[:3] + (1.0 - colour[3])  # white is 1 in either blending space
     return np.concatenate([into(space, straight, blend), [1.0]]).astype(np.float32)
 

@@ -7,11 +7,12 @@ Every stroke, whatever its brush, is a transparent wash laid on white paper:
 - **glazes**: a wash is transparent pigment, painted in optical density (render/pigment.py: Kubelka-Munk's
   transparent layer, as Curtis et al. compose glazes, section 4.5), so washes over each other darken and mix as
   layers of pigment do (yellow over blue is green), never as opaque paint: a wash can darken a colour, never
-  lighten it, and at full strength over white it is its own colour.  ``glaze`` of its pigment is added to what
-  lies under it; the rest only up to its own density where the paper holds less (a wet wash takes up the dry
-  pigment it meets).  ``glaze=1`` stacks every wash in full, as a glazing painter's few thin layers do; a
-  painting made for opaque paint lays ten or more strokes over a place, which would stack to black, so the
-  default lets each overlap darken by a sixth or so;
+  lighten it, and at full strength over white it is its own colour.  A painting made for opaque paint, though,
+  lays ten or more strokes over a place, each meant to cover the last, and its light strokes late over dark
+  ones: as pure glazes they stack to black.  So a wash at alpha a hides ``hide`` a of the pigment under it (0: a
+  pure glaze; 1: body colour, as opaque as "over"), and of its own pigment ``glaze`` is added in full and the
+  rest only up to its own density where what is left under it holds less (a wet wash takes up the dry pigment
+  it meets).  ``hide=0,glaze=1`` are a glazing painter's thin layers, which commute;
 - **edge darkening**: as a wash dries its pigment flows to the edge of the wet area and gathers there (Curtis
   4.3.3): the density rises by ``edge`` at the edge, falling off as (1 - d / 3 rim)^3 over three ``rim`` of
   the half width inside it;
@@ -46,15 +47,18 @@ class Watercolor:
     grain: float = 0.35
     flow: float = 0.2
     wobble: float = 0.05
+    hide: float = 0.5
     glaze: float = 0.15
 
     kind = WATERCOLOR
     space = "density"
     ground = 0.0
-    ranges = {"edge": (0, 4), "rim": (0.01, 1), "grain": (0, 1), "flow": (0, 1), "wobble": (0, 0.5), "glaze": (0, 1)}
+    ranges = {"edge": (0, 4), "rim": (0.01, 1), "grain": (0, 1), "flow": (0, 1), "wobble": (0, 0.5),
+              "glaze": (0, 1), "hide": (0, 1)}
 
     def kernel_params(self, side: float) -> np.ndarray:
-        return kernel_row(WATERCOLOR, side, (self.edge, self.rim, self.grain, self.flow, self.wobble, self.glaze))
+        return kernel_row(WATERCOLOR, side, (self.edge, self.rim, self.grain, self.flow, self.wobble, self.glaze,
+                                             self.hide))
 
     def as_meta(self) -> dict:
         return as_meta(self, Watercolor())

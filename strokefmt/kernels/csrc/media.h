@@ -114,18 +114,22 @@ static inline double media_depth(const medium_brush *br, double u, double v, dou
 }
 
 /* Lay a medium's pigment on a canvas pixel: density (transparent media, M_KIND watercolour or ink; the alpha lane
- * keeps the paper's) or "over".  A transparent medium's M_GLAZE part of the pigment is added to what lies there
- * (a glaze), the rest only where the paper holds less than the wash brings, up to it (a wash takes up the dry
- * pigment under it, as a wet wash does, so that it can darken a colour but never lighten it). */
+ * keeps the paper's) or "over".  A wash at alpha a hides M_HIDE a of the pigment under it (0: a pure glaze, 1:
+ * body colour, as opaque as "over"); of its own pigment, M_GLAZE is added in full, the rest only where what is
+ * left under it holds less, up to its own density (a wash takes up the dry pigment it meets, as a wet one does). */
 #define M_GLAZE M_P5
+#define M_HIDE M_P6
+static inline double media_wash(double under, double pigment, double alpha, double hide, double glaze)
+{
+    double left = under * (1.0 - hide * alpha), short_of = pigment - left;
+    return left + alpha * (glaze * pigment + (1.0 - glaze) * (short_of > 0.0 ? short_of : 0.0));
+}
+
 static inline void medium_lay(const medium_brush *br, float *px, const double rgb[3], double alpha)
 {
     if (br->kind == MEDIUM_WATERCOLOR || br->kind == MEDIUM_INK) {
-        double glaze = br->m[M_GLAZE];
-        for (int k = 0; k < 3; k++) {
-            double short_of = rgb[k] - (double)px[k];
-            px[k] = (float)(px[k] + alpha * (glaze * rgb[k] + (1.0 - glaze) * (short_of > 0.0 ? short_of : 0.0)));
-        }
+        for (int k = 0; k < 3; k++)
+            px[k] = (float)media_wash(px[k], rgb[k], alpha, br->m[M_HIDE], br->m[M_GLAZE]);
         return;
     }
     double keep = 1.0 - alpha;
@@ -176,13 +180,11 @@ static inline void medium_lay_row(const medium_brush *br, float *restrict px, co
 {
     double r = rgb[0], g = rgb[1], b = rgb[2];
     if (br->kind == MEDIUM_WATERCOLOR || br->kind == MEDIUM_INK) {
-        double glaze = br->m[M_GLAZE], rest = 1.0 - glaze;
+        double glaze = br->m[M_GLAZE], hide = br->m[M_HIDE];
         for (int i = 0; i < (int)n; i++) {
             double a = alpha[i], t = tone[i], c[3] = {r * t, g * t, b * t};
-            for (int k = 0; k < 3; k++) {
-                double short_of = c[k] - (double)px[4 * i + k];
-                px[4 * i + k] = (float)(px[4 * i + k] + a * (glaze * c[k] + rest * (short_of > 0.0 ? short_of : 0.0)));
-            }
+            for (int k = 0; k < 3; k++)
+                px[4 * i + k] = (float)media_wash(px[4 * i + k], c[k], a, hide, glaze);
         }
         return;
     }

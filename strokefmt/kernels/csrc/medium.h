@@ -23,7 +23,7 @@
 
 /* The medium's parameters, a row of M_COUNT doubles (Medium.kernel_params). */
 enum { M_STREAK, M_THICKNESS, M_COVER, M_DRY, M_BRISTLES, M_SPLAY, M_SIDE, M_KIND, M_P0, M_P1, M_P2, M_P3, M_P4,
-       M_P5, M_COUNT }; /* M_SIDE: the canvas's longer side, pixels; M_KIND: which medium (media.h), whose own
+       M_P5, M_P6, M_COUNT }; /* M_SIDE: the canvas's longer side, pixels; M_KIND: which medium (media.h), whose own
                            parameters are M_P0.. */
 /* A brush's table across: each entry's tone and groove (the bristles' streaks, the coarse clumps to the single
  * bristles), where its track starts and ends (u), the phase of its dashes and how far out it still splays. */
