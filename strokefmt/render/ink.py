@@ -13,12 +13,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from strokefmt.render.media import INK, SALT_STREAK, SALT_WOBBLE, as_meta, depth, kernel_row, noise2, places
+from strokefmt.render.media import INK, SALT_STREAK, SALT_WOBBLE, OwnParameters, depth, noise2, places
 from strokefmt.render.media import rim as rim_of
 
 
 @dataclass(frozen=True)
-class Ink:
+class Ink(OwnParameters):
     """Ink's parameters (``--medium ink,KEY=V``)."""
 
     name: str = "ink"
@@ -27,8 +27,8 @@ class Ink:
     grain: float = 0.04
     lines: float = 0.06
     wobble: float = 0.015
-    hide: float = 0.0
     glaze: float = 0.8
+    hide: float = 0.0
 
     kind = INK
     space = "density"
@@ -36,11 +36,6 @@ class Ink:
     ranges = {"pool": (0, 4), "rim": (0.01, 1), "grain": (0, 1), "lines": (0, 1), "wobble": (0, 0.5),
               "glaze": (0, 1), "hide": (0, 1)}
 
-    def kernel_params(self, side: float) -> np.ndarray:
-        return kernel_row(INK, side, (self.pool, self.rim, self.grain, self.lines, self.wobble, self.glaze, self.hide))
-
-    def as_meta(self) -> dict:
-        return as_meta(self, Ink())
 
 
 def row(params: np.ndarray, mark, u, v, inside, alpha, paper):

@@ -15,7 +15,7 @@ across from -1 to 1) over the paper's grain, fixed to the canvas (render/paper.p
 
 from __future__ import annotations
 
-from dataclasses import asdict
+from dataclasses import asdict, fields
 
 import numpy as np
 
@@ -36,10 +36,19 @@ def kernel_row(kind: int, side: float, own) -> np.ndarray:
     return row
 
 
-def as_meta(medium, base) -> dict:
-    """The ``meta medium`` object that gives ``medium`` back: its name, and what differs from ``base``."""
-    return {"name": medium.name,
-            **{k: v for k, v in asdict(medium).items() if k != "name" and getattr(base, k) != v}}
+class OwnParameters:
+    """What a medium beside oil's dataclass shares: its parameters after ``name`` are its own row of the kernels
+    (M_P0 on, in the order of its fields), and its ``meta medium`` is what differs from its defaults."""
+
+    def kernel_params(self, side: float) -> np.ndarray:
+        """The M_* row of csrc/medium.h, on a canvas whose longer side is ``side`` pixels."""
+        return kernel_row(self.kind, side, [getattr(self, f.name) for f in fields(self) if f.name != "name"])
+
+    def as_meta(self) -> dict:
+        """The ``meta medium`` object that gives this medium back: its name, and what differs from the defaults."""
+        base = type(self)()
+        return {"name": self.name,
+                **{k: v for k, v in asdict(self).items() if k != "name" and getattr(base, k) != v}}
 
 
 def cell2(seed, ix, iy) -> np.ndarray:

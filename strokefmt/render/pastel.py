@@ -14,14 +14,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from strokefmt.render.media import PASTEL, SALT_STREAK, _smooth, as_meta, depth, kernel_row, noise2, places
+from strokefmt.render.media import PASTEL, SALT_STREAK, OwnParameters, _smooth, depth, noise2, places
 
 #: A full stroke's pressure over the deepest valley's: it fills the tooth (csrc/pastel.c, PASTEL_REACH).
 REACH = 1.2
 
 
 @dataclass(frozen=True)
-class Pastel:
+class Pastel(OwnParameters):
     """Pastel's parameters (``--medium pastel,KEY=V``)."""
 
     name: str = "pastel"
@@ -36,11 +36,6 @@ class Pastel:
     ground = 0.0
     ranges = {"tooth": (0, 1), "soft": (0.01, 1), "smudge": (0, 1), "opacity": (0, 1), "catch": (0.001, 1)}
 
-    def kernel_params(self, side: float) -> np.ndarray:
-        return kernel_row(PASTEL, side, (self.tooth, self.soft, self.smudge, self.opacity, self.catch))
-
-    def as_meta(self) -> dict:
-        return as_meta(self, Pastel())
 
 
 def row(params: np.ndarray, mark, u, v, inside, alpha, paper):

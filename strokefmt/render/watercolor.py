@@ -33,12 +33,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from strokefmt.render.media import SALT_FLOW, SALT_WOBBLE, WATERCOLOR, as_meta, depth, kernel_row, noise2, places
+from strokefmt.render.media import SALT_FLOW, SALT_WOBBLE, WATERCOLOR, OwnParameters, depth, noise2, places
 from strokefmt.render.media import rim as rim_of
 
 
 @dataclass(frozen=True)
-class Watercolor:
+class Watercolor(OwnParameters):
     """Watercolour's parameters (``--medium watercolor,KEY=V``)."""
 
     name: str = "watercolor"
@@ -47,8 +47,8 @@ class Watercolor:
     grain: float = 0.35
     flow: float = 0.2
     wobble: float = 0.05
-    hide: float = 0.5
     glaze: float = 0.15
+    hide: float = 0.5
 
     kind = WATERCOLOR
     space = "density"
@@ -56,12 +56,6 @@ class Watercolor:
     ranges = {"edge": (0, 4), "rim": (0.01, 1), "grain": (0, 1), "flow": (0, 1), "wobble": (0, 0.5),
               "glaze": (0, 1), "hide": (0, 1)}
 
-    def kernel_params(self, side: float) -> np.ndarray:
-        return kernel_row(WATERCOLOR, side, (self.edge, self.rim, self.grain, self.flow, self.wobble, self.glaze,
-                                             self.hide))
-
-    def as_meta(self) -> dict:
-        return as_meta(self, Watercolor())
 
 
 def row(params: np.ndarray, mark, u, v, inside, alpha, paper):
