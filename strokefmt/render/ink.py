@@ -1,10 +1,11 @@
 """Ink: a marker's or felt pen's transparent dye (csrc/ink.c is its compiled twin).
 
-Its density adds as a glaze's does (render/pigment.py; ``glaze`` of it in full, the rest up to its own density),
-so where two strokes of one ink overlap it is denser than one by 1 + ``glaze`` (opaque paint would give the
-ink's own colour); it pools a little where the mark ends (``pool`` more
-density at the edge, over ``rim`` of the half width), its edge wanders by ``wobble`` of the half width (less than
-a watercolour's), the felt leaves faint ``lines`` along the stroke, and it has no relief and almost no grain.
+Its density adds as a glaze's does (render/pigment.py), hiding ``hide`` of what lies under it at full strength
+(a quarter: so that a painting made for opaque paint, ten strokes deep, is not black), so where two strokes of
+one ink overlap it is 1.7x as dense as one (opaque paint would give the ink's own colour).  It pools a little
+where the mark ends (``pool`` more density at the edge, over ``rim`` of the half width), its edge wanders by
+``wobble`` of the half width (less than a watercolour's), the felt leaves faint ``lines`` along the stroke, and
+it has no relief and almost no grain.
 """
 
 from __future__ import annotations
@@ -27,8 +28,8 @@ class Ink(OwnParameters):
     grain: float = 0.04
     lines: float = 0.06
     wobble: float = 0.015
-    glaze: float = 0.8
-    hide: float = 0.0
+    glaze: float = 1.0
+    hide: float = 0.25
 
     kind = INK
     space = "density"
