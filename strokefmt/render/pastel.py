@@ -18,6 +18,9 @@ from strokefmt.render.media import PASTEL, SALT_STREAK, OwnParameters, _smooth, 
 
 #: A full stroke's pressure over the deepest valley's: it fills the tooth (csrc/pastel.c, PASTEL_REACH).
 REACH = 1.2
+#: The pigment on a peak is this much lighter than in a valley, so a full stroke still shows the paper
+#: (csrc/pastel.c, PASTEL_SHEEN).
+SHEEN = 0.16
 
 
 @dataclass(frozen=True)
@@ -48,4 +51,5 @@ def row(params: np.ndarray, mark, u, v, inside, alpha, paper):
     pressure = alpha * (0.5 + 0.5 * _smooth(np.clip(inward * (1.0 / max(soft, 1e-6)), 0.0, 1.0))) * (REACH + smudge * streak)
     needs = tooth * (1.0 - paper.astype(np.float64))
     caught = np.clip((pressure - needs) * (1.0 / max(catch, 1e-3)) + 0.5, 0.0, 1.0)
-    return 1.0 + 0.04 * streak, opacity * caught * np.clip(inward * half + 0.5, 0.0, 1.0)
+    tone = (1.0 + 0.04 * streak) * (1.0 + SHEEN * tooth * (paper.astype(np.float64) - 0.5))
+    return tone, opacity * caught * np.clip(inward * half + 0.5, 0.0, 1.0)

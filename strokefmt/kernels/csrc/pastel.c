@@ -10,6 +10,8 @@
  * streaks, the deposit's opacity, how sharply a grain takes pigment (the pressure's window about it). */
 enum { P_TOOTH = M_P0, P_SOFT, P_SMUDGE, P_OPACITY, P_CATCH };
 #define PASTEL_REACH 1.2 /* a full stroke's pressure over the deepest valley's: it fills the tooth */
+#define PASTEL_SHEEN 0.16 /* the pigment on a peak is this much lighter than in a valley (it lies thicker, and
+                             catches the light), so a full stroke still shows the paper */
 
 void pastel_init(medium_brush *br)
 {
@@ -37,7 +39,7 @@ static inline __attribute__((always_inline)) void pastel_chunk(const medium_brus
         double caught = (pressure - needs) * per_window + 0.5, keep = depth * half + 0.5;
         caught = caught < 0.0 ? 0.0 : (caught > 1.0 ? 1.0 : caught);
         keep = keep < 0.0 ? 0.0 : (keep > 1.0 ? 1.0 : keep);
-        tone[i] = 1.0 + 0.04 * streak;
+        tone[i] = (1.0 + 0.04 * streak) * (1.0 + PASTEL_SHEEN * tooth * ((double)paper[i] - 0.5));
         alpha[i] = alpha[i] > 0.0 ? opacity * caught * keep : 0.0;
     }
 }
