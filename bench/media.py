@@ -5,9 +5,10 @@
   stroke's bare pixels at alpha 0.5 and 1; two passes of one ink over one.  Baseline: the same strokes flat.
 - **Paintings** (Im2Oil's, Hertzmann's and Haeberli's painters on three photos of skimage): the whole
   ``strokes-render --scale 8`` process in each medium beside the same painting flat, and the texture (mean
-  |L - its 5 x 5 box mean| over the mean L, of the sRGB values) at --scale 4 and 16 over that at 8.
+  |L - its 5 x 5 box mean| over the mean L, of the sRGB values, over the middle sixteenth of the canvas where the
+  flat render is smooth: the medium's own texture, not the painting's edges) at --scale 4 and 16 over that at 8.
 
-    python bench/media.py
+    python bench/media.py [PHOTO...]
 """
 
 from __future__ import annotations
@@ -82,33 +83,43 @@ def _grain(image, density, texture) -> float:
     return texture(image, density(image) > 0.1)
 
 
-def relative_texture(path: Path) -> float:
+def relative_texture(path: Path, flat: Path) -> float:
+    """The medium's texture inside the strokes: mean |L - its 5 x 5 box mean| of the render at ``path``, over its
+    mean L, where the flat render at ``flat`` has none (under a level of 255 from its own box mean, eroded by 2
+    px: the painting's own edges left out)."""
     from strokefmt.imaging.imageio import load_image
     lum = load_image(str(path), 10**10)[..., :3] @ LUMA
-    return float(np.abs(lum - ndimage.uniform_filter(lum, 5)).mean() / lum.mean())
+    plain = load_image(str(flat), 10**10)[..., :3] @ LUMA
+    inside = ndimage.binary_erosion(np.abs(plain - ndimage.uniform_filter(plain, 5)) < 1 / 255, iterations=2)
+    return float(np.abs(lum - ndimage.uniform_filter(lum, 5))[inside].mean() / lum[inside].mean())
 
 
-def paintings(work: Path) -> None:
+def paintings(work: Path, only=()) -> None:
     from skimage import data, io
     print("\n| photo | painter | medium | 8x render | flat 8x (baseline) | medium / flat | peak GB | texture at 4x, "
           "16x over 8x |")
     print("|---|---|---|---|---|---|---|---|")
     for name, (painter, args) in PAINTINGS.items():
+        if only and name not in only:
+            continue
         photo = work / f"{name}.png"
         io.imsave(photo, getattr(data, name)()[..., :3])
         strokes = work / f"{name}.strokes"
         subprocess.run([str(c) for c in (BIN / "img2strokes", photo, *args, "-o", strokes)], check=True,
                        capture_output=True)
-        out = work / "out.png"
+        out, plain = work / "out.png", work / "plain.png"
+        h, w = getattr(data, name)().shape[:2]
+        region = f"{w * 3 // 8},{h * 3 // 8},{w // 4},{h // 4}"
         t_flat, _ = timed([BIN / "strokes-render", strokes, "-o", out, "--scale", 8, "--medium", "none"])
         for medium in MEDIA:
             t, peak = timed([BIN / "strokes-render", strokes, "-o", out, "--scale", 8, "--medium", medium])
-            at8 = relative_texture(out)
-            other = []
-            for scale in (4, 16):
-                subprocess.run([str(c) for c in (BIN / "strokes-render", strokes, "-o", out, "--scale", scale,
-                                                 "--medium", medium)], check=True)
-                other.append(relative_texture(out) / at8)
+            texture = {}
+            for scale in (4, 8, 16):  # over a window of a sixteenth of the canvas, in its middle
+                for painted, kind in ((out, medium), (plain, "none")):
+                    subprocess.run([str(c) for c in (BIN / "strokes-render", strokes, "-o", painted, "--scale",
+                                                     scale, "--medium", kind, "--region", region)], check=True)
+                texture[scale] = relative_texture(out, plain)
+            other = [texture[4] / texture[8], texture[16] / texture[8]]
             print(f"| {name} | {painter} | {medium} | {t:.2f} s | {t_flat:.2f} s | {t / t_flat:.2f}x | {peak:.2f} | "
                   f"{other[0]:.2f}, {other[1]:.2f} |", flush=True)
 
@@ -116,7 +127,7 @@ def paintings(work: Path) -> None:
 def main() -> None:
     lone_strokes()
     with tempfile.TemporaryDirectory() as tmp:
-        paintings(Path(tmp))
+        paintings(Path(tmp), only=sys.argv[1:])
 
 
 if __name__ == "__main__":

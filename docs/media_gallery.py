@@ -67,6 +67,12 @@ def image_painter_row(work: Path) -> None:
                            cwd=os.environ["IP_DIR"], check=True)
         if theirs.exists():
             Image.open(theirs).convert("RGB").save(OUT / f"media-ip-theirs-{brush}.jpg", quality=88)
+    if os.environ.get("IP_DIR"):  # its own brush image, and washes that hide most of what they cover
+        textured, png = work / "ip-textured.strokes", work / "ip-textured.png"
+        run(BIN / "strokes-import", source, "--ip-brush", "watercolor1", "-o", textured)
+        run(BIN / "strokes-render", textured, "-o", png, "--medium", "watercolor,hide=0.9", "--brushes",
+            Path(os.environ["IP_DIR"]) / "brush")
+        Image.open(png).convert("RGB").save(OUT / "media-ip-ours-watercolor1.jpg", quality=88)
     strokes = work / "ip.strokes"
     run(BIN / "strokes-import", source, "--ip-brush", "none", "-o", strokes)  # its boxes as ellipses
     for medium in ("watercolor", "pastel"):

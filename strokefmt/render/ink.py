@@ -4,8 +4,8 @@ Its density adds as a glaze's does (render/pigment.py), hiding ``hide`` of what 
 (a quarter: so that a painting made for opaque paint, ten strokes deep, is not black), so where two strokes of
 one ink overlap it is 1.7x as dense as one (opaque paint would give the ink's own colour).  It pools a little
 where the mark ends (``pool`` more density at the edge, over ``rim`` of the half width), its edge wanders by
-``wobble`` of the half width (less than a watercolour's), the felt leaves faint ``lines`` along the stroke, and
-it has no relief and almost no grain.
+``wobble`` of the half width (less than a watercolour's), the felt leaves faint ``lines`` along the stroke, the
+paper's grain shows a little through it, and it has no relief.
 """
 
 from __future__ import annotations
@@ -25,8 +25,8 @@ class Ink(OwnParameters):
     name: str = "ink"
     pool: float = 0.3
     rim: float = 0.08
-    grain: float = 0.04
-    lines: float = 0.06
+    grain: float = 0.15
+    lines: float = 0.03
     wobble: float = 0.015
     glaze: float = 1.0
     hide: float = 0.25
