@@ -75,21 +75,31 @@ def rim(x) -> np.ndarray:
     return t * t * t
 
 
+#: A stroke's length over its width past which its noises' lattices grow no longer (csrc/medium.h,
+#: MEDIUM_MAX_ALONG): no printable stroke comes near it, and past it a lattice's index overflows.
+MAX_ALONG = 1.0e6
+
+
+def size(mark) -> tuple:
+    """A stroke's length and width in pixels as the kernels keep them (medium.c, medium_brush_init)."""
+    length, width = max(float(mark[1]), 1e-9), max(float(mark[2]), 1e-9)
+    return (length if length / width < MAX_ALONG else width * MAX_ALONG), width
+
+
 def depth(mark, u, v, inside) -> np.ndarray:
     """How far inside its mark a pixel lies, over the half width (csrc/media.h, media_depth): ``inside`` its
     distance inside the outline in pixels, or None for the nearest side of the stroke's rectangle."""
-    _, length, width = mark
-    half = 0.5 * max(width, 1e-9)
+    length, width = size(mark)
     if inside is not None:
-        return inside * (2.0 / max(width, 1e-9))
-    return np.minimum(1.0 - np.abs(v), np.minimum(u, 1.0 - u) * max(length, 1e-9) / half)
+        return inside * (2.0 / width)
+    return np.minimum(1.0 - np.abs(v), np.minimum(u, 1.0 - u) * length / (0.5 * width))
 
 
 def places(mark, u, v):
     """The stroke's seed as uint32, u and v clipped, and u in widths along (the media's noises run on it)."""
-    seed, length, width = mark
+    length, width = size(mark)
     u, v = np.clip(u, 0.0, 1.0), np.clip(v, -1.0, 1.0)
-    return np.uint32(int(seed) & 0xFFFFFFFF), u, v, u * (max(length, 1e-9) / max(width, 1e-9))
+    return np.uint32(int(mark[0]) & 0xFFFFFFFF), u, v, u * (length / width)
 
 
 #: The module whose ``row`` paints each medium beside oil (imported when it paints: they import this one).

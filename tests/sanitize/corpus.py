@@ -3,7 +3,7 @@ AddressSanitizer and UndefinedBehaviorSanitizer, loaded through STROKEFMT_NATIVE
 process, so a clean exit is the check.
 
 Every file of the conformance suite and of the fuzzers' corpora (FOLDER arguments) that decodes is rendered
-flat and in the oil medium, to PNG-sized pixels and in bands; strokes-relax's bindings get shapes, counts and
+flat and in every medium, to PNG-sized pixels and in bands; strokes-relax's bindings get shapes, counts and
 sizes at and past their limits.  StrokeError and ValueError are the refusals the bindings promise; anything
 else is a bug and exits 1.
 """
@@ -40,7 +40,7 @@ def render_all(paths) -> int:
         except (StrokeError, ValueError, UnicodeDecodeError):
             continue
         painting = Painting(header, strokes[:5000])
-        for medium in (None, MEDIA["oil"]):
+        for medium in (None, *MEDIA.values()):
             try:
                 render(painting, 48, 32, max_pixels=100_000, medium=medium)
                 render_bands(painting, 64, 40, lambda y, rows: None, band_rows=7,
@@ -91,7 +91,7 @@ def render_extremes() -> int:
 
     drawn = 0
     for painting in extreme_paintings():
-        for medium in (None, MEDIA["oil"]):
+        for medium in (None, *MEDIA.values()):
             try:
                 render(painting, 48, 32, max_pixels=100_000, medium=medium)
                 render_bands(painting, 64, 40, lambda y, rows: None, band_rows=7, window=(5, 3, 40, 30))

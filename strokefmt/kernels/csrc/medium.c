@@ -106,7 +106,8 @@ void medium_brush_init(medium_brush *br, const double *m, double seed, double le
     width = width > 1e-9 ? width : 1e-9;
     br->kind = (int)m[M_KIND];
     if (br->kind != MEDIUM_OIL) { /* the other media need the stroke's seed and size, and their noises */
-        br->m = m, br->seed = (uint32_t)seed, br->length = length, br->width = width;
+        br->m = m, br->seed = (uint32_t)seed, br->width = width;
+        br->length = length / width < MEDIUM_MAX_ALONG ? length : width * MEDIUM_MAX_ALONG; /* (their lattices fit) */
         if (br->kind == MEDIUM_WATERCOLOR)
             watercolor_init(br);
         else if (br->kind == MEDIUM_INK)

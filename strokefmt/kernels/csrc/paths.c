@@ -339,6 +339,39 @@ static void seed_least(const path_job *job, path_buffer *buf, long start, long e
     }
 }
 
+/* n <= MEDIUM_CHUNK pixels of a path's row r (canvas row py) from column x0 in the medium: their colours (shaded,
+ * textured) and places on the path, the medium's row over all of them at once (a pixel the path does not cover
+ * gets alpha 0, which lays nothing), then laid. */
+static void paint_run(const path_job *job, const path_buffer *buf, long r, long py, long x0, long n, int shade,
+                      long texture, double cap_scale, double cap_start, const medium_brush *brush)
+{
+    double u[MEDIUM_CHUNK], v[MEDIUM_CHUNK], inside[MEDIUM_CHUNK], tone[MEDIUM_CHUNK], alpha[MEDIUM_CHUNK];
+    double ink[MEDIUM_CHUNK][4];
+    const float *cov = buf->cov + r * buf->w, *rgba = buf->rgba + r * buf->w * 4;
+    for (long i = 0; i < n; i++) {
+        long px = x0 + i;
+        const float *c = rgba + 4 * px, *uv = buf->uv + (r * buf->w + px) * UV;
+        if (cov[px] <= 0.0f) { /* (its colour and place are a former path's, or never written) */
+            u[i] = v[i] = 0.0, inside[i] = -1.0, alpha[i] = 0.0;
+            ink[i][0] = ink[i][1] = ink[i][2] = 0.0;
+            continue;
+        }
+        ink[i][0] = c[0], ink[i][1] = c[1], ink[i][2] = c[2], ink[i][3] = 1.0;
+        if (shade)
+            shade_colour(ink[i], shade, 2.0 * uv[0] - 1.0, uv[1], uv[2]);
+        if (texture >= 0)
+            brush_ink(job, texture, uv, ink[i]);
+        alpha[i] = (cov[px] < 1.0f ? (double)cov[px] : 1.0) * c[3] * ink[i][3];
+        u[i] = uv[3] * cap_scale + cap_start, v[i] = uv[4], inside[i] = (double)cov[px] - 0.5;
+    }
+    medium_row(brush, n, u, v, inside, tone, alpha, job->medium.height + py * job->w + x0);
+    float *out = job->canvas + (py * job->w + x0) * 4;
+    for (long i = 0; i < n; i++) {
+        double rgb[3] = {ink[i][0] * tone[i], ink[i][1] * tone[i], ink[i][2] * tone[i]};
+        medium_lay(brush, out + 4 * i, rgb, alpha[i]);
+    }
+}
+
 static void draw_path(const path_job *job, path_buffer *buf, const double *head, long j, medium_brush *brush)
 {
     long x0 = (long)head[H_X0] > 0 ? (long)head[H_X0] : 0, x1 = (long)head[H_X1] < job->w ? (long)head[H_X1] : job->w;
@@ -387,7 +420,10 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head,
         float *cov = buf->cov + r * buf->w;
         const float *rgba = buf->rgba + r * buf->w * 4;
         float *row = job->canvas + py * job->w * 4;
-        for (long px = buf->lo[r]; px < buf->hi[r]; px++) {
+        for (long px = buf->lo[r]; px < buf->hi[r] && brush; px += MEDIUM_CHUNK)
+            paint_run(job, buf, r, py, px, buf->hi[r] - px < MEDIUM_CHUNK ? buf->hi[r] - px : MEDIUM_CHUNK, shade,
+                      texture, cap_scale, cap_start, brush);
+        for (long px = buf->lo[r]; px < buf->hi[r] && !brush; px++) {
             if (cov[px] <= 0.0f)
                 continue;
             const float *c = rgba + 4 * px;
@@ -399,12 +435,6 @@ static void draw_path(const path_job *job, path_buffer *buf, const double *head,
                 brush_ink(job, texture, uv, ink);
             double alpha = (cov[px] < 1.0f ? (double)cov[px] : 1.0) * c[3] * ink[3], keep;
             float *out = row + px * 4;
-            if (brush) {
-                medium_paint(brush, uv[3] * cap_scale + cap_start, uv[4], (double)cov[px] - 0.5, ink, &alpha,
-                             job->medium.height + py * job->w + px);
-                medium_lay(brush, out, ink, alpha);
-                continue;
-            }
             keep = 1.0 - alpha;
             for (int k = 0; k < 3; k++)
                 out[k] = (float)(ink[k] * alpha + out[k] * keep);
