@@ -31,8 +31,9 @@ typedef struct {
 
 #define CULL_BLOCK 64
 /* A path culls its segments block by block only where some point's radius is this many pixels or more: a
- * narrower one's segments each cover few blocks, and the tests would cost more than they pass by. */
-#define CULL_RADIUS 64.0
+ * narrower one's segments each cover few blocks, and the tests would cost more than they pass by (at 64, a
+ * Hertzmann painting's widest strokes at 8x in a medium took 83 s where they take 51 s unculled). */
+#define CULL_RADIUS 512.0
 
 /* The x of the points of a row, dy below p, within `reach` of the segment p -> p + (vx, vy), as [*lo, *hi]
  * (x measured as p's): the union of the two end discs and the band between them, one interval since the
