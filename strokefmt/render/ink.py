@@ -1,4 +1,5 @@
-"""Ink: a marker's or felt pen's transparent dye (csrc/ink.c is its compiled twin).
+"""Ink: a marker's or felt pen's transparent dye, a wash (render/media.py, wash) with a felt's noises (csrc/ink.c
+and csrc/watercolor.c's wash_row are its compiled twin).
 
 Its density adds as a glaze's does (render/pigment.py), hiding ``hide`` of what lies under it at full strength
 (a quarter: so that a painting made for opaque paint, ten strokes deep, is not black), so where two strokes of
@@ -14,8 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from strokefmt.render.media import INK, SALT_STREAK, SALT_WOBBLE, OwnParameters, depth, noise2, places
-from strokefmt.render.media import rim as rim_of
+from strokefmt.render.media import INK, SALT_STREAK, SALT_WOBBLE, OwnParameters, wash
 
 
 @dataclass(frozen=True)
@@ -39,14 +39,11 @@ class Ink(OwnParameters):
 
 
 
+#: A felt pen's noises (csrc/ink.c, ink_init): each one's salt and its scales along (in widths) and across, the
+#: edge's wobble's and the felt's lines'.
+NOISES = ((SALT_WOBBLE, 4.0, 1.5), (SALT_STREAK, 0.3, 9.0))
+
+
 def row(params: np.ndarray, mark, u, v, inside, alpha, paper):
-    """csrc/ink.c, ink_row: the density factor (tone) and alpha of a stroke's pixels."""
-    pool, rim, grain, lines, wobble = (float(x) for x in params[8:13])
-    seed, u, v, along = places(mark, u, v)
-    half = 0.5 * max(mark[2], 1e-9)
-    rim = max(rim, 1e-6)
-    inward = depth(mark, u, v, inside) - wobble * noise2(seed ^ np.uint32(SALT_WOBBLE), along * 4.0, v * 1.5)
-    felt = 2.0 * noise2(seed ^ np.uint32(SALT_STREAK), along * 0.3, v * 9.0) - 1.0
-    pooled = 1.0 + pool * rim_of(np.maximum(inward, 0.0) * (1.0 / rim))
-    tone = pooled * (1.0 + lines * felt) * (1.0 + grain * (1.0 - 2.0 * paper.astype(np.float64)))
-    return tone, alpha * np.clip(inward * half + 0.5, 0.0, 1.0)
+    """csrc/watercolor.c, wash_row with ink.c's noises: the density factor (tone) and alpha of a stroke's pixels."""
+    return wash(params, mark, u, v, inside, alpha, paper, NOISES)

@@ -69,7 +69,7 @@ def noise2(seed, x, y) -> np.ndarray:
     return left + (right - left) * fx
 
 
-def rim(x) -> np.ndarray:
+def rim_of(x) -> np.ndarray:
     """csrc/media.h, media_rim: how much of a rim's pigment lies ``x`` rims inside the edge."""
     t = np.where(x < 3.0, 1.0 - x * (1.0 / 3.0), 0.0)
     return t * t * t
@@ -100,6 +100,23 @@ def places(mark, u, v):
     length, width = size(mark)
     u, v = np.clip(u, 0.0, 1.0), np.clip(v, -1.0, 1.0)
     return np.uint32(int(mark[0]) & 0xFFFFFFFF), u, v, u * (length / width)
+
+
+def wash(params: np.ndarray, mark, u, v, inside, alpha, paper, noises):
+    """csrc/watercolor.c, wash_row: the density factor (tone) and alpha of a transparent wash's pixels, for
+    watercolour and ink alike.  ``params[8:13]``: the rim's extra density, its width over the half width,
+    granulation, the second noise's strength, the wobble; ``noises``: each of the stroke's two noises' (salt,
+    scale along in widths, scale across), the first moving the edge in, the second thickening the pigment."""
+    edge, rim, grain, second, wobble = (float(x) for x in params[8:13])
+    seed, u, v, along = places(mark, u, v)
+    (salt0, sx0, sy0), (salt1, sx1, sy1) = noises
+    half = 0.5 * max(mark[2], 1e-9)
+    inward = depth(mark, u, v, inside) - wobble * noise2(seed ^ np.uint32(salt0), along * sx0, v * sy0)
+    thicker = 2.0 * noise2(seed ^ np.uint32(salt1), along * sx1, v * sy1) - 1.0
+    settle = 1.0 - 2.0 * paper.astype(np.float64)  # the paper's valleys (low grain) gather more
+    darker = 1.0 + edge * rim_of(np.maximum(inward, 0.0) * (1.0 / max(rim, 1e-6)))
+    tone = darker * (1.0 + second * thicker) * (1.0 + grain * settle)
+    return tone, alpha * np.clip(inward * half + 0.5, 0.0, 1.0)
 
 
 #: The module whose ``row`` paints each medium beside oil (imported when it paints: they import this one).

@@ -33,8 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from strokefmt.render.media import SALT_FLOW, SALT_WOBBLE, WATERCOLOR, OwnParameters, depth, noise2, places
-from strokefmt.render.media import rim as rim_of
+from strokefmt.render.media import SALT_FLOW, SALT_WOBBLE, WATERCOLOR, OwnParameters, wash
 
 
 @dataclass(frozen=True)
@@ -58,15 +57,11 @@ class Watercolor(OwnParameters):
 
 
 
+#: The wash's noises (csrc/watercolor.c, watercolor_init): each one's salt and its scales along (in widths) and
+#: across, the edge's wobble's and the flow's.
+NOISES = ((SALT_WOBBLE, 2.5, 1.5), (SALT_FLOW, 1.2, 0.8))
+
+
 def row(params: np.ndarray, mark, u, v, inside, alpha, paper):
-    """csrc/watercolor.c, watercolor_row: the density factor (tone) and alpha of a stroke's pixels."""
-    edge, rim, grain, flow, wobble = (float(x) for x in params[8:13])
-    seed, u, v, along = places(mark, u, v)
-    half = 0.5 * max(mark[2], 1e-9)
-    rim = max(rim, 1e-6)
-    inward = depth(mark, u, v, inside) - wobble * noise2(seed ^ np.uint32(SALT_WOBBLE), along * 2.5, v * 1.5)
-    turbulence = 2.0 * noise2(seed ^ np.uint32(SALT_FLOW), along * 1.2, v * 0.8) - 1.0
-    settle = 1.0 - 2.0 * paper.astype(np.float64)
-    darker = 1.0 + edge * rim_of(np.maximum(inward, 0.0) * (1.0 / rim))
-    tone = darker * (1.0 + flow * turbulence) * (1.0 + grain * settle)
-    return tone, alpha * np.clip(inward * half + 0.5, 0.0, 1.0)
+    """csrc/watercolor.c, wash_row: the density factor (tone) and alpha of a stroke's pixels."""
+    return wash(params, mark, u, v, inside, alpha, paper, NOISES)

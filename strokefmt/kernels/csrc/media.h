@@ -199,10 +199,8 @@ static inline void medium_lay_row(const medium_brush *br, float *restrict px, co
 
 /* Each medium's pixels (its file): tone[i] the factor on the stroke's colour (or density), alpha[i] shaped,
  * `paper` the paper's grain under them (paper.c). */
-void watercolor_row(const medium_brush *br, long n, const double *u, const double *v, const double *inside,
-                    double *tone, double *alpha, const float *paper);
-void ink_row(const medium_brush *br, long n, const double *u, const double *v, const double *inside, double *tone,
-             double *alpha, const float *paper);
+void wash_row(const medium_brush *br, long n, const double *u, const double *v, const double *inside,
+              double *tone, double *alpha, const float *paper); /* watercolour's and ink's (watercolor.c) */
 void pastel_row(const medium_brush *br, long n, const double *u, const double *v, const double *inside,
                 double *tone, double *alpha, const float *paper);
 /* Each medium's noises (its file): media_table for each. */

@@ -261,10 +261,8 @@ __attribute__((target_clones("avx2", "default"))) void medium_row(const medium_b
 {
     switch (br->kind) {
     case MEDIUM_WATERCOLOR:
-        watercolor_row(br, n, u, v, inside, tone, alpha, height);
-        return;
-    case MEDIUM_INK:
-        ink_row(br, n, u, v, inside, tone, alpha, height);
+    case MEDIUM_INK: /* (ink is a wash with a felt's noises: ink.c) */
+        wash_row(br, n, u, v, inside, tone, alpha, height);
         return;
     case MEDIUM_PASTEL:
         pastel_row(br, n, u, v, inside, tone, alpha, height);

@@ -172,12 +172,7 @@ static inline __attribute__((always_inline)) void paint_row(const stamp_job *job
         }
         medium_row(brush, n, u, v, inside, tone, alpha, height + c0);
         double rgb[3] = {p[P_RED], p[P_GREEN], p[P_BLUE]};
-        if (brush->kind == MEDIUM_OIL) { /* (oil as it was: its pixels' own rounding) */
-            for (long i = 0; i < n; i++)
-                if (cov[c0 + i - x0] > 0.0)
-                    over(row + (c0 + i) * 4, rgb[0] * tone[i], rgb[1] * tone[i], rgb[2] * tone[i], alpha[i]);
-        } else
-            medium_lay_row(brush, row + c0 * 4, rgb, tone, alpha, n);
+        medium_lay_row(brush, row + c0 * 4, rgb, tone, alpha, n); /* (alpha 0 where it does not cover) */
     }
 }
 

@@ -7,8 +7,9 @@
 
 #include "media.h"
 
-/* M_P0.. of watercolour: the rim's extra density, its width (e-folding, over the half width), granulation,
- * flow, the edge's wobble (over the half width). */
+/* M_P0.. of a wash (watercolour's, and ink's, whose noises are a felt's: ink.c): the rim's extra density, its
+ * width (over the half width), granulation, the second noise's strength (watercolour's flow, ink's lines), the
+ * edge's wobble (over the half width, by the first noise). */
 enum { W_EDGE = M_P0, W_RIM, W_GRAIN, W_FLOW, W_WOBBLE };
 
 void watercolor_init(medium_brush *br)
@@ -17,7 +18,7 @@ void watercolor_init(medium_brush *br)
     media_table(br, 1, SALT_FLOW, 1.2, 0.8);
 }
 
-static inline __attribute__((always_inline)) void watercolor_chunk(const medium_brush *br, int n, const double *u,
+static inline __attribute__((always_inline)) void wash_chunk(const medium_brush *br, int n, const double *u,
                                                                    const double *v, const double *inside,
                                                                    double *restrict tone, double *restrict alpha,
                                                                    const float *restrict paper)
@@ -39,11 +40,11 @@ static inline __attribute__((always_inline)) void watercolor_chunk(const medium_
     }
 }
 
-__attribute__((target_clones("avx2", "default"))) void watercolor_row(const medium_brush *br, long n, const double *u,
-                                                                       const double *v, const double *inside,
-                                                                       double *tone, double *alpha, const float *paper)
+__attribute__((target_clones("avx2", "default"))) void wash_row(const medium_brush *br, long n, const double *u,
+                                                                 const double *v, const double *inside,
+                                                                 double *tone, double *alpha, const float *paper)
 {
     for (long i = 0; i < n; i += MEDIUM_CHUNK)
-        watercolor_chunk(br, n - i < MEDIUM_CHUNK ? (int)(n - i) : MEDIUM_CHUNK, u + i, v + i, inside ? inside + i : NULL,
+        wash_chunk(br, n - i < MEDIUM_CHUNK ? (int)(n - i) : MEDIUM_CHUNK, u + i, v + i, inside ? inside + i : NULL,
                          tone + i, alpha + i, paper + i);
 }
