@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
 OUT    ?= out
 
-.PHONY: all test demo bench fuzz sanitize conformance clean
+.PHONY: all test demo bench fuzz sanitize mutate conformance clean
 
 all: test
 
@@ -69,6 +69,14 @@ bench: $(STAMP)
 	$(PY) bench/image_painter.py
 	$(PY) bench/web.py
 	$(PY) bench/marks.py
+
+# Mutation testing of format/, the media, ops/ and the interop readers (mutmut, installed here, not a test
+# extra; slow, so not part of `make test`): scores per package and the surviving mutants (tests/mutate/run.py).
+# MUTATE_ARGS="--group format" runs one group; a run resumes where the last stopped.
+MUTATE_ARGS ?=
+mutate: $(STAMP)
+	$(PY) -m pip install --quiet mutmut==3.8.1
+	$(PY) tests/mutate/run.py $(MUTATE_ARGS)
 
 # Fuzz the readers for FUZZ_SECONDS (atheris is installed here, not as a test extra).
 FUZZ_SECONDS ?= 60

@@ -67,6 +67,47 @@ def test_it_agrees_with_the_reference_reader_on_damaged_files(seed):
         assert reference == second, data[:200]
 
 
+def _one_value_changed(rng, data: bytes) -> bytes:
+    """One digit of a text file changed to another (past its first line), or one bit of a binary file's second
+    half flipped: one fault at most, and most such files are still valid."""
+    d = bytearray(data)
+    if data.startswith(b"\x89STK"):
+        d[rng.randrange(len(d) // 2, len(d))] ^= 1 << rng.randrange(8)
+        return bytes(d)
+    places = [i for i in range(data.index(b"\n") + 1, len(d)) if chr(d[i]).isdigit()]
+    k = rng.choice(places)
+    d[k] = rng.choice([c for c in b"0123456789" if c != d[k]])
+    return bytes(d)
+
+
+def _outcome(read_stream, error, data):
+    try:
+        return read_stream(data)[1].tobytes(), None
+    except error as e:
+        return None, e.code
+
+
+def test_it_reads_the_same_values_as_the_reference_where_one_value_is_changed():
+    # the random damage above leaves few files valid; here most stay valid, so the readers must agree on what
+    # a valid file holds, and on a damaged one's error code (with one fault there is no choice of which to
+    # report, but in a file of several members one change can break a member's own rules and its agreement
+    # with the first member's header at once, spec 9)
+    rng = random.Random(11)
+    files = sorted(p for p in (ROOT / "spec" / "conformance" / "valid").iterdir() if p.stat().st_size < 100_000)
+    read_both = refused = 0
+    for _ in range(600):
+        original = rng.choice(files).read_bytes()
+        data = _one_value_changed(rng, original)
+        reference, reference_code = _outcome(decode, StrokeError, data)
+        second, second_code = _outcome(read, FormatError, data)
+        assert reference == second, data[:200]
+        members = original.count(b"\x89STK") + original.count(b"#strokes ")
+        assert reference_code == second_code or members > 1, (reference_code, second_code, data[:200])
+        read_both += reference is not None
+        refused += reference is None
+    assert read_both >= 300 and refused >= 100, (read_both, refused)
+
+
 def test_a_writer_from_the_spec_writes_the_reference_writers_floats():
     import numpy as np
     from canonical import f32_text, f64_text

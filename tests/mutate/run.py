@@ -1,0 +1,209 @@
+"""`make mutate`: mutation testing of the modules where a silent defect costs most.
+
+mutmut (the registry's, installed by `make mutate`, not a test extra) plants one small defect at a time in a copy
+of the code (an operator, a constant, a condition, a string) and runs the tests that reach the changed function;
+a mutant the tests let through is a defect a user could meet unwarned.  The modules are split into groups, each
+mutated in its own copy of the tree under out/mutate/GROUP and tested by the test files that are about it
+(GROUPS), so a reader's mutant does not wait for the renderer's tests:
+
+    python tests/mutate/run.py [--group NAME ...] [--jobs N] [--report]
+
+A run resumes where the last one stopped (mutmut keeps its results in out/mutate/GROUP/mutants) and re-tests
+only functions whose code or tests changed.  It prints, per group and per package, the mutants killed, those that
+survived, those no test reaches, and the score: killed over all but those judged equivalent in
+tests/mutate/equivalent.txt (one mutant a line, then ``#`` and why its change cannot be seen); then the
+survivors, each with the line it changed.  ``mutmut show NAME`` in the group's folder prints a mutant whole.
+
+Only tests that call the library in-process count: mutmut learns which tests reach a function by watching them
+run, which it cannot do in a tool started as a subprocess (those processes import the mutated copy too, through
+PYTHONPATH, so a test that both calls the library and runs a tool sees the mutant in both).
+"""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import difflib
+import filecmp
+import json
+import os
+import shutil
+import subprocess
+import sys
+from collections import Counter
+from fnmatch import fnmatch
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+OUT = ROOT / "out" / "mutate"
+EQUIVALENT = ROOT / "tests" / "mutate" / "equivalent.txt"
+MEDIUM = ["medium", "media", "pigment", "paper", "watercolor", "ink", "pastel", "impasto", "bristles", "shading"]
+# group: (modules mutated, modules left alone, the test files about them); the Lottie writer is tested by
+# lottie-web in Chromium (test_lottie), which is not a test to run once a mutant
+GROUPS = {
+    "format": (["strokefmt/format/*"], [],
+               ["test_format", "test_conformance", "test_conformance_limits", "test_second_reader", "test_hostile",
+                "test_hostile_fuzz", "test_prefetch", "test_trips", "test_paths"]),
+    "medium": ([f"strokefmt/render/{name}.py" for name in MEDIUM], [],
+               ["test_media", "test_medium", "test_medium_light", "test_medium_marks"]),
+    "ops": (["strokefmt/ops/*"], [],
+            ["test_xform", "test_select", "test_sort", "test_lerp", "test_noise", "test_grid", "test_expr", "test_cat",
+             "test_map", "test_recolor", "test_duplicate", "test_trips"]),
+    "interop": (["strokefmt/interop/*"], ["strokefmt/interop/lottie.py"],
+                ["test_importer", "test_image_painter", "test_exporter"]),
+}
+KILLED = {"killed", "timeout", "segfault"}
+
+
+def tracked_files() -> list[str]:
+    listed = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True, check=True).stdout
+    return [name for name in listed.decode().split("\0") if name and (ROOT / name).is_file()]
+
+
+def sync_tree(tree: Path) -> None:
+    """The tracked files and the built extension, copied where they differ (mutmut reads their times)."""
+    names = tracked_files() + [str(p.relative_to(ROOT)) for p in (ROOT / "strokefmt").rglob("*.so")]
+    for name in names:
+        source, target = ROOT / name, tree / name
+        if target.exists() and filecmp.cmp(source, target, shallow=False):
+            continue
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(source, target)
+
+
+def write_config(tree: Path, modules: list[str], left: list[str], tests: list[str]) -> None:
+    """The project's pyproject.toml with the group's [tool.mutmut] table after it."""
+    text = (ROOT / "pyproject.toml").read_text()
+    table = {
+        "source_paths": ["strokefmt"],
+        "only_mutate": modules,
+        "do_not_mutate": left,
+        "also_copy": ["spec/", "tools/", "examples/", "docs/", "Makefile", "README.md"],
+        "pytest_add_cli_args_test_selection": [f"tests/{name}.py" for name in tests],
+        "pytest_add_cli_args": ["-p", "no:xdist", "-p", "no:cacheprovider", "-q"],
+    }
+    lines = ["", "[tool.mutmut]"] + [f"{key} = {json.dumps(value)}" for key, value in table.items()]
+    (tree / "pyproject.toml").write_text(text + "\n".join(lines) + "\n")
+
+
+def run_group(name: str, jobs: int) -> int:
+    modules, left, tests = GROUPS[name]
+    tree = OUT / name
+    # made before mutmut starts: a PYTHONPATH folder missing at start-up is cached as one that never exists
+    (tree / "mutants").mkdir(parents=True, exist_ok=True)
+    sync_tree(tree)
+    write_config(tree, modules, left, tests)
+    mutmut = Path(sys.executable).with_name("mutmut")
+    env = {**os.environ, "PYTHONPATH": str(tree / "mutants"), "STROKEFMT_THREADS": "1"}
+    env.pop("STROKEFMT_NATIVE", None)
+    print(f"{name}: mutating {', '.join(modules)} (log: out/mutate/{name}/mutmut.log)", flush=True)
+    with open(tree / "mutmut.log", "w") as log:
+        done = subprocess.run([str(mutmut), "run", "--max-children", str(jobs)], cwd=tree, env=env,
+                              stdout=log, stderr=subprocess.STDOUT)
+    if done.returncode:
+        print(f"{name}: mutmut failed with exit {done.returncode}; see out/mutate/{name}/mutmut.log", file=sys.stderr)
+    return done.returncode
+
+
+def equivalent_mutants() -> dict[str, str]:
+    """The mutants judged equivalent, with why."""
+    judged = {}
+    for line in EQUIVALENT.read_text().splitlines():
+        name, _, why = line.partition("#")
+        if name.strip():
+            judged[name.strip()] = why.strip()
+    return judged
+
+
+def group_results(name: str) -> dict[str, str]:
+    """Each mutant of the group's last run and its status (mutmut's own names for its exit codes)."""
+    from mutmut.stats import status_by_exit_code
+
+    modules, left, _ = GROUPS[name]
+    results = {}
+    for meta in sorted((OUT / name / "mutants").rglob("*.py.meta")):
+        source = str(meta.relative_to(OUT / name / "mutants"))[:-len(".meta")]
+        if not any(fnmatch(source, p) for p in modules) or any(fnmatch(source, p) for p in left):
+            continue
+        codes = json.loads(meta.read_text())["exit_code_by_key"]
+        results.update({mutant: status_by_exit_code[code] for mutant, code in codes.items()})
+    return results
+
+
+def package_of(mutant: str) -> str:
+    """``strokefmt.format.values.x_check__mutmut_3`` is of ``strokefmt.format``; the media's modules are one."""
+    parts = mutant.split(".")
+    return "strokefmt.render (media)" if parts[1] == "render" else ".".join(parts[:2])
+
+
+def score_table(results: dict[str, str], judged: dict[str, str]) -> list[str]:
+    by_package: dict[str, Counter] = {}
+    for mutant, status in results.items():
+        if mutant in judged and status not in KILLED:
+            status = "equivalent"
+        elif status in KILLED:
+            status = "killed"
+        by_package.setdefault(package_of(mutant), Counter())[status] += 1
+    rows = [f"{'package':32} {'mutants':>8} {'killed':>7} {'survived':>9} {'no test':>8} {'equiv.':>7} {'score':>7}"]
+    for package, count in sorted(by_package.items()):
+        total = sum(count.values())
+        counted = total - count["equivalent"]
+        score = 100 * count["killed"] / counted if counted else 100.0
+        rows.append(f"{package:32} {total:8} {count['killed']:7} {count['survived']:9} {count['no tests']:8} "
+                    f"{count['equivalent']:7} {score:6.1f}%")
+    return rows
+
+
+def mutant_sources(tree: Path) -> dict[str, str]:
+    """Every function of the mutated copy by name, as its source: the originals end in ``__mutmut_orig``."""
+    sources = {}
+    for path in (tree / "mutants" / "strokefmt").rglob("*.py"):
+        text = path.read_text()
+        if "__mutmut_orig" not in text:
+            continue
+        module = ".".join(path.relative_to(tree / "mutants").with_suffix("").parts)
+        lines = text.splitlines()
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and "__mutmut_" in node.name:
+                sources[f"{module}.{node.name}"] = "\n".join(lines[node.lineno - 1:node.end_lineno])
+    return sources
+
+
+def changed_line(sources: dict[str, str], mutant: str) -> str:
+    """The first line a mutant changed, as it reads in the mutant."""
+    original = sources.get(mutant.rpartition("__mutmut_")[0] + "__mutmut_orig", "").splitlines()[1:]
+    mutated = sources.get(mutant, "").splitlines()[1:]
+    added = [line[1:].strip() for line in difflib.unified_diff(original, mutated, lineterm="", n=0)
+             if line.startswith("+") and not line.startswith("+++")]
+    return added[0] if added else "(a line removed)"
+
+
+def report(name: str, judged: dict[str, str]) -> list[str]:
+    """Print the group's scores and its survivors; give back the equivalent mutants it killed or lost."""
+    results = group_results(name)
+    print(f"\n== {name}")
+    print("\n".join(score_table(results, judged)))
+    survivors = [m for m, status in results.items() if status in ("survived", "no tests") and m not in judged]
+    sources = mutant_sources(OUT / name) if survivors else {}
+    for mutant in survivors:
+        print(f"  {results[mutant]:9} {mutant}: {changed_line(sources, mutant)}")
+    return [mutant for mutant in judged if results.get(mutant) in KILLED]
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--group", action="append", choices=sorted(GROUPS), help="only these groups (repeatable)")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2, help="mutants tested at once")
+    parser.add_argument("--report", action="store_true", help="report the last run, run nothing")
+    args = parser.parse_args(argv)
+    groups = args.group or list(GROUPS)
+    failed = 0 if args.report else sum(run_group(name, args.jobs) != 0 for name in groups)
+    judged = equivalent_mutants()
+    stale = [mutant for name in groups for mutant in report(name, judged)]
+    for mutant in stale:
+        print(f"tests/mutate/equivalent.txt: {mutant} is killed now; it is not equivalent", file=sys.stderr)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

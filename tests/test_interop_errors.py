@@ -1,0 +1,172 @@
+"""The interop readers' refusals, each by its exact code, message and file: a user fixes a file from the one line
+strokes-import prints, so a wrong code, a garbled message or a lost file name is a defect (make mutate found the
+readers' error paths checked only by "it fails").  Every branch that refuses a file is here once."""
+
+import io
+
+import numpy as np
+import pytest
+
+from strokefmt.format.errors import StrokeError
+from strokefmt.interop.geometrize_json import read_geometrize_json
+from strokefmt.interop.image_painter import read_image_painter_json
+from strokefmt.interop.neural import read_actions, read_snp
+from strokefmt.interop.svg_in import read_svg
+
+
+def _npy(array) -> bytes:
+    out = io.BytesIO()
+    np.save(out, array)
+    return out.getvalue()
+
+
+def _npz(**arrays) -> bytes:
+    out = io.BytesIO()
+    np.savez(out, **arrays)
+    return out.getvalue()
+
+
+def _svg(body: str, canvas='width="10" height="10"') -> bytes:
+    return f'<svg xmlns="http://www.w3.org/2000/svg" {canvas}>{body}</svg>'.encode()
+
+
+RECT = '{"type": 1, "data": [0, 0, 4, 4], "color": [0, 0, 0, 255]}'
+GEOMETRIZE = [
+    ('{"shapes": 3}', "syntax", 'expected {"shapes": [...]} or a list of shapes'),
+    ('"shapes"', "syntax", 'expected {"shapes": [...]} or a list of shapes'),
+    ("[3]", "syntax", 'shape 0: a shape is {"type": T, "data": [...], "color": [r, g, b, a]}'),
+    (f'[{RECT}, {{"type": 1, "data": [0, 0, 4], "color": [0, 0, 0, 255]}}]', "value",
+     "shape 1: a rectangle has 4 data values, not 3"),
+    ('[{"type": 1, "data": [0, 0, 4, 4], "color": [0, 0, 255]}]', "value",
+     "shape 0: color has 3 values, not r, g, b, a"),
+    ('[{"type": 1, "data": [0, 0, 4, 4], "color": [0, 0, 256, 255]}]', "value",
+     "shape 0: color [0, 0, 256, 255]: each value must be in 0..255"),
+    ('[{"type": 1, "data": [0, 0, 4, 1e39], "color": [0, 0, 0, 255]}]', "value",
+     "shape 0: data 1e+39: beyond a 32-bit float's range"),
+    ('[{"type": 1, "data": [0, 0, 4, "4"], "color": [0, 0, 0, 255]}]', "value",
+     "shape 0: data and color must be finite numbers"),
+    ('[{"type": 9, "data": [1, 2, 3], "color": [0, 0, 0, 255]}]', "value",
+     "shape 0: shape type 9 is not one of Geometrize's"),
+    ('[{"type": 64, "data": [1, 2, 3], "color": [0, 0, 0, 255]}]', "value", "shape 0: a line has 4 data values, not 3"),
+    ('[{"type": 256, "data": [1, 2, 3], "color": [0, 0, 0, 255]}]', "value",
+     "shape 0: a polyline needs an even number of coordinates, two points at least"),
+]
+
+
+@pytest.mark.parametrize("text,code,message", GEOMETRIZE)
+def test_geometrize_json_refusals(text, code, message):
+    with pytest.raises(StrokeError) as caught:
+        read_geometrize_json(text.encode(), "in.json")
+    assert (caught.value.code, caught.value.message, caught.value.source) == (code, message, "in.json")
+
+
+def test_geometrize_json_that_is_not_json():
+    with pytest.raises(StrokeError) as caught:
+        read_geometrize_json(b"\xff{", "in.json")
+    assert (caught.value.code, caught.value.source) == ("syntax", "in.json")
+    assert caught.value.message.startswith("not JSON: 'utf-8' codec can't decode byte 0xff")
+
+
+ROW = "[0, 0, 2, 3, 0, 1, 0.5, 0.5, 0.5]"
+IMAGE_PAINTER = [
+    ("[1, 2]", "syntax", "expected Image Painter's {\"shape\": [h, w, c], \"bg\": [...], \"Q\": [...]}"),
+    ('{"shape": [8, 8, 3]}', "syntax", "expected Image Painter's {\"shape\": [h, w, c], \"bg\": [...], \"Q\": [...]}"),
+    ('{"Q": []}', "syntax", "expected Image Painter's {\"shape\": [h, w, c], \"bg\": [...], \"Q\": [...]}"),
+    ('{"shape": [8, 0, 3], "Q": []}', "value", "shape [8, 0, 3] is not [height, width, channels] of whole numbers in 1..1000000"),
+    ('{"shape": [8], "Q": []}', "value", "shape [8] is not [height, width, channels] of whole numbers in 1..1000000"),
+    ('{"shape": [8, 1000001, 3], "Q": []}', "value",
+     "shape [8, 1000001, 3] is not [height, width, channels] of whole numbers in 1..1000000"),
+    ('{"shape": [8, 8, 3], "Q": 5}', "syntax", "Q is not a list of strokes"),
+    (f'{{"shape": [8, 8, 3], "Q": [{ROW}, [0, 0, 2]]}}', "value",
+     "stroke 1: [0, 0, 2] is not 9 finite numbers [x, y, sx, sy, theta, alpha, r, g, b]"),
+    (f'{{"shape": [8, 8, 3], "Q": [{ROW}, [0, 0, 2, 3, 0, 1, 0.5, 0.5, true]]}}', "value",
+     "stroke 1: [0, 0, 2, 3, 0, 1, 0.5, 0.5, True] is not 9 finite numbers [x, y, sx, sy, theta, alpha, r, g, b]"),
+    (f'{{"shape": [8, 8, 3], "Q": [{ROW}, [0, 0, 2, 0, 0, 1, 0.5, 0.5, 0.5]]}}', "value",
+     "stroke 1: sx and sy must be above 0"),
+    (f'{{"shape": [8, 8, 3], "bg": [1, 1], "Q": [{ROW}]}}', "value", "bg [1, 1] is not [r, g, b]"),
+]
+
+
+@pytest.mark.parametrize("text,code,message", IMAGE_PAINTER)
+def test_image_painter_json_refusals(text, code, message):
+    with pytest.raises(StrokeError) as caught:
+        read_image_painter_json(text.encode(), "in.json")
+    assert (caught.value.code, caught.value.message, caught.value.source) == (code, message, "in.json")
+
+
+SVG = [
+    (b"<svg", "syntax", "not an SVG document: unclosed token: line 1, column 0"),
+    (b"<g/>", "syntax", "the root element is <g>, not <svg>"),
+    (_svg("", 'width="10"'), "value", "<svg> has no height"),
+    (_svg("", 'width="0" height="10"'), "value", "canvas 0.0 x 10.0: both sides must be positive"),
+    (_svg("", 'viewBox="0 0 10"'), "value", "viewBox: '0 0 10' is not 4 finite numbers"),
+    (_svg('<rect width="2" height="2" fill="#000" transform="rotate(1 2)"/>'), "value",
+     "transform rotate(1 2): wrong number of values"),
+    (_svg('<rect width="2" height="2" fill="plaid"/>'), "value", "fill 'plaid': expected #rrggbb, rgb(r,g,b) or a CSS name"),
+    (_svg('<rect width="2" height="2" fill="rgb(1,2)"/>'), "value", "fill: '1,2' is not 3 finite numbers"),
+    (_svg('<rect width="2" height="2" fill="#000" fill-opacity="x"/>'), "value", "fill-opacity: 'x' is not a finite number"),
+    (_svg('<circle cx="2" fill="#000"/>'), "value", "<circle> has no r"),
+    (_svg('<rect width="2px" height="two" fill="#000"/>'), "value", "<rect> height: 'two' is not a finite number"),
+    (_svg('<polygon points="1 2 3" fill="#000"/>'), "value",
+     "<polygon> points: an even number of coordinates, two points at least"),
+    (_svg('<path d="M 1 2 L 3 4" stroke="#000"/>'), "value",
+     "<path d='M 1 2 L 3 4'>: only 'M x y Q cx cy x y' (a quadratic Bezier) is read"),
+    (_svg('<path d="M 1 2 Q 3 4 5" stroke="#000"/>'), "value", "<path> d: 'M 1 2 Q 3 4 5' is not 6 finite numbers"),
+    (_svg("<g>" * 257 + "</g>" * 257), "limit", "groups nested more than 256 deep"),
+]
+
+
+@pytest.mark.parametrize("data,code,message", SVG)
+def test_svg_refusals(data, code, message):
+    with pytest.raises(StrokeError) as caught:
+        read_svg(data, "in.svg")
+    assert (caught.value.code, caught.value.message, caught.value.source) == (code, message, "in.svg")
+
+
+def test_svg_nested_to_the_limit_is_read():
+    painting = read_svg(_svg("<g>" * 256 + '<rect width="2" height="2" fill="#000"/>' + "</g>" * 256), "in.svg")
+    assert len(painting.strokes) == 1
+
+
+ACTIONS = [
+    (b"\x93NUMPY\x01\x00\x02\x00{}", "syntax", "not a .npy array: "),
+    (_npy(np.zeros((2, 12))), "value", "an array of shape (n, 13) floats is needed, not (2, 12) float64"),
+    (_npy(np.zeros((2, 13), np.int32)), "value", "an array of shape (n, 13) floats is needed, not (2, 13) int32"),
+    (_npy(np.zeros(13)), "value", "an array of shape (n, 13) floats is needed, not (13,) float64"),
+    (_npy(np.zeros((2, 13)))[:-8], "corrupt", "the array is shorter than its header says"),
+    (_npy(np.full((1, 13), np.nan)), "value", "the actions must be finite numbers"),
+    (b"0 " * 13 + b"\n1 2\n", "value", "stroke 1: 2 numbers, not 13"),
+    (b"0 " * 12 + b"x\n", "syntax", "not a list of numbers: could not convert string to float: 'x'"),
+    (b"0 " * 12 + b"inf\n", "value", "the actions must be finite numbers"),
+]
+
+
+@pytest.mark.parametrize("data,code,message", ACTIONS)
+def test_learning_to_paint_refusals(data, code, message):
+    with pytest.raises(StrokeError) as caught:
+        read_actions(data, "a.npy")
+    assert (caught.value.code, caught.value.source) == (code, "a.npy")
+    assert caught.value.message.startswith(message) and (message.endswith(": ") or caught.value.message == message)
+
+
+def test_learning_to_paint_text_keeps_its_numbers_and_clips_a_little_beyond():
+    actions = read_actions(b"# comment\n" + b"0.5, " * 12 + b"1.25\n\n", "a.txt")
+    assert actions.shape == (1, 13) and actions[0, 0] == 0.5 and actions[0, 12] == 1.0
+
+
+SNP = [
+    (b"PK\x03\x04 not a zip", "syntax", "not an .npz archive: "),
+    (_npz(x_ctt=np.zeros((1, 1, 5))), "value", "expected x_ctt, x_color and x_alpha arrays: "),
+    (_npz(x_ctt=np.zeros((1, 2, 4)), x_color=np.zeros((1, 2, 6)), x_alpha=np.zeros((1, 2, 1))), "value",
+     "shapes (2, 4), (2, 6), (2, 1) are none of the renderers oilpaintbrush, markerpen, rectangle"),
+    (_npz(x_ctt=np.full((1, 2, 5), np.nan), x_color=np.zeros((1, 2, 6)), x_alpha=np.zeros((1, 2, 1))), "value",
+     "the strokes must be finite numbers"),
+]
+
+
+@pytest.mark.parametrize("data,code,message", SNP)
+def test_stylized_neural_painting_refusals(data, code, message):
+    with pytest.raises(StrokeError) as caught:
+        read_snp(data, "s.npz")
+    assert (caught.value.code, caught.value.source) == (code, "s.npz")
+    assert caught.value.message.startswith(message) and (message.endswith(": ") or caught.value.message == message)

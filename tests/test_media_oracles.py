@@ -1,0 +1,169 @@
+"""The media's numbers against values worked by hand, not against their compiled twins (a twin shares any error
+of the parameters it reads): Kubelka-Munk's spaces (render/pigment.py), how far inside a mark a pixel lies and
+the marks' size limit (render/media.py), the medium's options and ``meta medium`` refused by their exact code,
+message and file (render/medium.py), and textured brushes in every medium beside their numpy twins (the one path
+where a medium is told no distance inside the outline)."""
+
+import math
+
+import numpy as np
+import pytest
+from conftest import make_painting
+
+from strokefmt.format.colorspace import srgb_to_linear
+from strokefmt.format.errors import StrokeError
+from strokefmt.format.schema import Brush
+from strokefmt.render import pigment, render
+from strokefmt.render.media import MAX_ALONG, depth, size
+from strokefmt.render.medium import MEDIA, medium_from, parse_option
+
+
+def test_density_is_minus_the_log_of_reflectance_and_back():
+    # a quarter of the light reflected: density ln 4; the floor keeps black finite (ln 1000)
+    values = pigment.into("density", [0.25, 1.0, 0.0], "linear")
+    assert values == pytest.approx([math.log(4), 0.0, math.log(1000)], abs=1e-12)
+    assert pigment.out_of("density", values, "linear") == pytest.approx([0.25, 1.0, 1e-3], abs=1e-12)
+    assert pigment.out_of("density", [-1.0, 0, 0], "linear") == pytest.approx([1.0, 1.0, 1.0])  # none negative
+
+
+def test_k_over_s_is_kubelka_munks_and_back():
+    # R = 0.25: K/S = (1 - R)^2 / 2R = 1.125, and R = 1 + K/S - sqrt((K/S)^2 + 2 K/S) = 2.125 - 1.875
+    assert pigment.into("ks", [0.25, 0.5, 1.0], "linear") == pytest.approx([1.125, 0.25, 0.0], abs=1e-12)
+    assert pigment.out_of("ks", [1.125, 0.25, 0.0], "linear") == pytest.approx([0.25, 0.5, 1.0], abs=1e-12)
+
+
+def test_srgb_blending_converts_to_linear_light_first():
+    srgb = np.array([0.5, 0.2, 1.2])  # a value past 1 is clipped
+    linear = srgb_to_linear(np.clip(srgb, 0, 1), np.float64)
+    assert pigment.into("density", srgb, "srgb") == pytest.approx(-np.log(linear), abs=1e-12)
+    assert pigment.out_of("density", -np.log(linear), "srgb") == pytest.approx([0.5, 0.2, 1.0], abs=1e-6)
+
+
+def test_glazes_lie_on_white_paper_unless_a_background_is_asked_for():
+    black = np.array([0.0, 0.0, 0.0, 1.0])
+    assert pigment.paper_in("density", black, False, "linear").tolist() == [0.0, 0.0, 0.0, 1.0]
+    toned = pigment.paper_in("density", np.array([0.25, 0.5, 0.5, 0.5]), True, "linear")  # half over white
+    assert toned == pytest.approx([math.log(1 / 0.75), 0.0, 0.0, 1.0], abs=1e-6)
+    assert pigment.paper_in("ks", black, False, "linear") == pytest.approx([499.0005, 499.0005, 499.0005, 1], rel=1e-6)
+
+
+def test_a_ground_and_a_finished_window_in_density():
+    ground = pigment.ground_in("density", lambda r0, c0, rows, cols: np.full((rows, cols, 4), [0.125, 0.5, 0.5, 0.5]),
+                               "linear")
+    window = ground(0, 0, 2, 3)  # straight (0.25, 1, 1) at alpha 0.5
+    assert window.shape == (2, 3, 4) and window[1, 2] == pytest.approx([0.5 * math.log(4), 0, 0, 0.5], abs=1e-12)
+    canvas = np.zeros((300, 2, 4))  # past one block of 256 rows
+    canvas[..., 0], canvas[..., 3] = math.log(4), 0.5
+    pigment.finish(canvas, "density", "linear")
+    assert canvas[:, :, 0] == pytest.approx(0.125) and canvas[:, :, 1] == pytest.approx(0.5)
+
+
+def test_how_far_inside_a_mark_a_pixel_lies():
+    mark = (7, 40.0, 10.0)  # a 40 x 10 px mark: its ends are 4 half widths long
+    u, v = np.array([0.5, 0.05, 0.5, 0.9, 0.0]), np.array([0.0, 0.0, 0.6, -0.1, 0.2])
+    # the nearer of the sides (1 - |v|) and the ends (u or 1 - u, times 40 / 5)
+    assert depth(mark, u, v, None) == pytest.approx([1.0, 0.4, 0.4, 0.8, 0.0])
+    assert depth(mark, u, v, np.array([2.5, 0, 5, 1, 10])) == pytest.approx([0.5, 0, 1, 0.2, 2])  # over 5 px
+
+
+def test_a_mark_is_at_most_a_million_widths_long_and_never_zero_wide():
+    assert MAX_ALONG == 1e6
+    assert size((0, 30.0, 3.0)) == (30.0, 3.0)
+    assert size((0, 1.9e6, 2.0)) == (1.9e6, 2.0)  # 950,000 widths
+    assert size((0, 3e6, 2.0)) == (2e6, 2.0)  # 1.5 million widths: cut to a million
+    assert size((0, 4.0, 0.0)) == (pytest.approx(1e-3), 1e-9)  # no width: 1e-9, so at most 1e-3 long
+    assert size((0, 0.0, 3.0)) == (1e-9, 3.0)
+
+
+BAD_META = [
+    (3, "meta medium: 3 is not a medium name nor an object with a name"),
+    ({"grain": 0.5}, "meta medium: {'grain': 0.5} is not a medium name nor an object with a name"),
+    ({"name": 4}, "meta medium: {'name': 4} is not a medium name nor an object with a name"),
+    ("gouache", "meta medium: unknown medium 'gouache': use oil, watercolor, ink, pastel or none"),
+    ({"name": "ink", "tooth": 1}, "meta medium: ink has no parameter 'tooth' (it has glaze, grain, hide, lines, pool, "
+                                  "rim, wobble)"),
+    ({"name": "pastel", "tooth": True}, "meta medium: tooth True is not a number in [0, 1]"),
+    ({"name": "pastel", "tooth": "1"}, "meta medium: tooth '1' is not a number in [0, 1]"),
+    ({"name": "pastel", "tooth": -0.01}, "meta medium: tooth -0.01 is not a number in [0, 1]"),
+    ({"name": "oil", "mix": "paint"}, "meta medium: mix 'paint' is not one of over, pigment"),
+]
+
+
+@pytest.mark.parametrize("meta, message", BAD_META)
+def test_a_bad_meta_medium_is_refused_naming_the_file(meta, message):
+    with pytest.raises(StrokeError) as caught:
+        medium_from(meta, name="p.strokes")
+    assert (caught.value.code, caught.value.message, caught.value.source) == ("value", message, "p.strokes")
+
+
+@pytest.mark.parametrize("option, message", [
+    ("none,grain=1", "--medium none takes no parameters"),
+    ("ink,pool=x", "--medium: 'pool=x' is not KEY=NUMBER"),
+    ("ink,=0.5", "--medium: ink has no parameter '' (it has glaze, grain, hide, lines, pool, rim, wobble)"),
+    ("chalk", "--medium: unknown medium 'chalk': use oil, watercolor, ink, pastel or none"),
+])
+def test_a_bad_medium_option_is_a_usage_error(option, message):
+    with pytest.raises(StrokeError) as caught:
+        parse_option(option)
+    assert (caught.value.code, caught.value.message, caught.value.source) == ("usage", message, None)
+
+
+def test_media_are_read_from_options_and_meta_and_give_their_meta_back():
+    assert parse_option("none") is None and medium_from(None) is None and medium_from("none") is None
+    ink = parse_option(" ink , pool = 0.5 ,lines=0")
+    assert (ink.name, ink.pool, ink.lines, ink.rim) == ("ink", 0.5, 0.0, MEDIA["ink"].rim)
+    assert ink.as_meta() == {"name": "ink", "pool": 0.5, "lines": 0.0}
+    assert medium_from(ink.as_meta()) == ink and medium_from("watercolor") == MEDIA["watercolor"]
+    assert MEDIA["pastel"].as_meta() == {"name": "pastel"}
+    oil = parse_option("oil,light=-45,weave=1")
+    assert oil.as_meta() == {"name": "oil", "light": -45.0, "weave": 1.0} and medium_from(oil.as_meta()) == oil
+    assert medium_from({"name": "pastel", "tooth": 1, "soft": 0.01}).tooth == 1.0  # the ends of a range are in it
+
+
+@pytest.mark.parametrize("name", ["watercolor", "ink", "pastel", "oil"])
+def test_textured_brushes_in_a_medium_are_their_numpy_twins(tmp_path, name):
+    from strokefmt.imaging.imageio import write_image
+    rng = np.random.default_rng(1)
+    rgba = np.dstack([rng.random((12, 40, 3)), np.clip(rng.random((12, 40)) * 1.5, 0, 1)]).astype(np.float32)
+    write_image(str(tmp_path / "mark.png"), np.dstack([rgba[..., :3] * rgba[..., 3:], rgba[..., 3:]]), blend="srgb")
+    p = make_painting(80, seed=4, width=160, height=120)
+    p.header.brushes += [Brush("texture:bristle", {"path": "bristle.png"}), Brush("texture:mark", {"path": "mark.png"})]
+    p.header.validate()
+    n = len(p.header.brushes)
+    p.strokes["shape"] = rng.choice([n - 2, n - 1], len(p.strokes))
+    compiled, twin = (render(p, 320, 240, medium=MEDIA[name], backend=backend, brush_folders=(str(tmp_path),))
+                      for backend in ("compiled", "numpy"))
+    assert np.abs(compiled - twin).max() < 2e-4
+    flat = render(p, 320, 240, backend="compiled", brush_folders=(str(tmp_path),))
+    assert np.abs(compiled - flat).mean() > 0.005  # the medium changed it
+
+
+@pytest.mark.parametrize("name", ["oil", "watercolor", "pastel"])
+def test_thin_and_long_marks_are_their_numpy_twins(name):
+    # a brush a few pixels wide has fewer bristles than its octaves (their fade), and a long one a longer dry
+    # tail and more dashes: the twins must agree there too, where the tests above draw broad strokes
+    rng = np.random.default_rng(6)
+    p = make_painting(120, seed=6, width=160, height=120, extra=("thinness",))
+    p.strokes["size"] = rng.uniform(0.5, 14, 120)
+    p.strokes["thinness"] = rng.uniform(0, 0.97, 120)
+    p.strokes["shape"] = rng.choice([p.header.brush_names.index(b) for b in ("rect", "ellipse", "line")], 120)
+    compiled, twin = (render(p, 320, 240, medium=MEDIA[name], backend=backend) for backend in ("compiled", "numpy"))
+    assert np.abs(compiled - twin).max() < 2e-4
+    assert np.abs(compiled - render(p, 320, 240)).mean() > 0.003
+
+
+def test_single_hairs_at_print_size_are_their_numpy_twins():
+    # a hair is 1/2000 of the canvas's longer side: the hairs' streaks show only past 2,000 px, so a window of a
+    # 6,000 px render is where their twin is tested
+    from strokefmt.render.compose import render_bands
+    from strokefmt.render.options import RenderOptions
+    p = make_painting(60, seed=8, width=160, height=120)
+    window = (2900, 2200, 160, 120)
+    tiles = {}
+    for backend in ("compiled", "numpy"):
+        out = []
+        render_bands(p, 6000, 4500, lambda y, band: out.append(band), RenderOptions(medium=MEDIA["oil"], backend=backend),
+                     window=window)
+        tiles[backend] = np.concatenate(out)
+    assert tiles["compiled"].shape == (120, 160, 4)
+    assert np.abs(tiles["compiled"] - tiles["numpy"]).max() < 2e-4
