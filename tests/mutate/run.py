@@ -15,8 +15,7 @@ tests/mutate/equivalent.txt (one mutant a line, then ``#`` and why its change ca
 survivors, each with the line it changed.  ``mutmut show NAME`` in the group's folder prints a mutant whole.
 
 Only tests that call the library in-process count: mutmut learns which tests reach a function by watching them
-run, which it cannot do in a tool started as a subprocess (those processes import the mutated copy too, through
-PYTHONPATH, so a test that both calls the library and runs a tool sees the mutant in both).
+run, which it cannot do in a tool started as a subprocess (such a tool runs the project's own code, unmutated).
 """
 
 from __future__ import annotations
@@ -43,7 +42,7 @@ MEDIUM = ["medium", "media", "pigment", "paper", "watercolor", "ink", "pastel", 
 GROUPS = {
     "format": (["strokefmt/format/*"], [],
                ["test_format", "test_conformance", "test_conformance_limits", "test_second_reader", "test_hostile",
-                "test_hostile_fuzz", "test_prefetch", "test_trips", "test_paths"]),
+                "test_hostile_fuzz", "test_prefetch", "test_paths"]),
     "medium": ([f"strokefmt/render/{name}.py" for name in MEDIUM], [],
                ["test_media", "test_medium", "test_medium_light", "test_medium_marks"]),
     "ops": (["strokefmt/ops/*"], [],
@@ -94,15 +93,20 @@ def run_group(name: str, jobs: int) -> int:
     sync_tree(tree)
     write_config(tree, modules, left, tests)
     mutmut = Path(sys.executable).with_name("mutmut")
-    env = {**os.environ, "PYTHONPATH": str(tree / "mutants"), "STROKEFMT_THREADS": "1"}
+    env = {**os.environ, "STROKEFMT_THREADS": "1"}
     env.pop("STROKEFMT_NATIVE", None)
+    # mutmut lets a result stand on a resumed run: what survived before is tried again, as new tests may kill it
+    again = [m for m, status in group_results(name).items() if status in ("survived", "no tests", "suspicious")]
     print(f"{name}: mutating {', '.join(modules)} (log: out/mutate/{name}/mutmut.log)", flush=True)
     with open(tree / "mutmut.log", "w") as log:
-        done = subprocess.run([str(mutmut), "run", "--max-children", str(jobs)], cwd=tree, env=env,
-                              stdout=log, stderr=subprocess.STDOUT)
-    if done.returncode:
-        print(f"{name}: mutmut failed with exit {done.returncode}; see out/mutate/{name}/mutmut.log", file=sys.stderr)
-    return done.returncode
+        for names in ([], *[again[i:i + 2000] for i in range(0, len(again), 2000)]):
+            done = subprocess.run([str(mutmut), "run", "--max-children", str(jobs), *names], cwd=tree, env=env,
+                                  stdout=log, stderr=subprocess.STDOUT)
+            if done.returncode:
+                print(f"{name}: mutmut failed with exit {done.returncode}; see out/mutate/{name}/mutmut.log",
+                      file=sys.stderr)
+                return done.returncode
+    return 0
 
 
 def equivalent_mutants() -> dict[str, str]:
