@@ -36,7 +36,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "out" / "mutate"
 EQUIVALENT = ROOT / "tests" / "mutate" / "equivalent.txt"
-MEDIUM = ["medium", "media", "pigment", "paper", "watercolor", "ink", "pastel", "impasto", "bristles", "shading"]
+MEDIUM = ["medium", "media", "pigment", "paper", "watercolor", "ink", "pastel", "impasto", "bristles"]
 # group: (modules mutated, modules left alone, the test files about them); the Lottie writer is tested by
 # lottie-web in Chromium (test_lottie), which is not a test to run once a mutant
 GROUPS = {
@@ -141,20 +141,25 @@ def package_of(mutant: str) -> str:
 
 
 def score_table(results: dict[str, str], judged: dict[str, str]) -> list[str]:
+    """Per package: mutants, killed, survived, reached by no test, judged equivalent, not yet run, and the score
+    (killed over all but the equivalent and those not yet run)."""
     by_package: dict[str, Counter] = {}
     for mutant, status in results.items():
         if mutant in judged and status not in KILLED:
             status = "equivalent"
         elif status in KILLED:
             status = "killed"
+        elif status not in ("survived", "no tests"):
+            status = "not run"
         by_package.setdefault(package_of(mutant), Counter())[status] += 1
-    rows = [f"{'package':32} {'mutants':>8} {'killed':>7} {'survived':>9} {'no test':>8} {'equiv.':>7} {'score':>7}"]
+    rows = [f"{'package':28} {'mutants':>8} {'killed':>7} {'survived':>9} {'no test':>8} {'equiv.':>7} {'not run':>8} "
+            f"{'score':>7}"]
     for package, count in sorted(by_package.items()):
         total = sum(count.values())
-        counted = total - count["equivalent"]
+        counted = total - count["equivalent"] - count["not run"]
         score = 100 * count["killed"] / counted if counted else 100.0
-        rows.append(f"{package:32} {total:8} {count['killed']:7} {count['survived']:9} {count['no tests']:8} "
-                    f"{count['equivalent']:7} {score:6.1f}%")
+        rows.append(f"{package:28} {total:8} {count['killed']:7} {count['survived']:9} {count['no tests']:8} "
+                    f"{count['equivalent']:7} {count['not run']:8} {score:6.1f}%")
     return rows
 
 
