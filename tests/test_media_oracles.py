@@ -167,3 +167,38 @@ def test_single_hairs_at_print_size_are_their_numpy_twins():
         tiles[backend] = np.concatenate(out)
     assert tiles["compiled"].shape == (120, 160, 4)
     assert np.abs(tiles["compiled"] - tiles["numpy"]).max() < 2e-4
+
+
+def test_a_window_of_rows_is_those_rows_of_the_layer_with_its_weave():
+    from dataclasses import replace
+
+    from strokefmt.render.impasto import PaintLayer, weave
+    height = np.arange(40 * 30, dtype=np.float32).reshape(40, 30)
+    layer = PaintLayer(replace(MEDIA["oil"], weave=0.8), height, (5, 7), 3.0, 600.0, blend="srgb")
+    rows = layer.rows(10, 25)
+    assert rows.height.base is not None and np.array_equal(rows.height, height[10:25])  # a view: paint reaches it
+    assert (rows.origin, rows.scale, rows.canvas_side, rows.blend, rows.medium) == ((5, 17), 3.0, 600.0, "srgb",
+                                                                                     layer.medium)
+    assert np.abs(layer.threads()).max() > 0 and np.array_equal(rows.threads(), weave(rows))  # the window's own
+
+
+@pytest.mark.parametrize("option", ["watercolor,edge=0.4,rim=0.3,grain=0.7,flow=0.6,wobble=0.2,glaze=0.5,hide=0.2",
+                                    "ink,pool=0.6,rim=0.2,grain=0.4,lines=0.1,wobble=0.05,glaze=0.4,hide=0.6",
+                                    "pastel,tooth=0.55,soft=0.6,smudge=0.7,opacity=0.7,catch=0.3",
+                                    "oil,streak=0.6,dry=0.8,splay=0.7,bristles=300,cover=0.4,relief=2,weave=0.5,light=200"])
+def test_the_twins_agree_away_from_the_defaults(option):
+    # a parameter at 1 or 0 by default multiplies or adds nothing: only other values tell a twin that divides
+    # by it, or forgets it, from one that does not
+    p = make_painting(50, seed=9, width=160, height=120, extra=("thinness",))
+    p.strokes["size"] = np.random.default_rng(9).uniform(6, 40, 50)
+    medium = parse_option(option)
+    compiled, twin = (render(p, 320, 240, medium=medium, backend=backend) for backend in ("compiled", "numpy"))
+    assert np.abs(compiled - twin).max() < 2e-4
+    assert np.abs(compiled - render(p, 320, 240, medium=MEDIA[medium.name])).mean() > 0.002  # the values told
+
+
+def test_a_medium_without_a_recorded_footprint_is_measured():
+    from strokefmt.render.medium import FOOTPRINT_SCALE, footprint_scale, measure_footprint
+    assert "pastel" not in FOOTPRINT_SCALE
+    assert footprint_scale("pastel") == measure_footprint("pastel") and 1.0 < footprint_scale("pastel") < 2.0
+    assert footprint_scale() == FOOTPRINT_SCALE["oil"]
