@@ -170,3 +170,70 @@ def test_stylized_neural_painting_refusals(data, code, message):
         read_snp(data, "s.npz")
     assert (caught.value.code, caught.value.source) == (code, "s.npz")
     assert caught.value.message.startswith(message) and (message.endswith(": ") or caught.value.message == message)
+
+
+def _brush(painting, i):
+    return painting.header.brush_names[int(painting.strokes["shape"][i])]
+
+
+def test_stylized_neural_paintings_marker_pen_by_hand():
+    from strokefmt.interop.neural import stylized_neural_painting
+    # a Bezier from (0.1, 0.2) to (0.9, 0.6) of a 200 x 100 canvas, pulled to x0 + (x2 - x0) 0.5, y0 + (y2 - y0)
+    # 0.25 = (0.5, 0.3); radius 1 + 0.04 * 200 / 4 = 3, so 6 px wide; colour and alpha past 0..1 clipped
+    ctt = np.array([[0.1, 0.2, 0.5, 0.25, 0.9, 0.6, 0.04, 0.0]])
+    p = stylized_neural_painting(ctt, np.array([[0.2, 1.4, 0.6]]), np.array([[1.5]]), "markerpen", 200, 100)
+    s = p.strokes
+    assert (s["x"][0], s["y"][0], s["x"][-1], s["y"][-1]) == pytest.approx((20, 20, 180, 60))
+    middle = len(s) // 2  # t = 1/2: (p0 + 2 p1 + p2) / 4, p1 = (100, 30)
+    assert (s["x"][middle], s["y"][middle]) == pytest.approx(((20 + 2 * 100 + 180) / 4, (20 + 2 * 30 + 60) / 4))
+    assert s["size"] == pytest.approx(6) and _brush(p, 0) == "circle" and list(s["vertex"][:3]) == [0, 1, 2]
+    assert (s["r"][0], s["g"][0], s["b"][0], s["a"][0]) == pytest.approx((0.2, 1.0, 0.6, 1.0))
+    assert p.header.background == (0.0, 0.0, 0.0, 1.0)
+
+
+def test_stylized_neural_paintings_rectangle_by_hand():
+    from strokefmt.interop.neural import stylized_neural_painting
+    # half sides 1 + 0.2 * 200 / 4 = 11 and 1 + 0.04 * 200 / 4 = 3, turned by pi / 6 counter-clockwise
+    ctt = np.array([[0.25, 0.5, 0.2, 0.04, 1 / 6]])
+    p = stylized_neural_painting(ctt, np.array([[0.1, 0.2, 0.3]]), np.array([[0.5]]), "rectangle", 200, 100)
+    s = p.strokes[0]
+    assert (s["x"], s["y"], s["size"], s["direction"]) == pytest.approx((50, 50, 22, 30))
+    assert s["thinness"] == pytest.approx((1 - (3 / 11) ** 2) / (1 + (3 / 11) ** 2))
+    assert (s["r"], s["g"], s["b"], s["a"], _brush(p, 0)) == pytest.approx((0.1, 0.2, 0.3, 0.5, "rect"))
+
+
+def test_paint_transformers_strokes_by_hand():
+    from strokefmt.interop.neural import paint_transformer
+    # on 200 x 100: 0.1 x 0.6 of it is 20 x 60 px, taller than wide: a path along its height, turned pi / 2
+    # clockwise as displayed, so it runs along x; 40 px between its ends, 20 wide
+    p = paint_transformer(np.array([[0.5, 0.5, 0.1, 0.6, 0.5, 0.2, 0.4, 1.3]]), 200, 100)
+    s = p.strokes
+    assert len(s) == 2 and (s["x"][0], s["x"][1]) == pytest.approx((120, 80)) and s["y"] == pytest.approx(50)
+    assert s["size"] == pytest.approx(20) and (s["r"][0], s["g"][0], s["b"][0], s["a"][0]) == pytest.approx((0.2, 0.4, 1, 1))
+    wide = paint_transformer(np.array([[0.5, 0.5, 0.6, 0.1, 0.0, 0, 0, 0]]), 200, 100).strokes  # 120 x 10 px
+    assert (wide["x"][0], wide["x"][1], wide["y"][0]) == pytest.approx((45, 155, 50))  # 55 px each side
+    assert wide["size"] == pytest.approx(10)
+
+
+@pytest.mark.parametrize("text, point, expected", [
+    ("", (3, 4), (3, 4)),
+    ("translate(10)", (3, 4), (13, 4)),
+    ("translate(10, -2)", (3, 4), (13, 2)),
+    ("scale(2)", (3, 4), (6, 8)),
+    ("scale(2 -1)", (3, 4), (6, -4)),
+    ("rotate(90)", (3, 4), (-4, 3)),  # SVG's rotate turns +x towards +y
+    ("rotate(90 10 20)", (10, 21), (9, 20)),  # about (10, 20)
+    ("skewX(45)", (3, 4), (7, 4)),
+    ("skewY(45)", (3, 4), (3, 7)),
+    ("matrix(1 2 3 4 5 6)", (1, 1), (9, 12)),
+    ("translate(10 0) scale(2)", (3, 4), (16, 8)),  # the rightmost applies first
+    ("scale(2) translate(10 0)", (3, 4), (26, 8)),
+])
+def test_svg_transforms_by_hand(text, point, expected):
+    from strokefmt.interop.svg_in import apply, parse_transform
+    assert apply(parse_transform(text), *point) == pytest.approx(expected)
+
+
+def test_svg_vectors_turn_but_do_not_move():
+    from strokefmt.interop.svg_in import parse_transform, vector
+    assert vector(parse_transform("translate(5 5) rotate(90) scale(3)"), 1, 0) == pytest.approx((0, 3))
