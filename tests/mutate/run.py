@@ -47,7 +47,7 @@ GROUPS = {
                ["test_media", "test_medium", "test_medium_light", "test_medium_marks"]),
     "ops": (["strokefmt/ops/*"], [],
             ["test_xform", "test_select", "test_sort", "test_lerp", "test_noise", "test_grid", "test_expr", "test_cat",
-             "test_map", "test_recolor", "test_duplicate", "test_trips"]),
+             "test_map", "test_recolor", "test_duplicate", "test_trips", "test_paths", "test_info"]),
     "interop": (["strokefmt/interop/*"], ["strokefmt/interop/lottie.py"],
                 ["test_importer", "test_image_painter", "test_exporter"]),
 }
