@@ -26,11 +26,9 @@ def stamps():
 
 
 def paths():
-    # their widths vary along them; their alpha is the path's (the page lays a path on at its mean alpha, where
-    # strokes-render's alpha follows its points': with a random alpha a point the page is 9-13 levels off)
-    p = path_painting(n_paths=40, points=6, seed=3, width=256, height=192, plain=40)
-    p.strokes["a"][:240] = np.repeat(p.strokes["a"][:240:6], 6)
-    return p
+    # their widths and alphas vary along them (each point's random; the page laid a path on at its mean alpha
+    # until it drew each piece at its own, 9-13 levels off then)
+    return path_painting(n_paths=40, points=6, seed=3, width=256, height=192, plain=40)
 
 
 def partition():
@@ -95,8 +93,8 @@ def test_the_page_draws_the_painting_as_strokes_render_does_at_three_zooms(tmp_p
 
 
 #: RMSE in 8-bit levels, measured at the three zooms: stamps 2.4, 2.1, 1.5 (Chromium's anti-aliasing against
-#: ours); a cone partition under ellipses 1.2, 0.9, 0.6; path strokes 2 to 9 px wide whose width changes at every
-#: point 6.6, 7.8, 7.5, at their outlines (pieces of the canvas's constant-width lines against the kernel's
+#: ours); a cone partition under ellipses 1.2, 0.9, 0.6; path strokes 2 to 9 px wide whose width and alpha change
+#: at every point 6.5, 7.5, 8.0, at their outlines (pieces of the canvas's constant-width lines against the kernel's
 #: segments of varying radius: Hertzmann's paths, of one width each, measured 1.5 at 512 px)
 LIMITS = {"stamps": 3.0, "path strokes": 9.0, "a partition under stamps": 2.0}
 
