@@ -41,15 +41,16 @@ MEDIUM = ["medium", "media", "pigment", "paper", "watercolor", "ink", "pastel", 
 # lottie-web in Chromium (test_lottie), which is not a test to run once a mutant
 GROUPS = {
     "format": (["strokefmt/format/*"], [],
-               ["test_format", "test_conformance", "test_conformance_limits", "test_second_reader", "test_hostile",
-                "test_hostile_fuzz", "test_prefetch", "test_paths"]),
+               ["test_format", "test_format_values", "test_conformance", "test_conformance_limits", "test_second_reader",
+                "test_hostile", "test_hostile_fuzz", "test_prefetch", "test_paths", "test_cat", "test_sort", "test_lerp",
+                "test_trips"]),
     "medium": ([f"strokefmt/render/{name}.py" for name in MEDIUM], [],
-               ["test_media", "test_medium", "test_medium_light", "test_medium_marks"]),
+               ["test_media", "test_media_oracles", "test_medium", "test_medium_light", "test_medium_marks"]),
     "ops": (["strokefmt/ops/*"], [],
             ["test_xform", "test_select", "test_sort", "test_lerp", "test_noise", "test_grid", "test_expr", "test_cat",
              "test_map", "test_recolor", "test_duplicate", "test_trips", "test_paths", "test_info"]),
     "interop": (["strokefmt/interop/*"], ["strokefmt/interop/lottie.py"],
-                ["test_importer", "test_image_painter", "test_exporter"]),
+                ["test_importer", "test_interop_errors", "test_image_painter", "test_exporter"]),
 }
 KILLED = {"killed", "timeout", "segfault"}
 
@@ -70,6 +71,19 @@ def sync_tree(tree: Path) -> None:
         shutil.copy2(source, target)
 
 
+def tests_as_at(tree: Path, rev: str, selection: list[str]) -> None:
+    """The tree's tests as they were at the commit ``rev`` (a baseline to measure new tests against): a test file
+    of the selection that did not exist then is left empty, so the selection, and mutmut's record of it, is the
+    same as a later run's."""
+    shutil.rmtree(tree / "tests")
+    archive = subprocess.run(["git", "archive", rev, "tests"], cwd=ROOT, capture_output=True, check=True).stdout
+    subprocess.run(["tar", "-x", "-C", str(tree)], input=archive, check=True)
+    for name in selection:
+        path = tree / "tests" / f"{name}.py"
+        if not path.exists():
+            path.write_text(f'"""{name}: not yet written at {rev}."""\n')
+
+
 def write_config(tree: Path, modules: list[str], left: list[str], tests: list[str]) -> None:
     """The project's pyproject.toml with the group's [tool.mutmut] table after it."""
     text = (ROOT / "pyproject.toml").read_text()
@@ -85,12 +99,14 @@ def write_config(tree: Path, modules: list[str], left: list[str], tests: list[st
     (tree / "pyproject.toml").write_text(text + "\n".join(lines) + "\n")
 
 
-def run_group(name: str, jobs: int) -> int:
+def run_group(name: str, jobs: int, tests_from: str | None = None) -> int:
     modules, left, tests = GROUPS[name]
     tree = OUT / name
     # made before mutmut starts: a PYTHONPATH folder missing at start-up is cached as one that never exists
     (tree / "mutants").mkdir(parents=True, exist_ok=True)
     sync_tree(tree)
+    if tests_from:
+        tests_as_at(tree, tests_from, tests)
     write_config(tree, modules, left, tests)
     mutmut = Path(sys.executable).with_name("mutmut")
     env = {**os.environ, "STROKEFMT_THREADS": "1"}
@@ -204,9 +220,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--group", action="append", choices=sorted(GROUPS), help="only these groups (repeatable)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2, help="mutants tested at once")
     parser.add_argument("--report", action="store_true", help="report the last run, run nothing")
+    parser.add_argument("--tests-from", metavar="REV", help="the tests as at commit REV (a baseline)")
     args = parser.parse_args(argv)
     groups = args.group or list(GROUPS)
-    failed = 0 if args.report else sum(run_group(name, args.jobs) != 0 for name in groups)
+    failed = 0 if args.report else sum(run_group(name, args.jobs, args.tests_from) != 0 for name in groups)
     judged = equivalent_mutants()
     stale = [mutant for name in groups for mutant in report(name, judged)]
     for mutant in stale:
