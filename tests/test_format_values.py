@@ -1,12 +1,16 @@
 """The value rules (strokefmt/format/values.py, spec 1.3 and 1.7) by the exact message and stroke they name: a
 reader that refused the right file with the wrong stroke number, or named a range it does not check, would
-send a user to the wrong line.  Worked by hand, a rule at a time, in every colour space's bounds."""
+send a user to the wrong line.  Worked by hand, a rule at a time, in every colour space's bounds; and the values
+the format derives from a stroke's (widths, symmetry, Kasao's part centroids following their stroke, sRGB's
+curve, a header's copy), each against numbers worked out here."""
 
 import numpy as np
 import pytest
 
+from strokefmt.format.colorspace import lab_to_linear, linear_to_lab, linear_to_srgb, srgb_to_linear
 from strokefmt.format.errors import StrokeError
-from strokefmt.format.schema import Header, default_columns
+from strokefmt.format.parts import follow, has_parts, shift_parts
+from strokefmt.format.schema import Brush, Header, default_columns
 from strokefmt.format.values import check_values, fill_value, stroke_width, thinness_for
 
 
@@ -101,3 +105,86 @@ def test_fill_values_and_widths_by_hand():
     assert stroke_width([30.0, 30.0, 30.0], [0.8, 0.0, 1.0]) == pytest.approx([10.0, 30.0, 30 * np.sqrt(0.001 / 1.999)])
     assert stroke_width(12.0, -1.0) == pytest.approx(12.0)
     assert thinness_for([1 / 3, 1.0, 0.0, 2.0]) == pytest.approx([0.8, 0.0, 0.999, 0.0])
+
+
+def test_kasaos_part_centroids_follow_their_stroke_as_it_turns_and_grows():
+    header, s = records(2, extra=("xa", "ya", "xb", "yb", "xc", "yc"))
+    s["x"], s["y"], s["direction"], s["size"] = [10, 50], [10, 50], [90, 30], [4, 5]
+    s["xa"], s["ya"], s["xb"], s["yb"], s["xc"], s["yc"] = [11, 50], [10, 52], [10, 50], [12, 50], [9, 50], [10, 50]
+    # stroke 0 turned from 0 to 90 degrees counter-clockwise as displayed (y down) and grown from 2 to 4: its
+    # parts one unit right of and two below its centre go two up and four right; stroke 1 had no size before
+    # (its scale stays 1) and has not turned
+    follow(s, [0.0, 30.0], [2.0, 0.0])
+    assert (s["xa"][0], s["ya"][0]) == pytest.approx((10, 8), abs=1e-5)
+    assert (s["xb"][0], s["yb"][0]) == pytest.approx((14, 10), abs=1e-5)
+    assert (s["xc"][0], s["yc"][0]) == pytest.approx((10, 12), abs=1e-5)
+    assert (s["xa"][1], s["ya"][1], s["xb"][1], s["yb"][1]) == pytest.approx((50, 52, 50, 50))
+    shift_parts(s, 3.0, -1.0)
+    assert (s["xa"][0], s["ya"][0], s["xc"][1], s["yc"][1]) == pytest.approx((13, 7, 53, 49), abs=1e-5)
+    assert has_parts(s.dtype.names) and not has_parts(("x", "y", "xa", "ya", "xb", "yb", "xc"))
+
+
+def test_without_part_columns_nothing_follows():
+    header, s = records(2)
+    before = s.copy()
+    follow(s, [0.0, 0.0], [1.0, 1.0])
+    shift_parts(s, 5.0, 5.0)
+    assert s.tobytes() == before.tobytes()
+
+
+@pytest.mark.parametrize("brush, period", [(Brush("circle"), 0), (Brush("cone"), 0), (Brush("rect"), 180),
+                                           (Brush("legacy"), 180), (Brush("polygon"), 60),
+                                           (Brush("polygon", {"sides": 5}), 72), (Brush("polygon", {"sides": 2}), 360),
+                                           (Brush("points"), 360), (Brush("texture:mark"), 360)])
+def test_a_brushs_rotational_period(brush, period):
+    assert brush.symmetry() == period
+
+
+def test_srgbs_curve_and_lab_by_hand():
+    # the curve's two pieces: 12.92 v under 0.0031308, 1.055 v^(1/2.4) - 0.055 above; clipped to [0, 1]
+    assert linear_to_srgb([-0.5, 0.001, 0.5, 1.0, 1.5], np.float64) == pytest.approx(
+        [0.0, 0.01292, 1.055 * 0.5 ** (1 / 2.4) - 0.055, 1.0, 1.0], abs=1e-12)
+    assert srgb_to_linear([0.04045 / 2, 0.5], np.float64) == pytest.approx([0.04045 / 2 / 12.92, 0.214041140], abs=1e-9)
+    # white is L* 100 and black 0; linear 0.18 grey is L* 49.496 (116 0.18^(1/3) - 16), a* = b* = 0
+    lab = linear_to_lab(np.array([[1.0, 1.0, 1.0], [0.0, 0.0, 0.0], [0.18, 0.18, 0.18]]))
+    assert lab == pytest.approx(np.array([[100, 0, 0], [0, 0, 0], [116 * 0.18 ** (1 / 3) - 16, 0, 0]]), abs=1e-4)
+    assert lab_to_linear(lab) == pytest.approx(np.array([[1, 1, 1], [0, 0, 0], [0.18, 0.18, 0.18]]), abs=1e-6)
+    dark = np.array([[0.001, 0.001, 0.001]])  # under the cube root's knee (t < (6/29)^3): the linear piece
+    assert linear_to_lab(dark)[0, 0] == pytest.approx(903.2963 * 0.001, rel=1e-4)
+    assert lab_to_linear(linear_to_lab(dark)) == pytest.approx(dark, abs=1e-9)
+
+
+def test_a_header_copy_is_whole_and_its_own():
+    h = Header(columns=default_columns(("thinness",)), width=30, height=20, units="mm", colorspace="lab",
+               background=(50, 0, 0, 1), meta={"medium": {"name": "ink"}}, history=["img2strokes"],
+               extra={"x-ours": [1]})
+    h.brushes[0] = Brush("polygon", {"sides": 5})
+    h.minor = 1
+    c = h.copy()
+    assert (c.columns, c.width, c.height, c.units, c.colorspace, c.background, c.meta, c.history, c.extra,
+            c.minor) == (h.columns, 30, 20, "mm", "lab", (50, 0, 0, 1), h.meta, ["img2strokes"], {"x-ours": [1]}, 1)
+    assert [(b.name, b.params) for b in c.brushes] == [(b.name, b.params) for b in h.brushes]
+    c.meta["medium"]["name"], c.extra["x-ours"][0], c.brushes[0].params["sides"] = "oil", 2, 7
+    c.history.append("strokes-noise")
+    assert (h.meta["medium"]["name"], h.extra["x-ours"][0], h.brushes[0].params["sides"], h.history) == (
+        "ink", 1, 5, ["img2strokes"])
+
+
+def test_an_empty_painting_is_opaque_zeros():
+    from strokefmt.format.painting import Painting
+    p = Painting.empty(40, 30, units="mm", extra_columns=("thinness",), n=3, colorspace="lab")
+    assert (p.header.width, p.header.height, p.header.units, p.header.colorspace) == (40, 30, "mm", "lab")
+    assert "thinness" in p.header.names and len(p.strokes) == 3
+    assert p.strokes["a"].tolist() == [1, 1, 1] and p.strokes["x"].tolist() == [0, 0, 0]
+    assert len(Painting.empty(10, 10).strokes) == 0
+
+
+def test_no_input_from_a_terminal(monkeypatch):
+    import sys
+
+    from strokefmt.format.files import open_reader
+    monkeypatch.setattr(sys.stdin, "isatty", lambda: True, raising=False)
+    for path in (None, "-"):
+        with pytest.raises(StrokeError) as caught:
+            open_reader(path)
+        assert (caught.value.code, caught.value.message) == ("usage", "no input: give a FILE or pipe a stroke stream in")
