@@ -24,6 +24,7 @@ import argparse
 import ast
 import difflib
 import filecmp
+import hashlib
 import json
 import os
 import shutil
@@ -84,6 +85,25 @@ def tests_as_at(tree: Path, rev: str, selection: list[str]) -> None:
             path.write_text(f'"""{name}: not yet written at {rev}."""\n')
 
 
+def selection_hash(tests: list[str]) -> str:
+    """mutmut 3.8's fingerprint of a test selection (configuration.Config.config_fingerprint)."""
+    return hashlib.sha256(repr(tuple(f"tests/{name}.py" for name in tests)).encode()).hexdigest()[:12]
+
+
+def keep_verdicts_when_tests_are_added(tree: Path, tests: list[str]) -> None:
+    """mutmut starts over when the test selection changes; one that only grew cannot let a killed mutant live,
+    so its verdicts are kept (the stored fingerprint made the new selection's) and mutmut collects the new files'
+    tests as new tests; what survived is tried again by run_group."""
+    stats, record = tree / "mutants" / "mutmut-stats.json", tree / "selection.json"
+    if stats.exists() and record.exists():
+        before = json.loads(record.read_text())
+        data = json.loads(stats.read_text())
+        if set(before) < set(tests) and data["config_fingerprint"].get("test_selection") == selection_hash(before):
+            data["config_fingerprint"]["test_selection"] = selection_hash(tests)
+            stats.write_text(json.dumps(data))
+    record.write_text(json.dumps(tests))
+
+
 def write_config(tree: Path, modules: list[str], left: list[str], tests: list[str]) -> None:
     """The project's pyproject.toml with the group's [tool.mutmut] table after it."""
     text = (ROOT / "pyproject.toml").read_text()
@@ -108,6 +128,7 @@ def run_group(name: str, jobs: int, tests_from: str | None = None) -> int:
     if tests_from:
         tests_as_at(tree, tests_from, tests)
     write_config(tree, modules, left, tests)
+    keep_verdicts_when_tests_are_added(tree, tests)
     mutmut = Path(sys.executable).with_name("mutmut")
     env = {**os.environ, "STROKEFMT_THREADS": "1"}
     env.pop("STROKEFMT_NATIVE", None)
