@@ -49,7 +49,7 @@ GROUPS = {
                ["test_media", "test_media_oracles", "test_medium", "test_medium_light", "test_medium_marks"]),
     "ops": (["strokefmt/ops/*"], [],
             ["test_xform", "test_select", "test_sort", "test_lerp", "test_noise", "test_grid", "test_expr", "test_cat",
-             "test_map", "test_recolor", "test_duplicate", "test_trips", "test_paths", "test_info"]),
+             "test_map", "test_recolor", "test_duplicate", "test_trips", "test_paths", "test_info", "test_ops_errors"]),
     "interop": (["strokefmt/interop/*"], ["strokefmt/interop/lottie.py"],
                 ["test_importer", "test_interop_errors", "test_image_painter", "test_exporter"]),
 }

@@ -1,0 +1,118 @@
+"""The plumbing's refusals (strokefmt/ops), each by its exact code and message, and the values its operations
+give worked by hand where make mutate found them checked only by "it runs": frame times under each easing,
+lerp's ends, a transform's limits."""
+
+import math
+
+import numpy as np
+import pytest
+from conftest import make_painting
+
+from strokefmt.format.errors import StrokeError
+from strokefmt.ops.grid import grid
+from strokefmt.ops.lerp import frame_times, lerp
+from strokefmt.ops.match import match
+from strokefmt.ops.noise import NoiseAmounts, Noiser
+from strokefmt.ops.order import sort_key
+from strokefmt.ops.select import Mapper
+from strokefmt.ops.xform import Transform
+
+
+def refused(call, *args, **kwargs):
+    with pytest.raises(StrokeError) as caught:
+        call(*args, **kwargs)
+    return caught.value.code, caught.value.message
+
+
+@pytest.mark.parametrize("fields, message", [
+    (dict(rotate=math.inf), "transform values must be finite"),
+    (dict(crop=(0, 0, math.nan, 4)), "transform values must be finite"),
+    (dict(stroke_scale=-0.5), "stroke scale must be >= 0, not -0.5"),
+    (dict(scale=(1.0, 0.0)), "scale factors must be > 0, not (1.0, 0.0)"),
+    (dict(flip="x"), "flip 'x': use h, v or hv"),
+    (dict(crop=(0, 0, 5, 0)), "crop width and height must be > 0, not (5, 0)"),
+    (dict(resize=(-1, 5)), "resize width and height must be > 0, not (-1, 5)"),
+])
+def test_a_transform_out_of_its_limits(fields, message):
+    assert refused(Transform(**fields).validate) == ("usage", message)
+
+
+def test_a_transform_at_its_limits_is_valid():
+    for fields in (dict(stroke_scale=0.0), dict(flip="vh"), dict(flip=""), dict(crop=(-5, -5, 1, 1)),
+                   dict(scale=(1e-6, 1e-6))):
+        Transform(**fields).validate()
+
+
+@pytest.mark.parametrize("ease, middle", [("linear", 0.5), ("smooth", 0.5), ("in", 0.125), ("out", 0.875),
+                                          ("in-out", 0.5)])
+def test_frame_times_by_hand(ease, middle):
+    times = frame_times(3, 2.0, 4.0, ease)
+    assert times == pytest.approx([2.0, 2.0 + 2.0 * middle, 4.0])
+    assert frame_times(5, 0.0, 1.0, "in")[1] == pytest.approx(0.25 ** 3)
+    assert frame_times(1, 0.25, 4.0, ease).tolist() == [0.25]
+
+
+def test_frame_times_refusals():
+    assert refused(frame_times, 0) == ("usage", "the number of frames must be at least 1, not 0")
+    assert refused(frame_times, 3, ease="bounce") == ("usage", "easing 'bounce': use one of linear, smooth, in, out, "
+                                                               "in-out")
+
+
+def test_lerp_refusals_and_its_ends():
+    a, b = make_painting(5, seed=1), make_painting(5, seed=2)
+    assert refused(lerp, a, b, math.nan) == ("usage", "t must be finite, not nan")
+    assert refused(lerp, a, make_painting(4), 0.5) == (
+        "mismatch", "the paintings have 5 and 4 strokes; interpolation needs the same number (matching of "
+                    "different counts is not implemented yet)")
+    assert refused(lerp, a, make_painting(5, width=100), 0.5) == (
+        "mismatch", "canvases differ (640x400 px and 100x400 px); bring them together with strokes-xform")
+    for t, ends in ((0, a), (1, b)):
+        got = lerp(a, b, t)
+        assert got.strokes.tobytes() == ends.strokes.tobytes() and got.header.names == a.header.names
+    half = lerp(a, b, 0.5)
+    assert half.strokes["x"] == pytest.approx((a.strokes["x"].astype(float) + b.strokes["x"]) / 2, rel=1e-6)
+
+
+def test_lerp_takes_a_column_one_painting_lacks_from_the_other():
+    a, b = make_painting(4, seed=1, extra=("thinness",)), make_painting(4, seed=2)
+    halfway = lerp(a, b, 0.5)
+    assert halfway.strokes["thinness"].tobytes() == a.strokes["thinness"].tobytes()
+    assert lerp(b, a, 0.5).strokes["thinness"].tobytes() == a.strokes["thinness"].tobytes()
+
+
+def test_matching_refusals():
+    a, b = make_painting(5, seed=1), make_painting(5, seed=2)
+    assert refused(match, a, b, "id") == ("usage", "matching by id needs an 'id' column in both paintings")
+    assert refused(match, a, b, "nearest") == ("usage", "matching 'nearest': use auto, id, exact, bucket or order")
+    ia, ib = make_painting(3, extra=("id",)), make_painting(3, seed=4, extra=("id",))
+    ia.strokes["id"], ib.strokes["id"] = [1, 2, 2], [1, 2, 3]
+    assert refused(match, ia, ib, "id") == ("value", "painting A repeats stroke ids: ids must be unique to match by id")
+
+
+def test_noise_grid_and_sort_refusals():
+    p = make_painting(3)
+    assert refused(Noiser, p.header, NoiseAmounts(), distribution="cauchy") == (
+        "usage", "distribution 'cauchy': use gaussian or uniform")
+    assert refused(Noiser, p.header, NoiseAmounts(size=-0.1)) == (
+        "usage", "--size amount must be a finite number >= 0, not -0.1")
+    assert refused(Noiser, p.header, NoiseAmounts(position=math.inf)) == (
+        "usage", "--position amount must be a finite number >= 0, not inf")
+    assert refused(grid, 100, 100, 0) == ("usage", "spacing must be > 0, not 0")
+    assert refused(grid, 100, 100, 10, jitter=11) == ("usage", "jitter must be between 0 and 10, not 11")
+    assert refused(grid, 1e6, 1e6, 1) == ("usage", "1000000 x 1000000 strokes is too many; use a larger spacing")
+    assert refused(sort_key, p, "chroma") == ("usage", "cannot sort by 'chroma': use a column (x, y, r, g, b, a, size, "
+                                                       "direction, shape) or one of position, color, colour, luminance, hue")
+
+
+def test_a_mapping_refusals():
+    p = make_painting(3)
+    assert refused(Mapper, p.header, []) == ("usage", "give at least one assignment, e.g. 'size = size * 2'")
+    mapper = Mapper(p.header, ["shape = 70000"])
+    assert refused(mapper, p.strokes.copy()) == ("value", "stroke 0: shape = 70000.0 does not fit the column's type u16")
+
+
+def test_a_grid_by_hand():
+    g = grid(30, 20, 10, size=4)
+    assert (g.header.width, g.header.height, len(g.strokes)) == (30, 20, 6)
+    assert g.strokes["x"].tolist() == [5, 15, 25, 5, 15, 25] and g.strokes["y"].tolist() == [5, 5, 5, 15, 15, 15]
+    assert np.all(g.strokes["size"] == 4)
