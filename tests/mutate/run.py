@@ -133,7 +133,9 @@ def run_group(name: str, jobs: int, tests_from: str | None = None) -> int:
     env = {**os.environ, "STROKEFMT_THREADS": "1"}
     env.pop("STROKEFMT_NATIVE", None)
     # mutmut lets a result stand on a resumed run: what survived before is tried again, as new tests may kill it
-    again = [m for m, status in group_results(name).items() if status in ("survived", "no tests", "suspicious")]
+    judged = equivalent_mutants()
+    again = [m for m, status in group_results(name).items()
+             if status in ("survived", "no tests", "suspicious") and m not in judged]
     print(f"{name}: mutating {', '.join(modules)} (log: out/mutate/{name}/mutmut.log)", flush=True)
     with open(tree / "mutmut.log", "w") as log:
         for names in ([], *[again[i:i + 2000] for i in range(0, len(again), 2000)]):
