@@ -26,6 +26,21 @@ def _npz(**arrays) -> bytes:
     return out.getvalue()
 
 
+def refusal(read, data: bytes, name: str):
+    """(code, message, file) of the StrokeError ``read(data, name)`` raises."""
+    with pytest.raises(StrokeError) as caught:
+        read(data, name)
+    return caught.value.code, caught.value.message, caught.value.source
+
+
+def refused_so(read, data: bytes, name: str, code: str, message: str) -> None:
+    """``read`` refuses ``data`` with ``code`` and ``message`` naming ``name`` (a message ending in ': ' is the
+    start of one that goes on with another library's words)."""
+    got_code, got_message, source = refusal(read, data, name)
+    assert (got_code, source) == (code, name)
+    assert got_message.startswith(message) if message.endswith(": ") else got_message == message
+
+
 def _svg(body: str, canvas='width="10" height="10"') -> bytes:
     return f'<svg xmlns="http://www.w3.org/2000/svg" {canvas}>{body}</svg>'.encode()
 
@@ -55,16 +70,12 @@ GEOMETRIZE = [
 
 @pytest.mark.parametrize("text,code,message", GEOMETRIZE)
 def test_geometrize_json_refusals(text, code, message):
-    with pytest.raises(StrokeError) as caught:
-        read_geometrize_json(text.encode(), "in.json")
-    assert (caught.value.code, caught.value.message, caught.value.source) == (code, message, "in.json")
+    refused_so(read_geometrize_json, text.encode(), "in.json", code, message)
 
 
 def test_geometrize_json_that_is_not_json():
-    with pytest.raises(StrokeError) as caught:
-        read_geometrize_json(b"\xff{", "in.json")
-    assert (caught.value.code, caught.value.source) == ("syntax", "in.json")
-    assert caught.value.message.startswith("not JSON: 'utf-8' codec can't decode byte 0xff")
+    refused_so(read_geometrize_json, b"\xff{", "in.json", "syntax",
+               "not JSON: 'utf-8' codec can't decode byte 0xff in position 0: ")
 
 
 ROW = "[0, 0, 2, 3, 0, 1, 0.5, 0.5, 0.5]"
@@ -89,9 +100,7 @@ IMAGE_PAINTER = [
 
 @pytest.mark.parametrize("text,code,message", IMAGE_PAINTER)
 def test_image_painter_json_refusals(text, code, message):
-    with pytest.raises(StrokeError) as caught:
-        read_image_painter_json(text.encode(), "in.json")
-    assert (caught.value.code, caught.value.message, caught.value.source) == (code, message, "in.json")
+    refused_so(read_image_painter_json, text.encode(), "in.json", code, message)
 
 
 SVG = [
@@ -118,9 +127,7 @@ SVG = [
 
 @pytest.mark.parametrize("data,code,message", SVG)
 def test_svg_refusals(data, code, message):
-    with pytest.raises(StrokeError) as caught:
-        read_svg(data, "in.svg")
-    assert (caught.value.code, caught.value.message, caught.value.source) == (code, message, "in.svg")
+    refused_so(read_svg, data, "in.svg", code, message)
 
 
 def test_svg_nested_to_the_limit_is_read():
@@ -143,10 +150,7 @@ ACTIONS = [
 
 @pytest.mark.parametrize("data,code,message", ACTIONS)
 def test_learning_to_paint_refusals(data, code, message):
-    with pytest.raises(StrokeError) as caught:
-        read_actions(data, "a.npy")
-    assert (caught.value.code, caught.value.source) == (code, "a.npy")
-    assert caught.value.message.startswith(message) and (message.endswith(": ") or caught.value.message == message)
+    refused_so(read_actions, data, "a.npy", code, message)
 
 
 def test_learning_to_paint_text_keeps_its_numbers_and_clips_a_little_beyond():
@@ -166,10 +170,7 @@ SNP = [
 
 @pytest.mark.parametrize("data,code,message", SNP)
 def test_stylized_neural_painting_refusals(data, code, message):
-    with pytest.raises(StrokeError) as caught:
-        read_snp(data, "s.npz")
-    assert (caught.value.code, caught.value.source) == (code, "s.npz")
-    assert caught.value.message.startswith(message) and (message.endswith(": ") or caught.value.message == message)
+    refused_so(read_snp, data, "s.npz", code, message)
 
 
 def _brush(painting, i):
