@@ -37,6 +37,19 @@ def make_painting(n=50, seed=0, width=640, height=400, extra=(), **header_fields
     return Painting(header, s)
 
 
+def with_mark_brushes(p, folder, rng):
+    """``p`` with two texture brushes more: the built-in bristle and a random 40 x 12 RGBA mark written to
+    ``folder``/mark.png (from ``rng``); their indices."""
+    from strokefmt.format.schema import Brush
+    from strokefmt.imaging.imageio import write_image
+    rgba = np.dstack([rng.random((12, 40, 3)), np.clip(rng.random((12, 40)) * 1.5, 0, 1)]).astype(np.float32)
+    write_image(str(folder / "mark.png"), np.dstack([rgba[..., :3] * rgba[..., 3:], rgba[..., 3:]]), blend="srgb")
+    p.header.brushes += [Brush("texture:bristle", {"path": "bristle.png"}), Brush("texture:mark", {"path": "mark.png"})]
+    p.header.validate()
+    n = len(p.header.brushes)
+    return n - 2, n - 1
+
+
 @pytest.fixture
 def painting():
     return make_painting()

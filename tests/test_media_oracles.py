@@ -8,11 +8,10 @@ import math
 
 import numpy as np
 import pytest
-from conftest import make_painting
+from conftest import make_painting, with_mark_brushes
 
 from strokefmt.format.colorspace import srgb_to_linear
 from strokefmt.format.errors import StrokeError
-from strokefmt.format.schema import Brush
 from strokefmt.render import pigment, render
 from strokefmt.render.media import MAX_ALONG, depth, size
 from strokefmt.render.medium import MEDIA, medium_from, parse_option
@@ -122,15 +121,9 @@ def test_media_are_read_from_options_and_meta_and_give_their_meta_back():
 
 @pytest.mark.parametrize("name", ["watercolor", "ink", "pastel", "oil"])
 def test_textured_brushes_in_a_medium_are_their_numpy_twins(tmp_path, name):
-    from strokefmt.imaging.imageio import write_image
     rng = np.random.default_rng(1)
-    rgba = np.dstack([rng.random((12, 40, 3)), np.clip(rng.random((12, 40)) * 1.5, 0, 1)]).astype(np.float32)
-    write_image(str(tmp_path / "mark.png"), np.dstack([rgba[..., :3] * rgba[..., 3:], rgba[..., 3:]]), blend="srgb")
     p = make_painting(80, seed=4, width=160, height=120)
-    p.header.brushes += [Brush("texture:bristle", {"path": "bristle.png"}), Brush("texture:mark", {"path": "mark.png"})]
-    p.header.validate()
-    n = len(p.header.brushes)
-    p.strokes["shape"] = rng.choice([n - 2, n - 1], len(p.strokes))
+    p.strokes["shape"] = rng.choice(with_mark_brushes(p, tmp_path, rng), len(p.strokes))
     compiled, twin = (render(p, 320, 240, medium=MEDIA[name], backend=backend, brush_folders=(str(tmp_path),))
                       for backend in ("compiled", "numpy"))
     assert np.abs(compiled - twin).max() < 2e-4
