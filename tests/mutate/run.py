@@ -85,9 +85,14 @@ def tests_as_at(tree: Path, rev: str, selection: list[str]) -> None:
             path.write_text(f'"""{name}: not yet written at {rev}."""\n')
 
 
+def test_paths(tests: list[str]) -> list[str]:
+    """``test_x`` is tests/test_x.py, ``test_x::test_y`` that file's test_y."""
+    return ["tests/{}.py{}{}".format(*name.partition("::")) for name in tests]
+
+
 def selection_hash(tests: list[str]) -> str:
     """mutmut 3.8's fingerprint of a test selection (configuration.Config.config_fingerprint)."""
-    return hashlib.sha256(repr(tuple(f"tests/{name}.py" for name in tests)).encode()).hexdigest()[:12]
+    return hashlib.sha256(repr(tuple(test_paths(tests))).encode()).hexdigest()[:12]
 
 
 def keep_verdicts_when_tests_are_added(tree: Path, tests: list[str]) -> None:
@@ -112,7 +117,7 @@ def write_config(tree: Path, modules: list[str], left: list[str], tests: list[st
         "only_mutate": modules,
         "do_not_mutate": left,
         "also_copy": ["spec/", "tools/", "examples/", "docs/", "Makefile", "README.md"],
-        "pytest_add_cli_args_test_selection": [f"tests/{name}.py" for name in tests],
+        "pytest_add_cli_args_test_selection": test_paths(tests),
         "pytest_add_cli_args": ["-p", "no:xdist", "-p", "no:cacheprovider", "-q"],
     }
     lines = ["", "[tool.mutmut]"] + [f"{key} = {json.dumps(value)}" for key, value in table.items()]
@@ -122,30 +127,62 @@ def write_config(tree: Path, modules: list[str], left: list[str], tests: list[st
 def run_group(name: str, jobs: int, tests_from: str | None = None) -> int:
     modules, left, tests = GROUPS[name]
     tree = OUT / name
-    # made before mutmut starts: a PYTHONPATH folder missing at start-up is cached as one that never exists
-    (tree / "mutants").mkdir(parents=True, exist_ok=True)
+    tree.mkdir(parents=True, exist_ok=True)
     sync_tree(tree)
     if tests_from:
         tests_as_at(tree, tests_from, tests)
     write_config(tree, modules, left, tests)
     keep_verdicts_when_tests_are_added(tree, tests)
+    # mutmut lets a result stand on a resumed run: what survived before is tried again, as new tests may kill it
+    print(f"{name}: mutating {', '.join(modules)} (log: out/mutate/{name}/mutmut.log)", flush=True)
+    return mutmut_run(tree, [[], *batches(survivors(name))], jobs)
+
+
+AGAIN = ("survived", "no tests", "suspicious")
+
+
+def survivors(name: str) -> list[str]:
+    """What the group's last run let through, but those judged equivalent."""
+    judged = equivalent_mutants()
+    return [m for m, status in group_results(name).items() if status in AGAIN and m not in judged]
+
+
+def batches(names: list[str]) -> list[list[str]]:
+    return [names[i:i + 2000] for i in range(0, len(names), 2000)]
+
+
+def mutmut_run(tree: Path, runs: list[list[str]], jobs: int) -> int:
+    """``mutmut run`` in ``tree`` once for each list of mutants (an empty one: all not yet run)."""
     mutmut = Path(sys.executable).with_name("mutmut")
     env = {**os.environ, "STROKEFMT_THREADS": "1"}
     env.pop("STROKEFMT_NATIVE", None)
-    # mutmut lets a result stand on a resumed run: what survived before is tried again, as new tests may kill it
-    judged = equivalent_mutants()
-    again = [m for m, status in group_results(name).items()
-             if status in ("survived", "no tests", "suspicious") and m not in judged]
-    print(f"{name}: mutating {', '.join(modules)} (log: out/mutate/{name}/mutmut.log)", flush=True)
     with open(tree / "mutmut.log", "w") as log:
-        for names in ([], *[again[i:i + 2000] for i in range(0, len(again), 2000)]):
+        for names in runs:
             done = subprocess.run([str(mutmut), "run", "--max-children", str(jobs), *names], cwd=tree, env=env,
                                   stdout=log, stderr=subprocess.STDOUT)
             if done.returncode:
-                print(f"{name}: mutmut failed with exit {done.returncode}; see out/mutate/{name}/mutmut.log",
+                print(f"mutmut failed with exit {done.returncode}; see {tree.relative_to(ROOT)}/mutmut.log",
                       file=sys.stderr)
                 return done.returncode
     return 0
+
+
+def run_against(name: str, tests: list[str], jobs: int) -> int:
+    """Try what survived the group's last run against ``tests`` alone (new tests: the others passed on those
+    mutants already, and a test's verdict does not depend on the others), in a copy of its tree,
+    out/mutate/GROUP-against; the report counts a mutant killed in either."""
+    names = survivors(name)
+    tree = OUT / f"{name}-against"
+    if tree.exists():
+        shutil.rmtree(tree)
+    shutil.copytree(OUT / name, tree, symlinks=True)
+    sync_tree(tree)
+    (tree / "selection.json").unlink(missing_ok=True)
+    modules, left, _ = GROUPS[name]
+    write_config(tree, modules, left, tests)
+    print(f"{name}: {len(names)} survivors against {', '.join(tests)} (log: out/mutate/{name}-against/mutmut.log)",
+          flush=True)
+    return mutmut_run(tree, batches(names), jobs) if names else 0
 
 
 def equivalent_mutants() -> dict[str, str]:
@@ -164,12 +201,14 @@ def group_results(name: str) -> dict[str, str]:
 
     modules, left, _ = GROUPS[name]
     results = {}
-    for meta in sorted((OUT / name / "mutants").rglob("*.py.meta")):
-        source = str(meta.relative_to(OUT / name / "mutants"))[:-len(".meta")]
-        if not any(fnmatch(source, p) for p in modules) or any(fnmatch(source, p) for p in left):
-            continue
-        codes = json.loads(meta.read_text())["exit_code_by_key"]
-        results.update({mutant: status_by_exit_code[code] for mutant, code in codes.items()})
+    for tree in (OUT / name, OUT / f"{name}-against"):
+        for meta in sorted((tree / "mutants").rglob("*.py.meta")):
+            source = str(meta.relative_to(tree / "mutants"))[:-len(".meta")]
+            if not any(fnmatch(source, p) for p in modules) or any(fnmatch(source, p) for p in left):
+                continue
+            for mutant, code in json.loads(meta.read_text())["exit_code_by_key"].items():
+                if tree.name == name or status_by_exit_code[code] in KILLED:  # the copy's kills only
+                    results[mutant] = status_by_exit_code[code]
     return results
 
 
@@ -244,9 +283,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2, help="mutants tested at once")
     parser.add_argument("--report", action="store_true", help="report the last run, run nothing")
     parser.add_argument("--tests-from", metavar="REV", help="the tests as at commit REV (a baseline)")
+    parser.add_argument("--against", nargs="+", metavar="TEST",
+                        help="try the last run's survivors against these tests only (test_x, test_x::test_y)")
     args = parser.parse_args(argv)
     groups = args.group or list(GROUPS)
-    failed = 0 if args.report else sum(run_group(name, args.jobs, args.tests_from) != 0 for name in groups)
+    if args.report:
+        failed = 0
+    elif args.against:
+        failed = sum(run_against(name, args.against, args.jobs) != 0 for name in groups)
+    else:
+        failed = sum(run_group(name, args.jobs, args.tests_from) != 0 for name in groups)
     judged = equivalent_mutants()
     stale = [mutant for name in groups for mutant in report(name, judged)]
     for mutant in stale:
