@@ -195,3 +195,62 @@ def test_a_medium_without_a_recorded_footprint_is_measured():
     assert "pastel" not in FOOTPRINT_SCALE
     assert footprint_scale("pastel") == measure_footprint("pastel") and 1.0 < footprint_scale("pastel") < 2.0
     assert footprint_scale() == FOOTPRINT_SCALE["oil"]
+
+
+def test_the_weave_and_where_it_shows_by_hand():
+    from dataclasses import replace
+
+    from strokefmt.render.impasto import PaintLayer, surface, weave
+    # a 600-unit canvas at 3 px a unit: the weave's period is 600 x 3 / 360 = 5 px, its threads weave / 4 of
+    # it high (1 px at weave 0.8); under 4 px a period it fades out, gone at 2, and only oil lies on canvas
+    height = np.zeros((40, 50), np.float32)
+    layer = PaintLayer(replace(MEDIA["oil"], weave=0.8), height, (0, 0), 3.0, 600.0)
+    threads = weave(layer)
+    assert threads.dtype == np.float32 and 0.9 < threads.max() <= 1.0 and threads.min() >= 0
+    half = weave(PaintLayer(replace(MEDIA["oil"], weave=0.8), height, (0, 0), 1.8, 600.0))  # 3 px: half faded,
+    assert half.max() == pytest.approx(0.8 * 3 * 0.25 * 0.5 * np.sin(np.pi / 3), rel=1e-5)  # pixels a third apart
+    assert not weave(PaintLayer(replace(MEDIA["oil"], weave=0.8), height, (0, 0), 1.2, 600.0)).any()  # 2 px
+    assert not weave(PaintLayer(MEDIA["watercolor"], height, (0, 0), 3.0, 600.0)).any()
+    # the paint hides the weave as it thickens: gone under half a period (2.5 px) of paint
+    for paint, showing in ((0.0, 1.0), (1.25, 0.5), (2.5, 0.0), (4.0, 0.0)):
+        layer = PaintLayer(replace(MEDIA["oil"], weave=0.8), np.full((40, 50), paint, np.float32), (0, 0), 3.0, 600.0)
+        assert surface(layer) == pytest.approx(paint + threads * showing, abs=1e-6)
+    bare = PaintLayer(MEDIA["oil"], np.full((4, 4), 0.5, np.float32), (0, 0), 3.0, 600.0)
+    assert surface(bare) is bare.height  # no weave: the paint alone
+
+
+def test_the_paper_without_the_kernel_is_its_grain_block_by_block():
+    from strokefmt.render.paper import grain
+    # 150 rows: past two of the fallback's blocks of 64
+    assert np.array_equal(grain(150, 40, (13, 2900), 3000.0, compiled=False), grain(150, 40, (13, 2900), 3000.0))
+
+
+def test_a_media_kernel_row_by_hand():
+    from dataclasses import fields
+
+    from strokefmt.render.media import OWN, kernel_row
+    ink = parse_option("ink,pool=0.4")
+    row = ink.kernel_params(800.0)
+    assert (row[6], row[7]) == (800.0, ink.kind) and row.dtype == np.float64
+    own = [getattr(ink, f.name) for f in fields(ink) if f.name != "name"]
+    assert row[OWN:OWN + len(own)].tolist() == own and not row[:6].any() and not row[OWN + len(own):].any()
+    assert kernel_row(2, 10.0, [0.5]).tolist()[6:OWN + 1] == [10.0, 2.0] + [0.0] * (OWN - 8) + [0.5]
+
+
+def test_pigment_laid_by_hand():
+    from strokefmt.render.media import lay
+    # density: what lies under is kept but hide x alpha of it (1 - 0.5 x 0.8 = 0.6); of the wash, glaze (a
+    # quarter) is added, the rest only where what is left is less than its own density
+    region = np.array([[[1.0, 0.0, 0.5, 0.7]]])
+    lay(region, np.array([[[0.5, 0.5, 0.5]]]), np.array([[0.8]]), "density", glaze=0.25, hide=0.5)
+    assert region[0, 0] == pytest.approx([0.7, 0.4, 0.52, 0.7])
+    region = np.array([[[0.2, 0.4, 0.6, 0.5]]])
+    lay(region, np.array([[[1.0, 0.0, 0.0]]]), np.array([[0.5]]), "colour")
+    assert region[0, 0] == pytest.approx([0.6, 0.2, 0.3, 0.75])
+
+
+def test_linear_light_past_white_is_white_and_a_key_takes_one_equals_sign():
+    assert pigment.into("density", [1.5, 2.0, 0.5], "linear") == pytest.approx([0.0, 0.0, math.log(2)])
+    with pytest.raises(StrokeError) as caught:
+        parse_option("ink,pool=1=2")
+    assert caught.value.message == "--medium: 'pool=1=2' is not KEY=NUMBER"
