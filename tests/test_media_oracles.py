@@ -178,7 +178,8 @@ def test_a_window_of_rows_is_those_rows_of_the_layer_with_its_weave():
 @pytest.mark.parametrize("option", ["watercolor,edge=0.4,rim=0.3,grain=0.7,flow=0.6,wobble=0.2,glaze=0.5,hide=0.2",
                                     "ink,pool=0.6,rim=0.2,grain=0.4,lines=0.1,wobble=0.05,glaze=0.4,hide=0.6",
                                     "pastel,tooth=0.55,soft=0.6,smudge=0.7,opacity=0.7,catch=0.3",
-                                    "oil,streak=0.6,dry=0.8,splay=0.7,bristles=300,cover=0.4,relief=2,weave=0.5,light=200"])
+                                    "oil,streak=0.6,dry=0.8,splay=0.7,bristles=300,cover=0.4,relief=2,weave=0.5,light=200",
+                                    "oil,mix=pigment,streak=0.5"])
 def test_the_twins_agree_away_from_the_defaults(option):
     # a parameter at 1 or 0 by default multiplies or adds nothing: only other values tell a twin that divides
     # by it, or forgets it, from one that does not
