@@ -167,6 +167,20 @@ def mutmut_run(tree: Path, runs: list[list[str]], jobs: int) -> int:
     return 0
 
 
+def fold_kills(against: Path, tree: Path) -> None:
+    """The mutants killed in ``against`` recorded as killed in ``tree``'s results (mutmut's .meta files)."""
+    from mutmut.stats import status_by_exit_code
+
+    for meta in against.joinpath("mutants").rglob("*.py.meta"):
+        killed = {m: c for m, c in json.loads(meta.read_text())["exit_code_by_key"].items()
+                  if status_by_exit_code[c] in KILLED}
+        target = tree / meta.relative_to(against)
+        if killed and target.exists():
+            data = json.loads(target.read_text())
+            data["exit_code_by_key"].update({m: c for m, c in killed.items() if m in data["exit_code_by_key"]})
+            target.write_text(json.dumps(data))
+
+
 def run_against(name: str, tests: list[str], jobs: int) -> int:
     """Try what survived the group's last run against ``tests`` alone (new tests: the others passed on those
     mutants already, and a test's verdict does not depend on the others), in a copy of its tree,
@@ -174,6 +188,7 @@ def run_against(name: str, tests: list[str], jobs: int) -> int:
     names = survivors(name)
     tree = OUT / f"{name}-against"
     if tree.exists():
+        fold_kills(tree, OUT / name)
         shutil.rmtree(tree)
     shutil.copytree(OUT / name, tree, symlinks=True)
     sync_tree(tree)
