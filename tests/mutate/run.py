@@ -42,9 +42,9 @@ MEDIUM = ["medium", "media", "pigment", "paper", "watercolor", "ink", "pastel", 
 # lottie-web in Chromium (test_lottie), which is not a test to run once a mutant
 GROUPS = {
     "format": (["strokefmt/format/*"], [],
-               ["test_format", "test_format_values", "test_format_inputs", "test_conformance", "test_conformance_limits",
-                "test_second_reader", "test_hostile", "test_hostile_fuzz", "test_prefetch", "test_paths", "test_cat",
-                "test_sort", "test_lerp", "test_trips"]),
+               ["test_format", "test_format_values", "test_format_inputs", "test_format_files", "test_conformance",
+                "test_conformance_limits", "test_second_reader", "test_hostile", "test_hostile_fuzz", "test_prefetch",
+                "test_paths", "test_cat", "test_sort", "test_lerp", "test_trips"]),
     "medium": ([f"strokefmt/render/{name}.py" for name in MEDIUM], [],
                ["test_media", "test_media_oracles", "test_medium", "test_medium_light", "test_medium_marks"]),
     "ops": (["strokefmt/ops/*"], [],
