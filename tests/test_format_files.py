@@ -106,3 +106,72 @@ def test_luminance_hue_and_conversions_by_hand():
     assert convert_colours(np.array([[1.0, 1.0, 1.0]]), "srgb", "lab") == pytest.approx(np.array([[100, 0, 0]]), abs=1e-4)
     assert refused(convert_colours, srgb, "srgb", "cmyk") == (
         "usage", "colour space 'cmyk': use one of srgb, linear-srgb, lab", None)
+
+
+@pytest.mark.parametrize("text, rgba", [
+    ("White", (1, 1, 1, 1)), ("transparent", (0, 0, 0, 0)), ("#f80", (1, 0x88 / 255, 0, 1)),
+    ("#f808", (1, 0x88 / 255, 0, 0x88 / 255)), ("ff8000", (1, 0x80 / 255, 0, 1)),
+    ("ff800040", (1, 0x80 / 255, 0, 0x40 / 255)), ("0,0.5,1", (0, 0.5, 1, 1)), ("0.25", (0.25, 0.25, 0.25, 1)),
+    (" 0.2 0.4 0.6 0.5 ", (0.2, 0.4, 0.6, 0.5)),
+])
+def test_colours_as_people_write_them(text, rgba):
+    from strokefmt.format.colour_names import parse_colour
+    assert parse_colour(text) == pytest.approx(rgba)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("f80", "'f80' is not a colour: give a CSS name (white), #rrggbb[aa], or 3 or 4 numbers in 0..1 (0.2,0.4,0.6[,1])"),
+    ("ff8000a", "'ff8000a' is not a colour: give a CSS name (white), #rrggbb[aa], or 3 or 4 numbers in 0..1 "
+                "(0.2,0.4,0.6[,1])"),
+    ("0.1,0.2", "'0.1,0.2' is not a colour: give a CSS name (white), #rrggbb[aa], or 3 or 4 numbers in 0..1 "
+                "(0.2,0.4,0.6[,1])"),
+    ("0.5,255,0", "'0.5,255,0': 255 is outside 0..1 (colour numbers are fractions; for 8-bit values write #rrggbb)"),
+    ("nan,0,0", "'nan,0,0': nan is outside 0..1 (colour numbers are fractions; for 8-bit values write #rrggbb)"),
+])
+def test_a_colour_that_is_none_says_what_is(text, message):
+    from strokefmt.format.colour_names import parse_colour
+    with pytest.raises(ValueError) as caught:
+        parse_colour(text)
+    assert str(caught.value) == message
+
+
+def test_long_values_are_shown_short_and_history_has_no_control_characters():
+    from strokefmt.format.jsontext import shown
+    from strokefmt.format.schema import Header, default_columns
+    assert shown("x" * 22) == "'" + "x" * 22 + "'"  # 24 characters, whole
+    assert shown(10 ** 30) == "100000000000... (31 characters)"
+    h = Header(columns=default_columns(()), width=10, height=10)
+    h.add_history("strokes-noise\t--seed 3\x1b[31m\x7f")
+    assert h.history[-1] == "strokes-noise --seed 3 [31m "
+
+
+def test_a_frame_writer_refuses_a_name_without_a_number_and_a_missing_folder(tmp_path):
+    from conftest import make_painting
+
+    from strokefmt.format.sequence import FrameWriter
+    assert refused(FrameWriter, "same.strokes", None) == (
+        "usage", "output 'same.strokes' is not a pattern with one %d (e.g. 'frame-%04d.png')", None)
+    assert refused(FrameWriter, "a-%d-%d.strokes", 2) == (
+        "usage", "output 'a-%d-%d.strokes' is not a pattern with one %d (e.g. 'frame-%04d.png')", None)
+    writer = FrameWriter(str(tmp_path / "w-%02d.strokes"), text=True)
+    assert writer.write(make_painting(2), frame=0) == str(tmp_path / "w-00.strokes")
+    assert (tmp_path / "w-00.strokes").read_bytes().startswith(b"#strokes")
+    lost = FrameWriter(str(tmp_path / "gone" / "f-%d.strokes"))
+    assert refused(lost.next_name) == ("io", "cannot write here: no such folder", str(tmp_path / "gone" / "f-0.strokes"))
+    counted = FrameWriter(str(tmp_path / "c-%d.strokes"), 2)
+    assert [counted.next_name() for _ in range(3)] == [str(tmp_path / f"c-{i}.strokes") for i in range(3)]
+
+
+def test_whole_and_streamed_outputs_in_either_encoding(tmp_path):
+    from conftest import make_painting
+
+    from strokefmt import StrokeReader, encode
+    from strokefmt.format.files import stream_chunks, write_whole
+    p = make_painting(30, seed=5)
+    for text in (False, True):
+        write_whole(p, str(tmp_path / "w"), text)
+        assert (tmp_path / "w").read_bytes() == encode(p.header, p.strokes, text=text)
+        (tmp_path / "in").write_bytes(encode(p.header, p.strokes))
+        with open(tmp_path / "in", "rb") as f:
+            stream_chunks(StrokeReader(f, "in"), p.header, lambda chunk: chunk, str(tmp_path / "s"), text)
+        assert (tmp_path / "s").read_bytes() == encode(p.header, p.strokes, text=text)
