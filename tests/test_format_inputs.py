@@ -69,3 +69,31 @@ def test_a_painting_written_is_its_bytes_and_a_wrong_dtype_is_refused():
     wrong = Painting(p.header, np.zeros(3, [("x", "<f4")]))
     assert refused(write_painting, wrong, io.BytesIO()) == (
         "usage", "the strokes' dtype does not match the header's columns", None)
+
+
+def test_a_tool_writes_to_stdout_a_file_or_refuses(tmp_path, monkeypatch):
+    from strokefmt.format.files import Output
+    out = io.TextIOWrapper(io.BytesIO())
+    out.isatty = lambda: True
+    monkeypatch.setattr(sys, "stdout", out)
+    assert refused(Output, "-") == ("usage", "refusing to write binary strokes to a terminal: use --text, -o FILE, or "
+                                             "a pipe", None)
+    with Output("-", binary=False) as f:  # text to a terminal is fine
+        f.write(b"#strokes")
+    assert out.buffer.getvalue() == b"#strokes"
+    missing = str(tmp_path / "no" / "p.strokes")
+    assert refused(Output, missing) == ("io", "cannot write here: no such folder", missing)
+    with Output(str(tmp_path / "p.strokes")) as f:
+        f.write(b"abc")
+    assert (tmp_path / "p.strokes").read_bytes() == b"abc"
+
+
+@pytest.mark.parametrize("sides, ok", [(3, True), (256, True), (2, False), (257, False), (True, False), (4.0, False)])
+def test_a_polygons_sides(sides, ok):
+    from strokefmt.format.schema import Brush
+    brush = Brush("polygon", {"sides": sides})
+    if ok:
+        assert brush.sides() == sides
+    else:
+        assert refused(brush.sides) == ("value", f"brush 'polygon': sides {sides!r} is not an integer in 3..256", None)
+    assert Brush("polygon").sides() == 6
