@@ -238,3 +238,55 @@ def test_svg_transforms_by_hand(text, point, expected):
 def test_svg_vectors_turn_but_do_not_move():
     from strokefmt.interop.svg_in import parse_transform, vector
     assert vector(parse_transform("translate(5 5) rotate(90) scale(3)"), 1, 0) == pytest.approx((0, 3))
+
+
+def _shape(kind, data, colour=(10, 20, 30, 255)):
+    return {"type": kind, "data": list(data), "color": list(colour)}
+
+
+BACKGROUND = _shape(1, (0, 0, 200, 100))
+
+
+@pytest.mark.parametrize("entries, canvas", [
+    ([], None), ([3], None), ([_shape(1, (0, 0, 200))], None),
+    ([BACKGROUND, _shape(32, (50.5, 40.25, 3))], (200, 100)),  # the C++ front end's: the far corner as it is
+    ([_shape(1, (0, 0, 199, 99)), _shape(4, (0, 0, 199, 50, 10, 99))], (200, 100)),  # a port's: w - 1 and h - 1
+    ([_shape(1, (0, 0, 199, 99)), _shape(4, (0, 0, 150, 50, 10, 60))], (199, 99)),  # no shape reaches the corner
+    ([_shape(2, (0, 0, 200, 100, 180)), _shape(32, (5.5, 5, 3))], (200, 100)),  # turned half a turn: still level
+    ([_shape(2, (0, 0, 200, 100, 30))], None), ([_shape(1, (1, 0, 200, 100))], None),
+    ([_shape(1, (0, 1, 200, 100))], None), ([_shape(1, (0, 0, 200, 100), (1, 2, 3, 254))], None),
+    ([_shape(1, (0, 0, 0.5, 100))], None), ([{"type": 1, "data": [0, 0, 200, 100], "color": "red"}], None),
+])
+def test_geometrizes_canvas_from_its_background_by_hand(entries, canvas):
+    from strokefmt.interop.geometrize_json import canvas_of
+    assert canvas_of(entries) == canvas
+
+
+def test_geometrize_json_without_a_background_takes_its_shapes_extent():
+    import json
+    p = read_geometrize_json(json.dumps([_shape(32, (40, 30, 5)), _shape(32, (10, 70, 4))]).encode(), "in.json")
+    assert (p.header.width, p.header.height) == (45, 74)  # x + r and y + r at most (a circle's size is 2 r)
+
+
+def test_image_painters_json_written_by_hand():
+    import json
+
+    from conftest import make_painting
+
+    from strokefmt.interop.image_painter import write_image_painter_json
+    p = make_painting(3, width=1.2, height=0.4, extra=("thinness",))
+    p.strokes["shape"] = [p.header.brush_names.index(n) for n in ("rect", "line", "circle")]
+    p.strokes["x"], p.strokes["y"], p.strokes["size"], p.strokes["direction"] = [0.5, 0, 0.75], [0.25, 0, 0.5], 2, 90
+    p.strokes["thinness"] = [0.6, 0, 0.6]
+    data, left_out = write_image_painter_json(p)
+    doc = json.loads(data)
+    # a canvas under 1 px is 1 px; x and y from its centre pixel, y up; sx and sy a quarter of length and width
+    # (a rect of thinness 0.6 is half as wide as long; a circle is round); theta is the direction turned clockwise
+    assert doc["shape"] == [1, 1, 3] and left_out == 1  # the line is not one of its shapes
+    (x, y, sx, sy, theta, *_), (cx, cy, csx, csy, *_) = doc["Q"]
+    assert (x, y, sx, sy, theta) == pytest.approx((0.0, 0.25, 0.5, 0.25, -np.pi / 2))
+    assert (cx, cy, csx, csy) == pytest.approx((0.25, 0.0, 0.5, 0.5))
+    lab = make_painting(2, colorspace="lab")
+    assert refusal(lambda data, name: write_image_painter_json(lab), b"", "") == (
+        "usage", "Image Painter's colours are sRGB; convert the lab painting first (strokes-cat --colorspace srgb)",
+        None)
