@@ -255,3 +255,19 @@ def test_linear_light_past_white_is_white_and_a_key_takes_one_equals_sign():
     with pytest.raises(StrokeError) as caught:
         parse_option("ink,pool=1=2")
     assert caught.value.message == "--medium: 'pool=1=2' is not KEY=NUMBER"
+
+
+def test_a_pure_glaze_by_default_adds_its_density():
+    from strokefmt.render.media import lay
+    region = np.array([[[1.0, 0.0, 0.5, 0.7]]])
+    lay(region, np.array([[[0.5, 0.5, 0.5]]]), np.array([[0.8]]), "density")  # glaze 1, hide 0
+    assert region[0, 0] == pytest.approx([1.4, 0.4, 0.9, 0.7])
+
+
+def test_without_the_compiled_kernels_the_paper_is_the_same(monkeypatch):
+    import sys
+
+    from strokefmt.render.paper import grain
+    compiled = grain(70, 30, (5, 9), 2000.0)
+    monkeypatch.setitem(sys.modules, "strokefmt.kernels._native", None)  # its import fails, as when not built
+    assert np.array_equal(grain(70, 30, (5, 9), 2000.0), compiled)

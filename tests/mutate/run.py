@@ -272,10 +272,12 @@ def mutant_sources(tree: Path) -> dict[str, str]:
 
 
 def changed_line(sources: dict[str, str], mutant: str) -> str:
-    """The first line a mutant changed, as it reads in the mutant."""
-    original = sources.get(mutant.rpartition("__mutmut_")[0] + "__mutmut_orig", "").splitlines()[1:]
-    mutated = sources.get(mutant, "").splitlines()[1:]
-    added = [line[1:].strip() for line in difflib.unified_diff(original, mutated, lineterm="", n=0)
+    """The first line a mutant changed, as it reads in the mutant (its def line too: a default's value)."""
+    stem = mutant.rpartition("__mutmut_")[0]
+    own = mutant.rpartition(".")[2]
+    original = sources.get(stem + "__mutmut_orig", "").replace(stem.rpartition(".")[2] + "__mutmut_orig", own)
+    added = [line[1:].strip() for line in difflib.unified_diff(original.splitlines(), sources.get(mutant, "").splitlines(),
+                                                               lineterm="", n=0)
              if line.startswith("+") and not line.startswith("+++")]
     return added[0] if added else "(a line removed)"
 
