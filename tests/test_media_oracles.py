@@ -267,7 +267,9 @@ def test_a_pure_glaze_by_default_adds_its_density():
 def test_without_the_compiled_kernels_the_paper_is_the_same(monkeypatch):
     import sys
 
+    import strokefmt.kernels
     from strokefmt.render.paper import grain
     compiled = grain(70, 30, (5, 9), 2000.0)
-    monkeypatch.setitem(sys.modules, "strokefmt.kernels._native", None)  # its import fails, as when not built
+    monkeypatch.delattr(strokefmt.kernels, "_native", raising=False)  # its import fails, as when it is not built
+    monkeypatch.setitem(sys.modules, "strokefmt.kernels._native", None)
     assert np.array_equal(grain(70, 30, (5, 9), 2000.0), compiled)
