@@ -50,6 +50,10 @@ def test_a_texture_brush_is_found_by_its_path_or_name_and_extension(tmp_path):
         name = f"by-name{ext[1:]}"
         assert resolve_brush(name, None, [str(first)]) == str(first / f"{name}{ext}")
     assert resolve_brush("nothing", None, [str(first), str(second)]) is None
+    assert refused(resolve_brush, "texture:t", "../t.png", [str(first)])[1] == LEAVES.replace("brush b", "texture brush "
+                                                                                             "'texture:t'").format("../t.png")
+    assert refused(resolve_brush, "../up", None, [str(first)])[1] == LEAVES.replace("brush b", "texture brush "
+                                                                                    "'../up'").format("../up.png")
     (second / "out").symlink_to(tmp_path)
     (tmp_path / "secret.png").write_bytes(b"x")
     code, message, _ = refused(resolve_brush, "texture:s", "out/secret.png", [str(second)])
@@ -96,7 +100,7 @@ def test_luminance_hue_and_conversions_by_hand():
     # HSV hue: red 0, yellow 60, green 120, cyan 180, blue 240, magenta 300; grey 0
     r, g, b = np.array([[1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 1, 1], [0, 0, 1], [1, 0, 1], [0.5, 0.5, 0.5]]).T
     assert hue(r, g, b) == pytest.approx([0, 60, 120, 180, 240, 300, 0])
-    assert hue([0.5, 0.2], [0.2, 0.5], [0.35, 0.2]) == pytest.approx([330, 120])
+    assert hue([0.5, 0.2, 0.2, 0.3], [0.2, 0.5, 0.6, 0.2], [0.35, 0.2, 0.4, 0.6]) == pytest.approx([330, 120, 150, 255])
     assert hue([50, 50], [10, 0], [10, -10], "lab") == pytest.approx([45, 270])
     srgb = np.array([[0.5, 0.2, 1.0]])
     linear = convert_colours(srgb, "srgb", "linear-srgb")
@@ -104,6 +108,10 @@ def test_luminance_hue_and_conversions_by_hand():
     assert convert_colours(linear, "linear-srgb", "srgb") == pytest.approx(srgb, abs=1e-9)
     assert convert_colours(np.array([[2.0, -1.0, 0.5]]), "linear-srgb", "srgb")[0, :2] == pytest.approx([1.0, 0.0])
     assert convert_colours(np.array([[1.0, 1.0, 1.0]]), "srgb", "lab") == pytest.approx(np.array([[100, 0, 0]]), abs=1e-4)
+    # what the target cannot hold is clipped: lab's L* to 100, and light under 0 is none
+    assert convert_colours(np.array([[4.0, 4.0, 4.0], [-1.0, -1.0, -1.0]]), "linear-srgb", "lab")[:, 0] == pytest.approx(
+        [100.0, 0.0], abs=1e-6)
+    assert convert_colours([0.5, 0.2, 1.0], "srgb", "srgb").tolist() == [[0.5, 0.2, 1.0]]
     assert refused(convert_colours, srgb, "srgb", "cmyk") == (
         "usage", "colour space 'cmyk': use one of srgb, linear-srgb, lab", None)
 
@@ -139,6 +147,7 @@ def test_long_values_are_shown_short_and_history_has_no_control_characters():
     from strokefmt.format.jsontext import shown
     from strokefmt.format.schema import Header, default_columns
     assert shown("x" * 22) == "'" + "x" * 22 + "'"  # 24 characters, whole
+    assert shown("x" * 23) == "'xxxxxxxxxxx... (25 characters)"
     assert shown(10 ** 30) == "100000000000... (31 characters)"
     h = Header(columns=default_columns(()), width=10, height=10)
     h.add_history("strokes-noise\t--seed 3\x1b[31m\x7f")

@@ -97,3 +97,76 @@ def test_a_polygons_sides(sides, ok):
     else:
         assert refused(brush.sides) == ("value", f"brush 'polygon': sides {sides!r} is not an integer in 3..256", None)
     assert Brush("polygon").sides() == 6
+
+
+def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch):
+    import os
+
+    from strokefmt.format.files import Output
+    target = tmp_path / "p.strokes"
+    target.write_bytes(b"old")
+    with pytest.raises(RuntimeError):  # the tool's own error passes through, nothing is written
+        with Output(str(target)) as f:
+            f.write(b"new")
+            raise RuntimeError("the tool failed")
+    assert target.read_bytes() == b"old" and os.listdir(tmp_path) == ["p.strokes"]
+
+    def full(fd):
+        raise OSError(28, "No space left on device")
+    monkeypatch.setattr(os, "fsync", full)
+    with pytest.raises(StrokeError) as caught:
+        with Output(str(target)) as f:
+            f.write(b"new")
+    assert (caught.value.code, caught.value.message, caught.value.source) == (
+        "io", "cannot write: No space left on device", str(target))
+    assert target.read_bytes() == b"old" and os.listdir(tmp_path) == ["p.strokes"]
+
+
+def test_text_may_go_to_a_terminal_and_binary_may_not(tmp_path, monkeypatch):
+    from strokefmt.format.files import open_reader, read_whole, stream_chunks, write_whole
+    p = make_painting(4, seed=6)
+    out = io.TextIOWrapper(io.BytesIO())
+    out.isatty = lambda: True
+    monkeypatch.setattr(sys, "stdout", out)
+    write_whole(p, "-", True)
+    assert out.buffer.getvalue() == encode(p.header, p.strokes, text=True)
+    assert refused(write_whole, p, "-", False)[0] == "usage"
+    assert refused(stream_chunks, iter([p.strokes]), p.header, lambda c: c, "-", False)[0] == "usage"
+    # a stdin that is a terminal does not stop a named file from being read
+    monkeypatch.setattr(sys.stdin, "isatty", lambda: True, raising=False)
+    (tmp_path / "p.strokes").write_bytes(encode(p.header, p.strokes)[:-2])
+    reader = open_reader(str(tmp_path / "p.strokes"))
+    assert refused(reader.read_all)[2] == str(tmp_path / "p.strokes")
+    assert refused(read_whole, str(tmp_path / "p.strokes"))[2] == str(tmp_path / "p.strokes")
+
+
+def test_reading_validates_by_default_and_names_the_file(tmp_path, monkeypatch):
+    p = make_painting(3)
+    p.strokes["size"][1] = 7.25
+    data = encode(p.header, p.strokes, text=True).replace(b" 7.25 ", b" -7.25 ")  # past what a writer allows
+    (tmp_path / "bad.strokes").write_bytes(data)
+    assert refused(read_painting, str(tmp_path / "bad.strokes"))[::2] == ("value", str(tmp_path / "bad.strokes"))
+    assert refused(read_painting, io.BytesIO(data), "b.strokes")[::2] == ("value", "b.strokes")
+    assert len(read_painting(io.BytesIO(data), validate=False).strokes) == 3
+    fake = io.TextIOWrapper(io.BytesIO(encode(p.header, p.strokes[:1])))
+    monkeypatch.setattr(sys, "stdin", fake)
+    read_painting("-")
+    assert not fake.buffer.closed  # stdin is not the reader's to close
+
+
+def test_room_to_write_is_the_disks_and_the_limits():
+    import os
+    import resource
+
+    from strokefmt.format.atomic import room_to_write
+    free, limit = room_to_write("here.strokes")
+    st = os.statvfs(os.path.abspath("."))
+    assert abs(free - st.f_bavail * st.f_frsize) < 1 << 30  # the disk's free bytes, as statvfs counts them
+    soft = resource.getrlimit(resource.RLIMIT_FSIZE)[0]
+    assert limit == (None if soft == resource.RLIM_INFINITY else soft)
+
+
+def test_a_column_added_takes_its_standard_type():
+    p = make_painting(3)
+    with_thinness = p.with_column("thinness", 0.5)
+    assert ("thinness", "f32") in with_thinness.header.columns and with_thinness.strokes["thinness"].tolist() == [0.5] * 3
