@@ -184,3 +184,21 @@ def test_whole_and_streamed_outputs_in_either_encoding(tmp_path):
         with open(tmp_path / "in", "rb") as f:
             stream_chunks(StrokeReader(f, "in"), p.header, lambda chunk: chunk, str(tmp_path / "s"), text)
         assert (tmp_path / "s").read_bytes() == encode(p.header, p.strokes, text=text)
+
+
+def test_frame_patterns_with_a_literal_percent_no_suffix_and_a_gap_before_the_last(tmp_path):
+    literal = str(tmp_path / "p%%-%02d.strokes")
+    for i in (0, 1):
+        (tmp_path / f"p%-{i:02d}.strokes").write_bytes(b"")
+    assert frame_files(literal) == [str(tmp_path / f"p%-{i:02d}.strokes") for i in (0, 1)]
+    bare = str(tmp_path / "q-%d")
+    for i in (2, 3, 5):
+        (tmp_path / f"q-{i}").write_bytes(b"")
+    assert refused(frame_files, bare) == ("io", "frame 4 of 2..5 is missing", str(tmp_path / "q-4"))
+    (tmp_path / "q-5").unlink()
+    assert frame_files(bare) == [str(tmp_path / "q-2"), str(tmp_path / "q-3")]
+    assert refused(frame_files, str(tmp_path / "r.strokes")) == (
+        "usage", f"pattern {str(tmp_path / 'r.strokes')!r} is not a pattern with one %d (e.g. 'frame-%04d.png')", None)
+    assert refused(output_names, "o.png", 2) == ("usage", "output 'o.png' is not a pattern with one %d (e.g. "
+                                                          "'frame-%04d.png')", None)
+    assert output_names(str(tmp_path / "one-%d.png"), 1) == [str(tmp_path / "one-0.png")]

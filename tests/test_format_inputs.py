@@ -123,7 +123,7 @@ def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path, monkeypat
 
 
 def test_text_may_go_to_a_terminal_and_binary_may_not(tmp_path, monkeypatch):
-    from strokefmt.format.files import open_reader, read_whole, stream_chunks, write_whole
+    from strokefmt.format.files import Output, open_reader, read_whole, stream_chunks, write_whole
     p = make_painting(4, seed=6)
     out = io.TextIOWrapper(io.BytesIO())
     out.isatty = lambda: True
@@ -132,6 +132,10 @@ def test_text_may_go_to_a_terminal_and_binary_may_not(tmp_path, monkeypatch):
     assert out.buffer.getvalue() == encode(p.header, p.strokes, text=True)
     assert refused(write_whole, p, "-", False)[0] == "usage"
     assert refused(stream_chunks, iter([p.strokes]), p.header, lambda c: c, "-", False)[0] == "usage"
+    stream_chunks(iter([p.strokes]), p.header, lambda c: c, "-", True)
+    with pytest.raises(RuntimeError):  # an error while writing to stdout passes through
+        with Output("-", binary=False):
+            raise RuntimeError("the tool failed")
     # a stdin that is a terminal does not stop a named file from being read
     monkeypatch.setattr(sys.stdin, "isatty", lambda: True, raising=False)
     (tmp_path / "p.strokes").write_bytes(encode(p.header, p.strokes)[:-2])
@@ -148,6 +152,9 @@ def test_reading_validates_by_default_and_names_the_file(tmp_path, monkeypatch):
     assert refused(read_painting, str(tmp_path / "bad.strokes"))[::2] == ("value", str(tmp_path / "bad.strokes"))
     assert refused(read_painting, io.BytesIO(data), "b.strokes")[::2] == ("value", "b.strokes")
     assert len(read_painting(io.BytesIO(data), validate=False).strokes) == 3
+    assert len(read_painting(str(tmp_path / "bad.strokes"), validate=False).strokes) == 3
+    with open(tmp_path / "bad.strokes", "rb") as f:  # a file's own name names it
+        assert refused(read_painting, f)[::2] == ("value", str(tmp_path / "bad.strokes"))
     fake = io.TextIOWrapper(io.BytesIO(encode(p.header, p.strokes[:1])))
     monkeypatch.setattr(sys, "stdin", fake)
     read_painting("-")
@@ -170,3 +177,4 @@ def test_a_column_added_takes_its_standard_type():
     p = make_painting(3)
     with_thinness = p.with_column("thinness", 0.5)
     assert ("thinness", "f32") in with_thinness.header.columns and with_thinness.strokes["thinness"].tolist() == [0.5] * 3
+    assert ("class", "u8") in make_painting(2).with_column("class", 2).header.columns

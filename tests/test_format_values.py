@@ -119,6 +119,12 @@ def test_kasaos_part_centroids_follow_their_stroke_as_it_turns_and_grows():
     assert (s["xb"][0], s["yb"][0]) == pytest.approx((14, 10), abs=1e-5)
     assert (s["xc"][0], s["yc"][0]) == pytest.approx((10, 12), abs=1e-5)
     assert (s["xa"][1], s["ya"][1], s["xb"][1], s["yb"][1]) == pytest.approx((50, 52, 50, 50))
+    # half a turn, from a size under 1 to 1.5 (a scale of 3): a part one unit right goes three left
+    header2, t = records(1, extra=("xa", "ya", "xb", "yb", "xc", "yc"))
+    t["x"], t["y"], t["direction"], t["size"] = 20, 20, 180, 1.5
+    t["xa"], t["ya"], t["xb"], t["yb"], t["xc"], t["yc"] = 21, 20, 20, 21, 20, 20
+    follow(t, [0.0], [0.5])
+    assert (t["xa"][0], t["ya"][0], t["xb"][0], t["yb"][0]) == pytest.approx((17, 20, 20, 17), abs=1e-5)
     shift_parts(s, 3.0, -1.0)
     assert (s["xa"][0], s["ya"][0], s["xc"][1], s["yc"][1]) == pytest.approx((13, 7, 53, 49), abs=1e-5)
     assert has_parts(s.dtype.names) and not has_parts(("x", "y", "xa", "ya", "xb", "yb", "xc"))
