@@ -116,3 +116,29 @@ def test_a_grid_by_hand():
     assert (g.header.width, g.header.height, len(g.strokes)) == (30, 20, 6)
     assert g.strokes["x"].tolist() == [5, 15, 25, 5, 15, 25] and g.strokes["y"].tolist() == [5, 5, 5, 15, 15, 15]
     assert np.all(g.strokes["size"] == 4)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("3 = size", "in '3 = size' at column 1: an assignment starts with a column name ('size = size * 2')"),
+    ("size + 1", "in 'size + 1' at column 1: an assignment starts with a column name ('size = size * 2')"),
+    ("size == 2", "in 'size == 2' at column 1: an assignment starts with a column name ('size = size * 2')"),
+    ("x = y = 1", "in 'x = y = 1' at column 1: an assignment starts with a column name ('size = size * 2')"),
+    ("", "in '' at column 1: an assignment starts with a column name ('size = size * 2')"),
+    ("size = ", "in 'size = ' at column 8: expected a value, found 'the end'"),
+    ("size = (1", "in 'size = (1' at column 10: expected ')', found 'the end'"),
+])
+def test_an_assignment_that_is_none(text, message):
+    assert refused(Mapper, make_painting(3).header, [text]) == ("expression", message)
+
+
+def test_tracks_by_id_by_place_and_by_matching():
+    from strokefmt.ops.match import tracks
+    a, b = make_painting(3, seed=1, extra=("id",)), make_painting(2, seed=2, extra=("id",))
+    a.strokes["id"], b.strokes["id"] = [5, 7, 9], [9, 6]
+    assert tracks([a, b]).tolist() == [[0, -1], [-1, 1], [1, -1], [2, 0]]  # ids 5, 6, 7, 9
+    c, d = make_painting(3, seed=3), make_painting(3, seed=4)
+    assert tracks([c, d]).tolist() == [[0, 0], [1, 1], [2, 2]]  # as many strokes: by place
+    moved = make_painting(3, seed=3)
+    moved.strokes = moved.strokes[[2, 0]]  # two of the three, reordered: matched by their values
+    rows = tracks([c, moved])
+    assert rows.tolist() == [[0, 1], [1, -1], [2, 0]]
