@@ -142,3 +142,33 @@ def test_tracks_by_id_by_place_and_by_matching():
     moved.strokes = moved.strokes[[2, 0]]  # two of the three, reordered: matched by their values
     rows = tracks([c, moved])
     assert rows.tolist() == [[0, 1], [1, -1], [2, 0]]
+
+
+@pytest.mark.parametrize("a, b, common", [("f32", "f32", "f32"), ("u8", "i8", "i16"), ("u16", "f32", "f32"),
+                                          ("u8", "u32", "u32"), ("i32", "f32", "f64"), ("i64", "u64", "f64")])
+def test_the_type_two_columns_share(a, b, common):
+    from strokefmt.ops.combine import common_type
+    assert common_type(a, b) == common == common_type(b, a)
+
+
+def test_headers_merged_and_refused():
+    from strokefmt.format.schema import Brush
+    from strokefmt.ops.combine import merge_headers
+    a, b = make_painting(2, extra=("thinness",)).header, make_painting(2, extra=("class",)).header
+    a.history, b.history = ["img2strokes"], ["strokes-grid"]
+    b.brushes.append(Brush("texture:mark", {"path": "mark.png"}))
+    merged = merge_headers([a, b])
+    assert [n for n, _ in merged.columns][-2:] == ["thinness", "class"] and merged.history == ["img2strokes",
+                                                                                               "strokes-grid"]
+    assert merged.brush_names[-1] == "texture:mark"
+    assert refused(merge_headers, [a, b], canvas="stretch") == ("usage", "canvas mode 'stretch': use one of scale, "
+                                                                         "keep, union")
+    lab = make_painting(2, colorspace="lab").header
+    assert refused(merge_headers, [a, lab]) == ("mismatch", "colour spaces differ (srgb and lab); convert them to one "
+                                                            "with strokes-cat --colorspace SPACE")
+    other = make_painting(2).header
+    other.brushes.append(Brush("texture:mark", {"path": "other.png"}))
+    assert refused(merge_headers, [b, other]) == ("mismatch", "brush 'texture:mark' has different parameters in two "
+                                                              "paintings")
+    converted = merge_headers([a, lab], colorspace="lab")
+    assert converted.colorspace == "lab" and converted.background == pytest.approx((100.0, 0.0, 0.0, 1.0), abs=1e-4)
