@@ -172,3 +172,20 @@ def test_headers_merged_and_refused():
                                                               "paintings")
     converted = merge_headers([a, lab], colorspace="lab")
     assert converted.colorspace == "lab" and converted.background == pytest.approx((100.0, 0.0, 0.0, 1.0), abs=1e-4)
+
+
+def test_a_path_resampled_along_its_length_by_hand():
+    from strokefmt.ops.lerp_paths import resample
+    p = make_painting(3, extra=("vertex", "layer"))
+    run = p.strokes
+    run["x"], run["y"], run["direction"], run["vertex"], run["layer"] = [0, 3, 3], [0, 0, 4], [350, 10, 30], [0, 1, 2], \
+        [10, 20, 30]
+    out = resample(run, 8)  # 3 + 4 units long: a point a unit apart
+    assert out["x"].tolist() == [0, 1, 2, 3, 3, 3, 3, 3] and out["y"].tolist() == [0, 0, 0, 0, 1, 2, 3, 4]
+    assert out["layer"].tolist() == [10, 20, 20, 20, 30, 30, 30, 30]  # not a float: the nearest point's
+    assert out["direction"][[0, 3, 7]].tolist() == [350, 370, 390]  # turned the short way, unwrapped
+    assert out["vertex"].tolist() == list(range(8))
+    still = run.copy()
+    still["x"], still["y"] = 5, 5
+    assert resample(still, 4)["x"].tolist() == [5] * 4 and resample(still, 4)["layer"].tolist() == [10] * 4
+    assert resample(run[:1], 3)["x"].tolist() == [0, 0, 0] and resample(run[:1], 3)["vertex"].tolist() == [0, 1, 2]
