@@ -37,6 +37,14 @@ def make_painting(n=50, seed=0, width=640, height=400, extra=(), **header_fields
     return Painting(header, s)
 
 
+def refusal(call, *args, **kwargs):
+    """(code, message, source) of the StrokeError ``call(*args, **kwargs)`` raises."""
+    from strokefmt.format.errors import StrokeError
+    with pytest.raises(StrokeError) as caught:
+        call(*args, **kwargs)
+    return caught.value.code, caught.value.message, caught.value.source
+
+
 def with_mark_brushes(p, folder, rng):
     """``p`` with two texture brushes more: the built-in bristle and a random 40 x 12 RGBA mark written to
     ``folder``/mark.png (from ``rng``); their indices."""

@@ -7,19 +7,12 @@ import os
 
 import numpy as np
 import pytest
+from conftest import refusal as refused
 
 from strokefmt.format.brush_files import confined_relative, resolve_brush
 from strokefmt.format.cache import cache_root, libraries_folder
 from strokefmt.format.colorspace import convert_colours, hue, luminance
-from strokefmt.format.errors import StrokeError
 from strokefmt.format.sequence import frame_files, output_names
-
-
-def refused(call, *args):
-    with pytest.raises(StrokeError) as caught:
-        call(*args)
-    return caught.value.code, caught.value.message, caught.value.source
-
 
 NOT_RELATIVE = "brush b: path {!r} is not a relative path with / separators"
 LEAVES = ("brush b: path {!r} leaves the brush folders (absolute or with ..); brush paths are relative to a "
@@ -127,12 +120,12 @@ def test_colours_as_people_write_them(text, rgba):
     assert parse_colour(text) == pytest.approx(rgba)
 
 
+NOT_A_COLOUR = "{!r} is not a colour: give a CSS name (white), #rrggbb[aa], or 3 or 4 numbers in 0..1 (0.2,0.4,0.6[,1])"
+
+
 @pytest.mark.parametrize("text, message", [
-    ("f80", "'f80' is not a colour: give a CSS name (white), #rrggbb[aa], or 3 or 4 numbers in 0..1 (0.2,0.4,0.6[,1])"),
-    ("ff8000a", "'ff8000a' is not a colour: give a CSS name (white), #rrggbb[aa], or 3 or 4 numbers in 0..1 "
-                "(0.2,0.4,0.6[,1])"),
-    ("0.1,0.2", "'0.1,0.2' is not a colour: give a CSS name (white), #rrggbb[aa], or 3 or 4 numbers in 0..1 "
-                "(0.2,0.4,0.6[,1])"),
+    ("f80", NOT_A_COLOUR.format("f80")), ("ff8000a", NOT_A_COLOUR.format("ff8000a")),
+    ("0.1,0.2", NOT_A_COLOUR.format("0.1,0.2")),
     ("0.5,255,0", "'0.5,255,0': 255 is outside 0..1 (colour numbers are fractions; for 8-bit values write #rrggbb)"),
     ("nan,0,0", "'nan,0,0': nan is outside 0..1 (colour numbers are fractions; for 8-bit values write #rrggbb)"),
 ])

@@ -9,17 +9,12 @@ import sys
 import numpy as np
 import pytest
 from conftest import make_painting
+from conftest import refusal as refused
 
 from strokefmt import encode
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.painting import Painting, read_painting, write_painting
 from strokefmt.format.stream import open_input
-
-
-def refused(call, *args, **kwargs):
-    with pytest.raises(StrokeError) as caught:
-        call(*args, **kwargs)
-    return caught.value.code, caught.value.message, caught.value.source
 
 
 def test_a_file_that_cannot_be_opened(tmp_path, monkeypatch):

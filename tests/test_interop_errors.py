@@ -6,8 +6,8 @@ import io
 
 import numpy as np
 import pytest
+from conftest import refusal
 
-from strokefmt.format.errors import StrokeError
 from strokefmt.interop.geometrize_json import read_geometrize_json
 from strokefmt.interop.image_painter import read_image_painter_json
 from strokefmt.interop.neural import read_actions, read_snp
@@ -24,13 +24,6 @@ def _npz(**arrays) -> bytes:
     out = io.BytesIO()
     np.savez(out, **arrays)
     return out.getvalue()
-
-
-def refusal(read, data: bytes, name: str):
-    """(code, message, file) of the StrokeError ``read(data, name)`` raises."""
-    with pytest.raises(StrokeError) as caught:
-        read(data, name)
-    return caught.value.code, caught.value.message, caught.value.source
 
 
 def refused_so(read, data: bytes, name: str, code: str, message: str) -> None:
@@ -287,6 +280,6 @@ def test_image_painters_json_written_by_hand():
     assert (x, y, sx, sy, theta) == pytest.approx((0.0, 0.25, 0.5, 0.25, -np.pi / 2))
     assert (cx, cy, csx, csy) == pytest.approx((0.25, 0.0, 0.5, 0.5))
     lab = make_painting(2, colorspace="lab")
-    assert refusal(lambda data, name: write_image_painter_json(lab), b"", "") == (
+    assert refusal(write_image_painter_json, lab) == (
         "usage", "Image Painter's colours are sRGB; convert the lab painting first (strokes-cat --colorspace srgb)",
         None)

@@ -6,9 +6,8 @@ import math
 
 import numpy as np
 import pytest
-from conftest import make_painting
+from conftest import make_painting, refusal
 
-from strokefmt.format.errors import StrokeError
 from strokefmt.ops.grid import grid
 from strokefmt.ops.lerp import frame_times, lerp
 from strokefmt.ops.match import match
@@ -19,9 +18,7 @@ from strokefmt.ops.xform import Transform
 
 
 def refused(call, *args, **kwargs):
-    with pytest.raises(StrokeError) as caught:
-        call(*args, **kwargs)
-    return caught.value.code, caught.value.message
+    return refusal(call, *args, **kwargs)[:2]
 
 
 @pytest.mark.parametrize("fields, message", [

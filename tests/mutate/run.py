@@ -6,13 +6,14 @@ a mutant the tests let through is a defect a user could meet unwarned.  The modu
 mutated in its own copy of the tree under out/mutate/GROUP and tested by the test files that are about it
 (GROUPS), so a reader's mutant does not wait for the renderer's tests:
 
-    python tests/mutate/run.py [--group NAME ...] [--jobs N] [--report]
+    python tests/mutate/run.py [--group NAME ...] [--jobs N] [--report] [--tests-from REV] [--against TEST ...]
 
-A run resumes where the last one stopped (mutmut keeps its results in out/mutate/GROUP/mutants) and re-tests
-only functions whose code or tests changed.  It prints, per group and per package, the mutants killed, those that
-survived, those no test reaches, and the score: killed over all but those judged equivalent in
-tests/mutate/equivalent.txt (one mutant a line, then ``#`` and why its change cannot be seen); then the
-survivors, each with the line it changed.  ``mutmut show NAME`` in the group's folder prints a mutant whole.
+A run resumes where the last one stopped (mutmut keeps its results in out/mutate/GROUP/mutants), tries again
+what survived, and re-tests functions whose code changed; ``--tests-from REV`` measures a baseline, the tests as
+they were at REV; ``--against`` tries the survivors against new tests only.  It prints, per group and per
+package, the mutants killed, those that survived, those no test reaches, and the score: killed over all but those
+judged equivalent in tests/mutate/equivalent.txt (one mutant a line, then ``#`` and why its change cannot be
+seen); then the survivors, each with the line it changed.  ``mutmut show NAME`` in the group's folder prints a mutant whole.
 
 Only tests that call the library in-process count: mutmut learns which tests reach a function by watching them
 run, which it cannot do in a tool started as a subprocess (such a tool runs the project's own code, unmutated).
@@ -141,10 +142,11 @@ def run_group(name: str, jobs: int, tests_from: str | None = None) -> int:
 AGAIN = ("survived", "no tests", "suspicious")
 
 
-def survivors(name: str) -> list[str]:
-    """What the group's last run let through, but those judged equivalent."""
+def survivors(name: str, results: dict[str, str] | None = None) -> list[str]:
+    """What the group's last run (or ``results``) let through, but those judged equivalent."""
     judged = equivalent_mutants()
-    return [m for m, status in group_results(name).items() if status in AGAIN and m not in judged]
+    results = group_results(name) if results is None else results
+    return [m for m, status in results.items() if status in AGAIN and m not in judged]
 
 
 def batches(names: list[str]) -> list[list[str]]:
@@ -287,9 +289,9 @@ def report(name: str, judged: dict[str, str]) -> list[str]:
     results = group_results(name)
     print(f"\n== {name}")
     print("\n".join(score_table(results, judged)))
-    survivors = [m for m, status in results.items() if status in ("survived", "no tests") and m not in judged]
-    sources = mutant_sources(OUT / name) if survivors else {}
-    for mutant in survivors:
+    left = survivors(name, results)
+    sources = mutant_sources(OUT / name) if left else {}
+    for mutant in left:
         print(f"  {results[mutant]:9} {mutant}: {changed_line(sources, mutant)}")
     return [mutant for mutant in judged if results.get(mutant) in KILLED]
 
