@@ -82,6 +82,10 @@ class RelaxOptions:
         Relaxation: mutations of the picked stroke tried at once (in parallel); the best is kept.
     work_size : int
         Longest side of the working resolution (primitive's default, 256).
+    brush : Brush or None
+        A ``texture:NAME`` brush-table entry: the shapes grown and relaxed become stamps of its image, relaxed
+        again as drawn (strokefmt.methods.haeberli.relax_textured), in ``texture_share`` of the time budget or
+        ``TEXTURED_ROUNDS_PER_STROKE`` rounds a stroke; found in ``brush_folders`` (or built in).
     seed : int
 
     References
@@ -103,6 +107,9 @@ class RelaxOptions:
     growth_share: float = 0.3
     anneal: float = ANNEAL
     reorder: bool = True
+    brush: object = None
+    brush_folders: tuple = ()
+    texture_share: float = 0.5
     seed: int = 0
     frames_every: int = 1
     on_step: object = field(default=None, repr=False)
@@ -272,15 +279,42 @@ def approximate(target: np.ndarray, options: RelaxOptions | None = None, start: 
     rounds = o.iterations
     if start is not None:
         return _relax_start(small, start, o, rounds, deadline, started, history)
+    image = None
+    if o.brush is not None:
+        from strokefmt.methods.haeberli.relax_brush import brush_image, refuse_unboxed
+        refuse_unboxed(o.shapes)
+        image = brush_image(o.brush, o.brush_folders)
     if rounds is None and deadline is None:
         rounds = ROUNDS_PER_STROKE * o.count
+    flat_deadline, textured = deadline, o
+    if o.brush is not None:
+        share = o.texture_share
+        flat_deadline = None if deadline is None else started + o.seconds * (1.0 - share)
+        o = replace(o, on_step=None if o.on_step is None else lambda f, rmse: textured.on_step(f * (1 - share), rmse),
+                    on_frame=None)
     search = Search(small, small.reshape(-1, 3).mean(axis=0))
-    report = _Reporter(o, search, (W, H), rounds, deadline, started)
-    growth_deadline = None if deadline is None else started + o.seconds * o.growth_share
+    report = _Reporter(o, search, (W, H), rounds, flat_deadline, started)
+    growth_deadline = None if deadline is None else started + (flat_deadline - started) * o.growth_share
     rows = grow(search, o, growth_deadline, report)
-    relax(search, rows, o, rounds, deadline, report, history)
-    report(rows, o.count, rounds or 0, 0, last=True)
-    return report.painting(rows)
+    relax(search, rows, o, rounds, flat_deadline, report, history)
+    if o.brush is None:
+        report(rows, o.count, rounds or 0, 0, last=True)
+        return report.painting(rows)
+    return _textured(small, report.painting(rows), textured, image, deadline, history)
+
+
+def _textured(small, flat: Painting, o: RelaxOptions, image, deadline, history) -> Painting:
+    """``flat`` painted with ``o.brush`` and relaxed as drawn (relax_textured), its last frame reported."""
+    from strokefmt.methods.haeberli.relax_textured import TEXTURED_ROUNDS_PER_STROKE, texture_painting
+
+    rounds = o.iterations if o.iterations is not None or deadline is not None else TEXTURED_ROUNDS_PER_STROKE * o.count
+    share = o.texture_share
+    on_step = None if o.on_step is None else lambda f, rmse: o.on_step(1 - share + share * min(f, 1.0), rmse)
+    painting = texture_painting(small, flat, o.brush, image, alpha_free=o.alpha is None,
+                                rounds=rounds, deadline=deadline, seed=o.seed, on_step=on_step, history=history)
+    if o.on_frame is not None:
+        o.on_frame(painting)
+    return painting
 
 
 def _relax_start(small, start: Painting, o: RelaxOptions, rounds, deadline, started, history) -> Painting:
