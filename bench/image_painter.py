@@ -7,7 +7,10 @@ time are cached in out/bench-ip-cache (delete a file to run it again).  Then:
 - **its JSON, ours**: ``strokes-import Q.json --ip-brush oilbrush2`` rendered by ``strokes-render --brushes
   IP/brush`` at its size, RMSE (0..1) against its own render of the same strokes; and exported back
   (``strokes-export --to image-painter``), the largest change of any value of any row;
-- **strokes-relax at the same count**: PSNR and SSIM against the photo, beside Image Painter's, and the times.
+- **strokes-relax at the same count**: PSNR and SSIM against the photo, beside Image Painter's, and the times:
+  with its defaults (flat rotated rectangles), and with Image Painter's own brush (``--brush oilbrush2 --brushes
+  IP/brush --ink grey-tint``, so its marks are the same brush image's) in ``--seconds`` of a tenth of a second a
+  stroke.
 
     IP_DIR=path/to/ip IP_PYTHON=path/to/its/venv/bin/python python bench/image_painter.py [--counts 50,100]
 
@@ -73,8 +76,7 @@ def json_fidelity(doc: Path, its_png: Path, tmp: Path):
     """(RMSE of our render of its JSON against its render, the largest change of a row after a round trip)."""
     painting, ours = tmp / "ip.strokes", tmp / "ours.png"
     subprocess.run([BIN / "strokes-import", doc, "--ip-brush", BRUSH, "-o", painting], check=True)
-    subprocess.run([BIN / "strokes-render", painting, "-o", ours, "--brushes",
-                    Path(os.environ.get("IP_DIR", ROOT)) / "brush"], check=True)
+    subprocess.run([BIN / "strokes-render", painting, "-o", ours, "--brushes", ip_brushes()], check=True)
     rmse = float(np.sqrt(((read8(ours) / 255.0 - read8(its_png) / 255.0) ** 2).mean()))
     back = tmp / "back.json"
     subprocess.run([BIN / "strokes-export", painting, "--to", "image-painter", "-o", back], check=True)
@@ -83,26 +85,71 @@ def json_fidelity(doc: Path, its_png: Path, tmp: Path):
     return rmse, change
 
 
-def relax(photo_path: Path, count: int, tmp: Path):
-    """strokes-relax with its defaults (rotated rectangles): its render at the photo's size, and its seconds."""
+def relax(photo_path: Path, count: int, tmp: Path, textured: bool = False):
+    """strokes-relax with its defaults (rotated rectangles), or with Image Painter's brush in a budget of a
+    tenth of a second a stroke: its render at the photo's size, and its seconds."""
     painting, out = tmp / "relax.strokes", tmp / "relax.png"
+    brush = ["--brush", BRUSH, "--brushes", ip_brushes(), "--ink", "grey-tint", "--seconds", str(count / 10)]
     start = time.perf_counter()
-    subprocess.run([BIN / "strokes-relax", photo_path, "--count", str(count), "-o", painting], check=True)
+    subprocess.run([BIN / "strokes-relax", photo_path, "--count", str(count), "-o", painting,
+                    *(brush if textured else [])], check=True)
     seconds = time.perf_counter() - start
-    subprocess.run([BIN / "strokes-render", painting, "-o", out], check=True)
+    subprocess.run([BIN / "strokes-render", painting, "-o", out, *(["--brushes", ip_brushes()] if textured else [])],
+                   check=True)
     return read8(out), seconds
+
+
+def ip_brushes() -> str:
+    return str(Path(os.environ.get("IP_DIR", ROOT)) / "brush")
+
+
+def kernel_speed(count: int = 250, rounds: int = 600) -> None:
+    """Rounds a second of the textured relaxation (strokes-relax --brush) at ``count`` strokes on astronaut,
+    compiled (csrc/texture_relax.c) and with its numpy reference, the same rounds kept by both."""
+    from strokefmt.format.schema import Brush
+    from strokefmt.methods.haeberli import relax_brush, relax_textured
+    from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
+
+    target = photo("astronaut") / 255.0
+    flat = approximate(target, RelaxOptions(count=count, iterations=count * 10, alpha=None, seed=1))
+    entries = [Brush("texture:bristle", {"path": "bristle.png"})]
+    if os.environ.get("IP_DIR"):
+        entries.append(Brush(f"texture:{BRUSH}", {"path": f"{BRUSH}.png", "ink": "grey-tint"}))
+    print(f"Textured relaxation, {count} strokes on astronaut (256 px), {rounds} rounds:\n")
+    print("| brush | compiled rounds/s | numpy rounds/s | speed-up | same painting |")
+    print("|---|---|---|---|---|")
+    for entry in entries:
+        image = relax_brush.brush_image(entry, (ip_brushes(),))
+        speeds, made = [], []
+        for numpy in (False, True):
+            saved = relax_textured.Canvas.composite, relax_brush.Marks.coverage
+            if numpy:
+                relax_textured.Canvas.composite = relax_textured.Canvas.composite_numpy
+                relax_brush.Marks.coverage = relax_brush.Marks.coverage_numpy
+            try:
+                start = time.perf_counter()
+                made.append(relax_textured.texture_painting(target, flat, entry, image, alpha_free=True, rounds=rounds,
+                                                            deadline=None, seed=0))
+                speeds.append(rounds / (time.perf_counter() - start))
+            finally:
+                relax_textured.Canvas.composite, relax_brush.Marks.coverage = saved
+        same = made[0].strokes.tobytes() == made[1].strokes.tobytes()
+        print(f"| {entry.name} | {speeds[0]:.0f} | {speeds[1]:.0f} | {speeds[0] / speeds[1]:.1f}x | {same} |")
+    print()
 
 
 def main() -> None:
     import skimage.io
+
+    kernel_speed()
 
     counts = [100]
     if "--counts" in sys.argv:
         counts = [int(c) for c in sys.argv[sys.argv.index("--counts") + 1].split(",")]
     print(f"Image Painter ({BRUSH}) beside strokes-import of its JSON and strokes-relax, 256 px photos.\n")
     print("| photo | strokes | its PSNR / SSIM | its s | its JSON ours: RMSE | round trip: max change | "
-          "relax PSNR / SSIM | relax s |")
-    print("|---|---|---|---|---|---|---|---|")
+          "relax PSNR / SSIM | relax s | relax --brush PSNR / SSIM | relax --brush s |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         for name in PHOTOS:
@@ -112,15 +159,16 @@ def main() -> None:
             for count in counts:
                 theirs = image_painter(name, count, photo_path)
                 relaxed, relax_s = relax(photo_path, count, tmp)
-                ours_q = "%.2f / %.3f" % psnr_ssim(relaxed, target)
+                ours = "%.2f / %.3f | %.1f" % (*psnr_ssim(relaxed, target), relax_s)
+                brushed, brushed_s = relax(photo_path, count, tmp, textured=True) if theirs else (None, 0)
                 if theirs is None:
-                    print(f"| {name} | {count} | (not run) | | | | {ours_q} | {relax_s:.1f} |", flush=True)
+                    print(f"| {name} | {count} | (not run) | | | | {ours} | | |", flush=True)
                     continue
+                ours += " | %.2f / %.3f | %.1f" % (*psnr_ssim(brushed, target), brushed_s)
                 png, doc, its_s = theirs
                 rmse, change = json_fidelity(doc, png, tmp)
                 its_q = "%.2f / %.3f" % psnr_ssim(read8(png), target)
-                print(f"| {name} | {count} | {its_q} | {its_s:.0f} | {rmse:.4f} | {change:.1e} | {ours_q} | "
-                      f"{relax_s:.1f} |", flush=True)
+                print(f"| {name} | {count} | {its_q} | {its_s:.0f} | {rmse:.4f} | {change:.1e} | {ours} |", flush=True)
 
 
 if __name__ == "__main__":

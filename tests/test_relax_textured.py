@@ -76,6 +76,15 @@ def test_the_model_draws_what_strokes_render_draws(entry, tolerance, mark_folder
     painting = painting_of_marks(flat, canvas.marks, entry, W, H)
     assert np.abs(canvas.image - drawn(painting, folders)).max() < tolerance
     assert np.abs(canvas.image - canvas.composite((0, 0, W, H))[0]).max() < 1e-5
+    for i in (0, 7, 39):
+        box = canvas.marks.box(i, H, W)
+        region = (max(box[0] - 3, 0), max(box[1] - 2, 0), min(box[2] + 4, W), min(box[3] + 1, H))
+        cover = canvas.marks.coverage(i, box)
+        for a, b in zip(cover, canvas.marks.coverage_numpy(i, box)):
+            assert (a is b is None) or a.tobytes() == b.tobytes()
+        for a, b in zip(canvas.composite(region, i, box, cover), canvas.composite_numpy(region, i, box, cover)):
+            assert a.dtype == b.dtype == np.float32 and a.tobytes() == b.tobytes()
+    assert canvas.composite((0, 0, W, H))[0].tobytes() == canvas.composite_numpy((0, 0, W, H))[0].tobytes()
 
 
 def test_a_stroke_takes_the_alpha_and_colour_that_made_its_pixels():

@@ -120,15 +120,28 @@ class Textures:
 
 def bilinear(img, u, v):
     """Sample ``img`` at fractional pixel coordinates, zero outside."""
-    h, w = img.shape
+    return bilinear_planes(pad_planes(img), u, v)[..., 0]
+
+
+def pad_planes(img) -> np.ndarray:
+    """``img`` (h, w) or (h, w, planes) as (h + 2, w + 2, planes) with a border of zeros, for
+    :func:`bilinear_planes`."""
+    planes = img[..., None] if img.ndim == 2 else img
+    return np.pad(planes, ((1, 1), (1, 1), (0, 0)))
+
+
+def bilinear_planes(padded, u, v):
+    """Every plane of a :func:`pad_planes` image sampled at fractional pixel coordinates of the image, zero
+    outside: the four taps' weights ``(1 - fu) (1 - fv)``, ``fu (1 - fv)``, ``(1 - fu) fv``, ``fu fv`` summed
+    in that order from 0.0, each value times its weight in float64 (the same bits for each plane alone)."""
+    hp, wp = padded.shape[:2]
     u0 = np.floor(u).astype(np.int64)
     v0 = np.floor(v).astype(np.int64)
     fu, fv = u - u0, v - v0
-    out = np.zeros(u.shape, np.float64)
+    out = np.zeros((*np.shape(u), padded.shape[2]), np.float64)
     for du, dv, wgt in ((0, 0, (1 - fu) * (1 - fv)), (1, 0, fu * (1 - fv)), (0, 1, (1 - fu) * fv), (1, 1, fu * fv)):
-        uu, vv = u0 + du, v0 + dv
-        ok = (uu >= 0) & (uu < w) & (vv >= 0) & (vv < h)
-        out[ok] += img[vv[ok], uu[ok]] * wgt[ok]
+        uu, vv = np.clip(u0 + du + 1, 0, wp - 1), np.clip(v0 + dv + 1, 0, hp - 1)
+        out += padded[vv, uu] * wgt[..., None]
     return out
 
 

@@ -103,6 +103,7 @@ def render_extremes() -> int:
 
 def relax_hostile() -> int:
     from strokefmt.format.errors import StrokeError
+    from strokefmt.format.schema import Brush
     from strokefmt.methods.haeberli.relax import RelaxOptions, approximate
 
     rng = np.random.default_rng(0)
@@ -117,6 +118,13 @@ def relax_hostile() -> int:
                     cases += 1
                 except (StrokeError, ValueError):
                     pass
+    bristle = Brush("texture:bristle", {"path": "bristle.png"})
+    for h, w in ((1, 1), (1, 300), (300, 1), (3, 5), (40, 60)):
+        for shapes in (("rotated-rectangle",), ("circle", "ellipse")):
+            for count in (1, 7):
+                approximate(rng.random((h, w, 3)), RelaxOptions(count=count, shapes=shapes, seed=cases, iterations=60,
+                                                                alpha=None if count == 7 else 0.5, brush=bristle))
+                cases += 1
     for painting in extreme_paintings():
         if "vertex" in painting.header.names:
             continue

@@ -31,7 +31,8 @@ ROOT = Path(__file__).resolve().parents[2]
 FLAGS = ["-fsanitize=address,undefined,float-cast-overflow", "-fno-omit-frame-pointer", "-fno-sanitize-recover=undefined", "-g"]
 WARNINGS = ["-Wall", "-Wextra", "-Wno-unused-parameter", "-Wno-missing-field-initializers", "-Werror"]
 KERNEL_TESTS = ["tests/test_kernels.py", "tests/test_texture_kernel.py", "tests/test_paths.py",
-                "tests/test_medium.py", "tests/test_relax_search.py", "tests/test_segmentation_kernels.py",
+                "tests/test_medium.py", "tests/test_relax_search.py", "tests/test_relax_textured.py",
+                "tests/test_segmentation_kernels.py",
                 "tests/test_example.py::test_compiled_direction_synthesis_is_the_numpy_one_to_the_bit",
                 "tests/test_example.py::test_compiled_piece_neighbours_are_the_numpy_ones",
                 "tests/test_example.py::test_compiled_compass_is_its_definition_to_the_bit"]

@@ -23,6 +23,8 @@ int positive_sizes(long a, long b, long c);
 PyObject *py_relax_grow(PyObject *self, PyObject *args);
 PyObject *py_relax_rounds(PyObject *self, PyObject *args);
 PyObject *py_relax_paint(PyObject *self, PyObject *args);
+PyObject *py_texture_composite(PyObject *self, PyObject *args);
+PyObject *py_texture_coverage(PyObject *self, PyObject *args);
 
 PyObject *py_lab(PyObject *self, PyObject *args);
 PyObject *py_slic(PyObject *self, PyObject *args);

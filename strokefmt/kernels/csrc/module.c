@@ -381,6 +381,12 @@ static PyMethodDef methods[] = {
     {"label_spread", py_label_spread, METH_VARARGS, "label_spread(labels, h, w, cx, cy, colour, out, n)"},
     {"label_parts", py_label_parts, METH_VARARGS, "label_parts(labels, h, w, cx, cy, u1, u2, cut, out, n)"},
     {"relax_paint", py_relax_paint, METH_VARARGS, "relax_paint(target, current, prefix, h, w, scale, background, rows, n)"},
+    {"texture_composite", py_texture_composite, METH_VARARGS,
+     "texture_composite(out, g0, g1, x0, y0, x1, y1, background, layers, boxes, n, reach, nreach, skip, box, cover, "
+     "tint): strokes-relax --brush's region composited, stroke skip left out"},
+    {"texture_coverage", py_texture_coverage, METH_VARARGS,
+     "texture_coverage(planes, hp, wp, planes_n, cx, cy, ux, uy, length, width, x0, y0, x1, y1, out): a brush "
+     "image's padded planes sampled over a box"},
     {NULL, NULL, 0, NULL},
 };
 

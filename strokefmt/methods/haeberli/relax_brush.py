@@ -10,10 +10,11 @@ stroke a stamp of the brush (format 1.0, with thinness).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
-from strokefmt.render.textures import bilinear
+from strokefmt.render.textures import bilinear_planes, pad_planes
 
 
 @dataclass
@@ -48,6 +49,18 @@ class Marks:
     def coverage(self, i: int, box):
         """(coverage (rows, cols), tint (rows, cols, 3) or None) of stroke ``i`` over ``box``, sampled as
         strokefmt.render.textures.Textures.coverage samples a brush image."""
+        from strokefmt.kernels import _native
+
+        x0, y0, x1, y1 = box
+        planes = self.planes
+        sampled = np.empty((y1 - y0, x1 - x0, planes.shape[2]))
+        _native.texture_coverage(planes, *planes.shape, float(self.cx[i]), float(self.cy[i]), np.cos(self.theta[i]),
+                                 -np.sin(self.theta[i]), float(self.length[i]), float(self.width[i]), *box, sampled)
+        cov = sampled[..., 0].astype(np.float32).astype(np.float64)
+        return cov, None if self.tint is None else np.ascontiguousarray(sampled[..., self.tint_planes])
+
+    def coverage_numpy(self, i: int, box):
+        """:meth:`coverage` in numpy (strokefmt.render.textures.bilinear_planes), the reference of the compiled one."""
         x0, y0, x1, y1 = box
         dx, dy = np.meshgrid(np.arange(x0, x1) + 0.5 - self.cx[i], np.arange(y0, y1) + 0.5 - self.cy[i])
         ux, uy = np.cos(self.theta[i]), -np.sin(self.theta[i])
@@ -55,10 +68,29 @@ class Marks:
         th, tw = self.brush.shape
         u = (along / max(self.length[i], 1e-9) + 0.5) * tw - 0.5
         v = (0.5 - across / max(self.width[i], 1e-9)) * th - 0.5
-        cov = bilinear(self.brush, u, v).astype(np.float32).astype(np.float64)
+        sampled = bilinear_planes(self.planes, u, v)
+        cov = sampled[..., 0].astype(np.float32).astype(np.float64)
+        return cov, None if self.tint is None else np.ascontiguousarray(sampled[..., self.tint_planes])
+
+    @cached_property
+    def planes(self) -> np.ndarray:
+        """The brush's alpha and its distinct tint planes in float32 (the renderer's samples), padded for
+        strokefmt.render.textures.bilinear_planes; :attr:`tint_planes` tells which plane each channel is."""
+        planes = [self.brush] + [self.tint[..., c] for c in self._distinct_tints()[0]]
+        return np.ascontiguousarray(pad_planes(np.dstack(planes)), np.float32)
+
+    @cached_property
+    def tint_planes(self) -> list:
+        """The plane of :attr:`planes` each tint channel is (a grey tint is one plane for the three)."""
+        return self._distinct_tints()[1]
+
+    def _distinct_tints(self):
+        """(the tint channels unlike any before them, the plane of each channel)."""
         if self.tint is None:
-            return cov, None
-        return cov, np.stack([bilinear(self.tint[..., c], u, v) for c in range(3)], axis=-1)
+            return [], []
+        firsts = [next(k for k in range(c + 1) if np.array_equal(self.tint[..., k], self.tint[..., c])) for c in range(3)]
+        distinct = sorted(set(firsts))
+        return distinct, [1 + distinct.index(k) for k in firsts]
 
 
 

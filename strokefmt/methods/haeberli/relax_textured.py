@@ -45,25 +45,43 @@ class Canvas:
         self.layers = [self.layer(i) for i in range(n)]
         self.image = self.composite((0, 0, self.w, self.h))[0]
 
-    def layer(self, i: int):
-        """Stroke ``i`` over its box as (what it lets through, its premultiplied paint), float32."""
+    def layer(self, i: int) -> np.ndarray:
+        """Stroke ``i`` over its box as (what it lets through, its premultiplied paint): (rows, cols, 4) float32."""
         cov, tint = self.cover[i]
         a = (self.marks.alpha[i] * cov)[..., None].astype(np.float32)
         paint = a * self.marks.colour[i].astype(np.float32)
-        return 1.0 - a, paint if tint is None else paint * tint.astype(np.float32)
+        return np.ascontiguousarray(np.concatenate([1.0 - a, paint if tint is None else paint * tint.astype(np.float32)],
+                                                   axis=-1))
 
     def composite(self, region, i: int | None = None, box=None, cover=None):
         """The pixels of ``region`` without stroke ``i`` (given its ``box`` and ``cover``), and what its paint
         would do there: (base, G0, G1) with the pixels ``base - a G0 + a c G1`` for an alpha a and colour c
         (G0: its coverage times what lies under it, G1: its coverage times its tint, both times what the
-        later strokes let through); with ``i`` None, the image and two Nones."""
+        later strokes let through); with ``i`` None, the image and two Nones.  Compiled
+        (csrc/texture_relax.c): the bits of :meth:`composite_numpy`."""
+        from strokefmt.kernels import _native
+
+        out, g0, g1, reach = self._start(region, i)
+        cov, tint = (None, None) if i is None else cover
+        _native.texture_composite(out, g0, g1, *region, self.background, self.layers, self.box_array, len(self.layers),
+                                  reach, len(reach), -1 if i is None else i, np.asarray(box or (0, 0, 0, 0), np.int64),
+                                  cov, tint)
+        return out, g0, g1
+
+    def _start(self, region, i):
+        """(the region's background, zero G0 and G1 (None without ``i``), the strokes reaching it in order)."""
         x0, y0, x1, y1 = region
         out = np.broadcast_to(self.background.astype(np.float32), (y1 - y0, x1 - x0, 3)).copy()
-        g0 = g1 = None
         b = self.box_array
         reach = np.flatnonzero((b[:, 0] < x1) & (b[:, 2] > x0) & (b[:, 1] < y1) & (b[:, 3] > y0))
-        if i is not None:
-            reach = np.union1d(reach, [i])
+        if i is None:
+            return out, None, None, reach
+        return out, np.zeros_like(out), np.zeros_like(out), np.union1d(reach, [i]).astype(np.int64)
+
+    def composite_numpy(self, region, i: int | None = None, box=None, cover=None):
+        """:meth:`composite` in numpy, the reference of the compiled one."""
+        x0, y0, x1, y1 = region
+        out, g0, g1, reach = self._start(region, i)
         for j in reach:
             bj = box if j == i else self.boxes[j]
             ox0, oy0, ox1, oy1 = max(bj[0], x0), max(bj[1], y0), min(bj[2], x1), min(bj[3], y1)
@@ -74,11 +92,10 @@ class Canvas:
             view = out[here]
             if j == i:
                 cov, tint = cover
-                g0, g1 = np.zeros_like(out), np.zeros_like(out)
                 g0[here] = cov[inner][..., None] * view
                 g1[here] = cov[inner][..., None] * (1.0 if tint is None else tint[inner])
                 continue
-            through, paint = self.layers[j]
+            through, paint = self.layers[j][..., :1], self.layers[j][..., 1:]
             if g0 is not None:
                 g0[here] *= through[inner]
                 g1[here] *= through[inner]
