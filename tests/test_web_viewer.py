@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from click.testing import CliRunner
-from conftest import make_painting
+from conftest import make_painting, with_mark_brushes
 from test_paths import path_painting
 
 from strokefmt import encode
@@ -39,7 +39,20 @@ def partition():
     return p
 
 
-PAINTINGS = {"stamps": stamps, "path strokes": paths, "a partition under stamps": partition}
+def textures(folder, colour=False):
+    """Stamps of texture brushes: the built-in bristle and a random mark read as Image Painter reads its brushes
+    (grey-tint); with ``colour``, the random RGBA mark itself (its colour tinting the stroke's)."""
+    from strokefmt.format.schema import Brush
+    p = make_painting(150, seed=8, width=256, height=192, extra=("thinness",))
+    bristle, mark = with_mark_brushes(p, folder, np.random.default_rng(4))
+    p.header.brushes.append(Brush("texture:mark-grey", {"path": "mark.png", "ink": "grey-tint"}))
+    p.strokes["shape"] = np.array([mark] if colour else [bristle, len(p.header.brushes) - 1])[np.arange(150) % (2 - colour)]
+    p.strokes["size"] = p.strokes["size"] * 1.5 + 8
+    return p
+
+
+PAINTINGS = {"stamps": stamps, "path strokes": paths, "a partition under stamps": partition,
+             "texture brushes": textures, "a colour texture brush": lambda folder: textures(folder, colour=True)}
 
 
 def view_in_browser(page_path: Path, width: int, zoom: float = 1.0, at=(0.0, 0.0)) -> np.ndarray:
@@ -76,7 +89,7 @@ def render(src, out, *args):
 
 @pytest.mark.parametrize("name", PAINTINGS)
 def test_the_page_draws_the_painting_as_strokes_render_does_at_three_zooms(tmp_path, name):
-    p = PAINTINGS[name]()
+    p = PAINTINGS[name](tmp_path) if "texture" in name else PAINTINGS[name]()
     src = tmp_path / "p.strokes"
     src.write_bytes(encode(p.header, p.strokes))
     result = CliRunner().invoke(render_main, [str(src), "-o", str(tmp_path / "p.html")])
@@ -95,8 +108,12 @@ def test_the_page_draws_the_painting_as_strokes_render_does_at_three_zooms(tmp_p
 #: RMSE in 8-bit levels, measured at the three zooms: stamps 2.4, 2.1, 1.5 (Chromium's anti-aliasing against
 #: ours); a cone partition under ellipses 1.2, 0.9, 0.6; path strokes 2 to 9 px wide whose width and alpha change
 #: at every point 6.5, 7.5, 8.0, at their outlines (pieces of the canvas's constant-width lines against the kernel's
-#: segments of varying radius: Hertzmann's paths, of one width each, measured 1.5 at 512 px)
-LIMITS = {"stamps": 3.0, "path strokes": 9.0, "a partition under stamps": 2.0}
+#: segments of varying radius: Hertzmann's paths, of one width each, measured 1.5 at 512 px); the bristle and a
+#: grey-tint mark 0.87, 0.87, 0.80, and a mark of random colour and alpha texel by texel 0.98, 0.98, 0.94 (9.7
+#: levels when the page clamped the brush image at its edge where strokes-render fades it, 5.1 while strokes-render
+#: filtered a brush's colour straight where the canvas filters it premultiplied)
+LIMITS = {"stamps": 3.0, "path strokes": 9.0, "a partition under stamps": 2.0, "texture brushes": 1.5,
+          "a colour texture brush": 1.5}
 
 
 def test_the_page_holds_the_painting_and_tells_its_size(tmp_path):

@@ -22,20 +22,24 @@ padding: 2px 6px; }}</style></head>
 <script type="application/octet-stream" id="painting" data-width="{width}">
 {data}
 </script>
+<script type="application/json" id="brushes">{brushes}</script>
 <script type="module">
 {bundle}
 const {{ showPainting, streamPainting, base64Bytes }} = __modules["./viewer.js"];
 const {{ decode }} = __modules["./index.js"];
+const {{ loadBrushes }} = __modules["./textures.js"];
 const info = document.getElementById("info");
+const brushes = await loadBrushes(JSON.parse(document.getElementById("brushes").textContent));
 function show(bytes) {{
   const old = document.getElementById("canvas"), canvas = old.cloneNode();
   old.replaceWith(canvas);
-  try {{ window.viewer = showPainting(canvas, decode(bytes), info); }} catch (err) {{ info.textContent = String(err); }}
+  try {{ window.viewer = showPainting(canvas, decode(bytes), info, brushes); }}
+  catch (err) {{ info.textContent = String(err); }}
   window.done = true;
 }}
 const src = new URLSearchParams(location.search).get("src");
 if (src) {{
-  fetch(src).then((r) => streamPainting(document.getElementById("canvas"), r, info))
+  fetch(src).then((r) => streamPainting(document.getElementById("canvas"), r, info, brushes))
     .then((v) => {{ window.viewer = v; }}, (err) => {{ info.textContent = String(err); }})
     .finally(() => {{ window.done = true; }});
 }}
@@ -64,9 +68,43 @@ def bundle() -> str:
     return "\n".join(parts)
 
 
-def painting_page(stream: bytes, title: str, width: int) -> bytes:
-    """The page of the binary stroke stream ``stream``, drawn ``width`` pixels wide unless ?width= says."""
+def painting_page(stream: bytes, title: str, width: int, brushes: dict | None = None) -> bytes:
+    """The page of the binary stroke stream ``stream``, drawn ``width`` pixels wide unless ?width= says, with the
+    images of its texture brushes (:func:`brush_images`)."""
+    import json
+
     data = base64.b64encode(stream).decode("ascii")
     lines = "\n".join(data[i:i + 120] for i in range(0, len(data), 120))
-    text = PAGE.format(title=html.escape(title), width=width, data=lines, bundle=bundle().replace("</script", "<\\/script"))
+    text = PAGE.format(title=html.escape(title), width=width, data=lines, brushes=json.dumps(brushes or {}),
+                       bundle=bundle().replace("</script", "<\\/script"))
     return text.encode("utf-8")
+
+
+def brush_images(header, folders) -> dict:
+    """Each texture brush of ``header`` as the page draws it, by its index in the brush table: ``alpha``, a PNG
+    data URI of its coverage (in the alpha channel, with a border of one transparent texel), and ``tint``, one of
+    its colour (opaque, the border its edge's), or None for a brush
+    that paints the stroke's colour alone; read as strokes-render reads them for a painting blended on sRGB
+    values (strokefmt.render.textures), as a canvas blends."""
+    import numpy as np
+
+    from strokefmt.render.geometry import TEXTURE, brush_kinds
+    from strokefmt.render.svg import png_data_uri
+    from strokefmt.render.textures import Textures
+
+    kinds = brush_kinds(header)
+    if not any(k[0] == TEXTURE for k in kinds):
+        return {}
+    textures = Textures(kinds, folders=folders, blend="srgb")
+    out = {}
+    for index, (kind, name, *_) in enumerate(kinds):
+        if kind == TEXTURE:
+            img = textures.images[name]
+            # a border of one texel, transparent: the canvas's bilinear sampling then fades to nothing past the
+            # image's edge over half a texel, as strokes-render's does (zero outside), where it would clamp
+            alpha = np.pad(img if img.ndim == 2 else img[..., 3], 1)
+            zeros = np.zeros_like(alpha)
+            tint = None if img.ndim == 2 else np.pad(img[..., :3], ((1, 1), (1, 1), (0, 0)), mode="edge")
+            out[str(index)] = {"alpha": png_data_uri(np.dstack([zeros, zeros, zeros, alpha])),
+                               "tint": None if tint is None else png_data_uri(np.dstack([tint, np.ones_like(alpha)]))}
+    return out

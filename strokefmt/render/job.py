@@ -155,7 +155,7 @@ def render_image(job: RenderJob, painting, folders) -> None:
     if job.output.lower().endswith(".svg"):
         return write_svg(job, painting, w, h, folders, ground)
     if job.output.lower().endswith(".html"):
-        return write_html(job, painting, w)
+        return write_html(job, painting, w, folders)
     from strokefmt.render.layered import is_layered
     if is_layered(job.output):
         return write_layered(job, painting, w, h, folders)
@@ -207,17 +207,19 @@ def write_bytes(output: str, data: bytes) -> None:
         out.write(data)
 
 
-def write_html(job: RenderJob, painting, w: int) -> None:
+def write_html(job: RenderJob, painting, w: int, folders) -> None:
     """The painting as one web page holding it and the JavaScript viewer (strokefmt.render.html), atomically."""
     import os
 
     from strokefmt.format.stream import encode
-    from strokefmt.render.html import painting_page
+    from strokefmt.render.html import brush_images, painting_page
 
     if job.region is not None or job.ground is not None or job.rows_filter is not None or job.medium not in (None, "none"):
         raise StrokeError("usage", "a region, a ground image, fusion and a medium are for raster images; the web page "
                                    "draws the painting flat")
-    write_bytes(job.output, painting_page(encode(painting.header, painting.strokes), os.path.basename(job.output), w))
+    page = painting_page(encode(painting.header, painting.strokes), os.path.basename(job.output), w,
+                         brush_images(painting.header, folders))
+    write_bytes(job.output, page)
 
 
 def write_layered(job: RenderJob, painting, w: int, h: int, folders) -> None:

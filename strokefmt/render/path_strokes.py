@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from strokefmt.format.paths import VERTEX, runs
+from strokefmt.render.textures import unpremultiply
 
 MAX_SAMPLES = 64
 #: Columns of a polyline point (csrc/kernels.h, V_*).
@@ -317,7 +318,7 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, sh
     if brush is not None:
         sample = _bilinear(*brush, uv)
         alpha = alpha * sample[..., 3]
-        ink = ink * (sample[..., :3] if not brush[1][2] else 1)
+        ink = ink * (unpremultiply(sample[..., :3], sample[..., 3]) if not brush[1][2] else 1)  # atlas premultiplied
     target = canvas[y0:y1, x0:x1]
     if paint is not None:
         ink, alpha = _painted_path(paint, points, y0, y1, x0, x1, uv, cov.astype(np.float64) - 0.5, ink, alpha)

@@ -11,10 +11,12 @@ from strokefmt.kernels import STAMP_COLUMNS, canvas_buffer, rows, threads
 from strokefmt.kernels import _native as _kernels
 from strokefmt.render.geometry import pixel_boxes
 from strokefmt.render.stamp_compiled import medium_args
+from strokefmt.render.textures import premultiplied
 
 
 def atlas(textures):
-    """All brush images of ``textures`` in one (k, H, W, 4) array, with their sizes and which are grey."""
+    """All brush images of ``textures`` in one (k, H, W, 4) array, colour premultiplied, with their sizes and which
+    are grey."""
     names = sorted(textures.images)
     shapes = [textures.images[n].shape[:2] for n in names]
     hmax, wmax = max(s[0] for s in shapes), max(s[1] for s in shapes)
@@ -26,7 +28,7 @@ def atlas(textures):
         if img.ndim == 2:
             out[k, :h, :w, 3] = img
         else:
-            out[k, :h, :w] = img
+            out[k, :h, :w] = premultiplied(img)  # the kernels filter colour premultiplied (textures.premultiplied)
         size[k] = h, w, img.ndim == 2
     lookup = np.array([names.index(n) if n is not None else -1 for n in textures.index], np.int64)
     return out, size, lookup

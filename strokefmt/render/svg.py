@@ -52,7 +52,7 @@ def _colour(c) -> str:
     return f"#{r:02x}{g:02x}{b:02x}"
 
 
-def _png_data_uri(rgba: np.ndarray) -> str:
+def png_data_uri(rgba: np.ndarray) -> str:
     """A data: URI of an 8-bit PNG of ``rgba`` (straight alpha, h x w x 4 in [0, 1])."""
     import os
     import tempfile
@@ -105,7 +105,7 @@ def painting_to_svg(painting, width: int, height: int, *, brush=None, background
                 rgba = np.dstack([np.repeat(alpha[..., None], 3, axis=2), np.ones_like(alpha)])
                 out.write(f'<mask id="brush{index}" maskContentUnits="objectBoundingBox">'
                           f'<image width="1" height="1" preserveAspectRatio="none" '
-                          f'href="{_png_data_uri(rgba)}"/></mask>\n')
+                          f'href="{png_data_uri(rgba)}"/></mask>\n')
         out.write("</defs>\n")
     layers = strokes["layer"] if "layer" in strokes.dtype.names else np.zeros(len(strokes), np.int64)
     is_partition = np.isin(ps.kind, PARTITION_KINDS)
@@ -198,7 +198,7 @@ def _partition_image(header, painting, mask, width, height, brush) -> str:
     straight = np.where(img[..., 3:4] > 0, img[..., :3] / np.maximum(img[..., 3:4], 1e-12), 0)
     rgba = np.concatenate([straight, img[..., 3:4]], axis=2)
     return (f'<image width="{_num(header.width)}" height="{_num(header.height)}" preserveAspectRatio="none" '
-            f'href="{_png_data_uri(rgba)}"/>\n')
+            f'href="{png_data_uri(rgba)}"/>\n')
 
 
 def xml_comment(text: str) -> str:

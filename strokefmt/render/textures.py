@@ -113,9 +113,21 @@ class Textures:
         cov = bilinear(alpha, u, v)
         tint = None
         if img.ndim == 3:
-            rgb = np.stack([bilinear(img[..., c], u, v) for c in range(3)], axis=-1)
-            tint = rgb * ps.colour[i, :3]
+            rgb = np.stack([bilinear(premultiplied(img)[..., c], u, v) for c in range(3)], axis=-1)
+            tint = unpremultiply(rgb, cov) * ps.colour[i, :3]
         return cov.astype(np.float32), tint
+
+
+def premultiplied(img: np.ndarray) -> np.ndarray:
+    """An RGBA brush image with its colour times its alpha, as its colour is filtered: a transparent texel's
+    colour, whatever it is, then tints nothing, so a mark's soft edge keeps the colour inside it (filtering the
+    colour alone would darken every edge that borders black transparent texels)."""
+    return np.dstack([img[..., :3] * img[..., 3:4], img[..., 3:4]])
+
+
+def unpremultiply(rgb: np.ndarray, cov: np.ndarray) -> np.ndarray:
+    """The tint of a premultiplied sample ``rgb`` (..., 3) of coverage ``cov``: 0 where nothing covers."""
+    return np.where(cov[..., None] > 0, rgb / np.where(cov > 0, cov, 1.0)[..., None], 0.0)
 
 
 def bilinear(img, u, v):

@@ -1,12 +1,12 @@
 """The format on the web: strokefmt/web/src holds a JavaScript reader of both encodings (index.js), a Canvas 2D
-renderer (render.js) and a viewer (viewer.js), ES modules with no dependencies; strokefmt.render.html puts
-them and a painting into one page (strokes-render -o painting.html)."""
+renderer (render.js, texture brushes in textures.js) and a viewer (viewer.js), ES modules with no dependencies;
+strokefmt.render.html puts them and a painting into one page (strokes-render -o painting.html)."""
 
 from pathlib import Path
 
 #: The modules, each after the ones it imports.
 MODULES = ("errors.js", "json.js", "header.js", "members.js", "binary.js", "text.js", "stream.js", "index.js",
-           "colour.js", "partition.js", "render.js", "viewer.js")
+           "colour.js", "partition.js", "textures.js", "render.js", "viewer.js")
 
 
 def sources() -> dict:

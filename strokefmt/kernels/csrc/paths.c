@@ -286,9 +286,9 @@ static void brush_ink(const path_job *job, long texture, const float *uv, double
     brush_sample(job->images, job->ih, job->iw, texture, th, tw, uv[0] * tw - 0.5, (0.5 - uv[1] / 2) * th - 0.5,
                  sample);
     ink[3] = sample[3];
-    if (!job->sizes[3 * texture + 2]) /* an RGBA brush tints the stroke's colour */
+    if (!job->sizes[3 * texture + 2]) /* an RGBA brush tints the stroke's colour (premultiplied in the atlas) */
         for (int k = 0; k < 3; k++)
-            ink[k] *= sample[k];
+            ink[k] *= sample[3] > 0.0 ? sample[k] / sample[3] : 0.0;
 }
 
 /* Each covered pixel of the rows [y0, y1) its colour and place from the segment it took (nearest-segment mode):

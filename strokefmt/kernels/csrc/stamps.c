@@ -293,9 +293,9 @@ void texture_band(void *arg, long band)
                 if (sample[3] <= 0.0)
                     continue;
                 double rgb[3] = {p[P_RED], p[P_GREEN], p[P_BLUE]};
-                if (!grey) /* an RGBA brush tints the stroke's colour */
+                if (!grey) /* an RGBA brush tints the stroke's colour (its colour premultiplied in the atlas) */
                     for (int c = 0; c < 3; c++)
-                        rgb[c] *= sample[c];
+                        rgb[c] *= sample[c] / sample[3];
                 double alpha = sample[3] * p[P_ALPHA];
                 if (brush) {
                     medium_pixel(brush, p, dx, dy, rgb, &alpha, job->medium.height + py * job->w + px);

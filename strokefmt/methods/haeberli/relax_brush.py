@@ -14,7 +14,7 @@ from functools import cached_property
 
 import numpy as np
 
-from strokefmt.render.textures import bilinear_planes, pad_planes
+from strokefmt.render.textures import bilinear_planes, pad_planes, unpremultiply
 
 
 @dataclass
@@ -56,8 +56,7 @@ class Marks:
         sampled = np.empty((y1 - y0, x1 - x0, planes.shape[2]))
         _native.texture_coverage(planes, *planes.shape, float(self.cx[i]), float(self.cy[i]), np.cos(self.theta[i]),
                                  -np.sin(self.theta[i]), float(self.length[i]), float(self.width[i]), *box, sampled)
-        cov = sampled[..., 0].astype(np.float32).astype(np.float64)
-        return cov, None if self.tint is None else np.ascontiguousarray(sampled[..., self.tint_planes])
+        return self._split(sampled)
 
     def coverage_numpy(self, i: int, box):
         """:meth:`coverage` in numpy (strokefmt.render.textures.bilinear_planes), the reference of the compiled one."""
@@ -69,14 +68,20 @@ class Marks:
         u = (along / max(self.length[i], 1e-9) + 0.5) * tw - 0.5
         v = (0.5 - across / max(self.width[i], 1e-9)) * th - 0.5
         sampled = bilinear_planes(self.planes, u, v)
+        return self._split(sampled)
+
+    def _split(self, sampled):
+        """(coverage, tint or None) of the planes sampled: the tint unpremultiplied, as the renderer's."""
         cov = sampled[..., 0].astype(np.float32).astype(np.float64)
-        return cov, None if self.tint is None else np.ascontiguousarray(sampled[..., self.tint_planes])
+        if self.tint is None:
+            return cov, None
+        return cov, np.ascontiguousarray(unpremultiply(sampled[..., self.tint_planes], sampled[..., 0]))
 
     @cached_property
     def planes(self) -> np.ndarray:
-        """The brush's alpha and its distinct tint planes in float32 (the renderer's samples), padded for
-        strokefmt.render.textures.bilinear_planes; :attr:`tint_planes` tells which plane each channel is."""
-        planes = [self.brush] + [self.tint[..., c] for c in self._distinct_tints()[0]]
+        """The brush's alpha and its distinct tint planes premultiplied, in float32 (the renderer's samples), padded
+        for strokefmt.render.textures.bilinear_planes; :attr:`tint_planes` tells which plane each channel is."""
+        planes = [self.brush] + [self.tint[..., c] * self.brush for c in self._distinct_tints()[0]]
         return np.ascontiguousarray(pad_planes(np.dstack(planes)), np.float32)
 
     @cached_property

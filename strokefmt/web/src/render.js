@@ -1,11 +1,12 @@
 // A decoded painting (index.js) drawn on a Canvas 2D context, at any scale and over any region: the brushes a
 // canvas can draw as shapes (circle, ellipse, rect, line, polygon, curve, points, fill and path strokes), the
-// partitions pixel by pixel (partition.js), a texture as its rectangle; flat colour, blended "over" on sRGB
-// values, as a canvas blends.
+// partitions pixel by pixel (partition.js), a texture brush as its image (textures.js; as its rectangle where its
+// image is not given); flat colour, blended "over" on sRGB values, as a canvas blends.
 
 import { css, toSrgb } from "./colour.js";
 import { layoutOf, strokeWidth } from "./header.js";
 import { PARTITION_BRUSHES, drawPartition } from "./partition.js";
+import { drawTexture } from "./textures.js";
 
 const POINTS_PER_STROKE = 9;
 
@@ -38,10 +39,11 @@ export function strokeOrder(cols, count) {
 /**
  * Draw `painting` on `ctx`: canvas point (x, y) at device pixel ((x - view.x) * view.scale, (y - view.y) *
  * view.scale); the context's canvas is cleared to the background first (`clear`), and partitions drawn
- * (`partitions`: a painting arriving piece by piece leaves them for its end).
+ * (`partitions`: a painting arriving piece by piece leaves them for its end); `brushes`, the images of its
+ * texture brushes by brush-table index (textures.js, loadBrushes).
  */
 export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, prepared = null,
-  { clear = true, partitions = true } = {}) {
+  { clear = true, partitions = true, brushes = [] } = {}) {
   const { header } = painting;
   const cols = prepared?.cols ?? columnsOf(painting);
   const order = prepared?.order ?? strokeOrder(cols, painting.count);
@@ -84,6 +86,10 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
       if (n > 1) {
         ctx.setTransform(scale, 0, 0, scale, -view.x * scale, -view.y * scale);
         drawPath(ctx, cols, first, n, brush, header.colorspace);
+      } else if (brushes[cols.shape[first]]) {
+        strokeFrame(ctx, cols, first, view);
+        drawTexture(ctx, brushes[cols.shape[first]], toSrgb(header.colorspace, cols.r[first], cols.g[first],
+          cols.b[first]), cols.a[first], cols.size[first], strokeWidth(cols, first));
       } else drawStamp(ctx, cols, first, brush, header.brushes[cols.shape[first]]?.params ?? {}, view);
     }
     start = end;
@@ -91,15 +97,21 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
   ctx.restore();
 }
 
+/** The stroke's own frame: its centre, turned by -theta (the format's directions turn counter-clockwise as
+ * displayed, y down), in one transform rather than save, translate, rotate and restore; theta returned. */
+function strokeFrame(ctx, cols, i, view) {
+  const scale = view.scale;
+  const theta = (cols.direction[i] * Math.PI) / 180;
+  const [c, s] = [Math.cos(theta) * scale, Math.sin(theta) * scale];
+  ctx.setTransform(c, -s, s, c, (cols.x[i] - view.x) * scale, (cols.y[i] - view.y) * scale);
+  return theta;
+}
+
 function drawStamp(ctx, cols, i, brush, params, view) {
   const scale = view.scale;
   const length = cols.size[i];
   let width = strokeWidth(cols, i);
-  const theta = (cols.direction[i] * Math.PI) / 180;
-  // the stroke's own frame: its centre, turned by -theta (the format's directions turn counter-clockwise as
-  // displayed, y down), in one transform rather than save, translate, rotate and restore
-  const [c, s] = [Math.cos(theta) * scale, Math.sin(theta) * scale];
-  ctx.setTransform(c, -s, s, c, (cols.x[i] - view.x) * scale, (cols.y[i] - view.y) * scale);
+  const theta = strokeFrame(ctx, cols, i, view);
   ctx.beginPath();
   if (brush === "circle" || brush === "cone") {
     ctx.arc(0, 0, length / 2, 0, 2 * Math.PI);

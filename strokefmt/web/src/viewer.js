@@ -20,7 +20,7 @@ function sized(canvas, header) {
  * Read a fetch `response` as it arrives, drawing each run of strokes as it comes (in file order, partitions
  * left for the end), then the whole painting in painter's order; resolves to showPainting()'s viewer.
  */
-export async function streamPainting(canvas, response, info) {
+export async function streamPainting(canvas, response, info, brushes = []) {
   const stream = new StrokeStream();
   const reader = response.body.getReader();
   const parts = [];
@@ -35,7 +35,7 @@ export async function streamPainting(canvas, response, info) {
     for (const records of batches) {
       const count = records.length / stream.header.layout.size;
       drawPainting(ctx, { header: stream.header, count, columns: stream.header.columns, records }, view, null,
-        { clear: false, partitions: false });
+        { clear: false, partitions: false, brushes });
       parts.push(records);
       window.firstDrawnAt ??= performance.now();
       window.firstDrawnBytes ??= received;
@@ -53,10 +53,12 @@ export async function streamPainting(canvas, response, info) {
   const { layout, ...header } = stream.header;
   const size = layout.size;
   return showPainting(canvas, { header, count: stream.count, columns: header.columns,
-    records: concat(parts, stream.count * size) }, info);
+    records: concat(parts, stream.count * size) }, info, brushes);
 }
 
-export function showPainting(canvas, painting, info) {
+/** Draw `painting` on `canvas`, redrawn at every zoom and pan; `brushes`: its texture brushes' images
+ * (textures.js, loadBrushes). */
+export function showPainting(canvas, painting, info, brushes = []) {
   const prepared = { cols: columnsOf(painting), order: null };
   prepared.order = strokeOrder(prepared.cols, painting.count);
   const { header } = painting;
@@ -65,7 +67,7 @@ export function showPainting(canvas, painting, info) {
   const ctx = canvas.getContext("2d");
   const redraw = () => {
     const start = performance.now();
-    drawPainting(ctx, painting, view, prepared);
+    drawPainting(ctx, painting, view, prepared, { brushes });
     canvas.dataset.drawnMs = (performance.now() - start).toFixed(1);
     canvas.dataset.zoom = (view.scale / fit).toFixed(3);
   };
