@@ -45,3 +45,23 @@ def test_a_colour_brush_keeps_its_colour_to_its_soft_edge(tmp_path, backend, pat
     assert edge.sum() > 200
     straight = out[edge][:, :3] / alpha[edge][:, None]
     assert np.abs(straight - [0.8, 0.2, 0.0]).max() < 2e-3
+
+
+@pytest.mark.parametrize("blend", ["srgb", "linear"])
+def test_a_half_transparent_brush_paints_its_files_colour(tmp_path, blend):
+    """A brush file of orange at alpha 0.5 over its whole image: the stroke's paint is the file's orange (times
+    the stroke's colour) at half its alpha, not the orange darkened by its alpha once more."""
+    from strokefmt.format.colorspace import srgb_to_linear
+    from strokefmt.format.schema import Brush
+    from strokefmt.imaging.imageio import write_image
+    write_image(str(tmp_path / "half.png"), np.tile(np.float32([0.5, 0.25, 0.0, 0.5]), (8, 8, 1)), blend="srgb")
+    p = make_painting(1, seed=1, width=100, height=100)
+    p.header.brushes = [Brush("texture:half", {"path": "half.png"})]
+    p.header.background = (1.0, 1.0, 1.0, 0.0)
+    s = p.strokes
+    s["x"], s["y"], s["size"], s["direction"], s["shape"], s["a"] = 50, 50, 90, 0, 0, 1.0
+    s["r"], s["g"], s["b"] = 1.0, 1.0, 1.0
+    for backend in ("compiled", "numpy"):
+        out = render(p, 100, 100, backend=backend, brush_folders=(str(tmp_path),), blend=blend)[50, 50]
+        orange = np.array([1.0, 0.5, 0.0]) if blend == "srgb" else srgb_to_linear(np.array([1.0, 0.5, 0.0]))
+        assert abs(out[3] - 0.5) < 2e-3 and np.abs(out[:3] / out[3] - orange).max() < 4e-3, (backend, out)

@@ -185,3 +185,70 @@ def test_a_painting_fetched_with_src_is_drawn_while_it_arrives(tmp_path):
     # strokes in under 0.12 s), long before the file has arrived
     assert first_bytes <= 2**20 + 4 * 65536 and first_bytes < len(data) / 2, (first_bytes, len(data))
     assert streamed == embedded
+
+
+def folder_painting(folder):
+    """Stamps of brushes in ``folder``, one of each way an image is read: a colour mark (RGBA), a scan (grey,
+    dark paint on white, auto), a grey image with alpha, a light mask turned a quarter, and the mark read
+    grey-tint."""
+    from skimage import io
+
+    from strokefmt.format.schema import Brush
+    rng = np.random.default_rng(9)
+    p = make_painting(120, seed=10, width=256, height=192, extra=("thinness",))
+    with_mark_brushes(p, folder, rng)
+    yy, xx = np.mgrid[0:24, 0:64]
+    scan = np.clip(255 - 200 * np.exp(-((yy - 12) / 8.0) ** 2) * (0.6 + 0.4 * rng.random((24, 64))), 0, 255)
+    io.imsave(folder / "scan.png", scan.astype(np.uint8), check_contrast=False)
+    io.imsave(folder / "la.png", np.dstack([np.full((20, 50), 90), rng.integers(0, 256, (20, 50))]).astype(np.uint8),
+              check_contrast=False)
+    io.imsave(folder / "mask.png", (255 * (xx[:16, :40] < 30) * (0.5 + 0.5 * rng.random((16, 40)))).astype(np.uint8),
+              check_contrast=False)
+    p.header.brushes = p.header.brushes[:-2] + [
+        Brush("texture:mark", {"path": "mark.png"}), Brush("texture:scan", {"path": "scan.png"}),
+        Brush("texture:la", {"path": "la.png"}), Brush("texture:mask", {"path": "mask.png", "ink": "light", "turn": 90}),
+        Brush("texture:mark-grey", {"path": "mark.png", "ink": "grey-tint"})]
+    first = len(p.header.brushes) - 5
+    p.strokes["shape"] = first + np.arange(120) % 5
+    p.strokes["size"] = p.strokes["size"] * 1.5 + 8
+    return p
+
+
+def test_a_painting_fetched_with_src_takes_its_brushes_from_a_folder_url(tmp_path):
+    """?src=painting&brushes=folder/: each texture brush read from the folder as strokes-render reads it (its
+    ink and turn), the painting drawn as strokes-render draws it."""
+    import functools
+    import threading
+    from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
+
+    from playwright.sync_api import sync_playwright
+    brushes = tmp_path / "brushes"
+    brushes.mkdir()
+    p = folder_painting(brushes)
+    (tmp_path / "p.strokes").write_bytes(encode(p.header, p.strokes))
+    assert CliRunner().invoke(render_main, [str(tmp_path / "p.strokes"), "-o", str(tmp_path / "v.html"),
+                                            "--brushes", brushes]).exit_code == 0
+    expected = render(tmp_path / "p.strokes", tmp_path / "e.png", "--width", 512, "--blend", "srgb", "--brushes",
+                      brushes)
+    quiet = type("Quiet", (SimpleHTTPRequestHandler,), {"log_message": lambda self, *args: None})
+    server = ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(quiet, directory=str(tmp_path)))
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        with sync_playwright() as pw:
+            browser = pw.chromium.launch(executable_path=BROWSER, headless=True, args=["--no-sandbox"])
+            view = browser.new_page(viewport={"width": 512, "height": 512})
+            errors = []
+            view.on("pageerror", lambda e: errors.append(str(e)))
+            view.goto(f"http://127.0.0.1:{server.server_address[1]}/v.html?width=512&src=p.strokes&brushes=brushes/")
+            view.wait_for_function("window.done === true", timeout=60_000)
+            pixels = view.evaluate("() => Array.from(document.getElementById('canvas').getContext('2d')"
+                                   ".getImageData(0, 0, 512, 384).data)")
+            browser.close()
+    finally:
+        server.shutdown()
+    assert errors == []
+    shown = np.array(pixels, np.float64).reshape(384, 512, 4)[..., :3] / 255
+    rmse = np.sqrt(((shown - expected) ** 2).mean()) * 255
+    # measured 0.80 (each brush alone 0.38-0.50; the colour mark 5.4 and its grey-tint reading 11 while
+    # strokes-render took a brush file's colour premultiplied by its alpha, as the image reader hands it over)
+    assert rmse < 1.5, rmse

@@ -50,13 +50,17 @@ def _oiio_error(oiio) -> str:
     return message[0] if message else "unknown or damaged format"
 
 
-def read_image(path: str) -> np.ndarray:
-    """(h, w, channels) float32 in [0, 1] for integer files, as stored for float files."""
+def read_image(path: str, *, unassociated: bool = False) -> np.ndarray:
+    """(h, w, channels) float32 in [0, 1] for integer files, as stored for float files; the colour of a file with
+    alpha premultiplied by it (OpenImageIO's way), or with ``unassociated`` as the file holds it."""
     import OpenImageIO as oiio
 
     if not os.path.exists(path):
         raise StrokeError("io", "no such file", path)
-    inp = oiio.ImageInput.open(path)
+    config = oiio.ImageSpec()
+    if unassociated:
+        config.attribute("oiio:UnassociatedAlpha", 1)
+    inp = oiio.ImageInput.open(path, config)
     if inp is None:
         raise StrokeError("io", f"cannot read image: {_oiio_error(oiio)}", path)
     try:

@@ -1,7 +1,7 @@
 """A painting as one web page (strokes-render -o painting.html): the stroke file, base64 in the page, and the
 JavaScript reader, renderer and viewer of strokefmt/web bundled beside it, so the page opened as it is draws the
-painting into a <canvas> (at WIDTH pixels, or ?width=W), redrawn sharp at every zoom; ?src=URL or a dropped
-file opens another painting in it."""
+painting into a <canvas> (at WIDTH pixels, or ?width=W), redrawn sharp at every zoom; ?src=URL (its texture
+brushes from the folder ?brushes=URL) or a dropped file opens another painting in it."""
 
 from __future__ import annotations
 
@@ -27,23 +27,24 @@ padding: 2px 6px; }}</style></head>
 {bundle}
 const {{ showPainting, streamPainting, base64Bytes }} = __modules["./viewer.js"];
 const {{ decode }} = __modules["./index.js"];
-const {{ loadBrushes }} = __modules["./textures.js"];
+const {{ loadBrushes, readBrushes }} = __modules["./textures.js"];
 const info = document.getElementById("info");
 const brushes = await loadBrushes(JSON.parse(document.getElementById("brushes").textContent));
-function show(bytes) {{
+function show(bytes, own) {{
   const old = document.getElementById("canvas"), canvas = old.cloneNode();
   old.replaceWith(canvas);
-  try {{ window.viewer = showPainting(canvas, decode(bytes), info, brushes); }}
+  try {{ window.viewer = showPainting(canvas, decode(bytes), info, own ? brushes : []); }}
   catch (err) {{ info.textContent = String(err); }}
   window.done = true;
 }}
-const src = new URLSearchParams(location.search).get("src");
+const [src, folder] = ["src", "brushes"].map((k) => new URLSearchParams(location.search).get(k));
 if (src) {{
-  fetch(src).then((r) => streamPainting(document.getElementById("canvas"), r, info, brushes))
+  const read = folder ? (header) => readBrushes(header, new URL(folder, location.href)) : null;
+  fetch(src).then((r) => streamPainting(document.getElementById("canvas"), r, info, [], read))
     .then((v) => {{ window.viewer = v; }}, (err) => {{ info.textContent = String(err); }})
     .finally(() => {{ window.done = true; }});
 }}
-else show(base64Bytes(document.getElementById("painting").textContent));
+else show(base64Bytes(document.getElementById("painting").textContent), true);
 document.addEventListener("dragover", (e) => e.preventDefault());
 document.addEventListener("drop", (e) => {{
   e.preventDefault();
@@ -90,7 +91,7 @@ def brush_images(header, folders) -> dict:
 
     from strokefmt.render.geometry import TEXTURE, brush_kinds
     from strokefmt.render.svg import png_data_uri
-    from strokefmt.render.textures import Textures
+    from strokefmt.render.textures import Textures, unpremultiply
 
     kinds = brush_kinds(header)
     if not any(k[0] == TEXTURE for k in kinds):
@@ -104,7 +105,8 @@ def brush_images(header, folders) -> dict:
             # image's edge over half a texel, as strokes-render's does (zero outside), where it would clamp
             alpha = np.pad(img if img.ndim == 2 else img[..., 3], 1)
             zeros = np.zeros_like(alpha)
-            tint = None if img.ndim == 2 else np.pad(img[..., :3], ((1, 1), (1, 1), (0, 0)), mode="edge")
+            tint = None if img.ndim == 2 else np.pad(unpremultiply(img[..., :3], img[..., 3]), ((1, 1), (1, 1), (0, 0)),
+                                                     mode="edge")
             out[str(index)] = {"alpha": png_data_uri(np.dstack([zeros, zeros, zeros, alpha])),
                                "tint": None if tint is None else png_data_uri(np.dstack([tint, np.ones_like(alpha)]))}
     return out

@@ -11,7 +11,6 @@ from strokefmt.kernels import STAMP_COLUMNS, canvas_buffer, rows, threads
 from strokefmt.kernels import _native as _kernels
 from strokefmt.render.geometry import pixel_boxes
 from strokefmt.render.stamp_compiled import medium_args
-from strokefmt.render.textures import premultiplied
 
 
 def atlas(textures):
@@ -28,7 +27,7 @@ def atlas(textures):
         if img.ndim == 2:
             out[k, :h, :w, 3] = img
         else:
-            out[k, :h, :w] = premultiplied(img)  # the kernels filter colour premultiplied (textures.premultiplied)
+            out[k, :h, :w] = img  # its colour premultiplied (read_brush): the kernels filter it so
         size[k] = h, w, img.ndim == 2
     lookup = np.array([names.index(n) if n is not None else -1 for n in textures.index], np.int64)
     return out, size, lookup

@@ -113,16 +113,11 @@ class Textures:
         cov = bilinear(alpha, u, v)
         tint = None
         if img.ndim == 3:
-            rgb = np.stack([bilinear(premultiplied(img)[..., c], u, v) for c in range(3)], axis=-1)
+            # the colour is premultiplied (read_brush), so filtered it keeps a soft edge's colour: the colour of
+            # the transparent texels past it, whatever they hold, tints nothing
+            rgb = np.stack([bilinear(img[..., c], u, v) for c in range(3)], axis=-1)
             tint = unpremultiply(rgb, cov) * ps.colour[i, :3]
         return cov.astype(np.float32), tint
-
-
-def premultiplied(img: np.ndarray) -> np.ndarray:
-    """An RGBA brush image with its colour times its alpha, as its colour is filtered: a transparent texel's
-    colour, whatever it is, then tints nothing, so a mark's soft edge keeps the colour inside it (filtering the
-    colour alone would darken every edge that borders black transparent texels)."""
-    return np.dstack([img[..., :3] * img[..., 3:4], img[..., 3:4]])
 
 
 def unpremultiply(rgb: np.ndarray, cov: np.ndarray) -> np.ndarray:
@@ -163,7 +158,8 @@ def read_brush(path: str, blend: str = "linear", *, ink: str = "auto", turn: int
     How it is read (``ink``, :data:`INKS`):
 
     - a grey image with an alpha channel: the alpha is the brush and the grey is ignored (the stroke's colour
-      tints it); a colour image: its alpha is the brush's, its colour multiplies the stroke's;
+      tints it); a colour image: its alpha is the brush's, its colour multiplies the stroke's (returned
+      premultiplied by its alpha, as it is filtered: :func:`unpremultiply` gives it back);
     - a grey image without alpha: ``light`` reads white as paint (a mask), ``dark`` reads black as paint (a
       scan: dark paint on white paper), and ``auto`` decides by the border: an image whose outermost pixels
       are mostly light (mean above 0.5) is a scan;
@@ -185,7 +181,7 @@ def read_brush(path: str, blend: str = "linear", *, ink: str = "auto", turn: int
     if w * h > MAX_BRUSH_PIXELS:
         raise StrokeError("limit", f"brush image is {w} x {h}, more than the limit of {MAX_BRUSH_PIXELS} pixels",
                           path)
-    img = read_image(path)
+    img = read_image(path, unassociated=True)  # the file's own colour, even where it is transparent
     if ink in ("grey-alpha", "grey-tint"):
         brush = _grey_brush(img, blend, ink)
     elif img.shape[2] == 2:
@@ -196,11 +192,9 @@ def read_brush(path: str, blend: str = "linear", *, ink: str = "auto", turn: int
             grey = 1.0 - grey
         brush = grey.astype(np.float32)
     else:
-        rgb = img[..., :3]
-        if blend == "linear":
-            rgb = srgb_to_linear(rgb)
         alpha = img[..., 3] if img.shape[2] == 4 else np.ones(img.shape[:2], np.float32)
-        brush = np.dstack([rgb, alpha]).astype(np.float32)
+        rgb = srgb_to_linear(img[..., :3]) if blend == "linear" else img[..., :3]
+        brush = np.dstack([rgb * alpha[..., None], alpha]).astype(np.float32)
     return np.ascontiguousarray(np.rot90(brush, -(turn // 90))) if turn else brush
 
 

@@ -20,8 +20,8 @@ from strokefmt.render.textures import bilinear_planes, pad_planes, unpremultiply
 @dataclass
 class Marks:
     """Textured strokes in working pixels: centres, length, width (<= length), direction (radians,
-    counter-clockwise as displayed), alpha and sRGB colour; the brush's alpha image and tint (None: the
-    stroke's colour alone).
+    counter-clockwise as displayed), alpha and sRGB colour; the brush's alpha image and tint, premultiplied by
+    that alpha as strokefmt.render.textures.read_brush gives it (None: the stroke's colour alone).
 
     References
     ----------
@@ -79,9 +79,9 @@ class Marks:
 
     @cached_property
     def planes(self) -> np.ndarray:
-        """The brush's alpha and its distinct tint planes premultiplied, in float32 (the renderer's samples), padded
+        """The brush's alpha and its distinct (premultiplied) tint planes in float32 (the renderer's samples), padded
         for strokefmt.render.textures.bilinear_planes; :attr:`tint_planes` tells which plane each channel is."""
-        planes = [self.brush] + [self.tint[..., c] * self.brush for c in self._distinct_tints()[0]]
+        planes = [self.brush] + [self.tint[..., c] for c in self._distinct_tints()[0]]
         return np.ascontiguousarray(pad_planes(np.dstack(planes)), np.float32)
 
     @cached_property

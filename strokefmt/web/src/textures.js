@@ -1,7 +1,10 @@
 // Texture brushes (spec: `texture:NAME`) on a Canvas 2D context: each brush image laid along its stroke over the
 // stroke's length and width, its coverage times the stroke's alpha, its colour the stroke's times the brush's
 // tint, blended "over" on sRGB values as strokes-render --blend srgb draws them (the brush read as strokes-render
-// reads it: strokefmt.render.html puts each into the page as two PNGs, its coverage and its tint).
+// reads it: strokefmt.render.html puts each into the page as two PNGs, its coverage and its tint; or read from a
+// brush folder URL, readBrushes).
+
+import { decodePng, isPng } from "./png.js";
 
 /**
  * The brushes of `images` ({index: {alpha: URL, tint: URL or null}}, the page's #brushes) loaded: an array by
@@ -23,16 +26,131 @@ export async function loadBrushes(images) {
   return out;
 }
 
+/**
+ * The texture brushes of `header` read from the brush folder at URL `base`: each entry's `path` (a relative path
+ * inside the folder, as the spec confines it), decoded and read as strokes-render reads a brush image: its `ink`
+ * (auto, light, dark, grey-alpha, grey-tint) and `turn`.  An array by brush-table index; an entry whose image
+ * cannot be had is left empty (drawn as its rectangle: the built-in brushes have no file).  PNGs are decoded to
+ * their samples (png.js); another format through the browser, its channels guessed from its pixels.  The folder
+ * must be the page's origin or send CORS headers.
+ */
+export async function readBrushes(header, base) {
+  const out = [];
+  await Promise.all(header.brushes.map(async ({ name, params }, index) => {
+    const path = params.path;
+    if (!name.startsWith("texture:") || typeof path !== "string" || !confined(path)) return;
+    try {
+      const response = await fetch(new URL(path, base).href);
+      if (!response.ok) return;
+      const bytes = new Uint8Array(await response.arrayBuffer());
+      const image = isPng(bytes) ? await decodePng(bytes) : await decodedByBrowser(bytes);
+      out[index] = inked(turned(image, Number(params.turn ?? 0)), params.ink ?? "auto");
+    } catch {
+      // not an image this page reads: the stroke is drawn as its rectangle
+    }
+  }));
+  return out;
+}
+
+/** A relative path with "/" separators and no ".." (spec 12, "Security"). */
+function confined(path) {
+  return path !== "" && !path.startsWith("/") && !path.includes("\\") && !/^[A-Za-z][A-Za-z0-9+.-]*:/.test(path)
+    && !path.split("/").includes("..");
+}
+
+function canvasOf(w, h) {
+  return typeof OffscreenCanvas !== "undefined" ? new OffscreenCanvas(w, h)
+    : Object.assign(document.createElement("canvas"), { width: w, height: h });
+}
+
+/** An image the browser decodes (JPEG, ...), as {width, height, channels, samples}: grey when every pixel is,
+ * RGB when every pixel is opaque. */
+async function decodedByBrowser(bytes) {
+  const bitmap = await createImageBitmap(new Blob([bytes]));
+  const ctx = canvasOf(bitmap.width, bitmap.height).getContext("2d");
+  ctx.drawImage(bitmap, 0, 0);
+  const { data, width, height } = ctx.getImageData(0, 0, bitmap.width, bitmap.height);
+  let [grey, opaque] = [true, true];
+  for (let i = 0; i < data.length; i += 4) {
+    grey &&= data[i] === data[i + 1] && data[i + 1] === data[i + 2];
+    opaque &&= data[i + 3] === 255;
+  }
+  const keep = grey ? (opaque ? [0] : [0, 3]) : (opaque ? [0, 1, 2] : [0, 1, 2, 3]);
+  const samples = new Float32Array(width * height * keep.length);
+  for (let i = 0; i < width * height; i++) keep.forEach((c, k) => { samples[i * keep.length + k] = data[4 * i + c] / 255; });
+  return { width, height, channels: keep.length, samples };
+}
+
+/** The image turned `turn` degrees clockwise, a quarter turn at a time (numpy's rot90 of strokes-render). */
+function turned(image, turn) {
+  let { width: w, height: h, channels: ch, samples } = image;
+  for (let q = (((Math.round(turn / 90) % 4) + 4) % 4); q > 0; q--) {
+    const out = new Float32Array(samples.length);
+    for (let y = 0; y < w; y++) {
+      for (let x = 0; x < h; x++) {
+        for (let c = 0; c < ch; c++) out[(y * h + x) * ch + c] = samples[((h - 1 - x) * w + y) * ch + c];
+      }
+    }
+    [samples, w, h] = [out, h, w];
+  }
+  return { width: w, height: h, channels: ch, samples };
+}
+
+/** A brush's {alpha, tint} canvases (each with a border of one texel: see loadBrushes) from its samples, read as
+ * strokefmt.render.textures.read_brush reads an image for a painting blended on sRGB values. */
+function inked({ width: w, height: h, channels, samples }, ink) {
+  const n = w * h;
+  const at = (i, c) => samples[i * channels + c];
+  const grey = Float32Array.from({ length: n }, (_, i) => (channels <= 2 ? at(i, 0)
+    : Math.fround(Math.fround(at(i, 0) * 0.299) + Math.fround(at(i, 1) * 0.587) + Math.fround(at(i, 2) * 0.114))));
+  let [alpha, tint] = [null, null];
+  if (ink === "grey-alpha") alpha = grey;
+  else if (ink === "grey-tint") [alpha, tint] = [grey.map((v) => (v > 0 ? 1 : 0)), (i) => [grey[i], grey[i], grey[i]]];
+  else if (channels === 2) alpha = Float32Array.from({ length: n }, (_, i) => at(i, 1));
+  else if (channels === 1) {
+    const dark = ink === "dark" || (ink === "auto" && borderMean(grey, w, h) > 0.5);
+    alpha = dark ? grey.map((v) => 1 - v) : grey;
+  } else {
+    alpha = Float32Array.from({ length: n }, (_, i) => (channels === 4 ? at(i, 3) : 1));
+    tint = (i) => [at(i, 0), at(i, 1), at(i, 2)];
+  }
+  return { alpha: bordered(w, h, (i) => [0, 0, 0, alpha[i]]),
+    tint: tint && bordered(w, h, (i) => [...tint(i), 1], true) };
+}
+
+function borderMean(grey, w, h) {
+  let [sum, count] = [0, 0];
+  for (let x = 0; x < w; x++) [sum, count] = [sum + grey[x] + grey[(h - 1) * w + x], count + 2];
+  for (let y = 0; y < h; y++) [sum, count] = [sum + grey[y * w] + grey[y * w + w - 1], count + 2];
+  return sum / count;
+}
+
+/** A (w + 2) x (h + 2) canvas of texel(i) = [r, g, b, a] in 0..1, its border transparent (or, `edge`, the
+ * nearest texel's). */
+function bordered(w, h, texel, edge = false) {
+  const ctx = canvasOf(w + 2, h + 2).getContext("2d");
+  const out = ctx.createImageData(w + 2, h + 2);
+  for (let y = 0; y < h + 2; y++) {
+    for (let x = 0; x < w + 2; x++) {
+      const [ix, iy] = [Math.min(Math.max(x - 1, 0), w - 1), Math.min(Math.max(y - 1, 0), h - 1)];
+      const inside = ix === x - 1 && iy === y - 1;
+      const v = texel(iy * w + ix);
+      const o = 4 * (y * (w + 2) + x);
+      for (let c = 0; c < 4; c++) out.data[o + c] = Math.round(255 * (inside || edge ? v[c] : 0));
+    }
+  }
+  ctx.putImageData(out, 0, 0);
+  return ctx.canvas;
+}
+
 const scratches = new WeakMap();
 
 /** A canvas of the brush's own size to colour it in, one a brush. */
 function scratchOf(brush) {
   let ctx = scratches.get(brush);
   if (!ctx) {
-    const [w, h] = [brush.alpha.naturalWidth, brush.alpha.naturalHeight];
-    const canvas = typeof OffscreenCanvas !== "undefined" ? new OffscreenCanvas(w, h)
-      : Object.assign(document.createElement("canvas"), { width: w, height: h });
-    ctx = canvas.getContext("2d");
+    const [w, h] = [brush.alpha.naturalWidth ?? brush.alpha.width, brush.alpha.naturalHeight ?? brush.alpha.height];
+    ctx = canvasOf(w, h).getContext("2d");
     scratches.set(brush, ctx);
   }
   return ctx;

@@ -1,6 +1,7 @@
 // The painting viewer: a page holding a stroke file (base64 in the element #painting), or opening one (a URL in
-// ?src=, a dropped file), drawn on a <canvas> at the painting's own size or ?width=W pixels wide, and redrawn
-// sharp at every zoom: the wheel zooms about the pointer, a drag pans, 0 fits the painting again.
+// ?src=, its texture brushes from the folder ?brushes=URL; a dropped file), drawn on a <canvas> at the
+// painting's own size or ?width=W pixels wide, and redrawn sharp at every zoom: the wheel zooms about the
+// pointer, a drag pans, 0 fits the painting again.
 
 import { concat } from "./binary.js";
 import { StrokeStream } from "./index.js";
@@ -18,9 +19,12 @@ function sized(canvas, header) {
 
 /**
  * Read a fetch `response` as it arrives, drawing each run of strokes as it comes (in file order, partitions
- * left for the end), then the whole painting in painter's order; resolves to showPainting()'s viewer.
+ * left for the end), then the whole painting in painter's order; resolves to showPainting()'s viewer.  With
+ * `readBrushes(header)` (a promise of the brushes' images, textures.js), they are read once the header is here
+ * and the whole painting waits for them.
  */
-export async function streamPainting(canvas, response, info, brushes = []) {
+export async function streamPainting(canvas, response, info, brushes = [], readBrushes = null) {
+  let pending = null;
   const stream = new StrokeStream();
   const reader = response.body.getReader();
   const parts = [];
@@ -29,6 +33,7 @@ export async function streamPainting(canvas, response, info, brushes = []) {
   const draw = (batches) => {
     if (!view && stream.header) {
       view = { x: 0, y: 0, scale: sized(canvas, stream.header) };
+      if (readBrushes) pending = readBrushes(stream.header);
       drawPainting(ctx, { header: stream.header, count: 0, columns: stream.header.columns, records: new Uint8Array(0) },
         view);
     }
@@ -50,6 +55,7 @@ export async function streamPainting(canvas, response, info, brushes = []) {
   }
   draw(stream.end());
   window.streamEndedAt = performance.now();
+  if (pending) brushes = await pending;
   const { layout, ...header } = stream.header;
   const size = layout.size;
   return showPainting(canvas, { header, count: stream.count, columns: header.columns,
