@@ -10,7 +10,7 @@ time are cached in out/bench-ip-cache (delete a file to run it again).  Then:
 - **strokes-relax at the same count**: PSNR and SSIM against the photo, beside Image Painter's, and the times:
   with its defaults (flat rotated rectangles), and with Image Painter's own brush (``--brush oilbrush2 --brushes
   IP/brush --ink grey-tint``, so its marks are the same brush image's) in ``--seconds`` of a tenth of a second a
-  stroke.
+  stroke, at most 1/25 of Image Painter's time.
 
     IP_DIR=path/to/ip IP_PYTHON=path/to/its/venv/bin/python python bench/image_painter.py [--counts 50,100]
 
@@ -85,11 +85,12 @@ def json_fidelity(doc: Path, its_png: Path, tmp: Path):
     return rmse, change
 
 
-def relax(photo_path: Path, count: int, tmp: Path, textured: bool = False):
-    """strokes-relax with its defaults (rotated rectangles), or with Image Painter's brush in a budget of a
-    tenth of a second a stroke: its render at the photo's size, and its seconds."""
+def relax(photo_path: Path, count: int, tmp: Path, budget: float | None = None):
+    """strokes-relax with its defaults (rotated rectangles), or, with a ``budget`` of seconds, with Image
+    Painter's brush: its render at the photo's size, and its seconds."""
     painting, out = tmp / "relax.strokes", tmp / "relax.png"
-    brush = ["--brush", BRUSH, "--brushes", ip_brushes(), "--ink", "grey-tint", "--seconds", str(count / 10)]
+    textured = budget is not None
+    brush = ["--brush", BRUSH, "--brushes", ip_brushes(), "--ink", "grey-tint", "--seconds", f"{budget or 0:.2f}"]
     start = time.perf_counter()
     subprocess.run([BIN / "strokes-relax", photo_path, "--count", str(count), "-o", painting,
                     *(brush if textured else [])], check=True)
@@ -160,7 +161,9 @@ def main() -> None:
                 theirs = image_painter(name, count, photo_path)
                 relaxed, relax_s = relax(photo_path, count, tmp)
                 ours = "%.2f / %.3f | %.1f" % (*psnr_ssim(relaxed, target), relax_s)
-                brushed, brushed_s = relax(photo_path, count, tmp, textured=True) if theirs else (None, 0)
+                # a tenth of a second a stroke, and at most 1/25 of Image Painter's time
+                brushed, brushed_s = relax(photo_path, count, tmp, min(count / 10, theirs[2] / 25)) if theirs \
+                    else (None, 0)
                 if theirs is None:
                     print(f"| {name} | {count} | (not run) | | | | {ours} | | |", flush=True)
                     continue
