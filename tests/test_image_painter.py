@@ -97,6 +97,7 @@ def test_its_strokes_are_drawn_as_its_repaint_draws_them(tmp_path, brush_folder,
 
 def test_a_round_trip_keeps_every_row(tmp_path):
     doc = random_doc(200, seed=9, h=97, w=131)  # odd sizes: the centre is w // 2, h // 2
+    doc["Q"][0][2:4], doc["Q"][1][2:4] = [65.0, 1.0], [0.8, 60.0]  # thinner than strokes-render draws (1:44.7)
     src = tmp_path / "q.json"
     src.write_text(json.dumps(doc))
     assert invoke(import_main, src, "-o", tmp_path / "p.strokes", "--ip-brush", "oilbrush2").exit_code == 0

@@ -33,20 +33,25 @@ def fill_value(name: str):
     return FILL.get(name, 0)
 
 
-def stroke_width(size, thinness):
-    """A stroke's width from its length ``size`` and thinness F (spec 1.3): ``size * sqrt((1 - F) / (1 + F))``.
+#: The greatest thinness a stroke is drawn with (1:44.7): a thinner one is drawn that thin.
+DRAWN_THINNESS = 0.999
+
+
+def stroke_width(size, thinness, most: float = DRAWN_THINNESS):
+    """A stroke's width from its length ``size`` and thinness F (spec 1.3): ``size * sqrt((1 - F) / (1 + F))``,
+    F at most ``most`` (the renderer's :data:`DRAWN_THINNESS`; 1 for the width the file itself says).
 
     F is Kasao and Miyata's Equation 1, (l1 - l2) / (l1 + l2), so the width
     of a segment drawn this way is 4 sqrt(l2) when its length is 4 sqrt(l1).
     """
-    f = np.clip(np.asarray(thinness, np.float64), 0.0, 0.999)
+    f = np.clip(np.asarray(thinness, np.float64), 0.0, most)
     return np.asarray(size, np.float64) * np.sqrt((1 - f) / (1 + f))
 
 
 def thinness_for(width_over_size):
     """The thinness F whose stroke is ``width_over_size`` times as wide as long: the inverse of stroke_width."""
     q = np.asarray(width_over_size, np.float64) ** 2
-    return np.clip((1 - q) / (1 + q), 0.0, 0.999)
+    return np.clip((1 - q) / (1 + q), 0.0, DRAWN_THINNESS)
 
 
 def check_values(records: np.ndarray, header: Header, offset: int = 0, *, starts_stream: bool | None = None) -> None:

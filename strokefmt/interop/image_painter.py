@@ -139,7 +139,9 @@ def write_image_painter_json(painting) -> tuple:
     rec = s[keep]
     length = rec["size"].astype(np.float64)
     thin = rec["thinness"].astype(np.float64) if "thinness" in s.dtype.names else np.full(len(rec), DEFAULT_THINNESS)
-    width = np.where(np.array([names[i] == "circle" for i in rec["shape"]], bool), length, stroke_width(length, thin))
+    # the width the file says, even past what strokes-render draws (1:44.7): Image Painter draws any aspect
+    width = np.where(np.array([names[i] == "circle" for i in rec["shape"]], bool), length,
+                     stroke_width(length, thin, most=1.0))
     turned = turns[rec["shape"]]
     direction = rec["direction"].astype(np.float64) - np.where(turned, 90.0, 0.0)
     theta = np.remainder(-np.radians(direction) + np.pi, 2 * np.pi) - np.pi

@@ -16,7 +16,7 @@ import numpy as np
 
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.schema import Brush
-from strokefmt.format.values import DEFAULT_THINNESS, stroke_width
+from strokefmt.format.values import DEFAULT_THINNESS, DRAWN_THINNESS, stroke_width
 from strokefmt.render.textures import INKS, TURNS
 
 CIRCLE, ELLIPSE, RECT, LINE, POINTS, POLYGON, CURVE, CONE, LEGACY, CURVED, TEXTURE, PATH, FILL = range(13)
@@ -102,7 +102,7 @@ def to_pixels(strokes, sx: float, sy: float, colour, kinds) -> PixelStrokes:
     param = param_table[strokes["shape"]]
     thin = (strokes["thinness"].astype(np.float64) if "thinness" in names
             else np.full(len(strokes), DEFAULT_THINNESS))
-    thin = np.clip(thin, 0.0, 0.999)
+    thin = np.clip(thin, 0.0, DRAWN_THINNESS)
     length = strokes["size"].astype(np.float64) * s
     width = stroke_width(length, thin)
     width = np.where(kind == CIRCLE, length, width)
