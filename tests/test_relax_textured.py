@@ -109,6 +109,26 @@ def test_a_stroke_takes_the_alpha_and_colour_that_made_its_pixels():
         marks.alpha[1], marks.colour[1] = alpha, colour
 
 
+def test_a_stroke_moved_off_the_canvas_is_judged_as_one_that_paints_nothing():
+    entry = Brush("texture:bristle", {"path": "bristle.png"})
+    flat, canvas = textured_canvas(entry, alpha_free=True)
+    m = canvas.marks
+    for cx, cy in ((W + 500, -400), (-300, H / 2), (W / 2, H + 90)):
+        m.cx[3], m.cy[3] = cx, cy
+        box = m.box(3, H, W)
+        assert box[0] == box[2] or box[1] == box[3]
+        assert 0 <= box[0] <= box[2] <= W and 0 <= box[1] <= box[3] <= H
+        paint, cover, region, pixels, change = canvas.trial(3, box)
+        # the stroke's old pixels composited without it: what strokes-render draws of the painting without it
+        x0, y0, x1, y1 = region
+        without = flat.strokes[np.arange(len(flat.strokes)) != 3]
+        kept = np.arange(len(m.cx)) != 3
+        rest = painting_of_marks(flat, type(m)(*(getattr(m, f)[kept] if f not in ("brush", "tint") else getattr(m, f)
+                                                for f in m.__dataclass_fields__)), entry, W, H)
+        assert len(rest.strokes) == len(without)
+        assert np.abs(pixels - drawn(rest)[y0:y1, x0:x1]).max() < 1e-5
+
+
 def test_relaxation_only_lowers_the_error_and_gains_on_the_conversion():
     entry = Brush("texture:bristle", {"path": "bristle.png"})
     target = photo_like()

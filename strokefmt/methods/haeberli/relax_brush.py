@@ -40,11 +40,11 @@ class Marks:
     tint: np.ndarray | None
 
     def box(self, i: int, h: int, w: int):
-        """Stroke ``i``'s pixel box (x0, y0, x1, y1), clipped to the canvas (empty when off it)."""
+        """Stroke ``i``'s pixel box (x0, y0, x1, y1), clipped to the canvas (empty, and on its edge, when off it)."""
         r = 0.5 * np.hypot(self.length[i], self.width[i]) + 1.0
-        x0, x1 = max(int(np.floor(self.cx[i] - r)), 0), min(int(np.ceil(self.cx[i] + r)), w)
-        y0, y1 = max(int(np.floor(self.cy[i] - r)), 0), min(int(np.ceil(self.cy[i] + r)), h)
-        return x0, y0, max(x1, x0), max(y1, y0)
+        x0, y0 = min(max(int(np.floor(self.cx[i] - r)), 0), w), min(max(int(np.floor(self.cy[i] - r)), 0), h)
+        x1, y1 = max(min(int(np.ceil(self.cx[i] + r)), w), x0), max(min(int(np.ceil(self.cy[i] + r)), h), y0)
+        return x0, y0, x1, y1
 
     def coverage(self, i: int, box):
         """(coverage (rows, cols), tint (rows, cols, 3) or None) of stroke ``i`` over ``box``, sampled as

@@ -108,7 +108,8 @@ class Canvas:
         the region it may change, the region's new pixels, the change in squared error); the marks' geometry
         of ``i`` must be the trial's already."""
         old = self.boxes[i]
-        region = (min(old[0], box[0]), min(old[1], box[1]), max(old[2], box[2]), max(old[3], box[3]))
+        region = old if _empty(box) else box if _empty(old) else (min(old[0], box[0]), min(old[1], box[1]),
+                                                                   max(old[2], box[2]), max(old[3], box[3]))
         cover = self.marks.coverage(i, box)
         base, g0, g1 = self.composite(region, i, box, cover)
         x0, y0, x1, y1 = region
@@ -129,6 +130,10 @@ class Canvas:
 
     def squared_error(self) -> float:
         return float(((self.image - self.target) ** 2).sum())
+
+
+def _empty(box) -> bool:
+    return box[0] >= box[2] or box[1] >= box[3]
 
 
 #: The least alpha a stroke's own may fall to (--alpha auto): a fainter mark is a wasted stroke.
