@@ -114,4 +114,3 @@ def main(ctx, target, input, count, shapes, alpha, iterations, seconds, anneal, 
         painting.header.history = list(start.header.history)
     painting.header.add_history(history_line(NAME))
     write_painting(painting, output, as_text)
-

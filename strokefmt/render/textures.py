@@ -77,6 +77,7 @@ class Textures:
         self.images = {}
         self.index = []
         self.atlas = None  # the images packed for the compiled kernel (stamp_texture), made on first use
+        self.padded = {}  # the images padded for the numpy path's sampling (coverage), made on first use
         for kind, name, path, settings in kinds:
             if not isinstance(name, str):
                 self.index.append(None)
@@ -100,34 +101,35 @@ class Textures:
 
     def coverage(self, ps, i, x0, y0, x1, y1):
         """(coverage, tint or None) of textured stroke ``i`` over a pixel box."""
-        img = self.images[self.index[ps.param[i]]]
-        alpha = img if img.ndim == 2 else img[..., 3]
-        th, tw = alpha.shape
-        xs = np.arange(x0, x1) + 0.5 - ps.cx[i]
-        ys = np.arange(y0, y1) + 0.5 - ps.cy[i]
-        dx, dy = np.meshgrid(xs, ys)
-        along = dx * ps.ux[i] + dy * ps.uy[i]
-        across = dx * ps.uy[i] - dy * ps.ux[i]
-        u = (along / max(ps.length[i], 1e-9) + 0.5) * tw - 0.5
-        v = (0.5 - across / max(ps.width[i], 1e-9)) * th - 0.5
-        cov = bilinear(alpha, u, v)
-        tint = None
-        if img.ndim == 3:
-            # the colour is premultiplied (read_brush), so filtered it keeps a soft edge's colour: the colour of
-            # the transparent texels past it, whatever they hold, tints nothing
-            rgb = np.stack([bilinear(img[..., c], u, v) for c in range(3)], axis=-1)
-            tint = unpremultiply(rgb, cov) * ps.colour[i, :3]
-        return cov.astype(np.float32), tint
+        name = self.index[ps.param[i]]
+        img = self.images[name]
+        if name not in self.padded:  # once a brush, not once a stroke
+            self.padded[name] = pad_planes(img)
+        u, v = brush_uv((x0, y0, x1, y1), ps.cx[i], ps.cy[i], ps.ux[i], ps.uy[i], ps.length[i], ps.width[i],
+                        img.shape[:2])
+        sampled = bilinear_planes(self.padded[name], u, v)
+        if img.ndim == 2:
+            return sampled[..., 0].astype(np.float32), None
+        # the colour is premultiplied (read_brush), so filtered it keeps a soft edge's colour: the colour of the
+        # transparent texels past it, whatever they hold, tints nothing
+        cov = sampled[..., 3]
+        return cov.astype(np.float32), unpremultiply(sampled[..., :3], cov) * ps.colour[i, :3]
+
+
+def brush_uv(box, cx, cy, ux, uy, length, width, shape):
+    """The brush image's pixel coordinates (u along, v across; (h, w) its ``shape``) at the centres of the pixels
+    of ``box`` (x0, y0, x1, y1), for a stroke about (cx, cy) along (ux, uy), ``length`` by ``width``."""
+    x0, y0, x1, y1 = box
+    th, tw = shape
+    dx, dy = np.meshgrid(np.arange(x0, x1) + 0.5 - cx, np.arange(y0, y1) + 0.5 - cy)
+    along = dx * ux + dy * uy
+    across = dx * uy - dy * ux
+    return (along / max(length, 1e-9) + 0.5) * tw - 0.5, (0.5 - across / max(width, 1e-9)) * th - 0.5
 
 
 def unpremultiply(rgb: np.ndarray, cov: np.ndarray) -> np.ndarray:
     """The tint of a premultiplied sample ``rgb`` (..., 3) of coverage ``cov``: 0 where nothing covers."""
     return np.where(cov[..., None] > 0, rgb / np.where(cov > 0, cov, 1.0)[..., None], 0.0)
-
-
-def bilinear(img, u, v):
-    """Sample ``img`` at fractional pixel coordinates, zero outside."""
-    return bilinear_planes(pad_planes(img), u, v)[..., 0]
 
 
 def pad_planes(img) -> np.ndarray:

@@ -279,15 +279,13 @@ def approximate(target: np.ndarray, options: RelaxOptions | None = None, start: 
     rounds = o.iterations
     if start is not None:
         return _relax_start(small, start, o, rounds, deadline, started, history)
-    image = None
-    if o.brush is not None:
+    if rounds is None and deadline is None:
+        rounds = ROUNDS_PER_STROKE * o.count
+    flat_deadline, textured, image = deadline, o, None
+    if o.brush is not None:  # the brush checked and read before any search: a refusal costs no time
         from strokefmt.methods.haeberli.relax_brush import brush_image, refuse_unboxed
         refuse_unboxed(o.shapes)
         image = brush_image(o.brush, o.brush_folders)
-    if rounds is None and deadline is None:
-        rounds = ROUNDS_PER_STROKE * o.count
-    flat_deadline, textured = deadline, o
-    if o.brush is not None:
         share = o.texture_share
         flat_deadline = None if deadline is None else started + o.seconds * (1.0 - share)
         o = replace(o, on_step=None if o.on_step is None else lambda f, rmse: textured.on_step(f * (1 - share), rmse),

@@ -14,7 +14,7 @@ from functools import cached_property
 
 import numpy as np
 
-from strokefmt.render.textures import bilinear_planes, pad_planes, unpremultiply
+from strokefmt.render.textures import bilinear_planes, brush_uv, pad_planes, unpremultiply
 
 
 @dataclass
@@ -60,15 +60,9 @@ class Marks:
 
     def coverage_numpy(self, i: int, box):
         """:meth:`coverage` in numpy (strokefmt.render.textures.bilinear_planes), the reference of the compiled one."""
-        x0, y0, x1, y1 = box
-        dx, dy = np.meshgrid(np.arange(x0, x1) + 0.5 - self.cx[i], np.arange(y0, y1) + 0.5 - self.cy[i])
-        ux, uy = np.cos(self.theta[i]), -np.sin(self.theta[i])
-        along, across = dx * ux + dy * uy, dx * uy - dy * ux
-        th, tw = self.brush.shape
-        u = (along / max(self.length[i], 1e-9) + 0.5) * tw - 0.5
-        v = (0.5 - across / max(self.width[i], 1e-9)) * th - 0.5
-        sampled = bilinear_planes(self.planes, u, v)
-        return self._split(sampled)
+        u, v = brush_uv(box, self.cx[i], self.cy[i], np.cos(self.theta[i]), -np.sin(self.theta[i]), self.length[i],
+                        self.width[i], self.brush.shape)
+        return self._split(bilinear_planes(self.planes, u, v))
 
     def _split(self, sampled):
         """(coverage, tint or None) of the planes sampled: the tint unpremultiplied, as the renderer's."""
@@ -96,8 +90,6 @@ class Marks:
         firsts = [next(k for k in range(c + 1) if np.array_equal(self.tint[..., k], self.tint[..., c])) for c in range(3)]
         distinct = sorted(set(firsts))
         return distinct, [1 + distinct.index(k) for k in firsts]
-
-
 
 
 def brush_image(entry, folders=()):
