@@ -1,7 +1,8 @@
 """The print's compressor (issue 24): zlib, zlib-ng and ISA-L at levels 1-3 on the rows of a rendered print,
 and the whole 20000-pixel-wide TIFF beside OpenImageIO writing as many pixels uncompressed, in the same run.
 
-zlib-ng is measured only when installed (`pip install zlib-ng`); it is not a dependency.
+zlib-ng and ISA-L are measured only when installed (`pip install zlib-ng isal`); neither is a dependency
+(strokefmt/imaging/deflate.py says why not ISA-L).
 """
 
 from __future__ import annotations
@@ -35,14 +36,17 @@ def print_rows(painting_path, width: int, rows: int = 3000) -> bytes:
 
 
 def codecs():
-    from isal import isal_zlib
     yield "zlib", zlib, (1, 2, 3, 6)
     try:
         from zlib_ng import zlib_ng
         yield "zlib-ng", zlib_ng, (1, 2, 3)
     except ImportError:
         print("zlib-ng: not installed, not measured")
-    yield "isal", isal_zlib, (0, 1, 2, 3)
+    try:
+        from isal import isal_zlib
+        yield "isal", isal_zlib, (0, 1, 2, 3)
+    except ImportError:
+        print("isal: not installed, not measured (dropped: its streams are not reproducible)")
 
 
 def compressors(raw: bytes) -> None:

@@ -140,14 +140,11 @@ def test_png_pieces_decode_to_the_image_and_do_not_depend_on_the_bands(channels)
 
 
 @pytest.mark.parametrize("writer", [PngWriter, TiffWriter])
-def test_every_level_decodes_to_the_image_by_isal_or_zlib(writer):
-    from strokefmt.imaging.deflate import codec
+def test_every_level_decodes_to_the_image(writer):
     image = painted_image(700, 1200, 3, seed=2)  # past two deflate pieces
     files = {level: written(writer, image, [350], level=level) for level in (0, 1, 2, 3, 6, 9)}
     for level, data in files.items():
         assert np.array_equal(np.asarray(Image.open(io.BytesIO(data))), image), level
-    assert [codec(level)[0].__name__ for level in (0, 1, 3, 4, 9)] == ["zlib", "isal.isal_zlib",
-                                                                       "isal.isal_zlib", "zlib", "zlib"]
     assert len(files[0]) > image.size > len(files[3]) and len(files[9]) <= len(files[6])
 
 

@@ -7,8 +7,12 @@ final block), so the pieces laid end to end are one deflate stream and
 compress almost as well as one pass.  Results come back in order; a bounded
 number of pieces are in flight, so memory stays bounded whatever the image.
 
-The fast levels 1-3 are Intel's ISA-L (the ``isal`` package): the same zlib stream format, 3.5-4.5 times zlib's
-speed at levels 1-3 on rendered paintings and files no larger (bench/compress.py); levels 4-9 are zlib's.
+Every level is zlib's.  Intel's ISA-L (3.5-4.5 times zlib's speed at levels 1-3, files no larger; still
+measured by bench/compress.py when installed) compressed levels 1-3 until it was found to be not
+reproducible: now and then the same bytes came out as a different, equally valid stream (a PNG of 50 stamps
+differed in 6 of its 20 kB twice in 600 renders beside other work; the same buffer compressed 300 times in
+one process, once), which broke the promise of the same file for the same painting.  zlib's output is a
+function of its input and level alone.
 """
 
 from __future__ import annotations
@@ -17,25 +21,14 @@ import zlib
 from collections import deque
 from concurrent.futures import ThreadPoolExecutor
 
-from isal import isal_zlib
-
 PIECE = 1 << 20
 WINDOW = 1 << 15
-#: Our levels 1-3 as ISA-L's: its level 0 is no faster than 1 and a third larger, its 3 slower than 2 and larger
-#: on paintings (bench/compress.py).
-ISAL_LEVEL = {1: 1, 2: 2, 3: 2}
-
-
-def codec(level: int):
-    """(module, its level) that compresses at our ``level``: ISA-L for 1-3, zlib for 0 and 4-9."""
-    return (isal_zlib, ISAL_LEVEL[level]) if level in ISAL_LEVEL else (zlib, level)
 
 
 def _deflate(data, zdict, level: int, final: bool, wrapped: bool) -> bytes:
-    module, level = codec(level)
     if wrapped:  # a whole zlib stream (a TIFF strip): header, deflate, Adler-32
-        return module.compress(data, level)
-    c = module.compressobj(level, zlib.DEFLATED, -15, 9, zlib.Z_DEFAULT_STRATEGY, *([zdict] if zdict else []))
+        return zlib.compress(data, level)
+    c = zlib.compressobj(level, zlib.DEFLATED, -15, 9, zlib.Z_DEFAULT_STRATEGY, *([zdict] if zdict else []))
     return c.compress(data) + c.flush(zlib.Z_FINISH if final else zlib.Z_SYNC_FLUSH)
 
 
