@@ -131,10 +131,38 @@ def test_where_strokes_cover_the_canvas_their_gaps_show_a_toned_ground_not_the_w
     bare = wash_share(render(p, 480, 480, medium=Medium(ground=0.0), background=magenta))
     grounded = wash_share(render(p, 480, 480, medium=OIL, background=magenta))
     assert bare > 0.0004  # the ragged marks open specks to the wash (measured 0.061 %)
-    assert grounded < 0.6 * bare and grounded < 0.003  # measured 0.026 %, at the canvas's edges
+    assert grounded < 0.6 * bare and grounded < 0.0003  # measured 0.0004 % (0.026 % when only twice-covered
+    # places had the ground, at the canvas's edges)
     # a lone stroke lies on the wash as it is: no ground under it
     one = lone("rect", 30.0)
     assert np.array_equal(render(one, 800, 800, medium=OIL), render(one, 800, 800, medium=Medium(ground=0.0)))
+
+
+def side_by_side(side: int = 100, step: float = 10.0, size: float = 32.0, seed: int = 3) -> Painting:
+    """Rects on a jittered lattice, side by side and overlapping little, as Haeberli's painter lays them: most
+    of the canvas is covered by one stroke alone, and the flat paint leaves a few specks bare."""
+    count = int(side / step)
+    p = make_painting(count * count, seed=seed, width=side, height=side)
+    rng = np.random.default_rng(seed)
+    gy, gx = np.mgrid[0:count, 0:count]
+    p.strokes["x"] = (gx.ravel() + 0.5) * step + rng.uniform(-1, 1, count * count)
+    p.strokes["y"] = (gy.ravel() + 0.5) * step + rng.uniform(-1, 1, count * count)
+    p.strokes["size"], p.strokes["a"] = size, 1.0
+    p.strokes["direction"] = rng.uniform(-8, 8, count * count)
+    p.strokes["shape"] = p.header.brush_names.index("rect")
+    return p
+
+
+def test_strokes_laid_side_by_side_show_the_ground_where_one_covers_alone_and_in_the_flat_gaps():
+    p = side_by_side()
+    magenta = (1.0, 0.0, 1.0, 1.0)
+    flat = wash_share(render(p, 800, 800, background=magenta))
+    bare = wash_share(render(p, 800, 800, medium=Medium(ground=0.0), background=magenta))
+    grounded = wash_share(render(p, 800, 800, medium=OIL, background=magenta))
+    assert 0.0 < flat < 0.0005 and bare > 0.01  # measured 0.015 % and 2.4 %
+    # measured 0.017 %: the flat paint's specks are grounded too (0.66 % when the ground lay only where two
+    # strokes covered and the flat paint did)
+    assert grounded < 0.0005 and grounded < 0.05 * bare
 
 
 def test_the_ground_is_the_same_at_every_size_and_in_bands():

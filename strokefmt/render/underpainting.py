@@ -1,12 +1,16 @@
 """The ground a medium lays under a painting that covers its canvas: where the brush's ragged edges and dry tails
 leave gaps between strokes, a painter's toned ground shows, not the bare wash.
 
-Painters block a canvas in (an imprimatura, a toned ground) before the strokes that show: where two strokes'
-ragged marks both leave a gap, the colour under them is the painting's own, not the white of the canvas.  The
-ground here is the painting itself rendered flat on a fixed grid of the canvas (GRID pixels on its longer side,
-whatever the output's size, so every resolution lays the same ground), blurred by BLUR of that side, and laid
-only where two strokes or more cover the canvas: a lone stroke, or a stroke alone at the edge of a painting, keeps
-its ragged outline on the wash.  It is stretched over the output as a ``--ground`` image is.
+Painters block a canvas in (an imprimatura, a toned ground) before the strokes that show: where the strokes'
+ragged marks leave a gap, the colour under them is the painting's own, not the white of the canvas.  The ground
+here is the painting itself rendered flat on a fixed grid of the canvas (GRID pixels on its longer side,
+whatever the output's size, so every resolution lays the same ground), each pixel it leaves bare given the
+colour of the nearest painted one, and blurred by BLUR of that side.  It is laid near where two strokes or more
+cover the canvas (within NEAR_TWICE grid pixels), over the flat paint and over the gaps the flat paint leaves
+that are narrower than about 2 CLOSE pixels (a closing of the painted region, the canvas's edges counting as
+painted): so a stroke that covers alone among others, and a gap between strokes, show the ground, while a lone
+stroke, or a stroke alone at the edge of a painting, keeps its ragged outline on the wash.  It is stretched over
+the output as a ``--ground`` image is.
 """
 
 from __future__ import annotations
@@ -20,6 +24,10 @@ from scipy import ndimage
 GRID, BLUR = 512, 0.004
 #: Where the strokes cover twice or more: the coverage of all of them at alpha 1/2 is 3/4 or more.
 TWICE = 0.74
+#: How near (grid pixels) to a place covered twice the ground reaches, and the radius of the closing that lays
+#: it over the flat paint's gaps (issue 34: on Haeberli's paintings, whose strokes overlap less than Tong's,
+#: 0.8-0.9 % of an 8x render showed the wash where a stroke covered alone or the flat paint left a gap).
+NEAR_TWICE, CLOSE = 4, 3
 
 
 def underpainting(painting, options) -> np.ndarray | None:
@@ -37,11 +45,37 @@ def underpainting(painting, options) -> np.ndarray | None:
     twice = render(type(painting)(header, strokes), gw, gh, flat)[..., 3] >= TWICE
     if not twice.any():
         return None
+    painted = colour[..., 3] > 0.5
     sigma = BLUR * GRID
-    soft = np.stack([ndimage.gaussian_filter(colour[..., k], sigma) for k in range(4)], axis=-1)
+    filled = nearest_painted(colour, painted)
+    soft = np.stack([ndimage.gaussian_filter(filled[..., k], sigma) for k in range(4)], axis=-1)
     straight = soft[..., :3] / np.maximum(soft[..., 3:], 1e-6)
-    cover = (ndimage.binary_erosion(twice, iterations=1) & (colour[..., 3] > 0.5)) * options.medium.ground
+    cover = ground_extent(painted, twice) * options.medium.ground
     return np.dstack([np.clip(straight, 0, None) * cover[..., None], cover]).astype(np.float32)
+
+
+def nearest_painted(colour: np.ndarray, painted: np.ndarray) -> np.ndarray:
+    """``colour`` (premultiplied) with each pixel outside ``painted`` given the colour of the nearest inside it."""
+    if painted.all() or not painted.any():
+        return colour
+    _, (iy, ix) = ndimage.distance_transform_edt(~painted, return_indices=True)
+    return colour[iy, ix]
+
+
+def ground_extent(painted: np.ndarray, twice: np.ndarray) -> np.ndarray:
+    """Where the ground lies (bool): within NEAR_TWICE of ``twice``, over ``painted`` closed by a disc of radius
+    CLOSE (the canvas's edges counting as painted), not on the outermost pixel of a place covered twice."""
+    disc = _disc(CLOSE)
+    padded = np.pad(painted, CLOSE + 1, constant_values=True)
+    closed = ndimage.binary_erosion(ndimage.binary_dilation(padded, disc), disc, border_value=1)
+    closed = closed[CLOSE + 1:-CLOSE - 1, CLOSE + 1:-CLOSE - 1]
+    near = ndimage.binary_dilation(ndimage.binary_erosion(twice, iterations=1), _disc(NEAR_TWICE))
+    return closed & near
+
+
+def _disc(radius: int) -> np.ndarray:
+    y, x = np.mgrid[-radius:radius + 1, -radius:radius + 1]
+    return x * x + y * y <= radius * radius + radius
 
 
 def ground_sampler(ground: np.ndarray, width: int, height: int):
