@@ -69,16 +69,22 @@ def test_a_twice_as_large_render_is_the_same_brushwork_finer():
         return np.abs(lum - ndimage.uniform_filter(lum, 5))
     # the bristles are a number across each brush, not a width on the canvas, so the texture a pixel shows
     # stays at every print size (the old bristles of 1/2000 of the canvas faded out on small canvases); these
-    # strokes are 40 to 350 px wide at the larger size, where the single bristles start to be resolved, so the
-    # texture falls a little (tests/test_medium_marks.py holds a lone stroke to 25 % over 4x)
-    small = render(p, 1600, 1200, medium=OIL)[..., :3]
-    large = render(p, 3200, 2400, medium=OIL, max_pixels=10**8)[..., :3]
-    inside_small = high_pass(render(p, 1600, 1200)[..., :3]) < 1e-5  # inside flat strokes: no edge near
-    inside_large = high_pass(render(p, 3200, 2400, max_pixels=10**8)[..., :3]) < 1e-5
-    assert inside_small.mean() > 0.3 and inside_large.mean() > 0.3
-    texture_small, texture_large = high_pass(small)[inside_small].mean(), high_pass(large)[inside_large].mean()
-    assert texture_small > 0.002 and texture_large > 0.002  # where flat paint has none
-    assert 0.65 < texture_large / texture_small < 1.35
+    # strokes are 40 to 350 px wide at 1600 px, where their single bristles start to be resolved, so the texture
+    # falls from 800 to 1600 px (0.0076, 0.0050); from 1600 to 3200 the canvas's hairs (bristles.HAIR) are
+    # resolved and bring it back (0.0078)
+    sizes = ((800, 600), (1600, 1200), (3200, 2400))
+    oil = {w: render(p, w, h, medium=OIL, max_pixels=10**8)[..., :3] for w, h in sizes}
+    flat = {w: render(p, w, h, max_pixels=10**8)[..., :3] for w, h in sizes}
+    textures = []
+    for w, _ in sizes:
+        inside = high_pass(flat[w]) < 1e-5  # inside flat strokes: no edge near
+        assert inside.mean() > 0.3
+        textures.append(high_pass(oil[w])[inside].mean())
+    assert min(textures) > 0.002  # where flat paint has none
+    assert max(textures) < 1.35 * np.mean(textures) and min(textures) > 0.65 * np.mean(textures)
+    # the hairs are a high-passed noise: averaged down, the print at 3200 is the one at 1600
+    down = oil[3200].reshape(1200, 2, 1600, 2, 3).mean(axis=(1, 3))
+    assert np.abs(down - oil[1600]).mean() < 0.2 * np.abs(oil[1600] - flat[1600]).mean()  # measured 0.12
 
 
 def test_the_grain_belongs_to_the_stroke_not_its_place_in_the_file():

@@ -184,3 +184,35 @@ def test_the_recorded_footprint_is_the_measured_one():
     assert set(FOOTPRINT_SCALE) == {name for name, medium in MEDIA.items() if medium.kind == 0}  # the bristles'
     for name, recorded in FOOTPRINT_SCALE.items():
         assert measure_footprint(name) == pytest.approx(recorded, rel=1e-9)  # (a CPU whose numpy rounds otherwise)
+
+
+def test_the_hairs_average_out_as_a_print_is_averaged_down():
+    # each hair's value is the difference of two neighbouring ones of a value noise: over 8 hairs its mean
+    # spreads 0.15 of its values' spread (a plain value noise's: 0.42), so a print averaged down to the
+    # painting's size keeps little of them (PSNR and SSIM at 1x as before) while at 8x they are its texture
+    from strokefmt.render.bristles import _hairs
+    n = 4002
+    tone, _ = _hairs(np.uint32(12345), 4000.0, 2.0, n, np.arange(n) / (n - 1))
+    tone = np.asarray(tone)
+    assert tone.std() > 0.4  # (at full strength: 2 px hairs)
+    assert tone[:4000].reshape(-1, 16).mean(axis=1).std() < 0.2 * tone.std()
+
+
+def _mark_tile(side: int, backend: str = "compiled") -> np.ndarray:
+    """A 400 x 200 tile of the middle of a lone rect's mark, drawn ``side`` px square in oil."""
+    from strokefmt.render.compose import render_bands
+    from strokefmt.render.options import RenderOptions
+    out, c = [], side // 2
+    render_bands(lone("rect", 20.0), side, side, lambda y, rows: out.append(rows),
+                 RenderOptions(medium=OIL, backend=backend), band_rows=200, window=(c - 200, c - 100, 400, 200))
+    return np.concatenate(out)
+
+
+def test_the_hairs_are_drawn_alike_compiled_and_in_numpy_where_a_print_resolves_them():
+    fine = _mark_tile(4400)  # hairs of 2.2 px
+    assert np.abs(fine - _mark_tile(4400, "numpy")).max() < 2e-4
+
+    def variation(tile):  # from pixel to pixel, across and along
+        g = tile[..., 1]
+        return np.abs(np.diff(g, axis=0)).mean() + np.abs(np.diff(g, axis=1)).mean()
+    assert variation(fine) > 1.4 * variation(_mark_tile(2200))  # hairs of 1.1 px, mostly faded: measured 1.8x

@@ -28,9 +28,10 @@ import numpy as np
 
 from strokefmt.render.medium import _mix, _smooth, _step
 
-#: A single hair's width over the canvas's longer side, and the hairs' strength in the streaks (csrc/medium.h,
-#: MEDIUM_HAIR, MEDIUM_HAIRS): a real brush's hairs, which a print shows where they come to two pixels or more.
-HAIR, HAIRS = 1 / 2000, 0.5
+#: A single hair's width over the canvas's longer side, the hairs' strength in the streaks, and the widths
+#: (pixels) from which they show and at which in full (csrc/medium.h, MEDIUM_HAIR, MEDIUM_HAIRS,
+#: MEDIUM_HAIR_FROM, MEDIUM_HAIR_TO): a real brush's hairs, which a print shows where it resolves them.
+HAIR, HAIRS, HAIR_SHOWS = 1 / 2000, 1.1, (0.75, 1.75)
 #: Cells across the coarsest octave of the bristles' streaks (each next octave has twice as many), a brush
 #: table's most entries across, its dashes' most lattice points along (csrc/medium.h, MEDIUM_*).
 CLUMPS, ACROSS_MAX, ALONG_MAX = 3.0, 1024, 4096
@@ -102,10 +103,11 @@ def bristle_count(params, width: float) -> float:
 def _hairs(seed: np.uint32, width: float, hair: float, n: int, a: np.ndarray):
     """The single hairs' part of the tone and groove across a brush (csrc/medium.c, medium_hairs)."""
     cells = width / max(hair, 1e-9)
-    fade = float(_step(1.0, 2.5, min(hair, (n - 1) / cells))) * HAIRS
+    fade = float(_step(*HAIR_SHOWS, min(hair, (n - 1) / cells))) * HAIRS
     if fade <= 0:
         return 0.0, 0.0
-    value = 2.0 * _noise(seed ^ np.uint32(SALT_HAIR), a * cells) - 1.0
+    salt, x = seed ^ np.uint32(SALT_HAIR), a * cells
+    value = np.sqrt(2.0) * (_noise(salt, x) - _noise(salt, x - 1.0))  # (its mean over k hairs falls as 1/k)
     return fade * value, fade * value * CLUMPS / cells
 
 

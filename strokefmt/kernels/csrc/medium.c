@@ -9,24 +9,28 @@
  * (octaves of equal strength, over the square root of their number), the groove (strength halving an octave)
  * and octave 2's value.  Each octave's lattice values are hashed once a cell, not once an entry. */
 /* The single hairs of a brush, of one width on the canvas (`hair` pixels, MEDIUM_HAIR of its longer side, as a
- * real brush's are), added to its streaks at MEDIUM_HAIRS of their strength where they come to two pixels or
- * more: a print shows them as a close look at a canvas does (grooves falling as 1/f with the other octaves). */
+ * real brush's are), added to its streaks at MEDIUM_HAIRS of their strength where they come to MEDIUM_HAIR_TO
+ * pixels or more, fading out below: a print shows them as a close look at a canvas does (grooves falling as 1/f with the other octaves).
+ * Each hair's value is the difference of two neighbouring ones of a value noise (times sqrt 2: the same spread):
+ * its mean over k hairs falls as 1/k, not 1/sqrt k, so a print averaged down to the painting's size keeps
+ * little of them while a close look shows them all. */
 static void medium_hairs(uint32_t seed, double width, double hair, long n, double *tone, double *groove)
 {
     double cells = width / (hair > 1e-9 ? hair : 1e-9), entries = (double)(n - 1) / cells;
-    double fade = medium_step(1.0, 2.5, hair < entries ? hair : entries) * MEDIUM_HAIRS;
+    double fade = medium_step(MEDIUM_HAIR_FROM, MEDIUM_HAIR_TO, hair < entries ? hair : entries) * MEDIUM_HAIRS;
     if (fade <= 0.0)
         return;
     uint32_t salt = seed ^ SALT_HAIR;
     int64_t cell = -1;
-    double lo = 0.0, hi = 0.0;
+    double before = 0.0, lo = 0.0, hi = 0.0;
     for (long i = 0; i < n; i++) {
         double x = (double)i / (double)(n - 1) * cells, fx = (double)(int64_t)x;
         if ((int64_t)fx != cell) {
             cell = (int64_t)fx;
-            lo = medium_cell(salt, cell), hi = medium_cell(salt, cell + 1);
+            before = medium_cell(salt, cell - 1), lo = medium_cell(salt, cell), hi = medium_cell(salt, cell + 1);
         }
-        double value = 2.0 * (lo + (hi - lo) * medium_smooth(x - fx)) - 1.0;
+        double s = medium_smooth(x - fx);
+        double value = MEDIUM_SQRT2 * ((lo + (hi - lo) * s) - (before + (lo - before) * s));
         tone[i] += fade * value;
         groove[i] += fade * value * MEDIUM_CLUMPS / cells;
     }

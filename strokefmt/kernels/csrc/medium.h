@@ -31,7 +31,10 @@ enum { A_TONE, A_GROOVE, A_START, A_END, A_PHASE, A_SPLAY, A_COUNT };
 #define MEDIUM_FULL 48.0         /* octaves of fewer cells streak as the square root of their part of this: a
                                     print averaged down shows the clumps, not the single bristles */
 #define MEDIUM_HAIR (1.0 / 2000.0) /* a single hair's width over the canvas's longer side (1 mm on 2 m) */
-#define MEDIUM_HAIRS 0.5         /* the hairs' strength in the streaks */
+#define MEDIUM_SQRT2 1.4142135623730951
+#define MEDIUM_HAIRS 1.1         /* the hairs' strength in the streaks, where they come to MEDIUM_HAIR_TO pixels */
+#define MEDIUM_HAIR_FROM 0.75    /* ...fading out below, gone at MEDIUM_HAIR_FROM */
+#define MEDIUM_HAIR_TO 1.75
 #define MEDIUM_CLUMPS 3.0        /* cells across the coarsest octave of the streaks; each next one has twice */
 #define MEDIUM_ACROSS_MAX 1024   /* entries of a brush's table across */
 #define MEDIUM_ALONG_MAX 4096    /* lattice points of its dashes along */
