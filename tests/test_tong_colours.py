@@ -42,3 +42,25 @@ def test_tong_is_true_to_the_photo(painted, photo_name, view):
     dark_photo, dark_painting, share = dark_lightness(photo, views[view])
     assert share > 0.02 and abs(dark_painting - dark_photo) <= 10
     assert delta_e(photo, views[view][..., ::-1]) > 20
+
+
+def night_sky(side: int = 200, seed: int = 4) -> np.ndarray:
+    """A dark sky with a few bright, soft stars: one wide smooth area, the kind the holes' strokes must fill."""
+    rng = np.random.default_rng(seed)
+    y, x = np.mgrid[0:side, 0:side]
+    sky = np.full((side, side, 3), 0.04) + rng.normal(0, 0.01, (side, side, 3))
+    for cx, cy, r in zip(rng.uniform(0, side, 12), rng.uniform(0, side, 12), rng.uniform(2, 6, 12)):
+        sky += np.exp(-((x - cx) ** 2 + (y - cy) ** 2) / (2 * r * r))[..., None] * rng.uniform(0.5, 1, 3)
+    return np.clip(sky, 0, 1)
+
+
+def test_a_dark_sky_is_painted_over_not_left_to_the_canvas():
+    # the canvas is a light tone of the photo's mean; a wide bare area got one hole's stroke, so 50 % of this
+    # sky showed the canvas (0 now; as most of skimage's hubble_deep_field did: PSNR 11.7 dB at 8x, 26.0 after)
+    photo = night_sky()
+    p = paint(photo, TongOptions(fineness=4, seed=1))
+    background = np.array(p.header.background[:3])
+    px = render(p, 200, 200, background=(1.0, 0.0, 1.0, 1.0))
+    assert (np.abs(px[..., :3] - np.array([1.0, 0.0, 1.0])).max(axis=-1) < 0.05).mean() < 0.005
+    rgb = linear_to_srgb(px[..., :3] / np.maximum(px[..., 3:], 1e-12))
+    assert background.min() > 0.5 and np.median(rgb) < 0.15  # (the sky painted dark, not the light canvas)

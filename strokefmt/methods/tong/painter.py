@@ -37,8 +37,8 @@ def paint(photo: np.ndarray, options: TongOptions | None = None) -> Painting:
     luma, the same smoothed tangent field Kang's ETF iterates towards), as long and as wide as the colour
     stays within the thresholds and the sampling rate allows.  Its colour is the photo's mean over its core.
     Strokes are drawn largest first; the pixels no stroke covers get strokes of their own, searched from
-    each hole's centre and drawn first, under the rest (Im2Oil's padding, which composites them only where
-    the painting is bare).
+    each hole's centre (and, in a hole wider than the strokes, from a lattice of points over it) and drawn
+    first, under the rest (Im2Oil's padding, which composites them only where the painting is bare).
 
     References
     ----------
@@ -94,7 +94,26 @@ def _axis_colour(img, s) -> np.ndarray:
 
 
 def _holes(s: dict, shape) -> np.ndarray:
-    """The centres (x, y) of the connected areas of pixels whose centre no stroke's rectangle covers."""
+    """Seeds (x, y) of strokes for the pixels whose centre no stroke's rectangle covers: each connected area's
+    centre, and in an area larger than a square of the strokes' median width, a lattice of points that far
+    apart on its pixels (one stroke a wide area, as a dark sky's, left most of it bare)."""
+    bare = ~_covered(s, shape)
+    labels, count = ndimage.label(bare, structure=np.ones((3, 3)))
+    if count == 0:
+        return np.zeros((0, 2))
+    spacing = max(2.0, float(np.median(s["width"]))) if len(s["width"]) else 2.0
+    areas = ndimage.sum_labels(bare, labels, np.arange(1, count + 1))
+    centres = ndimage.center_of_mass(bare, labels, np.arange(1, count + 1))
+    seeds = [(cx + 0.5, cy + 0.5) for (cy, cx), area in zip(centres, areas) if area <= spacing * spacing]
+    step = int(np.ceil(spacing))
+    ys, xs = np.mgrid[step // 2:shape[0]:step, step // 2:shape[1]:step]
+    on = bare[ys, xs] & (areas[np.maximum(labels[ys, xs] - 1, 0)] > spacing * spacing)
+    seeds += [(x + 0.5, y + 0.5) for y, x in zip(ys[on], xs[on])]
+    return np.array(seeds) if seeds else np.zeros((0, 2))
+
+
+def _covered(s: dict, shape) -> np.ndarray:
+    """The pixels whose centre a stroke's rectangle covers."""
     h, w = shape
     covered = np.zeros(shape, bool)
     rad = np.radians(s["direction"])
@@ -110,11 +129,7 @@ def _holes(s: dict, shape) -> np.ndarray:
         dy = (np.arange(y0, y1) + 0.5 - s["y"][i])[:, None]
         inside = (np.abs(dx * ux[i] + dy * uy[i]) <= half_l) & (np.abs(dx * uy[i] - dy * ux[i]) <= half_w)
         covered[y0:y1, x0:x1] |= inside
-    labels, count = ndimage.label(~covered, structure=np.ones((3, 3)))
-    if count == 0:
-        return np.zeros((0, 2))
-    centres = ndimage.center_of_mass(np.ones(shape), labels, np.arange(1, count + 1))
-    return np.array([(cx + 0.5, cy + 0.5) for cy, cx in centres])
+    return covered
 
 
 def _painting(img, s: dict, options: TongOptions) -> Painting:
