@@ -1,8 +1,8 @@
 """The painting on the web (issue 38): strokes-render -o painting.html opened in headless Chromium, beside
 strokes-render's own PNG of the same painting in the same run.
 
-A Haeberli painting of about 100,000 strokes (img2strokes --count 100000 on skimage's astronaut) and Hertzmann's
-paths: the page's size, the time from opening it to the first drawing (decode, columns, draw at 1920 px), a
+Haeberli paintings of about 100,000 and 169,000 strokes (img2strokes --count 59000 and --count 100000 on
+skimage's astronaut) and Hertzmann's paths: the page's size, the time from opening it to the first drawing (decode, columns, draw at 1920 px), a
 redraw at 8x zoom of the visible region, and the RMSE (8-bit levels) against strokes-render --blend srgb.
 
     python bench/web.py
@@ -63,7 +63,8 @@ def main() -> None:
         tmp = Path(tmp)
         photo = tmp / "astronaut.png"
         skimage.io.imsave(photo, skimage.data.astronaut(), check_contrast=False)
-        for label, options in (("haeberli", ["--count", "100000"]), ("hertzmann", ["--method", "hertzmann"])):
+        for label, options in (("haeberli", ["--count", "59000"]), ("haeberli", ["--count", "100000"]),
+                               ("hertzmann", ["--method", "hertzmann"])):
             src = tmp / f"{label}.strokes"
             subprocess.run([BIN / "img2strokes", photo, "-o", src, *options], check=True)
             info = subprocess.run([BIN / "strokes-info", src], capture_output=True, text=True).stdout.split("\n")[0]

@@ -82,7 +82,8 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
         style = css(toSrgb(header.colorspace, cols.r[first], cols.g[first], cols.b[first]), cols.a[first]);
         styles.set(first, style);
       }
-      ctx.fillStyle = ctx.strokeStyle = style;
+      ctx.fillStyle = style;
+      if (n > 1 || brush === "curve") ctx.strokeStyle = style;  // (a second colour parse a stamp does not need)
       if (n > 1) {
         ctx.setTransform(scale, 0, 0, scale, -view.x * scale, -view.y * scale);
         drawPath(ctx, cols, first, n, brush, header.colorspace);
