@@ -41,10 +41,11 @@ def render(painting, width: int, height: int, options: RenderOptions | None = No
 
 
 def render_pixels(header, ps, strokes, width, height, options: RenderOptions, backend: Backend, *,
-                  row0: int = 0, col0: int = 0, textures=None, ground=None, medium=None):
+                  row0: int = 0, col0: int = 0, textures=None, ground=None, medium=None, canvas=None):
     """Render strokes already in pixel space over the pixel window starting at
     (``col0``, ``row0``) (band and tile rendering); ``medium`` is the paint's state for the window
-    (strokefmt.render.medium), or None for flat colour."""
+    (strokefmt.render.medium), or None for flat colour; ``canvas``, memory of the window's shape to draw
+    in (a last band's), or None."""
     if row0 or col0:
         ps = ps.select(slice(None))
         ps.cy = ps.cy - row0
@@ -55,21 +56,21 @@ def render_pixels(header, ps, strokes, width, height, options: RenderOptions, ba
             ps.parts[:, 0::2] -= col0
         if ps.paths is not None:
             ps.paths = ps.paths.shifted(col0, row0)
-    canvas = washed_canvas(header, width, height, options, ground, row0, col0)
+    canvas = washed_canvas(header, width, height, options, ground, row0, col0, out=canvas)
     for partition, stamps in layer_runs(ps, strokes, height, width):
         draw_run(canvas, ps, partition, stamps, backend, textures, medium)
     return canvas
 
 
 def washed_canvas(header, width: int, height: int, options: RenderOptions, ground=None, row0: int = 0,
-                  col0: int = 0) -> np.ndarray:
+                  col0: int = 0, out=None) -> np.ndarray:
     """The window's canvas before the first stroke: the background wash, and the ``ground`` sampler's image
-    over it."""
+    over it; in ``out`` when it is a (height, width, 4) float32 array."""
     colour = background_colour(header, options.background, blend=options.blend)
     if options.medium is not None and options.medium.space != "rgb":  # the paper, in the medium's values
         from strokefmt.render.pigment import paper_in
         colour = paper_in(options.medium.space, colour, options.background is not None, options.blend)
-    canvas = _washed(height, width, colour)
+    canvas = _washed(height, width, colour, out)
     if ground is not None:  # the ground image over the wash: its window of rows and columns
         for y in range(0, height, 256):  # a block of rows at a time: no image-sized temporaries
             block = canvas[y:y + 256]
@@ -100,10 +101,11 @@ def draw_run(canvas, ps, partition, stamps, backend: Backend, textures, medium=N
         _draw_stamps(canvas, ps.select(stamps), backend, textures, medium)
 
 
-def _washed(height: int, width: int, colour: np.ndarray) -> np.ndarray:
-    """A (height, width, 4) float32 canvas of one colour, filled a row at a time (numpy's broadcast of a
-    four-value colour takes ten times as long: its inner loop is four items long)."""
-    canvas = np.empty((height, width, 4), np.float32)
+def _washed(height: int, width: int, colour: np.ndarray, out=None) -> np.ndarray:
+    """A (height, width, 4) float32 canvas of one colour (in ``out`` when it has that shape), filled a row at a
+    time (numpy's broadcast of a four-value colour takes ten times as long: its inner loop is four items long)."""
+    shape = (height, width, 4)
+    canvas = out if out is not None and out.shape == shape and out.dtype == np.float32 else np.empty(shape, np.float32)
     canvas.reshape(height, width * 4)[:] = np.tile(colour.astype(np.float32), width)
     return canvas
 
@@ -161,7 +163,7 @@ def _touches_rows(ps, height, width=None):
 
 
 def render_bands(painting, width: int, height: int, write_rows, options: RenderOptions | None = None, *,
-                 band_rows: int = 256, progress=None, window=None):
+                 band_rows: int = 256, progress=None, window=None, reuse: bool = False):
     """Render in bands of ``band_rows`` rows, calling ``write_rows(y, rows)`` for each.
 
     Parameters
@@ -174,6 +176,10 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
     options : RenderOptions
     window : (x0, y0, w, h), optional
         Only this pixel rectangle of the whole image (a tile).
+    reuse : bool
+        Draw each band in the memory of the one before (``write_rows`` must not keep the rows it is given):
+        a fresh band's pages cost more to fault in than its strokes to draw (0.2 s a 64 MB band here, where
+        filling memory already touched takes 3 ms).
 
     Memory holds the strokes and one band; each band (and tile) is drawn with
     margins inside the whole image, so its pixels equal a single pass's.
@@ -183,7 +189,7 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
     header, ps, strokes = scene.header, scene.ps, scene.strokes
     wx, wy, ww, wh = window if window is not None else (0, 0, width, height)
     left, right = min(scene.reach, wx), min(scene.reach, width - wx - ww)
-    bands = range(0, wh, band_rows)
+    bands, spare = range(0, wh, band_rows), None
     for y in (progress(bands) if progress else bands):
         rows = min(band_rows, wh - y)
         top, bottom = min(scene.reach, wy + y), min(scene.reach, height - (wy + y + rows))
@@ -192,11 +198,12 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
                             options.blend)
         band = render_pixels(header, ps, strokes, ww + left + right, rows + top + bottom, options, scene.backend,
                              row0=origin[1], col0=origin[0], textures=scene.textures, ground=scene.ground,
-                             medium=layer)
+                             medium=layer, canvas=spare)
         if layer is not None:
             from strokefmt.render.impasto import finish
             finish(band, layer)
         write_rows(y, band[top:top + rows, left:left + ww])
+        spare = band if reuse else None
 
 
 @dataclass

@@ -182,7 +182,8 @@ def render_image(job: RenderJob, painting, folders) -> None:
             with job.progress(bands, f"{w} x {h}") as bar:
                 yield from bar
         render_bands(painting, full_w, full_h, write_rows, options, band_rows=rows,
-                     progress=progress if h > rows else None, window=window)
+                     progress=progress if h > rows else None, window=window,
+                     reuse=job.rows_filter is None)  # (the writers keep no band: they encode it)
 
 
 def write_svg(job: RenderJob, painting, w: int, h: int, folders, ground) -> None:
