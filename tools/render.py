@@ -73,8 +73,8 @@ strokes-render print.strokes -o print.tif --width 30000 --scheduler tcp://farm:8
 @frame_options
 @farm_options
 @click.option("--png-level", type=click.IntRange(0, 9), default=3, show_default=True,
-              help="Deflate level of 8-bit PNG and TIFF output: 1-3 by ISA-L (4-5 times zlib's speed), 4-9 "
-                   "by zlib (9 a few % smaller than 3, about ten times slower), 0 stored.")
+              help="Deflate level of 8-bit PNG and TIFF output, by zlib: 3 the fastest and smallest of 1-3 on "
+                   "paintings, 9 a few % smaller than 3 and about ten times slower, 0 stored.")
 @click.option("--max-pixels", type=click.IntRange(min=1), default=MAX_RENDER_PIXELS, show_default=True,
               help="Refuse larger images (a canvas can ask for any size; this is what you allow).")
 def main(input, output, width, height, scale, fit, paper, dpi, brush, background, ground_path, fuse_path,

@@ -24,8 +24,9 @@ FORMATS = {
     ".jpeg": ("uint8", ("uint8",)),
 }
 DEPTHS = {"8": "uint8", "16": "uint16", "half": "half", "float": "float"}
-#: Deflate level of PNG and TIFF files: 3 is ISA-L's level 2, 4.6 times zlib level 3's speed on a print's rows
-#: and 2 % smaller (bench/compress.py); 4-9 are zlib's, 9 is 0.4 % smaller than 6 in twice its time.
+#: Deflate level of PNG and TIFF files (zlib's): on a 4000 px render's rows level 3 was both the fastest of 1-3
+#: (191 MB/s a core, against 143 and 174) and the smallest (11.6 % of the pixels' bytes, against 12.6 and
+#: 12.2); 9 is 0.4 % smaller than 6 in twice its time (bench/compress.py).
 PNG_LEVEL = 3
 
 
