@@ -2,8 +2,9 @@
 strokes-render's own PNG of the same painting in the same run.
 
 Haeberli paintings of about 100,000 and 169,000 strokes (img2strokes --count 59000 and --count 100000 on
-skimage's astronaut) and Hertzmann's paths: the page's size, the time from opening it to the first drawing (decode, columns, draw at 1920 px), a
-redraw at 8x zoom of the visible region, and the RMSE (8-bit levels) against strokes-render --blend srgb.
+skimage's astronaut) and Hertzmann's paths: the page's size, the time from opening it to the first drawing
+(decode, columns, draw at 1920 px), a redraw at 8x zoom of the visible region, and the RMSE (8-bit levels)
+against strokes-render --blend srgb.
 
     python bench/web.py
 """
