@@ -169,7 +169,7 @@ def test_process_video_errors(tmp_path):
 
 
 @pytest.mark.parametrize("case", CASES)
-def test_a_video_frame_encodes_again_only_the_rows_that_changed_and_is_the_whole_frames_encoding(case):
+def test_a_video_frame_encodes_again_only_the_tiles_that_changed_and_is_the_whole_frames_encoding(case):
     from strokefmt.render.medium import parse_option
     from strokefmt.render.options import RenderOptions
     from strokefmt.render.video import frame_rgb8
@@ -177,9 +177,9 @@ def test_a_video_frame_encodes_again_only_the_rows_that_changed_and_is_the_whole
     given = dict(zip(options[::2], options[1::2]))
     render_options = RenderOptions(brush=given.get("--brush"), medium=parse_option(given.get("--medium", "none")))
     painting = make()
-    if case in ("stamps in layers", "oil"):  # top to bottom, so that a frame changes some rows only
+    if case in ("stamps in layers", "oil"):  # left to right, so that a frame changes some columns of tiles only
         painting.strokes["layer"] = 0
-        painting.strokes = painting.strokes[np.argsort(painting.strokes["y"])]
+        painting.strokes = painting.strokes[np.argsort(painting.strokes["x"])]
     painter = LaidDown(painting, 320, 240, render_options)
     changed = []
     for count in stroke_counts(painter.weights("area"), 12):
@@ -187,4 +187,6 @@ def test_a_video_frame_encodes_again_only_the_rows_that_changed_and_is_the_whole
         changed.append(painter.dirty.mean())
         assert np.array_equal(painter.rgb8("linear"), frame_rgb8(painter.frame(), "linear")), count
     if case in ("stamps in layers", "oil"):
-        assert max(changed[1:]) < 0.5, changed  # (the rows of a few strokes, not the whole frame each time)
+        # the tiles of a few strokes, not the whole frame each time (measured at most 0.38; every row changed
+        # in every frame when the rows that changed were lit and encoded again, not their tiles)
+        assert max(changed[1:]) < 0.5, changed

@@ -48,6 +48,12 @@ def _levels_table() -> np.ndarray:
     return _table
 
 
+def make_table() -> None:
+    """Make the encoder's table now (a million samples' work), for many small encodes to follow (a process
+    video's changed tiles), each of which would compute the formula for its samples instead."""
+    _levels_table()
+
+
 def linear_to_srgb8(v: np.ndarray) -> np.ndarray:
     """8-bit sRGB levels of linear values ``v`` (any shape), exactly :func:`exact_levels` of them."""
     flat = np.clip(np.asarray(v, np.float32), 0, 1).ravel()
@@ -62,10 +68,10 @@ def linear_to_srgb8(v: np.ndarray) -> np.ndarray:
 def _compiled():
     try:
         from strokefmt.kernels import _native as _kernels
-        from strokefmt.kernels import threads
+        from strokefmt.kernels import threads_for
     except ImportError:
         return None
-    return lambda *args: _kernels.encode(*args, threads())
+    return lambda pixels, out, h, w, *rest: _kernels.encode(pixels, out, h, w, *rest, threads_for(h * w))
 
 
 def encode_srgb8(premultiplied: np.ndarray, channels: int, *, compiled: bool = True) -> np.ndarray:

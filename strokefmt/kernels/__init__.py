@@ -54,6 +54,16 @@ def threads() -> int:
     return max(1, min(cores, getattr(_share, "threads", cores)))
 
 
+#: Pixels a kernel's thread is worth starting for: under it, starting a thread costs about what its share of the
+#: work saves (a process video lights and encodes its changed tiles, a few thousand pixels a call).
+PIXELS_A_THREAD = 1 << 16
+
+
+def threads_for(pixels: int) -> int:
+    """The threads a kernel over ``pixels`` pixels runs on: :func:`threads`, one a PIXELS_A_THREAD at most."""
+    return max(1, min(threads(), pixels // PIXELS_A_THREAD))
+
+
 @contextmanager
 def thread_share(count: int):
     """Within the block, the kernels this thread calls run on at most ``count`` threads (a share of the

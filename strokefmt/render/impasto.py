@@ -11,6 +11,7 @@ its value on flat paint, so it too lives on slopes only.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 
@@ -73,10 +74,11 @@ class PaintLayer:
             self.woven = weave(self)
         return self.woven
 
-    def rows(self, first: int, end: int) -> "PaintLayer":
-        """The layer of this window's rows [first, end), its weave shared."""
-        return PaintLayer(self.medium, self.height[first:end], (self.origin[0], self.origin[1] + first), self.scale,
-                          self.canvas_side, woven=self.threads()[first:end], blend=self.blend)
+    def rows(self, first: int, end: int, col0: int = 0, col1: int | None = None) -> "PaintLayer":
+        """The layer of this window's rows [first, end) (and columns [col0, col1)), its weave shared."""
+        cols = slice(col0, col1)
+        return PaintLayer(self.medium, self.height[first:end, cols], (self.origin[0] + col0, self.origin[1] + first),
+                          self.scale, self.canvas_side, woven=self.threads()[first:end, cols], blend=self.blend)
 
 
 def weave(layer: PaintLayer) -> np.ndarray:
@@ -108,12 +110,20 @@ def surface(layer: PaintLayer) -> np.ndarray:
 
 
 def light_params(medium: Medium) -> np.ndarray:
-    """The L_* row of csrc/kernels.h: the slope gain, the light's direction, the half vector, the gloss."""
-    az, el = np.radians(medium.light), np.radians(ELEVATION)
+    """The L_* row of csrc/kernels.h: the slope gain, the light's direction, the half vector, the gloss (made
+    once for each: a process video lights its changed tiles one by one)."""
+    return _light_row(float(medium.relief), float(medium.light), float(medium.gloss))
+
+
+@lru_cache(maxsize=16)
+def _light_row(relief: float, light: float, gloss: float) -> np.ndarray:
+    az, el = np.radians(light), np.radians(ELEVATION)
     lx, ly, lz = np.cos(el) * np.cos(az), -np.cos(el) * np.sin(az), np.sin(el)
     half = np.array([lx, ly, lz + 1.0])
     hx, hy, hz = half / np.linalg.norm(half)
-    return np.array([medium.relief, lx, ly, lz, hx, hy, hz, SHININESS, hz ** SHININESS, medium.gloss], np.float64)
+    row = np.array([relief, lx, ly, lz, hx, hy, hz, SHININESS, hz ** SHININESS, gloss], np.float64)
+    row.flags.writeable = False
+    return row
 
 
 def finish(canvas: np.ndarray, layer: PaintLayer, *, compiled: bool = True) -> None:
@@ -133,11 +143,12 @@ def finish(canvas: np.ndarray, layer: PaintLayer, *, compiled: bool = True) -> N
     params = light_params(m)
     if compiled:
         try:
-            from strokefmt.kernels import _native, canvas_buffer, threads
+            from strokefmt.kernels import _native, canvas_buffer, threads_for
         except ImportError:
             compiled = False
     if compiled:
-        _native.light(canvas_buffer(canvas), height, canvas.shape[0], canvas.shape[1], params, threads())
+        h, w = canvas.shape[:2]
+        _native.light(canvas_buffer(canvas), height, h, w, params, threads_for(h * w))
         return
     for row0 in range(0, canvas.shape[0], LIGHT_ROWS):  # a block of rows at a time: memory bounded by it
         light_numpy(canvas, height, params, row0, min(row0 + LIGHT_ROWS, canvas.shape[0]))

@@ -5,7 +5,9 @@ its stamps in file order), each frame adding its strokes to the canvas of the fr
 one still render and its encoding; the last frame is the still render's pixels.  A layer's partition (the cone,
 legacy and curved brushes give every pixel to the nearest of its strokes) depends on all its strokes at once:
 it is drawn whole when it begins, and each frame shows the cells of its strokes that are down, as a mosaic is
-laid tile by tile.  A medium's paint is lit afresh for every frame.
+laid tile by tile.  A medium's paint is lit afresh for every frame, where it changed: the frame is kept as tiles of
+TILE pixels, and only those the frame's strokes reach (and their neighbours' edge pixels, whose slopes they change)
+are lit and encoded again.
 """
 
 from __future__ import annotations
@@ -39,10 +41,11 @@ class _PartitionReveal:
         self.starts = np.searchsorted(owner[self.pixels], np.arange(len(ps) + 1))
 
     def reveal(self, canvas: np.ndarray, first: int, end: int) -> np.ndarray:
-        """Show the cells of the partition's strokes ``first`` to ``end`` (exclusive); returns the rows changed."""
+        """Show the cells of the partition's strokes ``first`` to ``end`` (exclusive); returns the pixels changed
+        (flat indices)."""
         pixels = self.pixels[self.starts[first]:self.starts[end]]
         canvas.reshape(-1, 4)[pixels] = self.finished.reshape(-1, 4)[pixels]
-        return np.unique(pixels // canvas.shape[1])
+        return pixels
 
 
 class LaidDown:
@@ -70,7 +73,7 @@ class LaidDown:
                     place += len(indices)
         self.total = place
         self.drawn = 0
-        self.dirty = np.ones(height, np.bool_)  # the rows changed since the last rgb8 frame
+        self.dirty = np.ones((-(-height // TILE), -(-width // TILE)), np.bool_)  # tiles changed since the last rgb8
         self.rgb = None
         self.revealing = None  # the partition that is going down
 
@@ -117,55 +120,73 @@ class LaidDown:
                 continue
             if self.drawn <= place:
                 self.revealing = _PartitionReveal(self.canvas, scene.ps.select(indices))
-            rows = self.revealing.reveal(self.canvas, max(self.drawn - place, 0), min(count, end) - place)
-            self.dirty[rows] = True
+            pixels = self.revealing.reveal(self.canvas, max(self.drawn - place, 0), min(count, end) - place)
+            self._touch_pixels(pixels)
             if count >= end:
                 self.revealing = None
         self.drawn = max(self.drawn, count)
 
     def _touch(self, strokes: np.ndarray) -> None:
-        """Mark the rows the stamps ``strokes`` can reach (their extent bounds every medium's mark too, as the
-        band renders rely on), and with a medium the rows beside them, whose slopes they change."""
+        """Mark the tiles the stamps ``strokes`` can reach (their extent bounds every medium's mark too, as the
+        band renders rely on), and with a medium the pixels beside them, whose slopes they change."""
         from strokefmt.render.geometry import extent
-        ps, h = self.scene.ps, len(self.dirty)
+        ps = self.scene.ps
         reach = extent(ps.select(strokes)) + (1 if self.paint is not None else 0)
-        top = np.clip(np.floor(ps.cy[strokes] - reach), 0, h).astype(np.int64)
-        bottom = np.clip(np.ceil(ps.cy[strokes] + reach), 0, h).astype(np.int64)
-        change = np.zeros(h + 1, np.int64)
-        np.add.at(change, top, 1)
-        np.add.at(change, bottom, -1)
-        self.dirty |= np.cumsum(change[:h]) > 0
+        rows, cols = self.dirty.shape
+        top = np.clip(np.floor(ps.cy[strokes] - reach) // TILE, 0, rows).astype(np.int64)
+        bottom = np.clip(-(-np.ceil(ps.cy[strokes] + reach) // TILE), 0, rows).astype(np.int64)
+        left = np.clip(np.floor(ps.cx[strokes] - reach) // TILE, 0, cols).astype(np.int64)
+        right = np.clip(-(-np.ceil(ps.cx[strokes] + reach) // TILE), 0, cols).astype(np.int64)
+        change = np.zeros((rows + 1, cols + 1), np.int64)  # each box's corners, summed over both axes below
+        np.add.at(change, (top, left), 1)
+        np.add.at(change, (top, right), -1)
+        np.add.at(change, (bottom, left), -1)
+        np.add.at(change, (bottom, right), 1)
+        self.dirty |= np.cumsum(np.cumsum(change, axis=0), axis=1)[:rows, :cols] > 0
+
+    def _touch_pixels(self, pixels: np.ndarray) -> None:
+        """Mark the tiles of the flat ``pixels`` indices, and with a medium those of the pixels beside them."""
+        w = self.canvas.shape[1]
+        y, x = pixels // w, pixels % w
+        tiles = np.zeros(self.dirty.shape, np.bool_)
+        tiles[y // TILE, x // TILE] = True
+        if self.paint is not None:  # a changed pixel on a tile's edge changes the slope of the next tile's
+            tiles = _with_neighbours(tiles)
+        self.dirty |= tiles
 
     def rgb8(self, blend: str) -> np.ndarray:
         """The painting as it stands as a video frame (strokefmt.render.video.frame_rgb8 of :meth:`frame`): only
-        the rows changed since the last call are lit and encoded again.  The array is kept and updated."""
+        the tiles changed since the last call are lit and encoded again.  The array is kept and updated."""
         from strokefmt.render.video import frame_rgb8
 
         if self.rgb is None:
+            from strokefmt.imaging.srgb8 import make_table
+            make_table()  # (the tiles are encoded by it, one by one)
             self.rgb = np.empty(self.canvas.shape[:2] + (3,), np.uint8)
-        rows = np.flatnonzero(self.dirty)
-        if self.paint is None:
-            self.rgb[rows] = frame_rgb8(self.canvas[rows], blend)  # (one call: the rows gathered)
-        else:
-            runs = _runs(rows, gap=LIGHT_GAP)
-            lit = np.concatenate([self._lit_rows(first, end) for first, end in runs] or [self.canvas[:0]])
-            rows = np.concatenate([np.arange(first, end) for first, end in runs] or [rows])
-            self.rgb[rows] = frame_rgb8(lit, blend)
+        h, w = self.canvas.shape[:2]
+        for band, row in enumerate(self.dirty):
+            y0, y1 = band * TILE, min(h, band * TILE + TILE)
+            for first, end in _runs(np.flatnonzero(row), gap=LIGHT_GAP):
+                x0, x1 = first * TILE, min(w, end * TILE)
+                pixels = self.canvas[y0:y1, x0:x1] if self.paint is None else self._lit(y0, y1, x0, x1)
+                self.rgb[y0:y1, x0:x1] = frame_rgb8(np.ascontiguousarray(pixels), blend)
         self.dirty[:] = False
         return self.rgb
 
-    def _lit_rows(self, first: int, end: int) -> np.ndarray:
-        """The rows [first, end) of the canvas lit, with a row of the height field beyond each end: the slopes
-        there are the whole frame's."""
+    def _lit(self, first: int, end: int, col0: int = 0, col1: int | None = None) -> np.ndarray:
+        """The rows [first, end) and columns [col0, col1) of the canvas lit, with a pixel of the height field
+        beyond each side: the slopes there are the whole frame's."""
         from strokefmt.render.impasto import finish
-        lo, hi = max(first - 1, 0), min(end + 1, len(self.canvas))
-        lit = self.canvas[lo:hi].copy()
-        finish(lit, self.paint.rows(lo, hi))
-        return lit[first - lo:end - lo]
+        h, w = self.canvas.shape[:2]
+        col1 = w if col1 is None else col1
+        lo, hi, left, right = max(first - 1, 0), min(end + 1, h), max(col0 - 1, 0), min(col1 + 1, w)
+        lit = self.canvas[lo:hi, left:right].copy()
+        finish(lit, self.paint.rows(lo, hi, left, right))
+        return lit[first - lo:end - lo, col0 - left:col1 - left]
 
     def frame(self) -> np.ndarray:
         """The painting as it stands (see the class)."""
-        return self.canvas if self.paint is None else self._lit_rows(0, len(self.canvas))
+        return self.canvas if self.paint is None else self._lit(0, len(self.canvas))
 
     def frames(self, counts, blend: str, rgb8: bool):
         """The frame after each count of strokes in ``counts`` is down: 8-bit video frames (:meth:`rgb8`, each its
@@ -175,9 +196,16 @@ class LaidDown:
             yield self.rgb8(blend).copy() if rgb8 else self.frame()
 
 
-#: Rows between two runs of changed rows that are lit again with them rather than apart (a call of the light
-#: costs more than a few rows of it).
-LIGHT_GAP = 16
+#: The side (pixels) of the tiles a process video's frame is kept as, and the tiles between two runs of changed
+#: ones in a row of tiles that are lit and encoded again with them rather than apart (a call costs more than a
+#: tile of it).
+TILE, LIGHT_GAP = 32, 2
+
+
+def _with_neighbours(tiles: np.ndarray) -> np.ndarray:
+    """``tiles`` (bool) and their eight neighbours."""
+    from scipy import ndimage
+    return ndimage.binary_dilation(tiles, np.ones((3, 3), bool))
 
 
 def _runs(rows: np.ndarray, gap: int = 0):
