@@ -23,6 +23,7 @@ from strokefmt.format.colorspace import linear_to_srgb
 SHIFT = 12
 _AMBIGUOUS = 256
 _table = None
+_untabled = 0  # samples encoded before the table was made (_encode_compiled)
 
 
 def exact_levels(v: np.ndarray) -> np.ndarray:
@@ -46,12 +47,6 @@ def _levels_table() -> np.ndarray:
         a, b = exact_levels(lo), exact_levels(hi)
         _table = np.where(a == b, a.astype(np.uint16), np.uint16(_AMBIGUOUS))
     return _table
-
-
-def make_table() -> None:
-    """Make the encoder's table now (a million samples' work), for many small encodes to follow (a process
-    video's changed tiles), each of which would compute the formula for its samples instead."""
-    _levels_table()
 
 
 def linear_to_srgb8(v: np.ndarray) -> np.ndarray:
@@ -91,7 +86,8 @@ def encode_srgb8(premultiplied: np.ndarray, channels: int, *, compiled: bool = T
     return out
 
 
-#: Below this many samples the compiled encoder computes the formula for each (the table costs a million).
+#: Until this many samples are encoded the compiled encoder computes the formula for each (the table costs a
+#: million).
 TABLE_SAMPLES = 1 << 21
 
 
@@ -99,8 +95,11 @@ def _encode_compiled(kernel, premultiplied, channels, *, over_black, linear):
     pixels = np.ascontiguousarray(premultiplied, np.float32)
     h, w = pixels.shape[:2]
     out = np.empty((h, w, channels), np.uint8)
-    # (once made, the table serves every size: a process video encodes a few rows a frame)
-    table = _levels_table() if h * w * 3 >= TABLE_SAMPLES or _table is not None else np.zeros(0, np.uint16)
+    # the table once the samples encoded without it come to what it costs (one large image, or a process video's
+    # many small tiles); once made, it serves every size
+    global _untabled
+    _untabled += h * w * 3 if _table is None else 0
+    table = _levels_table() if _untabled >= TABLE_SAMPLES or _table is not None else np.zeros(0, np.uint16)
     kernel(pixels, out, h, w, channels, table, len(table), SHIFT, _AMBIGUOUS, int(over_black), int(linear))
     return out
 

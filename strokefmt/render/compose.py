@@ -178,8 +178,8 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
         Only this pixel rectangle of the whole image (a tile).
     reuse : bool
         Draw each band in the memory of the one before (``write_rows`` must not keep the rows it is given):
-        a fresh band's pages cost more to fault in than its strokes to draw (0.2 s a 64 MB band here, where
-        filling memory already touched takes 3 ms).
+        a fresh band's pages cost more to fault in than a flat band's strokes to draw (washing a new 64 MB
+        band took 0.18-0.23 s here, one already touched 3 ms).
 
     Memory holds the strokes and one band; each band (and tile) is drawn with
     margins inside the whole image, so its pixels equal a single pass's.

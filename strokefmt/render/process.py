@@ -160,8 +160,6 @@ class LaidDown:
         from strokefmt.render.video import frame_rgb8
 
         if self.rgb is None:
-            from strokefmt.imaging.srgb8 import make_table
-            make_table()  # (the tiles are encoded by it, one by one)
             self.rgb = np.empty(self.canvas.shape[:2] + (3,), np.uint8)
         h, w = self.canvas.shape[:2]
         for band, row in enumerate(self.dirty):
@@ -169,7 +167,7 @@ class LaidDown:
             for first, end in _runs(np.flatnonzero(row), gap=LIGHT_GAP):
                 x0, x1 = first * TILE, min(w, end * TILE)
                 pixels = self.canvas[y0:y1, x0:x1] if self.paint is None else self._lit(y0, y1, x0, x1)
-                self.rgb[y0:y1, x0:x1] = frame_rgb8(np.ascontiguousarray(pixels), blend)
+                self.rgb[y0:y1, x0:x1] = frame_rgb8(pixels, blend)
         self.dirty[:] = False
         return self.rgb
 

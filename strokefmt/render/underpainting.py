@@ -63,12 +63,11 @@ def nearest_painted(colour: np.ndarray, painted: np.ndarray) -> np.ndarray:
 
 
 def ground_extent(painted: np.ndarray, twice: np.ndarray) -> np.ndarray:
-    """Where the ground lies (bool): within NEAR_TWICE of ``twice``, over ``painted`` closed by a disc of radius
-    CLOSE (the canvas's edges counting as painted), not on the outermost pixel of a place covered twice."""
-    disc = _disc(CLOSE)
-    padded = np.pad(painted, CLOSE + 1, constant_values=True)
-    closed = ndimage.binary_erosion(ndimage.binary_dilation(padded, disc), disc, border_value=1)
-    closed = closed[CLOSE + 1:-CLOSE - 1, CLOSE + 1:-CLOSE - 1]
+    """Where the ground lies (bool): within NEAR_TWICE of ``twice`` (less its slivers a pixel or two wide, where
+    two lone strokes' edges only touch), over ``painted`` closed by a disc of radius CLOSE (the canvas's edges
+    counting as painted)."""
+    pad = CLOSE + 1  # (the closing's own edge effects stay in the padding)
+    closed = ndimage.binary_closing(np.pad(painted, pad, constant_values=True), _disc(CLOSE))[pad:-pad, pad:-pad]
     near = ndimage.binary_dilation(ndimage.binary_erosion(twice, iterations=1), _disc(NEAR_TWICE))
     return closed & near
 
