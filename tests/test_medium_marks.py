@@ -216,3 +216,19 @@ def test_the_hairs_are_drawn_alike_compiled_and_in_numpy_where_a_print_resolves_
         g = tile[..., 1]
         return np.abs(np.diff(g, axis=0)).mean() + np.abs(np.diff(g, axis=1)).mean()
     assert variation(fine) > 1.4 * variation(_mark_tile(2200))  # hairs of 1.1 px, mostly faded: measured 1.8x
+
+
+@pytest.mark.parametrize("rows, cols, row0, col0", [(37, 301, 0, 0), (200, 97, 150, 33)])
+def test_the_ground_laid_in_one_compiled_pass_is_the_numpy_lay_to_the_bit(rows, cols, row0, col0):
+    from strokefmt.render.underpainting import ground_sampler
+    rng = np.random.default_rng(7)
+    alpha = rng.random((23, 41, 1)).astype(np.float32)
+    ground = np.dstack([rng.random((23, 41, 3)).astype(np.float32) * alpha, alpha])
+    sampler = ground_sampler(ground, 500, 410)  # stretched unevenly over the output, windows of it
+    canvas = rng.random((rows, cols, 4)).astype(np.float32)
+    expected = canvas.copy()
+    g = sampler(row0, col0, rows, cols)
+    expected *= 1 - g[..., 3:4]
+    expected += g
+    sampler.over(canvas, row0, col0)  # past one chunk of rows (16), on the machine's threads
+    assert np.array_equal(canvas, expected)

@@ -71,7 +71,9 @@ def washed_canvas(header, width: int, height: int, options: RenderOptions, groun
         from strokefmt.render.pigment import paper_in
         colour = paper_in(options.medium.space, colour, options.background is not None, options.blend)
     canvas = _washed(height, width, colour, out)
-    if ground is not None:  # the ground image over the wash: its window of rows and columns
+    if getattr(ground, "over", None) is not None and canvas.flags.c_contiguous:  # in one compiled pass
+        ground.over(canvas, row0, col0)
+    elif ground is not None:  # the ground image over the wash: its window of rows and columns
         for y in range(0, height, 256):  # a block of rows at a time: no image-sized temporaries
             block = canvas[y:y + 256]
             g = ground(row0 + y, col0, len(block), width)

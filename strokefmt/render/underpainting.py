@@ -77,14 +77,35 @@ def _disc(radius: int) -> np.ndarray:
     return x * x + y * y <= radius * radius + radius
 
 
-def ground_sampler(ground: np.ndarray, width: int, height: int):
-    """A function giving ``ground`` (premultiplied, in the blending space) stretched over a ``width`` x
-    ``height`` output, for a window (row0, col0, rows, cols), as compose's ``--ground`` sampler does."""
-    from strokefmt.imaging.sampling import sample_grid
-    gh, gw = ground.shape[:2]
+def ground_sampler(ground: np.ndarray, width: int, height: int) -> "GroundSampler":
+    """``ground`` (premultiplied, in the blending space) stretched over a ``width`` x ``height`` output, as
+    compose's ``--ground`` sampler stretches its image."""
+    return GroundSampler(np.ascontiguousarray(ground, np.float32), width, height)
 
-    def window(row0, col0, rows, cols):
-        ys = (np.arange(row0, row0 + rows) + 0.5) * gh / height - 0.5
-        xs = (np.arange(col0, col0 + cols) + 0.5) * gw / width - 0.5
-        return sample_grid(ground, np.clip(ys, 0, gh - 1), np.clip(xs, 0, gw - 1)).astype(np.float32, copy=False)
-    return window
+
+class GroundSampler:
+    """The ground of :func:`ground_sampler`: called with a window (row0, col0, rows, cols), its pixels; with
+    :meth:`over`, laid over a canvas window in place, in one compiled pass (the same floats as laying the
+    called pixels over it with numpy: ``canvas *= 1 - g[..., 3:]; canvas += g``)."""
+
+    def __init__(self, ground: np.ndarray, width: int, height: int):
+        self.ground, self.width, self.height = ground, width, height
+
+    def _places(self, row0: int, col0: int, rows: int, cols: int):
+        gh, gw = self.ground.shape[:2]
+        ys = (np.arange(row0, row0 + rows) + 0.5) * gh / self.height - 0.5
+        xs = (np.arange(col0, col0 + cols) + 0.5) * gw / self.width - 0.5
+        return np.clip(ys, 0, gh - 1), np.clip(xs, 0, gw - 1)
+
+    def __call__(self, row0: int, col0: int, rows: int, cols: int) -> np.ndarray:
+        from strokefmt.imaging.sampling import sample_grid
+        return sample_grid(self.ground, *self._places(row0, col0, rows, cols))
+
+    def over(self, canvas: np.ndarray, row0: int, col0: int) -> None:
+        """Lay the ground over ``canvas`` (a C-contiguous (rows, cols, 4) float32 window at row0, col0)."""
+        from strokefmt.kernels import _native, threads
+        rows, cols = canvas.shape[:2]
+        ys, xs = self._places(row0, col0, rows, cols)
+        gh, gw = self.ground.shape[:2]
+        _native.ground_over(self.ground, gh, gw, np.ascontiguousarray(ys), np.ascontiguousarray(xs), canvas, rows,
+                            cols, threads())

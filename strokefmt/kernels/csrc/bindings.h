@@ -34,6 +34,7 @@ PyObject *py_gaussian_plane(PyObject *self, PyObject *args);
 PyObject *py_mean_shift(PyObject *self, PyObject *args);
 PyObject *py_nearest_modes(PyObject *self, PyObject *args);
 PyObject *py_bilinear(PyObject *self, PyObject *args);
+PyObject *py_ground_over(PyObject *self, PyObject *args);
 PyObject *py_box_plane(PyObject *self, PyObject *args);
 PyObject *py_ilk_warp(PyObject *self, PyObject *args);
 PyObject *py_synthesize(PyObject *self, PyObject *args);

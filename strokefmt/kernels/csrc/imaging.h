@@ -46,6 +46,10 @@ void nearest_modes(const float *lab, long h, long w, const float *centres, const
  * (n x channels) of the image's type. */
 void bilinear_samples(const void *image, long h, long w, long channels, int is_double, const double *xs,
                       const double *ys, long n, void *out, int threads);
+/* Lay a (gh, gw, 4) float ground image, sampled at rows ys x columns xs, over a (rows, cols, 4) canvas (bilinear.c);
+ * 0 when out of memory. */
+int ground_over(const float *image, long gh, long gw, const double *ys, const double *xs, float *canvas, long rows,
+                long cols, int threads);
 
 /* The box mean of size x size of a float32 plane (h x w) as scipy.ndimage.uniform_filter(mode="mirror") takes
  * it (box.c), into out; 0 when out of memory. */

@@ -180,6 +180,33 @@ PyObject *py_bilinear(PyObject *self, PyObject *args)
     return done(&b, ok);
 }
 
+PyObject *py_ground_over(PyObject *self, PyObject *args)
+{
+    PyObject *image, *ys, *xs, *canvas;
+    long gh, gw, rows, cols;
+    int threads;
+    buffers b = {.held = 0};
+    if (!PyArg_ParseTuple(args, "OllOOOlli", &image, &gh, &gw, &ys, &xs, &canvas, &rows, &cols, &threads)
+        || !positive_sizes(gh, gw, 4) || !positive_sizes(rows, cols, 4))
+        return NULL;
+    if (gh < 1 || gw < 1) {
+        PyErr_SetString(PyExc_ValueError, "ground_over: an empty image");
+        return NULL;
+    }
+    const float *img = NULL;
+    const double *y = NULL, *x = NULL;
+    float *o = NULL;
+    int ok = (img = take(&b, image, 4, gh * gw * 4, 0, "image")) && (y = take(&b, ys, 8, rows, 0, "ys"))
+          && (x = take(&b, xs, 8, cols, 0, "xs")) && (o = take(&b, canvas, 4, rows * cols * 4, 1, "canvas"));
+    int laid = 1;
+    if (ok) {
+        Py_BEGIN_ALLOW_THREADS
+        laid = ground_over(img, gh, gw, y, x, o, rows, cols, threads);
+        Py_END_ALLOW_THREADS
+    }
+    return done_nomemory(&b, ok, !laid);
+}
+
 PyObject *py_box_plane(PyObject *self, PyObject *args)
 {
     PyObject *in, *out;

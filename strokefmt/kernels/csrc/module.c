@@ -363,6 +363,7 @@ static PyMethodDef methods[] = {
      "mean_shift(points, n, d, seeds, nseeds, bandwidth, max_iterations, modes, counts, threads)"},
     {"nearest_modes", py_nearest_modes, METH_VARARGS,
      "nearest_modes(lab, h, w, centres, c2, m, colour, scale, hs, out, threads)"},
+    {"ground_over", py_ground_over, METH_VARARGS, "ground_over(image, gh, gw, ys, xs, canvas, rows, cols, threads)"},
     {"bilinear", py_bilinear, METH_VARARGS, "bilinear(image, h, w, channels, is_double, xs, ys, n, out, threads)"},
     {"box_plane", py_box_plane, METH_VARARGS, "box_plane(in, out, h, w, size, threads[, is_double, mirror])"},
     {"felzenszwalb_costs", py_felzenszwalb_costs, METH_VARARGS, "felzenszwalb_costs(image, h, w, channels, costs)"},

@@ -75,11 +75,11 @@ static int capsule_interval(double px, double vx, double vy, double dy, double r
  * u the arc length (0 to 1), v the signed distance across over the radius there (-1 to 1), and h = v times
  * the upward part of the across direction (the height above the centre line as displayed, for relief). */
 static void brush_point(path_buffer *buf, long row, long px, const double *p, const double *q, double t,
-                        double t_on, double dx, double dy, double vx, double vy)
+                        double t_on, double dx, double dy, double vx, double vy, double len)
 {
     if (!buf->uv)
         return;
-    double len = sqrt(vx * vx + vy * vy), radius = p[V_RADIUS] + t * (q[V_RADIUS] - p[V_RADIUS]);
+    double radius = p[V_RADIUS] + t * (q[V_RADIUS] - p[V_RADIUS]);
     double ex = dx - t * vx, ey = dy - t * vy, across = len > 1e-12 ? (dx * vy - dy * vx) / len : 0.0;
     double v = radius > 1e-9 ? copysign(sqrt(ex * ex + ey * ey), across) / radius : 0.0;
     float *uv = buf->uv + (row * buf->w + px) * UV;
@@ -135,7 +135,7 @@ static void fill_segment(path_buffer *buf, const double *p, const double *q, lon
             cov[px] = 1.0f;
             for (int k = 0; k < 4; k++)
                 rgba[4 * px + k] = (float)(p[V_RED + k] + t * (q[V_RED + k] - p[V_RED + k]));
-            brush_point(buf, row, px, p, q, t, t, dx, dy, vx, vy);
+            brush_point(buf, row, px, p, q, t, t, dx, dy, vx, vy, sqrt(vx * vx + vy * vy));
         }
         touch(buf, row, a, b);
         if (fh <= fl || joins) {
@@ -147,7 +147,7 @@ static void fill_segment(path_buffer *buf, const double *p, const double *q, lon
 
 /* The colour and place on the path of the pixel px of a row (dy below p) that takes the segment p -> q. */
 static void take_segment(path_buffer *buf, long row, long px, const double *p, const double *q, double vx,
-                         double vy, double inv, double dy, int first, int last)
+                         double vy, double inv, double len, double dy, int first, int last)
 {
     double dx = px + 0.5 - p[V_X];
     double raw = (dx * vx + dy * vy) * inv, t = raw < 0.0 ? 0.0 : (raw > 1.0 ? 1.0 : raw);
@@ -155,7 +155,30 @@ static void take_segment(path_buffer *buf, long row, long px, const double *p, c
     float *rgba = buf->rgba + (row * buf->w + px) * 4;
     for (int k = 0; k < 4; k++)
         rgba[k] = (float)(p[V_RED + k] + t * (q[V_RED + k] - p[V_RED + k]));
-    brush_point(buf, row, px, p, q, t, on, dx, dy, vx, vy);
+    brush_point(buf, row, px, p, q, t, on, dx, dy, vx, vy, len);
+}
+
+/* cover_run in nearest-segment mode (no filled run, coverage unclamped, the segment noted, not taken): one
+ * branch-free loop over the run, so that it runs four pixels at a time; the same arithmetic, pixel by pixel, as
+ * the loop of cover_run (a pixel visits some five segments of a wide curved path: this was its costliest step). */
+__attribute__((target_clones("avx2", "default"))) static void nearest_run(float *restrict cov,
+                                                                          int32_t *restrict seg,
+                                                                          const double *p, const double *q,
+                                                                          double vx, double vy, double inv,
+                                                                          double dy, long rx0, long rx1, long k)
+{
+    double px0 = p[V_X], r0 = p[V_RADIUS], dr = q[V_RADIUS] - p[V_RADIUS];
+    int n = (int)(rx1 - rx0), id = (int)k, x0 = (int)rx0; /* (an int column: its conversion vectorizes) */
+    cov += rx0, seg += rx0;
+    for (int i = 0; i < n; i++) {
+        double dx = (double)(x0 + i) + 0.5 - px0;
+        double raw = (dx * vx + dy * vy) * inv, t = raw < 0.0 ? 0.0 : (raw > 1.0 ? 1.0 : raw);
+        double ex = dx - t * vx, ey = dy - t * vy;
+        double c = 0.5 - (sqrt(ex * ex + ey * ey) - (r0 + t * dr));
+        int better = c > (double)cov[i];
+        cov[i] = better ? (float)c : cov[i];
+        seg[i] = better ? id : seg[i];
+    }
 }
 
 /* Pass 2 on the columns [rx0, rx1) of a row (dy below p): each pixel takes the segment p -> q (segment k) where
@@ -165,6 +188,10 @@ static void cover_run(path_buffer *buf, long row, const double *p, const double 
 {
     float *cov = buf->cov + row * buf->w;
     int32_t *seg = textured && buf->seg ? buf->seg + row * buf->w : NULL;
+    if (seg && buf->fh[row] <= buf->fl[row]) { /* (always, as pass 1 fills no runs in this mode) */
+        nearest_run(cov, seg, p, q, vx, vy, inv, dy, rx0, rx1, k);
+        return;
+    }
     long fl = buf->fl[row], fh = buf->fh[row];
     for (long px = rx0; px < rx1; px++) {
         if (px >= fl && px < fh) { /* the filled run of pass 1: coverage 1 already */
@@ -185,7 +212,7 @@ static void cover_run(path_buffer *buf, long row, const double *p, const double 
         if (seg)
             seg[px] = (int32_t)k;
         else
-            take_segment(buf, row, px, p, q, vx, vy, inv, dy, first, last);
+            take_segment(buf, row, px, p, q, vx, vy, inv, sqrt(vx * vx + vy * vy), dy, first, last);
     }
 }
 
@@ -292,9 +319,12 @@ static void brush_ink(const path_job *job, long texture, const float *uv, double
 }
 
 /* Each covered pixel of the rows [y0, y1) its colour and place from the segment it took (nearest-segment mode):
- * what cover_run would have written as it went, once a pixel rather than once each nearer segment. */
+ * what cover_run would have written as it went, once a pixel rather than once each nearer segment.  Runs of
+ * pixels take the same segment, so its points and the values they share are worked out when it changes. */
 static void take_nearest(const path_job *job, path_buffer *buf, long start, long end, long y0, long y1)
 {
+    long k = -1;
+    double p[V_COUNT], q[V_COUNT], vx = 0.0, vy = 0.0, inv = 0.0, len = 0.0;
     for (long py = y0; py < y1; py++) {
         long row = py - buf->by0;
         const float *cov = buf->cov + row * buf->w;
@@ -302,13 +332,16 @@ static void take_nearest(const path_job *job, path_buffer *buf, long start, long
         for (long px = buf->lo[row]; px < buf->hi[row]; px++) {
             if (cov[px] <= 0.0f)
                 continue;
-            long k = seg[px];
-            double p[V_COUNT], q[V_COUNT];
-            local_point(job, k, p);
-            local_point(job, k + 1, q);
-            double vx = q[V_X] - p[V_X], vy = q[V_Y] - p[V_Y], len2 = vx * vx + vy * vy;
-            double inv = len2 > 1e-12 ? 1.0 / len2 : 0.0;
-            take_segment(buf, row, px, p, q, vx, vy, inv, py + 0.5 - p[V_Y], k == start, k + 2 == end);
+            if (seg[px] != k) {
+                k = seg[px];
+                local_point(job, k, p);
+                local_point(job, k + 1, q);
+                vx = q[V_X] - p[V_X], vy = q[V_Y] - p[V_Y];
+                double len2 = vx * vx + vy * vy;
+                inv = len2 > 1e-12 ? 1.0 / len2 : 0.0;
+                len = sqrt(vx * vx + vy * vy);
+            }
+            take_segment(buf, row, px, p, q, vx, vy, inv, len, py + 0.5 - p[V_Y], k == start, k + 2 == end);
         }
     }
 }
