@@ -64,3 +64,23 @@ def test_a_dark_sky_is_painted_over_not_left_to_the_canvas():
     assert (np.abs(px[..., :3] - np.array([1.0, 0.0, 1.0])).max(axis=-1) < 0.05).mean() < 0.005
     rgb = linear_to_srgb(px[..., :3] / np.maximum(px[..., 3:], 1e-12))
     assert background.min() > 0.5 and np.median(rgb) < 0.15  # (the sky painted dark, not the light canvas)
+
+
+def test_strokes_follow_fine_detail_beside_a_strong_edge():
+    """Stripes 5 px apart (their tangent at 170 degrees as displayed) beside a hard edge: the strokes on the
+    stripes run along them.  The luminance blurred by 2 px, as before, left the stripes a twentieth of the
+    edge's strength, and their strokes fell back to the constant 45 degrees."""
+    side = 160
+    y, x = np.mgrid[0:side, 0:side].astype(np.float64)
+    tangent = np.radians(170.0)
+    normal = (np.cos(tangent + np.pi / 2), -np.sin(tangent + np.pi / 2))  # (x, y down) across the stripes
+    stripes = 0.5 + 0.2 * np.sin(2 * np.pi * (x * normal[0] + y * normal[1]) / 5.0)
+    grey = np.where(x < side / 2, stripes, np.where(y < side / 2, 0.05, 0.95))
+    painting = paint(np.dstack([grey] * 3), TongOptions(fineness=4, seed=1))
+    s = painting.strokes
+    on_stripes = (s["x"] > 8) & (s["x"] < side / 2 - 8) & (s["y"] > 8) & (s["y"] < side - 8)
+    off = np.mod(s["direction"][on_stripes] - 170.0, 90.0)  # (modulo a quarter: a wide stroke is turned one)
+    off = np.minimum(off, 90.0 - off)
+    assert on_stripes.sum() > 50
+    aligned = np.mean(off < 15.0)
+    assert aligned > 0.8, aligned

@@ -27,6 +27,11 @@ from strokefmt.render.medium import footprint_scale
 COLOUR_SAMPLES = 5
 #: Rounds of hole filling (Im2Oil's padding loop, which stops when no hole is left).
 HOLE_ROUNDS = 2
+#: The blur (pixels) of the luminance whose structure tensor gives the strokes' directions.  Im2Oil's edge
+#: tangent flow follows edges at a fine scale; at 2 px the strokes crossed fine detail, and at 1 px the 8x oil
+#: render averaged to 1x gained 0.003-0.023 SSIM and 0.06-0.31 dB on six photos (bench/tong.py's and
+#: immunohistochemistry), where 0.5 px gained no more.
+DIRECTION_BLUR = 1.0
 
 
 def paint(photo: np.ndarray, options: TongOptions | None = None) -> Painting:
@@ -73,7 +78,7 @@ def paint(photo: np.ndarray, options: TongOptions | None = None) -> Painting:
 
 
 def _strokes(img, hsv, lum, density, points, limits, rng) -> dict:
-    theta = directions_at(lum / 255.0, points[:, 0], points[:, 1], "gradient", blur=2.0)
+    theta = directions_at(lum / 255.0, points[:, 0], points[:, 1], "gradient", blur=DIRECTION_BLUR)
     found = search(hsv, density, points, theta, limits, rng)
     found["colour"] = _axis_colour(img, found)
     return found
