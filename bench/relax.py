@@ -8,9 +8,10 @@ Baselines, on the same photos (skimage's, 256 px wide), 100 shapes, alpha 128/25
 - **primitive's algorithm in our compiled code**: primitive's search (1000 random shapes, 16 climbs, age
   100: model.go's Step) without the relaxation, always run.
 
-strokes-relax runs with its defaults, and with --seconds at fractions of Geometrize's time (or of primitive's
-when Geometrize is not built).  Every RMSE is of strokes-render's output at 256 px (anti-aliased, blended as
-the painting says) against the 8-bit photo, on 0..1 sRGB; times are of the search, reading and writing left
+strokes-relax runs with its defaults but Geometrize's alpha (its own default is auto), and with --seconds at
+fractions of Geometrize's time (or of primitive's when Geometrize is not built).  Every RMSE is of
+strokes-render's output at 256 px (anti-aliased, blended as the painting says) against the 8-bit photo, on 0..1
+sRGB; times are of the search, reading and writing left
 out.  Last, 1000 shapes on a 1024 px photo.
 
     GEOMETRIZE_SRC=path/to/geometrize-lib python bench/relax.py [--quick]

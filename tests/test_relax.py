@@ -38,7 +38,8 @@ def test_seeded_runs_are_byte_identical(photo):
     assert a.stdout_bytes == b.stdout_bytes != c.stdout_bytes
     h, r = decode(a.stdout_bytes)
     assert len(r) == 6 and (h.width, h.height) == (60, 40)
-    assert {h.brush_names[s] for s in r["shape"]} == {"rect"} and (r["a"] == 0.5).all()
+    assert {h.brush_names[s] for s in r["shape"]} == {"rect"}
+    assert ((r["a"] >= 0.01) & (r["a"] <= 1)).all() and len(set(r["a"].tolist())) > 1  # auto: each its own
     assert h.meta["blend"] == "srgb" and 0 < h.meta["rmse"] < 0.3 and h.meta["source"] == photo
 
 

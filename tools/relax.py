@@ -17,7 +17,7 @@ SHAPES = (*NAMES, "all")
 @tool(NAME, examples="""
 strokes-relax photo.png > relaxed.strokes                         # 100 rotated rectangles
 strokes-relax photo.png --count 200 --shape triangle --seconds 5 | strokes-render -o tri.png --width 1024
-strokes-relax photo.png --shape ellipse,rotated-ellipse --alpha auto --seed 3 > ellipses.strokes
+strokes-relax photo.png --shape ellipse,rotated-ellipse --alpha 0.5 --seed 3 > ellipses.strokes
 strokes-relax photo.png --shape all --count 50 --frames-out 'step-%04d.strokes'   # every step, to animate
 strokes-relax photo.png start.strokes --iterations 5000 > better.strokes   # relax an existing painting
 strokes-relax photo.png --brush bristle --seconds 30 | strokes-render -o marks.png --width 2048   # brush marks
@@ -30,8 +30,9 @@ strokes-relax photo.png --brush oilbrush2 --brushes ip/brush --ink grey-tint > o
 @click.option("--shape", "shapes", multiple=True, default=("rotated-rectangle",), show_default=True,
               callback=choice_list(SHAPES), help=f"Shape to grow (repeatable, or a comma list; a mix picks at random): "
                                      f"{', '.join(SHAPES)}.")
-@click.option("--alpha", type=OpacityOrAuto(0.01, 1), default="0.5", show_default=True,
-              help="Opacity of every shape, or auto: each shape's own, searched with it.")
+@click.option("--alpha", type=OpacityOrAuto(0.01, 1), default="auto", show_default=True,
+              help="Opacity of every shape, or auto: each shape's own, searched with it (Geometrize's default is "
+                   "0.5; auto gives more PSNR and SSIM at every count measured, bench/image_painter.py).")
 @click.option("--iterations", type=click.IntRange(min=0), default=None,
               help="Relaxation rounds after growing [default: 50 a shape, or as many as --seconds allows].")
 @click.option("--seconds", type=Number(min=0, min_open=True, max=86400), default=None,
@@ -53,7 +54,7 @@ strokes-relax photo.png --brush oilbrush2 --brushes ip/brush --ink grey-tint > o
 @click.option("--brush", default=None, metavar="NAME",
               help="Then paint the shapes (rectangles, ellipses, circles) as stamps of texture:NAME (NAME.png in a "
                    "--brushes folder, or built in: bristle, bristle-dry, bristle-wide, flat, dab), relaxed as drawn "
-                   "in half of --seconds, or 20 rounds a shape (or --iterations); --alpha then defaults to auto.")
+                   "in half of --seconds, or 20 rounds a shape (or --iterations).")
 @click.option("--brushes", "brush_folders", multiple=True, metavar="DIR",
               help="Folder of --brush's image (repeatable); render with the same --brushes.")
 @click.option("--ink", default=None, metavar="HOW",
@@ -87,7 +88,6 @@ def main(ctx, target, input, count, shapes, alpha, iterations, seconds, anneal, 
 
     given = {k for k in ("alpha", "brush_folders", "ink") if ctx.get_parameter_source(k) != ParameterSource.DEFAULT}
     entry = brush_entry(brush, ink, given - {"alpha"}, input is not None)
-    alpha = None if entry is not None and "alpha" not in given else alpha
     frames = FrameWriter(frames_out, what="--frames-out") if frames_out is not None else None
     image = load_image(target, MAX_IMAGE_PIXELS)[..., :3]
     start = read_whole(input) if input else None

@@ -96,7 +96,7 @@ class RelaxOptions:
 
     count: int = 100
     shapes: tuple = ("rotated-rectangle",)
-    alpha: float | None = 0.5
+    alpha: float | None = None
     iterations: int | None = None
     seconds: float | None = None
     candidates: int = 200
