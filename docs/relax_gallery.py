@@ -17,8 +17,7 @@ from PIL import Image
 from skimage import data, io, transform
 
 RUNS = {"rotated rectangles": ["--shape", "rotated-rectangle"], "triangles": ["--shape", "triangle"],
-        "rotated ellipses": ["--shape", "rotated-ellipse"], "all shapes, alpha auto": ["--shape", "all", "--alpha",
-                                                                                     "auto"]}
+        "rotated ellipses": ["--shape", "rotated-ellipse"], "all shapes": ["--shape", "all"]}
 PHOTOS = {"portrait": data.astronaut, "still-life": data.coffee, "landscape": data.rocket}
 TILE = 300
 

@@ -71,8 +71,11 @@ def brush_folder(tmp_path):
     return folder
 
 
+@pytest.mark.parametrize("backend", ["compiled", "numpy"])
 @pytest.mark.parametrize("opacity", [False, True])
-def test_its_strokes_are_drawn_as_its_repaint_draws_them(tmp_path, brush_folder, opacity):
+def test_its_strokes_are_drawn_as_its_repaint_draws_them(tmp_path, brush_folder, opacity, backend):
+    """Its texels, as its renderer takes them (sample "nearest"), for strokes wider and taller than long (the
+    image turned a quarter): its render to the 16-bit output's rounding."""
     doc = random_doc()
     src = tmp_path / "q.json"
     src.write_text(json.dumps(doc))
@@ -80,19 +83,45 @@ def test_its_strokes_are_drawn_as_its_repaint_draws_them(tmp_path, brush_folder,
     result = invoke(import_main, src, "-o", tmp_path / "p.strokes", "--ip-brush", "ragged", *flags)
     assert result.exit_code == 0, result.stderr
     assert invoke(render_main, tmp_path / "p.strokes", "-o", tmp_path / "p.png", "--brushes", brush_folder,
-                  "--depth", "16").exit_code == 0
+                  "--depth", "16", "--backend", backend).exit_code == 0
     ours = load_image(str(tmp_path / "p.png"), 10**6)[..., :3]
     brush = load_image(str(brush_folder / "ragged.png"), 10**6)
     theirs = ip_repaint(doc, brush[..., :3], masking=not opacity)
     rmse = np.sqrt(((ours - theirs) ** 2).mean())
-    # measured 0.042 (masking) and 0.035 (-o), all of it at the marks' ragged edges and streaks: its nearest
-    # sampling against our bilinear one (the strokes half a pixel off, or 3 % larger: 0.043-0.058)
-    assert rmse < 0.05, rmse
+    # measured 4.4e-6 (the 16-bit rounding); sampled bilinearly, as before its texels were taken, 0.042 and 0.035
+    assert rmse < 2e-5, rmse
     # and told apart from the strokes drawn without the brush's reading (ellipses over the same boxes)
     assert invoke(import_main, src, "-o", tmp_path / "e.strokes", "--ip-brush", "none").exit_code == 0
     assert invoke(render_main, tmp_path / "e.strokes", "-o", tmp_path / "e.png", "--depth", "16").exit_code == 0
     ellipses = load_image(str(tmp_path / "e.png"), 10**6)[..., :3]
-    assert np.sqrt(((ellipses - theirs) ** 2).mean()) > 1.5 * rmse
+    assert np.sqrt(((ellipses - theirs) ** 2).mean()) > 100 * rmse
+
+
+def test_a_brush_sampled_at_its_nearest_texel_keeps_the_stored_images_texels_whatever_its_turn(tmp_path):
+    """Image Painter's texel rule is the stored image's: a brush turned 90, 180 or 270 degrees on a stroke turned
+    back as far takes the texels of the brush as it is, compiled and in numpy alike (the turned image's reversed
+    axes count from their other end: floor on its own axes takes the next texel on them)."""
+    from strokefmt.format.painting import Painting
+    from strokefmt.format.schema import Brush, Header, default_columns
+    from strokefmt.render import render
+
+    rng = np.random.default_rng(4)
+    grey = rng.random((23, 37, 1))
+    write_image(str(tmp_path / "r.png"), np.dstack([grey, grey, grey, np.ones_like(grey)]).astype(np.float32),
+                blend="srgb", depth="8")
+    laid = {}
+    for turn in (0, 90, 180, 270):
+        brushes = [Brush("texture:r", {"path": "r.png", "ink": "grey-alpha", "sample": "nearest", "turn": turn})]
+        header = Header(columns=default_columns(["thinness"]), width=64.0, height=64.0, brushes=brushes)
+        s = np.zeros(1, header.dtype)
+        s["x"], s["y"], s["size"], s["a"], s["r"], s["thinness"] = 31.3, 32.6, 50.0, 1.0, 1.0, 0.0  # a square box
+        s["direction"] = 20.0 + turn  # (turns are clockwise as displayed, directions counter-clockwise)
+        laid[turn] = [render(Painting(header, s), 64, 64, brush_folders=(str(tmp_path),), backend=b)[..., 0]
+                      for b in ("compiled", "numpy")]
+    for turn, (compiled, numpy_) in laid.items():
+        assert np.array_equal(compiled, numpy_), turn
+        # the same texels but where a rotated pixel centre falls on a texel's edge, to the last bit
+        assert np.mean(np.abs(compiled - laid[0][0]) > 1e-6) < 0.01, turn
 
 
 def test_a_round_trip_keeps_every_row(tmp_path):
@@ -118,7 +147,7 @@ def test_it_is_recognised_by_its_content_and_mapped_as_its_axes_say(tmp_path):
     assert invoke(import_main, src, "-o", tmp_path / "p.strokes").exit_code == 0
     header, s = decode((tmp_path / "p.strokes").read_bytes())
     assert header.brush_names == ["texture:watercolor1", "texture:watercolor1-turned"]
-    assert header.brushes[1].params == {"path": "watercolor1.png", "ink": "grey-tint", "turn": 90}
+    assert header.brushes[1].params == {"path": "watercolor1.png", "ink": "grey-tint", "sample": "nearest", "turn": 90}
     assert header.meta["blend"] == "srgb" and (header.width, header.height) == (200, 100)
     assert s["x"].tolist() == [110.5, 100.5] and s["y"].tolist() == [30.5, 50.5]
     assert s["size"].tolist() == [32, 32] and s["shape"].tolist() == [0, 1]
@@ -154,3 +183,18 @@ def test_strokes_it_has_no_shape_for_are_counted(tmp_path):
     assert result.stderr == f"strokes-export: {3 + lines} strokes of brushes Image Painter has no shape for were " \
                             "left out\n"
     assert len(json.loads((tmp_path / "q.json").read_text())["Q"]) == 4 - lines
+
+
+@pytest.mark.parametrize("params, words", [({"sample": "cubic"}, "sample 'cubic' is not one of bilinear, nearest"),
+                                           ({"turn": 45}, "turn 45 is not one of 0, 90, 180, 270")])
+def test_a_brush_asking_for_a_sampling_or_turn_it_has_not_is_refused_in_one_line(tmp_path, params, words):
+    from strokefmt.format.painting import Painting, write_painting
+    from strokefmt.format.schema import Brush, Header, default_columns
+    header = Header(columns=default_columns([]), width=8.0, height=8.0,
+                    brushes=[Brush("texture:bristle", {"path": "bristle.png", **params})])
+    with open(tmp_path / "p.strokes", "wb") as fh:
+        write_painting(Painting(header, np.zeros(1, header.dtype)), fh)
+    result = invoke(render_main, tmp_path / "p.strokes", "-o", tmp_path / "p.png")
+    assert result.exit_code != 0 and "Traceback" not in result.stderr
+    line, = result.stderr.strip().splitlines()
+    assert words in line and "texture:bristle" in line, line

@@ -10,7 +10,8 @@ grey as the stroke's alpha where the default tints the stroke's colour by it whe
 A stroke here is a ``texture:NAME`` stamp (``path`` NAME.png, found in a brush folder, Image Painter's ``brush/``
 with ``--brushes``) whose length runs along the longer of the two axes; a stroke taller than wide lays the image
 along its length turned a quarter turn (the ``turn`` parameter of a second brush entry), so the brush image lies
-as Image Painter lays it.  Without the brush images the strokes are ellipses over the same boxes: the marks of
+as Image Painter lays it, and is sampled at the texel Image Painter takes (``sample`` "nearest": its renderer's
+default).  Without the brush images the strokes are ellipses over the same boxes: the marks of
 Image Painter's own brushes fill 58 to 79 % of their box, an ellipse 79 %.
 """
 
@@ -90,7 +91,7 @@ def brush_entries(brush: str | None, opacity: bool):
     from strokefmt.format.schema import Brush
     if brush is None:
         return [Brush("ellipse")]  # (an ellipse turned a quarter over its swapped axes is itself)
-    params = {"path": f"{brush}.png", "ink": "grey-alpha" if opacity else "grey-tint"}
+    params = {"path": f"{brush}.png", "ink": "grey-alpha" if opacity else "grey-tint", "sample": "nearest"}
     return [Brush(f"texture:{brush}", params), Brush(f"texture:{brush}-turned", {**params, "turn": 90})]
 
 

@@ -17,7 +17,7 @@ import numpy as np
 from strokefmt.format.errors import StrokeError
 from strokefmt.format.schema import Brush
 from strokefmt.format.values import DEFAULT_THINNESS, DRAWN_THINNESS, stroke_width
-from strokefmt.render.textures import INKS, TURNS
+from strokefmt.render.textures import INKS, SAMPLES, TURNS
 
 CIRCLE, ELLIPSE, RECT, LINE, POINTS, POLYGON, CURVE, CONE, LEGACY, CURVED, TEXTURE, PATH, FILL = range(13)
 KINDS = {"circle": CIRCLE, "ellipse": ELLIPSE, "rect": RECT, "line": LINE, "points": POINTS,
@@ -29,8 +29,8 @@ POINTS_PER_STROKE = 9
 
 
 def brush_kinds(header, override: str | None = None):
-    """Per brush-table entry: (kind, parameter, texture path, (texture ink, turn)); parameter is sides or texture
-    name (strokefmt.render.textures reads a texture's ``path``, ``ink`` and ``turn``).
+    """Per brush-table entry: (kind, parameter, texture path, (texture ink, turn, sample)); parameter is sides or
+    texture name (strokefmt.render.textures reads a texture's ``path``, ``ink``, ``turn`` and ``sample``).
 
     Raises
     ------
@@ -42,7 +42,7 @@ def brush_kinds(header, override: str | None = None):
     out = []
     for name, p in zip(names, params):
         if name.startswith("texture:"):
-            path, ink, turn = p.get("path"), p.get("ink"), p.get("turn", 0)
+            path, ink, turn, sample = p.get("path"), p.get("ink"), p.get("turn", 0), p.get("sample", SAMPLES[0])
             if path is not None and not isinstance(path, str):
                 raise StrokeError("value", f"brush {name!r}: path {path!r} is not a string")
             if ink is not None and ink not in INKS:
@@ -50,7 +50,9 @@ def brush_kinds(header, override: str | None = None):
             if isinstance(turn, bool) or turn not in TURNS:
                 raise StrokeError("value", f"brush {name!r}: turn {turn!r} is not one of "
                                            f"{', '.join(map(str, TURNS))} (degrees clockwise)")
-            out.append((TEXTURE, name[len("texture:"):], path, (ink, int(turn))))
+            if sample not in SAMPLES:
+                raise StrokeError("value", f"brush {name!r}: sample {sample!r} is not one of {', '.join(SAMPLES)}")
+            out.append((TEXTURE, name[len("texture:"):], path, (ink, int(turn), sample)))
         elif name in KINDS:
             out.append((KINDS[name], Brush(name, p).sides(), None, None))
         else:

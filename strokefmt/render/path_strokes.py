@@ -318,7 +318,7 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, sh
     if brush is not None:
         sample = _bilinear(*brush, uv)
         alpha = alpha * sample[..., 3]
-        ink = ink * (unpremultiply(sample[..., :3], sample[..., 3]) if not brush[1][2] else 1)  # atlas premultiplied
+        ink = ink * (unpremultiply(sample[..., :3], sample[..., 3]) if not brush[1][2] & 1 else 1)  # premultiplied
     target = canvas[y0:y1, x0:x1]
     if paint is not None:
         ink, alpha = _painted_path(paint, points, y0, y1, x0, x1, uv, cov.astype(np.float64) - 0.5, ink, alpha)
@@ -356,10 +356,15 @@ def _brush_point(p, q, t, dx, dy, distance, on) -> np.ndarray:
 
 
 def _bilinear(image: np.ndarray, size, uv: np.ndarray) -> np.ndarray:
-    """The brush image (h, w, 4 of an atlas, ``size`` its height, width, grey) at uv, zero outside."""
+    """The brush image (h, w, 4 of an atlas, ``size`` its height, width, flags) at uv, zero outside: bilinear, or
+    at its nearest texel as Image Painter samples (the BRUSH_NEAREST flag, csrc/kernels.h)."""
     th, tw = int(size[0]), int(size[1])
     u = uv[..., 0] * tw - 0.5
     v = (0.5 - uv[..., 1] / 2) * th - 0.5
+    if int(size[2]) & 2:
+        from strokefmt.render.textures import nearest_planes
+        padded = np.pad(image[:th, :tw], ((1, 1), (1, 1), (0, 0)))
+        return nearest_planes(padded, u, v, (bool(int(size[2]) & 4), bool(int(size[2]) & 8)))
     u0, v0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
     out = np.zeros(uv.shape[:2] + (4,))
     for du in (0, 1):

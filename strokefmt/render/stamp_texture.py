@@ -20,7 +20,7 @@ def atlas(textures):
     shapes = [textures.images[n].shape[:2] for n in names]
     hmax, wmax = max(s[0] for s in shapes), max(s[1] for s in shapes)
     out = np.zeros((len(names), hmax, wmax, 4), np.float32)
-    size = np.zeros((len(names), 3), np.int64)  # height, width, and 1 for a grey brush (no colour of its own)
+    size = np.zeros((len(names), 3), np.int64)  # height, width, and its flags (csrc/kernels.h, BRUSH_*)
     for k, n in enumerate(names):
         img = textures.images[n]
         h, w = img.shape[:2]
@@ -28,9 +28,20 @@ def atlas(textures):
             out[k, :h, :w, 3] = img
         else:
             out[k, :h, :w] = img  # its colour premultiplied (read_brush): the kernels filter it so
-        size[k] = h, w, img.ndim == 2
+        size[k] = h, w, brush_flags(img.ndim == 2, textures.nearest.get(n))
     lookup = np.array([names.index(n) if n is not None else -1 for n in textures.index], np.int64)
     return out, size, lookup
+
+
+def brush_flags(grey: bool, nearest_turn) -> int:
+    """A brush's flags for the kernels (csrc/kernels.h, BRUSH_*): grey; sampled at its nearest texel (its turn
+    given, else None), and which axes that turn reversed."""
+    from strokefmt.render.textures import REVERSED
+    flags = 1 if grey else 0
+    if nearest_turn is not None:
+        columns, rows_ = REVERSED[nearest_turn]
+        flags |= 2 | (4 if columns else 0) | (8 if rows_ else 0)
+    return flags
 
 
 def draw(canvas: np.ndarray, ps, textures, medium=None) -> None:

@@ -62,6 +62,11 @@ MAX_BRUSH_PIXELS = 4096 * 4096
 INKS = ("auto", "light", "dark", "grey-alpha", "grey-tint")
 #: Quarter turns (degrees, clockwise as displayed) a brush image may be given before it is laid along a stroke.
 TURNS = (0, 90, 180, 270)
+#: How a brush image is sampled (a brush's ``sample``): bilinearly, or at the texel Image Painter takes (its
+#: renderer's default, brush_antialiasing off): floor(x (n - 1)) of the image as stored, x from 0 to 1 across it.
+SAMPLES = ("bilinear", "nearest")
+#: Which axes (columns, rows) of a brush image each turn reverses: the nearest texel is the stored image's.
+REVERSED = {0: (False, False), 90: (True, False), 180: (True, True), 270: (False, True)}
 #: The grey of a colour brush image as Image Painter reads it (OpenCV's, ITU-R BT.601).
 GREY = np.array([0.299, 0.587, 0.114], np.float32)
 
@@ -78,13 +83,17 @@ class Textures:
         self.index = []
         self.atlas = None  # the images packed for the compiled kernel (stamp_texture), made on first use
         self.padded = {}  # the images padded for the numpy path's sampling (coverage), made on first use
+        self.nearest = {}  # name -> the turn of a brush sampled at its nearest texel (``sample`` "nearest")
         for kind, name, path, settings in kinds:
             if not isinstance(name, str):
                 self.index.append(None)
                 continue
-            brush_ink, turn = settings if isinstance(settings, tuple) else (settings, 0)
+            brush_ink, turn, sample = (*settings, SAMPLES[0])[:3] if isinstance(settings, tuple) else (settings, 0,
+                                                                                                        SAMPLES[0])
             if name not in self.images:
                 self.images[name] = self._load(name, path, folders, blend, ink or brush_ink or "auto", turn)
+                if sample == "nearest":
+                    self.nearest[name] = turn
             self.index.append(name)
 
     def _load(self, name, path, folders, blend, ink, turn=0):
@@ -107,7 +116,10 @@ class Textures:
             self.padded[name] = pad_planes(img)
         u, v = brush_uv((x0, y0, x1, y1), ps.cx[i], ps.cy[i], ps.ux[i], ps.uy[i], ps.length[i], ps.width[i],
                         img.shape[:2])
-        sampled = bilinear_planes(self.padded[name], u, v)
+        if name in self.nearest:
+            sampled = nearest_planes(self.padded[name], u, v, REVERSED[self.nearest[name]])
+        else:
+            sampled = bilinear_planes(self.padded[name], u, v)
         if img.ndim == 2:
             return sampled[..., 0].astype(np.float32), None
         # the colour is premultiplied (read_brush), so filtered it keeps a soft edge's colour: the colour of the
@@ -152,6 +164,26 @@ def bilinear_planes(padded, u, v):
         uu, vv = np.clip(u0 + du + 1, 0, wp - 1), np.clip(v0 + dv + 1, 0, hp - 1)
         out += padded[vv, uu] * wgt[..., None]
     return out
+
+
+def nearest_texel(a: np.ndarray, n: int, reversed_axis: bool) -> np.ndarray:
+    """Image Painter's texel along an axis of ``n`` at ``a`` (0..1 across the image as laid), -1 off the image:
+    floor(x (n - 1)), x along the stored image's axis (csrc/kernels.h, nearest_texel)."""
+    inside = (a >= 0) & (a <= 1)
+    a = np.where(inside, a, 0.0)
+    k = n - 1 - np.floor((1.0 - a) * (n - 1)) if reversed_axis else np.floor(a * (n - 1))
+    return np.where(inside, k, -1).astype(np.int64)
+
+
+def nearest_planes(padded, u, v, reversed_axes) -> np.ndarray:
+    """:func:`bilinear_planes`' nearest twin: the texel Image Painter takes at (u, v) (pixel coordinates of the
+    unpadded image, centres at whole numbers plus a half), zero off the image."""
+    hp, wp = padded.shape[:2]
+    th, tw = hp - 2, wp - 2
+    uu = nearest_texel((u + 0.5) / tw, tw, reversed_axes[0])
+    vv = nearest_texel((v + 0.5) / th, th, reversed_axes[1])
+    off = (uu < 0) | (vv < 0)
+    return padded[np.where(off, -1, vv) + 1, np.where(off, -1, uu) + 1].astype(np.float64)  # (-1 + 1: the zero border)
 
 
 def read_brush(path: str, blend: str = "linear", *, ink: str = "auto", turn: int = 0) -> np.ndarray:

@@ -14,14 +14,39 @@
 #include "clamp.h"
 #include "media.h"
 
-/* Bilinear sample of brush image t of an atlas (k, ih, iw, 4) at (u, v) in its pixels (th x tw of it), zero
- * outside the image: the four channels into out.  The texture stamps and the textures along paths share it. */
-static inline void brush_sample(const float *images, long ih, long iw, long t, long th, long tw, double u, double v,
-                                double out[4])
+/* A brush image's flags in the atlas's sizes (k, 3) third column: grey (no colour of its own); sampled at its nearest
+ * texel as Image Painter samples, not bilinearly (a brush's `sample` "nearest"); and which of its axes the brush's
+ * `turn` reversed (the texel's rule is the image's as stored, before its turn). */
+enum { BRUSH_GREY = 1, BRUSH_NEAREST = 2, BRUSH_COLUMNS_REVERSED = 4, BRUSH_ROWS_REVERSED = 8 };
+
+/* Image Painter's texel along an axis of n texels at a (0..1 across the image as laid; -1 off it): the texel
+ * floor(x (n - 1)) with x along the stored image's axis (a reversed axis counts from the other end). */
+static inline long nearest_texel(double a, long n, int reversed)
 {
+    if (!(a >= 0.0 && a <= 1.0))
+        return -1;
+    return reversed ? n - 1 - (long)floor((1.0 - a) * (double)(n - 1)) : (long)floor(a * (double)(n - 1));
+}
+
+/* A sample of brush image t of an atlas (k, ih, iw, 4) at (u, v) in its pixels (th x tw of it, centres at
+ * whole numbers plus a half), zero outside the image: bilinear, or with BRUSH_NEAREST in `flags` the texel
+ * Image Painter takes; the four channels into out.  The texture stamps and the textures along paths share it. */
+static inline void brush_sample(const float *images, long ih, long iw, long t, long th, long tw, double u, double v,
+                                double out[4], long flags)
+{
+    out[0] = out[1] = out[2] = out[3] = 0.0;
+    if (flags & BRUSH_NEAREST) {
+        long uu = nearest_texel((u + 0.5) / (double)tw, tw, (flags & BRUSH_COLUMNS_REVERSED) != 0);
+        long vv = nearest_texel((v + 0.5) / (double)th, th, (flags & BRUSH_ROWS_REVERSED) != 0);
+        if (uu < 0 || vv < 0)
+            return;
+        const float *px = images + ((t * ih + vv) * iw + uu) * 4;
+        for (int k = 0; k < 4; k++)
+            out[k] = px[k];
+        return;
+    }
     long u0 = clamp_long(floor(u), -2, tw + 1), v0 = clamp_long(floor(v), -2, th + 1); /* past: weight 0 */
     double fu = u - u0, fv = v - v0;
-    out[0] = out[1] = out[2] = out[3] = 0.0;
     for (int du = 0; du < 2; du++)
         for (int dv = 0; dv < 2; dv++) {
             long uu = u0 + du, vv = v0 + dv;
@@ -81,7 +106,7 @@ typedef struct {
     long ncurve;
     /* texture brushes: P_KIND holds the brush image's index */
     const float *images;     /* (k, ih, iw, 4) */
-    const int64_t *sizes;    /* (k, 3): height, width, 1 for a grey brush */
+    const int64_t *sizes;    /* (k, 3): height, width, BRUSH_* flags */
     long k, ih, iw;
     medium_job medium;       /* a paint medium, when medium.height is set */
     long band_rows;          /* STAMP_BAND_ROWS, or MEDIUM_BAND_ROWS in a medium */

@@ -311,9 +311,9 @@ static void brush_ink(const path_job *job, long texture, const float *uv, double
     long th = job->sizes[3 * texture], tw = job->sizes[3 * texture + 1];
     double sample[4];
     brush_sample(job->images, job->ih, job->iw, texture, th, tw, uv[0] * tw - 0.5, (0.5 - uv[1] / 2) * th - 0.5,
-                 sample);
+                 sample, job->sizes[3 * texture + 2]);
     ink[3] = sample[3];
-    if (!job->sizes[3 * texture + 2]) /* an RGBA brush tints the stroke's colour (premultiplied in the atlas) */
+    if (!(job->sizes[3 * texture + 2] & BRUSH_GREY)) /* an RGBA brush tints the stroke's colour (premultiplied in the atlas) */
         for (int k = 0; k < 3; k++)
             ink[k] *= sample[3] > 0.0 ? sample[k] / sample[3] : 0.0;
 }

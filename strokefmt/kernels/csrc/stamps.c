@@ -274,7 +274,8 @@ void texture_band(void *arg, long band)
         if (t < 0 || t >= job->k || !clip_box(p, job->w, by0, by1, &x0, &x1, &y0, &y1))
             continue;
         long th = job->sizes[3 * t], tw = job->sizes[3 * t + 1];
-        int grey = job->sizes[3 * t + 2] != 0;
+        long flags = job->sizes[3 * t + 2];
+        int grey = (flags & BRUSH_GREY) != 0;
         if (th > job->ih || tw > job->iw)
             continue;
         if (brush)
@@ -289,7 +290,7 @@ void texture_band(void *arg, long band)
                 if (u <= -1.0 || u >= tw || v <= -1.0 || v >= th)
                     continue;
                 double sample[4];
-                brush_sample(job->images, job->ih, job->iw, t, th, tw, u, v, sample);
+                brush_sample(job->images, job->ih, job->iw, t, th, tw, u, v, sample, flags);
                 if (sample[3] <= 0.0)
                     continue;
                 double rgb[3] = {p[P_RED], p[P_GREEN], p[P_BLUE]};
