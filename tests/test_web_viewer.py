@@ -31,6 +31,16 @@ def paths():
     return path_painting(n_paths=40, points=6, seed=3, width=256, height=192, plain=40)
 
 
+def tapering_paths():
+    # opaque, one colour each, their width growing or shrinking severalfold from point to point (a pen's
+    # pressure): the outline tapers between the points as the renderer's does
+    p = path_painting(n_paths=24, points=5, seed=9, width=256, height=192, plain=0)
+    taper = np.array([3.0, 8.0, 16.0, 26.0, 12.0])
+    p.strokes["size"] = np.concatenate([taper if k % 2 else taper[::-1] for k in range(24)]) * 0.8
+    p.strokes["a"] = 1
+    return p
+
+
 def partition():
     p = make_painting(300, seed=7, width=256, height=192, extra=("layer",))
     p.strokes["layer"] = np.where(np.arange(300) < 200, 0, 1)  # a partition, then stamps over it
@@ -51,7 +61,8 @@ def textures(folder, colour=False):
     return p
 
 
-PAINTINGS = {"stamps": stamps, "path strokes": paths, "a partition under stamps": partition,
+PAINTINGS = {"stamps": stamps, "path strokes": paths, "tapering paths": tapering_paths,
+             "a partition under stamps": partition,
              "texture brushes": textures, "a colour texture brush": lambda folder: textures(folder, colour=True)}
 
 
@@ -106,14 +117,16 @@ def test_the_page_draws_the_painting_as_strokes_render_does_at_three_zooms(tmp_p
 
 
 #: RMSE in 8-bit levels, measured at the three zooms: stamps 2.4, 2.1, 1.5 (Chromium's anti-aliasing against
-#: ours); a cone partition under ellipses 1.2, 0.9, 0.6; path strokes 2 to 9 px wide whose width and alpha change
-#: at every point 6.5, 7.5, 8.0, at their outlines (pieces of the canvas's constant-width lines against the kernel's
-#: segments of varying radius: Hertzmann's paths, of one width each, measured 1.5 at 512 px); the bristle and a
-#: grey-tint mark 0.87, 0.87, 0.80, and a mark of random colour and alpha texel by texel 0.98, 0.98, 0.94 (9.7
-#: levels when the page clamped the brush image at its edge where strokes-render fades it, 5.1 while strokes-render
-#: filtered a brush's colour straight where the canvas filters it premultiplied)
-LIMITS = {"stamps": 3.0, "path strokes": 9.0, "a partition under stamps": 2.0, "texture brushes": 1.5,
-          "a colour texture brush": 1.5}
+#: ours); a cone partition under ellipses 1.2, 0.9, 0.6; opaque paths tapering severalfold from point to point
+#: 2.3, 2.8, 2.8 (12.8, 16.9, 19.6 when the page drew each piece as a line of its middle's width); path strokes 2
+#: to 9 px wide whose width and alpha change at every point 3.7, 4.6, 5.9 (6.5, 7.5, 8.0 with those lines; what is
+#: left is the kernel's, which gives a pixel the paint of one segment, so its alpha steps where the nearest
+#: segment changes, where the page's pieces blend smoothly); the bristle and a grey-tint mark 0.87, 0.87, 0.80,
+#: and a mark of random colour and alpha texel by texel 0.98, 0.98, 0.94 (9.7 levels when the page clamped the
+#: brush image at its edge where strokes-render fades it, 5.1 while strokes-render filtered a brush's colour
+#: straight where the canvas filters it premultiplied)
+LIMITS = {"stamps": 3.0, "path strokes": 6.5, "tapering paths": 3.5, "a partition under stamps": 2.0,
+          "texture brushes": 1.5, "a colour texture brush": 1.5}
 
 
 def test_the_page_holds_the_painting_and_tells_its_size(tmp_path):

@@ -6,6 +6,7 @@
 import { css, toSrgb } from "./colour.js";
 import { layoutOf, strokeWidth } from "./header.js";
 import { PARTITION_BRUSHES, drawPartition } from "./partition.js";
+import { drawPath } from "./paths.js";
 import { drawTexture } from "./textures.js";
 
 const POINTS_PER_STROKE = 9;
@@ -86,7 +87,7 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
       if (n > 1 || brush === "curve") ctx.strokeStyle = style;  // (a second colour parse a stamp does not need)
       if (n > 1) {
         ctx.setTransform(scale, 0, 0, scale, -view.x * scale, -view.y * scale);
-        drawPath(ctx, cols, first, n, brush, header.colorspace);
+        drawPath(ctx, cols, first, n, brush, header.colorspace, scale);
       } else if (brushes[cols.shape[first]]) {
         strokeFrame(ctx, cols, first, view);
         drawTexture(ctx, brushes[cols.shape[first]], toSrgb(header.colorspace, cols.r[first], cols.g[first],
@@ -154,142 +155,4 @@ function drawPoints(ctx, index, radius, scale) {
     ctx.moveTo(x + dot, y);
     ctx.arc(x, y, dot, 0, 2 * Math.PI);
   }
-}
-
-/** A path stroke (spec 1.7): the Catmull-Rom spline through its points, its width going from each point's size to
- * the next's, each piece in the colour of the point it leaves, round; a `fill` stroke the polygon through its
- * points, even-odd.  A translucent path is drawn on a layer of its own, each piece at its alpha (linear from
- * point to point, as its colour) replacing what lies under it there (a pixel takes one piece's paint, as
- * strokes-render's kernel gives it its nearest segment's), then laid on: its pieces end square, and a disc at
- * each joint and end gives the round joins and caps, so no piece's cap reaches over its neighbour. */
-function drawPath(ctx, cols, first, n, brush, colorspace) {
-  const p = (k) => [cols.x[first + k], cols.y[first + k]];
-  ctx.beginPath();
-  if (brush === "fill") {
-    for (let k = 0; k < n; k++) ctx.lineTo(...p(k));
-    ctx.closePath();
-    ctx.fill("evenodd");
-    return;
-  }
-  let opaque = true;
-  for (let k = 0; k < n; k++) opaque &&= cols.a[first + k] >= 1;
-  const runs = pathRuns(pathPieces(cols, first, n, colorspace, opaque));
-  if (runs.length === 0) return;
-  const target = opaque ? ctx : pathLayer(ctx);
-  target.lineJoin = "round";
-  target.lineCap = opaque ? "round" : "butt";
-  if (!opaque) jointDiscs(target, runs);
-  for (const run of runs) {
-    target.beginPath();
-    target.moveTo(...spline(...run[0].segment, run[0].t0));
-    for (const { segment: [a, b, c, d], t1, curve } of run) {
-      if (curve) {
-        target.bezierCurveTo(b[0] + (c[0] - a[0]) / 6, b[1] + (c[1] - a[1]) / 6, c[0] - (d[0] - b[0]) / 6,
-          c[1] - (d[1] - b[1]) / 6, ...c);
-      } else {
-        target.lineTo(...spline(a, b, c, d, t1));
-      }
-    }
-    target.strokeStyle = run[0].style;
-    target.lineWidth = run[0].width;
-    paintOver(target, opaque, () => target.stroke());
-  }
-  if (!opaque) layPathLayer(ctx, target);
-}
-
-/** A path's pieces: a span between two points is one Bezier when its width and paint are constant, else PIECES
- * straight pieces, each of the width (along the spline) and paint (linear from point to point) at its middle,
- * as strokes-render has them. */
-function pathPieces(cols, first, n, colorspace, opaque) {
-  const p = (k) => [cols.x[first + k], cols.y[first + k]];
-  const size = (k) => cols.size[first + Math.min(Math.max(k, 0), n - 1)];
-  const paintOf = (k) => [...toSrgb(colorspace, cols.r[first + k], cols.g[first + k], cols.b[first + k]),
-    opaque ? 1 : cols.a[first + k]];
-  const out = [];
-  for (let k = 0; k + 1 < n; k++) {
-    const segment = [p(Math.max(k - 1, 0)), p(k), p(k + 1), p(Math.min(k + 2, n - 1))];
-    const widths = [size(k - 1), size(k), size(k + 1), size(k + 2)];
-    const [from, to] = [paintOf(k), paintOf(k + 1)];
-    const curve = widths.every((v) => v === widths[0]) && from.every((v, i) => v === to[i]);
-    const pieces = curve ? 1 : PIECES;
-    for (let j = 0; j < pieces; j++) {
-      const [t0, t1] = [j / pieces, (j + 1) / pieces];
-      const tm = (t0 + t1) / 2;
-      const width = Math.max(spline(...widths.map((v) => [v, 0]), tm)[0], 1e-3);
-      const paint = from.map((v, i) => v + (to[i] - v) * tm);
-      out.push({ segment, t0, t1, curve, width, style: css(paint, paint[3]) });
-    }
-  }
-  return out;
-}
-
-/** Consecutive pieces alike (style and width): each run is one stroke of the canvas. */
-function pathRuns(pieces) {
-  const runs = [];
-  for (const piece of pieces) {
-    const last = runs[runs.length - 1];
-    if (last && last[0].style === piece.style && last[0].width === piece.width) last.push(piece);
-    else runs.push([piece]);
-  }
-  return runs;
-}
-
-/** A translucent path's round joins and caps: a disc at each run's start, in its paint, and one at the end. */
-function jointDiscs(target, runs) {
-  const end = runs[runs.length - 1][runs[runs.length - 1].length - 1];
-  const discs = runs.map((run) => [spline(...run[0].segment, run[0].t0), run[0]]);
-  discs.push([spline(...end.segment, end.t1), end]);
-  for (const [[x, y], { width, style }] of discs) {
-    target.beginPath();
-    target.arc(x, y, width / 2, 0, 2 * Math.PI);
-    target.fillStyle = style;
-    paintOver(target, false, () => target.fill());
-  }
-}
-
-/** Paint the current path; on a translucent path's layer, first clear what it covers, so its paint replaces
- * what lies under it rather than lying over it. */
-function paintOver(target, opaque, paint) {
-  if (!opaque) {
-    const [stroke, fill] = [target.strokeStyle, target.fillStyle];
-    target.globalCompositeOperation = "destination-out";
-    target.strokeStyle = target.fillStyle = "#000";  // cleared whole, whatever the paint's alpha
-    paint();
-    [target.strokeStyle, target.fillStyle] = [stroke, fill];
-    target.globalCompositeOperation = "source-over";
-  }
-  paint();
-}
-
-const PIECES = 6;
-
-function spline(a, b, c, d, t) {
-  const t2 = t * t;
-  const t3 = t2 * t;
-  const f = (i) => 0.5 * (2 * b[i] + (c[i] - a[i]) * t + (2 * a[i] - 5 * b[i] + 4 * c[i] - d[i]) * t2 +
-    (3 * b[i] - a[i] - 3 * c[i] + d[i]) * t3);
-  return [f(0), f(1)];
-}
-
-const layers = new WeakMap();
-
-function pathLayer(ctx) {
-  let layer = layers.get(ctx.canvas);
-  if (!layer || layer.canvas.width !== ctx.canvas.width || layer.canvas.height !== ctx.canvas.height) {
-    const canvas = typeof OffscreenCanvas !== "undefined" ? new OffscreenCanvas(ctx.canvas.width, ctx.canvas.height)
-      : Object.assign(document.createElement("canvas"), { width: ctx.canvas.width, height: ctx.canvas.height });
-    layer = canvas.getContext("2d");
-    layers.set(ctx.canvas, layer);
-  }
-  layer.setTransform(1, 0, 0, 1, 0, 0);
-  layer.clearRect(0, 0, layer.canvas.width, layer.canvas.height);
-  layer.setTransform(ctx.getTransform());
-  return layer;
-}
-
-function layPathLayer(ctx, layer) {
-  ctx.save();
-  ctx.setTransform(1, 0, 0, 1, 0, 0);
-  ctx.drawImage(layer.canvas, 0, 0);
-  ctx.restore();
 }
