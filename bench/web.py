@@ -4,7 +4,8 @@ strokes-render's own PNG of the same painting in the same run.
 Haeberli paintings of about 100,000 and 169,000 strokes (img2strokes --count 59000 and --count 100000 on
 skimage's astronaut) and Hertzmann's paths: the page's size, the time from opening it to the first drawing
 (decode, columns, draw at 1920 px), a redraw at 8x zoom of the visible region, and the RMSE (8-bit levels)
-against strokes-render --blend srgb.
+against strokes-render blended the same way: on sRGB values (?blend=srgb, a plain canvas) and in linear light
+(the page's default for a painting with no meta blend, on a float16 canvas encoded to sRGB once drawn).
 
     python bench/web.py
 """
@@ -27,14 +28,14 @@ BROWSER = os.environ.get("STROKEFMT_BROWSER", "/usr/bin/chromium")
 WIDTH = 1920
 
 
-def in_browser(page_path: Path):
+def in_browser(page_path: Path, query: str = ""):
     """(seconds to the first drawing, its draw ms, 8x redraw ms, pixels) of the page at WIDTH px."""
     from playwright.sync_api import sync_playwright
     with sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=BROWSER, headless=True, args=["--no-sandbox"])
         page = browser.new_page(viewport={"width": WIDTH, "height": WIDTH}, device_scale_factor=1)
         start = time.perf_counter()
-        page.goto(page_path.resolve().as_uri() + f"?width={WIDTH}")
+        page.goto(page_path.resolve().as_uri() + f"?width={WIDTH}{query}")
         page.wait_for_function("window.done === true", timeout=120_000)
         first = time.perf_counter() - start
         out = page.evaluate("""() => {
@@ -57,9 +58,9 @@ def main() -> None:
 
     from strokefmt.imaging.imageio import load_image
     print(f"strokes-render -o painting.html in headless Chromium at {WIDTH} px, beside strokes-render's PNG.\n")
-    print("| painting | strokes (records) | page MB | open to drawn s | draw ms | 8x redraw ms | strokes-render PNG s "
-          "| RMSE (levels) |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| painting | strokes (records) | blend | page MB | open to drawn s | draw ms | 8x redraw ms "
+          "| strokes-render PNG s | RMSE (levels) |")
+    print("|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         photo = tmp / "astronaut.png"
@@ -71,16 +72,17 @@ def main() -> None:
             info = subprocess.run([BIN / "strokes-info", src], capture_output=True, text=True).stdout.split("\n")[0]
             page = tmp / f"{label}.html"
             subprocess.run([BIN / "strokes-render", src, "-o", page], check=True)
-            start = time.perf_counter()
-            subprocess.run([BIN / "strokes-render", src, "-o", tmp / "ref.png", "--width", str(WIDTH), "--blend", "srgb"],
-                           check=True)
-            png_s = time.perf_counter() - start
-            first, drawn, zoomed, shown = in_browser(page)
-            ref = np.round(load_image(str(tmp / "ref.png"), 10**8)[..., :3] * 255)
-            rmse = float(np.sqrt(((shown - ref) ** 2).mean()))
-            count = info.split(" binary, ")[1].split(" (")[0].split(")")[0]
-            print(f"| {label} | {count} | {page.stat().st_size / 1e6:.1f} | {first:.2f} | {drawn:.0f} | {zoomed:.0f} | "
-                  f"{png_s:.2f} | {rmse:.2f} |", flush=True)
+            for blend in ("srgb", "linear"):
+                start = time.perf_counter()
+                subprocess.run([BIN / "strokes-render", src, "-o", tmp / "ref.png", "--width", str(WIDTH), "--blend",
+                                blend], check=True)
+                png_s = time.perf_counter() - start
+                first, drawn, zoomed, shown = in_browser(page, f"&blend={blend}")
+                ref = np.round(load_image(str(tmp / "ref.png"), 10**8)[..., :3] * 255)
+                rmse = float(np.sqrt(((shown - ref) ** 2).mean()))
+                count = info.split(" binary, ")[1].split(" (")[0].split(")")[0]
+                print(f"| {label} | {count} | {blend} | {page.stat().st_size / 1e6:.1f} | {first:.2f} | {drawn:.0f} | "
+                      f"{zoomed:.0f} | {png_s:.2f} | {rmse:.2f} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """strokes-render -o painting.html: the page holds the painting and the JavaScript viewer (strokefmt/web), and
-headless Chromium (the one `make test` installs) draws it as strokes-render does (--blend srgb: a canvas blends
-on sRGB values), at the painting's size and zoomed in on a region."""
+headless Chromium (the one `make test` installs) draws it as strokes-render does, blended on sRGB values (a plain
+canvas, ?blend=srgb) and in linear light (the default, on a float16 canvas), at the painting's size and zoomed in
+on a region."""
 
 import os
 from pathlib import Path
@@ -66,9 +67,9 @@ PAINTINGS = {"stamps": stamps, "path strokes": paths, "tapering paths": tapering
              "texture brushes": textures, "a colour texture brush": lambda folder: textures(folder, colour=True)}
 
 
-def view_in_browser(page_path: Path, width: int, zoom: float = 1.0, at=(0.0, 0.0)) -> np.ndarray:
+def view_in_browser(page_path: Path, width: int, zoom: float = 1.0, at=(0.0, 0.0), query: str = "") -> np.ndarray:
     """The viewer's canvas, ``width`` pixels wide, zoomed ``zoom`` times with the canvas point ``at`` at its
-    top left: RGB in 0..1."""
+    top left (``query``: more of the page's parameters, ``&blend=srgb``): RGB in 0..1."""
     from playwright.sync_api import sync_playwright
     with sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=BROWSER, headless=True, args=["--no-sandbox"])
@@ -76,7 +77,7 @@ def view_in_browser(page_path: Path, width: int, zoom: float = 1.0, at=(0.0, 0.0
             page = browser.new_page(viewport={"width": width, "height": width}, device_scale_factor=1)
             errors = []
             page.on("pageerror", lambda e: errors.append(str(e)))
-            page.goto(page_path.resolve().as_uri() + f"?width={width}")
+            page.goto(page_path.resolve().as_uri() + f"?width={width}{query}")
             page.wait_for_function("window.done === true")
             assert errors == []
             data = page.evaluate(f"""() => {{
@@ -98,8 +99,9 @@ def render(src, out, *args):
     return load_image(str(out), 10**7)[..., :3].astype(np.float64)
 
 
+@pytest.mark.parametrize("blend", ["srgb", "linear"])
 @pytest.mark.parametrize("name", PAINTINGS)
-def test_the_page_draws_the_painting_as_strokes_render_does_at_three_zooms(tmp_path, name):
+def test_the_page_draws_the_painting_as_strokes_render_does_at_three_zooms(tmp_path, name, blend):
     p = PAINTINGS[name](tmp_path) if "texture" in name else PAINTINGS[name]()
     src = tmp_path / "p.strokes"
     src.write_bytes(encode(p.header, p.strokes))
@@ -107,26 +109,44 @@ def test_the_page_draws_the_painting_as_strokes_render_does_at_three_zooms(tmp_p
     assert result.exit_code == 0, result.stderr
     rmse = []
     for zoom, at in ((1, (0, 0)), (2, (64, 48)), (4, (100, 80))):
-        shown = view_in_browser(tmp_path / "p.html", 512, zoom, at)
+        shown = view_in_browser(tmp_path / "p.html", 512, zoom, at, "&blend=srgb" if blend == "srgb" else "")
         w = 256 / zoom  # 512 px show 256 / zoom canvas units at 2 px a unit times zoom
-        expected = render(src, tmp_path / f"z{zoom}.png", "--width", 512 * zoom, "--blend", "srgb",
-                          "--region", f"{at[0]},{at[1]},{w},{w * 0.75}")
+        expected = render(src, tmp_path / f"z{zoom}.png", "--width", 512 * zoom, "--region", f"{at[0]},{at[1]},{w},{w * 0.75}",
+                          *(["--blend", "srgb"] if blend == "srgb" else []))
         assert shown.shape == expected.shape == (384, 512, 3)
         rmse.append(np.sqrt(((shown - expected) ** 2).mean()) * 255)
     assert max(rmse) < LIMITS[name], rmse
 
 
-#: RMSE in 8-bit levels, measured at the three zooms: stamps 2.4, 2.1, 1.5 (Chromium's anti-aliasing against
-#: ours); a cone partition under ellipses 1.2, 0.9, 0.6; opaque paths tapering severalfold from point to point
-#: 2.3, 2.8, 2.8 (12.8, 16.9, 19.6 when the page drew each piece as a line of its middle's width); path strokes 2
-#: to 9 px wide whose width and alpha change at every point 3.7, 4.6, 5.9 (6.5, 7.5, 8.0 with those lines; what is
-#: left is the kernel's, which gives a pixel the paint of one segment, so its alpha steps where the nearest
-#: segment changes, where the page's pieces blend smoothly); the bristle and a grey-tint mark 0.87, 0.87, 0.80,
-#: and a mark of random colour and alpha texel by texel 0.98, 0.98, 0.94 (9.7 levels when the page clamped the
-#: brush image at its edge where strokes-render fades it, 5.1 while strokes-render filtered a brush's colour
-#: straight where the canvas filters it premultiplied)
+#: RMSE in 8-bit levels, measured at the three zooms on sRGB values (in linear light on the page's float16
+#: canvas they are as close or closer: stamps 2.0, 1.8, 1.3, the texture brushes 0.4, random-alpha paths 3.6,
+#: 4.4, 5.5; 19-21 levels for the stamps when the page blended on sRGB values whatever it was asked): stamps 2.4,
+#: 2.1, 1.5 (Chromium's anti-aliasing against ours); a cone partition under ellipses 1.2, 0.9, 0.6; opaque paths
+#: tapering severalfold from point to point 2.3, 2.8, 2.8 (12.8, 16.9, 19.6 when the page drew each piece as a
+#: line of its middle's width); path strokes 2 to 9 px wide whose width and alpha change at every point 3.7, 4.6,
+#: 5.9 (6.5, 7.5, 8.0 with those lines; what is left is the kernel's, which gives a pixel the paint of one
+#: segment, so its alpha steps where the nearest segment changes, where the page's pieces blend smoothly); the
+#: bristle and a grey-tint mark 0.87, 0.87, 0.80, and a mark of random colour and alpha texel by texel 0.98,
+#: 0.98, 0.94 (9.7 levels when the page clamped the brush image at its edge where strokes-render fades it, 5.1
+#: while strokes-render filtered a brush's colour straight where the canvas filters it premultiplied)
 LIMITS = {"stamps": 3.0, "path strokes": 6.5, "tapering paths": 3.5, "a partition under stamps": 2.0,
           "texture brushes": 1.5, "a colour texture brush": 1.5}
+
+
+def test_the_page_blends_as_the_painting_asks(tmp_path):
+    # a painting made for sRGB blending (strokes-relax's, an import's) says so in its meta; opened as it is, the
+    # page blends so, as strokes-render does, and ?blend=linear overrides it (the two differ by some 20 levels)
+    p = stamps()
+    p.header.meta["blend"] = "srgb"
+    src = tmp_path / "p.strokes"
+    src.write_bytes(encode(p.header, p.strokes))
+    assert CliRunner().invoke(render_main, [str(src), "-o", str(tmp_path / "p.html")]).exit_code == 0
+    rmse = lambda a, b: np.sqrt(((a - b) ** 2).mean()) * 255  # noqa: E731
+    as_asked = render(src, tmp_path / "srgb.png", "--width", 512)
+    linear = render(src, tmp_path / "linear.png", "--width", 512, "--blend", "linear")
+    assert rmse(as_asked, linear) > 10
+    assert rmse(view_in_browser(tmp_path / "p.html", 512), as_asked) < 3.0
+    assert rmse(view_in_browser(tmp_path / "p.html", 512, query="&blend=linear"), linear) < 3.0
 
 
 def test_the_page_holds_the_painting_and_tells_its_size(tmp_path):
@@ -229,7 +249,7 @@ def folder_painting(folder):
 
 def test_a_painting_fetched_with_src_takes_its_brushes_from_a_folder_url(tmp_path):
     """?src=painting&brushes=folder/: each texture brush read from the folder as strokes-render reads it (its
-    ink and turn), the painting drawn as strokes-render draws it."""
+    ink and turn), the painting drawn as strokes-render draws it (in linear light, the tints made linear)."""
     import functools
     import threading
     from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
@@ -241,8 +261,7 @@ def test_a_painting_fetched_with_src_takes_its_brushes_from_a_folder_url(tmp_pat
     (tmp_path / "p.strokes").write_bytes(encode(p.header, p.strokes))
     assert CliRunner().invoke(render_main, [str(tmp_path / "p.strokes"), "-o", str(tmp_path / "v.html"),
                                             "--brushes", brushes]).exit_code == 0
-    expected = render(tmp_path / "p.strokes", tmp_path / "e.png", "--width", 512, "--blend", "srgb", "--brushes",
-                      brushes)
+    expected = render(tmp_path / "p.strokes", tmp_path / "e.png", "--width", 512, "--brushes", brushes)
     quiet = type("Quiet", (SimpleHTTPRequestHandler,), {"log_message": lambda self, *args: None})
     server = ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(quiet, directory=str(tmp_path)))
     threading.Thread(target=server.serve_forever, daemon=True).start()
@@ -262,6 +281,7 @@ def test_a_painting_fetched_with_src_takes_its_brushes_from_a_folder_url(tmp_pat
     assert errors == []
     shown = np.array(pixels, np.float64).reshape(384, 512, 4)[..., :3] / 255
     rmse = np.sqrt(((shown - expected) ** 2).mean()) * 255
-    # measured 0.80 (each brush alone 0.38-0.50; the colour mark 5.4 and its grey-tint reading 11 while
-    # strokes-render took a brush file's colour premultiplied by its alpha, as the image reader hands it over)
+    # measured 0.35 in linear light, 0.80 on sRGB values (each brush alone 0.38-0.50; the colour mark 5.4 and its
+    # grey-tint reading 11 while strokes-render took a brush file's colour premultiplied by its alpha, as the
+    # image reader hands it over; 25.9 when the page blended on sRGB values where strokes-render blends in linear light)
     assert rmse < 1.5, rmse

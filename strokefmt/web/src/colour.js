@@ -1,4 +1,5 @@
-// The format's colour spaces (spec/FORMAT.md 1.4) to the sRGB values a canvas paints with.
+// The format's colour spaces (spec/FORMAT.md 1.4) to the values a canvas paints with: sRGB values, or linear
+// light where the painting is blended in it (a float16 canvas, surface.js).
 
 const RGB_TO_XYZ = [[0.4124564, 0.3575761, 0.1804375], [0.2126729, 0.7151522, 0.072175],
   [0.0193339, 0.119192, 0.9503041]];
@@ -7,6 +8,11 @@ const WHITE_D65 = [0.95047, 1.0, 1.08883];
 const DELTA = 6 / 29;
 
 const clip = (v) => Math.min(Math.max(v, 0), 1);
+
+export function srgbToLinear(v) {
+  v = clip(v);
+  return v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4;
+}
 
 export function linearToSrgb(v) {
   v = clip(v);
@@ -21,6 +27,14 @@ export function toSrgb(colorspace, r, g, b) {
   const f = [fy + g / 500, fy, fy - b / 200];
   const xyz = f.map((v, i) => (v > DELTA ? v ** 3 : 3 * DELTA ** 2 * (v - 4 / 29)) * WHITE_D65[i]);
   return XYZ_TO_RGB.map((row) => linearToSrgb(row[0] * xyz[0] + row[1] * xyz[1] + row[2] * xyz[2]));
+}
+
+/** The values to paint a colour of `colorspace` with: its sRGB values, or (`linear`) its linear light, as
+ * strokefmt/render/colour.py gives a painting's colours for the blending chosen. */
+export function painter(colorspace, linear) {
+  if (!linear) return (r, g, b) => toSrgb(colorspace, r, g, b);
+  if (colorspace === "linear-srgb") return (r, g, b) => [clip(r), clip(g), clip(b)];
+  return (r, g, b) => toSrgb(colorspace, r, g, b).map(srgbToLinear);
 }
 
 function invert3(m) {

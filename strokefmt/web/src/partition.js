@@ -2,8 +2,8 @@
 // of the layer goes to the stroke of least distance, as csrc/partition.c weighs it; a pixel no stroke reaches
 // within DEPTH goes to the least distant of the strokes whose centres are nearest it.
 
-import { toSrgb } from "./colour.js";
 import { strokeWidth } from "./header.js";
+import { isFloat } from "./surface.js";
 
 const DEPTH = 2.5;
 const NEAREST = 8;
@@ -52,8 +52,9 @@ function distance2(q, dx, dy) {
   return (along / q.a) ** 2 + (bent / q.b) ** 2;
 }
 
-/** Composite the partition of the records `strokes` over the whole of `ctx`'s canvas (device pixels). */
-export function drawPartition(ctx, cols, strokes, names, view, colorspace) {
+/** Composite the partition of the records `strokes` over the whole of `ctx`'s canvas (device pixels), each
+ * stroke's colour painted as `paintOf(r, g, b)` gives it (colour.js painter). */
+export function drawPartition(ctx, cols, strokes, names, view, paintOf) {
   const { width: w, height: h } = ctx.canvas;
   const qs = geometry(cols, strokes, names, view.scale);
   const zbuf = new Float64Array(w * h).fill(Infinity);
@@ -73,16 +74,16 @@ export function drawPartition(ctx, cols, strokes, names, view, colorspace) {
     }
   });
   fillUnreached(owner, qs, w, h, view);
-  const image = ctx.getImageData(0, 0, w, h);
-  const px = image.data;
-  const colours = qs.map((q) => [...toSrgb(colorspace, cols.r[q.i], cols.g[q.i], cols.b[q.i]).map((v) => v * 255),
-    cols.a[q.i]]);
+  const linear = isFloat(ctx);  // float16 values in 0..1 (surface.js), else bytes
+  const image = linear ? ctx.getImageData(0, 0, w, h, { pixelFormat: "rgba-float16" }) : ctx.getImageData(0, 0, w, h);
+  const [px, unit] = [image.data, linear ? 1 : 255];
+  const colours = qs.map((q) => [...paintOf(cols.r[q.i], cols.g[q.i], cols.b[q.i]).map((v) => v * unit), cols.a[q.i]]);
   for (let at = 0; at < w * h; at++) {
     const [r, g, b, a] = colours[owner[at]];
     px[4 * at] = px[4 * at] * (1 - a) + r * a;
     px[4 * at + 1] = px[4 * at + 1] * (1 - a) + g * a;
     px[4 * at + 2] = px[4 * at + 2] * (1 - a) + b * a;
-    px[4 * at + 3] = 255 * (1 - (1 - px[4 * at + 3] / 255) * (1 - a));
+    px[4 * at + 3] = unit * (1 - (1 - px[4 * at + 3] / unit) * (1 - a));
   }
   ctx.putImageData(image, 0, 0);
 }

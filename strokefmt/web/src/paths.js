@@ -4,19 +4,20 @@
 // (strokefmt/render/path_strokes.py: as many as keep the polyline within half a device pixel of the curve), each
 // piece the hull of its two end discs, so the outline tapers as the renderer's segments of varying radius do.
 
-import { css, toSrgb } from "./colour.js";
+import { css } from "./colour.js";
+import { floatContext, isFloat } from "./surface.js";
 
 /** Largest distance, in device pixels, of a piece from its span of the curve; most pieces to a span. */
 const TOLERANCE = 0.5;
 const MAX_PIECES = 64;
 
 /** Draw the path stroke of records [first, first + n) on `ctx` (its transform the view's, `scale` device pixels a
- * canvas unit): a `fill` stroke the polygon through its points, even-odd; else the spline.  A translucent path is
+ * canvas unit; `paintOf(r, g, b)` the values a colour is painted with, colour.js painter): a `fill` stroke the polygon through its points, even-odd; else the spline.  A translucent path is
  * drawn on a layer of its own, each piece at its alpha (linear from point to point, as its colour) replacing
  * what lies under it there (a pixel takes one piece's paint, as strokes-render's kernel gives it its nearest
  * segment's), then laid on: its Bezier pieces end square, and a disc at each joint and end gives the round joins
  * and caps, so no piece's cap reaches over its neighbour. */
-export function drawPath(ctx, cols, first, n, brush, colorspace, scale) {
+export function drawPath(ctx, cols, first, n, brush, paintOf, scale) {
   const p = (k) => [cols.x[first + k], cols.y[first + k]];
   ctx.beginPath();
   if (brush === "fill") {
@@ -27,7 +28,7 @@ export function drawPath(ctx, cols, first, n, brush, colorspace, scale) {
   }
   let opaque = true;
   for (let k = 0; k < n; k++) opaque &&= cols.a[first + k] >= 1;
-  const runs = pathRuns(pathPieces(cols, first, n, colorspace, opaque, scale));
+  const runs = pathRuns(pathPieces(cols, first, n, paintOf, opaque, scale));
   if (runs.length === 0) return;
   const target = opaque ? ctx : pathLayer(ctx);
   target.lineJoin = "round";
@@ -56,29 +57,29 @@ export function drawPath(ctx, cols, first, n, brush, colorspace, scale) {
 /** A path's pieces: a span of constant width and paint is one Bezier ({segment, width, style}); any other span
  * is cut into the renderer's pieces ({capsule: [x0, y0, r0, x1, y1, r1], ends: the paint at its ends, style: its
  * paint where that is constant}), x, y and the radius along the spline, the paint linear from point to point. */
-function pathPieces(cols, first, n, colorspace, opaque, scale) {
+function pathPieces(cols, first, n, paintOf, opaque, scale) {
   const point = (k) => {
     const i = first + Math.min(Math.max(k, 0), n - 1);
     return [cols.x[i], cols.y[i], cols.size[i] / 2];
   };
-  const paintOf = (k) => [...toSrgb(colorspace, cols.r[first + k], cols.g[first + k], cols.b[first + k]),
+  const paintAt = (k) => [...paintOf(cols.r[first + k], cols.g[first + k], cols.b[first + k]),
     opaque ? 1 : cols.a[first + k]];
   const out = [];
   for (let k = 0; k + 1 < n; k++) {
     const segment = [point(k - 1), point(k), point(k + 1), point(k + 2)];
-    const [from, to] = [paintOf(k), paintOf(k + 1)];
+    const [from, to] = [paintAt(k), paintAt(k + 1)];
     if (segment.every((v) => v[2] === segment[0][2]) && from.every((v, i) => v === to[i])) {
       out.push({ segment, width: Math.max(2 * segment[0][2], 1e-3), style: css(from, from[3]) });
       continue;
     }
     const pieces = piecesOf(segment, scale);
-    const paintAt = (t) => from.map((v, i) => v + (to[i] - v) * t);
+    const along = (t) => from.map((v, i) => v + (to[i] - v) * t);
     const constant = from.every((v, i) => v === to[i]) ? css(from, from[3]) : null;
     let last = spline(...segment, 0);
     for (let j = 1; j <= pieces; j++) {
       const next = spline(...segment, j / pieces);
       const capsule = [last[0], last[1], Math.max(last[2], 0), next[0], next[1], Math.max(next[2], 0)];
-      const ends = [paintAt((j - 1) / pieces), paintAt(j / pieces)];
+      const ends = [along((j - 1) / pieces), along(j / pieces)];
       const still = Math.hypot(next[0] - last[0], next[1] - last[1]) < 1e-9;  // (a gradient of no length paints nothing)
       out.push({ capsule, ends, style: constant ?? (still ? css(ends[1], ends[1][3]) : undefined) });
       last = next;
@@ -192,10 +193,11 @@ const layers = new WeakMap();
 
 function pathLayer(ctx) {
   let layer = layers.get(ctx.canvas);
-  if (!layer || layer.canvas.width !== ctx.canvas.width || layer.canvas.height !== ctx.canvas.height) {
-    const canvas = typeof OffscreenCanvas !== "undefined" ? new OffscreenCanvas(ctx.canvas.width, ctx.canvas.height)
-      : Object.assign(document.createElement("canvas"), { width: ctx.canvas.width, height: ctx.canvas.height });
-    layer = canvas.getContext("2d");
+  if (!layer || layer.canvas.width !== ctx.canvas.width || layer.canvas.height !== ctx.canvas.height ||
+    isFloat(layer) !== isFloat(ctx)) {
+    const [w, h] = [ctx.canvas.width, ctx.canvas.height];
+    layer = isFloat(ctx) ? floatContext(w, h) : (typeof OffscreenCanvas !== "undefined" ? new OffscreenCanvas(w, h)
+      : Object.assign(document.createElement("canvas"), { width: w, height: h })).getContext("2d");
     layers.set(ctx.canvas, layer);
   }
   layer.setTransform(1, 0, 0, 1, 0, 0);

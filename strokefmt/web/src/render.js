@@ -1,12 +1,14 @@
 // A decoded painting (index.js) drawn on a Canvas 2D context, at any scale and over any region: the brushes a
 // canvas can draw as shapes (circle, ellipse, rect, line, polygon, curve, points, fill and path strokes), the
 // partitions pixel by pixel (partition.js), a texture brush as its image (textures.js; as its rectangle where its
-// image is not given); flat colour, blended "over" on sRGB values, as a canvas blends.
+// image is not given); flat colour, blended "over" on sRGB values, as a canvas blends, or in linear light on a
+// float16 surface (surface.js).
 
-import { css, toSrgb } from "./colour.js";
+import { css, painter } from "./colour.js";
 import { layoutOf, strokeWidth } from "./header.js";
 import { PARTITION_BRUSHES, drawPartition } from "./partition.js";
 import { drawPath } from "./paths.js";
+import { isFloat } from "./surface.js";
 import { drawTexture } from "./textures.js";
 
 const POINTS_PER_STROKE = 9;
@@ -48,7 +50,8 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
   const { header } = painting;
   const cols = prepared?.cols ?? columnsOf(painting);
   const order = prepared?.order ?? strokeOrder(cols, painting.count);
-  const [bg, bgAlpha] = [toSrgb(header.colorspace, ...header.background.slice(0, 3)), header.background[3]];
+  const paintOf = painter(header.colorspace, isFloat(ctx));  // linear light on a float16 surface (surface.js)
+  const [bg, bgAlpha] = [paintOf(...header.background.slice(0, 3)), header.background[3]];
   ctx.save();
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   if (clear) {
@@ -66,7 +69,7 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
     while (end < order.length && (cols.layer ? cols.layer[order[end][0]] : 0) === layer) end++;
     const run = order.slice(start, end);
     const cells = run.filter(([first, n]) => isPartition(first, n)).map(([first]) => first);
-    if (cells.length && partitions) drawPartition(ctx, cols, cells, names, view, header.colorspace);
+    if (cells.length && partitions) drawPartition(ctx, cols, cells, names, view, paintOf);
     const styles = prepared?.styles ?? (prepared ? (prepared.styles = new Map()) : new Map());
     const [left, top] = [view.x, view.y];
     const [right, bottom] = [left + ctx.canvas.width / scale, top + ctx.canvas.height / scale];
@@ -80,18 +83,18 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
       const brush = names[cols.shape[first]] ?? "circle";
       let style = styles.get(first);
       if (style === undefined) {
-        style = css(toSrgb(header.colorspace, cols.r[first], cols.g[first], cols.b[first]), cols.a[first]);
+        style = css(paintOf(cols.r[first], cols.g[first], cols.b[first]), cols.a[first]);
         styles.set(first, style);
       }
       ctx.fillStyle = style;
       if (n > 1 || brush === "curve") ctx.strokeStyle = style;  // (a second colour parse a stamp does not need)
       if (n > 1) {
         ctx.setTransform(scale, 0, 0, scale, -view.x * scale, -view.y * scale);
-        drawPath(ctx, cols, first, n, brush, header.colorspace, scale);
+        drawPath(ctx, cols, first, n, brush, paintOf, scale);
       } else if (brushes[cols.shape[first]]) {
         strokeFrame(ctx, cols, first, view);
-        drawTexture(ctx, brushes[cols.shape[first]], toSrgb(header.colorspace, cols.r[first], cols.g[first],
-          cols.b[first]), cols.a[first], cols.size[first], strokeWidth(cols, first));
+        drawTexture(ctx, brushes[cols.shape[first]], paintOf(cols.r[first], cols.g[first], cols.b[first]),
+          cols.a[first], cols.size[first], strokeWidth(cols, first));
       } else drawStamp(ctx, cols, first, brush, header.brushes[cols.shape[first]]?.params ?? {}, view);
     }
     start = end;

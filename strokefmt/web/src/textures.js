@@ -1,10 +1,12 @@
 // Texture brushes (spec: `texture:NAME`) on a Canvas 2D context: each brush image laid along its stroke over the
 // stroke's length and width, its coverage times the stroke's alpha, its colour the stroke's times the brush's
-// tint, blended "over" on sRGB values as strokes-render --blend srgb draws them (the brush read as strokes-render
-// reads it: strokefmt.render.html puts each into the page as two PNGs, its coverage and its tint; or read from a
-// brush folder URL, readBrushes).
+// tint, blended "over" on sRGB values as strokes-render --blend srgb draws them, or in linear light on a float16
+// surface (surface.js); the brush read as strokes-render reads it: strokefmt.render.html puts each into the page
+// as two PNGs, its coverage and its tint; or read from a brush folder URL, readBrushes.
 
+import { srgbToLinear } from "./colour.js";
 import { decodePng, isPng } from "./png.js";
+import { floatContext, isFloat } from "./surface.js";
 
 /**
  * The brushes of `images` ({index: {alpha: URL, tint: URL or null}}, the page's #brushes) loaded: an array by
@@ -143,32 +145,53 @@ function bordered(w, h, texel, edge = false) {
   return ctx.canvas;
 }
 
-const scratches = new WeakMap();
+const scratches = [new WeakMap(), new WeakMap()];
+const linearTints = new WeakMap();
 
-/** A canvas of the brush's own size to colour it in, one a brush. */
-function scratchOf(brush) {
-  let ctx = scratches.get(brush);
+/** A canvas of the brush's own size to colour it in, one a brush (of float16 values where `linear`). */
+function scratchOf(brush, linear) {
+  let ctx = scratches[+linear].get(brush);
   if (!ctx) {
     const [w, h] = [brush.alpha.naturalWidth ?? brush.alpha.width, brush.alpha.naturalHeight ?? brush.alpha.height];
-    ctx = canvasOf(w, h).getContext("2d");
-    scratches.set(brush, ctx);
+    ctx = linear ? floatContext(w, h) : canvasOf(w, h).getContext("2d");
+    scratches[+linear].set(brush, ctx);
   }
   return ctx;
 }
 
+/** The brush's tint in linear light on a float16 canvas (strokefmt.render.textures reads a colour brush so for a
+ * painting blended in linear light), made once a brush. */
+function linearTint(brush) {
+  let canvas = linearTints.get(brush);
+  if (!canvas) {
+    const [w, h] = [brush.tint.naturalWidth ?? brush.tint.width, brush.tint.naturalHeight ?? brush.tint.height];
+    const bytes = canvasOf(w, h).getContext("2d");
+    bytes.drawImage(brush.tint, 0, 0);
+    const from = bytes.getImageData(0, 0, w, h).data;
+    const ctx = floatContext(w, h);
+    const out = ctx.createImageData(w, h, { pixelFormat: "rgba-float16" });
+    for (let i = 0; i < from.length; i++) out.data[i] = i % 4 === 3 ? from[i] / 255 : srgbToLinear(from[i] / 255);
+    ctx.putImageData(out, 0, 0);
+    canvas = ctx.canvas;
+    linearTints.set(brush, canvas);
+  }
+  return canvas;
+}
+
 /**
  * Stroke `brush` in the current transform (the stroke's frame: its centre at the origin, its direction along x)
- * over `length` by `width`, in sRGB colour `rgb` (0..1) at `alpha`.  The brush is coloured at its own resolution
+ * over `length` by `width`, in colour `rgb` (0..1: sRGB values, or linear light on a float16 surface) at `alpha`.  The brush is coloured at its own resolution
  * (its tint times the colour, an exact multiply on an opaque image, then its coverage as the alpha) and laid on
  * with the canvas's bilinear sampling, as strokes-render samples it.
  */
 export function drawTexture(ctx, brush, rgb, alpha, length, width) {
-  const s = scratchOf(brush);
+  const linear = isFloat(ctx);
+  const s = scratchOf(brush, linear);
   const { width: w, height: h } = s.canvas;
   const colour = `rgb(${rgb.map((v) => Math.min(Math.max(v, 0), 1) * 255).join(",")})`;
   s.globalCompositeOperation = "copy";
   if (brush.tint) {
-    s.drawImage(brush.tint, 0, 0);
+    s.drawImage(linear ? linearTint(brush) : brush.tint, 0, 0);
     s.globalCompositeOperation = "multiply";
   }
   s.fillStyle = colour;

@@ -1,11 +1,16 @@
 // The painting viewer: a page holding a stroke file (base64 in the element #painting), or opening one (a URL in
 // ?src=, its texture brushes from the folder ?brushes=URL; a dropped file), drawn on a <canvas> at the
-// painting's own size or ?width=W pixels wide, and redrawn sharp at every zoom: the wheel zooms about the
+// painting's own size or ?width=W pixels wide, blended as the painting asks (its meta blend, else in linear
+// light; ?blend=srgb or linear overrides it), and redrawn sharp at every zoom: the wheel zooms about the
 // pointer, a drag pans, 0 fits the painting again.
 
 import { concat } from "./binary.js";
 import { StrokeStream } from "./index.js";
 import { columnsOf, drawPainting, strokeOrder } from "./render.js";
+import { blendOf, surfaceFor } from "./surface.js";
+
+/** The page's query parameter `name`, or null. */
+const asked = (name) => new URLSearchParams(location.search).get(name);
 
 /** The canvas's size for `header`: ?width=, else the page's data-width, else the painting's own. */
 function sized(canvas, header) {
@@ -28,20 +33,23 @@ export async function streamPainting(canvas, response, info, brushes = [], readB
   const stream = new StrokeStream();
   const reader = response.body.getReader();
   const parts = [];
-  let view = null;
-  const ctx = canvas.getContext("2d");
+  let [view, surface] = [null, null];
   const draw = (batches) => {
     if (!view && stream.header) {
       view = { x: 0, y: 0, scale: sized(canvas, stream.header) };
+      surface = surfaceFor(canvas, blendOf(stream.header, asked("blend")));
       if (readBrushes) pending = readBrushes(stream.header);
-      drawPainting(ctx, { header: stream.header, count: 0, columns: stream.header.columns, records: new Uint8Array(0) },
-        view);
+      drawPainting(surface.ctx, { header: stream.header, count: 0, columns: stream.header.columns,
+        records: new Uint8Array(0) }, view);
     }
     for (const records of batches) {
       const count = records.length / stream.header.layout.size;
-      drawPainting(ctx, { header: stream.header, count, columns: stream.header.columns, records }, view, null,
-        { clear: false, partitions: false, brushes });
+      drawPainting(surface.ctx, { header: stream.header, count, columns: stream.header.columns, records }, view,
+        null, { clear: false, partitions: false, brushes });
       parts.push(records);
+    }
+    if (batches.length) {
+      surface.present();
       window.firstDrawnAt ??= performance.now();
       window.firstDrawnBytes ??= received;
     }
@@ -70,16 +78,18 @@ export function showPainting(canvas, painting, info, brushes = []) {
   const { header } = painting;
   const fit = sized(canvas, header);
   const view = { x: 0, y: 0, scale: fit };
-  const ctx = canvas.getContext("2d");
+  const surface = surfaceFor(canvas, blendOf(header, asked("blend")));
   const redraw = () => {
     const start = performance.now();
-    drawPainting(ctx, painting, view, prepared, { brushes });
+    drawPainting(surface.ctx, painting, view, prepared, { brushes });
+    surface.present();
     canvas.dataset.drawnMs = (performance.now() - start).toFixed(1);
     canvas.dataset.zoom = (view.scale / fit).toFixed(3);
   };
   if (info) {
     info.textContent = `${header.width} x ${header.height} ${header.units}, ${painting.count} records, ` +
-      `brushes ${header.brushes.map((b) => b.name).join(" ")}, colour space ${header.colorspace}`;
+      `brushes ${header.brushes.map((b) => b.name).join(" ")}, colour space ${header.colorspace}, blended ` +
+      (surface.linear ? "in linear light" : "on sRGB values");
   }
   canvas.addEventListener("wheel", (event) => {
     event.preventDefault();

@@ -1,0 +1,78 @@
+// Where a painting is drawn: on its canvas itself when it is blended on sRGB values (as a canvas blends), or,
+// blended in linear light (spec/FORMAT.md 1.4, the `blend` meta key: a renderer blends so unless told otherwise),
+// on a float16 canvas of the same size whose values are linear light, each stroke laid "over" on them, then
+// encoded to sRGB onto the canvas shown.
+
+/** The blending for `header`: `asked` ("linear" or "srgb", e.g. ?blend=), else its meta blend, else linear. */
+export function blendOf(header, asked = null) {
+  const known = (v) => (v === "linear" || v === "srgb" ? v : null);
+  return known(asked) ?? known(header.meta?.blend) ?? "linear";
+}
+
+/**
+ * The surface to draw `canvas`'s painting on, for `blend`: {ctx, linear, present()}, present() putting what was
+ * drawn on ctx onto the canvas (nothing to do on sRGB values).  Linear light needs a canvas of float16 values
+ * (Chromium 137 and later); where there is none, the painting is blended on sRGB values (`linear` false).
+ */
+export function surfaceFor(canvas, blend) {
+  const shown = canvas.getContext("2d");
+  const work = blend === "linear" ? floatContext(canvas.width, canvas.height) : null;
+  if (!work) return { ctx: shown, linear: false, present: () => {} };
+  return { ctx: work, linear: true, present: () => encodeOnto(work, shown) };
+}
+
+/** A 2D context of float16 values, w x h, or null where the browser has none. */
+export function floatContext(w, h) {
+  const canvas = typeof OffscreenCanvas !== "undefined" ? new OffscreenCanvas(w, h)
+    : Object.assign(document.createElement("canvas"), { width: w, height: h });
+  try {
+    const ctx = canvas.getContext("2d", { colorType: "float16" });
+    return ctx?.getContextAttributes?.().colorType === "float16" ? ctx : null;
+  } catch {
+    return null;
+  }
+}
+
+/** Whether `ctx` holds float16 values (a linear-light surface's). */
+export const isFloat = (ctx) => ctx.getContextAttributes?.().colorType === "float16";
+
+let tables = null;
+
+/** A half float's value from its 16 bits. */
+function halfValue(bits) {
+  const [sign, exponent, mantissa] = [bits >> 15 ? -1 : 1, (bits >> 10) & 31, bits & 1023];
+  if (exponent === 0) return sign * mantissa * 2 ** -24;
+  if (exponent === 31) return mantissa ? NaN : sign * Infinity;
+  return sign * (1 + mantissa / 1024) * 2 ** (exponent - 15);
+}
+
+/** By the 16 bits of a half float of linear light in [0, 1] (clipped), its 8-bit sRGB level, and of an alpha, its
+ * 8-bit level, rounded as strokefmt/imaging encodes them: the canvas read as bits, not as numbers. */
+function encodingTables() {
+  if (!tables) {
+    tables = [new Uint8Array(65536), new Uint8Array(65536)];
+    for (let bits = 0; bits < 65536; bits++) {
+      const v = Math.min(Math.max(halfValue(bits), 0), 1) || 0;  // (NaN to 0)
+      tables[0][bits] = Math.round(255 * (v <= 0.0031308 ? v * 12.92 : 1.055 * v ** (1 / 2.4) - 0.055));
+      tables[1][bits] = Math.round(255 * v);
+    }
+  }
+  return tables;
+}
+
+/** The float canvas `work` (straight linear light and alpha) encoded to sRGB on `shown`, pixel for pixel. */
+function encodeOnto(work, shown) {
+  const { width: w, height: h } = work.canvas;
+  const floats = work.getImageData(0, 0, w, h, { pixelFormat: "rgba-float16" }).data;
+  const from = new Uint16Array(floats.buffer, floats.byteOffset, floats.length);
+  const out = shown.createImageData(w, h);
+  const to = out.data;
+  const [level, opacity] = encodingTables();
+  for (let i = 0; i < to.length; i += 4) {
+    to[i] = level[from[i]];
+    to[i + 1] = level[from[i + 1]];
+    to[i + 2] = level[from[i + 2]];
+    to[i + 3] = opacity[from[i + 3]];
+  }
+  shown.putImageData(out, 0, 0);
+}
