@@ -71,15 +71,14 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
     const cells = run.filter(([first, n]) => isPartition(first, n)).map(([first]) => first);
     if (cells.length && partitions) drawPartition(ctx, cols, cells, names, view, paintOf);
     const styles = prepared?.styles ?? (prepared ? (prepared.styles = new Map()) : new Map());
+    const boxes = prepared?.boxes ?? (prepared ? (prepared.boxes = new Map()) : new Map());
     const [left, top] = [view.x, view.y];
     const [right, bottom] = [left + ctx.canvas.width / scale, top + ctx.canvas.height / scale];
     for (const [first, n] of run) {
       if (isPartition(first, n)) continue;
-      if (n === 1) {  // a stamp wholly outside the view is not drawn (a zoom into a print draws few)
-        const reach = cols.size[first];
-        const [x, y] = [cols.x[first], cols.y[first]];
-        if (x + reach < left || x - reach > right || y + reach < top || y - reach > bottom) continue;
-      }
+      // a stroke wholly outside the view is not drawn (a zoom into a print draws few)
+      const [x0, y0, x1, y1] = n === 1 ? stampBox(cols, first) : pathBox(cols, first, n, boxes);
+      if (x1 < left || x0 > right || y1 < top || y0 > bottom) continue;
       const brush = names[cols.shape[first]] ?? "circle";
       let style = styles.get(first);
       if (style === undefined) {
@@ -100,6 +99,30 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
     start = end;
   }
   ctx.restore();
+}
+
+/** A stamp's box in canvas units (its size about its centre, as far as any brush reaches). */
+function stampBox(cols, i) {
+  const [x, y, reach] = [cols.x[i], cols.y[i], cols.size[i]];
+  return [x - reach, y - reach, x + reach, y + reach];
+}
+
+/** A path's box in canvas units, kept in `boxes`: its points' box grown by its widest point and by half its
+ * longest span (as far as a Catmull-Rom span strays from its points). */
+function pathBox(cols, first, n, boxes) {
+  let box = boxes.get(first);
+  if (!box) {
+    let [x0, y0, x1, y1, size, span] = [Infinity, Infinity, -Infinity, -Infinity, 0, 0];
+    for (let i = first; i < first + n; i++) {
+      [x0, y0, x1, y1] = [Math.min(x0, cols.x[i]), Math.min(y0, cols.y[i]), Math.max(x1, cols.x[i]), Math.max(y1, cols.y[i])];
+      size = Math.max(size, cols.size[i]);
+      if (i > first) span = Math.max(span, Math.hypot(cols.x[i] - cols.x[i - 1], cols.y[i] - cols.y[i - 1]));
+    }
+    const reach = size + span / 2;
+    box = [x0 - reach, y0 - reach, x1 + reach, y1 + reach];
+    boxes.set(first, box);
+  }
+  return box;
 }
 
 /** The stroke's own frame: its centre, turned by -theta (the format's directions turn counter-clockwise as
