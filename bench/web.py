@@ -2,10 +2,11 @@
 strokes-render's own PNG of the same painting in the same run.
 
 Haeberli paintings of about 100,000 and 169,000 strokes (img2strokes --count 59000 and --count 100000 on
-skimage's astronaut) and Hertzmann's paths: the page's size, the time from opening it to the first drawing
-(decode, columns, draw at 1920 px), a redraw at 8x zoom of the visible region, and the RMSE (8-bit levels)
-against strokes-render blended the same way: on sRGB values (?blend=srgb, a plain canvas) and in linear light
-(the page's default for a painting with no meta blend, on a float16 canvas encoded to sRGB once drawn).
+skimage's astronaut, drawn 1920 x 1920), of 105,000 on its coffee cut to 16:9 (drawn 1920 x 1082), and
+Hertzmann's paths: the page's size, the time from opening it to the first drawing (decode, columns, draw at
+1920 px), a redraw at 8x zoom of the visible region, and the RMSE (8-bit levels) against strokes-render blended
+the same way: on sRGB values (?blend=srgb, a plain canvas) and in linear light (the page's default for a
+painting with no meta blend, on a float16 canvas encoded to sRGB once drawn).
 
     python bench/web.py
 """
@@ -63,14 +64,16 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        photo = tmp / "astronaut.png"
+        photo, wide = tmp / "astronaut.png", tmp / "coffee-16x9.png"
         skimage.io.imsave(photo, skimage.data.astronaut(), check_contrast=False)
-        for label, options in (("haeberli", ["--count", "59000"]), ("haeberli", ["--count", "100000"]),
-                               ("hertzmann", ["--method", "hertzmann"])):
-            src = tmp / f"{label}.strokes"
-            subprocess.run([BIN / "img2strokes", photo, "-o", src, *options], check=True)
+        skimage.io.imsave(wide, skimage.data.coffee()[31:369], check_contrast=False)  # 600 x 338: 1920 x 1082 shown
+        paintings = (("haeberli", [photo, "--count", "59000"]), ("haeberli", [photo, "--count", "100000"]),
+                     ("haeberli 16:9", [wide, "--count", "59000"]), ("hertzmann", [photo, "--method", "hertzmann"]))
+        for k, (label, options) in enumerate(paintings):
+            src = tmp / f"painting-{k}.strokes"
+            subprocess.run([BIN / "img2strokes", "-o", src, *options], check=True)
             info = subprocess.run([BIN / "strokes-info", src], capture_output=True, text=True).stdout.split("\n")[0]
-            page = tmp / f"{label}.html"
+            page = src.with_suffix(".html")
             subprocess.run([BIN / "strokes-render", src, "-o", page], check=True)
             for blend in ("srgb", "linear"):
                 start = time.perf_counter()

@@ -44,6 +44,15 @@ function invert3(m) {
     [d * h - e * g, b * g - a * h, a * e - b * d]].map((row) => row.map((v) => v / det));
 }
 
+const HEX = Array.from({ length: 256 }, (_, v) => v.toString(16).padStart(2, "0"));
+
+/** A CSS colour of values in 0..1 and an alpha at the 8 bits a colour of an 8-bit canvas has, as hex (#rrggbbaa):
+ * it is built and parsed in half the time of css()'s decimals, the cost of a stamp's colour on the first draw. */
+export const css8 = ([r, g, b], a) => {
+  const byte = (v) => HEX[Math.round(Math.min(Math.max(v, 0), 1) * 255)];
+  return `#${byte(r)}${byte(g)}${byte(b)}${a >= 1 ? "" : byte(a)}`;
+};
+
 /** A CSS colour of sRGB values in 0..1 and an alpha. */
 export const css = ([r, g, b], a) =>
   `rgba(${(r * 255).toFixed(3)}, ${(g * 255).toFixed(3)}, ${(b * 255).toFixed(3)}, ${a})`;

@@ -126,36 +126,57 @@ function bounds(h, name) {
 /** The value rules on `count` records packed in `bytes` from `start`; returns the last vertex (or the one given). */
 export function checkValues(h, view, start, count, previousVertex) {
   const { fields, size } = h.layout;
+  const values = new Float64Array(count);
+  let vertex = previousVertex;
   for (const f of fields) {
+    columnValues(view, f, start, count, size, values);
     const float = f.type === "f32" || f.type === "f64";
     const [lo, hi] = bounds(h, f.name);
-    for (let i = 0; i < count; i++) {
-      const raw = view[f.getter](start + i * size + f.offset, true);
-      const v = typeof raw === "bigint" ? Number(raw) : raw;
-      if (float && !Number.isFinite(v)) throw new FormatError("value", `${f.name} is not finite`);
+    for (let i = 0; i < count && float; i++) {
+      if (!Number.isFinite(values[i])) throw new FormatError("value", `${f.name} is not finite`);
     }
     for (let i = 0; i < count && (lo !== null || hi !== null); i++) {
-      const raw = view[f.getter](start + i * size + f.offset, true);
-      const v = typeof raw === "bigint" ? Number(raw) : raw;
+      const v = values[i];
       if ((lo !== null && v < lo) || (hi !== null && v > hi)) {
         throw new FormatError("value", `${f.name} is out of range`);
       }
     }
-  }
-  const field = (name) => fields.find((f) => f.name === name);
-  const shape = field("shape");
-  for (let i = 0; i < count; i++) {
-    if (Number(view[shape.getter](start + i * size + shape.offset, true)) >= h.brushes.length) {
-      throw new FormatError("shape", "a shape index outside the brush table");
+    if (f.name === "shape") {
+      for (let i = 0; i < count; i++) {
+        if (values[i] >= h.brushes.length) throw new FormatError("shape", "a shape index outside the brush table");
+      }
     }
+    if (f.name === "vertex" && count) vertex = checkVertices(values, previousVertex);
   }
-  const vertex = field("vertex");
-  if (!vertex || !count) return previousVertex;
+  return vertex;
+}
+
+function checkVertices(values, previousVertex) {
   let before = previousVertex === null ? -1 : previousVertex;
-  for (let i = 0; i < count; i++) {
-    const v = Number(view[vertex.getter](start + i * size + vertex.offset, true));
+  for (const v of values) {
     if (v !== 0 && v !== before + 1) throw new FormatError("value", "a vertex does not continue the path before it");
     before = v;
   }
   return before;
+}
+
+/** The values of column `field` of `count` records of `size` bytes packed from byte `start` of `view`, as
+ * numbers (a 64-bit integer's the nearest double), into `out`: a loop of one DataView method a type, which
+ * the engine compiles to a plain load (a method looked up by name a value costs ten times as much). */
+export function columnValues(view, field, start, count, size, out = new Float64Array(count)) {
+  const first = start + field.offset;
+  const end = first + count * size;
+  let i = 0;
+  switch (field.type) {
+    case "f32": for (let at = first; at < end; at += size) out[i++] = view.getFloat32(at, true); break;
+    case "f64": for (let at = first; at < end; at += size) out[i++] = view.getFloat64(at, true); break;
+    case "u8": for (let at = first; at < end; at += size) out[i++] = view.getUint8(at); break;
+    case "u16": for (let at = first; at < end; at += size) out[i++] = view.getUint16(at, true); break;
+    case "u32": for (let at = first; at < end; at += size) out[i++] = view.getUint32(at, true); break;
+    case "i8": for (let at = first; at < end; at += size) out[i++] = view.getInt8(at); break;
+    case "i16": for (let at = first; at < end; at += size) out[i++] = view.getInt16(at, true); break;
+    case "i32": for (let at = first; at < end; at += size) out[i++] = view.getInt32(at, true); break;
+    default: for (let at = first; at < end; at += size) out[i++] = Number(view[field.getter](at, true));  // 64-bit ints
+  }
+  return out;
 }

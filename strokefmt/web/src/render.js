@@ -4,8 +4,8 @@
 // image is not given); flat colour, blended "over" on sRGB values, as a canvas blends, or in linear light on a
 // float16 surface (surface.js).
 
-import { css, painter } from "./colour.js";
-import { layoutOf, strokeWidth } from "./header.js";
+import { css, css8, painter } from "./colour.js";
+import { columnValues, layoutOf, strokeWidth } from "./header.js";
 import { PARTITION_BRUSHES, drawPartition } from "./partition.js";
 import { drawPath } from "./paths.js";
 import { isFloat } from "./surface.js";
@@ -18,11 +18,7 @@ export function columnsOf(painting) {
   const { fields, size } = layoutOf(painting.columns);
   const view = new DataView(painting.records.buffer, painting.records.byteOffset, painting.records.byteLength);
   const out = {};
-  for (const f of fields) {
-    const col = new Float64Array(painting.count);
-    for (let i = 0; i < painting.count; i++) col[i] = Number(view[f.getter](i * size + f.offset, true));
-    out[f.name] = col;
-  }
+  for (const f of fields) out[f.name] = columnValues(view, f, 0, painting.count, size);
   return out;
 }
 
@@ -51,6 +47,7 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
   const cols = prepared?.cols ?? columnsOf(painting);
   const order = prepared?.order ?? strokeOrder(cols, painting.count);
   const paintOf = painter(header.colorspace, isFloat(ctx));  // linear light on a float16 surface (surface.js)
+  const colourOf = isFloat(ctx) ? css : css8;  // (a float surface keeps the decimals an 8-bit canvas rounds off)
   const [bg, bgAlpha] = [paintOf(...header.background.slice(0, 3)), header.background[3]];
   ctx.save();
   ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -82,7 +79,7 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
       const brush = names[cols.shape[first]] ?? "circle";
       let style = styles.get(first);
       if (style === undefined) {
-        style = css(paintOf(cols.r[first], cols.g[first], cols.b[first]), cols.a[first]);
+        style = colourOf(paintOf(cols.r[first], cols.g[first], cols.b[first]), cols.a[first]);
         styles.set(first, style);
       }
       ctx.fillStyle = style;

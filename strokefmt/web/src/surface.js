@@ -37,6 +37,7 @@ export function floatContext(w, h) {
 export const isFloat = (ctx) => ctx.getContextAttributes?.().colorType === "float16";
 
 let tables = null;
+const [ONE, INFINITY] = [0x3c00, 0x7c00];  // a half float's bits of 1 and of infinity
 
 /** A half float's value from its 16 bits. */
 function halfValue(bits) {
@@ -50,12 +51,13 @@ function halfValue(bits) {
  * 8-bit level, rounded as strokefmt/imaging encodes them: the canvas read as bits, not as numbers. */
 function encodingTables() {
   if (!tables) {
-    tables = [new Uint8Array(65536), new Uint8Array(65536)];
-    for (let bits = 0; bits < 65536; bits++) {
-      const v = Math.min(Math.max(halfValue(bits), 0), 1) || 0;  // (NaN to 0)
+    tables = [new Uint8Array(65536), new Uint8Array(65536)];  // negatives (the sign bit) and NaN 0
+    for (let bits = 0; bits <= ONE; bits++) {  // [0, 1]: the bits of a positive half grow with its value
+      const v = halfValue(bits);
       tables[0][bits] = Math.round(255 * (v <= 0.0031308 ? v * 12.92 : 1.055 * v ** (1 / 2.4) - 0.055));
       tables[1][bits] = Math.round(255 * v);
     }
+    tables.forEach((table) => table.fill(255, ONE + 1, INFINITY + 1));  // above 1, clipped
   }
   return tables;
 }
