@@ -149,6 +149,47 @@ def test_the_page_blends_as_the_painting_asks(tmp_path):
     assert rmse(view_in_browser(tmp_path / "p.html", 512, query="&blend=linear"), linear) < 3.0
 
 
+#: An older browser, as an init script: no Uint8Array.fromBase64, and no canvas of float16 values.
+OLDER_BROWSER = """
+delete Uint8Array.fromBase64;
+for (const kind of [HTMLCanvasElement, OffscreenCanvas]) {
+  const own = kind.prototype.getContext;
+  kind.prototype.getContext = function (type, options) {
+    const { colorType, ...rest } = options ?? {};
+    return own.call(this, type, rest);
+  };
+}
+"""
+
+
+def test_an_older_browser_reads_the_page_and_blends_on_srgb_values(tmp_path):
+    # without the engine's base64 decoder the page decodes with atob; without a float16 canvas it blends on sRGB
+    # values, and says so (in linear light it would be 19 levels from strokes-render --blend srgb)
+    from playwright.sync_api import sync_playwright
+    p = stamps()
+    src = tmp_path / "p.strokes"
+    src.write_bytes(encode(p.header, p.strokes))
+    assert CliRunner().invoke(render_main, [str(src), "-o", str(tmp_path / "p.html")]).exit_code == 0
+    expected = render(src, tmp_path / "srgb.png", "--width", 512, "--blend", "srgb")
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=BROWSER, headless=True, args=["--no-sandbox"])
+        try:
+            page = browser.new_page(viewport={"width": 512, "height": 512})
+            page.add_init_script(OLDER_BROWSER)
+            page.goto((tmp_path / "p.html").resolve().as_uri() + "?width=512")
+            page.wait_for_function("window.done === true")
+            info, width, height, pixels = page.evaluate("""() => {
+                const c = document.getElementById('canvas');
+                return [document.getElementById('info').textContent, c.width, c.height,
+                        Array.from(c.getContext('2d').getImageData(0, 0, c.width, c.height).data)];
+            }""")
+        finally:
+            browser.close()
+    assert "400 records" in info and info.endswith("blended on sRGB values")
+    shown = np.array(pixels, np.float64).reshape(height, width, 4)[..., :3] / 255
+    assert np.sqrt(((shown - expected) ** 2).mean()) * 255 < 3.0
+
+
 def test_the_page_holds_the_painting_and_tells_its_size(tmp_path):
     p = stamps()
     src = tmp_path / "p.strokes"
