@@ -11,12 +11,12 @@ import { floatContext, isFloat } from "./surface.js";
 const TOLERANCE = 0.5;
 const MAX_PIECES = 64;
 
-/** Draw the path stroke of records [first, first + n) on `ctx` (its transform the view's, `scale` device pixels a
- * canvas unit; `paintOf(r, g, b)` the values a colour is painted with, colour.js painter): a `fill` stroke the polygon through its points, even-odd; else the spline.  A translucent path is
- * drawn on a layer of its own, each piece at its alpha (linear from point to point, as its colour) replacing
- * what lies under it there (a pixel takes one piece's paint, as strokes-render's kernel gives it its nearest
- * segment's), then laid on: its Bezier pieces end square, and a disc at each joint and end gives the round joins
- * and caps, so no piece's cap reaches over its neighbour. */
+/** Draw the path stroke of records [first, first + n) on `ctx` (its transform the view's, `scale` device pixels
+ * a canvas unit; `paintOf(r, g, b)` the values a colour is painted with, colour.js painter): a `fill` stroke the
+ * polygon through its points, even-odd; else the spline.  A translucent path is drawn on a layer of its own,
+ * each piece at its alpha (linear from point to point, as its colour) replacing what lies under it there (a
+ * pixel takes one piece's paint: pathPieces), then laid on: its Bezier pieces end square, and a disc at each
+ * joint and end gives the round joins and caps, so no piece's cap reaches over its neighbour. */
 export function drawPath(ctx, cols, first, n, brush, paintOf, scale) {
   const p = (k) => [cols.x[first + k], cols.y[first + k]];
   ctx.beginPath();
@@ -34,7 +34,7 @@ export function drawPath(ctx, cols, first, n, brush, paintOf, scale) {
   target.lineJoin = "round";
   target.lineCap = opaque ? "round" : "butt";
   if (!opaque) jointDiscs(target, runs);
-  for (const run of widest(runs)) {
+  for (const run of [...runs].reverse()) {  // the first piece on top: see pathPieces
     target.beginPath();
     if (run[0].capsule) {
       for (const { capsule } of run) hull(target, ...capsule);
@@ -54,9 +54,12 @@ export function drawPath(ctx, cols, first, n, brush, paintOf, scale) {
   if (!opaque) layPathLayer(ctx, target);
 }
 
-/** A path's pieces: a span of constant width and paint is one Bezier ({segment, width, style}); any other span
- * is cut into the renderer's pieces ({capsule: [x0, y0, r0, x1, y1, r1], ends: the paint at its ends, style: its
- * paint where that is constant}), x, y and the radius along the spline, the paint linear from point to point. */
+/** A path's pieces, drawn from the last back to the first, each replacing what lies under it: where pieces
+ * overlap, a pixel keeps the first one's paint, as the renderer's kernel gives a pixel covered whole by several
+ * the first of them (and one at the rim the one that covers it most).  A span of constant width and paint is
+ * one Bezier ({segment, width, style}); any other span is cut into the renderer's pieces ({capsule: [x0, y0, r0,
+ * x1, y1, r1], ends: the paint at its ends, style: its paint where that is constant}), x, y and the radius along
+ * the spline, the paint linear from point to point. */
 function pathPieces(cols, first, n, paintOf, opaque, scale) {
   const point = (k) => {
     const i = first + Math.min(Math.max(k, 0), n - 1);
@@ -140,13 +143,6 @@ function pathRuns(pieces) {
     } else runs.push([piece]);
   }
   return runs;
-}
-
-/** The runs, narrowest first: where two overlap the wider one is drawn last, so its paint is the one a pixel
- * keeps, as the renderer's kernel gives a pixel the paint of the piece whose outline lies farthest outside it. */
-function widest(runs) {
-  const radius = (run) => Math.max(...run.map((p) => (p.capsule ? (p.capsule[2] + p.capsule[5]) / 2 : p.width / 2)));
-  return runs.map((run) => [radius(run), run]).sort((a, b) => a[0] - b[0]).map(([, run]) => run);
 }
 
 /** A translucent path's round joins and caps where its Beziers end square: a disc at each run's start, in its
