@@ -148,6 +148,10 @@ def test_the_page_blends_as_the_painting_asks(tmp_path):
     assert rmse(as_asked, linear) > 10
     assert rmse(view_in_browser(tmp_path / "p.html", 512), as_asked) < 3.0
     assert rmse(view_in_browser(tmp_path / "p.html", 512, query="&blend=linear"), linear) < 3.0
+    # strokes-render -o page.html --blend says how the page blends it, unless ?blend= says otherwise
+    assert CliRunner().invoke(render_main, [str(src), "-o", str(tmp_path / "q.html"), "--blend", "linear"]).exit_code == 0
+    assert rmse(view_in_browser(tmp_path / "q.html", 512), linear) < 3.0
+    assert rmse(view_in_browser(tmp_path / "q.html", 512, query="&blend=srgb"), as_asked) < 3.0
 
 
 #: An older browser, as an init script: no Uint8Array.fromBase64, and no canvas of float16 values.
@@ -205,6 +209,11 @@ def test_the_page_holds_the_painting_and_tells_its_size(tmp_path):
     assert "</script" not in page.split("<script type=\"module\">")[1].rsplit("</script>", 1)[0]
     result = CliRunner().invoke(render_main, [str(src), "-o", str(tmp_path / "q.html"), "--medium", "oil"])
     assert result.exit_code == 2 and "the web page draws the painting flat" in result.stderr
+    for option in (["--brush", "cone"], ["--background", "black"]):
+        result = CliRunner().invoke(render_main, [str(src), "-o", str(tmp_path / "q.html"), *option])
+        assert result.exit_code == 2 and "leave out --brush and --background" in result.stderr, option
+        assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
+    assert not (tmp_path / "q.html").exists()
 
 
 def test_a_painting_fetched_with_src_is_drawn_while_it_arrives(tmp_path):

@@ -19,7 +19,7 @@ PAGE = """<!doctype html>
 #info {{ position: fixed; left: 8px; bottom: 6px; font: 12px sans-serif; color: #ddd; background: #0008;
 padding: 2px 6px; }}</style></head>
 <body><canvas id="canvas"></canvas><div id="info"></div>
-<script type="application/octet-stream" id="painting" data-width="{width}">
+<script type="application/octet-stream" id="painting" data-width="{width}"{blend}>
 {data}
 </script>
 <script type="application/json" id="brushes">{brushes}</script>
@@ -69,14 +69,16 @@ def bundle() -> str:
     return "\n".join(parts)
 
 
-def painting_page(stream: bytes, title: str, width: int, brushes: dict | None = None) -> bytes:
+def painting_page(stream: bytes, title: str, width: int, brushes: dict | None = None, blend: str | None = None) -> bytes:
     """The page of the binary stroke stream ``stream``, drawn ``width`` pixels wide unless ?width= says, with the
-    images of its texture brushes (:func:`brush_images`)."""
+    images of its texture brushes (:func:`brush_images`), blended as ``blend`` says ("linear" or "srgb"; None:
+    as the painting asks) unless ?blend= says."""
     import json
 
     data = base64.b64encode(stream).decode("ascii")
     lines = "\n".join(data[i:i + 120] for i in range(0, len(data), 120))
-    text = PAGE.format(title=html.escape(title), width=width, data=lines, brushes=json.dumps(brushes or {}),
+    asked = f' data-blend="{blend}"' if blend in ("linear", "srgb") else ""
+    text = PAGE.format(title=html.escape(title), width=width, blend=asked, data=lines, brushes=json.dumps(brushes or {}),
                        bundle=bundle().replace("</script", "<\\/script"))
     return text.encode("utf-8")
 

@@ -213,13 +213,19 @@ def write_html(job: RenderJob, painting, w: int, folders) -> None:
     import os
 
     from strokefmt.format.stream import encode
+    from strokefmt.render.colour import painting_blend
     from strokefmt.render.html import brush_images, painting_page
 
     if job.region is not None or job.ground is not None or job.rows_filter is not None or job.medium not in (None, "none"):
         raise StrokeError("usage", "a region, a ground image, fusion and a medium are for raster images; the web page "
                                    "draws the painting flat")
+    if job.brush is not None or job.background is not None:
+        raise StrokeError("usage", "the web page draws the painting's own brushes and background: leave out --brush "
+                                   "and --background")
+    # the page blends as the painting asks (its meta) unless told otherwise: only another blend goes in the page
+    other = job.blend if job.blend != painting_blend(painting.header) else None
     page = painting_page(encode(painting.header, painting.strokes), os.path.basename(job.output), w,
-                         brush_images(painting.header, folders))
+                         brush_images(painting.header, folders), other)
     write_bytes(job.output, page)
 
 

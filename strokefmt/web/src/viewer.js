@@ -9,8 +9,10 @@ import { StrokeStream } from "./index.js";
 import { columnsOf, drawPainting, strokeOrder } from "./render.js";
 import { blendOf, surfaceFor } from "./surface.js";
 
-/** The page's query parameter `name`, or null. */
-const asked = (name) => new URLSearchParams(location.search).get(name);
+/** The page's query parameter `name`, else the page's own (the painting element's data-NAME, as strokes-render
+ * -o page.html --blend wrote it), or null. */
+const asked = (name) => new URLSearchParams(location.search).get(name) ??
+  document.getElementById("painting")?.dataset[name] ?? null;
 
 /** The canvas's size for `header`: ?width=, else the page's data-width, else the painting's own. */
 function sized(canvas, header) {
