@@ -6,6 +6,7 @@ import { strokeWidth } from "./header.js";
 import { isFloat } from "./surface.js";
 
 const DEPTH = 2.5;
+const span = new Float64Array(2);  // (rowSpan's, reused)
 const NEAREST = 8;
 const KIND = { cone: 0, legacy: 1, curved: 2 };
 export const PARTITION_BRUSHES = Object.keys(KIND);
@@ -38,7 +39,7 @@ function curvature(cols, i, ux, uy, length, scale) {
   return fits.length ? fits.reduce((s, v) => s + v, 0) / fits.length : k;
 }
 
-function distance2(q, dx, dy) {
+export function distance2(q, dx, dy) {
   const along = dx * q.ux + dy * q.uy;
   const across = dx * q.uy - dy * q.ux;
   if (q.kind === 0) return (dx * dx + dy * dy) / (q.a * q.a);
@@ -52,28 +53,85 @@ function distance2(q, dx, dy) {
   return (along / q.a) ** 2 + (bent / q.b) ** 2;
 }
 
+/** Each pixel of stroke q's box (device pixels, within the w x h canvas) that it is nearer than the strokes before
+ * (zbuf, within DEPTH), given to it (owner = k).  One loop a kind, so that the engine compiles each without the
+ * kind's branches; the same arithmetic as distance2, pixel by pixel. */
+function weigh(q, k, view, w, h, zbuf, owner) {
+  const reach = DEPTH * Math.max(q.a, q.b) + (q.kind === 2 ? Math.abs(q.curv) * (DEPTH * q.a) ** 2 : 0);
+  const [x0, x1] = [Math.max(0, Math.floor((q.ox - reach - view.x) * view.scale)),
+    Math.min(w, Math.ceil((q.ox + reach - view.x) * view.scale))];
+  const [y0, y1] = [Math.max(0, Math.floor((q.oy - reach - view.y) * view.scale)),
+    Math.min(h, Math.ceil((q.oy + reach - view.y) * view.scale))];
+  const { ux, uy, kind } = q;
+  const [ia, ib, ratio, curv, most] = [1 / q.a, 1 / q.b, q.b / q.a, q.curv, DEPTH * DEPTH];
+  // the stroke's own box: d <= DEPTH^2 puts |along| within DEPTH a (every kind: its weight is 1 / a at least)
+  // and |across| within DEPTH a (cone), sqrt 2 DEPTH b (legacy: its weight times the distance is at least
+  // |across| / (sqrt 2 b)) or DEPTH b plus the bend at the box's end (curved)
+  const across = [DEPTH * q.a, Math.SQRT2 * DEPTH * q.b, DEPTH * q.b + Math.abs(curv) * (DEPTH * q.a) ** 2][kind];
+  const along = DEPTH * q.a;
+  for (let py = y0; py < y1; py++) {
+    const dy = view.y + (py + 0.5) / view.scale - q.oy;
+    if (!rowSpan(ux, uy, along, across, dy, span)) continue;  // the row's part of that box (1 px spare)
+    const from = Math.max(x0, Math.floor((q.ox + span[0] - view.x) * view.scale - 0.5) - 1);
+    const to = Math.min(x1, Math.ceil((q.ox + span[1] - view.x) * view.scale - 0.5) + 2);
+    for (let px = from, at = py * w + from; px < to; px++, at++) {
+      const dx = view.x + (px + 0.5) / view.scale - q.ox;
+      let d;
+      if (kind === 0) d = (dx * dx + dy * dy) * ia * ia;
+      else {
+        const along = dx * ux + dy * uy;
+        const across = dx * uy - dy * ux;
+        if (kind === 1) {
+          const [aa, cc] = [Math.abs(along), Math.abs(across)];
+          const scale = (ratio + (1 - ratio) * cc / (aa + cc + 1e-12)) * ib;
+          d = (dx * dx + dy * dy) * scale * scale;
+        } else {
+          const bent = across - curv * along * along;
+          d = (along * ia) ** 2 + (bent * ib) ** 2;
+        }
+      }
+      if (d <= most && d < zbuf[at]) {
+        zbuf[at] = d;
+        owner[at] = k;
+      }
+    }
+  }
+}
+
+/** The dx (canvas units) at which the point (dx, dy) from a stroke's centre lies within `along` of it along its
+ * axis (ux, uy) and within `across` across it, into span as [lo, hi] (empty when lo > hi); no allocation, as
+ * it runs once a row of every stroke. */
+function rowSpan(ux, uy, along, across, dy, span) {
+  span[0] = -Infinity;
+  span[1] = Infinity;
+  return within(ux, dy * uy, along, span) && within(uy, -dy * ux, across, span);
+}
+
+/** Narrow span to the dx with |k dx + c| <= reach; false when none. */
+function within(k, c, reach, span) {
+  if (Math.abs(k) < 1e-12) return Math.abs(c) <= reach;
+  const [a, b] = [(-reach - c) / k, (reach - c) / k];
+  span[0] = Math.max(span[0], Math.min(a, b));
+  span[1] = Math.min(span[1], Math.max(a, b));
+  return span[0] <= span[1];
+}
+
+/** The partition of the records `strokes` over a w x h canvas of device pixels: [the strokes' geometry, the index
+ * into `strokes` of each pixel's owner]; with `reachedOnly`, the pixels no stroke reaches within DEPTH are -1. */
+export function partitionOwners(cols, strokes, names, view, w, h, reachedOnly = false) {
+  const qs = geometry(cols, strokes, names, view.scale);
+  const zbuf = new Float64Array(w * h).fill(Infinity);
+  const owner = new Int32Array(w * h).fill(-1);
+  qs.forEach((q, k) => weigh(q, k, view, w, h, zbuf, owner));
+  if (!reachedOnly) fillUnreached(owner, qs, w, h, view);
+  return [qs, owner];
+}
+
 /** Composite the partition of the records `strokes` over the whole of `ctx`'s canvas (device pixels), each
  * stroke's colour painted as `paintOf(r, g, b)` gives it (colour.js painter). */
 export function drawPartition(ctx, cols, strokes, names, view, paintOf) {
   const { width: w, height: h } = ctx.canvas;
-  const qs = geometry(cols, strokes, names, view.scale);
-  const zbuf = new Float64Array(w * h).fill(Infinity);
-  const owner = new Int32Array(w * h).fill(-1);
-  const toPx = (x, y) => [(x - view.x) * view.scale, (y - view.y) * view.scale];
-  qs.forEach((q, k) => {
-    const reach = DEPTH * Math.max(q.a, q.b) + (q.kind === 2 ? Math.abs(q.curv) * (DEPTH * q.a) ** 2 : 0);
-    const [x0, y0] = toPx(q.ox - reach, q.oy - reach);
-    const [x1, y1] = toPx(q.ox + reach, q.oy + reach);
-    for (let py = Math.max(0, Math.floor(y0)); py < Math.min(h, Math.ceil(y1)); py++) {
-      const dy = view.y + (py + 0.5) / view.scale - q.oy;
-      for (let px = Math.max(0, Math.floor(x0)); px < Math.min(w, Math.ceil(x1)); px++) {
-        const d = distance2(q, view.x + (px + 0.5) / view.scale - q.ox, dy);
-        const at = py * w + px;
-        if (d <= DEPTH * DEPTH && d < zbuf[at]) [zbuf[at], owner[at]] = [d, k];
-      }
-    }
-  });
-  fillUnreached(owner, qs, w, h, view);
+  const [qs, owner] = partitionOwners(cols, strokes, names, view, w, h);
   const linear = isFloat(ctx);  // float16 values in 0..1 (surface.js), else bytes
   const image = linear ? ctx.getImageData(0, 0, w, h, { pixelFormat: "rgba-float16" }) : ctx.getImageData(0, 0, w, h);
   const [px, unit] = [image.data, linear ? 1 : 255];
