@@ -5,7 +5,7 @@
 // piece the hull of its two end discs, so the outline tapers as the renderer's segments of varying radius do.
 
 import { css } from "./colour.js";
-import { floatContext, isFloat } from "./surface.js";
+import { contextLike, isFloat } from "./surface.js";
 
 /** Largest distance, in device pixels, of a piece from its span of the curve; most pieces to a span. */
 const TOLERANCE = 0.5;
@@ -71,13 +71,14 @@ function pathPieces(cols, first, n, paintOf, opaque, scale) {
   for (let k = 0; k + 1 < n; k++) {
     const segment = [point(k - 1), point(k), point(k + 1), point(k + 2)];
     const [from, to] = [paintAt(k), paintAt(k + 1)];
-    if (segment.every((v) => v[2] === segment[0][2]) && from.every((v, i) => v === to[i])) {
+    const samePaint = from.every((v, i) => v === to[i]);
+    if (samePaint && segment.every((v) => v[2] === segment[0][2])) {
       out.push({ segment, width: Math.max(2 * segment[0][2], 1e-3), style: css(from, from[3]) });
       continue;
     }
     const pieces = piecesOf(segment, scale);
     const along = (t) => from.map((v, i) => v + (to[i] - v) * t);
-    const constant = from.every((v, i) => v === to[i]) ? css(from, from[3]) : null;
+    const constant = samePaint ? css(from, from[3]) : null;
     let last = spline(...segment, 0);
     for (let j = 1; j <= pieces; j++) {
       const next = spline(...segment, j / pieces);
@@ -191,9 +192,7 @@ function pathLayer(ctx) {
   let layer = layers.get(ctx.canvas);
   if (!layer || layer.canvas.width !== ctx.canvas.width || layer.canvas.height !== ctx.canvas.height ||
     isFloat(layer) !== isFloat(ctx)) {
-    const [w, h] = [ctx.canvas.width, ctx.canvas.height];
-    layer = isFloat(ctx) ? floatContext(w, h) : (typeof OffscreenCanvas !== "undefined" ? new OffscreenCanvas(w, h)
-      : Object.assign(document.createElement("canvas"), { width: w, height: h })).getContext("2d");
+    layer = contextLike(ctx, ctx.canvas.width, ctx.canvas.height);
     layers.set(ctx.canvas, layer);
   }
   layer.setTransform(1, 0, 0, 1, 0, 0);

@@ -46,8 +46,9 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
   const { header } = painting;
   const cols = prepared?.cols ?? columnsOf(painting);
   const order = prepared?.order ?? strokeOrder(cols, painting.count);
-  const paintOf = painter(header.colorspace, isFloat(ctx));  // linear light on a float16 surface (surface.js)
-  const colourOf = isFloat(ctx) ? css : css8;  // (a float surface keeps the decimals an 8-bit canvas rounds off)
+  const linear = isFloat(ctx);  // linear light on a float16 surface (surface.js)
+  const paintOf = painter(header.colorspace, linear);
+  const colourOf = linear ? css : css8;  // (a float surface keeps the decimals an 8-bit canvas rounds off)
   const [bg, bgAlpha] = [paintOf(...header.background.slice(0, 3)), header.background[3]];
   ctx.save();
   ctx.setTransform(1, 0, 0, 1, 0, 0);

@@ -21,12 +21,21 @@ export function surfaceFor(canvas, blend) {
   return { ctx: work, linear: true, present: () => encodeOnto(work, shown) };
 }
 
+/** A canvas of w x h pixels off the page (an OffscreenCanvas where there is one). */
+export function canvasOf(w, h) {
+  return typeof OffscreenCanvas !== "undefined" ? new OffscreenCanvas(w, h)
+    : Object.assign(document.createElement("canvas"), { width: w, height: h });
+}
+
+/** A 2D context of w x h pixels holding values as `ctx` does (float16 on a linear-light surface, else bytes). */
+export function contextLike(ctx, w, h) {
+  return isFloat(ctx) ? floatContext(w, h) : canvasOf(w, h).getContext("2d");
+}
+
 /** A 2D context of float16 values, w x h, or null where the browser has none. */
 export function floatContext(w, h) {
-  const canvas = typeof OffscreenCanvas !== "undefined" ? new OffscreenCanvas(w, h)
-    : Object.assign(document.createElement("canvas"), { width: w, height: h });
   try {
-    const ctx = canvas.getContext("2d", { colorType: "float16" });
+    const ctx = canvasOf(w, h).getContext("2d", { colorType: "float16" });
     return ctx?.getContextAttributes?.().colorType === "float16" ? ctx : null;
   } catch {
     return null;

@@ -6,7 +6,7 @@
 
 import { srgbToLinear } from "./colour.js";
 import { decodePng, isPng } from "./png.js";
-import { floatContext, isFloat } from "./surface.js";
+import { canvasOf, contextLike, floatContext, isFloat } from "./surface.js";
 
 /**
  * The brushes of `images` ({index: {alpha: URL, tint: URL or null}}, the page's #brushes) loaded: an array by
@@ -58,11 +58,6 @@ export async function readBrushes(header, base) {
 function confined(path) {
   return path !== "" && !path.startsWith("/") && !path.includes("\\") && !/^[A-Za-z][A-Za-z0-9+.-]*:/.test(path)
     && !path.split("/").includes("..");
-}
-
-function canvasOf(w, h) {
-  return typeof OffscreenCanvas !== "undefined" ? new OffscreenCanvas(w, h)
-    : Object.assign(document.createElement("canvas"), { width: w, height: h });
 }
 
 /** An image the browser decodes (JPEG, ...), as {width, height, channels, samples}: grey when every pixel is,
@@ -148,13 +143,15 @@ function bordered(w, h, texel, edge = false) {
 const scratches = [new WeakMap(), new WeakMap()];
 const linearTints = new WeakMap();
 
-/** A canvas of the brush's own size to colour it in, one a brush (of float16 values where `linear`). */
-function scratchOf(brush, linear) {
-  let ctx = scratches[+linear].get(brush);
+/** A canvas of the brush's own size to colour it in, one a brush and kind of surface (`target`'s: float16 values
+ * or bytes). */
+function scratchOf(brush, target) {
+  const kind = scratches[+isFloat(target)];
+  let ctx = kind.get(brush);
   if (!ctx) {
     const [w, h] = [brush.alpha.naturalWidth ?? brush.alpha.width, brush.alpha.naturalHeight ?? brush.alpha.height];
-    ctx = linear ? floatContext(w, h) : canvasOf(w, h).getContext("2d");
-    scratches[+linear].set(brush, ctx);
+    ctx = contextLike(target, w, h);
+    kind.set(brush, ctx);
   }
   return ctx;
 }
@@ -180,13 +177,14 @@ function linearTint(brush) {
 
 /**
  * Stroke `brush` in the current transform (the stroke's frame: its centre at the origin, its direction along x)
- * over `length` by `width`, in colour `rgb` (0..1: sRGB values, or linear light on a float16 surface) at `alpha`.  The brush is coloured at its own resolution
- * (its tint times the colour, an exact multiply on an opaque image, then its coverage as the alpha) and laid on
- * with the canvas's bilinear sampling, as strokes-render samples it.
+ * over `length` by `width`, in colour `rgb` (0..1: sRGB values, or linear light on a float16 surface) at
+ * `alpha`.  The brush is coloured at its own resolution (its tint times the colour, an exact multiply on an
+ * opaque image, then its coverage as the alpha) and laid on with the canvas's bilinear sampling, as
+ * strokes-render samples it.
  */
 export function drawTexture(ctx, brush, rgb, alpha, length, width) {
   const linear = isFloat(ctx);
-  const s = scratchOf(brush, linear);
+  const s = scratchOf(brush, ctx);
   const { width: w, height: h } = s.canvas;
   const colour = `rgb(${rgb.map((v) => Math.min(Math.max(v, 0), 1) * 255).join(",")})`;
   s.globalCompositeOperation = "copy";
