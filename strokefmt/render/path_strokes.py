@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from strokefmt.format.paths import VERTEX, runs
-from strokefmt.render.textures import unpremultiply
+from strokefmt.render.textures import BRUSH_COLUMNS_REVERSED, BRUSH_GREY, BRUSH_NEAREST, BRUSH_ROWS_REVERSED, unpremultiply
 
 MAX_SAMPLES = 64
 #: Columns of a polyline point (csrc/kernels.h, V_*).
@@ -318,7 +318,7 @@ def _draw_path_numpy(canvas: np.ndarray, points: np.ndarray, box, brush=None, sh
     if brush is not None:
         sample = _bilinear(*brush, uv)
         alpha = alpha * sample[..., 3]
-        ink = ink * (unpremultiply(sample[..., :3], sample[..., 3]) if not brush[1][2] & 1 else 1)  # premultiplied
+        ink = ink * (unpremultiply(sample[..., :3], sample[..., 3]) if not brush[1][2] & BRUSH_GREY else 1)  # premultiplied
     target = canvas[y0:y1, x0:x1]
     if paint is not None:
         ink, alpha = _painted_path(paint, points, y0, y1, x0, x1, uv, cov.astype(np.float64) - 0.5, ink, alpha)
@@ -361,10 +361,11 @@ def _bilinear(image: np.ndarray, size, uv: np.ndarray) -> np.ndarray:
     th, tw = int(size[0]), int(size[1])
     u = uv[..., 0] * tw - 0.5
     v = (0.5 - uv[..., 1] / 2) * th - 0.5
-    if int(size[2]) & 2:
+    flags = int(size[2])
+    if flags & BRUSH_NEAREST:
         from strokefmt.render.textures import nearest_planes
         padded = np.pad(image[:th, :tw], ((1, 1), (1, 1), (0, 0)))
-        return nearest_planes(padded, u, v, (bool(int(size[2]) & 4), bool(int(size[2]) & 8)))
+        return nearest_planes(padded, u, v, (bool(flags & BRUSH_COLUMNS_REVERSED), bool(flags & BRUSH_ROWS_REVERSED)))
     u0, v0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
     out = np.zeros(uv.shape[:2] + (4,))
     for du in (0, 1):

@@ -36,11 +36,11 @@ def atlas(textures):
 def brush_flags(grey: bool, nearest_turn) -> int:
     """A brush's flags for the kernels (csrc/kernels.h, BRUSH_*): grey; sampled at its nearest texel (its turn
     given, else None), and which axes that turn reversed."""
-    from strokefmt.render.textures import REVERSED
-    flags = 1 if grey else 0
+    from strokefmt.render.textures import BRUSH_COLUMNS_REVERSED, BRUSH_GREY, BRUSH_NEAREST, BRUSH_ROWS_REVERSED, REVERSED
+    flags = BRUSH_GREY if grey else 0
     if nearest_turn is not None:
         columns, rows_ = REVERSED[nearest_turn]
-        flags |= 2 | (4 if columns else 0) | (8 if rows_ else 0)
+        flags |= BRUSH_NEAREST | (BRUSH_COLUMNS_REVERSED if columns else 0) | (BRUSH_ROWS_REVERSED if rows_ else 0)
     return flags
 
 

@@ -67,6 +67,9 @@ TURNS = (0, 90, 180, 270)
 SAMPLES = ("bilinear", "nearest")
 #: Which axes (columns, rows) of a brush image each turn reverses: the nearest texel is the stored image's.
 REVERSED = {0: (False, False), 90: (True, False), 180: (True, True), 270: (False, True)}
+#: A brush's flags in the atlas the kernels read (csrc/kernels.h, BRUSH_*): grey (no colour of its own), sampled
+#: at its nearest texel, and the stored image's axes its turn reversed.
+BRUSH_GREY, BRUSH_NEAREST, BRUSH_COLUMNS_REVERSED, BRUSH_ROWS_REVERSED = 1, 2, 4, 8
 #: The grey of a colour brush image as Image Painter reads it (OpenCV's, ITU-R BT.601).
 GREY = np.array([0.299, 0.587, 0.114], np.float32)
 
