@@ -3,10 +3,11 @@ strokes-render's own PNG of the same painting in the same run.
 
 Haeberli paintings of about 100,000 and 169,000 strokes (img2strokes --count 59000 and --count 100000 on
 skimage's astronaut, drawn 1920 x 1920), of 105,000 on its coffee cut to 16:9 (drawn 1920 x 1082), and
-Hertzmann's paths: the page's size, the time from opening it to the first drawing (decode, columns, draw at
-1920 px), a redraw at 8x zoom of the visible region, and the RMSE (8-bit levels) against strokes-render blended
-the same way: on sRGB values (?blend=srgb, a plain canvas) and in linear light (the page's default for a
-painting with no meta blend, on a float16 canvas encoded to sRGB once drawn).
+Hertzmann's paths (opaque, and the expressionist style's translucent ones): the page's size, the time from
+opening it to the first drawing (decode, columns, draw at 1920 px), a redraw at 8x zoom of the visible region,
+and the RMSE (8-bit levels) against strokes-render blended the same way: on sRGB values (?blend=srgb, a plain
+canvas) and in linear light (the page's default for a painting with no meta blend, on a float16 canvas encoded
+to sRGB once drawn).
 
     python bench/web.py
 """
@@ -68,7 +69,8 @@ def main() -> None:
         skimage.io.imsave(photo, skimage.data.astronaut(), check_contrast=False)
         skimage.io.imsave(wide, skimage.data.coffee()[31:369], check_contrast=False)  # 600 x 338: 1920 x 1082 shown
         paintings = (("haeberli", [photo, "--count", "59000"]), ("haeberli", [photo, "--count", "100000"]),
-                     ("haeberli 16:9", [wide, "--count", "59000"]), ("hertzmann", [photo, "--method", "hertzmann"]))
+                     ("haeberli 16:9", [wide, "--count", "59000"]), ("hertzmann", [photo, "--method", "hertzmann"]),
+                     ("hertzmann expressionist", [photo, "--method", "hertzmann", "--style", "expressionist"]))
         for k, (label, options) in enumerate(paintings):
             src = tmp / f"painting-{k}.strokes"
             subprocess.run([BIN / "img2strokes", "-o", src, *options], check=True)

@@ -12,12 +12,12 @@ const TOLERANCE = 0.5;
 const MAX_PIECES = 64;
 
 /** Draw the path stroke of records [first, first + n) on `ctx` (its transform the view's, `scale` device pixels
- * a canvas unit; `paintOf(r, g, b)` the values a colour is painted with, colour.js painter): a `fill` stroke the
- * polygon through its points, even-odd; else the spline.  A translucent path is drawn on a layer of its own,
- * each piece at its alpha (linear from point to point, as its colour) replacing what lies under it there (a
+ * a canvas unit; `paintOf(r, g, b)` the values a colour is painted with, colour.js painter; `box` [x0, y0, x1,
+ * y1], canvas units, holds all it paints): a `fill` stroke the polygon through its points, even-odd; else the
+ * spline.  A translucent path is drawn on a layer of its own (cleared and laid on within its box only), each piece at its alpha (linear from point to point, as its colour) replacing what lies under it there (a
  * pixel takes one piece's paint: pathPieces), then laid on: its Bezier pieces end square, and a disc at each
  * joint and end gives the round joins and caps, so no piece's cap reaches over its neighbour. */
-export function drawPath(ctx, cols, first, n, brush, paintOf, scale) {
+export function drawPath(ctx, cols, first, n, brush, paintOf, scale, box) {
   const p = (k) => [cols.x[first + k], cols.y[first + k]];
   ctx.beginPath();
   if (brush === "fill") {
@@ -30,7 +30,9 @@ export function drawPath(ctx, cols, first, n, brush, paintOf, scale) {
   for (let k = 0; k < n; k++) opaque &&= cols.a[first + k] >= 1;
   const runs = pathRuns(pathPieces(cols, first, n, paintOf, opaque, scale));
   if (runs.length === 0) return;
-  const target = opaque ? ctx : pathLayer(ctx);
+  const pixels = opaque ? null : devicePixels(ctx, box);
+  if (pixels && (pixels[2] === 0 || pixels[3] === 0)) return;
+  const target = opaque ? ctx : pathLayer(ctx, pixels);
   target.lineJoin = "round";
   target.lineCap = opaque ? "round" : "butt";
   if (!opaque) jointDiscs(target, runs);
@@ -51,7 +53,7 @@ export function drawPath(ctx, cols, first, n, brush, paintOf, scale) {
     target.lineWidth = run[0].width;
     paintOver(target, opaque, () => target.stroke());
   }
-  if (!opaque) layPathLayer(ctx, target);
+  if (!opaque) layPathLayer(ctx, target, pixels);
 }
 
 /** A path's pieces, drawn from the last back to the first, each replacing what lies under it: where pieces
@@ -186,24 +188,41 @@ function spline(a, b, c, d, t) {
     (3 * b[i] - a[i] - 3 * c[i] + d[i]) * t3));
 }
 
-const layers = new WeakMap();
+const layers = new WeakMap();  // a canvas -> its paths' layers, by size class and kind
 
-function pathLayer(ctx) {
-  let layer = layers.get(ctx.canvas);
-  if (!layer || layer.canvas.width !== ctx.canvas.width || layer.canvas.height !== ctx.canvas.height ||
-    isFloat(layer) !== isFloat(ctx)) {
-    layer = contextLike(ctx, ctx.canvas.width, ctx.canvas.height);
-    layers.set(ctx.canvas, layer);
-  }
+/** The layer a translucent path is drawn on, for its device pixels `[x, y, w, h]` (its box): a canvas of ctx's
+ * kind at least w x h (a power of two, 16 or more, each way), kept from path to path, its first w x h pixels
+ * cleared, in ctx's transform shifted to the box.  A layer the size of the box, not of the canvas: a canvas
+ * drawn on after it was laid on another is copied whole first (Chromium's copy on write), which made a layer
+ * of the canvas's size cost 0.8 ms a path at 640 x 427 (30 times a 64 px one). */
+function pathLayer(ctx, [x, y, w, h]) {
+  const size = (v) => 2 ** Math.max(4, Math.ceil(Math.log2(v)));
+  let kept = layers.get(ctx.canvas);
+  if (!kept) layers.set(ctx.canvas, (kept = new Map()));
+  const key = `${size(w)} ${size(h)} ${isFloat(ctx)}`;
+  let layer = kept.get(key);
+  if (!layer) kept.set(key, (layer = contextLike(ctx, size(w), size(h))));
   layer.setTransform(1, 0, 0, 1, 0, 0);
-  layer.clearRect(0, 0, layer.canvas.width, layer.canvas.height);
-  layer.setTransform(ctx.getTransform());
+  layer.clearRect(0, 0, w, h);
+  const m = ctx.getTransform();
+  layer.setTransform(m.a, m.b, m.c, m.d, m.e - x, m.f - y);
   return layer;
 }
 
-function layPathLayer(ctx, layer) {
+/** The layer's first w x h pixels laid on ctx's device pixels `[x, y, w, h]`. */
+function layPathLayer(ctx, layer, [x, y, w, h]) {
   ctx.save();
   ctx.setTransform(1, 0, 0, 1, 0, 0);
-  ctx.drawImage(layer.canvas, 0, 0);
+  ctx.drawImage(layer.canvas, 0, 0, w, h, x, y, w, h);
   ctx.restore();
+}
+
+/** A box [x0, y0, x1, y1] of canvas units in ctx's transform (a scale and a shift) as whole device pixels
+ * [x, y, w, h] within its canvas, a pixel spare. */
+function devicePixels(ctx, [x0, y0, x1, y1]) {
+  const m = ctx.getTransform();
+  const [left, top] = [Math.max(0, Math.floor(m.a * x0 + m.e) - 1), Math.max(0, Math.floor(m.d * y0 + m.f) - 1)];
+  const right = Math.min(ctx.canvas.width, Math.ceil(m.a * x1 + m.e) + 1);
+  const bottom = Math.min(ctx.canvas.height, Math.ceil(m.d * y1 + m.f) + 1);
+  return [left, top, Math.max(right - left, 0), Math.max(bottom - top, 0)];
 }

@@ -75,8 +75,8 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
     for (const [first, n] of run) {
       if (isPartition(first, n)) continue;
       // a stroke wholly outside the view is not drawn (a zoom into a print draws few)
-      const [x0, y0, x1, y1] = n === 1 ? stampBox(cols, first) : pathBox(cols, first, n, boxes);
-      if (x1 < left || x0 > right || y1 < top || y0 > bottom) continue;
+      const box = n === 1 ? stampBox(cols, first) : pathBox(cols, first, n, boxes);
+      if (box[2] < left || box[0] > right || box[3] < top || box[1] > bottom) continue;
       const brush = names[cols.shape[first]] ?? "circle";
       let style = styles.get(first);
       if (style === undefined) {
@@ -87,7 +87,7 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
       if (n > 1 || brush === "curve") ctx.strokeStyle = style;  // (a second colour parse a stamp does not need)
       if (n > 1) {
         ctx.setTransform(scale, 0, 0, scale, -view.x * scale, -view.y * scale);
-        drawPath(ctx, cols, first, n, brush, paintOf, scale);
+        drawPath(ctx, cols, first, n, brush, paintOf, scale, box);
       } else if (brushes[cols.shape[first]]) {
         strokeFrame(ctx, cols, first, view);
         drawTexture(ctx, brushes[cols.shape[first]], paintOf(cols.r[first], cols.g[first], cols.b[first]),
