@@ -22,7 +22,8 @@ BROWSER = os.environ.get("STROKEFMT_BROWSER", "/usr/bin/chromium")
 def stamps():
     p = make_painting(400, seed=6, width=256, height=192, extra=("thinness",))
     p.strokes["size"] = np.maximum(p.strokes["size"], 6)
-    p.strokes["shape"] = np.arange(400) % 6  # circle, ellipse, rect, line, points, polygon
+    p.strokes["shape"] = np.arange(400) % 7  # circle, ellipse, rect, line, points, polygon, curve
+    p.strokes["direction"][::5] = 90 * (np.arange(80) % 4)  # a fifth square to the axes (a row's span in one axis)
     return p
 
 
@@ -115,22 +116,25 @@ def test_the_page_draws_the_painting_as_strokes_render_does_at_three_zooms(tmp_p
                           *(["--blend", "srgb"] if blend == "srgb" else []))
         assert shown.shape == expected.shape == (384, 512, 3)
         rmse.append(np.sqrt(((shown - expected) ** 2).mean()) * 255)
+    print("RMSE", name, blend, rmse)
     assert max(rmse) < LIMITS[name], rmse
 
 
 #: RMSE in 8-bit levels, measured at the three zooms on sRGB values (in linear light on the page's float16
-#: canvas they are as close or closer: stamps 2.0, 1.8, 1.3, the texture brushes 0.4, random-alpha paths 3.0,
-#: 3.3, 2.9; 19-21 levels for the stamps when the page blended on sRGB values whatever it was asked): stamps 2.4,
-#: 2.1, 1.5 (Chromium's anti-aliasing against ours); a cone partition under ellipses 1.2, 0.9, 0.6; opaque paths
+#: canvas they are as close or closer: the texture brushes 0.4, random-alpha paths 2.9, 3.2, 2.9): stamps 0.04,
+#: 0.00, 0.00, in linear light 0.14, 0.16, 0.21 (raster.js draws them with strokes-render's own coverage; 2.4, 2.1,
+#: 1.5 while the canvas drew them, its anti-aliasing against ours; 19-21 levels when the page blended on sRGB
+#: values whatever it was asked); a cone partition under ellipses 0.53, 0.10, 0.16 (1.2, 0.9, 0.6 with the
+#: ellipses on the canvas); opaque paths
 #: tapering severalfold from point to point 2.3, 2.8, 2.8 (12.8, 16.9, 19.6 when the page drew each piece as a
-#: line of its middle's width); path strokes 2 to 9 px wide whose width and alpha change at every point 3.4, 3.8,
+#: line of its middle's width); path strokes 2 to 9 px wide whose width and alpha change at every point 3.2, 3.7,
 #: 3.5 (6.5, 7.5, 8.0 with those lines; 3.7, 4.6, 5.9 with the pieces drawn widest last, not last to first: the
 #: kernel gives a pixel covered whole by several pieces the first one's paint, so where width and alpha change
 #: a lot from point to point its alpha steps in crescents at the joints, which the page now draws too); the
-#: bristle and a grey-tint mark 0.87, 0.87, 0.80, and a mark of random colour and alpha texel by texel 0.98,
-#: 0.98, 0.94 (9.7 levels when the page clamped the brush image at its edge where strokes-render fades it, 5.1
+#: bristle and a grey-tint mark 0.82, 0.82, 0.78, and a mark of random colour and alpha texel by texel 0.95,
+#: 0.95, 0.93 (9.7 levels when the page clamped the brush image at its edge where strokes-render fades it, 5.1
 #: while strokes-render filtered a brush's colour straight where the canvas filters it premultiplied)
-LIMITS = {"stamps": 3.0, "path strokes": 4.5, "tapering paths": 3.5, "a partition under stamps": 2.0,
+LIMITS = {"stamps": 0.5, "path strokes": 4.5, "tapering paths": 3.5, "a partition under stamps": 1.0,
           "texture brushes": 1.5, "a colour texture brush": 1.5}
 
 

@@ -6,7 +6,8 @@ from pathlib import Path
 
 #: The modules, each after the ones it imports.
 MODULES = ("errors.js", "json.js", "header.js", "members.js", "binary.js", "text.js", "stream.js", "index.js",
-           "colour.js", "surface.js", "partition.js", "png.js", "textures.js", "paths.js", "render.js", "viewer.js")
+           "colour.js", "raster.js", "target.js", "surface.js", "partition.js", "png.js", "textures.js", "paths.js",
+           "render.js", "viewer.js")
 
 
 def sources() -> dict:

@@ -8,7 +8,9 @@ import { css, css8, painter } from "./colour.js";
 import { columnValues, layoutOf, strokeWidth } from "./header.js";
 import { PARTITION_BRUSHES, drawPartition } from "./partition.js";
 import { drawPath } from "./paths.js";
+import { RASTER_BRUSHES, stampRaster } from "./raster.js";
 import { isFloat } from "./surface.js";
+import { Target } from "./target.js";
 import { drawTexture } from "./textures.js";
 
 const POINTS_PER_STROKE = 9;
@@ -50,13 +52,8 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
   const paintOf = painter(header.colorspace, linear);
   const colourOf = linear ? css : css8;  // (a float surface keeps the decimals an 8-bit canvas rounds off)
   const [bg, bgAlpha] = [paintOf(...header.background.slice(0, 3)), header.background[3]];
+  const target = new Target(ctx, linear, clear, [bg, bgAlpha, css(bg, bgAlpha)]);
   ctx.save();
-  ctx.setTransform(1, 0, 0, 1, 0, 0);
-  if (clear) {
-    ctx.clearRect(0, 0, ctx.canvas.width, ctx.canvas.height);
-    ctx.fillStyle = css(bg, bgAlpha);
-    ctx.fillRect(0, 0, ctx.canvas.width, ctx.canvas.height);
-  }
   const scale = view.scale;
   ctx.setTransform(view.scale, 0, 0, view.scale, -view.x * view.scale, -view.y * view.scale);
   const names = header.brushes.map((b) => b.name);
@@ -67,7 +64,7 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
     while (end < order.length && (cols.layer ? cols.layer[order[end][0]] : 0) === layer) end++;
     const run = order.slice(start, end);
     const cells = run.filter(([first, n]) => isPartition(first, n)).map(([first]) => first);
-    if (cells.length && partitions) drawPartition(ctx, cols, cells, names, view, paintOf);
+    if (cells.length && partitions) drawPartition(target.context(), cols, cells, names, view, paintOf);
     const styles = prepared?.styles ?? (prepared ? (prepared.styles = new Map()) : new Map());
     const boxes = prepared?.boxes ?? (prepared ? (prepared.boxes = new Map()) : new Map());
     const [left, top] = [view.x, view.y];
@@ -78,6 +75,12 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
       const box = n === 1 ? stampBox(cols, first) : pathBox(cols, first, n, boxes);
       if (box[2] < left || box[0] > right || box[3] < top || box[1] > bottom) continue;
       const brush = names[cols.shape[first]] ?? "circle";
+      if (n === 1 && RASTER_BRUSHES.has(brush) && !brushes[cols.shape[first]]) {
+        stampRaster(target.raster(), cols, first, brush, header.brushes[cols.shape[first]]?.params ?? {}, view,
+          paintOf(cols.r[first], cols.g[first], cols.b[first]));
+        continue;
+      }
+      target.context();
       let style = styles.get(first);
       if (style === undefined) {
         style = colourOf(paintOf(cols.r[first], cols.g[first], cols.b[first]), cols.a[first]);
@@ -97,6 +100,7 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
     start = end;
   }
   ctx.restore();
+  target.finish();
 }
 
 /** A stamp's box in canvas units (its size about its centre, as far as any brush reaches). */

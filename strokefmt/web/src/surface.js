@@ -3,6 +3,8 @@
 // on a float16 canvas of the same size whose values are linear light, each stroke laid "over" on them, then
 // encoded to sRGB onto the canvas shown.
 
+import { pendingRaster } from "./target.js";
+
 /** The blending for `header`: `asked` ("linear" or "srgb", e.g. ?blend=), else its meta blend, else linear. */
 export function blendOf(header, asked = null) {
   const known = (v) => (v === "linear" || v === "srgb" ? v : null);
@@ -18,7 +20,7 @@ export function surfaceFor(canvas, blend) {
   const shown = canvas.getContext("2d");
   const work = blend === "linear" ? floatContext(canvas.width, canvas.height) : null;
   if (!work) return { ctx: shown, linear: false, present: () => {} };
-  return { ctx: work, linear: true, present: () => encodeOnto(work, shown) };
+  return { ctx: work, linear: true, present: () => encodeOnto(work, shown, pendingRaster(work)) };
 }
 
 /** A canvas of w x h pixels off the page (an OffscreenCanvas where there is one). */
@@ -71,13 +73,18 @@ function encodingTables() {
   return tables;
 }
 
-/** The float canvas `work` (straight linear light and alpha) encoded to sRGB on `shown`, pixel for pixel. */
-function encodeOnto(work, shown) {
+/** The float canvas `work` (straight linear light and alpha) encoded to sRGB on `shown`, pixel for pixel; or,
+ * where the painting is on a raster the canvas does not hold (target.js), the raster's premultiplied values. */
+function encodeOnto(work, shown, raster = null) {
   const { width: w, height: h } = work.canvas;
-  const floats = work.getImageData(0, 0, w, h, { pixelFormat: "rgba-float16" }).data;
-  const from = new Uint16Array(floats.buffer, floats.byteOffset, floats.length);
   const out = shown.createImageData(w, h);
-  const to = out.data;
+  if (raster) encodeRaster(raster.data, out.data);
+  else encodeHalves(work.getImageData(0, 0, w, h, { pixelFormat: "rgba-float16" }).data, out.data);
+  shown.putImageData(out, 0, 0);
+}
+
+function encodeHalves(floats, to) {
+  const from = new Uint16Array(floats.buffer, floats.byteOffset, floats.length);
   const [level, opacity] = encodingTables();
   for (let i = 0; i < to.length; i += 4) {
     to[i] = level[from[i]];
@@ -85,5 +92,24 @@ function encodeOnto(work, shown) {
     to[i + 2] = level[from[i + 2]];
     to[i + 3] = opacity[from[i + 3]];
   }
-  shown.putImageData(out, 0, 0);
+}
+
+/** Premultiplied linear light (float32) to 8-bit sRGB and alpha, through the half-float table: each value
+ * rounded to a half first, as the canvas would hold it. */
+function encodeRaster(px, to) {
+  const [level, opacity] = encodingTables();
+  const halves = new Uint16Array(4);
+  const value = new Float16Array(halves.buffer);
+  for (let i = 0; i < to.length; i += 4) {
+    const a = px[i + 3];
+    const k = a >= 1 ? 1 : a > 0 ? 1 / a : 0;
+    value[0] = px[i] * k;
+    value[1] = px[i + 1] * k;
+    value[2] = px[i + 2] * k;
+    value[3] = a;
+    to[i] = level[halves[0]];
+    to[i + 1] = level[halves[1]];
+    to[i + 2] = level[halves[2]];
+    to[i + 3] = opacity[halves[3]];
+  }
 }
