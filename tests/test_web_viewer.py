@@ -199,6 +199,20 @@ def test_an_older_browser_reads_the_page_and_blends_on_srgb_values(tmp_path):
     assert np.sqrt(((shown - expected) ** 2).mean()) * 255 < 3.0
 
 
+def test_the_bundle_refuses_an_export_it_cannot_read(monkeypatch):
+    # the page's bundle gathers each module's exports by pattern: one it does not know (a destructured const)
+    # would reach its importers as undefined, so it is refused, naming the module (seen: RASTER, undefined in
+    # render.js, drew every stamp on the canvas)
+    import strokefmt.web
+    from strokefmt.render.html import bundle
+    own = strokefmt.web.sources()
+    assert "__modules[\"./target.js\"]" in bundle()
+    odd = own["target.js"] + "export const [A, B] = [0, 1];\n"
+    monkeypatch.setattr(strokefmt.web, "sources", lambda: {**own, "target.js": odd})
+    with pytest.raises(ValueError, match=r"strokefmt/web/src/target.js: an export the page's bundle does not read"):
+        bundle()
+
+
 def test_the_page_holds_the_painting_and_tells_its_size(tmp_path):
     p = stamps()
     src = tmp_path / "p.strokes"

@@ -62,6 +62,9 @@ def bundle() -> str:
     parts = ["const __modules = {};"]
     for name, text in sources().items():
         exports = EXPORTED.findall(text) + [n.strip() for m in REEXPORT.findall(text) for n in m.split(",")]
+        unread = re.search(r"^export (?!(?:async )?(?:function\*?|class|const|let) [A-Za-z_$]|\{)", text, re.MULTILINE)
+        if unread:  # (an export the bundle would drop silently: its importers would get undefined)
+            raise ValueError(f"strokefmt/web/src/{name}: an export the page's bundle does not read: {unread.group(0)!r}...")
         body = REEXPORT.sub("", text)
         body = IMPORT.sub(lambda m: f'const {{{m.group(1)}}} = __modules["{m.group(2)}"];\n', body)
         body = re.sub(r"^export (?=(?:async )?(?:function|class|const|let) )", "", body, flags=re.MULTILINE)

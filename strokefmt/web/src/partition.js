@@ -3,7 +3,6 @@
 // within DEPTH goes to the least distant of the strokes whose centres are nearest it.
 
 import { strokeWidth } from "./header.js";
-import { isFloat } from "./surface.js";
 
 const DEPTH = 2.5;
 const span = new Float64Array(2);  // (rowSpan's, reused)
@@ -127,23 +126,22 @@ export function partitionOwners(cols, strokes, names, view, w, h, reachedOnly = 
   return [qs, owner];
 }
 
-/** Composite the partition of the records `strokes` over the whole of `ctx`'s canvas (device pixels), each
- * stroke's colour painted as `paintOf(r, g, b)` gives it (colour.js painter). */
-export function drawPartition(ctx, cols, strokes, names, view, paintOf) {
-  const { width: w, height: h } = ctx.canvas;
+/** Composite the partition of the records `strokes` over the whole of a raster (raster.js: premultiplied float32
+ * values, device pixels), each stroke's colour painted as `paintOf(r, g, b)` gives it (colour.js painter), "over"
+ * as strokefmt/render/partition.py lays it. */
+export function drawPartition(raster, cols, strokes, names, view, paintOf) {
+  const { w, h, data: px } = raster;
   const [qs, owner] = partitionOwners(cols, strokes, names, view, w, h);
-  const linear = isFloat(ctx);  // float16 values in 0..1 (surface.js), else bytes
-  const image = linear ? ctx.getImageData(0, 0, w, h, { pixelFormat: "rgba-float16" }) : ctx.getImageData(0, 0, w, h);
-  const [px, unit] = [image.data, linear ? 1 : 255];
-  const colours = qs.map((q) => [...paintOf(cols.r[q.i], cols.g[q.i], cols.b[q.i]).map((v) => v * unit), cols.a[q.i]]);
+  const colours = qs.map((q) => [...paintOf(cols.r[q.i], cols.g[q.i], cols.b[q.i]).map(Math.fround),
+    Math.fround(cols.a[q.i])]);
   for (let at = 0; at < w * h; at++) {
     const [r, g, b, a] = colours[owner[at]];
-    px[4 * at] = px[4 * at] * (1 - a) + r * a;
-    px[4 * at + 1] = px[4 * at + 1] * (1 - a) + g * a;
-    px[4 * at + 2] = px[4 * at + 2] * (1 - a) + b * a;
-    px[4 * at + 3] = unit * (1 - (1 - px[4 * at + 3] / unit) * (1 - a));
+    const keep = 1 - a;
+    px[4 * at] = r * a + px[4 * at] * keep;
+    px[4 * at + 1] = g * a + px[4 * at + 1] * keep;
+    px[4 * at + 2] = b * a + px[4 * at + 2] * keep;
+    px[4 * at + 3] = a + px[4 * at + 3] * keep;
   }
-  ctx.putImageData(image, 0, 0);
 }
 
 function fillUnreached(owner, qs, w, h, view) {

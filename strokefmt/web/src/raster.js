@@ -37,12 +37,11 @@ export function stampRaster(raster, cols, i, brush, params, view, rgb) {
   const s = stampGeometry(cols, i, brush, view, rgb);
   const { reach, bend } = s;
   const distance = FAST.has(brush) ? null : distanceOf(s, brush, params, i, bend);
-  const span = spanOf(s, brush);
   const [x0, x1] = [clamp(Math.floor(s.cx - reach), 0, raster.w), clamp(Math.ceil(s.cx + reach), 0, raster.w)];
   const [y0, y1] = [clamp(Math.floor(s.cy - reach), 0, raster.h), clamp(Math.ceil(s.cy + reach), 0, raster.h)];
   for (let py = y0; py < y1; py++) {
     const dy = py + 0.5 - s.cy;
-    span(dy);  // the row's columns the brush may reach: dx in [within.lo, within.hi]
+    span(s, dy);  // the row's columns the brush may reach: dx in [within.lo, within.hi]
     const from = Math.max(x0, Math.ceil(s.cx + within.lo - 0.5));
     const to = Math.min(x1, Math.floor(s.cx + within.hi - 0.5) + 1);
     if (from >= to) continue;
@@ -64,9 +63,10 @@ export function stampGeometry(cols, i, brush, view, rgb) {
   const bend = cols.bend ? cols.bend[i] : 1;
   const reach = 1.0 + (brush === "curve" ? 0.5 * length + 0.5 * width + 0.25 * length * Math.abs(bend)
     : 0.5 * Math.hypot(length, width));
+  const [a, b] = [Math.max(length / 2, 1e-6), Math.max(width / 2, 1e-6)];
   return {
     cx: (cols.x[i] - view.x) * scale, cy: (cols.y[i] - view.y) * scale, ux: Math.cos(theta), uy: -Math.sin(theta),
-    a: Math.max(length / 2, 1e-6), b: Math.max(width / 2, 1e-6), brush, bend, reach,
+    a, b, brush, bend, reach, round: roundReach(brush, a),
     colour: [Math.fround(rgb[0]), Math.fround(rgb[1]), Math.fround(rgb[2])], alpha: Math.fround(cols.a[i]),
   };
 }
@@ -74,7 +74,7 @@ export function stampGeometry(cols, i, brush, view, rgb) {
 /** The brushes whose rows are laid by fastRow: their distances inline, stepped along the row. */
 const FAST = new Set(["circle", "ellipse", "rect", "line"]);
 
-/** A row's offsets from the stamp's centre it may cover (spanOf's), kept here rather than made a row. */
+/** A row's offsets from the stamp's centre it may cover (span's, inner's), kept here rather than made a row. */
 const within = { lo: 0, hi: 0 };
 
 /** Lay the row `py`'s pixels [from, to) of a circle, ellipse, rect or line `s` over the raster: csrc/stamps.c's
@@ -94,6 +94,11 @@ function fastRow(raster, s, py, from, to, dy) {
 /** The offsets dx of a row dy below circle, ellipse or rect `s`'s centre it covers whole, into `within`. */
 function inner(s, dy) {
   const { ux, uy, a, b } = s;
+  if (b <= 0.5 || a <= 0.5) {  // (none: every pixel's outline is under half a pixel away)
+    within.lo = 1;
+    within.hi = -1;
+    return;
+  }
   if (s.brush === "ellipse") {
     ellipseInner(s, dy);
     return;
@@ -153,39 +158,56 @@ function wholeRow(px, s, row, from, to) {
 }
 
 /** The pixels [from, to) of a row by their distance to the outline of a circle (kind 0), ellipse (1) or rect
- * (2). */
+ * (2), a loop of its own for each (each then compiled for its one formula). */
 function edgeRow(px, s, kind, row, from, to, dy) {
   if (from >= to) return;
+  const dx0 = from + 0.5 - s.cx;
+  const [along, across] = [dx0 * s.ux + dy * s.uy, dx0 * s.uy - dy * s.ux];
+  const [o, end] = [(row + from) * 4, (row + to) * 4];
+  if (kind === 0) circleEdge(px, s, o, end, along, across);
+  else if (kind === 1) ellipseEdge(px, s, o, end, along, across);
+  else boxEdge(px, s, o, end, along, across);
+}
+
+/** Lay coverage c (0.5 - d) of a stamp of colour (r, g, b) and alpha over the pixel at o. */
+function lay(px, o, c, r, g, b, alpha) {
+  if (c <= 0) return;
+  const w = (c < 1 ? c : 1) * alpha;
+  const keep = 1 - w;
+  px[o] = r * w + px[o] * keep;
+  px[o + 1] = g * w + px[o + 1] * keep;
+  px[o + 2] = b * w + px[o + 2] * keep;
+  px[o + 3] = w + px[o + 3] * keep;
+}
+
+function circleEdge(px, s, o, end, along, across) {
+  const { ux, uy, a, alpha } = s;
+  const [r, g, b] = s.colour;
+  for (; o < end; o += 4, along += ux, across += uy) lay(px, o, 0.5 - (Math.sqrt(along * along + across * across) - a), r, g, b, alpha);
+}
+
+function ellipseEdge(px, s, o, end, along, across) {
   const { ux, uy, a, b, alpha } = s;
   const [r, g, bl] = s.colour;
-  const dx0 = from + 0.5 - s.cx;
-  let along = dx0 * ux + dy * uy;
-  let across = dx0 * uy - dy * ux;
   const [ia, ib] = [1 / a, 1 / b];
   const [ia2, ib2, floor] = [ia * ia, ib * ib, a < b ? -a : -b];
-  for (let o = (row + from) * 4, end = (row + to) * 4; o < end; o += 4, along += ux, across += uy) {
-    let d;
-    if (kind === 0) d = Math.sqrt(along * along + across * across) - a;
-    else if (kind === 1) {
-      const k = Math.sqrt(along * ia * (along * ia) + across * ib * (across * ib));
-      const q = Math.sqrt(along * ia2 * (along * ia2) + across * ib2 * (across * ib2));
-      d = k > 0 ? ((k - 1) * k) / (q > 1e-12 ? q : 1e-12) : floor;
-    } else {
-      const qx = Math.abs(along) - a;
-      const qy = Math.abs(across) - b;
-      const ox = qx > 0 ? qx : 0;
-      const oy = qy > 0 ? qy : 0;
-      const most = qx > qy ? qx : qy;
-      d = Math.sqrt(ox * ox + oy * oy) + (most < 0 ? most : 0);
-    }
-    const c = 0.5 - d;
-    if (c <= 0) continue;
-    const w = (c < 1 ? c : 1) * alpha;
-    const keep = 1 - w;
-    px[o] = r * w + px[o] * keep;
-    px[o + 1] = g * w + px[o + 1] * keep;
-    px[o + 2] = bl * w + px[o + 2] * keep;
-    px[o + 3] = w + px[o + 3] * keep;
+  for (; o < end; o += 4, along += ux, across += uy) {
+    const k = Math.sqrt(along * ia * (along * ia) + across * ib * (across * ib));
+    const q = Math.sqrt(along * ia2 * (along * ia2) + across * ib2 * (across * ib2));
+    lay(px, o, 0.5 - (k > 0 ? ((k - 1) * k) / (q > 1e-12 ? q : 1e-12) : floor), r, g, bl, alpha);
+  }
+}
+
+function boxEdge(px, s, o, end, along, across) {
+  const { ux, uy, a, b, alpha } = s;
+  const [r, g, bl] = s.colour;
+  for (; o < end; o += 4, along += ux, across += uy) {
+    const qx = Math.abs(along) - a;
+    const qy = Math.abs(across) - b;
+    const ox = qx > 0 ? qx : 0;
+    const oy = qy > 0 ? qy : 0;
+    const most = qx > qy ? qx : qy;
+    lay(px, o, 0.5 - (Math.sqrt(ox * ox + oy * oy) + (most < 0 ? most : 0)), r, g, bl, alpha);
   }
 }
 
@@ -287,27 +309,29 @@ function curveDistance(s, bend) {
   };
 }
 
-/** dy -> the offsets dx from the centre of a row dy below it that stamp `s` may cover, into `within` (every other
- * dx lies outside its reach, as csrc/spans.h's row_span narrows a row). */
-function spanOf(s, brush) {
-  const { ux, uy, a, b } = s;
-  if (brush === "circle" || brush === "polygon" || brush === "points") {
-    const r = brush === "circle" ? a + 0.5 : brush === "polygon" ? a + 1.0 : a + Math.max(a / 5, 0.6) + 0.5;
-    return (dy) => {
-      const d2 = r * r - dy * dy;
-      within.hi = d2 < 0 ? -1 : Math.sqrt(d2);
-      within.lo = d2 < 0 ? 1 : -within.hi;
-    };
+/** The offsets dx from the centre of a row dy below it that stamp `s` may cover, into `within` (every other dx
+ * lies outside its reach, as csrc/spans.h's row_span narrows a row): within a radius of the centre (circle,
+ * polygon, points), or of its frame's box, |dx ux + dy uy| <= a + grow and |dx uy - dy ux| <= b + grow. */
+function span(s, dy) {
+  if (s.round > 0) {
+    const d2 = s.round * s.round - dy * dy;
+    within.hi = d2 < 0 ? -1 : Math.sqrt(d2);
+    within.lo = d2 < 0 ? 1 : -within.hi;
+    return;
   }
-  if (brush === "curve") return () => { [within.lo, within.hi] = [-Infinity, Infinity]; };
-  const grow = brush === "ellipse" ? 1.5 : 0.5;
-  const [al, ac] = [a + grow, b + grow];
-  return (dy) => {  // |dx ux + dy uy| <= al and |dx uy - dy ux| <= ac: each a range of dx, or all or none
-    within.lo = -Infinity;
-    within.hi = Infinity;
-    narrow(ux, dy * uy, al);
-    narrow(uy, -dy * ux, ac);
-  };
+  within.lo = -Infinity;
+  within.hi = Infinity;
+  if (s.brush === "curve") return;
+  const grow = s.brush === "ellipse" ? 1.5 : 0.5;
+  narrow(s.ux, dy * s.uy, s.a + grow);
+  narrow(s.uy, -dy * s.ux, s.b + grow);
+}
+
+/** How far from its centre a circle, polygon or points stamp reaches (0 for the others). */
+function roundReach(brush, a) {
+  if (brush === "circle") return a + 0.5;
+  if (brush === "polygon") return a + 1.0;
+  return brush === "points" ? a + Math.max(a / 5, 0.6) + 0.5 : 0;
 }
 
 /** Narrow `within` to the dx with |dx k + offset| <= limit. */

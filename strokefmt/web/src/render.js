@@ -10,7 +10,7 @@ import { PARTITION_BRUSHES, drawPartition } from "./partition.js";
 import { drawPath } from "./paths.js";
 import { RASTER_BRUSHES, stampRaster } from "./raster.js";
 import { isFloat } from "./surface.js";
-import { Target } from "./target.js";
+import { CANVAS, RASTER, Target, rasterSteps } from "./target.js";
 import { drawTexture } from "./textures.js";
 
 const POINTS_PER_STROKE = 9;
@@ -58,24 +58,36 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
   ctx.setTransform(view.scale, 0, 0, view.scale, -view.x * view.scale, -view.y * view.scale);
   const names = header.brushes.map((b) => b.name);
   const isPartition = (first, n) => n === 1 && PARTITION_BRUSHES.includes(names[cols.shape[first]]);
-  for (let start = 0; start < order.length;) {  // a layer at a time: its partition, then its stamps in order
-    const layer = cols.layer ? cols.layer[order[start][0]] : 0;
-    let end = start;
-    while (end < order.length && (cols.layer ? cols.layer[order[end][0]] : 0) === layer) end++;
-    const run = order.slice(start, end);
-    const cells = run.filter(([first, n]) => isPartition(first, n)).map(([first]) => first);
-    if (cells.length && partitions) drawPartition(target.context(), cols, cells, names, view, paintOf);
-    const styles = prepared?.styles ?? (prepared ? (prepared.styles = new Map()) : new Map());
-    const boxes = prepared?.boxes ?? (prepared ? (prepared.boxes = new Map()) : new Map());
-    const [left, top] = [view.x, view.y];
-    const [right, bottom] = [left + ctx.canvas.width / scale, top + ctx.canvas.height / scale];
+  const layers = layerRuns(order, cols, isPartition);
+  const styles = prepared?.styles ?? (prepared ? (prepared.styles = new Map()) : new Map());
+  const boxes = prepared?.boxes ?? (prepared ? (prepared.boxes = new Map()) : new Map());
+  const [left, top] = [view.x, view.y];
+  const [right, bottom] = [left + ctx.canvas.width / scale, top + ctx.canvas.height / scale];
+  const drawn = (first, n) => {  // a stroke wholly outside the view is not drawn (a zoom into a print draws few)
+    const box = n === 1 ? stampBox(cols, first) : pathBox(cols, first, n, boxes);
+    return box[2] < left || box[0] > right || box[3] < top || box[1] > bottom ? null : box;
+  };
+  const rasterable = (first, n) => n === 1 && RASTER_BRUSHES.has(names[cols.shape[first]] ?? "circle") &&
+    !brushes[cols.shape[first]];
+  // what each step draws on, the raster or the canvas (target.js: long runs of stamps on the raster)
+  const steps = [];
+  for (const [run, cells] of layers) {
+    if (cells.length && partitions) steps.push(RASTER);
+    for (const [first, n] of run) if (!isPartition(first, n) && drawn(first, n)) steps.push(rasterable(first, n) ? RASTER : CANVAS);
+  }
+  const onRaster = rasterSteps(steps);
+  let step = 0;
+  for (const [run, cells] of layers) {  // a layer at a time: its partition, then its stamps in order
+    if (cells.length && partitions) {
+      drawPartition(target.raster(), cols, cells, names, view, paintOf);
+      step++;
+    }
     for (const [first, n] of run) {
       if (isPartition(first, n)) continue;
-      // a stroke wholly outside the view is not drawn (a zoom into a print draws few)
-      const box = n === 1 ? stampBox(cols, first) : pathBox(cols, first, n, boxes);
-      if (box[2] < left || box[0] > right || box[3] < top || box[1] > bottom) continue;
+      const box = drawn(first, n);
+      if (!box) continue;
       const brush = names[cols.shape[first]] ?? "circle";
-      if (n === 1 && RASTER_BRUSHES.has(brush) && !brushes[cols.shape[first]]) {
+      if (onRaster[step++]) {
         stampRaster(target.raster(), cols, first, brush, header.brushes[cols.shape[first]]?.params ?? {}, view,
           paintOf(cols.r[first], cols.g[first], cols.b[first]));
         continue;
@@ -97,10 +109,23 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
           cols.a[first], cols.size[first], strokeWidth(cols, first));
       } else drawStamp(ctx, cols, first, brush, header.brushes[cols.shape[first]]?.params ?? {}, view);
     }
-    start = end;
   }
   ctx.restore();
   target.finish();
+}
+
+/** The painter's order a layer at a time: [its strokes, the first records of its partition strokes]. */
+function layerRuns(order, cols, isPartition) {
+  const layers = [];
+  for (let start = 0; start < order.length;) {
+    const layer = cols.layer ? cols.layer[order[start][0]] : 0;
+    let end = start;
+    while (end < order.length && (cols.layer ? cols.layer[order[end][0]] : 0) === layer) end++;
+    const run = order.slice(start, end);
+    layers.push([run, run.filter(([first, n]) => isPartition(first, n)).map(([first]) => first)]);
+    start = end;
+  }
+  return layers;
 }
 
 /** A stamp's box in canvas units (its size about its centre, as far as any brush reaches). */

@@ -98,3 +98,26 @@ function writeCanvas(ctx, raster, linear) {
   }
   ctx.putImageData(image, 0, 0);
 }
+
+/** A step drawn on the canvas, and one that can be drawn on the raster (a stamp of raster.js's brushes). */
+export const CANVAS = 0;
+export const RASTER = 1;
+
+/** Stamps in a row fewer than this go on the canvas where the canvas draws before or after them: putting the
+ * raster on the canvas and reading it back cost some 20 ms each at 1920 x 1080, a canvas's stamp 2-7 us. */
+export const RASTER_RUN = 4096;
+
+/** Which of `steps` (CANVAS or RASTER, in the order drawn) to draw on the raster: every stamp of a painting of
+ * stamps alone, else each run of RASTER_RUN stamps or more (Hertzmann's paintings interleave paths and lone
+ * dabs a few at a time: each on the canvas). */
+export function rasterSteps(steps) {
+  const out = new Uint8Array(steps.length);
+  const all = steps.every((k) => k === RASTER);
+  for (let start = 0; start < steps.length;) {
+    let end = start;
+    while (end < steps.length && steps[end] === RASTER) end++;
+    if (all || end - start >= RASTER_RUN) out.fill(1, start, end);
+    start = Math.max(end, start + 1);
+  }
+  return out;
+}
