@@ -53,6 +53,12 @@ def test_bands_and_tiles_in_a_medium_give_the_pixels_of_one_pass():
     tile = []
     render_bands(p, 640, 480, lambda y, band: tile.append(band), options, band_rows=13, window=(300, 200, 90, 70))
     assert np.array_equal(np.concatenate(tile), whole[200:270, 300:390])
+    # each band drawn in the memory of the one before (strokes-render's own way), though a band's margins make
+    # the first and last a row shorter than the rest: the pixels of one pass still
+    reused = np.empty_like(whole)
+    render_bands(p, 640, 480, lambda y, band: reused.__setitem__(slice(y, y + len(band)), band), options, band_rows=7,
+                 reuse=True)
+    assert np.array_equal(reused, whole)
 
 
 def test_a_twice_as_large_render_is_the_same_brushwork_finer():

@@ -104,10 +104,12 @@ def draw_run(canvas, ps, partition, stamps, backend: Backend, textures, medium=N
 
 
 def _washed(height: int, width: int, colour: np.ndarray, out=None) -> np.ndarray:
-    """A (height, width, 4) float32 canvas of one colour (in ``out`` when it has that shape), filled a row at a
-    time (numpy's broadcast of a four-value colour takes ten times as long: its inner loop is four items long)."""
+    """A (height, width, 4) float32 canvas of one colour (in the first rows of ``out`` when it has the width and rows
+    enough), filled a row at a time (numpy's broadcast of a four-value colour takes ten times as long: its inner
+    loop is four items long)."""
     shape = (height, width, 4)
-    canvas = out if out is not None and out.shape == shape and out.dtype == np.float32 else np.empty(shape, np.float32)
+    fits = out is not None and out.dtype == np.float32 and out.shape[1:] == shape[1:] and len(out) >= height
+    canvas = out[:height] if fits else np.empty(shape, np.float32)
     canvas.reshape(height, width * 4)[:] = np.tile(colour.astype(np.float32), width)
     return canvas
 
@@ -191,10 +193,14 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
     header, ps, strokes = scene.header, scene.ps, scene.strokes
     wx, wy, ww, wh = window if window is not None else (0, 0, width, height)
     left, right = min(scene.reach, wx), min(scene.reach, width - wx - ww)
-    bands, spare = range(0, wh, band_rows), None
+    bands = range(0, wh, band_rows)
+    margins = [_band_margins(scene.reach, wy + y, min(band_rows, wh - y), height) for y in bands]
+    # (one canvas for the tallest band, each band drawn in its first rows: bands with margins differ in height)
+    spare = np.empty((max(rows + sum(m) for rows, m in zip((min(band_rows, wh - y) for y in bands), margins)),
+                      ww + left + right, 4), np.float32) if reuse and len(bands) > 1 else None
     for y in (progress(bands) if progress else bands):
         rows = min(band_rows, wh - y)
-        top, bottom = min(scene.reach, wy + y), min(scene.reach, height - (wy + y + rows))
+        top, bottom = _band_margins(scene.reach, wy + y, rows, height)
         origin = (wx - left, wy + y - top)
         layer = paint_layer(options.medium, header, rows + top + bottom, ww + left + right, origin, width,
                             options.blend)
@@ -205,7 +211,12 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
             from strokefmt.render.impasto import finish
             finish(band, layer)
         write_rows(y, band[top:top + rows, left:left + ww])
-        spare = band if reuse else None
+
+
+def _band_margins(reach: int, first: int, rows: int, height: int) -> tuple:
+    """The rows drawn above and below a band of ``rows`` rows from row ``first`` of an image ``height`` rows
+    high: as many as the scene reaches, inside the image."""
+    return min(reach, first), min(reach, height - (first + rows))
 
 
 @dataclass
