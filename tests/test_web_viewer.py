@@ -199,6 +199,21 @@ def test_an_older_browser_reads_the_page_and_blends_on_srgb_values(tmp_path):
     assert np.sqrt(((shown - expected) ** 2).mean()) * 255 < 3.0
 
 
+def test_a_painting_whose_height_rounds_is_drawn_as_strokes_render_maps_it(tmp_path):
+    # 250 x 141 units drawn 512 px wide: 288.77 rows rounded to 289, so a unit down is 289 / 141 px, a little more
+    # than across (512 / 250); the page maps it so, as strokes-render does (0.00 levels; 3.0 with one scale for
+    # both, the stamps near the bottom a third of a pixel high)
+    p = make_painting(300, seed=11, width=250, height=141, extra=("thinness",))
+    p.strokes["shape"] = np.arange(300) % 4
+    src = tmp_path / "p.strokes"
+    src.write_bytes(encode(p.header, p.strokes))
+    assert CliRunner().invoke(render_main, [str(src), "-o", str(tmp_path / "p.html")]).exit_code == 0
+    shown = view_in_browser(tmp_path / "p.html", 512, query="&blend=srgb")
+    expected = render(src, tmp_path / "p.png", "--width", 512, "--blend", "srgb")
+    assert shown.shape == expected.shape == (289, 512, 3)
+    assert np.sqrt(((shown - expected) ** 2).mean()) * 255 < 0.2
+
+
 def test_the_bundle_refuses_an_export_it_cannot_read(monkeypatch):
     # the page's bundle gathers each module's exports by pattern: one it does not know (a destructured const)
     # would reach its importers as undefined, so it is refused, naming the module (seen: RASTER, undefined in

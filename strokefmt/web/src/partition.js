@@ -3,6 +3,7 @@
 // within DEPTH goes to the least distant of the strokes whose centres are nearest it.
 
 import { strokeWidth } from "./header.js";
+import { yScale } from "./raster.js";
 
 const DEPTH = 2.5;
 const span = new Float64Array(2);  // (rowSpan's, reused)
@@ -59,8 +60,9 @@ function weigh(q, k, view, w, h, zbuf, owner) {
   const reach = DEPTH * Math.max(q.a, q.b) + (q.kind === 2 ? Math.abs(q.curv) * (DEPTH * q.a) ** 2 : 0);
   const [x0, x1] = [Math.max(0, Math.floor((q.ox - reach - view.x) * view.scale)),
     Math.min(w, Math.ceil((q.ox + reach - view.x) * view.scale))];
-  const [y0, y1] = [Math.max(0, Math.floor((q.oy - reach - view.y) * view.scale)),
-    Math.min(h, Math.ceil((q.oy + reach - view.y) * view.scale))];
+  const sy = yScale(view);
+  const [y0, y1] = [Math.max(0, Math.floor((q.oy - reach - view.y) * sy)),
+    Math.min(h, Math.ceil((q.oy + reach - view.y) * sy))];
   const { ux, uy, kind } = q;
   const [ia, ib, ratio, curv, most] = [1 / q.a, 1 / q.b, q.b / q.a, q.curv, DEPTH * DEPTH];
   // the stroke's own box: d <= DEPTH^2 puts |along| within DEPTH a (every kind: its weight is 1 / a at least)
@@ -69,7 +71,7 @@ function weigh(q, k, view, w, h, zbuf, owner) {
   const across = [DEPTH * q.a, Math.SQRT2 * DEPTH * q.b, DEPTH * q.b + Math.abs(curv) * (DEPTH * q.a) ** 2][kind];
   const along = DEPTH * q.a;
   for (let py = y0; py < y1; py++) {
-    const dy = view.y + (py + 0.5) / view.scale - q.oy;
+    const dy = view.y + (py + 0.5) / sy - q.oy;
     if (!rowSpan(ux, uy, along, across, dy, span)) continue;  // the row's part of that box (1 px spare)
     const from = Math.max(x0, Math.floor((q.ox + span[0] - view.x) * view.scale - 0.5) - 1);
     const to = Math.min(x1, Math.ceil((q.ox + span[1] - view.x) * view.scale - 0.5) + 2);
@@ -156,7 +158,7 @@ function fillUnreached(owner, qs, w, h, view) {
     grid.get(key).push(k);
   });
   for (const at of missing) {
-    const [x, y] = [view.x + ((at % w) + 0.5) / view.scale, view.y + (Math.floor(at / w) + 0.5) / view.scale];
+    const [x, y] = [view.x + ((at % w) + 0.5) / view.scale, view.y + (Math.floor(at / w) + 0.5) / yScale(view)];
     const [gx, gy] = [Math.floor(x / cell), Math.floor(y / cell)];
     const found = [];
     for (let ring = 0; found.length < NEAREST && ring <= 2 + (w + h) / (view.scale * cell); ring++) {

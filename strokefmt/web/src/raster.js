@@ -52,10 +52,14 @@ export function stampRaster(raster, cols, i, brush, params, view, rgb) {
 
 const clamp = (v, lo, hi) => Math.min(Math.max(v, lo), hi);
 
+/** A view's device pixels to a canvas unit down (its scale across times its aspect, 1 unless given). */
+export const yScale = (view) => view.scale * (view.aspect ?? 1);
+
 /** Stamp i's geometry in device pixels, as strokefmt/render/geometry.py's to_pixels gives it (centre, direction,
  * half length and width, colour and alpha in float32 as the kernel takes them, and how far it reaches). */
 export function stampGeometry(cols, i, brush, view, rgb) {
-  const scale = view.scale;
+  const [sx, sy] = [view.scale, yScale(view)];
+  const scale = Math.sqrt(sx * sy);  // (a size's pixels, as geometry.py's)
   const theta = (cols.direction[i] * Math.PI) / 180;
   const length = cols.size[i] * scale;
   let width = brush === "circle" ? length : strokeWidth(cols, i) * scale;
@@ -65,7 +69,7 @@ export function stampGeometry(cols, i, brush, view, rgb) {
     : 0.5 * Math.hypot(length, width));
   const [a, b] = [Math.max(length / 2, 1e-6), Math.max(width / 2, 1e-6)];
   return {
-    cx: (cols.x[i] - view.x) * scale, cy: (cols.y[i] - view.y) * scale, ux: Math.cos(theta), uy: -Math.sin(theta),
+    cx: (cols.x[i] - view.x) * sx, cy: (cols.y[i] - view.y) * sy, ux: Math.cos(theta), uy: -Math.sin(theta),
     a, b, brush, bend, reach, round: roundReach(brush, a),
     colour: [Math.fround(rgb[0]), Math.fround(rgb[1]), Math.fround(rgb[2])], alpha: Math.fround(cols.a[i]),
   };

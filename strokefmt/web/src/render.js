@@ -8,7 +8,7 @@ import { css, css8, painter } from "./colour.js";
 import { columnValues, layoutOf, strokeWidth } from "./header.js";
 import { PARTITION_BRUSHES, drawPartition } from "./partition.js";
 import { drawPath } from "./paths.js";
-import { RASTER_BRUSHES, stampRaster } from "./raster.js";
+import { RASTER_BRUSHES, stampRaster, yScale } from "./raster.js";
 import { isFloat } from "./surface.js";
 import { CANVAS, RASTER, Target, rasterSteps } from "./target.js";
 import { drawTexture } from "./textures.js";
@@ -39,7 +39,8 @@ export function strokeOrder(cols, count) {
 
 /**
  * Draw `painting` on `ctx`: canvas point (x, y) at device pixel ((x - view.x) * view.scale, (y - view.y) *
- * view.scale); the context's canvas is cleared to the background first (`clear`), and partitions drawn
+ * view.scale * view.aspect) (`aspect`, 1 unless given: a canvas whose height is rounded to whole pixels maps a
+ * unit down a little more or less than across, as strokes-render's does); the context's canvas is cleared to the background first (`clear`), and partitions drawn
  * (`partitions`: a painting arriving piece by piece leaves them for its end); `brushes`, the images of its
  * texture brushes by brush-table index (textures.js, loadBrushes).
  */
@@ -54,15 +55,15 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
   const [bg, bgAlpha] = [paintOf(...header.background.slice(0, 3)), header.background[3]];
   const target = new Target(ctx, linear, clear, [bg, bgAlpha, css(bg, bgAlpha)]);
   ctx.save();
-  const scale = view.scale;
-  ctx.setTransform(view.scale, 0, 0, view.scale, -view.x * view.scale, -view.y * view.scale);
+  const [scale, sy] = [view.scale, yScale(view)];
+  ctx.setTransform(scale, 0, 0, sy, -view.x * scale, -view.y * sy);
   const names = header.brushes.map((b) => b.name);
   const isPartition = (first, n) => n === 1 && PARTITION_BRUSHES.includes(names[cols.shape[first]]);
   const layers = layerRuns(order, cols, isPartition);
   const styles = prepared?.styles ?? (prepared ? (prepared.styles = new Map()) : new Map());
   const boxes = prepared?.boxes ?? (prepared ? (prepared.boxes = new Map()) : new Map());
   const [left, top] = [view.x, view.y];
-  const [right, bottom] = [left + ctx.canvas.width / scale, top + ctx.canvas.height / scale];
+  const [right, bottom] = [left + ctx.canvas.width / scale, top + ctx.canvas.height / sy];
   const drawn = (first, n) => {  // a stroke wholly outside the view is not drawn (a zoom into a print draws few)
     const box = n === 1 ? stampBox(cols, first) : pathBox(cols, first, n, boxes);
     return box[2] < left || box[0] > right || box[3] < top || box[1] > bottom ? null : box;
@@ -101,7 +102,7 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
       ctx.fillStyle = style;
       if (n > 1 || brush === "curve") ctx.strokeStyle = style;  // (a second colour parse a stamp does not need)
       if (n > 1) {
-        ctx.setTransform(scale, 0, 0, scale, -view.x * scale, -view.y * scale);
+        ctx.setTransform(scale, 0, 0, sy, -view.x * scale, -view.y * sy);
         drawPath(ctx, cols, first, n, brush, paintOf, scale, box);
       } else if (brushes[cols.shape[first]]) {
         strokeFrame(ctx, cols, first, view);
@@ -155,10 +156,10 @@ function pathBox(cols, first, n, boxes) {
 /** The stroke's own frame: its centre, turned by -theta (the format's directions turn counter-clockwise as
  * displayed, y down), in one transform rather than save, translate, rotate and restore; theta returned. */
 function strokeFrame(ctx, cols, i, view) {
-  const scale = view.scale;
+  const [scale, sy] = [view.scale, yScale(view)];
   const theta = (cols.direction[i] * Math.PI) / 180;
-  const [c, s] = [Math.cos(theta) * scale, Math.sin(theta) * scale];
-  ctx.setTransform(c, -s, s, c, (cols.x[i] - view.x) * scale, (cols.y[i] - view.y) * scale);
+  const [c, s] = [Math.cos(theta), Math.sin(theta)];
+  ctx.setTransform(c * scale, -s * sy, s * scale, c * sy, (cols.x[i] - view.x) * scale, (cols.y[i] - view.y) * sy);
   return theta;
 }
 

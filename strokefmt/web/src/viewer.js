@@ -6,6 +6,7 @@
 
 import { concat } from "./binary.js";
 import { StrokeStream } from "./index.js";
+import { yScale } from "./raster.js";
 import { columnsOf, drawPainting, strokeOrder } from "./render.js";
 import { blendOf, surfaceFor } from "./surface.js";
 
@@ -14,14 +15,16 @@ import { blendOf, surfaceFor } from "./surface.js";
 const asked = (name) => new URLSearchParams(location.search).get(name) ??
   document.getElementById("painting")?.dataset[name] ?? null;
 
-/** The canvas's size for `header`: ?width=, else the page's data-width, else the painting's own. */
-function sized(canvas, header) {
+/** The canvas's size for `header`: ?width=, else the page's data-width, else the painting's own; its view of the
+ * whole painting (a unit down its rounded height over its width's, as strokes-render maps it). */
+function fitted(canvas, header) {
   const params = new URLSearchParams(location.search);
   const given = Number(document.getElementById("painting")?.dataset.width);
   const width = Number(params.get("width")) || given || Math.round(header.width);
   canvas.width = width;
   canvas.height = Math.max(1, Math.round(header.height * (width / header.width)));
-  return width / header.width;
+  const scale = width / header.width;
+  return { x: 0, y: 0, scale, aspect: canvas.height / header.height / scale };
 }
 
 /**
@@ -38,7 +41,7 @@ export async function streamPainting(canvas, response, info, brushes = [], readB
   let [view, surface] = [null, null];
   const draw = (batches) => {
     if (!view && stream.header) {
-      view = { x: 0, y: 0, scale: sized(canvas, stream.header) };
+      view = fitted(canvas, stream.header);
       surface = surfaceFor(canvas, blendOf(stream.header, asked("blend")));
       if (readBrushes) pending = readBrushes(stream.header);
       drawPainting(surface.ctx, { header: stream.header, count: 0, columns: stream.header.columns,
@@ -78,8 +81,8 @@ export function showPainting(canvas, painting, info, brushes = []) {
   const prepared = { cols: columnsOf(painting), order: null };
   prepared.order = strokeOrder(prepared.cols, painting.count);
   const { header } = painting;
-  const fit = sized(canvas, header);
-  const view = { x: 0, y: 0, scale: fit };
+  const view = fitted(canvas, header);
+  const fit = view.scale;
   const surface = surfaceFor(canvas, blendOf(header, asked("blend")));
   const redraw = () => {
     const start = performance.now();
@@ -97,9 +100,9 @@ export function showPainting(canvas, painting, info, brushes = []) {
     event.preventDefault();
     const k = Math.exp(-event.deltaY / 500);
     const [px, py] = [event.offsetX, event.offsetY];
-    const [cx, cy] = [view.x + px / view.scale, view.y + py / view.scale];
+    const [cx, cy] = [view.x + px / view.scale, view.y + py / yScale(view)];
     view.scale *= k;
-    [view.x, view.y] = [cx - px / view.scale, cy - py / view.scale];
+    [view.x, view.y] = [cx - px / view.scale, cy - py / yScale(view)];
     redraw();
   }, { passive: false });
   let drag = null;
@@ -108,7 +111,7 @@ export function showPainting(canvas, painting, info, brushes = []) {
   window.addEventListener("pointermove", (e) => {
     if (!drag) return;
     view.x -= (e.clientX - drag[0]) / view.scale;
-    view.y -= (e.clientY - drag[1]) / view.scale;
+    view.y -= (e.clientY - drag[1]) / yScale(view);
     drag = [e.clientX, e.clientY];
     redraw();
   });
