@@ -187,7 +187,9 @@ function lay(px, o, c, r, g, b, alpha) {
 function circleEdge(px, s, o, end, along, across) {
   const { ux, uy, a, alpha } = s;
   const [r, g, b] = s.colour;
-  for (; o < end; o += 4, along += ux, across += uy) lay(px, o, 0.5 - (Math.sqrt(along * along + across * across) - a), r, g, b, alpha);
+  for (; o < end; o += 4, along += ux, across += uy) {
+    lay(px, o, 0.5 - (Math.sqrt(along * along + across * across) - a), r, g, b, alpha);
+  }
 }
 
 function ellipseEdge(px, s, o, end, along, across) {
@@ -215,21 +217,11 @@ function boxEdge(px, s, o, end, along, across) {
   }
 }
 
-/** Lay the row `py`'s pixels [from, to) of stamp `s` over the raster. */
+/** Lay the row `py`'s pixels [from, to) of stamp `s` over the raster, by its brush's `distance`. */
 function overRow(raster, s, py, from, to, dy, distance) {
-  const px = raster.data;
   const [r, g, b] = s.colour;
-  const alpha = s.alpha;
-  let o = (py * raster.w + from) * 4;
-  for (let x = from; x < to; x++, o += 4) {
-    const c = 0.5 - distance(x + 0.5 - s.cx, dy);
-    if (c <= 0) continue;
-    const a = (c < 1 ? c : 1) * alpha;
-    const keep = 1 - a;
-    px[o] = r * a + px[o] * keep;
-    px[o + 1] = g * a + px[o + 1] * keep;
-    px[o + 2] = b * a + px[o + 2] * keep;
-    px[o + 3] = a + px[o + 3] * keep;
+  for (let x = from, o = (py * raster.w + from) * 4; x < to; x++, o += 4) {
+    lay(raster.data, o, 0.5 - distance(x + 0.5 - s.cx, dy), r, g, b, s.alpha);
   }
 }
 
