@@ -194,13 +194,14 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
     wx, wy, ww, wh = window if window is not None else (0, 0, width, height)
     left, right = min(scene.reach, wx), min(scene.reach, width - wx - ww)
     bands = range(0, wh, band_rows)
-    margins = [_band_margins(scene.reach, wy + y, min(band_rows, wh - y), height) for y in bands]
+    # each band's rows, and the rows drawn above and below it: as many as the scene reaches, inside the image
+    shapes = {y: (rows, min(scene.reach, wy + y), min(scene.reach, height - (wy + y + rows)))
+              for y, rows in ((y, min(band_rows, wh - y)) for y in bands)}
     # (one canvas for the tallest band, each band drawn in its first rows: bands with margins differ in height)
-    spare = np.empty((max(rows + sum(m) for rows, m in zip((min(band_rows, wh - y) for y in bands), margins)),
-                      ww + left + right, 4), np.float32) if reuse and len(bands) > 1 else None
+    spare = np.empty((max(sum(shape) for shape in shapes.values()), ww + left + right, 4), np.float32) \
+        if reuse and len(bands) > 1 else None
     for y in (progress(bands) if progress else bands):
-        rows = min(band_rows, wh - y)
-        top, bottom = _band_margins(scene.reach, wy + y, rows, height)
+        rows, top, bottom = shapes[y]
         origin = (wx - left, wy + y - top)
         layer = paint_layer(options.medium, header, rows + top + bottom, ww + left + right, origin, width,
                             options.blend)
@@ -211,12 +212,6 @@ def render_bands(painting, width: int, height: int, write_rows, options: RenderO
             from strokefmt.render.impasto import finish
             finish(band, layer)
         write_rows(y, band[top:top + rows, left:left + ww])
-
-
-def _band_margins(reach: int, first: int, rows: int, height: int) -> tuple:
-    """The rows drawn above and below a band of ``rows`` rows from row ``first`` of an image ``height`` rows
-    high: as many as the scene reaches, inside the image."""
-    return min(reach, first), min(reach, height - (first + rows))
 
 
 @dataclass

@@ -3,10 +3,10 @@
 // within DEPTH goes to the least distant of the strokes whose centres are nearest it.
 
 import { strokeWidth } from "./header.js";
-import { yScale } from "./raster.js";
+import { lay, narrowSpan, yScale } from "./raster.js";
 
 const DEPTH = 2.5;
-const span = new Float64Array(2);  // (rowSpan's, reused)
+const span = { lo: 0, hi: 0 };  // (rowSpan's, reused)
 const NEAREST = 8;
 const KIND = { cone: 0, legacy: 1, curved: 2 };
 export const PARTITION_BRUSHES = Object.keys(KIND);
@@ -73,8 +73,8 @@ function weigh(q, k, view, w, h, zbuf, owner) {
   for (let py = y0; py < y1; py++) {
     const dy = view.y + (py + 0.5) / sy - q.oy;
     if (!rowSpan(ux, uy, along, across, dy, span)) continue;  // the row's part of that box (1 px spare)
-    const from = Math.max(x0, Math.floor((q.ox + span[0] - view.x) * view.scale - 0.5) - 1);
-    const to = Math.min(x1, Math.ceil((q.ox + span[1] - view.x) * view.scale - 0.5) + 2);
+    const from = Math.max(x0, Math.floor((q.ox + span.lo - view.x) * view.scale - 0.5) - 1);
+    const to = Math.min(x1, Math.ceil((q.ox + span.hi - view.x) * view.scale - 0.5) + 2);
     for (let px = from, at = py * w + from; px < to; px++, at++) {
       const dx = view.x + (px + 0.5) / view.scale - q.ox;
       let d;
@@ -100,21 +100,11 @@ function weigh(q, k, view, w, h, zbuf, owner) {
 }
 
 /** The dx (canvas units) at which the point (dx, dy) from a stroke's centre lies within `along` of it along its
- * axis (ux, uy) and within `across` across it, into span as [lo, hi] (empty when lo > hi); no allocation, as
- * it runs once a row of every stroke. */
+ * axis (ux, uy) and within `across` across it, into span as {lo, hi}; false when none. */
 function rowSpan(ux, uy, along, across, dy, span) {
-  span[0] = -Infinity;
-  span[1] = Infinity;
-  return within(ux, dy * uy, along, span) && within(uy, -dy * ux, across, span);
-}
-
-/** Narrow span to the dx with |k dx + c| <= reach; false when none. */
-function within(k, c, reach, span) {
-  if (Math.abs(k) < 1e-12) return Math.abs(c) <= reach;
-  const [a, b] = [(-reach - c) / k, (reach - c) / k];
-  span[0] = Math.max(span[0], Math.min(a, b));
-  span[1] = Math.min(span[1], Math.max(a, b));
-  return span[0] <= span[1];
+  span.lo = -Infinity;
+  span.hi = Infinity;
+  return narrowSpan(span, ux, dy * uy, along) && narrowSpan(span, uy, -dy * ux, across);
 }
 
 /** The partition of the records `strokes` over a w x h canvas of device pixels: [the strokes' geometry, the index
@@ -138,11 +128,7 @@ export function drawPartition(raster, cols, strokes, names, view, paintOf) {
     Math.fround(cols.a[q.i])]);
   for (let at = 0; at < w * h; at++) {
     const [r, g, b, a] = colours[owner[at]];
-    const keep = 1 - a;
-    px[4 * at] = r * a + px[4 * at] * keep;
-    px[4 * at + 1] = g * a + px[4 * at + 1] * keep;
-    px[4 * at + 2] = b * a + px[4 * at + 2] * keep;
-    px[4 * at + 3] = a + px[4 * at + 3] * keep;
+    lay(px, 4 * at, 1, r, g, b, a);
   }
 }
 

@@ -14,8 +14,9 @@ const MAX_PIECES = 64;
 /** Draw the path stroke of records [first, first + n) on `ctx` (its transform the view's, `scale` device pixels
  * a canvas unit; `paintOf(r, g, b)` the values a colour is painted with, colour.js painter; `box` [x0, y0, x1,
  * y1], canvas units, holds all it paints): a `fill` stroke the polygon through its points, even-odd; else the
- * spline.  A translucent path is drawn on a layer of its own (cleared and laid on within its box only), each piece at its alpha (linear from point to point, as its colour) replacing what lies under it there (a
- * pixel takes one piece's paint: pathPieces), then laid on: its Bezier pieces end square, and a disc at each
+ * spline.  A translucent path is drawn on a layer of its own (cleared and laid on within its box only), each
+ * piece at its alpha (linear from point to point, as its colour) replacing what lies under it there (a pixel
+ * takes one piece's paint: pathPieces), then laid on: its Bezier pieces end square, and a disc at each
  * joint and end gives the round joins and caps, so no piece's cap reaches over its neighbour. */
 export function drawPath(ctx, cols, first, n, brush, paintOf, scale, box) {
   const p = (k) => [cols.x[first + k], cols.y[first + k]];
@@ -86,7 +87,8 @@ function pathPieces(cols, first, n, paintOf, opaque, scale) {
       const next = spline(...segment, j / pieces);
       const capsule = [last[0], last[1], Math.max(last[2], 0), next[0], next[1], Math.max(next[2], 0)];
       const ends = [along((j - 1) / pieces), along(j / pieces)];
-      const still = Math.hypot(next[0] - last[0], next[1] - last[1]) < 1e-9;  // (a gradient of no length paints nothing)
+      // (a gradient of no length paints nothing)
+      const still = Math.hypot(next[0] - last[0], next[1] - last[1]) < 1e-9;
       out.push({ capsule, ends, style: constant ?? (still ? css(ends[1], ends[1][3]) : undefined) });
       last = next;
     }

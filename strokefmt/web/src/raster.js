@@ -35,8 +35,8 @@ export function fillRaster(raster, [r, g, b], a) {
  * `rgb` (the blend's values). */
 export function stampRaster(raster, cols, i, brush, params, view, rgb) {
   const s = stampGeometry(cols, i, brush, view, rgb);
-  const { reach, bend } = s;
-  const distance = FAST.has(brush) ? null : distanceOf(s, brush, params, i, bend);
+  const { reach } = s;
+  const distance = FAST.has(brush) ? null : distanceOf(s, params, i);
   const [x0, x1] = [clamp(Math.floor(s.cx - reach), 0, raster.w), clamp(Math.ceil(s.cx + reach), 0, raster.w)];
   const [y0, y1] = [clamp(Math.floor(s.cy - reach), 0, raster.h), clamp(Math.ceil(s.cy + reach), 0, raster.h)];
   for (let py = y0; py < y1; py++) {
@@ -108,25 +108,23 @@ function inner(s, dy) {
     return;
   }
   if (s.brush === "circle") {
-    const r = a - 0.5;
-    const d2 = r * r - dy * dy;
-    within.hi = r > 0 && d2 > 0 ? Math.sqrt(d2) : -1;
-    within.lo = r > 0 && d2 > 0 ? -within.hi : 1;
+    const d2 = (a - 0.5) ** 2 - dy * dy;
+    within.hi = d2 > 0 ? Math.sqrt(d2) : -1;
+    within.lo = d2 > 0 ? -within.hi : 1;
     return;
   }
   within.lo = -Infinity;
   within.hi = Infinity;
-  narrow(ux, dy * uy, a - 0.5);
-  narrow(uy, -dy * ux, b - 0.5);
+  narrowSpan(within, ux, dy * uy, a - 0.5);
+  narrowSpan(within, uy, -dy * ux, b - 0.5);
 }
 
 /** An ellipse's distance estimate d = (k - 1) k / |g| (k its level, (al / a)^2 + (ac / b)^2 = k^2, g the
  * level's gradient, |g| <= k / min(a, b)) is at most -(1 - k) min(a, b): at k <= 1 - 0.5 / min(a, b) a pixel is
  * covered whole.  That inner ellipse's chord on the row dy, a quadratic's roots in dx. */
 function ellipseInner({ ux, uy, a, b }, dy) {
-  const level = 1 - 0.5 / Math.min(a, b);
+  const level = 1 - 0.5 / Math.min(a, b);  // (> 0: inner asks only of a and b over half a pixel)
   [within.lo, within.hi] = [1, -1];
-  if (level <= 0) return;
   const [ia2, ib2] = [1 / (a * a), 1 / (b * b)];
   const qa = ux * ux * ia2 + uy * uy * ib2;
   const qb = 2 * dy * ux * uy * (ia2 - ib2);
@@ -174,7 +172,7 @@ function edgeRow(px, s, kind, row, from, to, dy) {
 }
 
 /** Lay coverage c (0.5 - d) of a stamp of colour (r, g, b) and alpha over the pixel at o. */
-function lay(px, o, c, r, g, b, alpha) {
+export function lay(px, o, c, r, g, b, alpha) {
   if (c <= 0) return;
   const w = (c < 1 ? c : 1) * alpha;
   const keep = 1 - w;
@@ -226,9 +224,9 @@ function overRow(raster, s, py, from, to, dy, distance) {
 }
 
 /** The signed distance (dx, dy) -> d of stamp `s`'s brush, its outline as csrc/stamps.c's signed_distance. */
-export function distanceOf(s, brush, params, i, bend) {
+export function distanceOf(s, params, i) {
   const { ux, uy, a, b } = s;
-  switch (brush) {
+  switch (s.brush) {
     case "circle":
       return (dx, dy) => Math.hypot(dx * ux + dy * uy, dx * uy - dy * ux) - a;
     case "ellipse": {
@@ -254,7 +252,7 @@ export function distanceOf(s, brush, params, i, bend) {
     case "points":
       return pointsDistance(s, i);
     case "curve":
-      return curveDistance(s, bend);
+      return curveDistance(s);
     default:  // rect, line
       return (dx, dy) => {
         const qx = Math.abs(dx * ux + dy * uy) - a;
@@ -285,8 +283,8 @@ function pointsDistance(s, index) {
 
 /** The curve brush: the distance to its Bezier's polyline, x = L/2 (2t - 1), y = 2 t (1 - t) bend L/2 in its
  * own frame, less half its width. */
-function curveDistance(s, bend) {
-  const { ux, uy, a, b } = s;
+function curveDistance(s) {
+  const { ux, uy, a, b, bend } = s;
   const pts = [];
   for (let m = 0; m <= CURVE_SEGMENTS; m++) {
     const t = m / CURVE_SEGMENTS;
@@ -319,8 +317,8 @@ function span(s, dy) {
   within.hi = Infinity;
   if (s.brush === "curve") return;
   const grow = s.brush === "ellipse" ? 1.5 : 0.5;
-  narrow(s.ux, dy * s.uy, s.a + grow);
-  narrow(s.uy, -dy * s.ux, s.b + grow);
+  narrowSpan(within, s.ux, dy * s.uy, s.a + grow);
+  narrowSpan(within, s.uy, -dy * s.ux, s.b + grow);
 }
 
 /** How far from its centre a circle, polygon or points stamp reaches (0 for the others). */
@@ -330,13 +328,18 @@ function roundReach(brush, a) {
   return brush === "points" ? a + Math.max(a / 5, 0.6) + 0.5 : 0;
 }
 
-/** Narrow `within` to the dx with |dx k + offset| <= limit. */
-function narrow(k, offset, limit) {
+/** Narrow `span` ({lo, hi}, empty when lo > hi) to the dx with |dx k + offset| <= limit; whether any is left.
+ * (No allocation: it runs once a row of every stroke, here and in partition.js.) */
+export function narrowSpan(span, k, offset, limit) {
   if (Math.abs(k) < 1e-12) {
-    if (Math.abs(offset) > limit) within.lo = 1, within.hi = -1;
-    return;
+    if (Math.abs(offset) > limit) {
+      span.lo = 1;
+      span.hi = -1;
+    }
+  } else {
+    const [p, q] = [(-limit - offset) / k, (limit - offset) / k];
+    span.lo = Math.max(span.lo, p < q ? p : q);
+    span.hi = Math.min(span.hi, p < q ? q : p);
   }
-  const [p, q] = [(-limit - offset) / k, (limit - offset) / k];
-  within.lo = Math.max(within.lo, p < q ? p : q);
-  within.hi = Math.min(within.hi, p < q ? q : p);
+  return span.lo <= span.hi;
 }

@@ -40,9 +40,10 @@ export function strokeOrder(cols, count) {
 /**
  * Draw `painting` on `ctx`: canvas point (x, y) at device pixel ((x - view.x) * view.scale, (y - view.y) *
  * view.scale * view.aspect) (`aspect`, 1 unless given: a canvas whose height is rounded to whole pixels maps a
- * unit down a little more or less than across, as strokes-render's does); the context's canvas is cleared to the background first (`clear`), and partitions drawn
- * (`partitions`: a painting arriving piece by piece leaves them for its end); `brushes`, the images of its
- * texture brushes by brush-table index (textures.js, loadBrushes).
+ * unit down a little more or less than across, as strokes-render's does); the context's canvas is cleared to
+ * the background first (`clear`), and partitions drawn (`partitions`: a painting arriving piece by piece leaves
+ * them for its end); `brushes`, the images of its texture brushes by brush-table index (textures.js,
+ * loadBrushes).
  */
 export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, prepared = null,
   { clear = true, partitions = true, brushes = [] } = {}) {
@@ -59,34 +60,39 @@ export function drawPainting(ctx, painting, view = { x: 0, y: 0, scale: 1 }, pre
   ctx.setTransform(scale, 0, 0, sy, -view.x * scale, -view.y * sy);
   const names = header.brushes.map((b) => b.name);
   const isPartition = (first, n) => n === 1 && PARTITION_BRUSHES.includes(names[cols.shape[first]]);
-  const layers = layerRuns(order, cols, isPartition);
   const styles = prepared?.styles ?? (prepared ? (prepared.styles = new Map()) : new Map());
   const boxes = prepared?.boxes ?? (prepared ? (prepared.boxes = new Map()) : new Map());
   const [left, top] = [view.x, view.y];
   const [right, bottom] = [left + ctx.canvas.width / scale, top + ctx.canvas.height / sy];
-  const drawn = (first, n) => {  // a stroke wholly outside the view is not drawn (a zoom into a print draws few)
-    const box = n === 1 ? stampBox(cols, first) : pathBox(cols, first, n, boxes);
-    return box[2] < left || box[0] > right || box[3] < top || box[1] > bottom ? null : box;
+  const inView = (box) => !(box[2] < left || box[0] > right || box[3] < top || box[1] > bottom);
+  // a layer at a time: its partition (unless left out), then the strokes it draws, each with its box (a stroke
+  // wholly outside the view is not drawn: a zoom into a print draws few)
+  const drawn = (run) => {
+    const out = [];
+    for (const [first, n] of run) {
+      if (isPartition(first, n)) continue;
+      const box = n === 1 ? stampBox(cols, first) : pathBox(cols, first, n, boxes);
+      if (inView(box)) out.push([first, n, box]);
+    }
+    return out;
   };
+  const layers = layerRuns(order, cols, isPartition).map(([run, cells]) => [partitions ? cells : [], drawn(run)]);
   const rasterable = (first, n) => n === 1 && RASTER_BRUSHES.has(names[cols.shape[first]] ?? "circle") &&
     !brushes[cols.shape[first]];
   // what each step draws on, the raster or the canvas (target.js: long runs of stamps on the raster)
   const steps = [];
-  for (const [run, cells] of layers) {
-    if (cells.length && partitions) steps.push(RASTER);
-    for (const [first, n] of run) if (!isPartition(first, n) && drawn(first, n)) steps.push(rasterable(first, n) ? RASTER : CANVAS);
+  for (const [cells, strokes] of layers) {
+    if (cells.length) steps.push(RASTER);
+    for (const [first, n] of strokes) steps.push(rasterable(first, n) ? RASTER : CANVAS);
   }
   const onRaster = rasterSteps(steps);
   let step = 0;
-  for (const [run, cells] of layers) {  // a layer at a time: its partition, then its stamps in order
-    if (cells.length && partitions) {
+  for (const [cells, strokes] of layers) {
+    if (cells.length) {
       drawPartition(target.raster(), cols, cells, names, view, paintOf);
       step++;
     }
-    for (const [first, n] of run) {
-      if (isPartition(first, n)) continue;
-      const box = drawn(first, n);
-      if (!box) continue;
+    for (const [first, n, box] of strokes) {
       const brush = names[cols.shape[first]] ?? "circle";
       if (onRaster[step++]) {
         stampRaster(target.raster(), cols, first, brush, header.brushes[cols.shape[first]]?.params ?? {}, view,
@@ -142,7 +148,8 @@ function pathBox(cols, first, n, boxes) {
   if (!box) {
     let [x0, y0, x1, y1, size, span] = [Infinity, Infinity, -Infinity, -Infinity, 0, 0];
     for (let i = first; i < first + n; i++) {
-      [x0, y0, x1, y1] = [Math.min(x0, cols.x[i]), Math.min(y0, cols.y[i]), Math.max(x1, cols.x[i]), Math.max(y1, cols.y[i])];
+      [x0, x1] = [Math.min(x0, cols.x[i]), Math.max(x1, cols.x[i])];
+      [y0, y1] = [Math.min(y0, cols.y[i]), Math.max(y1, cols.y[i])];
       size = Math.max(size, cols.size[i]);
       if (i > first) span = Math.max(span, Math.hypot(cols.x[i] - cols.x[i - 1], cols.y[i] - cols.y[i - 1]));
     }

@@ -74,7 +74,9 @@ async function decodedByBrowser(bytes) {
   }
   const keep = grey ? (opaque ? [0] : [0, 3]) : (opaque ? [0, 1, 2] : [0, 1, 2, 3]);
   const samples = new Float32Array(width * height * keep.length);
-  for (let i = 0; i < width * height; i++) keep.forEach((c, k) => { samples[i * keep.length + k] = data[4 * i + c] / 255; });
+  for (let i = 0; i < width * height; i++) {
+    keep.forEach((c, k) => { samples[i * keep.length + k] = data[4 * i + c] / 255; });
+  }
   return { width, height, channels: keep.length, samples };
 }
 

@@ -38,7 +38,7 @@ function stamps(n, seed) {
 /** Stamp i over every pixel of `raster`, coverage clip(0.5 - d, 0, 1), "over" in float32. */
 function everyPixel(raster, cols, i, brush, params, view, rgb) {
   const s = stampGeometry(cols, i, brush, view, rgb);
-  const distance = distanceOf(s, brush, params, i, s.bend);
+  const distance = distanceOf(s, params, i);
   const px = raster.data;
   for (let y = 0; y < raster.h; y++) {
     for (let x = 0; x < raster.w; x++) {
